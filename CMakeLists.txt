@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(firetrack VERSION 0.1.0 LANGUAGES CXX)
+
+# C++20, no compiler extensions, warnings on everywhere.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FIRETRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FIRETRACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FIRETRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FIRETRACK_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(FIRETRACK_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(FIRETRACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Debian 12 packages only (see README); nothing is downloaded at build time.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# One library per folder, dependencies only downward (docs/architecture.md).
+add_subdirectory(core)
+add_subdirectory(fire)
+add_subdirectory(energy)
+add_subdirectory(dynamics)
+add_subdirectory(control)
+add_subdirectory(sim)
+add_subdirectory(io)
+add_subdirectory(app)
+
+if(FIRETRACK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(FIRETRACK_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,43 @@
+#pragma once
+// The two kinds of failure the command line reports (DESIGN section 13):
+// InputError -> exit code 2 (bad usage or bad input), RunError -> exit code 1.
+
+#include <stdexcept>
+#include <string>
+
+namespace firetrack::core {
+
+/// Bad input: names the file, the 1-based line (0 when unknown) and the key at fault.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, std::string key, const std::string& message)
+      : std::runtime_error(Format(file, line, key, message)),
+        file_(std::move(file)),
+        line_(line),
+        key_(std::move(key)) {}
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  static std::string Format(const std::string& file, int line, const std::string& key,
+                            const std::string& message) {
+    std::string out = file.empty() ? std::string("input") : file;
+    if (line > 0) out += ":" + std::to_string(line);
+    if (!key.empty()) out += ": key '" + key + "'";
+    return out + ": " + message;
+  }
+
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+/// A run that could not complete (for instance a non-finite potential field).
+class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace firetrack::core

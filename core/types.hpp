@@ -1,0 +1,23 @@
+#pragma once
+// Plain vector types and the area of interest, shared by every library.
+
+#include <Eigen/Core>
+
+namespace firetrack::core {
+
+using Vec2 = Eigen::Vector2d;  // horizontal vector in world frame W (x east, y north) [m or m/s]
+using Vec3 = Eigen::Vector3d;  // vector in world frame W (ENU) [m or m/s]
+
+constexpr double kGravity = 9.81;  // [m/s^2]
+
+/// The rectangular Area of Interest [0, size_x_m] x [0, size_y_m] in W.
+struct Aoi {
+  double size_x_m = 2000.0;  // extent along +x [m]
+  double size_y_m = 2000.0;  // extent along +y [m]
+
+  bool Contains(const Vec2& p) const {
+    return p.x() >= 0.0 && p.x() <= size_x_m && p.y() >= 0.0 && p.y() <= size_y_m;
+  }
+};
+
+}  // namespace firetrack::core

@@ -1,0 +1,44 @@
+#pragma once
+// A scenario's whole fire, computed once: the boundary B(k) of every step. The fire does not
+// depend on the UAVs, so one history is shared read-only by every run of the scenario.
+
+#include <cstddef>
+#include <vector>
+
+#include "core/boundary_point.hpp"
+#include "core/types.hpp"
+#include "fire/fire_influence_map.hpp"
+#include "fire/fire_params.hpp"
+#include "fire/heat_sources.hpp"
+
+namespace firetrack::fire {
+
+class FireHistory {
+ public:
+  /// Runs the fire for `steps` steps of `dt_s`: each step every source moves by
+  /// dt * c * (cos theta, sin theta), its path is rasterised into the map and B(k) extracted.
+  FireHistory(const FireParams& params, const core::Aoi& aoi, int steps, double dt_s);
+
+  int steps() const { return static_cast<int>(offsets_.size()) - 1; }
+  /// B(k), k in [0, steps).
+  core::BoundaryView Boundary(int k) const {
+    return {points_.data() + offsets_[k], offsets_[k + 1] - offsets_[k]};
+  }
+  /// The map after the last step.
+  const FireInfluenceMap& final_map() const { return map_; }
+  /// Sources at ignition (for figures and tests).
+  const std::vector<HeatSource>& ignition() const { return ignition_; }
+  /// Drift of every source per step [m].
+  const core::Vec2& drift_per_step_m() const { return drift_per_step_m_; }
+  /// Boundary points stored over all steps.
+  std::size_t stored_points() const { return points_.size(); }
+
+ private:
+  std::vector<HeatSource> ignition_;
+  core::Vec2 drift_per_step_m_;
+  FireInfluenceMap map_;
+  std::vector<std::size_t> offsets_;          // steps + 1 offsets into points_
+  std::vector<core::BoundaryPoint> points_;   // every B(k), concatenated
+};
+
+}  // namespace firetrack::fire

@@ -1,0 +1,61 @@
+#pragma once
+// AssociateBoundary and FindNeighbours (paper Algorithm 2, DESIGN sections 3 and 6): per
+// step, which boundary points each UAV uses, which UAVs are its neighbours, and how much
+// fire each UAV sees under its coverage circle.
+
+#include <span>
+#include <vector>
+
+#include "control/potential_field_params.hpp"
+#include "core/boundary_point.hpp"
+#include "core/uav_state.hpp"
+
+namespace firetrack::sim {
+
+/// Scratch-reusing association of one step. Crashed UAVs take part in nothing.
+class Association {
+ public:
+  /// Recomputes everything for boundary `b` and the UAVs' current positions.
+  void Compute(core::BoundaryView b, std::span<const core::UavState> uavs,
+               const control::PotentialFieldParams& params);
+
+  /// The boundary points UAV k uses: the m nearest of those associated with it (nearest
+  /// first, ties to the lowest boundary index), or the m nearest overall when none is; in
+  /// centroid mode one point, the centroid of those, with their mean value.
+  std::span<const core::BoundaryPoint> targets(int k) const {
+    return {targets_.data() + target_offset_[k], target_offset_[k + 1] - target_offset_[k]};
+  }
+  /// Multiplicity of each target of k (1, or m in centroid mode).
+  double target_weight() const { return target_weight_; }
+  /// Sum of fim_value of all points within UAV k's coverage radius (its altitude).
+  double covered_intensity(int k) const { return covered_intensity_[k]; }
+  /// Number of boundary points whose nearest UAV is k.
+  int associated_count(int k) const { return associated_count_[k]; }
+  /// Indices of k's neighbours: other live UAVs within neighbour_range_m (inclusive).
+  std::span<const int> neighbours(int k) const {
+    return {neighbours_.data() + neighbour_offset_[k], neighbour_offset_[k + 1] - neighbour_offset_[k]};
+  }
+
+ private:
+  struct Candidate {
+    double d2;  // squared horizontal distance [m^2]
+    int index;  // boundary index
+  };
+  // Inserts into the sorted list of the m best (strictly nearer wins, so the earlier index keeps ties).
+  static void Offer(std::vector<Candidate>& best, std::size_t begin, int& count, int m, Candidate c);
+
+  std::vector<double> ux_, uy_, ur2_;           // live UAVs: x, y, coverage radius^2
+  std::vector<int> live_;                       // live UAV indices
+  std::vector<Candidate> best_;                 // n * m nearest candidates
+  std::vector<int> best_count_;
+  std::vector<double> cx_, cy_, cv_;            // centroid sums per UAV
+  std::vector<double> covered_intensity_;
+  std::vector<int> associated_count_;
+  std::vector<core::BoundaryPoint> targets_;
+  std::vector<std::size_t> target_offset_;
+  std::vector<int> neighbours_;
+  std::vector<std::size_t> neighbour_offset_;
+  double target_weight_ = 1.0;
+};
+
+}  // namespace firetrack::sim

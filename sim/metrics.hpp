@@ -1,0 +1,62 @@
+#pragma once
+// Fire coverage (eq. 11, DESIGN section 10) and the run summary.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/boundary_point.hpp"
+#include "core/uav_state.hpp"
+
+namespace firetrack::sim {
+
+/// Coverage of one boundary by the live UAVs: a point is covered when it lies within the
+/// horizontal coverage radius (= altitude) of at least one of them; counted once.
+struct CoverageSample {
+  double covered_value = 0.0;  // sum of fim_value of covered points
+  double total_value = 0.0;    // sum of fim_value of all points
+  std::size_t covered_points = 0;
+  std::size_t total_points = 0;
+
+  /// Intensity-weighted coverage FC; 1 when there is no boundary (nothing to cover).
+  double weighted() const { return total_value > 0.0 ? covered_value / total_value : 1.0; }
+  /// Unweighted share of points covered; 1 when there is no boundary.
+  double points() const {
+    return total_points > 0 ? static_cast<double>(covered_points) / static_cast<double>(total_points) : 1.0;
+  }
+};
+
+CoverageSample MeasureCoverage(core::BoundaryView b, std::span<const core::UavState> uavs);
+
+/// Per-UAV summary of a run.
+struct UavSummary {
+  double energy_initial_j = 0.0;
+  double energy_remaining_j = 0.0;
+  double distance_m = 0.0;     // path length flown (3D) [m]
+  bool crashed = false;
+  int crashed_step = -1;       // step at which it crashed, -1 if it did not
+  core::UavState final_state;
+};
+
+/// The run summary behind metrics.json (DESIGN section 14).
+struct RunMetrics {
+  std::string scenario;
+  int uav_count = 0;
+  int steps = 0;
+  double dt_s = 0.0;
+  std::string dynamics;        // "kinematic" | "rigid-body"
+  std::string energy_model;    // "idealised" | "physical"
+  double coverage_final = 0.0;        // FC at the last step, [0, 1]
+  double coverage_mean = 0.0;         // FC averaged over all steps, [0, 1]
+  double coverage_points_final = 0.0; // unweighted share at the last step, [0, 1]
+  double energy_remaining = 0.0;      // RE (eq. 12), [0, 1]
+  int collisions = 0;                 // UAV pairs coming closer than the collision distance
+  int crashed = 0;                    // UAVs crashed
+  double min_separation_m = 0.0;      // smallest 3D distance between two live UAVs, any step;
+                                      // infinite with fewer than two (JSON: null)
+  double distance_flown_m = 0.0;      // sum over UAVs
+  double wall_time_s = 0.0;           // simulation loop only (the fire history excluded)
+  std::vector<UavSummary> per_uav;
+};
+
+}  // namespace firetrack::sim

@@ -1,0 +1,160 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "control/potential_field.hpp"
+#include "core/error.hpp"
+#include "energy/idealised_energy.hpp"
+#include "sim/association.hpp"
+#include "sim/deployment.hpp"
+
+namespace firetrack::sim {
+
+std::vector<core::UavState> DeployFleet(const Scenario& scenario) {
+  const FleetParams& f = scenario.fleet;
+  const core::Vec2 centre = f.launch_at_ignition ? scenario.fire.ignition_center_m : f.launch_center_m;
+  std::vector<core::UavState> uavs(f.uav_count);
+  const std::vector<core::Vec2> xy = HexagonalPacking(f.uav_count, f.start_altitude_m, centre);
+  for (int i = 0; i < f.uav_count; ++i) {
+    // A packing larger than the AOI is pulled inside it (documented in docs/model.md).
+    const double x = std::clamp(xy[i].x(), 0.0, scenario.aoi.size_x_m);
+    const double y = std::clamp(xy[i].y(), 0.0, scenario.aoi.size_y_m);
+    uavs[i].p_WB = core::Vec3(x, y, f.start_altitude_m);
+    uavs[i].energy_j = scenario.energy.initial_energy_j;
+  }
+  return uavs;
+}
+
+RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
+                        const fire::FireHistory& history, dynamics::FleetModel& fleet,
+                        const RunOptions& options) {
+  if (history.steps() < scenario.steps) {
+    throw std::invalid_argument("RunSimulation: fire history has " + std::to_string(history.steps()) +
+                                " steps, scenario needs " + std::to_string(scenario.steps));
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  const control::PotentialField field(scenario.control, gains);
+  const int n = scenario.fleet.uav_count;
+  const double dt = scenario.dt_s;
+
+  RunResult result;
+  std::vector<core::UavState> uavs = DeployFleet(scenario);
+  std::vector<UavSummary> per_uav(n);
+  for (int i = 0; i < n; ++i) per_uav[i].energy_initial_j = uavs[i].energy_j;
+  if (options.record_tracks) {
+    result.tracks.resize(n);
+    for (int i = 0; i < n; ++i) result.tracks[i].push_back(uavs[i].p_WB.head<2>());
+  }
+  if (options.record_trajectory) result.trajectory.reserve(static_cast<std::size_t>(scenario.steps) * n);
+
+  Association association;
+  std::vector<core::Vec3> v_sp(n), p_before(n), neighbour_p;
+  std::vector<double> neighbour_nI;
+  std::vector<char> in_contact(static_cast<std::size_t>(n) * n, 0);
+  double coverage_sum = 0.0;
+  double min_sep2 = std::numeric_limits<double>::infinity();
+  const double contact2 = scenario.fleet.collision_distance_m * scenario.fleet.collision_distance_m;
+  CoverageSample last;
+
+  for (int k = 0; k < scenario.steps; ++k) {
+    // 1-3: the fire's B(k) (precomputed), association and neighbours.
+    const core::BoundaryView b = history.Boundary(k);
+    association.Compute(b, uavs, scenario.control);
+    // 4: potential fields -> velocity setpoints.
+    for (int i = 0; i < n; ++i) {
+      p_before[i] = uavs[i].p_WB;
+      if (uavs[i].crashed || b.empty()) {
+        v_sp[i].setZero();  // no fire yet: hold position
+        continue;
+      }
+      neighbour_p.clear();
+      neighbour_nI.clear();
+      for (int j : association.neighbours(i)) {
+        neighbour_p.push_back(uavs[j].p_WB);
+        neighbour_nI.push_back(association.covered_intensity(j));
+      }
+      control::PotentialFieldInput in;
+      in.p_WB = uavs[i].p_WB;
+      in.neighbour_p_WB = neighbour_p;
+      in.neighbour_nI = neighbour_nI;
+      in.targets = association.targets(i);
+      in.target_weight = association.target_weight();
+      const core::Vec3 f = field.Resultant(in);
+      if (!f.allFinite()) {
+        throw core::RunError("step " + std::to_string(k) + ", UAV " + std::to_string(i) +
+                             ": the potential field is not finite (gains too extreme for this state)");
+      }
+      v_sp[i] = field.Setpoint(f, uavs[i].p_WB, scenario.aoi, dt);
+    }
+    // 5: MoveAll.
+    fleet.Advance(v_sp, dt, uavs);
+    // 6: energy and coverage of B(k).
+    for (int i = 0; i < n; ++i) {
+      core::UavState& u = uavs[i];
+      if (u.crashed) continue;
+      const core::Vec3 dp = u.p_WB - p_before[i];
+      per_uav[i].distance_m += dp.norm();
+      u.energy_j -= energy::StepEnergy_j(scenario.energy, dp);
+      if (u.energy_j <= 0.0) {
+        u.energy_j = 0.0;
+        u.crashed = true;
+        per_uav[i].crashed = true;
+        per_uav[i].crashed_step = k;
+      }
+    }
+    last = MeasureCoverage(b, uavs);
+    coverage_sum += last.weighted();
+    // Separation and contacts between live UAVs.
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        if (uavs[i].crashed || uavs[j].crashed) continue;
+        const double d2 = (uavs[i].p_WB - uavs[j].p_WB).squaredNorm();
+        min_sep2 = std::min(min_sep2, d2);
+        char& contact = in_contact[static_cast<std::size_t>(i) * n + j];
+        if (d2 < contact2 && !contact) ++result.metrics.collisions;
+        contact = d2 < contact2;
+      }
+    }
+    if (options.record_trajectory) {
+      for (int i = 0; i < n; ++i) {
+        result.trajectory.push_back({k, i, uavs[i].p_WB, uavs[i].v_WB, uavs[i].energy_j});
+      }
+    }
+    if (options.record_tracks) {
+      for (int i = 0; i < n; ++i) result.tracks[i].push_back(uavs[i].p_WB.head<2>());
+    }
+  }
+
+  RunMetrics& m = result.metrics;
+  m.scenario = scenario.name;
+  m.uav_count = n;
+  m.steps = scenario.steps;
+  m.dt_s = dt;
+  m.dynamics = "kinematic";
+  m.energy_model = "idealised";
+  m.coverage_final = last.weighted();
+  m.coverage_points_final = last.points();
+  m.coverage_mean = coverage_sum / scenario.steps;
+  double remaining = 0.0, initial = 0.0;
+  for (int i = 0; i < n; ++i) {
+    per_uav[i].energy_remaining_j = uavs[i].energy_j;
+    per_uav[i].final_state = uavs[i];
+    remaining += uavs[i].energy_j;
+    initial += per_uav[i].energy_initial_j;
+    m.crashed += per_uav[i].crashed ? 1 : 0;
+    m.distance_flown_m += per_uav[i].distance_m;
+  }
+  m.energy_remaining = initial > 0.0 ? remaining / initial : 0.0;
+  m.min_separation_m = std::sqrt(min_sep2);  // infinite with fewer than two live UAVs
+  m.per_uav = std::move(per_uav);
+  result.final_states = std::move(uavs);
+  m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace firetrack::sim

@@ -1,0 +1,10 @@
+# One GoogleTest executable; sources mirror the tree (tests/fire/boundary_test.cpp, ...).
+file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(firetrack_tests ${TEST_SOURCES})
+target_link_libraries(firetrack_tests PRIVATE io sim control dynamics energy fire core
+                      GTest::gtest GTest::gtest_main)
+target_compile_definitions(firetrack_tests PRIVATE
+  FIRETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FIRETRACK_BINARY="$<TARGET_FILE:firetrack>")
+include(GoogleTest)
+gtest_discover_tests(firetrack_tests DISCOVERY_TIMEOUT 60)
