@@ -1,0 +1,45 @@
+#pragma once
+// YAML configuration readers: scenario, gains and experiment files -> plain config structs.
+// The only yaml-cpp user in firetrack. Every key is checked (type, range, consistency)
+// here, once; unknown keys are errors. Schema and ranges: docs/configuration.md.
+//
+// Every problem throws core::InputError(file, line, key, message):
+//   file    the path as given, or "models/scenarios/train-1.yaml (embedded)";
+//   line    1-based line of the offending YAML node (0: no line, e.g. a missing file);
+//   key     dotted path of the offending key, "fire.wind_speed_mps", "potential_fields.c[3]";
+//   message what was expected and what was found: "must be in [0, 30], got -1".
+
+#include <string>
+#include <vector>
+
+#include "core/gains.hpp"
+#include "io/embedded_models.hpp"
+#include "io/experiment_config.hpp"
+#include "sim/scenario.hpp"
+
+namespace firetrack::io {
+
+/// Reads a scenario. NAME_OR_PATH resolution: an existing file is read from disk; otherwise
+/// a plain name ("train-1": no '/', no ".yaml") is looked up among the embedded
+/// models/scenarios/*.yaml. An unknown name throws an InputError listing the known names;
+/// a path that does not exist throws InputError(path, 0, "", "cannot open file").
+/// The returned Scenario's `source` is the file label used in messages.
+sim::Scenario ReadScenario(const std::string& name_or_path);
+
+/// Reads a gains file; names resolve among the embedded models/gains/*.yaml.
+core::Gains ReadGains(const std::string& name_or_path);
+
+/// Reads an experiment file; names resolve among the embedded models/experiments/*.yaml.
+ExperimentConfig ReadExperiment(const std::string& name_or_path);
+
+/// Parses scenario YAML text; `file` is the name used in error messages (and `source`).
+sim::Scenario ParseScenario(const std::string& yaml_text, const std::string& file);
+
+/// Parses gains YAML text: `potential_fields: {c: [10 numbers], e: [10 numbers]}`.
+core::Gains ParseGains(const std::string& yaml_text, const std::string& file);
+
+/// Parses experiment YAML text. Each scenario entry must be an embedded scenario name or
+/// an existing file (relative to the working directory); entries are kept as written.
+ExperimentConfig ParseExperiment(const std::string& yaml_text, const std::string& file);
+
+}  // namespace firetrack::io

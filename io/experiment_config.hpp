@@ -1,0 +1,37 @@
+#pragma once
+// The experiment file's content (models/experiments/*.yaml): which scenarios to train and
+// test on, the fleet and run length applied to all of them, and the NSGA-II settings.
+// Plain data; ranges are checked once, where the YAML is read (io/config_reader.cpp).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace firetrack::io {
+
+/// NSGA-II settings (pagmo::nsga2). Defaults: the paper's Table I where it gives a value.
+struct OptimizerConfig {
+  int population = 20;                  // individuals, a multiple of 4, [8, 100000] (Table I: 20)
+  int generations = 20;                 // generations evolved, [1, 100000] (Table I: 20)
+  double crossover_probability = 0.95;  // SBX crossover probability, [0, 1) (Table I: 0.95)
+  double mutation_probability = 0.05;   // polynomial mutation probability, [0, 1] (Table I: 0.05)
+  // The paper gives no distribution indices: these are pagmo::nsga2's own defaults.
+  double eta_c = 10.0;                  // SBX crossover distribution index, [1, 100]
+  double eta_m = 50.0;                  // polynomial mutation distribution index, [1, 100]
+  std::uint32_t seed = 1;  // [0, 2^32 - 1] (pagmo's unsigned); not in the paper, fixed to reproduce
+};
+
+/// One experiment: train on some scenarios, test on others (paper section V).
+/// `uav_count`, `steps` and `dt_s` replace the scenario files' own values in every run.
+struct ExperimentConfig {
+  std::string name = "paper";           // label for reports, non-empty
+  int uav_count = 15;                   // UAVs per run, [1, 200] (Table I: 15)
+  int steps = 6000;                     // high-level steps per run, [1, 1e6] (paper: 6000)
+  double dt_s = 1.0;                    // high-level step [s], (0, 60] (paper: 1 s)
+  std::vector<std::string> train_scenarios{"train-1", "train-2", "train-3"};  // >= 1 entry
+  std::vector<std::string> test_scenarios{"test-1", "test-2", "test-3"};      // may be empty
+  int ablation_uav_count = 8;           // fleet size of the reduced-fleet run, [1, 200] (paper: 8)
+  OptimizerConfig optimizer;
+};
+
+}  // namespace firetrack::io

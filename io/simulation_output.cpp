@@ -1,0 +1,104 @@
+#include "io/simulation_output.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+#include "io/csv_writer.hpp"
+#include "io/fire_figure.hpp"
+
+namespace firetrack::io {
+
+namespace {
+
+// JSON has no infinity or NaN: write them as null.
+nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+std::string Fixed(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
+                        const RunProvenance& provenance) {
+  nlohmann::ordered_json j;
+  j["scenario"] = m.scenario;
+  j["uav_count"] = m.uav_count;
+  j["steps"] = m.steps;
+  j["dt_s"] = m.dt_s;
+  j["dynamics"] = m.dynamics;
+  j["energy_model"] = m.energy_model;
+  j["coverage_final"] = m.coverage_final;
+  j["coverage_mean"] = m.coverage_mean;
+  j["coverage_points_final"] = m.coverage_points_final;
+  j["energy_remaining"] = m.energy_remaining;
+  j["collisions"] = m.collisions;
+  j["crashed"] = m.crashed;
+  j["min_separation_m"] = Number(m.min_separation_m);
+  j["distance_flown_m"] = m.distance_flown_m;
+  j["wall_time_s"] = m.wall_time_s;
+  j["fire_history_s"] = provenance.fire_history_s;
+  j["gains_file"] = provenance.gains_file;
+  j["gains"] = {{"c", gains.c}, {"e", gains.e}};
+  nlohmann::ordered_json per_uav = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < m.per_uav.size(); ++i) {
+    const sim::UavSummary& u = m.per_uav[i];
+    const core::Vec3& p = u.final_state.p_WB;
+    per_uav.push_back({{"uav", i},
+                       {"energy_initial_j", u.energy_initial_j},
+                       {"energy_remaining_j", u.energy_remaining_j},
+                       {"distance_m", u.distance_m},
+                       {"crashed", u.crashed},
+                       {"crashed_step", u.crashed_step},
+                       {"final_position_m", {p.x(), p.y(), p.z()}}});
+  }
+  j["per_uav"] = std::move(per_uav);
+  return j.dump(2) + "\n";
+}
+
+void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenario& scenario,
+                            const core::Gains& gains, const fire::FireHistory& history,
+                            const sim::RunResult& result, const RunProvenance& provenance) {
+  const sim::RunMetrics& m = result.metrics;
+  WriteFileAtomic(dir / "metrics.json", MetricsJson(m, gains, provenance));
+
+  if (!result.trajectory.empty()) {
+    CsvWriter csv({"step", "t_s", "uav", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "energy_j"});
+    csv.Reserve(result.trajectory.size());
+    for (const sim::TrajectorySample& t : result.trajectory) {
+      csv.Add(t.step).Add((t.step + 1) * scenario.dt_s).Add(t.uav);
+      csv.Add(t.p_WB.x()).Add(t.p_WB.y()).Add(t.p_WB.z());
+      csv.Add(t.v_WB.x()).Add(t.v_WB.y()).Add(t.v_WB.z()).Add(t.energy_j).EndRow();
+    }
+    csv.Save(dir / "trajectory.csv");
+  }
+
+  const fire::FireInfluenceMap& map = history.final_map();
+  FireFigure fig;
+  fig.aoi = scenario.aoi;
+  fig.cell_m = map.cell_m();
+  fig.nx = map.nx();
+  fig.ny = map.ny();
+  fig.fim_value = map.values();
+  const core::BoundaryView last = history.Boundary(m.steps - 1);
+  fig.boundary.assign(last.begin(), last.end());
+  for (const core::UavState& u : result.final_states) {
+    fig.uav_p_W.push_back(u.p_WB);
+    fig.uav_crashed.push_back(u.crashed);
+  }
+  fig.tracks = result.tracks;
+  fig.title = scenario.name + "   FC " + Fixed(m.coverage_final, 3) + "   RE " +
+              Fixed(m.energy_remaining, 3);
+  fig.subtitle = std::to_string(m.uav_count) + " UAVs, " + std::to_string(m.steps) + " steps of " +
+                 Fixed(m.dt_s, 2) + " s, " + m.dynamics + " dynamics, " + m.energy_model +
+                 " energy; mean FC " + Fixed(m.coverage_mean, 3) + ", points covered " +
+                 Fixed(m.coverage_points_final, 3);
+  RenderFireFigure(fig, dir / "final.png", dir / "final.svg");
+}
+
+}  // namespace firetrack::io

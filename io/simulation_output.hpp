@@ -1,0 +1,31 @@
+#pragma once
+// The files `firetrack simulate` writes (DESIGN section 14): metrics.json, trajectory.csv,
+// final.png and final.svg.
+
+#include <filesystem>
+#include <string>
+
+#include "core/gains.hpp"
+#include "fire/fire_history.hpp"
+#include "sim/scenario.hpp"
+#include "sim/simulation.hpp"
+
+namespace firetrack::io {
+
+/// Provenance written beside the metrics.
+struct RunProvenance {
+  std::string gains_file;       // as given on the command line
+  double fire_history_s = 0.0;  // wall time spent building the fire history [s]
+};
+
+/// metrics.json text: the DESIGN section 14 keys, per-UAV summaries and the gains used.
+std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
+                        const RunProvenance& provenance);
+
+/// Writes metrics.json, trajectory.csv (when recorded), final.png and final.svg into `dir`
+/// (which must exist), each atomically.
+void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenario& scenario,
+                            const core::Gains& gains, const fire::FireHistory& history,
+                            const sim::RunResult& result, const RunProvenance& provenance);
+
+}  // namespace firetrack::io
