@@ -1,0 +1,10 @@
+# Training scenario 1: wind towards the north-east (30 deg), Table I's 5 m/s and 25 m/min.
+# Everything not given here is the default: 33 heat sources drawn around (1000, 1000) m
+# with a 60 m spread, 5 m cells, the 2000 m x 2000 m AOI, 15 UAVs, 6000 steps of 1 s.
+# Keys, units, ranges and why these values: docs/configuration.md.
+name: train-1
+seed: 101                     # draws the ignition pattern (source positions, intensities)
+fire:
+  wind_direction_deg: 30      # the wind blows towards this, CCW from east (+x) [deg]
+  wind_speed_mps: 5           # wind speed U [m/s]; Table I: 5
+  spread_rate_m_per_min: 25   # head spread rate R [m/min]; Table I: 25

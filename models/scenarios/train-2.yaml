@@ -1,0 +1,10 @@
+# Training scenario 2: wind towards the north-west (135 deg), a little calmer than Table I.
+# Everything not given here is the default: 33 heat sources drawn around (1000, 1000) m
+# with a 60 m spread, 5 m cells, the 2000 m x 2000 m AOI, 15 UAVs, 6000 steps of 1 s.
+# Keys, units, ranges and why these values: docs/configuration.md.
+name: train-2
+seed: 202                     # draws the ignition pattern (source positions, intensities)
+fire:
+  wind_direction_deg: 135     # the wind blows towards this, CCW from east (+x) [deg]
+  wind_speed_mps: 4           # wind speed U [m/s]; Table I: 5
+  spread_rate_m_per_min: 22   # head spread rate R [m/min]; Table I: 25
