@@ -8,3 +8,6 @@ target_compile_definitions(firetrack_tests PRIVATE
   FIRETRACK_BINARY="$<TARGET_FILE:firetrack>")
 include(GoogleTest)
 gtest_discover_tests(firetrack_tests DISCOVERY_TIMEOUT 60)
+# The CLI tests run the executable.
+add_dependencies(firetrack_tests firetrack)
+target_link_libraries(firetrack_tests PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,55 @@
+// firetrack: UAV fleets tracking a spreading wildfire boundary (DESIGN.md).
+// Entry point: parses the command line, runs one subcommand, maps failures to exit codes
+// (0 success, 1 run failure, 2 bad usage or bad input).
+
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/simulate_command.hpp"
+#include "core/error.hpp"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitRunFailure = 1;
+constexpr int kExitBadInput = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace firetrack;
+  CLI::App app{"firetrack: potential-field UAV fleets tracking a spreading wildfire"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "firetrack 0.1.0");
+  app::SimulateOptions simulate;
+  CLI::App* simulate_cmd = app::AddSimulateCommand(app, simulate);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  try {
+    if (*simulate_cmd) app::RunSimulate(simulate);
+  } catch (const core::InputError& e) {
+    std::cerr << "firetrack: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const core::RunError& e) {
+    std::cerr << "firetrack: run failed: " << e.what() << "\n";
+    return kExitRunFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "firetrack: run failed: " << e.what() << "\n";
+    return kExitRunFailure;
+  }
+  return kExitOk;
+}

@@ -1,0 +1,26 @@
+#pragma once
+// `firetrack simulate`: one scenario, one gains file, one fleet (DESIGN sections 13-14).
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace firetrack::app {
+
+struct SimulateOptions {
+  std::string scenario;              // name of an embedded scenario or a path
+  std::string gains;                 // name of an embedded gains file or a path
+  int uavs = 0;                      // 0: the scenario's own count
+  int steps = 0;                     // 0: the scenario's own count
+  std::string dynamics = "kinematic";
+  std::string energy = "idealised";
+  std::string out;
+};
+
+/// Registers the subcommand and its options on `app`; returns it.
+CLI::App* AddSimulateCommand(CLI::App& app, SimulateOptions& options);
+
+/// Runs it. Throws core::InputError (exit 2) and core::RunError (exit 1).
+void RunSimulate(const SimulateOptions& options);
+
+}  // namespace firetrack::app

@@ -1,0 +1,146 @@
+// End-to-end checks of the firetrack executable: exit codes, error messages and outputs.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("firetrack_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+  Outcome Run(const std::string& args) {
+    const fs::path log = dir_ / "log.txt";
+    const std::string cmd = std::string(FIRETRACK_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return {WEXITSTATUS(status), ss.str()};
+  }
+
+  // A bad input: exit code 2, one message naming what is given, no output directory left.
+  void ExpectBadInput(const std::string& args, const std::vector<std::string>& mentions) {
+    const fs::path out = dir_ / "out";
+    const Outcome o = Run(args + " --out " + out.string());
+    EXPECT_EQ(o.exit_code, 2) << o.output;
+    for (const std::string& m : mentions) EXPECT_NE(o.output.find(m), std::string::npos) << m << " not in: " << o.output;
+    EXPECT_FALSE(fs::exists(out)) << "output written for a bad input";
+  }
+
+  fs::path dir_;
+};
+
+const std::string kGoodScenario =
+    "name: tiny\n"
+    "steps: 20\n"
+    "fire:\n"
+    "  wind_direction_deg: 45\n"
+    "  wind_speed_mps: 5\n";
+
+TEST_F(CliTest, MalformedYamlNamesFileAndLine) {
+  const fs::path f = Write("bad.yaml", "name: tiny\nfire:\n  wind_speed_mps: [1, 2\n  cell_m: 5\n");
+  ExpectBadInput("simulate --scenario " + f.string() + " --gains hand-tuned", {f.string() + ":"});
+}
+
+TEST_F(CliTest, TruncatedYamlIsRejected) {
+  const fs::path f = Write("cut.yaml", "name: tiny\nfire:\n  wind_direction_deg: 45\n  sources: [{x_m: 10, y_m:");
+  ExpectBadInput("simulate --scenario " + f.string() + " --gains hand-tuned", {f.string()});
+}
+
+TEST_F(CliTest, UnknownKeyIsNamedWithItsLine) {
+  const fs::path f = Write("unknown.yaml", kGoodScenario + "  wind_gust_mps: 3\n");
+  ExpectBadInput("simulate --scenario " + f.string() + " --gains hand-tuned",
+                 {f.string() + ":6", "fire.wind_gust_mps"});
+}
+
+TEST_F(CliTest, NegativeValueIsNamedWithItsLine) {
+  const fs::path f = Write("negative.yaml", "name: tiny\nfire:\n  wind_speed_mps: -1\n");
+  ExpectBadInput("simulate --scenario " + f.string() + " --gains hand-tuned",
+                 {f.string() + ":3", "fire.wind_speed_mps"});
+}
+
+TEST_F(CliTest, NanValueIsRejected) {
+  const fs::path f = Write("nan.yaml", "name: tiny\nfire:\n  spread_rate_m_per_min: .nan\n");
+  ExpectBadInput("simulate --scenario " + f.string() + " --gains hand-tuned",
+                 {f.string() + ":3", "fire.spread_rate_m_per_min"});
+}
+
+TEST_F(CliTest, GainOutsideItsBoundsIsRejected) {
+  const fs::path g = Write("gains.yaml",
+                           "potential_fields:\n"
+                           "  c: [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]\n"
+                           "  e: [0, 0, 2.5, 0, 0, 0, 0, 0, 0, 0]\n");
+  ExpectBadInput("simulate --scenario train-1 --gains " + g.string(), {g.string() + ":3", "potential_fields.e[2]"});
+}
+
+TEST_F(CliTest, MissingFileIsRejected) {
+  ExpectBadInput("simulate --scenario train-1 --gains " + (dir_ / "nope.yaml").string(),
+                 {(dir_ / "nope.yaml").string(), "cannot open"});
+}
+
+TEST_F(CliTest, ZeroUavsIsRejected) {
+  ExpectBadInput("simulate --scenario train-1 --gains hand-tuned --uavs 0", {"--uavs"});
+}
+
+TEST_F(CliTest, HelpExitsZero) {
+  const Outcome o = Run("simulate --help");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_NE(o.output.find("--scenario"), std::string::npos);
+}
+
+TEST_F(CliTest, SimulateWritesEveryOutputAndTheHandTunedGainsCoverTrainOne) {
+  const fs::path out = dir_ / "train-1";
+  const Outcome o = Run("simulate --scenario train-1 --gains hand-tuned --out " + out.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const char* f : {"metrics.json", "trajectory.csv", "final.png", "final.svg"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  std::ifstream in(out / "metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["scenario"], "train-1");
+  EXPECT_EQ(m["uav_count"], 15);
+  EXPECT_EQ(m["steps"], 6000);
+  EXPECT_GE(m["coverage_final"].get<double>(), 0.9);
+  // Table I: every step costs at least 109.44 J, so RE <= 1 - 6000 * 109.44 / 1e6.
+  EXPECT_LE(m["energy_remaining"].get<double>(), 1.0 - 6000 * 109.44 / 1e6 + 1e-12);
+  EXPECT_EQ(m["per_uav"].size(), 15u);
+  // trajectory.csv: a header and one row per UAV and step.
+  std::ifstream csv(out / "trajectory.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "step,t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,energy_j");
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 15u * 6000u);
+}
+
+}  // namespace
