@@ -1,5 +1,6 @@
 #include "fire/fire_history.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@ namespace firetrack::fire {
 
 namespace {
 constexpr double kSecondsPerMinute = 60.0;
+constexpr std::size_t kBlockPoints = std::size_t{1} << 18;  // 4 MiB of points per block
 }  // namespace
 
 FireHistory::FireHistory(const FireParams& params, const core::Aoi& aoi, int steps, double dt_s)
@@ -26,18 +28,25 @@ FireHistory::FireHistory(const FireParams& params, const core::Aoi& aoi, int ste
   std::vector<core::Vec2> p_W;
   for (const HeatSource& s : ignition_) p_W.push_back(s.p_W);
 
-  offsets_.reserve(static_cast<std::size_t>(steps) + 1);
-  offsets_.push_back(0);
+  boundaries_.reserve(static_cast<std::size_t>(steps));
+  std::vector<core::BoundaryPoint> scratch;
   for (int k = 0; k < steps; ++k) {
     for (std::size_t i = 0; i < p_W.size(); ++i) {
       const core::Vec2 next = p_W[i] + drift_per_step_m_;
       map_.AddSegment(p_W[i], next, ignition_[i].intensity_kw_per_m, on_ignite);
       p_W[i] = next;
     }
-    tracker.Extract(map_, points_);
-    offsets_.push_back(points_.size());
+    scratch.clear();
+    tracker.Extract(map_, scratch);
+    if (blocks_.empty() || blocks_.back().capacity() - blocks_.back().size() < scratch.size()) {
+      blocks_.emplace_back().reserve(std::max(kBlockPoints, scratch.size()));
+    }
+    std::vector<core::BoundaryPoint>& block = blocks_.back();
+    const std::size_t begin = block.size();
+    block.insert(block.end(), scratch.begin(), scratch.end());  // within capacity: no move
+    boundaries_.emplace_back(block.data() + begin, scratch.size());
+    stored_points_ += scratch.size();
   }
-  points_.shrink_to_fit();
 }
 
 }  // namespace firetrack::fire

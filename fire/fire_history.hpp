@@ -19,11 +19,9 @@ class FireHistory {
   /// dt * c * (cos theta, sin theta), its path is rasterised into the map and B(k) extracted.
   FireHistory(const FireParams& params, const core::Aoi& aoi, int steps, double dt_s);
 
-  int steps() const { return static_cast<int>(offsets_.size()) - 1; }
+  int steps() const { return static_cast<int>(boundaries_.size()); }
   /// B(k), k in [0, steps).
-  core::BoundaryView Boundary(int k) const {
-    return {points_.data() + offsets_[k], offsets_[k + 1] - offsets_[k]};
-  }
+  core::BoundaryView Boundary(int k) const { return boundaries_[k]; }
   /// The map after the last step.
   const FireInfluenceMap& final_map() const { return map_; }
   /// Sources at ignition (for figures and tests).
@@ -31,14 +29,17 @@ class FireHistory {
   /// Drift of every source per step [m].
   const core::Vec2& drift_per_step_m() const { return drift_per_step_m_; }
   /// Boundary points stored over all steps.
-  std::size_t stored_points() const { return points_.size(); }
+  std::size_t stored_points() const { return stored_points_; }
 
  private:
   std::vector<HeatSource> ignition_;
   core::Vec2 drift_per_step_m_;
   FireInfluenceMap map_;
-  std::vector<std::size_t> offsets_;          // steps + 1 offsets into points_
-  std::vector<core::BoundaryPoint> points_;   // every B(k), concatenated
+  // Every B(k), concatenated into fixed-capacity blocks that are never reallocated (growing
+  // one vector copied and page-faulted the whole history repeatedly), so views stay valid.
+  std::vector<std::vector<core::BoundaryPoint>> blocks_;
+  std::vector<core::BoundaryView> boundaries_;  // per step, into blocks_
+  std::size_t stored_points_ = 0;
 };
 
 }  // namespace firetrack::fire
