@@ -1,8 +1,42 @@
 #include "sim/association.hpp"
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <limits>
 
 namespace firetrack::sim {
+
+namespace {
+
+constexpr int kMaskBits = 64;              // UAVs per coverage bit mask
+constexpr std::size_t kSelectBlock = 16;   // points per block in the m-nearest selection
+
+// One UAV (ux, uy, coverage radius^2 r2, live index j) against all points: writes the
+// squared distances d2[i], updates each point's nearest squared distance nd2 and nearest
+// index nj (strictly nearer wins, so the lowest index keeps ties) and sets bit `bit` of
+// mask[i] when the point lies in the coverage circle. Selections are arithmetic on 0/1 so
+// that the loop has no branch and vectorises (exact: indices are small integers).
+// The AVX2 clone (chosen at load time) only widens the vectors: no FMA is enabled, so
+// every clone computes the same bits.
+__attribute__((target_clones("avx2", "default")))
+void DistancePass(const double* __restrict x, const double* __restrict y, std::size_t np,
+                  double ux, double uy, double r2, int j, int bit, double* __restrict d2,
+                  double* __restrict nd2, double* __restrict nj, std::uint64_t* __restrict mask) {
+  const double jd = j;
+  for (std::size_t i = 0; i < np; ++i) {
+    const double dx = x[i] - ux, dy = y[i] - uy;
+    const double d = dx * dx + dy * dy;
+    const double best = nd2[i];
+    const double nearer = d < best ? 1.0 : 0.0;
+    d2[i] = d;
+    nd2[i] = d < best ? d : best;
+    nj[i] += (jd - nj[i]) * nearer;
+    mask[i] |= static_cast<std::uint64_t>(d <= r2) << bit;
+  }
+}
+
+}  // namespace
 
 void Association::Offer(std::vector<Candidate>& best, std::size_t begin, int& count, int m,
                         Candidate c) {
@@ -43,38 +77,75 @@ void Association::Compute(core::BoundaryView b, std::span<const core::UavState> 
   covered_intensity_.assign(n, 0.0);
   associated_count_.assign(n, 0);
 
-  // One pass over the boundary: nearest live UAV (lowest index on ties) and coverage sums.
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    const double px = b[i].x_m, py = b[i].y_m, v = b[i].fim_value;
-    double best_d2 = std::numeric_limits<double>::infinity();
-    int best_j = -1;
-    for (int j = 0; j < live; ++j) {
-      const double dx = px - ux_[j], dy = py - uy_[j];
-      const double d2 = dx * dx + dy * dy;
-      if (d2 <= ur2_[j]) covered_intensity_[live_[j]] += v;
-      if (d2 < best_d2) {
-        best_d2 = d2;
-        best_j = j;
+  // Distances, UAV by UAV over all points (structure of arrays, so the inner loop has no
+  // branch and vectorises): every UAV-point distance, each point's nearest live UAV and,
+  // 64 UAVs at a time, which coverage circles hold each point.
+  const std::size_t np = b.size();
+  px_.resize(np);
+  py_.resize(np);
+  d2_.resize(static_cast<std::size_t>(live) * np);
+  mask_.resize(np);
+  nearest_d2_.assign(np, std::numeric_limits<double>::infinity());
+  nearest_j_.assign(np, 0.0);
+  for (std::size_t i = 0; i < np; ++i) {
+    px_[i] = b[i].x_m;
+    py_[i] = b[i].y_m;
+  }
+  for (int first = 0; first < live; first += kMaskBits) {
+    const int last = std::min(live, first + kMaskBits);
+    std::fill(mask_.begin(), mask_.end(), 0);
+    for (int j = first; j < last; ++j) {
+      DistancePass(px_.data(), py_.data(), np, ux_[j], uy_[j], ur2_[j], j, j - first,
+                   d2_.data() + static_cast<std::size_t>(j) * np, nearest_d2_.data(),
+                   nearest_j_.data(), mask_.data());
+    }
+    // nI: each UAV sums the points in its circle in boundary order.
+    for (std::size_t i = 0; i < np; ++i) {
+      for (std::uint64_t bits = mask_[i]; bits != 0; bits &= bits - 1) {
+        covered_intensity_[live_[first + std::countr_zero(bits)]] += b[i].fim_value;
       }
     }
-    if (best_j < 0) break;  // no live UAV
-    const int k = live_[best_j];
+  }
+  // Then per point, in boundary order: association, the m nearest, centroid sums.
+  for (std::size_t i = 0; i < np && live > 0; ++i) {
+    const int k = live_[static_cast<int>(nearest_j_[i])];
     ++associated_count_[k];
     Offer(best_, static_cast<std::size_t>(k) * m, best_count_[k], m,
-          Candidate{best_d2, static_cast<int>(i)});
-    cx_[k] += px;
-    cy_[k] += py;
-    cv_[k] += v;
+          Candidate{nearest_d2_[i], static_cast<int>(i)});
+    cx_[k] += px_[i];
+    cy_[k] += py_[i];
+    cv_[k] += b[i].fim_value;
   }
 
   // UAVs that got no point use the m nearest overall.
-  for (int k : live_) {
-    if (associated_count_[k] > 0 || b.empty()) continue;
-    const double x = uavs[k].p_WB.x(), y = uavs[k].p_WB.y();
+  for (int j = 0; j < live && np > 0; ++j) {
+    const int k = live_[j];
+    if (associated_count_[k] > 0) continue;
     const std::size_t begin = static_cast<std::size_t>(k) * m;
-    for (std::size_t i = 0; i < b.size(); ++i) {
-      const double dx = b[i].x_m - x, dy = b[i].y_m - y;
-      Offer(best_, begin, best_count_[k], m, Candidate{dx * dx + dy * dy, static_cast<int>(i)});
+    const double* d2 = d2_.data() + static_cast<std::size_t>(j) * np;
+    // The m nearest lie in blocks whose minimum is at most T, the m-th smallest block
+    // minimum (each block minimum is a distance, so the m-th smallest distance <= T). Every
+    // other block holds only distances > T that Offer would reject, so skipping them and
+    // offering the rest in boundary order gives exactly the m nearest, ties to the lowest
+    // index, at about m blocks of work instead of all points.
+    const std::size_t blocks = (np + kSelectBlock - 1) / kSelectBlock;
+    block_min_.resize(blocks);
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+      const std::size_t lo = blk * kSelectBlock, hi = std::min(np, lo + kSelectBlock);
+      block_min_[blk] = *std::min_element(d2 + lo, d2 + hi);
+    }
+    double threshold = std::numeric_limits<double>::infinity();
+    if (blocks > static_cast<std::size_t>(m)) {
+      block_rank_.assign(block_min_.begin(), block_min_.end());
+      std::nth_element(block_rank_.begin(), block_rank_.begin() + (m - 1), block_rank_.end());
+      threshold = block_rank_[m - 1];
+    }
+    for (std::size_t blk = 0; blk < blocks; ++blk) {
+      if (block_min_[blk] > threshold) continue;
+      const std::size_t lo = blk * kSelectBlock, hi = std::min(np, lo + kSelectBlock);
+      for (std::size_t i = lo; i < hi; ++i) {
+        Offer(best_, begin, best_count_[k], m, Candidate{d2[i], static_cast<int>(i)});
+      }
     }
     if (centroid) {
       for (int t = 0; t < best_count_[k]; ++t) {

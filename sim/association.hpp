@@ -3,6 +3,7 @@
 // step, which boundary points each UAV uses, which UAVs are its neighbours, and how much
 // fire each UAV sees under its coverage circle.
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -46,6 +47,13 @@ class Association {
 
   std::vector<double> ux_, uy_, ur2_;           // live UAVs: x, y, coverage radius^2
   std::vector<int> live_;                       // live UAV indices
+  std::vector<double> px_, py_;                 // boundary points: x, y
+  std::vector<double> d2_;                      // live x points squared distances, UAV-major
+  std::vector<std::uint64_t> mask_;             // per point: coverage circles holding it (64 UAVs)
+  std::vector<double> block_min_, block_rank_;  // m-nearest selection scratch
+  std::vector<double> nearest_d2_;              // per point: squared distance to its nearest UAV
+  std::vector<double> nearest_j_;               // per point: that UAV's live index (as double,
+                                                // so the selection vectorises with the distance)
   std::vector<Candidate> best_;                 // n * m nearest candidates
   std::vector<int> best_count_;
   std::vector<double> cx_, cy_, cv_;            // centroid sums per UAV

@@ -2,40 +2,46 @@
 
 namespace firetrack::sim {
 
-CoverageSample MeasureCoverage(core::BoundaryView b, std::span<const core::UavState> uavs) {
-  // Live UAVs in structure-of-arrays form for a tight inner loop.
-  constexpr std::size_t kMaxStack = 64;
-  double xs[kMaxStack], ys[kMaxStack], r2s[kMaxStack];
-  std::vector<double> heap;
-  double* x = xs;
-  double* y = ys;
-  double* r2 = r2s;
-  if (uavs.size() > kMaxStack) {
-    heap.resize(3 * uavs.size());
-    x = heap.data();
-    y = x + uavs.size();
-    r2 = y + uavs.size();
+namespace {
+
+// Marks in covered[i] (0 or 1) whether point i lies in the circle (ux, uy, r2); branch-free
+// so that it vectorises.
+// AVX2 clones (chosen at load time) only widen the vectors: no FMA is enabled,
+// so every clone computes the same bits.
+__attribute__((target_clones("avx2", "default")))
+void MarkCovered(const double* __restrict x, const double* __restrict y, std::size_t np,
+                 double ux, double uy, double r2, double* __restrict covered) {
+  for (std::size_t i = 0; i < np; ++i) {
+    const double dx = x[i] - ux, dy = y[i] - uy;
+    const double inside = dx * dx + dy * dy <= r2 ? 1.0 : 0.0;
+    covered[i] = covered[i] > inside ? covered[i] : inside;
   }
-  std::size_t live = 0;
+}
+
+}  // namespace
+
+CoverageSample MeasureCoverage(core::BoundaryView b, std::span<const core::UavState> uavs) {
+  const std::size_t np = b.size();
+  std::vector<double> scratch(3 * np, 0.0);
+  double* x = scratch.data();
+  double* y = x + np;
+  double* covered = y + np;
+  for (std::size_t i = 0; i < np; ++i) {
+    x[i] = b[i].x_m;
+    y[i] = b[i].y_m;
+  }
   for (const core::UavState& u : uavs) {
     if (u.crashed) continue;
-    x[live] = u.p_WB.x();
-    y[live] = u.p_WB.y();
-    r2[live] = u.p_WB.z() * u.p_WB.z();
-    ++live;
+    MarkCovered(x, y, np, u.p_WB.x(), u.p_WB.y(), u.p_WB.z() * u.p_WB.z(), covered);
   }
+  // Sums in boundary order.
   CoverageSample s;
-  s.total_points = b.size();
-  for (const core::BoundaryPoint& p : b) {
-    s.total_value += p.fim_value;
-    const double px = p.x_m, py = p.y_m;
-    for (std::size_t j = 0; j < live; ++j) {
-      const double dx = px - x[j], dy = py - y[j];
-      if (dx * dx + dy * dy <= r2[j]) {
-        s.covered_value += p.fim_value;
-        ++s.covered_points;
-        break;
-      }
+  s.total_points = np;
+  for (std::size_t i = 0; i < np; ++i) {
+    s.total_value += b[i].fim_value;
+    if (covered[i] > 0.0) {
+      s.covered_value += b[i].fim_value;
+      ++s.covered_points;
     }
   }
   return s;
