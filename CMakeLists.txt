@@ -31,6 +31,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(Pagmo REQUIRED)
+find_package(TBB REQUIRED)
 
 # One library per folder, dependencies only downward (docs/architecture.md).
 add_subdirectory(core)
@@ -39,6 +41,7 @@ add_subdirectory(energy)
 add_subdirectory(dynamics)
 add_subdirectory(control)
 add_subdirectory(sim)
+add_subdirectory(optimizer)
 add_subdirectory(io)
 add_subdirectory(app)
 

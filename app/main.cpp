@@ -7,6 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/evaluate_command.hpp"
+#include "app/evolve_command.hpp"
+#include "app/reproduce_command.hpp"
 #include "app/simulate_command.hpp"
 #include "core/error.hpp"
 
@@ -25,6 +28,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "firetrack 0.1.0");
   app::SimulateOptions simulate;
   CLI::App* simulate_cmd = app::AddSimulateCommand(app, simulate);
+  app::EvaluateOptions evaluate;
+  CLI::App* evaluate_cmd = app::AddEvaluateCommand(app, evaluate);
+  app::EvolveOptions evolve;
+  CLI::App* evolve_cmd = app::AddEvolveCommand(app, evolve);
+  app::ReproduceOptions reproduce;
+  CLI::App* reproduce_cmd = app::AddReproduceCommand(app, reproduce);
 
   try {
     app.parse(argc, argv);
@@ -41,6 +50,9 @@ int main(int argc, char** argv) {
 
   try {
     if (*simulate_cmd) app::RunSimulate(simulate);
+    if (*evaluate_cmd) app::RunEvaluate(evaluate);
+    if (*evolve_cmd) app::RunEvolve(evolve);
+    if (*reproduce_cmd) app::RunReproduce(reproduce);
   } catch (const core::InputError& e) {
     std::cerr << "firetrack: error: " << e.what() << "\n";
     return kExitBadInput;

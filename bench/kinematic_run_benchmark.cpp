@@ -59,4 +59,4 @@ BENCHMARK_CAPTURE(BM_FireHistoryBuild, test_2, std::string("test-2"))->Unit(benc
 BENCHMARK_CAPTURE(BM_FireHistoryBuild, test_3, std::string("test-3"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_KinematicRun, train_1, std::string("train-1"))->Unit(benchmark::kMillisecond);
 
-BENCHMARK_MAIN();
+BENCHMARK_MAIN();  // one main for every benchmark file of firetrack_bench

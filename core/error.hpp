@@ -23,10 +23,20 @@ class InputError : public std::runtime_error {
  private:
   static std::string Format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
+    // Appends, not operator+ chains: GCC 12 at -O3 warns falsely (-Wrestrict) on those.
     std::string out = file.empty() ? std::string("input") : file;
-    if (line > 0) out += ":" + std::to_string(line);
-    if (!key.empty()) out += ": key '" + key + "'";
-    return out + ": " + message;
+    if (line > 0) {
+      out += ':';
+      out += std::to_string(line);
+    }
+    if (!key.empty()) {
+      out += ": key '";
+      out += key;
+      out += '\'';
+    }
+    out += ": ";
+    out += message;
+    return out;
   }
 
   std::string file_;

@@ -3,8 +3,10 @@
 #include <cairo-svg.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -17,12 +19,17 @@ namespace {
 
 constexpr const char* kFontFamily = "DejaVu Sans";  // fonts-dejavu-core, always installed
 constexpr double kTickEpsilon = 1e-9;    // relative slack so the end ticks are not lost
+constexpr double kTickDecimalSlack = 1e-6;  // log10 rounding slack in TickDecimals
+constexpr int kMaxTickDecimals = 15;        // about all the digits a double holds near 1
 constexpr double kTickLabelGapPx = 4.0;  // tick mark end to tick number
 constexpr double kAxisLabelGapPx = 10.0;  // tick numbers to axis label
 constexpr double kLegendSymbolPx = 14.0;  // legend symbol width and height
 constexpr double kLegendTextGapPx = 6.0;  // symbol to its label
 constexpr double kLegendEntryGapPx = 22.0;  // label to next symbol
 constexpr double kSubtitleLeadingPx = 6.0;  // extra gap between title and subtitle lines
+constexpr double kCalloutPaddingPx = 4.0;   // callout text to its box edge
+constexpr double kCalloutClearancePx = 6.0;  // marks this close to a callout box count as hidden
+constexpr int kCalloutHidesAnchorScore = 1000000;  // worse than hiding any number of marks
 
 // RAII for cairo objects.
 struct SurfaceDeleter {
@@ -90,6 +97,34 @@ std::string FormatTick(double value) {
   return buffer;
 }
 
+double NiceTickStep(double span, int max_intervals) {
+  if (!(span > 0.0) || !std::isfinite(span) || max_intervals < 1) return 1.0;
+  // The raw step, then the first of 1, 2, 5, 10 times its power of ten not below it.
+  const double raw = span / max_intervals;
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double mantissa : {1.0, 2.0, 5.0}) {
+    if (mantissa * decade >= raw * (1.0 - kTickEpsilon)) return mantissa * decade;
+  }
+  return 10.0 * decade;
+}
+
+int TickDecimals(double step) {
+  if (!(step > 0.0) || !std::isfinite(step) || step >= 1.0) return 0;
+  // 0.2 -> 0.70 -> 1; 0.05 -> 1.30 -> 2; 1e-4 -> 4 (the slack absorbs log10 rounding).
+  const double digits = std::ceil(-std::log10(step) - kTickDecimalSlack);
+  return std::clamp(static_cast<int>(digits), 0, kMaxTickDecimals);
+}
+
+std::string FormatFixed(double value, int decimals) {
+  const int d = std::clamp(decimals, 0, kMaxTickDecimals);
+  // Values that round to zero print unsigned ("0.00", not "-0.00").
+  const double scale = std::pow(10.0, d);
+  const double shown = std::round(value * scale) == 0.0 ? 0.0 : value;
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", d, shown);
+  return buffer;
+}
+
 PlotCanvas::PlotCanvas(cairo_t* cr, const PlotFrame& frame, PlotStyle style)
     : cr_(cr), frame_(frame), style_(style) {}
 
@@ -134,6 +169,12 @@ void PlotCanvas::DrawGrid(double x_step, double y_step, const Rgba& colour) cons
 
 void PlotCanvas::DrawAxes(double x_step, double y_step, const std::string& x_label,
                           const std::string& y_label) const {
+  DrawAxes(x_step, y_step, x_label, y_label, FormatTick, FormatTick);
+}
+
+void PlotCanvas::DrawAxes(double x_step, double y_step, const std::string& x_label,
+                          const std::string& y_label, const TickFormatter& x_format,
+                          const TickFormatter& y_format) const {
   SavedState saved(cr_);
   const Rgba ink = Rgb8(40, 40, 40);
   const double left = frame_.left_px;
@@ -156,7 +197,7 @@ void PlotCanvas::DrawAxes(double x_step, double y_step, const std::string& x_lab
     cairo_move_to(cr_, px, bottom + 0.5);
     cairo_line_to(cr_, px, bottom + tick);
     cairo_stroke(cr_);
-    const std::string text = FormatTick(x);
+    const std::string text = x_format(x);
     cairo_text_extents(cr_, text.c_str(), &ext);
     cairo_move_to(cr_, px - ext.x_bearing - ext.width / 2.0,
                   bottom + tick + kTickLabelGapPx - ext.y_bearing);
@@ -168,7 +209,7 @@ void PlotCanvas::DrawAxes(double x_step, double y_step, const std::string& x_lab
     cairo_move_to(cr_, left - 0.5, py);
     cairo_line_to(cr_, left - tick, py);
     cairo_stroke(cr_);
-    const std::string text = FormatTick(y);
+    const std::string text = y_format(y);
     cairo_text_extents(cr_, text.c_str(), &ext);
     widest_y_tick = std::max(widest_y_tick, ext.width);
     cairo_move_to(cr_, left - tick - kTickLabelGapPx - ext.x_bearing - ext.width,
@@ -292,6 +333,62 @@ void PlotCanvas::DrawLegend(const std::vector<LegendEntry>& entries, double x_px
     cairo_show_text(cr_, entry.label.c_str());
     x = text_x + ext.x_advance + kLegendEntryGapPx;
   }
+}
+
+void PlotCanvas::DrawCallout(const std::string& text, const core::Vec2& anchor_px,
+                             double gap_px, const std::vector<core::Vec2>& avoid_px) const {
+  SavedState saved(cr_);
+  SetFont(style_.label_font_px, false);
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr_, text.c_str(), &ext);
+  cairo_font_extents_t font;
+  cairo_font_extents(cr_, &font);
+  const double pad = kCalloutPaddingPx;
+  const double box_w = ext.x_advance + 2.0 * pad;
+  const double box_h = font.ascent + font.descent + 2.0 * pad;
+  const double left = frame_.left_px;
+  const double top = frame_.top_px;
+  const double right = left + frame_.width_px;
+  const double bottom = top + frame_.height_px;
+
+  // Four places diagonal to the anchor, each kept inside the plot; the first that covers
+  // the fewest `avoid_px` points wins, and one covering the anchor itself loses.
+  const std::array<core::Vec2, 4> candidates = {
+      core::Vec2(anchor_px.x() + gap_px, anchor_px.y() - gap_px - box_h),  // up right
+      core::Vec2(anchor_px.x() - gap_px - box_w, anchor_px.y() - gap_px - box_h),  // up left
+      core::Vec2(anchor_px.x() + gap_px, anchor_px.y() + gap_px),          // down right
+      core::Vec2(anchor_px.x() - gap_px - box_w, anchor_px.y() + gap_px),  // down left
+  };
+  const auto covers = [&](const core::Vec2& corner, const core::Vec2& p, double clearance) {
+    return p.x() > corner.x() - clearance && p.x() < corner.x() + box_w + clearance &&
+           p.y() > corner.y() - clearance && p.y() < corner.y() + box_h + clearance;
+  };
+  core::Vec2 box = candidates.front();
+  int best_score = std::numeric_limits<int>::max();
+  for (const core::Vec2& candidate : candidates) {
+    const core::Vec2 corner(std::clamp(candidate.x(), left, std::max(left, right - box_w)),
+                            std::clamp(candidate.y(), top, std::max(top, bottom - box_h)));
+    int score = covers(corner, anchor_px, 0.5 * gap_px) ? kCalloutHidesAnchorScore : 0;
+    for (const core::Vec2& p : avoid_px) {
+      if (covers(corner, p, kCalloutClearancePx)) ++score;
+    }
+    if (score < best_score) {
+      best_score = score;
+      box = corner;
+    }
+  }
+  const double box_x = box.x();
+  const double box_y = box.y();
+
+  SetColour(cr_, Rgb8(255, 255, 255, 0.85));
+  cairo_rectangle(cr_, box_x, box_y, box_w, box_h);
+  cairo_fill_preserve(cr_);
+  SetColour(cr_, Rgb8(150, 150, 150));
+  cairo_set_line_width(cr_, 1.0);
+  cairo_stroke(cr_);
+  SetColour(cr_, Rgb8(20, 20, 20));
+  cairo_move_to(cr_, box_x + pad, box_y + pad + font.ascent);
+  cairo_show_text(cr_, text.c_str());
 }
 
 void SaveFigure(int width_px, int height_px, const std::function<void(cairo_t*)>& draw,

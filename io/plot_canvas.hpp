@@ -80,6 +80,9 @@ struct PlotStyle {
   double frame_width_px = 1.0;     // plot frame
 };
 
+/// The text printed at a tick value, e.g. FormatTick or a FormatFixed with set decimals.
+using TickFormatter = std::function<std::string(double)>;
+
 /// Stateless drawing helpers on a cairo context for one PlotFrame. The context's state is
 /// saved and restored around every call.
 class PlotCanvas {
@@ -98,12 +101,22 @@ class PlotCanvas {
   /// numbers ("%g") and the axis labels (y label rotated, left of the tick numbers).
   void DrawAxes(double x_step, double y_step, const std::string& x_label,
                 const std::string& y_label) const;
+  /// DrawAxes with the tick numbers printed by `x_format` and `y_format`.
+  void DrawAxes(double x_step, double y_step, const std::string& x_label,
+                const std::string& y_label, const TickFormatter& x_format,
+                const TickFormatter& y_format) const;
   /// Bold title with its baseline at (x_px, baseline_px); the subtitle (if not empty) one
   /// line below in the regular face.
   void DrawTitle(const std::string& title, const std::string& subtitle, double x_px,
                  double baseline_px) const;
   /// One row of legend entries starting at x_px, vertically centred on centre_y_px.
   void DrawLegend(const std::vector<LegendEntry>& entries, double x_px, double centre_y_px) const;
+
+  /// `text` in the label font on a white, slightly translucent box beside the point
+  /// `anchor_px`, `gap_px` off it diagonally and inside the plot rectangle: up right, up
+  /// left, down right or down left, whichever first hides the fewest `avoid_px` marks.
+  void DrawCallout(const std::string& text, const core::Vec2& anchor_px, double gap_px,
+                   const std::vector<core::Vec2>& avoid_px = {}) const;
 
   /// Restricts drawing to the plot rectangle until the matching PopClip.
   void PushClip() const;
@@ -123,6 +136,15 @@ bool IsVectorTarget(cairo_t* cr);
 void SetColour(cairo_t* cr, const Rgba& colour);
 /// Formats a tick value in the shortest "%g" form ("0", "500", "0.25", "1e+06").
 std::string FormatTick(double value);
+/// The smallest tick step of the form {1, 2, 5} x 10^k that splits `span` into at most
+/// `max_intervals` intervals (0.2 for span 1.1 and 6; 1e-4 for span 5.6e-4 and 6). Returns
+/// 1 unless span is positive and finite and max_intervals >= 1.
+double NiceTickStep(double span, int max_intervals);
+/// Decimals that print every multiple of `step` (a NiceTickStep) exactly and tell
+/// neighbouring ticks apart: 0 for steps >= 1, 1 for 0.2 or 0.5, 2 for 0.05, 4 for 1e-4.
+int TickDecimals(double step);
+/// `value` with exactly `decimals` decimals ("%.*f": 0.34167 -> "0.342" for 3), never "-0.00".
+std::string FormatFixed(double value, int decimals);
 
 /// Draws `draw` twice, on a width x height ARGB image surface and on an SVG surface, and
 /// writes both atomically (each rendered in memory, then WriteFileAtomic). Throws

@@ -24,6 +24,33 @@ std::string Fixed(double v, int digits) {
 
 }  // namespace
 
+void RenderRunFigure(const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
+                     const sim::Scenario& scenario, const fire::FireHistory& history,
+                     const sim::RunResult& result) {
+  const sim::RunMetrics& m = result.metrics;
+  const fire::FireInfluenceMap& map = history.final_map();
+  FireFigure fig;
+  fig.aoi = scenario.aoi;
+  fig.cell_m = map.cell_m();
+  fig.nx = map.nx();
+  fig.ny = map.ny();
+  fig.fim_value = map.values();
+  const core::BoundaryView last = history.Boundary(m.steps - 1);
+  fig.boundary.assign(last.begin(), last.end());
+  for (const core::UavState& u : result.final_states) {
+    fig.uav_p_W.push_back(u.p_WB);
+    fig.uav_crashed.push_back(u.crashed);
+  }
+  fig.tracks = result.tracks;
+  fig.title = scenario.name + "   FC " + Fixed(m.coverage_final, 3) + "   RE " +
+              Fixed(m.energy_remaining, 3);
+  fig.subtitle = std::to_string(m.uav_count) + " UAVs, " + std::to_string(m.steps) + " steps of " +
+                 Fixed(m.dt_s, 2) + " s, " + m.dynamics + " dynamics, " + m.energy_model +
+                 " energy; mean FC " + Fixed(m.coverage_mean, 3) + ", points covered " +
+                 Fixed(m.coverage_points_final, 3);
+  RenderFireFigure(fig, png_path, svg_path);
+}
+
 std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
                         const RunProvenance& provenance) {
   nlohmann::ordered_json j;
@@ -78,27 +105,7 @@ void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenari
     csv.Save(dir / "trajectory.csv");
   }
 
-  const fire::FireInfluenceMap& map = history.final_map();
-  FireFigure fig;
-  fig.aoi = scenario.aoi;
-  fig.cell_m = map.cell_m();
-  fig.nx = map.nx();
-  fig.ny = map.ny();
-  fig.fim_value = map.values();
-  const core::BoundaryView last = history.Boundary(m.steps - 1);
-  fig.boundary.assign(last.begin(), last.end());
-  for (const core::UavState& u : result.final_states) {
-    fig.uav_p_W.push_back(u.p_WB);
-    fig.uav_crashed.push_back(u.crashed);
-  }
-  fig.tracks = result.tracks;
-  fig.title = scenario.name + "   FC " + Fixed(m.coverage_final, 3) + "   RE " +
-              Fixed(m.energy_remaining, 3);
-  fig.subtitle = std::to_string(m.uav_count) + " UAVs, " + std::to_string(m.steps) + " steps of " +
-                 Fixed(m.dt_s, 2) + " s, " + m.dynamics + " dynamics, " + m.energy_model +
-                 " energy; mean FC " + Fixed(m.coverage_mean, 3) + ", points covered " +
-                 Fixed(m.coverage_points_final, 3);
-  RenderFireFigure(fig, dir / "final.png", dir / "final.svg");
+  RenderRunFigure(dir / "final.png", dir / "final.svg", scenario, history, result);
 }
 
 }  // namespace firetrack::io

@@ -22,6 +22,11 @@ struct RunProvenance {
 std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
                         const RunProvenance& provenance);
 
+/// Renders the paper's Fig. 2 view of a finished run (tracks when recorded) to PNG and SVG.
+void RenderRunFigure(const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
+                     const sim::Scenario& scenario, const fire::FireHistory& history,
+                     const sim::RunResult& result);
+
 /// Writes metrics.json, trajectory.csv (when recorded), final.png and final.svg into `dir`
 /// (which must exist), each atomically.
 void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenario& scenario,

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Sets up (scripts/setup.sh), builds and runs the main job: for now `firetrack simulate` of
-# the train-1 scenario with the hand-tuned gains, into out/ (or the directory given).
+# Sets up (scripts/setup.sh), builds and runs the main job: `firetrack reproduce`, the
+# paper's whole experiment on the embedded defaults, into out/reproduce (or the directory
+# given). About 2 minutes on a 2-core machine after the build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh build
-out=${1:-out/train-1}
-build/app/firetrack simulate --scenario train-1 --gains hand-tuned --out "$out"
-echo "main job: results in $out (metrics.json, trajectory.csv, final.png, final.svg)"
+out=${1:-out/reproduce}
+build/app/firetrack reproduce --out "$out"
+echo "main job: report in $out/report.md"

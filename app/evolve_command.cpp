@@ -1,0 +1,59 @@
+#include "app/evolve_command.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+#include "app/experiment_runs.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/config_reader.hpp"
+
+namespace firetrack::app {
+
+std::string CheckPopulation(const std::string& value) {
+  try {
+    const long long p = std::stoll(value);
+    if (p >= 8 && p % 4 == 0) return {};
+  } catch (const std::exception&) {
+  }
+  return "population must be a multiple of 4 and at least 8 (pagmo's NSGA-II), got " + value;
+}
+
+CLI::App* AddEvolveCommand(CLI::App& app, EvolveOptions& o) {
+  CLI::App* cmd = app.add_subcommand("evolve", "Tune the 20 potential-field gains with NSGA-II");
+  cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str();
+  cmd->add_option("--generations", o.generations, "Generations (default: the experiment's)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--population", o.population, "Population size, a multiple of 4 and >= 8")
+      ->check(CLI::Validator(CheckPopulation, "MULTIPLE OF 4, >= 8"));
+  cmd->add_option("--seed", o.seed, "NSGA-II seed (default: the experiment's)")->check(CLI::Range(0LL, 4294967295LL));
+  cmd->add_option("--threads", o.threads, "Evaluation threads (default: one per core)")->check(CLI::Range(1u, 1024u));
+  cmd->add_flag("--resume", o.resume, "Continue from the checkpoint in --out");
+  cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
+  return cmd;
+}
+
+void RunEvolve(const EvolveOptions& o) {
+  EvolveSettings s;
+  s.experiment = io::ReadExperiment(o.experiment);
+  if (o.generations > 0) s.experiment.optimizer.generations = o.generations;
+  if (o.population > 0) s.experiment.optimizer.population = o.population;
+  if (o.seed >= 0) s.experiment.optimizer.seed = static_cast<std::uint32_t>(o.seed);
+  s.threads = o.threads;
+  s.resume = o.resume;
+  const std::filesystem::path out(o.out);
+  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
+    throw core::InputError(o.out, 0, "--out", "exists and is not a directory");
+  }
+  if (o.resume && !std::filesystem::exists(out / "checkpoint.txt")) {
+    throw core::InputError((out / "checkpoint.txt").string(), 0, "--resume", "no checkpoint to resume from");
+  }
+  io::EnsureDirectory(out);
+  const EvolutionOutcome r = RunEvolution(s, out);
+  const io::Individual& b = r.front.at(static_cast<std::size_t>(r.balanced));
+  std::cerr << "evolve: " << r.evaluations << " evaluations; front of " << r.front.size()
+            << "; balanced FC " << b.coverage << ", RE " << b.energy_remaining << "; fire "
+            << r.fire_history_s << " s, evolution " << r.evolution_s << " s; wrote " << out.string() << "\n";
+}
+
+}  // namespace firetrack::app

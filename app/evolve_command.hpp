@@ -1,0 +1,26 @@
+#pragma once
+// `firetrack evolve`: NSGA-II on an experiment's training scenarios (DESIGN sections 11, 14).
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace firetrack::app {
+
+struct EvolveOptions {
+  std::string experiment = "paper";  // embedded name or YAML file
+  int generations = 0;               // 0: the experiment's
+  int population = 0;                // 0: the experiment's
+  long long seed = -1;               // < 0: the experiment's
+  unsigned threads = 0;              // 0: one per hardware thread
+  bool resume = false;
+  std::string out;
+};
+
+CLI::App* AddEvolveCommand(CLI::App& app, EvolveOptions& options);
+void RunEvolve(const EvolveOptions& options);
+
+/// CLI11 check: a multiple of 4 and at least 8 (what pagmo's nsga2 accepts).
+std::string CheckPopulation(const std::string& value);
+
+}  // namespace firetrack::app

@@ -1,0 +1,20 @@
+#pragma once
+// `firetrack reproduce`: the paper's whole experiment (section V) and a report that sets
+// our numbers beside the paper's (DESIGN section 14).
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace firetrack::app {
+
+struct ReproduceOptions {
+  std::string experiment = "paper";  // embedded name or YAML file
+  unsigned threads = 0;              // 0: one per hardware thread
+  std::string out = "out/reproduce";
+};
+
+CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& options);
+void RunReproduce(const ReproduceOptions& options);
+
+}  // namespace firetrack::app

@@ -1,0 +1,57 @@
+#pragma once
+// A pagmo user-defined problem around a fitness function (DESIGN section 11).
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
+#include <pagmo/problem.hpp>
+#include <pagmo/s11n.hpp>
+#include <pagmo/types.hpp>
+
+namespace firetrack::optimizer {
+
+/// Decision vector -> objectives (all minimised). Must be thread-safe and deterministic.
+using FitnessFunction = std::function<std::vector<double>(const std::vector<double>&)>;
+
+/// Bounds, objective count and a fitness function. Only the bounds, the objective count and
+/// the name are serialised; after loading a checkpoint the function is attached again.
+class FitnessProblem {
+ public:
+  FitnessProblem() = default;
+  /// Throws std::invalid_argument if the bounds differ in size, are empty or lo > hi.
+  FitnessProblem(std::vector<double> lower, std::vector<double> upper, unsigned objectives,
+                 std::string name, std::shared_ptr<const FitnessFunction> fitness);
+
+  // pagmo's problem interface.
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const;
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {lower_, upper_}; }
+  pagmo::vector_double::size_type get_nobj() const { return objectives_; }
+  std::string get_name() const { return name_; }
+  pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::constant; }
+
+  /// Attaches (or replaces) the fitness function, e.g. after loading a checkpoint.
+  void Attach(std::shared_ptr<const FitnessFunction> fitness) { fitness_ = std::move(fitness); }
+
+  template <typename Archive>
+  void serialize(Archive& ar, unsigned /*version*/) {
+    ar & lower_;
+    ar & upper_;
+    ar & objectives_;
+    ar & name_;
+  }
+
+ private:
+  std::vector<double> lower_, upper_;
+  unsigned objectives_ = 2;
+  std::string name_ = "firetrack";
+  std::shared_ptr<const FitnessFunction> fitness_;  // not serialised
+};
+
+}  // namespace firetrack::optimizer
+
+PAGMO_S11N_PROBLEM_EXPORT_KEY(firetrack::optimizer::FitnessProblem)

@@ -1,0 +1,65 @@
+#include "optimizer/nsga2_driver.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include <boost/archive/text_iarchive.hpp>
+#include <boost/archive/text_oarchive.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
+#include <pagmo/bfe.hpp>
+#include <pagmo/s11n.hpp>
+
+#include "optimizer/thread_evaluator.hpp"
+
+namespace firetrack::optimizer {
+
+namespace {
+constexpr unsigned kGenerationsPerCall = 1;  // one generation per evolve() call, checkpointed
+}  // namespace
+
+Nsga2Driver::Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& s, std::string fingerprint)
+    : algorithm_(kGenerationsPerCall, s.crossover_probability, s.eta_c, s.mutation_probability, s.eta_m,
+                 s.seed),
+      fingerprint_(std::move(fingerprint)) {
+  if (s.population < 8 || s.population % 4 != 0) {
+    throw std::invalid_argument("Nsga2Driver: population must be a multiple of 4 and >= 8, got " +
+                                std::to_string(s.population));
+  }
+  const pagmo::bfe evaluator{ThreadEvaluator(s.threads)};
+  algorithm_.set_bfe(evaluator);
+  population_ = pagmo::population(pagmo::problem(problem), evaluator, s.population, s.seed);
+}
+
+Nsga2Driver Nsga2Driver::Deserialize(const std::string& text, std::shared_ptr<const FitnessFunction> fitness,
+                                     unsigned threads) {
+  Nsga2Driver d;
+  try {
+    std::istringstream in(text);
+    boost::archive::text_iarchive ar(in);
+    ar >> d.algorithm_ >> d.population_ >> d.generation_ >> d.fingerprint_ >> d.records_;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("unreadable checkpoint: ") + e.what());
+  }
+  FitnessProblem* udp = d.population_.get_problem().extract<FitnessProblem>();
+  if (udp == nullptr) throw std::runtime_error("unreadable checkpoint: not a firetrack problem");
+  udp->Attach(std::move(fitness));
+  d.algorithm_.set_bfe(pagmo::bfe{ThreadEvaluator(threads)});
+  return d;
+}
+
+void Nsga2Driver::Evolve() {
+  population_ = algorithm_.evolve(population_);
+  ++generation_;
+}
+
+std::string Nsga2Driver::Serialize() const {
+  std::ostringstream out;
+  {
+    boost::archive::text_oarchive ar(out);
+    ar << algorithm_ << population_ << generation_ << fingerprint_ << records_;
+  }
+  return out.str();
+}
+
+}  // namespace firetrack::optimizer

@@ -1,0 +1,64 @@
+#pragma once
+// NSGA-II one generation per call, with its whole state (algorithm with its RNG, population,
+// per-generation records) serialisable, so that a killed run resumes bit-identically
+// (DESIGN section 11). No I/O: the caller writes and reads the checkpoint text.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/population.hpp>
+
+#include "optimizer/fitness_problem.hpp"
+
+namespace firetrack::optimizer {
+
+struct Nsga2Settings {
+  unsigned population = 20;              // a multiple of 4, >= 8 (pagmo's nsga2)
+  double crossover_probability = 0.95;   // [0, 1)
+  double eta_c = 10.0;                   // SBX distribution index, [1, 100]
+  double mutation_probability = 0.05;    // [0, 1]
+  double eta_m = 50.0;                   // polynomial mutation distribution index, [1, 100]
+  unsigned seed = 1;                     // seeds both the population and the algorithm
+  unsigned threads = 0;                  // evaluator threads, 0 = one per hardware thread
+};
+
+class Nsga2Driver {
+ public:
+  /// Evaluates a seeded initial population (generation 0) on the thread evaluator.
+  /// Throws std::invalid_argument for settings pagmo's nsga2 rejects.
+  Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& settings, std::string fingerprint);
+
+  /// Restores a driver from Serialize() text and attaches `fitness` to its problem; the
+  /// evaluator gets `threads` workers. Throws std::runtime_error on unreadable text.
+  static Nsga2Driver Deserialize(const std::string& text, std::shared_ptr<const FitnessFunction> fitness,
+                                 unsigned threads);
+
+  /// Evolves one generation.
+  void Evolve();
+  /// The whole state as portable text (a Boost text archive: doubles round-trip exactly).
+  std::string Serialize() const;
+
+  int generation() const { return generation_; }
+  const pagmo::population& population() const { return population_; }
+  /// Fitness evaluations so far, the initial population included.
+  std::uint64_t evaluations() const { return population_.get_problem().get_fevals(); }
+  /// What the run is (experiment and settings); a resume must present the same.
+  const std::string& fingerprint() const { return fingerprint_; }
+  /// Free per-generation records of the caller (e.g. hypervolume), kept in the checkpoint.
+  std::vector<std::vector<double>>& records() { return records_; }
+  const std::vector<std::vector<double>>& records() const { return records_; }
+
+ private:
+  Nsga2Driver() = default;
+
+  pagmo::nsga2 algorithm_;
+  pagmo::population population_;
+  int generation_ = 0;
+  std::string fingerprint_;
+  std::vector<std::vector<double>> records_;
+};
+
+}  // namespace firetrack::optimizer

@@ -1,0 +1,148 @@
+// End-to-end checks of evolve, evaluate and reproduce on a small experiment.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class EvolveCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("firetrack_evolve_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    // A small experiment: 8 individuals, 300 steps, so that a test takes seconds.
+    experiment_ = Write("small.yaml",
+                        "name: small\n"
+                        "uav_count: 6\n"
+                        "steps: 300\n"
+                        "train_scenarios: [train-1, train-2]\n"
+                        "test_scenarios: [test-1]\n"
+                        "ablation_uav_count: 3\n"
+                        "optimizer:\n"
+                        "  population: 8\n"
+                        "  generations: 4\n"
+                        "  seed: 7\n");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  static std::string Read(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+  int Run(const std::string& args, std::string* output = nullptr) {
+    const fs::path log = dir_ / "log.txt";
+    const int status = std::system((std::string(FIRETRACK_BINARY) + " " + args + " > " + log.string() + " 2>&1").c_str());
+    if (output) *output = Read(log);
+    return WEXITSTATUS(status);
+  }
+
+  fs::path dir_;
+  fs::path experiment_;
+};
+
+TEST_F(EvolveCliTest, SameSeedGivesTheSameFrontWithOneAndTwoThreads) {
+  const std::string common = "evolve --experiment " + experiment_.string();
+  ASSERT_EQ(Run(common + " --threads 1 --out " + (dir_ / "t1").string()), 0);
+  ASSERT_EQ(Run(common + " --threads 2 --out " + (dir_ / "t2").string()), 0);
+  const std::string front = Read(dir_ / "t1" / "front.csv");
+  EXPECT_GT(std::count(front.begin(), front.end(), '\n'), 1);  // header and at least one member
+  EXPECT_EQ(front, Read(dir_ / "t2" / "front.csv"));
+  EXPECT_EQ(Read(dir_ / "t1" / "population.csv"), Read(dir_ / "t2" / "population.csv"));
+  for (const char* f : {"generations.csv", "balanced.yaml", "front.png", "front.svg", "checkpoint.txt"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "t1" / f)) << f;
+  }
+}
+
+TEST_F(EvolveCliTest, AResumedRunEndsWithTheFrontOfAnUninterruptedOne) {
+  const std::string common = "evolve --experiment " + experiment_.string() + " --threads 2";
+  ASSERT_EQ(Run(common + " --out " + (dir_ / "straight").string()), 0);
+  // Stopped after generation 2: its last checkpoint is what a kill -9 leaves behind.
+  ASSERT_EQ(Run(common + " --generations 2 --out " + (dir_ / "killed").string()), 0);
+  std::string output;
+  ASSERT_EQ(Run(common + " --resume --out " + (dir_ / "killed").string(), &output), 0) << output;
+  EXPECT_NE(output.find("resuming after generation 2"), std::string::npos) << output;
+  EXPECT_EQ(Read(dir_ / "straight" / "front.csv"), Read(dir_ / "killed" / "front.csv"));
+  EXPECT_EQ(Read(dir_ / "straight" / "population.csv"), Read(dir_ / "killed" / "population.csv"));
+}
+
+TEST_F(EvolveCliTest, ResumingAnotherRunOrNothingIsABadInput) {
+  std::string output;
+  EXPECT_EQ(Run("evolve --experiment " + experiment_.string() + " --resume --out " + (dir_ / "none").string(), &output), 2);
+  EXPECT_NE(output.find("no checkpoint"), std::string::npos) << output;
+  ASSERT_EQ(Run("evolve --experiment " + experiment_.string() + " --generations 1 --out " + (dir_ / "a").string()), 0);
+  EXPECT_EQ(Run("evolve --experiment " + experiment_.string() + " --seed 8 --resume --out " + (dir_ / "a").string(), &output), 2);
+  EXPECT_NE(output.find("another run"), std::string::npos) << output;
+}
+
+TEST_F(EvolveCliTest, PopulationMustBeAMultipleOfFourAndAtLeastEight) {
+  for (const char* p : {"6", "10", "4", "0", "x"}) {
+    std::string output;
+    EXPECT_EQ(Run("evolve --population " + std::string(p) + " --out " + (dir_ / "p").string(), &output), 2) << p;
+    EXPECT_NE(output.find("--population"), std::string::npos) << output;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "p"));
+}
+
+TEST_F(EvolveCliTest, BadExperimentFilesExitTwo) {
+  const fs::path unknown = Write("unknown.yaml", "name: x\noptimiser:\n  population: 8\n");
+  const fs::path range = Write("range.yaml", "name: x\noptimizer:\n  crossover_probability: 1.5\n");
+  const fs::path pop = Write("pop.yaml", "name: x\noptimizer:\n  population: 10\n");
+  const fs::path scen = Write("scen.yaml", "name: x\ntrain_scenarios: [train-1, nowhere]\n");
+  for (const fs::path& f : {unknown, range, pop, scen}) {
+    std::string output;
+    EXPECT_EQ(Run("evolve --experiment " + f.string() + " --out " + (dir_ / "bad").string(), &output), 2) << f;
+    EXPECT_NE(output.find(f.string()), std::string::npos) << output;
+    EXPECT_EQ(Run("reproduce --experiment " + f.string() + " --out " + (dir_ / "bad").string()), 2) << f;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
+TEST_F(EvolveCliTest, EvaluateWritesOneRowPerScenario) {
+  ASSERT_EQ(Run("evaluate --gains hand-tuned --experiment " + experiment_.string() + " --uavs 4 --out " +
+                (dir_ / "ev").string()), 0);
+  std::ifstream csv(dir_ / "ev" / "evaluation.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("scenario,uav_count,dynamics,energy_model,coverage_final,coverage_mean,"
+                         "energy_remaining,collisions,crashed", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_NE(line.find(",4,kinematic,idealised,"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 3);  // train-1, train-2, test-1
+  EXPECT_EQ(Run("evaluate --gains hand-tuned --out " + (dir_ / "none").string()), 2);
+}
+
+TEST_F(EvolveCliTest, ReproduceWritesTheReportWithBothColumns) {
+  std::string output;
+  ASSERT_EQ(Run("reproduce --experiment " + experiment_.string() + " --out " + (dir_ / "rep").string(), &output), 0)
+      << output;
+  const std::string report = Read(dir_ / "rep" / "report.md");
+  EXPECT_NE(report.find("| scenario | paper FC | paper RE | our FC | our RE"), std::string::npos);
+  EXPECT_NE(report.find("Discussion"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "train-1-6uav.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "test-1-3uav.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "rep" / "evolve" / "front.png"));
+  EXPECT_NE(output.find("total"), std::string::npos);  // where the time goes
+}
+
+}  // namespace

@@ -1,0 +1,97 @@
+#include "optimizer/nsga2_driver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include <pagmo/utils/hypervolume.hpp>
+
+#include "optimizer/pareto.hpp"
+
+namespace firetrack::optimizer {
+namespace {
+
+// ZDT1 (30 variables in [0, 1]): f1 = x1, f2 = g (1 - sqrt(f1 / g)), g = 1 + 9 mean(x2..x30).
+// Its true front f2 = 1 - sqrt(f1) has hypervolume 120 + 2/3 against (11, 11).
+std::vector<double> Zdt1(const std::vector<double>& x) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < x.size(); ++i) sum += x[i];
+  const double g = 1.0 + 9.0 * sum / static_cast<double>(x.size() - 1);
+  return {x[0], g * (1.0 - std::sqrt(x[0] / g))};
+}
+
+FitnessProblem Zdt1Problem() {
+  return FitnessProblem(std::vector<double>(30, 0.0), std::vector<double>(30, 1.0), 2, "ZDT1",
+                        std::make_shared<const FitnessFunction>(Zdt1));
+}
+
+Nsga2Settings Settings(unsigned threads) {
+  Nsga2Settings s;
+  s.population = 20;
+  s.seed = 42;
+  s.threads = threads;
+  return s;
+}
+
+double HypervolumeAgainst11(const pagmo::population& pop) {
+  std::vector<pagmo::vector_double> points;
+  for (const auto& f : pop.get_f()) points.push_back(f);
+  return pagmo::hypervolume(points, true).compute({11.0, 11.0});
+}
+
+TEST(Nsga2DriverTest, ReachesTheZdt1HypervolumeInTwentyGenerations) {
+  Nsga2Driver d(Zdt1Problem(), Settings(1), "zdt1");
+  EXPECT_EQ(d.evaluations(), 20u);
+  for (int g = 0; g < 20; ++g) d.Evolve();
+  EXPECT_EQ(d.generation(), 20);
+  EXPECT_EQ(d.evaluations(), 20u + 20u * 20u);
+  EXPECT_GT(HypervolumeAgainst11(d.population()), 100.0);
+  EXPECT_LT(HypervolumeAgainst11(d.population()), 120.0 + 2.0 / 3.0);
+}
+
+TEST(Nsga2DriverTest, OneAndTwoThreadsGiveTheSameFront) {
+  Nsga2Driver a(Zdt1Problem(), Settings(1), "zdt1");
+  Nsga2Driver b(Zdt1Problem(), Settings(2), "zdt1");
+  for (int g = 0; g < 10; ++g) {
+    a.Evolve();
+    b.Evolve();
+  }
+  EXPECT_EQ(a.population().get_x(), b.population().get_x());
+  EXPECT_EQ(a.population().get_f(), b.population().get_f());
+}
+
+TEST(Nsga2DriverTest, AResumedRunFollowsTheUninterruptedOneBitForBit) {
+  Nsga2Driver straight(Zdt1Problem(), Settings(2), "zdt1");
+  for (int g = 0; g < 12; ++g) straight.Evolve();
+
+  Nsga2Driver first(Zdt1Problem(), Settings(2), "zdt1");
+  for (int g = 0; g < 5; ++g) first.Evolve();
+  first.records().push_back({5.0, 1.5});
+  const std::string checkpoint = first.Serialize();
+  // The killed process is gone; a new one loads the checkpoint, with another thread count.
+  Nsga2Driver resumed = Nsga2Driver::Deserialize(checkpoint, std::make_shared<const FitnessFunction>(Zdt1), 1);
+  EXPECT_EQ(resumed.generation(), 5);
+  EXPECT_EQ(resumed.fingerprint(), "zdt1");
+  EXPECT_EQ(resumed.records(), (std::vector<std::vector<double>>{{5.0, 1.5}}));
+  for (int g = 5; g < 12; ++g) resumed.Evolve();
+  EXPECT_EQ(resumed.population().get_x(), straight.population().get_x());
+  EXPECT_EQ(resumed.population().get_f(), straight.population().get_f());
+  EXPECT_EQ(resumed.evaluations(), straight.evaluations());
+}
+
+TEST(Nsga2DriverTest, RejectsAPopulationPagmoCannotUse) {
+  Nsga2Settings s = Settings(1);
+  s.population = 10;
+  EXPECT_THROW(Nsga2Driver(Zdt1Problem(), s, "zdt1"), std::invalid_argument);
+  s.population = 4;
+  EXPECT_THROW(Nsga2Driver(Zdt1Problem(), s, "zdt1"), std::invalid_argument);
+}
+
+TEST(Nsga2DriverTest, GarbageCheckpointIsRejected) {
+  EXPECT_THROW(Nsga2Driver::Deserialize("not an archive", std::make_shared<const FitnessFunction>(Zdt1), 1),
+               std::runtime_error);
+}
+
+}  // namespace
+}  // namespace firetrack::optimizer
