@@ -2,61 +2,40 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
-
-#include <sys/wait.h>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "tests/test_support.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Outcome {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
+using firetrack::test::RunOutcome;
 
 class CliTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("firetrack_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   fs::path Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p;
+    return firetrack::test::WriteFile(dir_ / name, text);
   }
 
-  Outcome Run(const std::string& args) {
-    const fs::path log = dir_ / "log.txt";
-    const std::string cmd = std::string(FIRETRACK_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    std::ifstream in(log);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return {WEXITSTATUS(status), ss.str()};
-  }
+  RunOutcome Run(const std::string& args) { return firetrack::test::RunFiretrack(args, dir_ / "log.txt"); }
 
   // A bad input: exit code 2, one message naming what is given, no output directory left.
   void ExpectBadInput(const std::string& args, const std::vector<std::string>& mentions) {
     const fs::path out = dir_ / "out";
-    const Outcome o = Run(args + " --out " + out.string());
+    const RunOutcome o = Run(args + " --out " + out.string());
     EXPECT_EQ(o.exit_code, 2) << o.output;
     for (const std::string& m : mentions) EXPECT_NE(o.output.find(m), std::string::npos) << m << " not in: " << o.output;
     EXPECT_FALSE(fs::exists(out)) << "output written for a bad input";
   }
 
-  fs::path dir_;
+  const firetrack::test::TempDir temp_;  // before dir_, which is initialised from it
+  const fs::path dir_ = temp_.path();
 };
 
 const std::string kGoodScenario =
@@ -112,14 +91,14 @@ TEST_F(CliTest, ZeroUavsIsRejected) {
 }
 
 TEST_F(CliTest, HelpExitsZero) {
-  const Outcome o = Run("simulate --help");
+  const RunOutcome o = Run("simulate --help");
   EXPECT_EQ(o.exit_code, 0);
   EXPECT_NE(o.output.find("--scenario"), std::string::npos);
 }
 
 TEST_F(CliTest, SimulateWritesEveryOutputAndTheHandTunedGainsCoverTrainOne) {
   const fs::path out = dir_ / "train-1";
-  const Outcome o = Run("simulate --scenario train-1 --gains hand-tuned --out " + out.string());
+  const RunOutcome o = Run("simulate --scenario train-1 --gains hand-tuned --out " + out.string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   for (const char* f : {"metrics.json", "trajectory.csv", "final.png", "final.svg"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;

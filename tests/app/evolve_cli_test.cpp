@@ -1,14 +1,14 @@
 // End-to-end checks of evolve, evaluate and reproduce on a small experiment.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+#include <utility>
+
+#include "tests/test_support.hpp"
 
 namespace {
 
@@ -17,10 +17,6 @@ namespace fs = std::filesystem;
 class EvolveCliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("firetrack_evolve_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     // A small experiment: 8 individuals, 300 steps, so that a test takes seconds.
     experiment_ = Write("small.yaml",
                         "name: small\n"
@@ -34,27 +30,19 @@ class EvolveCliTest : public ::testing::Test {
                         "  generations: 4\n"
                         "  seed: 7\n");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   fs::path Write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p;
+    return firetrack::test::WriteFile(dir_ / name, text);
   }
-  static std::string Read(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  }
+  static std::string Read(const fs::path& p) { return firetrack::test::ReadAll(p); }
   int Run(const std::string& args, std::string* output = nullptr) {
-    const fs::path log = dir_ / "log.txt";
-    const int status = std::system((std::string(FIRETRACK_BINARY) + " " + args + " > " + log.string() + " 2>&1").c_str());
-    if (output) *output = Read(log);
-    return WEXITSTATUS(status);
+    firetrack::test::RunOutcome outcome = firetrack::test::RunFiretrack(args, dir_ / "log.txt");
+    if (output) *output = std::move(outcome.output);
+    return outcome.exit_code;
   }
 
-  fs::path dir_;
+  const firetrack::test::TempDir temp_;  // before dir_, which is initialised from it
+  const fs::path dir_ = temp_.path();
   fs::path experiment_;
 };
 

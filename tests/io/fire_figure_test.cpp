@@ -2,43 +2,29 @@
 
 #include <cairo/cairo.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <memory>
+#include <iterator>
 #include <stdexcept>
 #include <string>
+
+#include "tests/io/png_probe.hpp"
+#include "tests/test_support.hpp"
 
 namespace firetrack::io {
 namespace {
 
 namespace fs = std::filesystem;
+using test::Head;
+using test::LoadPng;
+using test::PixelAt;
+using test::Rgb;
+using test::Surface;
+using test::TempDir;
 
 constexpr double kCellM = 10.0;  // synthetic grid cell [m]
 constexpr int kCells = 200;      // 200 x 200 cells of 10 m = the 2000 m AOI
-
-// A fresh directory under the system temp dir, removed when the test ends.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("firetrack_figure_" + std::string(info->name()) + "_" +
-                                         std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 // A burnt rectangle [800, 1200] x [800, 1100] m with values growing along x, its four
 // corner cells as boundary points, a UAV over the fire's south edge and one far away.
@@ -61,35 +47,6 @@ FireFigure SyntheticFigure() {
   fig.title = "synthetic  FC 1.000  RE 0.500";
   fig.subtitle = "2 UAVs, 4 boundary points";
   return fig;
-}
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-
-struct Rgb {
-  int r, g, b;
-};
-
-// The colour of the pixel containing image position `px` (opaque images only).
-Rgb PixelAt(cairo_surface_t* image, const core::Vec2& px) {
-  const int x = static_cast<int>(std::floor(px.x()));
-  const int y = static_cast<int>(std::floor(px.y()));
-  cairo_surface_flush(image);
-  const unsigned char* data = cairo_image_surface_get_data(image);
-  const int stride = cairo_image_surface_get_stride(image);
-  const std::uint32_t argb = reinterpret_cast<const std::uint32_t*>(data + y * stride)[x];
-  return {static_cast<int>((argb >> 16) & 0xff), static_cast<int>((argb >> 8) & 0xff),
-          static_cast<int>(argb & 0xff)};
-}
-
-std::string Head(const fs::path& path, std::size_t n) {
-  std::ifstream in(path, std::ios::binary);
-  std::string s(n, '\0');
-  in.read(s.data(), static_cast<std::streamsize>(n));
-  s.resize(static_cast<std::size_t>(in.gcount()));
-  return s;
 }
 
 TEST(FireFigureTest, LayoutPutsTheAoiCornersOnTheSquareMapCorners) {
@@ -123,7 +80,7 @@ TEST(FireFigureTest, RendersPngAndSvgWithBoundaryRedCoverageGreenAndWhiteBackgro
 
   // The PNG reads back at the layout's size.
   const FigureLayout layout = MakeFireFigureLayout(fig.aoi);
-  const Surface image(cairo_image_surface_create_from_png(png.c_str()));
+  const Surface image = LoadPng(png);
   ASSERT_EQ(cairo_surface_status(image.get()), CAIRO_STATUS_SUCCESS);
   EXPECT_EQ(cairo_image_surface_get_width(image.get()), layout.width_px);
   EXPECT_EQ(cairo_image_surface_get_height(image.get()), layout.height_px);
@@ -160,7 +117,7 @@ TEST(FireFigureTest, CrashedUavDrawsABlackCrossAndNoCoverage) {
   RenderFireFigure(fig, png, dir.path() / "final.svg");
 
   const FigureLayout layout = MakeFireFigureLayout(fig.aoi);
-  const Surface image(cairo_image_surface_create_from_png(png.c_str()));
+  const Surface image = LoadPng(png);
   ASSERT_EQ(cairo_surface_status(image.get()), CAIRO_STATUS_SUCCESS);
   const Rgb centre = PixelAt(image.get(), layout.ToPixel(core::Vec2(400.0, 1600.0)));
   EXPECT_LT(centre.r + centre.g + centre.b, 150) << "a dark cross at the crashed UAV";

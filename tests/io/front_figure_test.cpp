@@ -2,43 +2,30 @@
 
 #include <cairo/cairo.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <iterator>
 #include <limits>
-#include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "tests/io/png_probe.hpp"
+#include "tests/test_support.hpp"
 
 namespace firetrack::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh directory under the system temp dir, removed when the test ends.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("firetrack_front_" + std::string(info->name()) + "_" +
-                                         std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test::Head;
+using test::LoadPng;
+using test::PixelAt;
+using test::Rgb;
+using test::Surface;
+using test::TempDir;
 
 // A front as the paper's energy model gives it: FC in 0.6..1.0, RE within 0.3415..0.3420
 // (falling as FC rises), a population of 20 behind it, one earlier generation.
@@ -55,35 +42,6 @@ FrontFigure PaperLikeFigure() {
   fig.title = "NSGA-II front, synthetic, generation 20";
   fig.subtitle = "20 individuals, 6 on the front";
   return fig;
-}
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-
-struct Rgb {
-  int r, g, b;
-};
-
-// The colour of the pixel containing image position `px` (opaque images only).
-Rgb PixelAt(cairo_surface_t* image, const core::Vec2& px) {
-  const int x = static_cast<int>(std::floor(px.x()));
-  const int y = static_cast<int>(std::floor(px.y()));
-  cairo_surface_flush(image);
-  const unsigned char* data = cairo_image_surface_get_data(image);
-  const int stride = cairo_image_surface_get_stride(image);
-  const std::uint32_t argb = reinterpret_cast<const std::uint32_t*>(data + y * stride)[x];
-  return {static_cast<int>((argb >> 16) & 0xff), static_cast<int>((argb >> 8) & 0xff),
-          static_cast<int>(argb & 0xff)};
-}
-
-std::string Head(const fs::path& path, std::size_t n) {
-  std::ifstream in(path, std::ios::binary);
-  std::string s(n, '\0');
-  in.read(s.data(), static_cast<std::streamsize>(n));
-  s.resize(static_cast<std::size_t>(in.gcount()));
-  return s;
 }
 
 // True when `step` is 1, 2 or 5 times a power of ten.
@@ -172,7 +130,7 @@ TEST(FrontFigureTest, RendersPngAndSvgWithTheBalancedMarkerAtItsPoint) {
 
   // The PNG reads back at the layout's size.
   const FrontFigureLayout layout = MakeFrontFigureLayout(fig);
-  const Surface image(cairo_image_surface_create_from_png(png.c_str()));
+  const Surface image = LoadPng(png);
   ASSERT_EQ(cairo_surface_status(image.get()), CAIRO_STATUS_SUCCESS);
   EXPECT_EQ(cairo_image_surface_get_width(image.get()), layout.width_px);
   EXPECT_EQ(cairo_image_surface_get_height(image.get()), layout.height_px);
@@ -241,7 +199,7 @@ TEST(FrontFigureTest, DegenerateInputsRender) {
   const core::Vec2 c = layout.ToPixel(single.front[0]);
   EXPECT_NEAR(c.x(), layout.plot_left_px + 0.5 * layout.plot_width_px, 1e-6);
   EXPECT_NEAR(c.y(), layout.plot_top_px + 0.5 * layout.plot_height_px, 1e-6);
-  const Surface image(cairo_image_surface_create_from_png((dir.path() / "f0.png").c_str()));
+  const Surface image = LoadPng(dir.path() / "f0.png");
   ASSERT_EQ(cairo_surface_status(image.get()), CAIRO_STATUS_SUCCESS);
   EXPECT_GT(PixelAt(image.get(), c).r, 220) << "the balanced marker";
 
