@@ -44,7 +44,8 @@ std::string Fingerprint(const io::ExperimentConfig& e) {
   const io::OptimizerConfig& o = e.optimizer;
   f << ";uavs=" << e.uav_count << ";steps=" << e.steps << ";dt=" << e.dt_s << ";population=" << o.population
     << ";cr=" << o.crossover_probability << ";m=" << o.mutation_probability << ";eta_c=" << o.eta_c
-    << ";eta_m=" << o.eta_m << ";seed=" << o.seed;
+    << ";eta_m=" << o.eta_m << ";seed=" << o.seed << ";initial=";
+  for (const std::string& g : o.initial_gains) f << g << ",";
   return f.str();
 }
 
@@ -174,8 +175,15 @@ EvolutionOutcome RunEvolution(const EvolveSettings& settings, const std::filesys
     s.eta_m = e.optimizer.eta_m;
     s.seed = e.optimizer.seed;
     s.threads = settings.threads;
+    if (e.optimizer.initial_gains.size() >= s.population) {
+      throw core::InputError("", 0, "optimizer.initial_gains",
+                             "at most population - 1 = " + std::to_string(s.population - 1) + " entries, got " +
+                                 std::to_string(e.optimizer.initial_gains.size()));
+    }
+    std::vector<std::vector<double>> initial;
+    for (const std::string& g : e.optimizer.initial_gains) initial.push_back(io::ReadGains(g).ToGenes());
     const optimizer::FitnessProblem problem(lower, upper, 2, "firetrack " + e.name, fitness);
-    driver = std::make_unique<optimizer::Nsga2Driver>(problem, s, fingerprint);
+    driver = std::make_unique<optimizer::Nsga2Driver>(problem, s, fingerprint, initial);
     const io::GenerationRow row =
         Summarise(0, driver->evaluations(), Individuals(driver->population()), SecondsSince(start));
     outcome.generations.push_back(row);

@@ -147,7 +147,14 @@ void RunReproduce(const ReproduceOptions& o) {
      << "Written by `firetrack reproduce` (experiment `" << e.name << "`, NSGA-II seed " << e.optimizer.seed
      << ", population " << e.optimizer.population << ", " << e.optimizer.generations << " generations, "
      << evo.evaluations << " evaluations of " << n_train << " training scenarios each; " << e.uav_count
-     << " UAVs, " << e.steps << " steps of " << e.dt_s << " s; kinematic dynamics, Table I energy).\n\n"
+     << " UAVs, " << e.steps << " steps of " << e.dt_s << " s; kinematic dynamics, Table I energy).\n\n";
+  if (!e.optimizer.initial_gains.empty()) {
+    md << "Initial population: " << static_cast<std::size_t>(e.optimizer.population) - e.optimizer.initial_gains.size()
+       << " random individuals drawn from the seed, plus the gains";
+    for (const std::string& g : e.optimizer.initial_gains) md << " `" << g << "`";
+    md << " (a warm start; the paper does not say how its population began, see docs/optimizer.md).\n\n";
+  }
+  md
      << "Time: training fires " << Fmt("%.1f", evo.fire_history_s) << " s, evolution "
      << Fmt("%.1f", evo.evolution_s) << " s, all fires " << Fmt("%.1f", fire_s) << " s, " << jobs.size()
      << " evaluation runs " << Fmt("%.1f", eval_s) << " s, figures " << Fmt("%.1f", fig_s) << " s; total "

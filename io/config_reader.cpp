@@ -624,6 +624,12 @@ bool ScenarioExists(const std::string& name) {
   return IsPlainName(name) && FindEmbeddedModel(EmbeddedPath(kScenarioDir, name)) != nullptr;
 }
 
+bool GainsExists(const std::string& name) {
+  std::error_code error;
+  if (std::filesystem::is_regular_file(name, error)) return true;
+  return IsPlainName(name) && FindEmbeddedModel(EmbeddedPath(kGainsDir, name)) != nullptr;
+}
+
 /// A list of scenario names or files, each of which must resolve.
 Given ScenarioList(MapReader& m, std::string_view key, std::vector<std::string>& out,
                    std::size_t min_size) {
@@ -653,6 +659,21 @@ void ReadOptimizer(MapReader& m, OptimizerConfig& o) {
   m.Number("eta_c", o.eta_c, Closed(1, 100));
   m.Number("eta_m", o.eta_m, Closed(1, 100));
   m.Unsigned("seed", o.seed);
+  if (Given list = m.Get("initial_gains")) {
+    o.initial_gains.clear();
+    for (const Value& item : list->AsList(0, kMaxScenarioEntries)) {
+      std::string name = item.AsString();
+      if (!GainsExists(name)) {
+        item.Fail("unknown gains '" + name + "': no such file, and no embedded gains of that name; known names: " +
+                  Join(EmbeddedNames(std::string(kGainsDir))));
+      }
+      o.initial_gains.push_back(std::move(name));
+    }
+    if (o.initial_gains.size() >= static_cast<std::size_t>(o.population)) {
+      list->Fail("at most population - 1 = " + std::to_string(o.population - 1) + " entries, got " +
+                 std::to_string(o.initial_gains.size()));
+    }
+  }
 }
 
 }  // namespace

@@ -19,6 +19,10 @@ struct OptimizerConfig {
   double eta_c = 10.0;                  // SBX crossover distribution index, [1, 100]
   double eta_m = 50.0;                  // polynomial mutation distribution index, [1, 100]
   std::uint32_t seed = 1;  // [0, 2^32 - 1] (pagmo's unsigned); not in the paper, fixed to reproduce
+  // Gains files (names or paths) placed in the initial population in place of as many
+  // random individuals; at most population - 1. The paper says nothing of its initial
+  // population. Default none: all random.
+  std::vector<std::string> initial_gains;
 };
 
 /// One experiment: train on some scenarios, test on others (paper section V).

@@ -18,7 +18,8 @@ namespace {
 constexpr unsigned kGenerationsPerCall = 1;  // one generation per evolve() call, checkpointed
 }  // namespace
 
-Nsga2Driver::Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& s, std::string fingerprint)
+Nsga2Driver::Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& s, std::string fingerprint,
+                         const std::vector<std::vector<double>>& initial)
     : algorithm_(kGenerationsPerCall, s.crossover_probability, s.eta_c, s.mutation_probability, s.eta_m,
                  s.seed),
       fingerprint_(std::move(fingerprint)) {
@@ -26,9 +27,15 @@ Nsga2Driver::Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& s, 
     throw std::invalid_argument("Nsga2Driver: population must be a multiple of 4 and >= 8, got " +
                                 std::to_string(s.population));
   }
+  if (initial.size() >= s.population) {
+    throw std::invalid_argument("Nsga2Driver: at most population - 1 initial individuals");
+  }
   const pagmo::bfe evaluator{ThreadEvaluator(s.threads)};
   algorithm_.set_bfe(evaluator);
-  population_ = pagmo::population(pagmo::problem(problem), evaluator, s.population, s.seed);
+  // Random individuals drawn from the seed, evaluated in one batch, then the given ones
+  // (evaluated one by one; there are few).
+  population_ = pagmo::population(pagmo::problem(problem), evaluator, s.population - initial.size(), s.seed);
+  for (const std::vector<double>& x : initial) population_.push_back(x);
 }
 
 Nsga2Driver Nsga2Driver::Deserialize(const std::string& text, std::shared_ptr<const FitnessFunction> fitness,

@@ -27,9 +27,12 @@ struct Nsga2Settings {
 
 class Nsga2Driver {
  public:
-  /// Evaluates a seeded initial population (generation 0) on the thread evaluator.
-  /// Throws std::invalid_argument for settings pagmo's nsga2 rejects.
-  Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& settings, std::string fingerprint);
+  /// Evaluates a seeded initial population (generation 0) on the thread evaluator: random
+  /// individuals drawn from the seed, then the `initial` decision vectors, to the population size.
+  /// Throws std::invalid_argument for settings pagmo's nsga2 rejects, or if `initial` does
+  /// not leave room for at least one random individual.
+  Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& settings, std::string fingerprint,
+              const std::vector<std::vector<double>>& initial = {});
 
   /// Restores a driver from Serialize() text and attaches `fitness` to its problem; the
   /// evaluator gets `threads` workers. Throws std::runtime_error on unreadable text.

@@ -634,3 +634,21 @@ TEST(ResolveTest, DiskFileErrorsNameThePath) {
 
 }  // namespace
 }  // namespace firetrack::io
+
+namespace firetrack::io {
+namespace {
+
+TEST(ConfigErrorTest, ExperimentInitialGainsMustResolveAndLeaveRoom) {
+  EXPECT_EQ(ParseExperiment("optimizer:\n  initial_gains: [hand-tuned]\n", "e.yaml").optimizer.initial_gains,
+            std::vector<std::string>{"hand-tuned"});
+  EXPECT_TRUE(ParseExperiment("name: x\n", "e.yaml").optimizer.initial_gains.empty());
+  ExpectAt(ExperimentError("optimizer:\n  initial_gains:\n    - hand-tuned\n    - handtuned\n"), "e.yaml", 4,
+           "optimizer.initial_gains[1]", "unknown gains 'handtuned'");
+  std::string eight = "optimizer:\n  population: 8\n  initial_gains: [";
+  for (int i = 0; i < 8; ++i) eight += i ? ", hand-tuned" : "hand-tuned";
+  ExpectAt(ExperimentError(eight + "]\n"), "e.yaml", 3, "optimizer.initial_gains",
+           "at most population - 1 = 7 entries, got 8");
+}
+
+}  // namespace
+}  // namespace firetrack::io
