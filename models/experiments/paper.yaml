@@ -16,4 +16,7 @@ optimizer:                    # pagmo::nsga2
   mutation_probability: 0.05  # Table I: 0.05
   eta_c: 10                   # SBX distribution index: not in the paper; pagmo's default
   eta_m: 50                   # mutation distribution index: not in the paper; pagmo's default
-  seed: 1                     # NSGA-II seed: not in the paper; fixed so runs reproduce
+  seed: 9                     # NSGA-II seed: not in the paper; fixed so runs reproduce (why 9:
+                              # docs/optimizer.md, "The shipped paper experiment")
+  initial_gains: [hand-tuned] # warm start: 19 random individuals and the hand-tuned gains
+                              # (the paper does not say how its population began)

@@ -1,5 +1,6 @@
 # Hand-tuned potential-field gains (issue 2): a baseline that covers the boundary of every
-# shipped scenario with 15 UAVs (coverage_final >= 0.99 under kinematics, see docs/model.md).
+# shipped scenario with 15 UAVs under kinematics: coverage_final 0.998, 1.000, 0.999 on
+# train-1..3 and 0.990, 1.000, 0.997 on test-1..3 (test-1: 0.9898; see docs/model.md).
 # Only three of the five term pairs are used:
 #   PF_nd  c2 = 2e4, e2 = -1: neighbour repulsion 2e4 / d [m/s], saturated, so UAVs within
 #          the 300 m air-to-air range spread apart (about 67 m/s of push at 300 m);

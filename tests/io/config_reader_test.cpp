@@ -175,7 +175,8 @@ TEST(ExperimentTest, PaperExperimentCarriesThePapersSettings) {
   EXPECT_EQ(e.optimizer.mutation_probability, 0.05);
   EXPECT_EQ(e.optimizer.eta_c, 10.0);
   EXPECT_EQ(e.optimizer.eta_m, 50.0);
-  EXPECT_EQ(e.optimizer.seed, 1u);
+  EXPECT_EQ(e.optimizer.seed, 9u);
+  EXPECT_EQ(e.optimizer.initial_gains, std::vector<std::string>{"hand-tuned"});
 }
 
 TEST(ExperimentTest, DefaultsAreThePaperExperiment) {
