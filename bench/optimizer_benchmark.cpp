@@ -45,18 +45,23 @@ void BM_PaperProblemEvaluations(benchmark::State& state) {
   for (int i = 0; i < batch; ++i)
     for (int g = 0; g < core::kGeneCount; ++g) dvs.push_back(rng.Uniform(lo[g], hi[g]));
 
+  // ABBA order (1, 2, 2, 1 threads) so that a drift of the machine's speed during the run
+  // weighs on both thread counts alike.
   double seconds_1 = 0.0, seconds_2 = 0.0;
+  auto timed = [&](unsigned threads, double& seconds) {
+    const auto t0 = std::chrono::steady_clock::now();
+    pagmo::vector_double f = optimizer::ThreadEvaluator(threads)(problem, dvs);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return f;
+  };
   for (auto _ : state) {
-    auto t0 = std::chrono::steady_clock::now();
-    const pagmo::vector_double f1 = optimizer::ThreadEvaluator(1)(problem, dvs);
-    auto t1 = std::chrono::steady_clock::now();
-    const pagmo::vector_double f2 = optimizer::ThreadEvaluator(2)(problem, dvs);
-    auto t2 = std::chrono::steady_clock::now();
-    if (f1 != f2) state.SkipWithError("1 and 2 threads disagree");
-    seconds_1 += std::chrono::duration<double>(t1 - t0).count();
-    seconds_2 += std::chrono::duration<double>(t2 - t1).count();
+    const pagmo::vector_double a = timed(1, seconds_1);
+    const pagmo::vector_double b = timed(2, seconds_2);
+    const pagmo::vector_double c = timed(2, seconds_2);
+    const pagmo::vector_double d = timed(1, seconds_1);
+    if (a != b || b != c || c != d) state.SkipWithError("1 and 2 threads disagree");
   }
-  const double evaluations = static_cast<double>(batch) * static_cast<double>(state.iterations());
+  const double evaluations = 2.0 * static_cast<double>(batch) * static_cast<double>(state.iterations());
   state.counters["evals_per_s_1_thread"] = evaluations / seconds_1;
   state.counters["evals_per_s_2_threads"] = evaluations / seconds_2;
   state.counters["speedup_2_over_1"] = seconds_1 / seconds_2;
