@@ -250,7 +250,12 @@ void RunReproduce(const ReproduceOptions& o) {
      << Pct(mean8) << "). The gains were evolved for the nearest-point rule.\n"
      << "- **Optimiser.** We use pagmo's NSGA-II with the paper's population, generations, crossover and mutation "
         "rates; the distribution indices (eta_c " << e.optimizer.eta_c << ", eta_m " << e.optimizer.eta_m
-     << ") and the seed are ours, as the paper gives none.\n\n";
+     << ") and the seed are ours, as the paper gives none"
+     << (e.optimizer.initial_gains.empty()
+             ? std::string(".")
+             : std::string("; so is the warm start of the initial population (docs/optimizer.md lists every "
+                           "seed tried with and without it, and says what the balanced solution then is)."))
+     << "\n\n";
 
   md << "## Figures\n\n";
   for (std::size_t i = 0; i < n_all; ++i) {
