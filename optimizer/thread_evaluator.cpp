@@ -28,13 +28,12 @@ pagmo::vector_double ThreadEvaluator::operator()(const pagmo::problem& p,
     std::copy(f.begin(), f.end(), fvs.begin() + i * nobj);  // placed by index
   };
   const unsigned threads = threads_ > 0 ? threads_ : std::max(1u, std::thread::hardware_concurrency());
-  if (threads == 1 || n == 1) {
-    for (std::size_t i = 0; i < n; ++i) evaluate(i);
-    return fvs;
-  }
+  // Always inside an arena of `threads`, so that parallel work inside the fitness function
+  // (scenarios of one chromosome) is bounded by it too.
   tbb::task_arena arena(static_cast<int>(threads));
   arena.execute([&] {
-    // One individual per task: evaluations are long and of uneven cost.
+    // One individual per task: evaluations are long and of uneven cost; a fitness function
+    // may split its own work further (sim::EvaluateMean runs its scenarios as tasks).
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t i = r.begin(); i != r.end(); ++i) evaluate(i);

@@ -38,6 +38,7 @@ struct MeanObjectives {
   int failed_runs = 0;            // runs that stopped with a RunError: counted as FC = RE = 0
 };
 
+/// Scenarios run in parallel on the calling TBB arena; the result does not depend on it.
 MeanObjectives EvaluateMean(const ScenarioSet& set, const core::Gains& gains);
 
 }  // namespace firetrack::sim
