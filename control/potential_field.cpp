@@ -34,6 +34,7 @@ PotentialField::PotentialField(const PotentialFieldParams& params, const core::G
 double PotentialField::PairMagnitude(int pair, double x) const {
   const double ca = gains_.c[pair], cb = gains_.c[pair + 1];
   const double ea = gains_.e[pair], eb = gains_.e[pair + 1];
+  if (ca == 0.0 && cb == 0.0) return 0.0;  // an unused pair (common in hand-made gains)
   // x > 0 always (clamped by the caller); one log serves both powers.
   const double log_x = std::log(x);
   double m = 0.0;
@@ -44,6 +45,7 @@ double PotentialField::PairMagnitude(int pair, double x) const {
 
 void PotentialField::AddDistanceTerm(int pair, const core::Vec2& from, const core::Vec2& to,
                                      double weight, core::Vec2& sum) const {
+  if (!Active(pair)) return;  // adds exactly nothing: skip the distance too
   const core::Vec2 r = to - from;
   const double d = r.norm();
   if (d < kNoDirection_m) return;
@@ -59,6 +61,7 @@ core::Vec3 PotentialField::Resultant(const PotentialFieldInput& in) const {
     // PF_nd: distance to neighbour j.
     AddDistanceTerm(kNeighbourDistance, p, q, 1.0, horizontal);
     // PF_nI: neighbour j's covered intensity, along the direction to j.
+    if (!Active(kNeighbourIntensity)) continue;
     const core::Vec2 r = q - p;
     const double d = r.norm();
     if (d >= kNoDirection_m) {
@@ -71,6 +74,7 @@ core::Vec3 PotentialField::Resultant(const PotentialFieldInput& in) const {
     // PF_fb: distance to the boundary point.
     AddDistanceTerm(kBoundaryDistance, p, q, in.target_weight, horizontal);
     // PF_fI: the point's value, along the direction to it.
+    if (!Active(kBoundaryIntensity)) continue;
     const core::Vec2 r = q - p;
     const double d = r.norm();
     if (d >= kNoDirection_m) {

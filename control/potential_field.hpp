@@ -42,6 +42,8 @@ class PotentialField {
   const core::Gains& gains() const { return gains_; }
 
  private:
+  // Whether the pair starting at coefficient index `pair` has a non-zero coefficient.
+  bool Active(int pair) const { return gains_.c[pair] != 0.0 || gains_.c[pair + 1] != 0.0; }
   // c_a x^e_a - c_b x^e_b for the pair starting at coefficient index `pair` (0-based c index).
   double PairMagnitude(int pair, double x) const;
   // Adds weight * magnitude(d) * u towards `to` for a horizontal distance term.
