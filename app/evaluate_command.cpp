@@ -35,13 +35,13 @@ void RunEvaluate(const EvaluateOptions& o) {
   sim::ScenarioSet set;
   if (!o.experiment.empty()) {
     const io::ExperimentConfig e = io::ReadExperiment(o.experiment);
-    for (const std::string& n : e.train_scenarios) {
-      set.Add(ExperimentScenario(n, o.uavs > 0 ? o.uavs : e.uav_count, o.steps > 0 ? o.steps : e.steps, e.dt_s));
-      labels.push_back("train");
-    }
-    for (const std::string& n : e.test_scenarios) {
-      set.Add(ExperimentScenario(n, o.uavs > 0 ? o.uavs : e.uav_count, o.steps > 0 ? o.steps : e.steps, e.dt_s));
-      labels.push_back("test");
+    const int uavs = o.uavs > 0 ? o.uavs : e.uav_count;
+    const int steps = o.steps > 0 ? o.steps : e.steps;
+    for (const auto& [names, label] : {std::pair{&e.train_scenarios, "train"}, std::pair{&e.test_scenarios, "test"}}) {
+      for (const std::string& n : *names) {
+        set.Add(ExperimentScenario(n, uavs, steps, e.dt_s));
+        labels.emplace_back(label);
+      }
     }
   } else {
     for (const std::string& n : o.scenarios) {

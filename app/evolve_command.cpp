@@ -5,7 +5,6 @@
 
 #include "app/experiment_runs.hpp"
 #include "core/error.hpp"
-#include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
 
 namespace firetrack::app {
@@ -45,10 +44,6 @@ void RunEvolve(const EvolveOptions& o) {
   if (std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
     throw core::InputError(o.out, 0, "--out", "exists and is not a directory");
   }
-  if (o.resume && !std::filesystem::exists(out / "checkpoint.txt")) {
-    throw core::InputError((out / "checkpoint.txt").string(), 0, "--resume", "no checkpoint to resume from");
-  }
-  io::EnsureDirectory(out);
   const EvolutionOutcome r = RunEvolution(s, out);
   const io::Individual& b = r.front.at(static_cast<std::size_t>(r.balanced));
   std::cerr << "evolve: " << r.evaluations << " evaluations; front of " << r.front.size()

@@ -133,6 +133,7 @@ EvolutionOutcome RunEvolution(const EvolveSettings& settings, const std::filesys
   if (settings.resume && !std::filesystem::exists(checkpoint)) {
     throw core::InputError(checkpoint.string(), 0, "--resume", "no checkpoint to resume from");
   }
+  io::EnsureDirectory(out);  // only now: a refused resume leaves nothing behind
 
   // The training fires, built once and shared by every evaluation on every thread.
   std::shared_ptr<const sim::ScenarioSet> train = BuildScenarioSet(e.train_scenarios, e);

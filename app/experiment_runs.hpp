@@ -44,7 +44,7 @@ struct EvolutionOutcome {
 
 /// Runs (or resumes) NSGA-II on the experiment's training scenarios and writes
 /// generations.csv, front.csv, population.csv, balanced.yaml, front.png/.svg and
-/// checkpoint.txt into `out` (which must exist). Progress goes to stderr.
+/// checkpoint.txt into `out` (created if missing). Progress goes to stderr.
 /// Throws core::InputError for a checkpoint that is missing or belongs to another run.
 EvolutionOutcome RunEvolution(const EvolveSettings& settings, const std::filesystem::path& out);
 
