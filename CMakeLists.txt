@@ -35,6 +35,9 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(Pagmo REQUIRED)
 find_package(TBB REQUIRED)
+# CVODE for the battery model; in 6.4 libsundials_cvode also holds the fixed-point
+# nonlinear solver (SUNNonlinSol_FixedPoint) and the SUNContext.
+find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial)
 
 # One library per folder, dependencies only downward (docs/architecture.md).
 add_subdirectory(core)

@@ -1,3 +1,5 @@
-# energy: idealised per-step model (later: rotor power, battery on CVODE).
-add_library(energy idealised_energy.cpp)
+# energy: idealised per-step model, battery equivalent circuit on CVODE (later: rotor power).
+add_library(energy idealised_energy.cpp battery_params.cpp battery_model.cpp)
 target_link_libraries(energy PUBLIC core)
+# CVODE stays an implementation detail: no SUNDIALS header is reachable from energy's headers.
+target_link_libraries(energy PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)

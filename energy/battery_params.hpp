@@ -1,0 +1,68 @@
+#pragma once
+// Parameters of the battery equivalent-circuit model (DESIGN section 9): a pack of
+// `series_cells` identical LiPo cells with an open-circuit voltage OCV(SoC) per cell, a
+// series resistance R0 and one RC pair (R1 || C1) for the pack. Defaults: a 6S ~12 Ah
+// LiPo that stores 1 MJ, the paper's initial energy per UAV.
+//
+// Default OCV curve, per cell: the widely copied rested-voltage LiPo chart of AMPOW,
+// "LiPo Voltage Chart" (https://blog.ampow.com/lipo-voltage-chart/, 1S column: 4.20 V at
+// 100 % down to 3.27 V at 0 %, every 5 % of SoC), taken as a piecewise-linear table. Its
+// 0 % point lies above the 3.0 V cut-off, so at moderate load the SoC floor, not the
+// cut-off, ends a flight and the stored 1 MJ (less the resistive losses) is usable.
+//
+// Stored energy of the default pack (exact for the piecewise-linear table):
+//   integral of OCV_cell over SoC in [0, 1] = 3.85825 V (trapezoids of 0.05 SoC),
+//   E = 3600 s/h x Q x 6 x 3.85825 V = 1 MJ  =>  Q = 1e6 J / 83338.2 J/Ah = 11.99929924 Ah.
+//
+// R0, R1, C1 are chosen, not fitted to a particular pack: a few mOhm per cell of series
+// resistance (3 mOhm, 18 mOhm for the pack) is what chargers report for LiPo packs of this
+// size, and one RC pair of 2 mOhm per cell with a time constant of 45 s stands for the
+// slow polarisation that one-RC fits of LiPo pulse tests show (tens of seconds).
+
+#include <vector>
+
+namespace firetrack::energy {
+
+/// One point of the open-circuit-voltage table of a cell.
+struct OcvPoint {
+  double soc;     // state of charge [-], [0, 1]
+  double cell_V;  // open-circuit voltage of one cell at that SoC [V]
+};
+
+struct BatteryParams {
+  int series_cells = 6;                  // cells in series [-], [1, 100]; a 6S pack
+  double capacity_Ah = 11.99929924092433;  // Q [Ah], > 0; makes StoredEnergy_J = 1e6 J with the table below
+  double r0_ohm = 0.018;                 // series resistance of the pack [ohm], >= 0; 6 x 3 mOhm
+  double r1_ohm = 0.012;                 // RC-pair resistance of the pack [ohm], >= 0 (0: no RC pair); 6 x 2 mOhm
+  double c1_F = 3750.0;                  // RC-pair capacitance of the pack [F], > 0 if r1_ohm > 0; tau = R1 C1 = 45 s
+  // OCV of one cell against SoC [V], piecewise linear: SoC from 0 to 1 strictly increasing,
+  // volts > 0 and non-decreasing (AMPOW chart, see above).
+  std::vector<OcvPoint> ocv_curve = {
+      {0.00, 3.27}, {0.05, 3.61}, {0.10, 3.69}, {0.15, 3.71}, {0.20, 3.73}, {0.25, 3.75},
+      {0.30, 3.77}, {0.35, 3.79}, {0.40, 3.80}, {0.45, 3.82}, {0.50, 3.84}, {0.55, 3.85},
+      {0.60, 3.87}, {0.65, 3.91}, {0.70, 3.95}, {0.75, 3.98}, {0.80, 4.02}, {0.85, 4.08},
+      {0.90, 4.11}, {0.95, 4.15}, {1.00, 4.20}};
+  double soc_floor = 0.0;                // empty below this SoC [-], [0, initial_soc); 0: the whole 1 MJ is usable
+  double cutoff_cell_V = 3.0;            // empty when the loaded cell voltage falls to this [V], > 0; LiPo minimum
+  double initial_soc = 1.0;              // SoC at the start [-], (soc_floor, 1]; a full pack
+};
+
+/// Throws std::invalid_argument, naming the field and its valid range, if a field is out of
+/// range (see the comments of BatteryParams).
+void ValidateBatteryParams(const BatteryParams& params);
+
+/// Open-circuit voltage of one cell at `soc` [V]: linear between table points, the end
+/// values outside [0, 1].
+double CellOpenCircuitVoltage_V(const BatteryParams& params, double soc);
+
+/// Open-circuit voltage of the pack at `soc` [V]: series_cells x the cell OCV.
+double OpenCircuitVoltage_V(const BatteryParams& params, double soc);
+
+/// Energy the pack stores between SoC 0 and `soc` in [0, 1] [J]:
+/// 3600 Q x series_cells x integral of OCV_cell over [0, soc] (exact for the table).
+double StoredEnergy_J(const BatteryParams& params, double soc);
+
+/// Energy a full pack stores [J]: StoredEnergy_J(params, 1.0); 1e6 J by default.
+double StoredEnergy_J(const BatteryParams& params);
+
+}  // namespace firetrack::energy
