@@ -1,3 +1,5 @@
-# energy: idealised per-step model and physical rotor power (later: battery on CVODE).
-add_library(energy idealised_energy.cpp rotor_power.cpp)
+# energy: idealised per-step model, physical rotor power and the battery equivalent circuit on CVODE.
+add_library(energy idealised_energy.cpp rotor_power.cpp battery_params.cpp battery_model.cpp)
 target_link_libraries(energy PUBLIC core)
+# CVODE stays an implementation detail: no SUNDIALS header is reachable from energy's headers.
+target_link_libraries(energy PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
