@@ -26,8 +26,8 @@ class FleetModel {
   /// Advances every UAV that has not crashed by dt_s under its velocity setpoint v_sp_W
   /// (world frame, [m/s]); updates p_WB, v_WB, q_WB and tilt_max_rad, and may crash a
   /// UAV (sets crashed and crash_cause). A UAV that is already crashed when Advance is
-  /// called (for instance by an empty battery) stays where it is and takes no part in
-  /// contacts from then on.
+  /// called (for instance by an empty battery) stays at the position the caller gave it and
+  /// takes no part in contacts from then on.
   virtual void Advance(std::span<const core::Vec3> v_sp_W, double dt_s,
                        std::span<core::UavState> uavs) = 0;
 

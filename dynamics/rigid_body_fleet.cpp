@@ -134,6 +134,7 @@ struct RigidBodyFleet::Impl {
 
   const RigidBodyFleetParams params_;
   core::FlightController& controller_;
+  core::PhysicsObserver* observer_ = nullptr;
 
   // Derived constants.
   std::array<double, 4> rotor_x_m_{};  // hub x in B, order FR, RL, FL, RR [m]
@@ -232,6 +233,7 @@ void RigidBodyFleet::Impl::ApplyRotorsAndDrag(int i, const core::Vec3& v_sp_W) {
   const core::Vec4 w_cmd = controller_.Update(i, s, v_sp_W, h_s_);
   core::Vec4& w = s.w_rotor_rad_s;
   w += motor_alpha_ * (w_cmd - w);
+  if (observer_ != nullptr) observer_->OnPhysicsStep(i, s, h_s_);
   const core::Vec4 w2 = w.cwiseAbs2();
   const core::Vec4 thrust_n = a.thrust_coefficient * w2;
 
@@ -348,9 +350,13 @@ void RigidBodyFleet::Impl::Advance(std::span<const core::Vec3> v_sp_W, double dt
   }
   new_contacts_.clear();
 
-  // UAVs that the caller crashed (an empty battery) leave the world where they are.
+  // UAVs that the caller crashed (an empty battery) leave the world, at the position the
+  // caller gives them (a UAV that ran out of energy has landed).
   for (int i = 0; i < n_; ++i) {
-    if (live_[i] && uavs[i].crashed) Remove(i);
+    if (live_[i] && uavs[i].crashed) {
+      Remove(i);
+      states_[i].p_WB = uavs[i].p_WB;
+    }
   }
 
   for (long k = 0; k < n_sub; ++k) {
@@ -399,6 +405,8 @@ void RigidBodyFleet::Advance(std::span<const core::Vec3> v_sp_W, double dt_s,
                              std::span<core::UavState> uavs) {
   impl_->Advance(v_sp_W, dt_s, uavs);
 }
+
+void RigidBodyFleet::set_observer(core::PhysicsObserver* observer) { impl_->observer_ = observer; }
 
 std::span<const UavPair> RigidBodyFleet::new_contacts() const { return impl_->new_contacts_; }
 

@@ -29,6 +29,7 @@
 
 #include "core/airframe_params.hpp"
 #include "core/flight_controller.hpp"
+#include "core/physics_observer.hpp"
 #include "core/rigid_body_state.hpp"
 #include "dynamics/fleet_model.hpp"
 
@@ -61,6 +62,10 @@ class RigidBodyFleet final : public FleetModel {
   /// Full state of UAV `uav` after the last physics step (a crashed UAV: where it
   /// stopped, zero velocities and rotor speeds). Throws std::out_of_range.
   const core::RigidBodyState& rigid_state(int uav) const;
+  /// Shows every physics step of every live UAV to `observer` (nullptr: to no one), which
+  /// must outlive the fleet or be replaced first. The observer sees the same states the
+  /// forces are computed from, so watching does not change the flight.
+  void set_observer(core::PhysicsObserver* observer);
   /// Physics steps taken since Launch (sum over Advance calls of round(dt_s * physics_hz)).
   long physics_steps() const;
 

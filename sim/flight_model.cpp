@@ -11,6 +11,8 @@ namespace firetrack::sim {
 
 const char* DynamicsName(Dynamics d) { return d == Dynamics::kRigidBody ? "rigid-body" : "kinematic"; }
 
+const char* EnergyModelName(EnergyModel e) { return e == EnergyModel::kPhysical ? "physical" : "idealised"; }
+
 core::Vec3 WindOnUavs_W(const Scenario& scenario) {
   const double speed = scenario.rigid_body.wind_on_uav_scale * scenario.fire.wind_speed_mps;
   const double theta = scenario.fire.wind_direction_rad;
@@ -19,6 +21,9 @@ core::Vec3 WindOnUavs_W(const Scenario& scenario) {
 
 Fleet::Fleet(const Scenario& scenario, const FlightModel& model) {
   if (model.dynamics == Dynamics::kKinematic) {
+    if (model.energy == EnergyModel::kPhysical) {
+      throw std::invalid_argument("physical energy needs rigid-body dynamics (rotor speeds and air velocities)");
+    }
     model_ = std::make_unique<dynamics::KinematicFleet>(scenario.fleet.collision_distance_m);
     return;
   }
@@ -29,7 +34,12 @@ Fleet::Fleet(const Scenario& scenario, const FlightModel& model) {
   p.airframe = a.physics;
   p.physics_hz = scenario.rigid_body.physics_hz;
   p.wind_W = WindOnUavs_W(scenario);
-  model_ = std::make_unique<dynamics::RigidBodyFleet>(p, *controller_);
+  auto fleet = std::make_unique<dynamics::RigidBodyFleet>(p, *controller_);
+  if (model.energy == EnergyModel::kPhysical) {
+    physical_ = std::make_unique<PhysicalEnergy>(a, p.wind_W, scenario.fleet.uav_count);
+    fleet->set_observer(physical_.get());
+  }
+  model_ = std::move(fleet);
 }
 
 Fleet::~Fleet() = default;
@@ -37,7 +47,7 @@ Fleet::~Fleet() = default;
 RunResult Fly(const Scenario& scenario, const core::Gains& gains, const fire::FireHistory& history,
               const FlightModel& model, const RunOptions& options) {
   Fleet fleet(scenario, model);
-  RunResult result = RunSimulation(scenario, gains, history, fleet.model(), options);
+  RunResult result = RunSimulation(scenario, gains, history, fleet.model(), options, fleet.physical_energy());
   if (model.dynamics == Dynamics::kRigidBody) {
     result.metrics.physics_hz = scenario.rigid_body.physics_hz;
     result.metrics.airframe = model.airframe->name;

@@ -1,6 +1,7 @@
 #pragma once
 // Fire coverage (eq. 11, DESIGN section 10) and the run summary.
 
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct UavSummary {
   double tracking_error_mps = 0.0;  // mean over its live steps of |v_WB - v_sp| at the step's end [m/s]
   double tilt_max_rad = 0.0;        // largest tilt from level during the run [rad]
   int live_steps = 0;               // steps it flew (ended without having crashed before)
+  double mean_power_w = 0.0;        // mean power drawn over the steps it paid for [W]
+  double soc_final = std::numeric_limits<double>::quiet_NaN();  // physical: battery SoC at the end [-]
+  double battery_losses_j = 0.0;    // physical: heat in the battery's resistances [J]
   core::UavState final_state;
 };
 
@@ -53,7 +57,10 @@ struct RunMetrics {
   double coverage_final = 0.0;        // FC at the last step, [0, 1]
   double coverage_mean = 0.0;         // FC averaged over all steps, [0, 1]
   double coverage_points_final = 0.0; // unweighted share at the last step, [0, 1]
-  double energy_remaining = 0.0;      // RE (eq. 12), [0, 1]
+  double energy_remaining = 0.0;      // RE (eq. 12) as the run's energy model counts it, [0, 1]
+  double energy_remaining_idealised = 0.0;  // RE of the paper's per-step rule on the flown path, [0, 1]
+  double energy_remaining_physical = std::numeric_limits<double>::quiet_NaN();  // RE from the batteries; NaN (JSON null) under idealised energy
+  double mean_power_w = 0.0;          // mean power per UAV over the steps paid for [W]
   int collisions = 0;                 // UAV pairs coming closer than the collision distance
   int crashed = 0;                    // UAVs crashed
   double min_separation_m = 0.0;      // smallest 3D distance between two live UAVs, any step;

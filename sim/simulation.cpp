@@ -12,6 +12,7 @@
 #include "energy/idealised_energy.hpp"
 #include "sim/association.hpp"
 #include "sim/deployment.hpp"
+#include "sim/physical_energy.hpp"
 
 namespace firetrack::sim {
 
@@ -32,7 +33,7 @@ std::vector<core::UavState> DeployFleet(const Scenario& scenario) {
 
 RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
                         const fire::FireHistory& history, dynamics::FleetModel& fleet,
-                        const RunOptions& options) {
+                        const RunOptions& options, PhysicalEnergy* physical) {
   if (history.steps() < scenario.steps) {
     throw std::invalid_argument("RunSimulation: fire history has " + std::to_string(history.steps()) +
                                 " steps, scenario needs " + std::to_string(scenario.steps));
@@ -42,10 +43,25 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
   const int n = scenario.fleet.uav_count;
   const double dt = scenario.dt_s;
 
+  if (physical != nullptr && physical->uav_count() != n) {
+    throw std::invalid_argument("RunSimulation: physical energy for " + std::to_string(physical->uav_count()) +
+                                " UAVs, scenario has " + std::to_string(n));
+  }
   RunResult result;
   std::vector<core::UavState> uavs = DeployFleet(scenario);
   std::vector<UavSummary> per_uav(n);
-  for (int i = 0; i < n; ++i) per_uav[i].energy_initial_j = uavs[i].energy_j;
+  // The paper's rule, always kept for the flown path; under physical energy the battery pays.
+  const double ideal_initial_j = scenario.energy.initial_energy_j;
+  std::vector<double> ideal_j(n, ideal_initial_j);
+  std::vector<double> power_sum_w(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    if (physical != nullptr) uavs[i].energy_j = physical->initial_energy_j();
+    per_uav[i].energy_initial_j = uavs[i].energy_j;
+  }
+  result.fleet_energy_j.reserve(scenario.steps);
+  result.fleet_energy_idealised_j.reserve(scenario.steps);
+  result.fleet_power_w.reserve(scenario.steps);
+  result.fleet_power_idealised_w.reserve(scenario.steps);
   if (options.record_tracks) {
     result.tracks.resize(n);
     for (int i = 0; i < n; ++i) result.tracks[i].push_back(uavs[i].p_WB.head<2>());
@@ -95,31 +111,71 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
     // 5: MoveAll.
     fleet.Advance(v_sp, dt, uavs);
     // 6: energy and coverage of B(k); crashes the dynamics reported, and tracking.
+    double fleet_energy = 0.0, fleet_ideal = 0.0, fleet_power = 0.0, fleet_power_ideal = 0.0;
     for (int i = 0; i < n; ++i) {
       core::UavState& u = uavs[i];
       UavSummary& s = per_uav[i];
-      if (s.crashed) continue;
-      const core::Vec3 dp = u.p_WB - p_before[i];
-      s.distance_m += dp.norm();
-      if (!u.crashed) {
-        const double e = (u.v_WB - v_sp[i]).norm();
-        s.tracking_error_mps += e;
-        tracking_sum += e;
-        ++tracking_samples;
-        ++s.live_steps;
-        u.energy_j -= energy::StepEnergy_j(scenario.energy, dp);
-        if (u.energy_j <= 0.0) {
-          u.energy_j = 0.0;
+      double power_w = 0.0, soc = 0.0, voltage_v = std::numeric_limits<double>::quiet_NaN();
+      if (!s.crashed) {
+        const core::Vec3 dp = u.p_WB - p_before[i];
+        s.distance_m += dp.norm();
+        const bool crashed_in_flight = u.crashed;  // by the dynamics, during this step
+        double ideal_step_j = 0.0;
+        if (!crashed_in_flight) {
+          const double e = (u.v_WB - v_sp[i]).norm();
+          s.tracking_error_mps += e;
+          tracking_sum += e;
+          ++tracking_samples;
+          ++s.live_steps;
+          ideal_step_j = energy::StepEnergy_j(scenario.energy, dp);
+        }
+        ideal_j[i] = std::max(0.0, ideal_j[i] - ideal_step_j);
+        fleet_power_ideal += ideal_step_j / dt;
+        bool empty = false;
+        if (physical != nullptr) {
+          // The battery pays for the physics steps flown, a crash within the step included.
+          const energy::BatteryModel::StepResult r = physical->FinishStep(i, dt);
+          u.energy_j = physical->stored_energy_j(i);
+          power_w = physical->step_power_w(i);
+          soc = physical->soc(i);
+          voltage_v = physical->terminal_voltage_v(i);
+          empty = r.became_empty;
+        } else {
+          u.energy_j = ideal_j[i];
+          power_w = ideal_step_j / dt;
+          soc = ideal_initial_j > 0.0 ? ideal_j[i] / ideal_initial_j : 0.0;
+          empty = !crashed_in_flight && ideal_j[i] <= 0.0;
+        }
+        power_sum_w[i] += power_w;
+        if (empty && !u.crashed) {
+          // Out of energy: it lands below where it is and takes no further part.
           u.crashed = true;
           u.crash_cause = core::CrashCause::kEnergy;
+          u.p_WB.z() = 0.0;
+          u.v_WB.setZero();
         }
+        if (u.crashed) {
+          s.crashed = true;
+          s.crashed_step = k;
+          s.crash_cause = u.crash_cause;
+        }
+      } else if (physical != nullptr) {
+        soc = physical->soc(i);
+        voltage_v = physical->terminal_voltage_v(i);
+      } else {
+        soc = ideal_initial_j > 0.0 ? ideal_j[i] / ideal_initial_j : 0.0;
       }
-      if (u.crashed) {
-        s.crashed = true;
-        s.crashed_step = k;
-        s.crash_cause = u.crash_cause;
+      fleet_energy += u.energy_j;
+      fleet_ideal += ideal_j[i];
+      fleet_power += power_w;
+      if (options.record_trajectory) {
+        result.trajectory.push_back({k, i, u.p_WB, u.v_WB, v_sp[i], u.energy_j, power_w, soc, voltage_v});
       }
     }
+    result.fleet_energy_j.push_back(fleet_energy);
+    result.fleet_energy_idealised_j.push_back(fleet_ideal);
+    result.fleet_power_w.push_back(fleet_power);
+    result.fleet_power_idealised_w.push_back(fleet_power_ideal);
     last = MeasureCoverage(b, uavs);
     coverage_sum += last.weighted();
     // Contacts (as the fleet model detects them) and separation between live UAVs.
@@ -128,11 +184,6 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
       for (int j = i + 1; j < n; ++j) {
         if (uavs[i].crashed || uavs[j].crashed) continue;
         min_sep2 = std::min(min_sep2, (uavs[i].p_WB - uavs[j].p_WB).squaredNorm());
-      }
-    }
-    if (options.record_trajectory) {
-      for (int i = 0; i < n; ++i) {
-        result.trajectory.push_back({k, i, uavs[i].p_WB, uavs[i].v_WB, v_sp[i], uavs[i].energy_j});
       }
     }
     if (options.record_tracks) {
@@ -147,12 +198,22 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
   m.steps = scenario.steps;
   m.dt_s = dt;
   m.dynamics = fleet.name();
-  m.energy_model = "idealised";
+  m.energy_model = physical != nullptr ? "physical" : "idealised";
   m.coverage_final = last.weighted();
   m.coverage_points_final = last.points();
   m.coverage_mean = coverage_sum / scenario.steps;
-  double remaining = 0.0, initial = 0.0;
+  double remaining = 0.0, initial = 0.0, ideal_remaining = 0.0, power_sum = 0.0;
+  long power_samples = 0;
   for (int i = 0; i < n; ++i) {
+    ideal_remaining += ideal_j[i];
+    const int paid_steps = per_uav[i].crashed ? per_uav[i].crashed_step + 1 : scenario.steps;
+    per_uav[i].mean_power_w = paid_steps > 0 ? power_sum_w[i] / paid_steps : 0.0;
+    power_sum += power_sum_w[i];
+    power_samples += paid_steps;
+    if (physical != nullptr) {
+      per_uav[i].soc_final = physical->soc(i);
+      per_uav[i].battery_losses_j = physical->losses_j(i);
+    }
     per_uav[i].energy_remaining_j = uavs[i].energy_j;
     per_uav[i].final_state = uavs[i];
     per_uav[i].tilt_max_rad = uavs[i].tilt_max_rad;
@@ -165,6 +226,10 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
   }
   m.tracking_error_mps = tracking_samples > 0 ? tracking_sum / tracking_samples : 0.0;
   m.energy_remaining = initial > 0.0 ? remaining / initial : 0.0;
+  m.energy_remaining_idealised = ideal_initial_j > 0.0 && n > 0 ? ideal_remaining / (ideal_initial_j * n) : 0.0;
+  m.energy_remaining_physical =
+      physical != nullptr ? m.energy_remaining : std::numeric_limits<double>::quiet_NaN();
+  m.mean_power_w = power_samples > 0 ? power_sum / static_cast<double>(power_samples) : 0.0;
   m.min_separation_m = std::sqrt(min_sep2);  // infinite with fewer than two live UAVs
   m.per_uav = std::move(per_uav);
   result.final_states = std::move(uavs);

@@ -1,0 +1,20 @@
+#pragma once
+// The interface through which a rigid-body fleet (dynamics/) shows every physics step of
+// every UAV to a watcher such as the physical energy model (energy/, wired by sim), without
+// dynamics including energy (DESIGN section 2: siblings meet only through core types).
+
+#include "core/rigid_body_state.hpp"
+
+namespace firetrack::core {
+
+class PhysicsObserver {
+ public:
+  virtual ~PhysicsObserver() = default;
+  /// Called once per physics step for every live UAV, after its rotor speeds for the step
+  /// are set and before the step is integrated: `state` holds the pose and velocities at
+  /// the start of the step and the rotor speeds whose thrust acts during it; h_s is the
+  /// step [s]. A UAV that crashes stops being reported from the step after.
+  virtual void OnPhysicsStep(int uav, const RigidBodyState& state, double h_s) = 0;
+};
+
+}  // namespace firetrack::core

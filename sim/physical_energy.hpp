@@ -1,0 +1,55 @@
+#pragma once
+// Physical energy of a rigid-body fleet (DESIGN section 9): the rotor power model watches
+// every physics step of every UAV, and at the end of each high-level step the mean
+// electrical power over it is fed to that UAV's battery.
+
+#include <vector>
+
+#include "core/physics_observer.hpp"
+#include "core/types.hpp"
+#include "energy/battery_model.hpp"
+#include "energy/rotor_power.hpp"
+#include "sim/airframe.hpp"
+
+namespace firetrack::sim {
+
+class PhysicalEnergy final : public core::PhysicsObserver {
+ public:
+  /// One rotor power model and one full battery per UAV; wind_W is the air velocity the
+  /// UAVs fly in (world frame [m/s]). Throws std::invalid_argument on a bad parameter.
+  PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_W, int uav_count);
+
+  /// Adds the step's electrical power x h_s to UAV `uav`'s energy of the current step.
+  void OnPhysicsStep(int uav, const core::RigidBodyState& state, double h_s) override;
+
+  /// Ends a high-level step of dt_s for UAV `uav`: the energy its rotors and avionics drew
+  /// in the physics steps since the last call, divided by dt_s, is the constant power the
+  /// battery delivers over dt_s. An empty battery delivers nothing more.
+  energy::BatteryModel::StepResult FinishStep(int uav, double dt_s);
+
+  int uav_count() const { return static_cast<int>(batteries_.size()); }
+  /// Mean electrical power of UAV `uav` over its last finished step [W].
+  double step_power_w(int uav) const { return step_power_w_[uav]; }
+  double soc(int uav) const { return batteries_[uav].soc(); }
+  /// Terminal voltage at the end of the last finished step [V] (the OCV before the first).
+  double terminal_voltage_v(int uav) const { return batteries_[uav].TerminalVoltage_V(); }
+  /// Energy left in UAV `uav`'s battery: StoredEnergy_J at its SoC [J].
+  double stored_energy_j(int uav) const;
+  /// Energy a full battery of this airframe stores at its initial SoC [J].
+  double initial_energy_j() const { return initial_energy_j_; }
+  /// Resistive losses of UAV `uav`'s battery so far [J].
+  double losses_j(int uav) const { return batteries_[uav].losses_J(); }
+  /// The rotor power model of UAV `uav` (its last samples, for diagnostics).
+  const energy::RotorPowerModel& rotor_power(int uav) const { return rotors_[uav]; }
+
+ private:
+  energy::BatteryParams battery_params_;
+  core::Vec3 wind_W_;
+  std::vector<energy::RotorPowerModel> rotors_;
+  std::vector<energy::BatteryModel> batteries_;
+  std::vector<double> step_energy_j_;  // drawn since the last FinishStep [J]
+  std::vector<double> step_power_w_;   // mean power of the last finished step [W]
+  double initial_energy_j_ = 0.0;
+};
+
+}  // namespace firetrack::sim
