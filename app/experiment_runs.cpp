@@ -310,11 +310,13 @@ void WriteEvaluationCsv(const std::filesystem::path& path, const sim::ScenarioSe
   io::CsvWriter csv({"scenario", "uav_count", "dynamics", "energy_model", "coverage_final", "coverage_mean",
                      "energy_remaining", "collisions", "crashed", "coverage_points_final", "min_separation_m",
                      "boundary_target", "set", "gains", "failure", "tracking_error_mps", "max_tilt_deg",
-                     "physics_hz", "airframe"});
+                     "physics_hz", "airframe", "energy_remaining_idealised", "energy_remaining_physical",
+                     "mean_power_w"});
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const sim::RunMetrics& m = outcomes[i].metrics;
     const std::string& name = set.scenario(jobs[i].scenario).name;
-    csv.Add(name).Add(jobs[i].uav_count).Add(sim::DynamicsName(jobs[i].flight.dynamics)).Add("idealised");
+    csv.Add(name).Add(jobs[i].uav_count).Add(sim::DynamicsName(jobs[i].flight.dynamics));
+    csv.Add(sim::EnergyModelName(jobs[i].flight.energy));
     csv.Add(m.coverage_final).Add(m.coverage_mean).Add(m.energy_remaining).Add(m.collisions).Add(m.crashed);
     csv.Add(m.coverage_points_final).Add(m.min_separation_m);
     const bool centroid = JobScenario(set, jobs[i]).control.boundary_target == control::BoundaryTarget::kCentroid;
@@ -322,7 +324,8 @@ void WriteEvaluationCsv(const std::filesystem::path& path, const sim::ScenarioSe
     csv.Add(jobs[i].scenario < set_labels.size() ? set_labels[jobs[i].scenario] : std::string());
     csv.Add(jobs[i].gains_label).Add(outcomes[i].failure);
     csv.Add(m.tracking_error_mps).Add(m.max_tilt_rad * 180.0 / std::numbers::pi).Add(m.physics_hz);
-    csv.Add(jobs[i].flight.airframe != nullptr ? jobs[i].flight.airframe->name : std::string()).EndRow();
+    csv.Add(jobs[i].flight.airframe != nullptr ? jobs[i].flight.airframe->name : std::string());
+    csv.Add(m.energy_remaining_idealised).Add(m.energy_remaining_physical).Add(m.mean_power_w).EndRow();
   }
   csv.Save(path);
 }

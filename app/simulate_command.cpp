@@ -31,9 +31,6 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateOptions& o) {
   cmd->add_option("--uavs", o.uavs, "Number of UAVs (default: the scenario's)")->check(CLI::Range(1, 200));
   cmd->add_option("--steps", o.steps, "Number of steps (default: the scenario's)")->check(CLI::Range(1, 1000000));
   AddFlightOptions(*cmd, o.flight);
-  cmd->add_option("--energy", o.energy, "Energy model")
-      ->check(CLI::IsMember({"idealised"}))
-      ->capture_default_str();
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
   return cmd;
 }
@@ -52,7 +49,8 @@ void RunSimulate(const SimulateOptions& o) {
   }
 
   std::cerr << "firetrack simulate: " << scenario.name << ", " << scenario.fleet.uav_count
-            << " UAVs, " << scenario.steps << " steps, " << sim::DynamicsName(flight.dynamics);
+            << " UAVs, " << scenario.steps << " steps, " << sim::DynamicsName(flight.dynamics) << ", "
+            << sim::EnergyModelName(flight.energy) << " energy";
   if (flight.airframe != nullptr) {
     std::cerr << " (" << flight.airframe->name << ", " << scenario.rigid_body.physics_hz << " Hz)";
   }
@@ -82,7 +80,8 @@ void RunSimulate(const SimulateOptions& o) {
   io::EnsureDirectory(out);
   io::WriteSimulationOutputs(out, scenario, gains, history, result, provenance);
   std::cerr << "  wrote " << (out / "metrics.json").string() << ", trajectory.csv, final.png, final.svg"
-            << (m.dynamics == std::string("rigid-body") ? ", tracking.png, tracking.svg" : "") << "\n";
+            << (m.dynamics == std::string("rigid-body") ? ", tracking.png, tracking.svg" : "")
+            << (m.energy_model == std::string("physical") ? ", energy.png, energy.svg" : "") << "\n";
 }
 
 }  // namespace firetrack::app

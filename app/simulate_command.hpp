@@ -14,8 +14,7 @@ struct SimulateOptions {
   std::string gains;                 // name of an embedded gains file or a path
   int uavs = 0;                      // 0: the scenario's own count
   int steps = 0;                     // 0: the scenario's own count
-  FlightOptions flight;               // --dynamics, --airframe, --physics-hz
-  std::string energy = "idealised";
+  FlightOptions flight;               // --dynamics, --airframe, --physics-hz, --energy
   std::string out;
 };
 

@@ -28,6 +28,21 @@ std::string Fixed(double v, int digits) {
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kTrackingWindowS = 120.0;  // tracking.png shows the run's first 120 s
 constexpr int kTrackedUavs = 3;             // ... for this many UAVs
+constexpr double kPowerWindowS = 60.0;      // energy.png: moving mean of the fleet power
+
+// Centred moving mean of `y` over `window` samples (fewer at the ends).
+std::vector<double> MovingMean(const std::vector<double>& y, int window) {
+  const int n = static_cast<int>(y.size());
+  const int half = std::max(0, window / 2);
+  std::vector<double> prefix(n + 1, 0.0);
+  for (int i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + y[i];
+  std::vector<double> out(n);
+  for (int i = 0; i < n; ++i) {
+    const int a = std::max(0, i - half), b = std::min(n, i + half + 1);
+    out[i] = (prefix[b] - prefix[a]) / (b - a);
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -74,6 +89,37 @@ void RenderTrackingFigure(const std::filesystem::path& png_path, const std::file
   RenderTimeSeriesFigure(fig, png_path, svg_path);
 }
 
+void RenderEnergyFigure(const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
+                        const sim::RunResult& result) {
+  const sim::RunMetrics& m = result.metrics;
+  const bool physical = m.energy_model == "physical";
+  const std::size_t steps = result.fleet_energy_idealised_j.size();
+  std::vector<double> t(steps);
+  for (std::size_t k = 0; k < steps; ++k) t[k] = (static_cast<double>(k) + 1.0) * m.dt_s;
+  const auto scaled = [](const std::vector<double>& v, double f) {
+    std::vector<double> out(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[i] * f;
+    return out;
+  };
+  const int window = std::max(1, static_cast<int>(std::lround(kPowerWindowS / m.dt_s)));
+  TimeSeriesPanel energy{"fleet energy left [MJ]", {}}, power{"fleet power [kW], 60 s mean", {}};
+  energy.series.push_back({"idealised (paper Table I rule)", 0, false, t, scaled(result.fleet_energy_idealised_j, 1e-6)});
+  power.series.push_back({"", 0, false, t, scaled(MovingMean(result.fleet_power_idealised_w, window), 1e-3)});
+  if (physical) {
+    energy.series.push_back({"physical (rotor power, battery)", 1, false, t, scaled(result.fleet_energy_j, 1e-6)});
+    power.series.push_back({"", 1, false, t, scaled(MovingMean(result.fleet_power_w, window), 1e-3)});
+  }
+  TimeSeriesFigure fig;
+  fig.title = m.scenario + ": fleet energy, idealised vs physical, same flight (" + m.dynamics + ")";
+  fig.subtitle = std::to_string(m.uav_count) + " UAVs; energy left at the end: idealised RE " +
+                 Fixed(m.energy_remaining_idealised, 3) +
+                 (physical ? ", physical RE " + Fixed(m.energy_remaining_physical, 3) + ", mean power " +
+                                 Fixed(m.mean_power_w, 1) + " W per UAV"
+                           : std::string());
+  fig.panels = {std::move(energy), std::move(power)};
+  RenderTimeSeriesFigure(fig, png_path, svg_path);
+}
+
 void RenderRunFigure(const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
                      const sim::Scenario& scenario, const fire::FireHistory& history,
                      const sim::RunResult& result) {
@@ -114,6 +160,9 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
   j["coverage_mean"] = m.coverage_mean;
   j["coverage_points_final"] = m.coverage_points_final;
   j["energy_remaining"] = m.energy_remaining;
+  j["energy_remaining_idealised"] = m.energy_remaining_idealised;
+  j["energy_remaining_physical"] = Number(m.energy_remaining_physical);
+  j["mean_power_w"] = m.mean_power_w;
   j["collisions"] = m.collisions;
   j["crashed"] = m.crashed;
   j["min_separation_m"] = Number(m.min_separation_m);
@@ -141,6 +190,9 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
                        {"crash_cause", core::CrashCauseName(u.crash_cause)},
                        {"tracking_error_mps", u.tracking_error_mps},
                        {"max_tilt_deg", u.tilt_max_rad * kDegPerRad},
+                       {"mean_power_w", u.mean_power_w},
+                       {"soc_final", Number(u.soc_final)},
+                       {"battery_losses_j", u.battery_losses_j},
                        {"final_position_m", {p.x(), p.y(), p.z()}}});
   }
   j["per_uav"] = std::move(per_uav);
@@ -155,13 +207,14 @@ void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenari
 
   if (!result.trajectory.empty()) {
     CsvWriter csv({"step", "t_s", "uav", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "energy_j",
-                   "vx_sp_mps", "vy_sp_mps", "vz_sp_mps"});
+                   "vx_sp_mps", "vy_sp_mps", "vz_sp_mps", "power_w", "soc", "voltage_v"});
     csv.Reserve(result.trajectory.size());
     for (const sim::TrajectorySample& t : result.trajectory) {
       csv.Add(t.step).Add((t.step + 1) * scenario.dt_s).Add(t.uav);
       csv.Add(t.p_WB.x()).Add(t.p_WB.y()).Add(t.p_WB.z());
       csv.Add(t.v_WB.x()).Add(t.v_WB.y()).Add(t.v_WB.z()).Add(t.energy_j);
-      csv.Add(t.v_sp_W.x()).Add(t.v_sp_W.y()).Add(t.v_sp_W.z()).EndRow();
+      csv.Add(t.v_sp_W.x()).Add(t.v_sp_W.y()).Add(t.v_sp_W.z());
+      csv.Add(t.power_w).Add(t.soc).Add(t.voltage_v).EndRow();
     }
     csv.Save(dir / "trajectory.csv");
   }
@@ -170,6 +223,7 @@ void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenari
   if (m.dynamics == "rigid-body" && !result.trajectory.empty()) {
     RenderTrackingFigure(dir / "tracking.png", dir / "tracking.svg", result);
   }
+  if (m.energy_model == "physical") RenderEnergyFigure(dir / "energy.png", dir / "energy.svg", result);
 }
 
 }  // namespace firetrack::io

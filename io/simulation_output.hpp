@@ -33,9 +33,15 @@ void RenderRunFigure(const std::filesystem::path& png_path, const std::filesyste
 void RenderTrackingFigure(const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
                           const sim::RunResult& result);
 
+/// Renders energy.png/.svg: the fleet's energy left over time as the paper's per-step rule
+/// counts it and as the batteries do, for the same flight, and the fleet's power under
+/// both (a 60 s moving mean). For a run under idealised energy only the first is drawn.
+void RenderEnergyFigure(const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
+                        const sim::RunResult& result);
+
 /// Writes metrics.json, trajectory.csv (when recorded), final.png and final.svg into `dir`
 /// (which must exist), each atomically; rigid-body runs with a trajectory also get
-/// tracking.png and tracking.svg.
+/// tracking.png and tracking.svg, and runs under physical energy energy.png and energy.svg.
 void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenario& scenario,
                             const core::Gains& gains, const fire::FireHistory& history,
                             const sim::RunResult& result, const RunProvenance& provenance);
