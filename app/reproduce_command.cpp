@@ -5,12 +5,16 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "app/experiment_runs.hpp"
+#include "app/flight_options.hpp"
 #include "core/error.hpp"
+#include "energy/rotor_power.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
 #include "io/simulation_output.hpp"
+#include "sim/flight_model.hpp"
 #include "sim/simulation.hpp"
 
 namespace firetrack::app {
@@ -52,6 +56,119 @@ double Mean(const std::vector<EvaluationOutcome>& o, const std::vector<int>& idx
   return to > from ? sum / static_cast<double>(to - from) : 0.0;
 }
 
+
+// Mean of the first `window` values of `v` divided by `per` (0 if empty).
+double HeadMean(const std::vector<double>& v, std::size_t window, double per) {
+  const std::size_t n = std::min(window, v.size());
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) sum += v[k];
+  return n > 0 && per > 0.0 ? sum / static_cast<double>(n) / per : 0.0;
+}
+
+// The report's section on rigid-body flights paid for by the batteries and by Table I.
+void WritePhysicsSection(std::ostringstream& md, const io::ExperimentConfig& e, const sim::ScenarioSet& set,
+                         const std::vector<EvaluationOutcome>& kinematic, const JobIndex& idx,
+                         const std::vector<EvaluationJob>& jobs, const std::vector<EvaluationOutcome>& rigid,
+                         const std::vector<int>& rigid15, const std::vector<int>& rigid8, std::size_t n_all) {
+  const sim::Airframe& airframe = *jobs.front().flight.airframe;
+  const double run_s = e.steps * e.dt_s;
+  const double e0 = set.scenario(0).energy.initial_energy_j;
+  struct Row {
+    double wind_mps, speed_mps, power_w, ideal_power_w, kin_ideal_power_w, climb_power_w;
+  };
+  const auto row = [&](int j, std::size_t i, const EvaluationOutcome& kin) {
+    const sim::RunMetrics& m = rigid[j].metrics;
+    Row r{};
+    r.wind_mps = sim::WindOnUavs_W(set.scenario(i)).norm();
+    r.speed_mps = m.uav_count > 0 ? m.distance_flown_m / (m.uav_count * run_s) : 0.0;
+    r.power_w = m.mean_power_w;
+    r.ideal_power_w = (1.0 - m.energy_remaining_idealised) * e0 / run_s;
+    r.kin_ideal_power_w = (1.0 - kin.metrics.energy_remaining) * e0 / run_s;
+    r.climb_power_w = HeadMean(rigid[j].energy_series.fleet_power_w, 60, m.uav_count);
+    return r;
+  };
+  md << "## Rigid-body flight: idealised against physical energy\n\n"
+     << "The balanced gains flown again under rigid-body dynamics (airframe `" << airframe.name << "`, "
+     << set.scenario(0).rigid_body.physics_hz << " Hz physics, the scenario's wind on the UAVs), each flight paid "
+        "for twice: by the batteries (rotor power from every physics step, DESIGN section 9; the airframe is "
+        "calibrated to hover at " << Fmt("%.2f", airframe.calibration.hover_target_w) << " W, climb at "
+     << Fmt("%.2f", airframe.calibration.climb_rate_mps) << " m/s for "
+     << Fmt("%.2f", airframe.calibration.climb_target_w) << " W and fly level at "
+     << Fmt("%.0f", airframe.calibration.level_speed_mps) << " m/s for "
+     << Fmt("%.2f", airframe.calibration.level_target_w) << " W) and, on the same path, by Table I's per-step "
+        "rule. The kinematic columns repeat the tables above. Power is per UAV, averaged over the run; "
+        "\"first 60 s\" covers the climb from the launch altitude to the fleet's working altitude.\n\n";
+  std::vector<std::pair<std::size_t, Row>> rows15;
+  for (const auto& [uavs, list, kin_idx] :
+       {std::tuple{e.uav_count, &rigid15, &idx.nearest15}, std::tuple{e.ablation_uav_count, &rigid8, &idx.nearest8}}) {
+    md << "### " << uavs << " UAVs\n\n"
+       << "| scenario | wind [m/s] | FC kinematic | FC rigid body | RE kinematic, Table I | RE rigid body, Table I "
+          "| RE rigid body, physical | power, Table I on the rigid path [W] | power, physical [W] | physical, first "
+          "60 s [W] | mean speed [m/s] | tracking error [m/s] | crashed |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < n_all; ++i) {
+      const int j = (*list)[i];
+      const EvaluationOutcome& kin = kinematic[(*kin_idx)[i]];
+      const sim::RunMetrics& m = rigid[j].metrics;
+      if (!rigid[j].failure.empty()) {
+        md << "| " << set.scenario(i).name << " | failed: " << rigid[j].failure << " |||||||||||\n";
+        continue;
+      }
+      const Row r = row(j, i, kin);
+      if (uavs == e.uav_count) rows15.emplace_back(i, r);
+      md << "| " << set.scenario(i).name << " | " << Fmt("%.1f", r.wind_mps) << " | " << Pct(kin.metrics.coverage_final)
+         << " | " << Pct(m.coverage_final) << " | " << Pct(kin.metrics.energy_remaining) << " | "
+         << Pct(m.energy_remaining_idealised) << " | " << Pct(m.energy_remaining_physical) << " | "
+         << Fmt("%.1f", r.ideal_power_w) << " | " << Fmt("%.1f", r.power_w) << " | " << Fmt("%.1f", r.climb_power_w)
+         << " | " << Fmt("%.2f", r.speed_mps) << " | " << Fmt("%.2f", m.tracking_error_mps) << " | " << m.crashed
+         << " |\n";
+    }
+    md << "\n";
+  }
+  if (rows15.empty()) return;
+
+  // The paragraph: numbers from the 15-UAV runs.
+  double power = 0.0, ideal = 0.0, kin_ideal = 0.0, speed = 0.0, climb = 0.0;
+  auto windiest = rows15.front(), calmest = rows15.front();
+  for (const auto& [i, r] : rows15) {
+    power += r.power_w;
+    ideal += r.ideal_power_w;
+    kin_ideal += r.kin_ideal_power_w;
+    speed += r.speed_mps;
+    climb += r.climb_power_w;
+    if (r.wind_mps > windiest.second.wind_mps) windiest = {i, r};
+    if (r.wind_mps < calmest.second.wind_mps) calmest = {i, r};
+  }
+  const double k = static_cast<double>(rows15.size());
+  power /= k, ideal /= k, kin_ideal /= k, speed /= k, climb /= k;
+  const double steady_at_speed = energy::SteadyPower_W(airframe.power, airframe.physics, 0.0, speed);
+  const double steady_hover = energy::SteadyPower_W(airframe.power, airframe.physics, 0.0, 0.0);
+  md << "**Where and why they differ** (" << e.uav_count << " UAVs, means over the six scenarios):\n\n"
+     << "- **Table I on a rigid-body path.** The rule charges " << Fmt("%.2f", set.scenario(0).energy.altitude_energy_j)
+     << " J for any step whose altitude changed by more than 1 mm. A kinematic UAV holds its altitude exactly, "
+        "so on kinematic paths the rule charges " << Fmt("%.1f", kin_ideal) << " W; a rigid body never holds it to "
+        "a millimetre, so on the same gains' rigid-body paths nearly every step counts as a climb and the rule "
+        "charges " << Fmt("%.1f", ideal) << " W, leaving almost nothing: Table I's classification is an artefact "
+        "of idealised motion.\n"
+     << "- **Translational lift makes motion cheaper than hovering.** The batteries pay " << Fmt("%.1f", power)
+     << " W on average, between the level-flight and hover calibration points; the UAVs fly at "
+     << Fmt("%.2f", speed) << " m/s on average, where steady level flight of this airframe costs "
+     << Fmt("%.1f", steady_at_speed) << " W against " << Fmt("%.1f", steady_hover) << " W hovering. What the "
+        "batteries pay above the steady value is the manoeuvring below.\n"
+     << "- **Wind on the UAVs.** Holding station in wind is forward flight through the air: the windiest scenario ("
+     << set.scenario(windiest.first).name << ", " << Fmt("%.1f", windiest.second.wind_mps) << " m/s) draws "
+     << Fmt("%.1f", windiest.second.power_w) << " W per UAV, the calmest (" << set.scenario(calmest.first).name << ", "
+     << Fmt("%.1f", calmest.second.wind_mps) << " m/s) " << Fmt("%.1f", calmest.second.power_w)
+     << " W. Table I does not see the wind at all.\n"
+     << "- **Climbs.** In the first 60 s the fleet climbs from the launch altitude and spreads out, and the "
+        "batteries pay " << Fmt("%.1f", climb) << " W per UAV; Table I's climb step costs "
+     << Fmt("%.2f", set.scenario(0).energy.altitude_energy_j)
+     << " J whatever the climb rate, while rotor power grows with it (T V_n).\n"
+     << "- **Controller activity.** Every acceleration the cascade commands to follow the potential field is thrust "
+        "above the weight and is paid for by the batteries; the mean tracking errors in the tables show how busy "
+        "the controller is. Table I charges a step the same however it was flown.\n\n";
+}
+
 }  // namespace
 
 CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& o) {
@@ -59,6 +176,8 @@ CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& o) {
   cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str();
   cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(CLI::Range(1u, 1024u));
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->capture_default_str();
+  cmd->add_flag("--kinematic-only", o.kinematic_only,
+                "Skip the rigid-body flights that compare idealised and physical energy");
   return cmd;
 }
 
@@ -72,7 +191,14 @@ void RunReproduce(const ReproduceOptions& o) {
   // Every scenario is read (and checked) before anything is written.
   std::vector<std::string> names = e.train_scenarios;
   names.insert(names.end(), e.test_scenarios.begin(), e.test_scenarios.end());
-  for (const std::string& n : names) io::ReadScenario(n);
+  std::vector<sim::Scenario> read;
+  for (const std::string& n : names) read.push_back(io::ReadScenario(n));
+  // The rigid-body comparison flies each scenario's own airframe, read (and checked) now.
+  AirframeCache airframes;
+  std::vector<const sim::Airframe*> scenario_airframe;
+  if (!o.kinematic_only) {
+    for (const sim::Scenario& s : read) scenario_airframe.push_back(&airframes.Get(s.rigid_body.airframe));
+  }
   const std::filesystem::path out(o.out);
   if (std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
     throw core::InputError(o.out, 0, "--out", "exists and is not a directory");
@@ -116,6 +242,29 @@ void RunReproduce(const ReproduceOptions& o) {
   WriteEvaluationCsv(out / "evaluation.csv", *set, jobs, runs, labels);
   const double eval_s = SecondsSince(eval_start) - fire_s;
 
+  // 2b. The same balanced gains under rigid-body dynamics, every scenario, both fleet sizes;
+  //     each flight is paid for by the batteries and, on the same path, by Table I's rule.
+  const auto physics_start = Clock::now();
+  std::vector<EvaluationJob> rigid_jobs;
+  std::vector<int> rigid15, rigid8;
+  if (!o.kinematic_only) {
+    for (std::size_t i = 0; i < set->size(); ++i) {
+      for (int uavs : {e.uav_count, e.ablation_uav_count}) {
+        (uavs == e.uav_count ? rigid15 : rigid8).push_back(static_cast<int>(rigid_jobs.size()));
+        EvaluationJob job{i, uavs, balanced.gains, "balanced", control::BoundaryTarget::kNearest, false};
+        job.flight = {sim::Dynamics::kRigidBody, scenario_airframe[i], sim::EnergyModel::kPhysical};
+        rigid_jobs.push_back(job);
+      }
+    }
+    std::cerr << "reproduce: flying " << rigid_jobs.size() << " rigid-body runs with physical energy\n";
+  }
+  const std::vector<EvaluationOutcome> rigid =
+      rigid_jobs.empty() ? std::vector<EvaluationOutcome>{} : RunEvaluations(*set, rigid_jobs, o.threads, "reproduce: physics");
+  if (!rigid_jobs.empty()) {
+    WriteEvaluationCsv(out / "evaluation-rigid-body.csv", *set, rigid_jobs, rigid, labels);
+  }
+  const double physics_s = SecondsSince(physics_start);
+
   // 3. Figures of every scenario, both fleet sizes.
   const auto fig_start = Clock::now();
   auto figure_name = [&](std::size_t i, int uavs) {
@@ -132,6 +281,12 @@ void RunReproduce(const ReproduceOptions& o) {
       io::RenderRunFigure(out / "figures" / (stem + ".png"), out / "figures" / (stem + ".svg"),
                           JobScenario(*set, jobs[j]), set->history(jobs[j].scenario), r);
     }
+  }
+  for (int j : rigid15) {
+    if (!rigid[j].failure.empty()) continue;
+    const std::string stem = "energy-" + figure_name(rigid_jobs[j].scenario, rigid_jobs[j].uav_count);
+    io::RenderEnergyFigure(out / "figures" / (stem + ".png"), out / "figures" / (stem + ".svg"),
+                           rigid[j].energy_series);
   }
   const double fig_s = SecondsSince(fig_start);
   const double total_s = SecondsSince(start);
@@ -157,7 +312,8 @@ void RunReproduce(const ReproduceOptions& o) {
   md
      << "Time: training fires " << Fmt("%.1f", evo.fire_history_s) << " s, evolution "
      << Fmt("%.1f", evo.evolution_s) << " s, all fires " << Fmt("%.1f", fire_s) << " s, " << jobs.size()
-     << " evaluation runs " << Fmt("%.1f", eval_s) << " s, figures " << Fmt("%.1f", fig_s) << " s; total "
+     << " evaluation runs " << Fmt("%.1f", eval_s) << " s, " << rigid_jobs.size() << " rigid-body runs "
+     << Fmt("%.1f", physics_s) << " s, figures " << Fmt("%.1f", fig_s) << " s; total "
      << Fmt("%.1f", total_s) << " s.\n\n";
 
   md << "## Balanced solution\n\n"
@@ -233,7 +389,7 @@ void RunReproduce(const ReproduceOptions& o) {
      << "- **The energy objective is nearly flat**, so NSGA-II in effect optimises coverage alone: every "
         "individual that flies level all the time scores the same RE, and the front spans only "
      << Fmt("%.4f", evo.front.empty() ? 0.0 : evo.front.front().energy_remaining - evo.front.back().energy_remaining)
-     << " in RE. The physical energy model of a later milestone makes the trade-off real.\n"
+     << " in RE. The rigid-body section below pays for the same flights physically.\n"
      << "- **Coverage.** The paper reports 100 % on all six scenarios; ours is " << Pct(fc15)
      << " on average with " << e.uav_count << " UAVs (the tables above). The paper does not publish its "
         "scenarios' wind directions, speeds, spread rates or ignition patterns, nor its boundary weighting in "
@@ -257,21 +413,29 @@ void RunReproduce(const ReproduceOptions& o) {
                            "seed tried with and without it, and says what the balanced solution then is)."))
      << "\n\n";
 
+  if (!rigid_jobs.empty()) WritePhysicsSection(md, e, *set, runs, idx, rigid_jobs, rigid, rigid15, rigid8, n_all);
+
   md << "## Figures\n\n";
   for (std::size_t i = 0; i < n_all; ++i) {
     md << "### " << set->scenario(i).name << "\n\n";
     for (int uavs : {e.uav_count, e.ablation_uav_count}) {
       md << "![" << figure_name(i, uavs) << "](figures/" << figure_name(i, uavs) << ".png)\n";
     }
+    if (!rigid15.empty()) {
+      md << "![energy-" << figure_name(i, e.uav_count) << "](figures/energy-" << figure_name(i, e.uav_count)
+         << ".png)\n";
+    }
     md << "\n";
   }
   md << "All runs: `evaluation.csv`; the evolution: `evolve/generations.csv`, `evolve/front.csv`, "
-        "`evolve/population.csv`.\n";
+        "`evolve/population.csv`"
+     << (rigid_jobs.empty() ? "" : "; the rigid-body runs: `evaluation-rigid-body.csv`") << ".\n";
   io::WriteFileAtomic(out / "report.md", md.str());
 
   std::cerr << "reproduce: time: training fires " << Fmt("%.1f", evo.fire_history_s) << " s, evolution "
             << Fmt("%.1f", evo.evolution_s) << " s, all fires " << Fmt("%.1f", fire_s) << " s, evaluations "
-            << Fmt("%.1f", eval_s) << " s, figures " << Fmt("%.1f", fig_s) << " s, total " << Fmt("%.1f", total_s)
+            << Fmt("%.1f", eval_s) << " s, rigid-body runs " << Fmt("%.1f", physics_s) << " s, figures "
+            << Fmt("%.1f", fig_s) << " s, total " << Fmt("%.1f", total_s)
             << " s\nreproduce: wrote " << (out / "report.md").string() << "\n";
 }
 

@@ -12,6 +12,7 @@ struct ReproduceOptions {
   std::string experiment = "paper";  // embedded name or YAML file
   unsigned threads = 0;              // 0: one per hardware thread
   std::string out = "out/reproduce";
+  bool kinematic_only = false;       // skip the rigid-body comparison of idealised and physical energy
 };
 
 CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& options);

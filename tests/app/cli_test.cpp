@@ -116,10 +116,41 @@ TEST_F(CliTest, SimulateWritesEveryOutputAndTheHandTunedGainsCoverTrainOne) {
   std::ifstream csv(out / "trajectory.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "step,t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,energy_j,vx_sp_mps,vy_sp_mps,vz_sp_mps");
+  EXPECT_EQ(line,
+            "step,t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,energy_j,vx_sp_mps,vy_sp_mps,vz_sp_mps,power_w,soc,"
+            "voltage_v");
   std::size_t rows = 0;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 15u * 6000u);
+  EXPECT_EQ(m["energy_model"], "idealised");
+  EXPECT_FALSE(fs::exists(out / "energy.png"));  // only runs under physical energy draw it
+}
+
+TEST_F(CliTest, RigidBodyRunsPayPhysicallyByDefaultAndDrawEnergyPng) {
+  const fs::path out = dir_ / "rigid";
+  const RunOutcome o = Run("simulate --scenario train-1 --gains hand-tuned --uavs 3 --steps 40 --dynamics rigid-body "
+                           "--out " + out.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const char* f : {"metrics.json", "trajectory.csv", "energy.png", "energy.svg", "tracking.png"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  std::ifstream in(out / "metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["energy_model"], "physical");
+  EXPECT_EQ(m["energy_remaining"], m["energy_remaining_physical"]);
+  // 40 s at 100-300 W out of 1 MJ per UAV: between 98.8 % and 99.6 % left.
+  EXPECT_GT(m["energy_remaining"].get<double>(), 0.988);
+  EXPECT_LT(m["energy_remaining"].get<double>(), 0.996);
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_NE(header.find(",power_w,soc,voltage_v"), std::string::npos) << header;
+  EXPECT_EQ(row.find("nan"), std::string::npos) << row;  // every energy column is filled
+}
+
+TEST_F(CliTest, PhysicalEnergyWithKinematicDynamicsIsABadInput) {
+  ExpectBadInput("simulate --scenario train-1 --gains hand-tuned --energy physical", {"--energy", "rigid-body"});
 }
 
 }  // namespace

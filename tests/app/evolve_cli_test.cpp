@@ -131,6 +131,27 @@ TEST_F(EvolveCliTest, ReproduceWritesTheReportWithBothColumns) {
   EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "test-1-3uav.png"));
   EXPECT_TRUE(fs::exists(dir_ / "rep" / "evolve" / "front.png"));
   EXPECT_NE(output.find("total"), std::string::npos);  // where the time goes
+  // The rigid-body comparison: both energy models on the same flights, both fleet sizes.
+  EXPECT_NE(report.find("## Rigid-body flight: idealised against physical energy"), std::string::npos);
+  EXPECT_NE(report.find("| RE rigid body, Table I | RE rigid body, physical |"), std::string::npos);
+  EXPECT_NE(report.find("### 3 UAVs"), std::string::npos);
+  EXPECT_NE(report.find("Where and why they differ"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "energy-train-1-6uav.png"));
+  const std::string rigid = Read(dir_ / "rep" / "evaluation-rigid-body.csv");
+  EXPECT_NE(rigid.find("rigid-body,physical"), std::string::npos);
+}
+
+TEST_F(EvolveCliTest, ReproduceKinematicOnlySkipsThePhysics) {
+  std::string output;
+  ASSERT_EQ(Run("reproduce --kinematic-only --experiment " + experiment_.string() + " --out " +
+                    (dir_ / "rep").string(),
+                &output),
+            0)
+      << output;
+  const std::string report = Read(dir_ / "rep" / "report.md");
+  EXPECT_NE(report.find("| scenario | paper FC | paper RE | our FC | our RE"), std::string::npos);
+  EXPECT_EQ(report.find("Rigid-body flight"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "rep" / "evaluation-rigid-body.csv"));
 }
 
 }  // namespace

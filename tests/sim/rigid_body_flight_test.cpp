@@ -182,7 +182,7 @@ TEST(RigidBodyFlightTest, CoverageAndEnergyDoNotDependOnThePhysicsRate) {
   const core::Gains gains = io::ReadGains("hand-tuned");
   const Airframe airframe = io::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-  const FlightModel model{Dynamics::kRigidBody, &airframe};
+  const FlightModel model{Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical};
   s.rigid_body.physics_hz = 400.0;
   const RunMetrics at400 = Fly(s, gains, history, model).metrics;
   s.rigid_body.physics_hz = 1000.0;
@@ -190,6 +190,9 @@ TEST(RigidBodyFlightTest, CoverageAndEnergyDoNotDependOnThePhysicsRate) {
   EXPECT_NEAR(at1000.coverage_final, at400.coverage_final, 0.01 * at400.coverage_final);
   EXPECT_NEAR(at1000.coverage_mean, at400.coverage_mean, 0.01 * at400.coverage_mean);
   EXPECT_NEAR(at1000.energy_remaining, at400.energy_remaining, 0.01 * at400.energy_remaining);
+  EXPECT_NEAR(at1000.energy_remaining_idealised, at400.energy_remaining_idealised,
+              0.01 * at400.energy_remaining_idealised);
+  EXPECT_NEAR(at1000.mean_power_w, at400.mean_power_w, 0.01 * at400.mean_power_w);
   EXPECT_NEAR(at1000.distance_flown_m, at400.distance_flown_m, 0.01 * at400.distance_flown_m);
 }
 

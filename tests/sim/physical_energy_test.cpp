@@ -1,0 +1,142 @@
+// Physical energy in the co-simulation (DESIGN section 9): the rotor power model watching
+// the Bullet fleet, each step's mean power into a battery, and what an empty battery does.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "control/fleet_controller.hpp"
+#include "dynamics/rigid_body_fleet.hpp"
+#include "energy/battery_params.hpp"
+#include "energy/rotor_power.hpp"
+#include "io/config_reader.hpp"
+#include "sim/flight_model.hpp"
+#include "sim/physical_energy.hpp"
+#include "sim/simulation.hpp"
+
+namespace firetrack::sim {
+namespace {
+
+constexpr double kPhysicsHz = 400.0;
+
+Scenario ShortTrain1(int uavs, int steps) {
+  Scenario s = io::ReadScenario("train-1");
+  s.fleet.uav_count = uavs;
+  s.steps = steps;
+  return s;
+}
+
+TEST(PhysicalEnergyTest, AHoveringUavDrawsTheSteadyHoverPowerFromItsBattery) {
+  const Airframe airframe = io::ReadAirframe("paper-quad");
+  control::FleetController controller(airframe.controller, airframe.physics, 1);
+  dynamics::RigidBodyFleet fleet({airframe.physics, kPhysicsHz, core::Vec3::Zero()}, controller);
+  PhysicalEnergy energy(airframe, core::Vec3::Zero(), 1);
+  fleet.set_observer(&energy);
+  std::vector<core::UavState> uavs(1);
+  uavs[0].p_WB = core::Vec3(0.0, 0.0, 100.0);
+  const std::vector<core::Vec3> hold(1, core::Vec3::Zero());
+  fleet.Launch(uavs);
+  const double hover_w = energy::SteadyPower_W(airframe.power, airframe.physics, 0.0, 0.0);
+  double delivered_j = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    fleet.Advance(hold, 1.0, uavs);
+    const energy::BatteryModel::StepResult r = energy.FinishStep(0, 1.0);
+    delivered_j += r.delivered_J;
+    // Launched level at hover speed, the UAV hovers from the first step: the power of
+    // every step is the steady hover power (within 0.01 %: motor lag transients only).
+    EXPECT_NEAR(energy.step_power_w(0), hover_w, 1e-4 * hover_w) << "step " << k;
+  }
+  // The battery delivers what the rotors and avionics drew, 60 s of hover.
+  EXPECT_NEAR(delivered_j, 60.0 * hover_w, 1e-4 * 60.0 * hover_w);
+  const double drop_j = energy.initial_energy_j() - energy.stored_energy_j(0);
+  // Stored energy fell by the delivered energy plus the battery's losses (and the charge of
+  // its RC pair, below 0.1 % here).
+  EXPECT_NEAR(drop_j, delivered_j + energy.losses_j(0), 1e-3 * drop_j);
+  EXPECT_GT(energy.losses_j(0), 0.0);
+  EXPECT_LT(energy.terminal_voltage_v(0),
+            energy::OpenCircuitVoltage_V(airframe.battery, energy.soc(0)));
+}
+
+TEST(PhysicalEnergyTest, WatchingTheFleetDoesNotChangeTheFlight) {
+  const Scenario s = ShortTrain1(3, 120);
+  const core::Gains gains = io::ReadGains("hand-tuned");
+  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
+  const RunResult ideal = Fly(s, gains, history, {Dynamics::kRigidBody, &airframe, EnergyModel::kIdealised});
+  const RunResult phys = Fly(s, gains, history, {Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical});
+  for (std::size_t i = 0; i < ideal.final_states.size(); ++i) {
+    EXPECT_EQ(ideal.final_states[i].p_WB, phys.final_states[i].p_WB);
+    EXPECT_EQ(ideal.final_states[i].v_WB, phys.final_states[i].v_WB);
+  }
+  EXPECT_EQ(phys.metrics.energy_model, "physical");
+  EXPECT_EQ(ideal.metrics.energy_model, "idealised");
+  // The idealised rule on the same path gives the same RE under either energy model.
+  EXPECT_EQ(phys.metrics.energy_remaining_idealised, ideal.metrics.energy_remaining);
+  EXPECT_TRUE(std::isnan(ideal.metrics.energy_remaining_physical));
+  EXPECT_EQ(phys.metrics.energy_remaining_physical, phys.metrics.energy_remaining);
+}
+
+TEST(PhysicalEnergyTest, TheTrajectoryPowerAddsUpToTheEnergyTheBatteriesLost) {
+  const Scenario s = ShortTrain1(3, 200);
+  const core::Gains gains = io::ReadGains("hand-tuned");
+  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
+  const RunResult r = Fly(s, gains, history, {Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical},
+                          RunOptions{.record_trajectory = true});
+  ASSERT_EQ(r.trajectory.size(), 3u * 200u);
+  std::vector<double> drawn(3, 0.0), last_soc(3, 1.0);
+  for (const TrajectorySample& t : r.trajectory) {
+    drawn[t.uav] += t.power_w * s.dt_s;
+    EXPECT_LT(t.soc, last_soc[t.uav]);  // a flying UAV always draws
+    last_soc[t.uav] = t.soc;
+    EXPECT_GT(t.voltage_v, 6 * 3.0);   // above the 6S cut-off
+    EXPECT_LT(t.voltage_v, 6 * 4.2);   // below a full pack's OCV
+  }
+  for (int i = 0; i < 3; ++i) {
+    const UavSummary& u = r.metrics.per_uav[i];
+    const double drop_j = u.energy_initial_j - u.energy_remaining_j;
+    // Stored energy lost = drawn + heat in the battery (+ the RC pair's charge, < 0.5 %).
+    EXPECT_NEAR(drop_j, drawn[i] + u.battery_losses_j, 5e-3 * drop_j) << "UAV " << i;
+    EXPECT_NEAR(u.mean_power_w, drawn[i] / (s.steps * s.dt_s), 1e-9 * u.mean_power_w);
+  }
+  // Fleet series: the last step's energy is the sum of what the UAVs have left.
+  double left = 0.0;
+  for (const UavSummary& u : r.metrics.per_uav) left += u.energy_remaining_j;
+  EXPECT_NEAR(r.fleet_energy_j.back(), left, 1e-9 * left);
+}
+
+TEST(PhysicalEnergyTest, AUavWhoseBatteryEmptiesLandsAndCountsAsCrashed) {
+  const Scenario s = ShortTrain1(2, 60);
+  const core::Gains gains = io::ReadGains("hand-tuned");
+  Airframe airframe = io::ReadAirframe("paper-quad");
+  // A battery holding about 25 s of hover: it empties at its SoC floor well within the run.
+  const double hover_w = energy::SteadyPower_W(airframe.power, airframe.physics, 0.0, 0.0);
+  const double full_j = energy::StoredEnergy_J(airframe.battery);
+  airframe.battery.capacity_Ah *= 25.0 * hover_w / full_j;
+  const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
+  const RunResult r = Fly(s, gains, history, {Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical});
+  EXPECT_EQ(r.metrics.crashed, 2);
+  for (const UavSummary& u : r.metrics.per_uav) {
+    EXPECT_TRUE(u.crashed);
+    EXPECT_EQ(u.crash_cause, core::CrashCause::kEnergy);
+    // The launch climb costs more than hovering, so the pack lasts a little under 25 s.
+    EXPECT_GE(u.crashed_step, 15);
+    EXPECT_LE(u.crashed_step, 25);
+    EXPECT_EQ(u.final_state.p_WB.z(), 0.0);  // landed below where it was
+    EXPECT_NEAR(u.energy_remaining_j, 0.0, 1e-6 * full_j);  // at the SoC floor (0): nothing left
+  }
+  EXPECT_EQ(r.metrics.energy_remaining, 0.0);
+  EXPECT_EQ(r.metrics.coverage_final, MeasureCoverage(history.Boundary(s.steps - 1), r.final_states).weighted());
+}
+
+TEST(PhysicalEnergyTest, PhysicalEnergyNeedsRigidBodyDynamics) {
+  const Scenario s = ShortTrain1(2, 10);
+  const Airframe airframe = io::ReadAirframe("paper-quad");
+  EXPECT_THROW(Fleet(s, FlightModel{Dynamics::kKinematic, &airframe, EnergyModel::kPhysical}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace firetrack::sim
