@@ -10,7 +10,8 @@
 //    clock and cache drift hit both alike; reports both figures and their ratio;
 //  - BM_RigidBodyRun: the figure: the whole 15-UAV, 6000 s co-simulation of train-1
 //    with the hand-tuned gains under rigid-body dynamics (fire history prebuilt; potential
-//    field, cascade controller, rotor forces, drag, contacts, idealised energy, coverage),
+//    field, cascade controller, rotor forces, drag, contacts, physical energy (rotor power
+//    every physics step, CVODE batteries every step), coverage),
 //    timed between halves of bare Bullet runs of as many body-steps (B/2 C/2 A C/2 B/2),
 //    B with still bodies (the baseline: constant forces), C with the same bodies
 //    spinning at about 0.1 rad/s: Bullet integrates a rotating body with sin and cos (a
@@ -209,7 +210,7 @@ void BM_RigidBodyRun(benchmark::State& state) {
   const core::Gains gains = io::ReadGains("hand-tuned");
   const sim::Airframe airframe = io::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-  const sim::FlightModel model{sim::Dynamics::kRigidBody, &airframe};
+  const sim::FlightModel model{sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kPhysical};
   BareWorld world(airframe.physics);  // kBodies = 15 = the scenario's fleet
   BareWorld spinning(airframe.physics, btVector3(0.08, -0.06, 0.03));
   const long world_steps = static_cast<long>(s.steps * s.dt_s * s.rigid_body.physics_hz);

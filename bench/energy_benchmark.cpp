@@ -1,0 +1,157 @@
+// Cost of physical energy in a rigid-body run (issue target: the energy model's share of a
+// rigid-body step <= 10 %; a prototype without warm start spent 45 % of the step in the
+// power model's Newton solves):
+//  - BM_EnergyShareOfRigidBodyRun: train-1 (15 UAVs, hand-tuned gains, first 1000 s) under
+//    rigid-body dynamics with idealised energy (A) and with physical energy (B), A B B A so
+//    that clock and cache drift hit both alike. Counters: ns per UAV-physics-step of each,
+//    energy_share = (B - A) / B, and the real-time factor with energy on;
+//  - BM_RotorPowerPerUavStep: the rotor power model alone (4 rotors, warm-started Glauert
+//    solves) replaying the states a real train-1 flight handed the observer;
+//  - BM_BatteryPerUavStep: one CVODE battery fed one high-level step (1 s) of a power that
+//    varies like a flight's;
+//  the component counters give the share a second way: (power per physics step + battery per
+//  step / physics steps per step) / the physical run's ns per UAV-physics-step.
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "core/physics_observer.hpp"
+#include "energy/battery_model.hpp"
+#include "dynamics/rigid_body_fleet.hpp"
+#include "energy/rotor_power.hpp"
+#include "fire/fire_history.hpp"
+#include "io/config_reader.hpp"
+#include "sim/flight_model.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+using namespace firetrack;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kRunSteps = 1000;  // high-level steps of the shortened train-1 [1 s each]
+
+sim::Scenario ShortTrain1() {
+  sim::Scenario s = io::ReadScenario("train-1");
+  s.steps = kRunSteps;
+  return s;
+}
+
+// Physics steps of one UAV in a run of `s`.
+double UavPhysicsSteps(const sim::Scenario& s) { return s.steps * s.dt_s * s.rigid_body.physics_hz; }
+
+// Measured once and shared by the component benchmarks' share counter.
+double g_physical_ns_per_uav_step = 0.0;
+
+void BM_EnergyShareOfRigidBodyRun(benchmark::State& state) {
+  const sim::Scenario s = ShortTrain1();
+  const core::Gains gains = io::ReadGains("hand-tuned");
+  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
+  const sim::FlightModel ideal{sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kIdealised};
+  const sim::FlightModel physical{sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kPhysical};
+  Clock::duration a{}, b{};
+  sim::RunMetrics m;
+  for (auto _ : state) {
+    auto t0 = Clock::now();
+    sim::Fly(s, gains, history, ideal);
+    auto t1 = Clock::now();
+    m = sim::Fly(s, gains, history, physical).metrics;
+    m = sim::Fly(s, gains, history, physical).metrics;
+    auto t2 = Clock::now();
+    sim::Fly(s, gains, history, ideal);
+    auto t3 = Clock::now();
+    a += (t1 - t0) + (t3 - t2);
+    b += t2 - t1;
+    benchmark::DoNotOptimize(m.per_uav.data());
+    benchmark::ClobberMemory();
+  }
+  const double uav_steps = 2.0 * static_cast<double>(state.iterations()) * UavPhysicsSteps(s) * s.fleet.uav_count;
+  const double a_ns = std::chrono::duration<double, std::nano>(a).count() / uav_steps;
+  const double b_ns = std::chrono::duration<double, std::nano>(b).count() / uav_steps;
+  g_physical_ns_per_uav_step = b_ns;
+  state.counters["idealised_ns_per_uav_step"] = a_ns;
+  state.counters["physical_ns_per_uav_step"] = b_ns;
+  state.counters["energy_share"] = (b_ns - a_ns) / b_ns;
+  state.counters["real_time_factor_physical"] = 1e9 / (b_ns * s.rigid_body.physics_hz * s.fleet.uav_count);
+  state.counters["mean_power_w"] = m.mean_power_w;
+}
+
+// Keeps every state a fleet showed its observer.
+class Recorder final : public core::PhysicsObserver {
+ public:
+  void OnPhysicsStep(int, const core::RigidBodyState& x, double) override { states.push_back(x); }
+  std::vector<core::RigidBodyState> states;
+};
+
+// The observer's inputs of 15 UAVs over the first 200 s of train-1, in the order it saw them.
+const std::vector<core::RigidBodyState>& RecordedStates(const sim::Airframe& airframe) {
+  static const std::vector<core::RigidBodyState> states = [&] {
+    sim::Scenario s = ShortTrain1();
+    s.steps = 200;
+    const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
+    sim::Fleet fleet(s, {sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kIdealised});
+    Recorder recorder;
+    dynamic_cast<dynamics::RigidBodyFleet&>(fleet.model()).set_observer(&recorder);
+    sim::RunSimulation(s, io::ReadGains("hand-tuned"), history, fleet.model());
+    return recorder.states;
+  }();
+  return states;
+}
+
+void BM_RotorPowerPerUavStep(benchmark::State& state) {
+  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  const std::vector<core::RigidBodyState>& states = RecordedStates(airframe);
+  constexpr int kUavs = 15;
+  std::vector<energy::RotorPowerModel> models(kUavs, energy::RotorPowerModel(airframe.power, airframe.physics));
+  const core::Vec3 wind = sim::WindOnUavs_W(io::ReadScenario("train-1"));
+  double sum_w = 0.0;
+  Clock::duration elapsed{};
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    for (std::size_t k = 0; k < states.size(); ++k) sum_w += models[k % kUavs].Update_W(states[k], wind);
+    elapsed += Clock::now() - t0;
+    benchmark::DoNotOptimize(&sum_w);
+    benchmark::ClobberMemory();
+  }
+  const double ns = std::chrono::duration<double, std::nano>(elapsed).count() /
+                    (static_cast<double>(state.iterations()) * static_cast<double>(states.size()));
+  state.counters["ns_per_uav_step"] = ns;
+  if (g_physical_ns_per_uav_step > 0.0) state.counters["share_of_physical_step"] = ns / g_physical_ns_per_uav_step;
+}
+
+void BM_BatteryPerUavStep(benchmark::State& state) {
+  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  energy::BatteryModel battery(airframe.battery);
+  constexpr int kSteps = 600;  // 10 minutes of 1 s steps, well within the pack
+  Clock::duration elapsed{};
+  long steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    battery = energy::BatteryModel(airframe.battery);
+    state.ResumeTiming();
+    const auto t0 = Clock::now();
+    for (int k = 0; k < kSteps; ++k) battery.Advance(140.0 + 25.0 * std::sin(0.37 * k), 1.0);
+    elapsed += Clock::now() - t0;
+    steps += kSteps;
+    benchmark::DoNotOptimize(&battery);
+    benchmark::ClobberMemory();
+  }
+  const double ns = std::chrono::duration<double, std::nano>(elapsed).count() / static_cast<double>(steps);
+  state.counters["ns_per_uav_step_of_1s"] = ns;
+  state.counters["cvode_steps_per_1s"] = static_cast<double>(battery.solver_steps()) / kSteps;
+  const sim::Scenario defaults;
+  const double physics_steps_per_step = defaults.rigid_body.physics_hz * defaults.dt_s;  // 400 x 1 s
+  if (g_physical_ns_per_uav_step > 0.0) {
+    state.counters["share_of_physical_step"] = ns / physics_steps_per_step / g_physical_ns_per_uav_step;
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_EnergyShareOfRigidBodyRun)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_RotorPowerPerUavStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BatteryPerUavStep)->Unit(benchmark::kMillisecond);
