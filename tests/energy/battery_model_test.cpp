@@ -66,6 +66,18 @@ double LinearPackTimeToOcv_s(const BatteryParams& p, double power_W, double a_en
          (0.5 * (a_1 * a_1 - a_end_V * a_end_V) + f(a_1) - f(a_end_V));
 }
 
+// Advances `battery` in 1 s steps at `power_W` until it is empty (at most 1000 steps):
+// the time it delivered and the last step's result.
+std::pair<double, BatteryModel::StepResult> DischargeUntilEmpty(BatteryModel& battery, double power_W) {
+  double elapsed_s = 0.0;
+  BatteryModel::StepResult last;
+  for (int k = 0; k < 1000 && !battery.empty(); ++k) {
+    last = battery.Advance(power_W, 1.0);
+    elapsed_s += last.active_s;
+  }
+  return {elapsed_s, last};
+}
+
 // A varying, deterministic power profile around 200 W [W].
 double ProfilePower_W(int step) {
   return 200.0 + 80.0 * std::sin(step / 37.0) + ((step % 17) < 3 ? 150.0 : 0.0);
@@ -239,12 +251,7 @@ TEST(BatteryModelTest, CutOffVoltageEventFiresAndStopsDelivery) {
   const double a_event_V = cutoff_V + p.r0_ohm * power_W / cutoff_V;
   const double t_event = LinearPackTimeToOcv_s(p, power_W, a_event_V);
   BatteryModel battery{p};
-  double elapsed_s = 0.0;
-  BatteryModel::StepResult last;
-  for (int k = 0; k < 1000 && !battery.empty(); ++k) {
-    last = battery.Advance(power_W, 1.0);
-    elapsed_s += last.active_s;
-  }
+  const auto [elapsed_s, last] = DischargeUntilEmpty(battery, power_W);
   ASSERT_TRUE(last.became_empty);
   EXPECT_EQ(last.cause, BatteryEmptyCause::kCutOffVoltage);
   EXPECT_NEAR(elapsed_s, t_event, 1e-6 * t_event);
@@ -270,12 +277,7 @@ TEST(BatteryModelTest, UndeliverablePowerEventFiresAndStopsDelivery) {
   const double a_event_V = std::sqrt(4.0 * p.r0_ohm * power_W);
   const double t_event = LinearPackTimeToOcv_s(p, power_W, a_event_V);
   BatteryModel battery{p};
-  double elapsed_s = 0.0;
-  BatteryModel::StepResult last;
-  for (int k = 0; k < 1000 && !battery.empty(); ++k) {
-    last = battery.Advance(power_W, 1.0);
-    elapsed_s += last.active_s;
-  }
+  const auto [elapsed_s, last] = DischargeUntilEmpty(battery, power_W);
   ASSERT_TRUE(last.became_empty);
   EXPECT_EQ(last.cause, BatteryEmptyCause::kPowerUndeliverable);
   EXPECT_NEAR(elapsed_s, t_event, 1e-6 * t_event);

@@ -15,18 +15,14 @@
 #include "sim/flight_model.hpp"
 #include "sim/physical_energy.hpp"
 #include "sim/simulation.hpp"
+#include "tests/sim/short_scenario.hpp"
 
 namespace firetrack::sim {
 namespace {
 
 constexpr double kPhysicsHz = 400.0;
 
-Scenario ShortTrain1(int uavs, int steps) {
-  Scenario s = io::ReadScenario("train-1");
-  s.fleet.uav_count = uavs;
-  s.steps = steps;
-  return s;
-}
+Scenario ShortTrain1(int uavs, int steps) { return test::ShortScenario("train-1", uavs, steps); }
 
 TEST(PhysicalEnergyTest, AHoveringUavDrawsTheSteadyHoverPowerFromItsBattery) {
   const Airframe airframe = io::ReadAirframe("paper-quad");

@@ -15,6 +15,7 @@
 #include "io/config_reader.hpp"
 #include "sim/flight_model.hpp"
 #include "sim/simulation.hpp"
+#include "tests/sim/short_scenario.hpp"
 
 namespace firetrack::sim {
 namespace {
@@ -151,12 +152,7 @@ TEST(RigidBodyFlightTest, TwoUavsFlownIntoEachOtherRegisterOneCollision) {
 
 // The whole pipeline on a shortened train-1: kinematic against rigid body, and the rigid
 // body at two physics rates.
-Scenario ShortTrain1(int uavs, int steps) {
-  Scenario s = io::ReadScenario("train-1");
-  s.fleet.uav_count = uavs;
-  s.steps = steps;
-  return s;
-}
+Scenario ShortTrain1(int uavs, int steps) { return test::ShortScenario("train-1", uavs, steps); }
 
 TEST(RigidBodyFlightTest, TheRigidBodyFleetCoversTheFireLikeTheKinematicOne) {
   const Scenario s = ShortTrain1(8, 1500);
