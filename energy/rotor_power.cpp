@@ -21,7 +21,10 @@ constexpr double kFit1 = -0.9783;
 constexpr double kFit2 = -1.1930;
 constexpr double kFit3 = -1.4939;
 constexpr double kFit4 = -0.5696;
-constexpr double kFitLowestX = -2.0;  // the fit holds for -2 <= x < 0; below it, the windmill brake
+constexpr double kFitLowestX = -2.0;  // DESIGN: the fit for -2 <= x < 0; below it, the windmill brake
+// ... except that at x = -2 the fit gives 1.0222 v_h and the windmill root 1 v_h: to keep v_i
+// continuous there (the issue asks for it), the fit continues below -2 until it meets the
+// windmill root at x = -2.0508 (both 0.7986 v_h), i.e. v_ax = max(fit, windmill) below -2.
 // For x >= this, Glauert's relation has one positive root whatever mu: where F has a local
 // maximum, it stays below 0.74 v_h^2 (it first reaches v_h^2 near x = -1.76).
 constexpr double kSingleRootLowestX = -1.5;
@@ -131,9 +134,8 @@ double DescentInducedVelocity(double v_G, double v_h, double V_n, double Vt2) {
   if (mu >= 1.0) return v_G;
   const double x = V_n * inv_v_h;
   const double v_momentum = -0.5 * x + std::sqrt(0.25 * x * x + 1.0);
-  const double v_axial = x >= kFitLowestX
-                             ? 1.0 + x * (kFit1 + x * (kFit2 + x * (kFit3 + x * kFit4)))
-                             : -0.5 * x - std::sqrt(0.25 * x * x - 1.0);
+  const double v_fit = 1.0 + x * (kFit1 + x * (kFit2 + x * (kFit3 + x * kFit4)));
+  const double v_axial = x >= kFitLowestX ? v_fit : std::max(v_fit, -0.5 * x - std::sqrt(0.25 * x * x - 1.0));
   return v_G + v_h * (1.0 - mu) * (v_axial - v_momentum);
 }
 

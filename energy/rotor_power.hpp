@@ -45,7 +45,7 @@ double InducedVelocity_mps(double v_h_mps, double V_n_mps, double V_t_mps, doubl
 /// Power of one rotor [W], split into its terms.
 struct RotorPowerSample {
   double v_i_mps = 0.0;    // induced velocity [m/s]
-  double induced_w = 0.0;  // (1 + k) T v_i [W]; < 0 where DESIGN's rule gives v_i < 0 (x < -2, 0.17 < mu < 0.97)
+  double induced_w = 0.0;  // (1 + k) T v_i [W]; < 0 where DESIGN's rule gives v_i < 0 (x < -2.016, 0.17 < mu < 0.97)
   double climb_w = 0.0;    // T V_n: climb and, with a tilted disc, body-drag power [W]; < 0 in descent
   double profile_w = 0.0;  // P0 (1 + 3 V_t^2 / U_tip^2), P0 = (delta / 8) rho s A U_tip^3 [W]
   double shaft_w = 0.0;    // max(0, climb_w + induced_w + profile_w): no regeneration [W]

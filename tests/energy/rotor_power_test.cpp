@@ -95,13 +95,13 @@ TEST(InducedVelocityTest, SolvesGlauertsRelationInClimbAndForwardFlight) {
 }
 
 TEST(InducedVelocityTest, FollowsTheAxialFitInDescentWithoutEdgewiseFlow) {
-  // mu = 0: v_i = v_ax exactly (the blend weight is 1): the fit for -2 <= x < 0, the
-  // windmill-brake root below; to 1e-9 v_h.
+  // mu = 0: v_i = v_ax exactly (the blend weight is 1): the fit for -2 <= x < 0 (and on to
+  // -2.0508, where it meets the windmill root), the windmill-brake root below; to 1e-9 v_h.
   const double v_h = 4.1;
   for (double x : {-1e-6, -0.1, -0.5, -0.75, -1.0, -1.5, -1.9, -2.0}) {
     EXPECT_NEAR(InducedVelocity_mps(v_h, x * v_h, 0.0, 0.0), v_h * AxialFit(x), 1e-9 * v_h) << x;
   }
-  for (double x : {-2.001, -2.5, -4.0}) {
+  for (double x : {-2.06, -2.5, -4.0}) {
     const double windmill = -0.5 * x - std::sqrt(0.25 * x * x - 1.0);
     EXPECT_NEAR(InducedVelocity_mps(v_h, x * v_h, 0.0, 0.0), v_h * windmill, 1e-9 * v_h) << x;
   }
@@ -178,19 +178,36 @@ TEST(InducedVelocityTest, IsContinuousAtMinusTwoWhereTheAxialFitIsBlendedOut) {
   }
 }
 
-TEST(InducedVelocityTest, StepsAtMinusTwoByTheFitsMismatchTimesTheBlendWeight) {
-  // DESIGN's fit gives 1.0222 v_h at x = -2, the windmill-brake root 1 v_h: for mu < 1 v_i
-  // steps by (1 - mu) 0.0222 v_h there (see docs/model.md). Pinned to 1e-6 v_h so that a
-  // change of the rule shows up here. The windmill root rises like sqrt(-2 - x) below -2, so
-  // the point below is taken 2e-14 under it (sqrt: 1.4e-7 v_h).
+TEST(InducedVelocityTest, IsContinuousAtMinusTwoForEveryAdvanceRatio) {
+  // DESIGN's fit gives 1.0222 v_h at x = -2, the windmill-brake root 1 v_h; the fit is
+  // continued below -2 until it meets the windmill root (docs/model.md), so v_i does not
+  // step there for any mu: x = -2 and 1e-9 below within 1e-6 v_h.
   const double v_h = 4.1;
-  const double mismatch = AxialFit(-2.0) - 1.0;
-  EXPECT_NEAR(mismatch, 0.0222, 1e-12);
-  for (double mu : {0.0, 0.25, 0.4, 0.75}) {
+  EXPECT_NEAR(AxialFit(-2.0) - 1.0, 0.0222, 1e-12);
+  for (double mu = 0.0; mu <= 2.0 + 1e-12; mu += 0.05) {
     const double at = InducedVelocity_mps(v_h, -2.0 * v_h, mu * v_h, 0.0);
-    const double below = InducedVelocity_mps(v_h, (-2.0 - 2e-14) * v_h, mu * v_h, 0.0);
-    EXPECT_NEAR(at - below, (1.0 - mu) * mismatch * v_h, 1e-6 * v_h) << "mu " << mu;
+    const double below = InducedVelocity_mps(v_h, (-2.0 - 1e-9) * v_h, mu * v_h, 0.0);
+    const double above = InducedVelocity_mps(v_h, (-2.0 + 1e-9) * v_h, mu * v_h, 0.0);
+    EXPECT_NEAR(at, below, 1e-6 * v_h) << "mu " << mu;
+    EXPECT_NEAR(at, above, 1e-6 * v_h) << "mu " << mu;
   }
+}
+
+TEST(InducedVelocityTest, TheAxialValueHandsOverToTheWindmillRootWhereTheyMeet) {
+  // Without edgewise flow v_i = v_ax: the fit down to x = -2.0508, where it equals the
+  // windmill-brake root -x/2 - sqrt(x^2/4 - 1) (0.7986 v_h), that root below.
+  const double v_h = 4.1;
+  const double x_meet = -2.050801308812078;
+  const auto windmill = [](double x) { return -0.5 * x - std::sqrt(0.25 * x * x - 1.0); };
+  EXPECT_NEAR(AxialFit(x_meet), windmill(x_meet), 1e-12);
+  for (double x : {-2.01, -2.03, -2.05}) {
+    EXPECT_NEAR(InducedVelocity_mps(v_h, x * v_h, 0.0, 0.0), AxialFit(x) * v_h, 1e-9 * v_h) << x;
+  }
+  for (double x : {-2.06, -2.5, -3.0, -5.0}) {
+    EXPECT_NEAR(InducedVelocity_mps(v_h, x * v_h, 0.0, 0.0), windmill(x) * v_h, 1e-9 * v_h) << x;
+  }
+  EXPECT_NEAR(InducedVelocity_mps(v_h, (x_meet + 1e-9) * v_h, 0.0, 0.0),
+              InducedVelocity_mps(v_h, (x_meet - 1e-9) * v_h, 0.0, 0.0), 1e-7 * v_h);
 }
 
 TEST(InducedVelocityTest, IsZeroWithoutThrust) {
