@@ -1,6 +1,8 @@
 #include "app/reproduce_command.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -90,13 +92,17 @@ void WritePhysicsSection(std::ostringstream& md, const io::ExperimentConfig& e, 
   md << "## Rigid-body flight: idealised against physical energy\n\n"
      << "The balanced gains flown again under rigid-body dynamics (airframe `" << airframe.name << "`, "
      << set.scenario(0).rigid_body.physics_hz << " Hz physics, the scenario's wind on the UAVs), each flight paid "
-        "for twice: by the batteries (rotor power from every physics step, DESIGN section 9; the airframe is "
-        "calibrated to hover at " << Fmt("%.2f", airframe.calibration.hover_target_w) << " W, climb at "
-     << Fmt("%.2f", airframe.calibration.climb_rate_mps) << " m/s for "
-     << Fmt("%.2f", airframe.calibration.climb_target_w) << " W and fly level at "
-     << Fmt("%.0f", airframe.calibration.level_speed_mps) << " m/s for "
-     << Fmt("%.2f", airframe.calibration.level_target_w) << " W) and, on the same path, by Table I's per-step "
-        "rule. The kinematic columns repeat the tables above. Power is per UAV, averaged over the run; "
+        "for twice: by the batteries (rotor power from every physics step, DESIGN section 9) and, on the same "
+        "path, by Table I's per-step rule. The airframe's calibration targets are Table I's constants: hover "
+     << Fmt("%.2f", airframe.calibration.hover_target_w) << " W, climb at "
+     << Fmt("%.2f", airframe.calibration.climb_rate_mps) << " m/s " << Fmt("%.2f", airframe.calibration.climb_target_w)
+     << " W, level flight at " << Fmt("%.0f", airframe.calibration.level_speed_mps) << " m/s "
+     << Fmt("%.2f", airframe.calibration.level_target_w) << " W; its steady-flight power model gives "
+     << Fmt("%.2f", energy::SteadyPower_W(airframe.power, airframe.physics, 0.0, 0.0)) << ", "
+     << Fmt("%.2f", energy::SteadyPower_W(airframe.power, airframe.physics, airframe.calibration.climb_rate_mps, 0.0))
+     << " and " << Fmt("%.2f", energy::SteadyPower_W(airframe.power, airframe.physics, 0.0,
+                                                      airframe.calibration.level_speed_mps))
+     << " W. The kinematic columns repeat the tables above. Power is per UAV, averaged over the run; "
         "\"first 60 s\" covers the climb from the launch altitude to the fleet's working altitude.\n\n";
   std::vector<std::pair<std::size_t, Row>> rows15;
   for (const auto& [uavs, list, kin_idx] :
@@ -126,6 +132,15 @@ void WritePhysicsSection(std::ostringstream& md, const io::ExperimentConfig& e, 
     md << "\n";
   }
   if (rows15.empty()) return;
+  // Largest coverage difference between the kinematic and the rigid-body flight, per fleet size.
+  const auto max_fc_gap = [&](const std::vector<int>& list, const std::vector<int>& kin_idx) {
+    double gap = 0.0;
+    for (std::size_t i = 0; i < n_all; ++i) {
+      if (!rigid[list[i]].failure.empty()) continue;
+      gap = std::max(gap, std::abs(rigid[list[i]].metrics.coverage_final - kinematic[kin_idx[i]].metrics.coverage_final));
+    }
+    return gap;
+  };
 
   // The paragraph: numbers from the 15-UAV runs.
   double power = 0.0, ideal = 0.0, kin_ideal = 0.0, speed = 0.0, climb = 0.0;
@@ -166,7 +181,11 @@ void WritePhysicsSection(std::ostringstream& md, const io::ExperimentConfig& e, 
      << " J whatever the climb rate, while rotor power grows with it (T V_n).\n"
      << "- **Controller activity.** Every acceleration the cascade commands to follow the potential field is thrust "
         "above the weight and is paid for by the batteries; the mean tracking errors in the tables show how busy "
-        "the controller is. Table I charges a step the same however it was flown.\n\n";
+        "the controller is. Table I charges a step the same however it was flown.\n"
+     << "- **Coverage.** The rigid bodies lag their setpoints, so they fly other paths than the kinematic points: "
+        "final FC differs by at most " << Pct(max_fc_gap(rigid15, idx.nearest15)) << " with " << e.uav_count
+     << " UAVs and " << Pct(max_fc_gap(rigid8, idx.nearest8)) << " with " << e.ablation_uav_count
+     << ", where a thin fleet makes the last step's coverage sensitive to where each UAV happens to be.\n\n";
 }
 
 }  // namespace

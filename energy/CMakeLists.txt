@@ -3,3 +3,5 @@ add_library(energy idealised_energy.cpp rotor_power.cpp battery_params.cpp batte
 target_link_libraries(energy PUBLIC core)
 # CVODE stays an implementation detail: no SUNDIALS header is reachable from energy's headers.
 target_link_libraries(energy PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
+# The rotor power model runs every physics step: no errno, so sqrt is one instruction.
+target_compile_options(energy PRIVATE -fno-math-errno)
