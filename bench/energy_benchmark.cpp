@@ -1,4 +1,4 @@
-// Cost of physical energy in a rigid-body run (issue target: the energy model's share of a
+// Cost of physical energy in a rigid-body run (all times are thread CPU times) (issue target: the energy model's share of a
 // rigid-body step <= 10 %; a prototype without warm start spent 45 % of the step in the
 // power model's Newton solves):
 //  - BM_EnergyShareOfRigidBodyRun: train-1 (15 UAVs, hand-tuned gains, first 1000 s) under
@@ -6,15 +6,17 @@
 //    that clock and cache drift hit both alike. Counters: ns per UAV-physics-step of each,
 //    energy_share = (B - A) / B, and the real-time factor with energy on;
 //  - BM_RotorPowerPerUavStep: the rotor power model alone (4 rotors, warm-started Glauert
-//    solves) replaying the states a real train-1 flight handed the observer;
+//    solves) replaying 2 s of the states a real train-1 flight handed the observer;
 //  - BM_BatteryPerUavStep: one CVODE battery fed one high-level step (1 s) of a power that
-//    varies like a flight's;
+//    varies like a flight's; BM_BatteryBankPerUavStep: 15 of them stacked in one CVODE
+//    integration, as a run has them, per UAV;
 //  the component counters give the share a second way: (power per physics step + battery per
 //  step / physics steps per step) / the physical run's ns per UAV-physics-step.
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <vector>
 
@@ -30,7 +32,17 @@
 namespace {
 
 using namespace firetrack;
-using Clock = std::chrono::steady_clock;
+// Thread CPU time, not wall time: these machines are shared, and a descheduled thread
+// should not count (what the thread runs still competes for caches and memory).
+struct Clock {
+  using duration = std::chrono::nanoseconds;
+  using time_point = std::chrono::time_point<Clock, duration>;
+  static time_point now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return time_point(duration(static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec));
+  }
+};
 
 constexpr int kRunSteps = 1000;  // high-level steps of the shortened train-1 [1 s each]
 
@@ -80,21 +92,32 @@ void BM_EnergyShareOfRigidBodyRun(benchmark::State& state) {
   state.counters["mean_power_w"] = m.mean_power_w;
 }
 
-// Keeps every state a fleet showed its observer.
+// Keeps the states a fleet of `uavs` showed its observer in physics steps [first, last).
 class Recorder final : public core::PhysicsObserver {
  public:
-  void OnPhysicsStep(int, const core::RigidBodyState& x, double) override { states.push_back(x); }
+  Recorder(int uavs, long first, long last) : uavs_(uavs), first_(first), last_(last) {}
+  void OnPhysicsStep(int, const core::RigidBodyState& x, double) override {
+    const long step = calls_++ / uavs_;
+    if (step >= first_ && step < last_) states.push_back(x);
+  }
   std::vector<core::RigidBodyState> states;
+
+ private:
+  int uavs_;
+  long first_, last_;
+  long calls_ = 0;
 };
 
-// The observer's inputs of 15 UAVs over the first 200 s of train-1, in the order it saw them.
+// The observer's inputs of train-1's 15 UAVs from 100 s to 102 s (800 physics steps, 1.6 MB:
+// cache-resident, as in a run), in the order it saw them.
 const std::vector<core::RigidBodyState>& RecordedStates(const sim::Airframe& airframe) {
   static const std::vector<core::RigidBodyState> states = [&] {
     sim::Scenario s = ShortTrain1();
-    s.steps = 200;
+    s.steps = 102;
     const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
     sim::Fleet fleet(s, {sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kIdealised});
-    Recorder recorder;
+    const long hz = std::lround(s.rigid_body.physics_hz);
+    Recorder recorder(s.fleet.uav_count, 100 * hz, 102 * hz);
     dynamic_cast<dynamics::RigidBodyFleet&>(fleet.model()).set_observer(&recorder);
     sim::RunSimulation(s, io::ReadGains("hand-tuned"), history, fleet.model());
     return recorder.states;
@@ -150,8 +173,42 @@ void BM_BatteryPerUavStep(benchmark::State& state) {
   }
 }
 
+// The same for a fleet's batteries in one stacked CVODE integration (what a run uses).
+void BM_BatteryBankPerUavStep(benchmark::State& state) {
+  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  constexpr int kUavs = 15;
+  constexpr int kSteps = 600;
+  energy::BatteryBank bank(airframe.battery, kUavs);
+  std::vector<double> power(kUavs);
+  Clock::duration elapsed{};
+  long uav_steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    bank = energy::BatteryBank(airframe.battery, kUavs);
+    state.ResumeTiming();
+    const auto t0 = Clock::now();
+    for (int k = 0; k < kSteps; ++k) {
+      for (int i = 0; i < kUavs; ++i) power[i] = 140.0 + 25.0 * std::sin(0.37 * k + 0.5 * i);
+      bank.Advance(power, 1.0);
+    }
+    elapsed += Clock::now() - t0;
+    uav_steps += static_cast<long>(kSteps) * kUavs;
+    benchmark::DoNotOptimize(&bank);
+    benchmark::ClobberMemory();
+  }
+  const double ns = std::chrono::duration<double, std::nano>(elapsed).count() / static_cast<double>(uav_steps);
+  state.counters["ns_per_uav_step_of_1s"] = ns;
+  state.counters["cvode_steps_per_1s"] = static_cast<double>(bank.solver_steps()) / kSteps;
+  const sim::Scenario defaults;
+  if (g_physical_ns_per_uav_step > 0.0) {
+    state.counters["share_of_physical_step"] =
+        ns / (defaults.rigid_body.physics_hz * defaults.dt_s) / g_physical_ns_per_uav_step;
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_EnergyShareOfRigidBodyRun)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_RotorPowerPerUavStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatteryPerUavStep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BatteryBankPerUavStep)->Unit(benchmark::kMillisecond);

@@ -77,24 +77,31 @@ struct Operating {
 
 }  // namespace
 
-struct BatteryModel::Impl {
-  explicit Impl(const BatteryParams& p);
+struct BatteryBank::Impl {
+  Impl(const BatteryParams& p, int count);
 
-  StepResult Run(const Load& load, double dt_s);
+  const std::vector<BatteryStepResult>& Run(LoadKind kind, std::span<const double> values, double dt_s);
   Operating Evaluate(const Load& load, double soc, double v1_V) const;
   void Check(int flag, const char* call) const;
+  // Restarts CVODE's history at time t from y (the right-hand side jumped).
+  void Restart(double t);
+  // Copies battery i's part of y into its state, with its current and voltage under its load.
+  void ReadState(int i, double t);
 
   static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
   static int Roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data);
   static void OnError(int code, const char* module, const char* function, char* msg, void* data);
 
   BatteryParams params;
-  BatteryState state;
-  double cutoff_V;             // pack cut-off voltage [V]
-  Load load;                   // load of the interval being integrated (read by Rhs, Roots)
-  bool history_valid = false;  // CVODE holds a history made under `load`
-  long steps_before_reinit = 0;  // CVODE steps of the histories before the current one
-  std::string last_error;      // CVODE's last message (it prints nothing itself)
+  int n = 0;
+  double t_s = 0.0;                    // the bank's time [s]
+  double cutoff_V = 0.0;               // pack cut-off voltage [V]
+  std::vector<BatteryState> states;
+  std::vector<Load> loads;             // of the interval being integrated (read by Rhs, Roots)
+  std::vector<BatteryStepResult> results;
+  bool history_valid = false;          // CVODE holds a history made under `loads` and the empty flags
+  long steps_before_reinit = 0;        // CVODE steps of the histories before the current one
+  std::string last_error;              // CVODE's last message (it prints nothing itself)
 
   ContextPtr context;
   VectorPtr y;
@@ -103,35 +110,44 @@ struct BatteryModel::Impl {
   CvodePtr cvode;
 };
 
-BatteryModel::Impl::Impl(const BatteryParams& p) : params(p) {
+BatteryBank::Impl::Impl(const BatteryParams& p, int count) : params(p), n(count) {
   ValidateBatteryParams(params);
+  if (count < 1) throw std::invalid_argument("BatteryBank: count must be >= 1, got " + std::to_string(count));
   cutoff_V = params.series_cells * params.cutoff_cell_V;
-  state.soc = params.initial_soc;
-  state.terminal_V = OpenCircuitVoltage_V(params, state.soc);
+  BatteryState full;
+  full.soc = params.initial_soc;
+  full.terminal_V = OpenCircuitVoltage_V(params, full.soc);
+  states.assign(n, full);
+  loads.assign(n, Load{});
+  results.assign(n, BatteryStepResult{});
 
   SUNContext ctx = nullptr;
   if (SUNContext_Create(nullptr, &ctx) != 0 || ctx == nullptr)
     throw core::RunError("BatteryModel: SUNContext_Create failed");
   context.reset(ctx);
-  y.reset(N_VNew_Serial(kStates, ctx));
-  abs_tol.reset(N_VNew_Serial(kStates, ctx));
+  y.reset(N_VNew_Serial(kStates * n, ctx));
+  abs_tol.reset(N_VNew_Serial(kStates * n, ctx));
   if (!y || !abs_tol) throw core::RunError("BatteryModel: N_VNew_Serial failed");
   sunrealtype* yv = N_VGetArrayPointer(y.get());
-  yv[kSoc] = state.soc;
-  yv[kV1] = state.v1_V;
-  yv[kEout] = state.e_out_J;
-  yv[kEloss] = state.e_loss_J;
   sunrealtype* tol = N_VGetArrayPointer(abs_tol.get());
-  tol[kSoc] = kAbsTolSoc;
-  tol[kV1] = kAbsTolV1_V;
-  tol[kEout] = kAbsTolEnergy_J;
-  tol[kEloss] = kAbsTolEnergy_J;
+  for (int i = 0; i < n; ++i) {
+    sunrealtype* yi = yv + kStates * i;
+    yi[kSoc] = full.soc;
+    yi[kV1] = full.v1_V;
+    yi[kEout] = full.e_out_J;
+    yi[kEloss] = full.e_loss_J;
+    sunrealtype* ti = tol + kStates * i;
+    ti[kSoc] = kAbsTolSoc;
+    ti[kV1] = kAbsTolV1_V;
+    ti[kEout] = kAbsTolEnergy_J;
+    ti[kEloss] = kAbsTolEnergy_J;
+  }
 
   cvode.reset(CVodeCreate(CV_ADAMS, ctx));
   if (!cvode) throw core::RunError("BatteryModel: CVodeCreate failed");
   void* mem = cvode.get();
   Check(CVodeSetErrHandlerFn(mem, &Impl::OnError, this), "CVodeSetErrHandlerFn");
-  Check(CVodeInit(mem, &Impl::Rhs, state.t_s, y.get()), "CVodeInit");
+  Check(CVodeInit(mem, &Impl::Rhs, t_s, y.get()), "CVodeInit");
   Check(CVodeSVtolerances(mem, kRelTol, abs_tol.get()), "CVodeSVtolerances");
   Check(CVodeSetUserData(mem, this), "CVodeSetUserData");
   Check(CVodeSetMaxNumSteps(mem, kMaxStepsPerCall), "CVodeSetMaxNumSteps");
@@ -139,12 +155,12 @@ BatteryModel::Impl::Impl(const BatteryParams& p) : params(p) {
   solver.reset(SUNNonlinSol_FixedPoint(y.get(), kFixedPointAcceleration, ctx));
   if (!solver) throw core::RunError("BatteryModel: SUNNonlinSol_FixedPoint failed");
   Check(CVodeSetNonlinearSolver(mem, solver.get()), "CVodeSetNonlinearSolver");
-  Check(CVodeRootInit(mem, kRoots, &Impl::Roots), "CVodeRootInit");
-  std::array<int, kRoots> falling{-1, -1, -1};  // only crossings from above count
+  Check(CVodeRootInit(mem, kRoots * n, &Impl::Roots), "CVodeRootInit");
+  std::vector<int> falling(static_cast<std::size_t>(kRoots) * n, -1);  // only crossings from above count
   Check(CVodeSetRootDirection(mem, falling.data()), "CVodeSetRootDirection");
 }
 
-void BatteryModel::Impl::Check(int flag, const char* call) const {
+void BatteryBank::Impl::Check(int flag, const char* call) const {
   if (flag >= 0) return;
   std::string message = "BatteryModel: ";
   message += call;
@@ -157,15 +173,15 @@ void BatteryModel::Impl::Check(int flag, const char* call) const {
   throw core::RunError(message);
 }
 
-void BatteryModel::Impl::OnError(int /*code*/, const char* /*module*/, const char* function,
-                                 char* msg, void* data) {
+void BatteryBank::Impl::OnError(int /*code*/, const char* /*module*/, const char* function,
+                                char* msg, void* data) {
   auto* self = static_cast<Impl*>(data);
   self->last_error = function != nullptr ? function : "";
   self->last_error += ": ";
   self->last_error += msg != nullptr ? msg : "";
 }
 
-Operating BatteryModel::Impl::Evaluate(const Load& l, double soc, double v1_V) const {
+Operating BatteryBank::Impl::Evaluate(const Load& l, double soc, double v1_V) const {
   const double r0 = params.r0_ohm;
   Operating op{};
   op.a_V = OpenCircuitVoltage_V(params, soc) - v1_V;
@@ -189,142 +205,216 @@ Operating BatteryModel::Impl::Evaluate(const Load& l, double soc, double v1_V) c
   return op;
 }
 
-int BatteryModel::Impl::Rhs(sunrealtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
+int BatteryBank::Impl::Rhs(sunrealtype /*t*/, N_Vector y, N_Vector ydot, void* user_data) {
   const auto* self = static_cast<const Impl*>(user_data);
   const BatteryParams& p = self->params;
+  const bool has_rc = p.r1_ohm > 0.0;
   const sunrealtype* x = N_VGetArrayPointer(y);
   sunrealtype* dx = N_VGetArrayPointer(ydot);
-  const Operating op = self->Evaluate(self->load, x[kSoc], x[kV1]);
-  const double i = op.current_A;
-  const double v1 = x[kV1];
-  const bool has_rc = p.r1_ohm > 0.0;
-  dx[kSoc] = -i / (kSecondsPerHour * p.capacity_Ah);
-  dx[kV1] = has_rc ? (i - v1 / p.r1_ohm) / p.c1_F : 0.0;
-  dx[kEout] = op.terminal_V * i;
-  dx[kEloss] = p.r0_ohm * i * i + (has_rc ? v1 * v1 / p.r1_ohm : 0.0);
+  for (int b = 0; b < self->n; ++b) {
+    const sunrealtype* xb = x + kStates * b;
+    sunrealtype* db = dx + kStates * b;
+    if (self->states[b].empty) {  // frozen at its event
+      db[kSoc] = db[kV1] = db[kEout] = db[kEloss] = 0.0;
+      continue;
+    }
+    const Operating op = self->Evaluate(self->loads[b], xb[kSoc], xb[kV1]);
+    const double i = op.current_A;
+    const double v1 = xb[kV1];
+    db[kSoc] = -i / (kSecondsPerHour * p.capacity_Ah);
+    db[kV1] = has_rc ? (i - v1 / p.r1_ohm) / p.c1_F : 0.0;
+    db[kEout] = op.terminal_V * i;
+    db[kEloss] = p.r0_ohm * i * i + (has_rc ? v1 * v1 / p.r1_ohm : 0.0);
+  }
   return 0;
 }
 
-int BatteryModel::Impl::Roots(sunrealtype /*t*/, N_Vector y, sunrealtype* gout, void* user_data) {
+int BatteryBank::Impl::Roots(sunrealtype /*t*/, N_Vector y, sunrealtype* gout, void* user_data) {
   const auto* self = static_cast<const Impl*>(user_data);
   const sunrealtype* x = N_VGetArrayPointer(y);
-  const Operating op = self->Evaluate(self->load, x[kSoc], x[kV1]);
-  gout[0] = x[kSoc] - self->params.soc_floor;
-  gout[1] = op.terminal_V - self->cutoff_V;
-  gout[2] = op.discriminant;
+  for (int b = 0; b < self->n; ++b) {
+    sunrealtype* g = gout + kRoots * b;
+    if (self->states[b].empty) {  // no more events
+      g[0] = g[1] = g[2] = 1.0;
+      continue;
+    }
+    const sunrealtype* xb = x + kStates * b;
+    const Operating op = self->Evaluate(self->loads[b], xb[kSoc], xb[kV1]);
+    g[0] = xb[kSoc] - self->params.soc_floor;
+    g[1] = op.terminal_V - self->cutoff_V;
+    g[2] = op.discriminant;
+  }
   return 0;
 }
 
-BatteryModel::StepResult BatteryModel::Impl::Run(const Load& l, double dt_s) {
-  StepResult result;
-  // Nothing to do when empty, or for an interval below CVODE's time resolution at t_s
-  // (it would refuse it; the energy skipped is below P x 1e-15 t_s).
-  const double resolvable_s = kMinIntervalUlps * std::numeric_limits<double>::epsilon() *
-                              std::max(1.0, std::abs(state.t_s));
-  if (state.empty || dt_s <= resolvable_s) return result;
+void BatteryBank::Impl::Restart(double t) {
+  void* mem = cvode.get();
+  long steps = 0;
+  Check(CVodeGetNumSteps(mem, &steps), "CVodeGetNumSteps");
+  steps_before_reinit += steps;
+  Check(CVodeReInit(mem, t, y.get()), "CVodeReInit");
+  history_valid = true;
+}
 
-  // An event that already holds under this load ends the discharge at the interval start
-  // (root finding only sees crossings inside the interval).
-  const Operating start = Evaluate(l, state.soc, state.v1_V);
-  BatteryEmptyCause at_start = BatteryEmptyCause::kNone;
-  if (state.soc <= params.soc_floor) {
-    at_start = BatteryEmptyCause::kSocFloor;
-  } else if (start.discriminant <= 0.0) {
-    at_start = BatteryEmptyCause::kPowerUndeliverable;
-  } else if (start.terminal_V <= cutoff_V) {
-    at_start = BatteryEmptyCause::kCutOffVoltage;
+void BatteryBank::Impl::ReadState(int i, double t) {
+  const sunrealtype* x = N_VGetArrayPointer(y.get()) + kStates * i;
+  BatteryState& s = states[i];
+  s.t_s = t;
+  s.soc = x[kSoc];
+  s.v1_V = x[kV1];
+  s.e_out_J = x[kEout];
+  s.e_loss_J = x[kEloss];
+  const Operating end = Evaluate(loads[i], s.soc, s.v1_V);
+  s.current_A = end.current_A;
+  s.terminal_V = end.terminal_V;
+}
+
+const std::vector<BatteryStepResult>& BatteryBank::Impl::Run(LoadKind kind, std::span<const double> values,
+                                                             double dt_s) {
+  results.assign(n, BatteryStepResult{});
+  // Nothing to do for an interval below CVODE's time resolution at t_s (it would refuse it;
+  // the energy skipped is below P x 1e-15 t_s).
+  const double resolvable_s = kMinIntervalUlps * std::numeric_limits<double>::epsilon() *
+                              std::max(1.0, std::abs(t_s));
+  if (dt_s <= resolvable_s) return results;
+
+  // The new loads; an event that already holds under its load ends a battery's discharge at
+  // the interval start (root finding only sees crossings inside the interval).
+  bool any_live = false;
+  for (int i = 0; i < n; ++i) {
+    BatteryState& s = states[i];
+    if (s.empty) continue;
+    const Load l{kind, values[i]};
+    if (!(l == loads[i])) history_valid = false;  // the right-hand side jumps here
+    loads[i] = l;
+    const Operating start = Evaluate(l, s.soc, s.v1_V);
+    BatteryEmptyCause at_start = BatteryEmptyCause::kNone;
+    if (s.soc <= params.soc_floor) {
+      at_start = BatteryEmptyCause::kSocFloor;
+    } else if (start.discriminant <= 0.0) {
+      at_start = BatteryEmptyCause::kPowerUndeliverable;
+    } else if (start.terminal_V <= cutoff_V) {
+      at_start = BatteryEmptyCause::kCutOffVoltage;
+    }
+    if (at_start != BatteryEmptyCause::kNone) {
+      s.current_A = start.current_A;
+      s.terminal_V = start.terminal_V;
+      s.empty = true;
+      s.empty_cause = at_start;
+      results[i].became_empty = true;
+      results[i].cause = at_start;
+      history_valid = false;
+      continue;
+    }
+    any_live = true;
   }
-  if (at_start != BatteryEmptyCause::kNone) {
-    state.current_A = start.current_A;
-    state.terminal_V = start.terminal_V;
-    state.empty = true;
-    state.empty_cause = at_start;
-    result.became_empty = true;
-    result.cause = at_start;
-    return result;
+  const double t_start = t_s;
+  const double t_end = t_start + dt_s;
+  if (!any_live) {
+    t_s = t_end;
+    return results;
   }
 
   void* mem = cvode.get();
-  // The right-hand side jumps when the load changes: restart the multistep history there.
-  if (!history_valid || l != load) {
-    load = l;
-    long steps = 0;
-    Check(CVodeGetNumSteps(mem, &steps), "CVodeGetNumSteps");
-    steps_before_reinit += steps;
-    Check(CVodeReInit(mem, state.t_s, y.get()), "CVodeReInit");
-    history_valid = true;
-  }
-  const double t_start = state.t_s;
-  const double t_end = t_start + dt_s;
-  // Set the stop time every interval: 6.4 has no CVodeClearStopTime, and whether a reached
-  // stop time stays set differs between SUNDIALS versions.
-  Check(CVodeSetStopTime(mem, t_end), "CVodeSetStopTime");
+  std::vector<double> e_out_before(n);
+  for (int i = 0; i < n; ++i) e_out_before[i] = states[i].e_out_J;
+  if (!history_valid) Restart(t_start);
   sunrealtype t = t_start;
-  int flag = CV_SUCCESS;
-  do {
-    flag = CVode(mem, t_end, y.get(), &t, CV_NORMAL);
-  } while (flag == CV_TOO_MUCH_WORK);
-  Check(flag, "CVode");
-
-  const sunrealtype* x = N_VGetArrayPointer(y.get());
-  const double e_out_before = state.e_out_J;
-  state.t_s = t;
-  state.soc = x[kSoc];
-  state.v1_V = x[kV1];
-  state.e_out_J = x[kEout];
-  state.e_loss_J = x[kEloss];
-  const Operating end = Evaluate(l, state.soc, state.v1_V);
-  state.current_A = end.current_A;
-  state.terminal_V = end.terminal_V;
-  result.delivered_J = state.e_out_J - e_out_before;
-  result.active_s = t - t_start;
-
-  if (flag == CV_ROOT_RETURN) {
-    std::array<int, kRoots> found{};
+  while (true) {
+    // Set the stop time every time: 6.4 has no CVodeClearStopTime, and whether a reached
+    // stop time stays set differs between SUNDIALS versions.
+    Check(CVodeSetStopTime(mem, t_end), "CVodeSetStopTime");
+    int flag = CV_SUCCESS;
+    do {
+      flag = CVode(mem, t_end, y.get(), &t, CV_NORMAL);
+    } while (flag == CV_TOO_MUCH_WORK);
+    Check(flag, "CVode");
+    if (flag != CV_ROOT_RETURN) break;
+    // Some batteries reached an event at t: freeze them there.
+    std::vector<int> found(static_cast<std::size_t>(kRoots) * n, 0);
     Check(CVodeGetRootInfo(mem, found.data()), "CVodeGetRootInfo");
-    const BatteryEmptyCause cause = found[0] != 0   ? BatteryEmptyCause::kSocFloor
-                                    : found[1] != 0 ? BatteryEmptyCause::kCutOffVoltage
-                                                    : BatteryEmptyCause::kPowerUndeliverable;
-    // The root lies within CVODE's root tolerance: put SoC exactly on the floor.
-    if (cause == BatteryEmptyCause::kSocFloor) state.soc = params.soc_floor;
-    state.empty = true;
-    state.empty_cause = cause;
-    result.became_empty = true;
-    result.cause = cause;
+    bool still_live = false;
+    for (int i = 0; i < n; ++i) {
+      BatteryState& s = states[i];
+      if (s.empty) continue;
+      const int* f = found.data() + kRoots * i;
+      if (f[0] == 0 && f[1] == 0 && f[2] == 0) {
+        still_live = true;
+        continue;
+      }
+      const BatteryEmptyCause cause = f[0] != 0   ? BatteryEmptyCause::kSocFloor
+                                      : f[1] != 0 ? BatteryEmptyCause::kCutOffVoltage
+                                                  : BatteryEmptyCause::kPowerUndeliverable;
+      ReadState(i, t);
+      // The root lies within CVODE's root tolerance: put SoC exactly on the floor.
+      if (cause == BatteryEmptyCause::kSocFloor) {
+        s.soc = params.soc_floor;
+        N_VGetArrayPointer(y.get())[kStates * i + kSoc] = s.soc;
+      }
+      s.empty = true;
+      s.empty_cause = cause;
+      results[i].became_empty = true;
+      results[i].cause = cause;
+      results[i].delivered_J = s.e_out_J - e_out_before[i];
+      results[i].active_s = t - t_start;
+    }
+    if (!still_live || t >= t_end) break;
+    Restart(t);  // the frozen batteries' right-hand sides jumped to zero
   }
-  return result;
+  for (int i = 0; i < n; ++i) {
+    if (states[i].empty) continue;
+    ReadState(i, t);
+    results[i].delivered_J = states[i].e_out_J - e_out_before[i];
+    results[i].active_s = t - t_start;
+  }
+  t_s = t_end;
+  return results;
 }
 
-BatteryModel::BatteryModel(const BatteryParams& params) : impl_(std::make_unique<Impl>(params)) {}
-BatteryModel::~BatteryModel() = default;
-BatteryModel::BatteryModel(BatteryModel&&) noexcept = default;
-BatteryModel& BatteryModel::operator=(BatteryModel&&) noexcept = default;
+BatteryBank::BatteryBank(const BatteryParams& params, int count)
+    : impl_(std::make_unique<Impl>(params, count)) {}
+BatteryBank::~BatteryBank() = default;
+BatteryBank::BatteryBank(BatteryBank&&) noexcept = default;
+BatteryBank& BatteryBank::operator=(BatteryBank&&) noexcept = default;
 
 namespace {
-void CheckInterval(const char* what, double value, double dt_s) {
-  if (!std::isfinite(value) || value < 0.0)
-    throw std::invalid_argument(std::string("BatteryModel: ") + what + " must be finite and >= 0, got " +
-                                std::to_string(value));
+void CheckInterval(const char* what, std::span<const double> values, int n, double dt_s) {
+  if (values.size() != static_cast<std::size_t>(n)) {
+    throw std::invalid_argument(std::string("BatteryModel: ") + what + " has " + std::to_string(values.size()) +
+                                " values for " + std::to_string(n) + " batteries");
+  }
+  for (double value : values) {
+    if (!std::isfinite(value) || value < 0.0)
+      throw std::invalid_argument(std::string("BatteryModel: ") + what + " must be finite and >= 0, got " +
+                                  std::to_string(value));
+  }
   if (!std::isfinite(dt_s) || dt_s < 0.0)
-    throw std::invalid_argument("BatteryModel: dt_s must be finite and >= 0, got " +
-                                std::to_string(dt_s));
+    throw std::invalid_argument("BatteryModel: dt_s must be finite and >= 0, got " + std::to_string(dt_s));
 }
 }  // namespace
 
-BatteryModel::StepResult BatteryModel::Advance(double power_W, double dt_s) {
-  CheckInterval("power_W", power_W, dt_s);
-  return impl_->Run(Load{LoadKind::kPower, power_W}, dt_s);
+const std::vector<BatteryStepResult>& BatteryBank::Advance(std::span<const double> power_W, double dt_s) {
+  CheckInterval("power_W", power_W, impl_->n, dt_s);
+  return impl_->Run(LoadKind::kPower, power_W, dt_s);
 }
 
-BatteryModel::StepResult BatteryModel::AdvanceAtCurrent(double current_A, double dt_s) {
-  CheckInterval("current_A", current_A, dt_s);
-  return impl_->Run(Load{LoadKind::kCurrent, current_A}, dt_s);
+const std::vector<BatteryStepResult>& BatteryBank::AdvanceAtCurrent(std::span<const double> current_A,
+                                                                    double dt_s) {
+  CheckInterval("current_A", current_A, impl_->n, dt_s);
+  return impl_->Run(LoadKind::kCurrent, current_A, dt_s);
 }
 
-const BatteryParams& BatteryModel::params() const { return impl_->params; }
-const BatteryState& BatteryModel::state() const { return impl_->state; }
+int BatteryBank::size() const { return impl_->n; }
+const BatteryParams& BatteryBank::params() const { return impl_->params; }
 
-long BatteryModel::solver_steps() const {
+const BatteryState& BatteryBank::state(int i) const {
+  if (i < 0 || i >= impl_->n) {
+    throw std::out_of_range("BatteryBank: no battery " + std::to_string(i) + " of " + std::to_string(impl_->n));
+  }
+  return impl_->states[i];
+}
+
+long BatteryBank::solver_steps() const {
   long steps = 0;
   impl_->Check(CVodeGetNumSteps(impl_->cvode.get(), &steps), "CVodeGetNumSteps");
   return impl_->steps_before_reinit + steps;

@@ -25,6 +25,8 @@
 // deliver nothing. Same inputs give bit-identical results.
 
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "energy/battery_params.hpp"
 
@@ -56,34 +58,69 @@ struct BatteryState {
   BatteryEmptyCause empty_cause = BatteryEmptyCause::kNone;
 };
 
+/// What one interval did to one battery.
+struct BatteryStepResult {
+  double delivered_J = 0.0;   // energy delivered to the load in this interval [J]
+  double active_s = 0.0;      // time the battery delivered in it [s]: dt_s, or the event time
+  bool became_empty = false;  // the battery went empty in this interval, at active_s
+  BatteryEmptyCause cause = BatteryEmptyCause::kNone;  // why, if it did
+};
+
+/// `count` batteries of the same parameters integrated together: one CVODE instance over the
+/// stacked state vector (DESIGN: "one instance per UAV or one stacked vector"), so that a
+/// fleet pays CVODE's per-step and per-restart overhead once, not once per UAV. Each battery
+/// has its own load and its own three events; one going empty stops the integration at its
+/// event, freezes it, and the others go on to the end of the interval. CVODE's error norm
+/// spans the whole vector, so a battery's last digits depend on its neighbours (far below the
+/// tolerances above); same inputs still give the same bits.
+class BatteryBank {
+ public:
+  /// `count` >= 1 full batteries. Throws std::invalid_argument on a bad parameter.
+  BatteryBank(const BatteryParams& params, int count);
+  ~BatteryBank();
+  BatteryBank(BatteryBank&&) noexcept;  // a moved-from bank may only be destroyed or assigned
+  BatteryBank& operator=(BatteryBank&&) noexcept;
+  BatteryBank(const BatteryBank&) = delete;
+  BatteryBank& operator=(const BatteryBank&) = delete;
+
+  /// Integrates [t, t + dt_s] with battery i under a constant-power load power_W[i] (one
+  /// value per battery, finite and >= 0; dt_s finite and >= 0, else std::invalid_argument);
+  /// returns what the interval did to each. A CVODE failure throws core::RunError.
+  const std::vector<BatteryStepResult>& Advance(std::span<const double> power_W, double dt_s);
+  /// The same with constant-current loads [A] (no power event applies).
+  const std::vector<BatteryStepResult>& AdvanceAtCurrent(std::span<const double> current_A, double dt_s);
+
+  int size() const;
+  const BatteryParams& params() const;
+  const BatteryState& state(int i) const;
+  /// Internal CVODE steps taken so far (for cost measurements).
+  long solver_steps() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One battery: a BatteryBank of one.
 class BatteryModel {
  public:
-  /// What one interval did.
-  struct StepResult {
-    double delivered_J = 0.0;   // energy delivered to the load in this interval [J]
-    double active_s = 0.0;      // time the battery delivered in it [s]: dt_s, or the event time
-    bool became_empty = false;  // the battery went empty in this interval, at active_s
-    BatteryEmptyCause cause = BatteryEmptyCause::kNone;  // why, if it did
-  };
+  using StepResult = BatteryStepResult;
 
   /// A full battery at params.initial_soc with V1 = 0. Throws std::invalid_argument on a
   /// bad parameter (ValidateBatteryParams).
-  explicit BatteryModel(const BatteryParams& params);
-  ~BatteryModel();
-  BatteryModel(BatteryModel&&) noexcept;  // a moved-from battery may only be destroyed or assigned
-  BatteryModel& operator=(BatteryModel&&) noexcept;
-  BatteryModel(const BatteryModel&) = delete;
-  BatteryModel& operator=(const BatteryModel&) = delete;
+  explicit BatteryModel(const BatteryParams& params) : bank_(params, 1) {}
 
   /// Integrates [t, t + dt_s] with a constant-power load of power_W (the mean electrical
   /// power over the interval), stopping early at an event. power_W >= 0 and dt_s >= 0,
   /// both finite, else std::invalid_argument; a CVODE failure throws core::RunError.
-  StepResult Advance(double power_W, double dt_s);
+  StepResult Advance(double power_W, double dt_s) { return bank_.Advance({&power_W, 1}, dt_s)[0]; }
   /// The same with a constant-current load of current_A >= 0 (no power event applies).
-  StepResult AdvanceAtCurrent(double current_A, double dt_s);
+  StepResult AdvanceAtCurrent(double current_A, double dt_s) {
+    return bank_.AdvanceAtCurrent({&current_A, 1}, dt_s)[0];
+  }
 
-  const BatteryParams& params() const;
-  const BatteryState& state() const;
+  const BatteryParams& params() const { return bank_.params(); }
+  const BatteryState& state() const { return bank_.state(0); }
   double soc() const { return state().soc; }
   /// Terminal voltage at the end of the last interval under its load [V].
   double TerminalVoltage_V() const { return state().terminal_V; }
@@ -93,11 +130,10 @@ class BatteryModel {
   double losses_J() const { return state().e_loss_J; }
   bool empty() const { return state().empty; }
   /// Internal CVODE steps taken so far (for cost measurements).
-  long solver_steps() const;
+  long solver_steps() const { return bank_.solver_steps(); }
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  BatteryBank bank_;
 };
 
 }  // namespace firetrack::energy

@@ -20,9 +20,11 @@ std::string Str(double x) { return std::to_string(x); }
 
 // Index k of the table segment [k, k + 1] that holds `soc` (first or last outside the table).
 std::size_t Segment(const std::vector<OcvPoint>& curve, double soc) {
-  std::size_t k = 0;
-  while (k + 2 < curve.size() && soc > curve[k + 1].soc) ++k;
-  return k;
+  // The last k <= size - 2 with soc <= curve[k + 1].soc failing for all before it: binary
+  // search (the right-hand side of the battery ODE calls this several times per CVODE step).
+  const auto first_above = std::partition_point(curve.begin() + 1, curve.end() - 1,
+                                                [soc](const OcvPoint& p) { return soc > p.soc; });
+  return static_cast<std::size_t>(first_above - curve.begin()) - 1;
 }
 
 // Linear interpolation on segment k.

@@ -59,6 +59,15 @@ struct ConvexLane {
   bool active;     // still iterating
 };
 
+// SolveInduced's result for one rotor: InducedVelocitySolution without default member
+// initialisers, so that the hot path's arrays of them are not zeroed first (GCC clears such
+// arrays with `rep stos`, which cost a third of Update_W's time on this machine).
+struct Induced {
+  double v_i;         // [m/s]
+  double root;        // Glauert root solved for [m/s]
+  int iterations;     // Newton steps
+};
+
 // One Newton step; the lane stops after a step |dv| < 1e-9 v_h (or at the iteration cap).
 inline void NewtonStep(ConvexLane& l) {
   ++l.iterations;
@@ -144,11 +153,18 @@ double DescentInducedVelocity(double v_G, double v_h, double V_n, double Vt2) {
 // independent; running them in lockstep lets the CPU overlap their divisions.
 template <int N>
 void SolveInduced(const double* vh2, const double* V_n, const double* Vt2, const double* guess,
-                  InducedVelocitySolution* out) {
+                  Induced* out) {
   std::array<ConvexLane, N> lanes;
   std::array<double, N> v_h;
   for (int r = 0; r < N; ++r) {
-    lanes[r] = ConvexLane{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, false};
+    if constexpr (N == 1) {
+      lanes[r] = ConvexLane{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0, false};
+    } else {
+      // Only what marks a lane unused: the rest is set below if it is used (clearing four
+      // lanes whole costs a `rep stos` on the hot path).
+      lanes[r].iterations = 0;
+      lanes[r].active = false;
+    }
     v_h[r] = 0.0;
     // No thrust, no induced flow (v_h below 1e-60 m/s counts as none: v_h^4 would underflow).
     if (!(vh2[r] > kMinHoverInducedVelocity * kMinHoverInducedVelocity)) {
@@ -279,9 +295,9 @@ InducedVelocitySolution SolveInducedVelocity(double v_h_mps, double V_n_mps, dou
   if (!(v_h_mps > 0.0)) return {0.0, 0.0, 0};
   const double vh2 = v_h_mps * v_h_mps;
   const double Vt2 = V_t_mps * V_t_mps;
-  InducedVelocitySolution out;
+  Induced out;
   SolveInduced<1>(&vh2, &V_n_mps, &Vt2, &v_i_guess_mps, &out);
-  return out;
+  return {out.v_i, out.root, out.iterations};
 }
 
 double InducedVelocity_mps(double v_h_mps, double V_n_mps, double V_t_mps, double v_i_guess_mps) {
@@ -294,9 +310,9 @@ RotorPowerSample RotorPower(const RotorPowerParams& params, double rho_kg_m3, do
   const detail::RotorConstants c = MakeRotorConstants(params, rho_kg_m3, radius_m);
   const double vh2 = HoverInducedVelocitySquared(c, thrust_n);
   const double Vt2 = V_t_mps * V_t_mps;
-  InducedVelocitySolution induced;
+  Induced induced;
   SolveInduced<1>(&vh2, &V_n_mps, &Vt2, &v_i_guess_mps, &induced);
-  return RotorPowerTerms(c, thrust_n, w_rad_s, V_n_mps, Vt2, induced.v_i_mps);
+  return RotorPowerTerms(c, thrust_n, w_rad_s, V_n_mps, Vt2, induced.v_i);
 }
 
 double ElectricalPower_W(const RotorPowerParams& params, double shaft_sum_w) {
@@ -332,14 +348,14 @@ double RotorPowerModel::Update_W(const core::RigidBodyState& x, const core::Vec3
     thrust_n[i] = thrust_coefficient_ * x.w_rotor_rad_s[i] * x.w_rotor_rad_s[i];
     vh2[i] = HoverInducedVelocitySquared(rotor_, thrust_n[i]);
   }
-  std::array<InducedVelocitySolution, 4> induced;
+  std::array<Induced, 4> induced;
   SolveInduced<4>(vh2.data(), V_n.data(), Vt2.data(), glauert_root_mps_.data(), induced.data());
   double shaft_sum_w = 0.0;
   for (int i = 0; i < 4; ++i) {
     samples_[i] = RotorPowerTerms(rotor_, thrust_n[i], x.w_rotor_rad_s[i], V_n[i], Vt2[i],
-                                  induced[i].v_i_mps);
-    glauert_root_mps_[i] = induced[i].glauert_root_mps;
-    newton_iterations_[i] = induced[i].newton_iterations;
+                                  induced[i].v_i);
+    glauert_root_mps_[i] = induced[i].root;
+    newton_iterations_[i] = induced[i].iterations;
     shaft_sum_w += samples_[i].shaft_w;
   }
   electrical_power_w_ = ElectricalPower_W(params_, shaft_sum_w);

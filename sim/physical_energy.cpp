@@ -6,15 +6,9 @@
 namespace firetrack::sim {
 
 PhysicalEnergy::PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_W, int uav_count)
-    : battery_params_(airframe.battery), wind_W_(wind_W) {
-  if (uav_count < 0) throw std::invalid_argument("PhysicalEnergy: uav_count must be >= 0");
-  energy::ValidateBatteryParams(battery_params_);
+    : battery_params_(airframe.battery), wind_W_(wind_W), batteries_(airframe.battery, uav_count) {
   rotors_.reserve(uav_count);
-  batteries_.reserve(uav_count);
-  for (int i = 0; i < uav_count; ++i) {
-    rotors_.emplace_back(airframe.power, airframe.physics);
-    batteries_.emplace_back(battery_params_);
-  }
+  for (int i = 0; i < uav_count; ++i) rotors_.emplace_back(airframe.power, airframe.physics);
   step_energy_j_.assign(uav_count, 0.0);
   step_power_w_.assign(uav_count, 0.0);
   initial_energy_j_ = energy::StoredEnergy_J(battery_params_, battery_params_.initial_soc);
@@ -24,16 +18,17 @@ void PhysicalEnergy::OnPhysicsStep(int uav, const core::RigidBodyState& state, d
   step_energy_j_[uav] += rotors_[uav].Update_W(state, wind_W_) * h_s;
 }
 
-energy::BatteryModel::StepResult PhysicalEnergy::FinishStep(int uav, double dt_s) {
+const std::vector<energy::BatteryStepResult>& PhysicalEnergy::FinishStep(double dt_s) {
   if (!(dt_s > 0.0)) throw std::invalid_argument("PhysicalEnergy: dt_s must be > 0, got " + std::to_string(dt_s));
-  const double power_w = step_energy_j_[uav] / dt_s;
-  step_energy_j_[uav] = 0.0;
-  step_power_w_[uav] = power_w;
-  return batteries_[uav].Advance(power_w, dt_s);
+  for (std::size_t i = 0; i < step_energy_j_.size(); ++i) {
+    step_power_w_[i] = step_energy_j_[i] / dt_s;
+    step_energy_j_[i] = 0.0;
+  }
+  return batteries_.Advance(step_power_w_, dt_s);
 }
 
 double PhysicalEnergy::stored_energy_j(int uav) const {
-  return energy::StoredEnergy_J(battery_params_, batteries_[uav].soc());
+  return energy::StoredEnergy_J(battery_params_, batteries_.state(uav).soc);
 }
 
 }  // namespace firetrack::sim

@@ -22,23 +22,25 @@ class PhysicalEnergy final : public core::PhysicsObserver {
   /// Adds the step's electrical power x h_s to UAV `uav`'s energy of the current step.
   void OnPhysicsStep(int uav, const core::RigidBodyState& state, double h_s) override;
 
-  /// Ends a high-level step of dt_s for UAV `uav`: the energy its rotors and avionics drew
-  /// in the physics steps since the last call, divided by dt_s, is the constant power the
-  /// battery delivers over dt_s. An empty battery delivers nothing more.
-  energy::BatteryModel::StepResult FinishStep(int uav, double dt_s);
+  /// Ends a high-level step of dt_s for every UAV: the energy each one's rotors and avionics
+  /// drew in the physics steps since the last call, divided by dt_s, is the constant power
+  /// its battery delivers over dt_s (one CVODE integration for the whole fleet). An empty
+  /// battery delivers nothing more; a crashed UAV draws nothing. Returns what the step did
+  /// to each battery.
+  const std::vector<energy::BatteryStepResult>& FinishStep(double dt_s);
 
-  int uav_count() const { return static_cast<int>(batteries_.size()); }
+  int uav_count() const { return batteries_.size(); }
   /// Mean electrical power of UAV `uav` over its last finished step [W].
   double step_power_w(int uav) const { return step_power_w_[uav]; }
-  double soc(int uav) const { return batteries_[uav].soc(); }
+  double soc(int uav) const { return batteries_.state(uav).soc; }
   /// Terminal voltage at the end of the last finished step [V] (the OCV before the first).
-  double terminal_voltage_v(int uav) const { return batteries_[uav].TerminalVoltage_V(); }
+  double terminal_voltage_v(int uav) const { return batteries_.state(uav).terminal_V; }
   /// Energy left in UAV `uav`'s battery: StoredEnergy_J at its SoC [J].
   double stored_energy_j(int uav) const;
   /// Energy a full battery of this airframe stores at its initial SoC [J].
   double initial_energy_j() const { return initial_energy_j_; }
   /// Resistive losses of UAV `uav`'s battery so far [J].
-  double losses_j(int uav) const { return batteries_[uav].losses_J(); }
+  double losses_j(int uav) const { return batteries_.state(uav).e_loss_J; }
   /// The rotor power model of UAV `uav` (its last samples, for diagnostics).
   const energy::RotorPowerModel& rotor_power(int uav) const { return rotors_[uav]; }
 
@@ -46,7 +48,7 @@ class PhysicalEnergy final : public core::PhysicsObserver {
   energy::BatteryParams battery_params_;
   core::Vec3 wind_W_;
   std::vector<energy::RotorPowerModel> rotors_;
-  std::vector<energy::BatteryModel> batteries_;
+  energy::BatteryBank batteries_;
   std::vector<double> step_energy_j_;  // drawn since the last FinishStep [J]
   std::vector<double> step_power_w_;   // mean power of the last finished step [W]
   double initial_energy_j_ = 0.0;

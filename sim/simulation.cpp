@@ -112,6 +112,9 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
     fleet.Advance(v_sp, dt, uavs);
     // 6: energy and coverage of B(k); crashes the dynamics reported, and tracking.
     double fleet_energy = 0.0, fleet_ideal = 0.0, fleet_power = 0.0, fleet_power_ideal = 0.0;
+    // The batteries pay for the physics steps flown, a crash within the step included.
+    const std::vector<energy::BatteryStepResult>* battery_steps =
+        physical != nullptr ? &physical->FinishStep(dt) : nullptr;
     for (int i = 0; i < n; ++i) {
       core::UavState& u = uavs[i];
       UavSummary& s = per_uav[i];
@@ -133,13 +136,11 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
         fleet_power_ideal += ideal_step_j / dt;
         bool empty = false;
         if (physical != nullptr) {
-          // The battery pays for the physics steps flown, a crash within the step included.
-          const energy::BatteryModel::StepResult r = physical->FinishStep(i, dt);
           u.energy_j = physical->stored_energy_j(i);
           power_w = physical->step_power_w(i);
           soc = physical->soc(i);
           voltage_v = physical->terminal_voltage_v(i);
-          empty = r.became_empty;
+          empty = (*battery_steps)[i].became_empty;
         } else {
           u.energy_j = ideal_j[i];
           power_w = ideal_step_j / dt;

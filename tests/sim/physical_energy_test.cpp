@@ -38,7 +38,7 @@ TEST(PhysicalEnergyTest, AHoveringUavDrawsTheSteadyHoverPowerFromItsBattery) {
   double delivered_j = 0.0;
   for (int k = 0; k < 60; ++k) {
     fleet.Advance(hold, 1.0, uavs);
-    const energy::BatteryModel::StepResult r = energy.FinishStep(0, 1.0);
+    const energy::BatteryStepResult r = energy.FinishStep(1.0).at(0);
     delivered_j += r.delivered_J;
     // Launched level at hover speed, the UAV hovers from the first step: the power of
     // every step is the steady hover power (within 0.01 %: motor lag transients only).
