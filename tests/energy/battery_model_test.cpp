@@ -320,5 +320,74 @@ TEST(BatteryModelTest, SameInputsGiveTheSameBitsEvenAfterAMove) {
   EXPECT_GT(a.energy_delivered_J(), 0.0);
 }
 
+// A bank of three default packs under different, varying loads matches three single
+// batteries to 1e-7 relative (CVODE's norm spans the bank, so the last digits may differ).
+TEST(BatteryBankTest, EachBatteryOfABankMatchesASingleBatteryUnderItsOwnLoad) {
+  const BatteryParams p;
+  BatteryBank bank(p, 3);
+  std::vector<BatteryModel> singles;
+  for (int i = 0; i < 3; ++i) singles.emplace_back(p);
+  std::vector<double> power(3);
+  for (int k = 0; k < 300; ++k) {
+    for (int i = 0; i < 3; ++i) power[i] = 100.0 + 60.0 * i + 20.0 * std::sin(0.3 * k + i);
+    const std::vector<BatteryStepResult>& r = bank.Advance(power, 1.0);
+    for (int i = 0; i < 3; ++i) {
+      const BatteryStepResult s = singles[i].Advance(power[i], 1.0);
+      EXPECT_NEAR(r[i].delivered_J, s.delivered_J, 1e-7 * s.delivered_J);
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    const BatteryState& b = bank.state(i);
+    const BatteryState& s = singles[i].state();
+    EXPECT_NEAR(b.soc, s.soc, 1e-9);
+    EXPECT_NEAR(b.v1_V, s.v1_V, 1e-7 * s.v1_V);
+    EXPECT_NEAR(b.e_out_J, s.e_out_J, 1e-9 * s.e_out_J);
+    EXPECT_NEAR(b.e_loss_J, s.e_loss_J, 1e-7 * s.e_loss_J);
+    EXPECT_NEAR(b.terminal_V, s.terminal_V, 1e-9 * s.terminal_V);
+  }
+}
+
+// One battery of a bank reaching its event mid-interval stops there, at the closed-form
+// time; the others go on to the end of the interval and keep delivering afterwards.
+TEST(BatteryBankTest, OneBatteryGoingEmptyStopsAloneAtItsEventTime) {
+  const BatteryParams p = LinearPack(0.1, 3.5);
+  const double heavy_W = 400.0, light_W = 40.0;
+  const double cutoff_V = p.series_cells * p.cutoff_cell_V;
+  const double t_event = LinearPackTimeToOcv_s(p, heavy_W, cutoff_V + p.r0_ohm * heavy_W / cutoff_V);
+  BatteryBank bank(p, 3);
+  const std::vector<double> power{light_W, heavy_W, light_W};
+  double heavy_active_s = 0.0;
+  int steps = 0;
+  for (; steps < 1000 && !bank.state(1).empty; ++steps) {
+    const std::vector<BatteryStepResult>& r = bank.Advance(power, 1.0);
+    heavy_active_s += r[1].active_s;
+    EXPECT_EQ(r[0].active_s, 1.0);
+    EXPECT_EQ(r[2].active_s, 1.0);
+    if (r[1].became_empty) {
+      EXPECT_EQ(r[1].cause, BatteryEmptyCause::kCutOffVoltage);
+    }
+  }
+  ASSERT_TRUE(bank.state(1).empty);
+  EXPECT_NEAR(heavy_active_s, t_event, 1e-6 * t_event);
+  EXPECT_NEAR(bank.state(1).terminal_V, cutoff_V, 1e-6);
+  EXPECT_FALSE(bank.state(0).empty);
+  EXPECT_FALSE(bank.state(2).empty);
+  // The light ones have delivered light_W x the whole time; the empty one nothing more.
+  const double frozen_out_J = bank.state(1).e_out_J;
+  const std::vector<BatteryStepResult>& after = bank.Advance(power, 1.0);
+  EXPECT_EQ(after[1].delivered_J, 0.0);
+  EXPECT_EQ(bank.state(1).e_out_J, frozen_out_J);
+  EXPECT_NEAR(bank.state(0).e_out_J, light_W * (steps + 1), 1e-6 * light_W * (steps + 1));
+  EXPECT_EQ(bank.state(0).e_out_J, bank.state(2).e_out_J);  // the same load, the same bits
+}
+
+TEST(BatteryBankTest, RejectsAWrongNumberOfLoadsAndAnEmptyBank) {
+  BatteryBank bank(BatteryParams{}, 2);
+  const std::vector<double> one{10.0};
+  EXPECT_THROW(bank.Advance(one, 1.0), std::invalid_argument);
+  EXPECT_THROW(BatteryBank(BatteryParams{}, 0), std::invalid_argument);
+  EXPECT_THROW(bank.state(2), std::out_of_range);
+}
+
 }  // namespace
 }  // namespace firetrack::energy
