@@ -16,7 +16,8 @@
 // E_out + E_loss + C1 V1^2 / 2 grows by the drop of StoredEnergy_J(params, SoC).
 //
 // Integration: CVODE, Adams with the fixed-point solver, relative tolerance 1e-10, one
-// instance per battery, re-initialised only when the load changes (the right-hand side
+// instance per BatteryBank (one stacked vector for a fleet's batteries, or one battery),
+// re-initialised only when a load changes (the right-hand side
 // jumps there) and stopped exactly at the end of every interval. Three root functions
 // end the discharge: SoC reaching soc_floor, V reaching series_cells x cutoff_cell_V, and
 // a^2 - 4 R0 P reaching 0 (the load asks for more than the pack's maximum power
