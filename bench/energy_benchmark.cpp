@@ -4,14 +4,17 @@
 //  - BM_EnergyShareOfRigidBodyRun: train-1 (15 UAVs, hand-tuned gains, first 1000 s) under
 //    rigid-body dynamics with idealised energy (A) and with physical energy (B), A B B A so
 //    that clock and cache drift hit both alike. Counters: ns per UAV-physics-step of each,
-//    energy_share = (B - A) / B, and the real-time factor with energy on;
+//    energy_share = (B - A) / B, and the real-time factor with energy on. /0: the rotor
+//    power model at the default rigid_body.power_sample_hz (200 Hz, every 2nd physics
+//    step); /1: at every physics step;
 //  - BM_RotorPowerPerUavStep: the rotor power model alone (4 rotors, warm-started Glauert
 //    solves) replaying 2 s of the states a real train-1 flight handed the observer;
 //  - BM_BatteryPerUavStep: one CVODE battery fed one high-level step (1 s) of a power that
 //    varies like a flight's; BM_BatteryBankPerUavStep: 15 of them stacked in one CVODE
 //    integration, as a run has them, per UAV;
 //  the component counters give the share a second way: (power per physics step + battery per
-//  step / physics steps per step) / the physical run's ns per UAV-physics-step.
+//  step / physics steps per step) / the /0 run's ns per UAV-physics-step (for the power
+//  model at every physics step; halve its share at the default 200 Hz).
 
 #include <benchmark/benchmark.h>
 
@@ -59,7 +62,9 @@ double UavPhysicsSteps(const sim::Scenario& s) { return s.steps * s.dt_s * s.rig
 double g_physical_ns_per_uav_step = 0.0;
 
 void BM_EnergyShareOfRigidBodyRun(benchmark::State& state) {
-  const sim::Scenario s = ShortTrain1();
+  sim::Scenario s = ShortTrain1();
+  // Argument 1: the rotor power model at every physics step instead of the default rate.
+  if (state.range(0) == 1) s.rigid_body.power_sample_hz = s.rigid_body.physics_hz;
   const core::Gains gains = io::ReadGains("hand-tuned");
   const sim::Airframe airframe = io::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
@@ -84,7 +89,8 @@ void BM_EnergyShareOfRigidBodyRun(benchmark::State& state) {
   const double uav_steps = 2.0 * static_cast<double>(state.iterations()) * UavPhysicsSteps(s) * s.fleet.uav_count;
   const double a_ns = std::chrono::duration<double, std::nano>(a).count() / uav_steps;
   const double b_ns = std::chrono::duration<double, std::nano>(b).count() / uav_steps;
-  g_physical_ns_per_uav_step = b_ns;
+  if (state.range(0) == 0) g_physical_ns_per_uav_step = b_ns;
+  state.counters["power_sample_hz"] = s.rigid_body.power_sample_hz;
   state.counters["idealised_ns_per_uav_step"] = a_ns;
   state.counters["physical_ns_per_uav_step"] = b_ns;
   state.counters["energy_share"] = (b_ns - a_ns) / b_ns;
@@ -208,7 +214,7 @@ void BM_BatteryBankPerUavStep(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_EnergyShareOfRigidBodyRun)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_EnergyShareOfRigidBodyRun)->Unit(benchmark::kSecond)->Iterations(1)->Arg(0)->Arg(1);
 BENCHMARK(BM_RotorPowerPerUavStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatteryPerUavStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatteryBankPerUavStep)->Unit(benchmark::kMillisecond);

@@ -539,6 +539,7 @@ void ReadRigidBody(MapReader& m, sim::RigidBodySettings& p) {
   m.String("airframe", p.airframe);
   m.Number("physics_hz", p.physics_hz, Closed(50, 10000));
   m.Number("wind_on_uav_scale", p.wind_on_uav_scale, Closed(0, 10));
+  m.Number("power_sample_hz", p.power_sample_hz, Closed(1, 10000));
 }
 
 void ReadEnergy(MapReader& m, energy::IdealisedEnergyParams& p) {

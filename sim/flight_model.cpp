@@ -1,5 +1,6 @@
 #include "sim/flight_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -36,7 +37,9 @@ Fleet::Fleet(const Scenario& scenario, const FlightModel& model) {
   p.wind_W = WindOnUavs_W(scenario);
   auto fleet = std::make_unique<dynamics::RigidBodyFleet>(p, *controller_);
   if (model.energy == EnergyModel::kPhysical) {
-    physical_ = std::make_unique<PhysicalEnergy>(a, p.wind_W, scenario.fleet.uav_count);
+    const int sample_every = std::max(
+        1, static_cast<int>(std::lround(scenario.rigid_body.physics_hz / scenario.rigid_body.power_sample_hz)));
+    physical_ = std::make_unique<PhysicalEnergy>(a, p.wind_W, scenario.fleet.uav_count, sample_every);
     fleet->set_observer(physical_.get());
   }
   model_ = std::move(fleet);

@@ -5,17 +5,29 @@
 
 namespace firetrack::sim {
 
-PhysicalEnergy::PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_W, int uav_count)
-    : battery_params_(airframe.battery), wind_W_(wind_W), batteries_(airframe.battery, uav_count) {
+PhysicalEnergy::PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_W, int uav_count,
+                               int sample_every)
+    : battery_params_(airframe.battery), wind_W_(wind_W), batteries_(airframe.battery, uav_count),
+      sample_every_(sample_every) {
+  if (sample_every < 1) {
+    throw std::invalid_argument("PhysicalEnergy: sample_every must be >= 1, got " + std::to_string(sample_every));
+  }
   rotors_.reserve(uav_count);
   for (int i = 0; i < uav_count; ++i) rotors_.emplace_back(airframe.power, airframe.physics);
   step_energy_j_.assign(uav_count, 0.0);
   step_power_w_.assign(uav_count, 0.0);
+  sample_w_.assign(uav_count, 0.0);
+  steps_to_sample_.assign(uav_count, 0);
   initial_energy_j_ = energy::StoredEnergy_J(battery_params_, battery_params_.initial_soc);
 }
 
 void PhysicalEnergy::OnPhysicsStep(int uav, const core::RigidBodyState& state, double h_s) {
-  step_energy_j_[uav] += rotors_[uav].Update_W(state, wind_W_) * h_s;
+  if (steps_to_sample_[uav] == 0) {
+    sample_w_[uav] = rotors_[uav].Update_W(state, wind_W_);
+    steps_to_sample_[uav] = sample_every_;
+  }
+  --steps_to_sample_[uav];
+  step_energy_j_[uav] += sample_w_[uav] * h_s;
 }
 
 const std::vector<energy::BatteryStepResult>& PhysicalEnergy::FinishStep(double dt_s) {

@@ -16,10 +16,13 @@ namespace firetrack::sim {
 class PhysicalEnergy final : public core::PhysicsObserver {
  public:
   /// One rotor power model and one full battery per UAV; wind_W is the air velocity the
-  /// UAVs fly in (world frame [m/s]). Throws std::invalid_argument on a bad parameter.
-  PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_W, int uav_count);
+  /// UAVs fly in (world frame [m/s]). The rotor power model is evaluated on the first of
+  /// every `sample_every` physics steps of a UAV and its value held for the others (1: every
+  /// step). Throws std::invalid_argument on a bad parameter.
+  PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_W, int uav_count, int sample_every = 1);
 
-  /// Adds the step's electrical power x h_s to UAV `uav`'s energy of the current step.
+  /// Adds the step's electrical power (the latest sample) x h_s to UAV `uav`'s energy of
+  /// the current step.
   void OnPhysicsStep(int uav, const core::RigidBodyState& state, double h_s) override;
 
   /// Ends a high-level step of dt_s for every UAV: the energy each one's rotors and avionics
@@ -51,6 +54,9 @@ class PhysicalEnergy final : public core::PhysicsObserver {
   energy::BatteryBank batteries_;
   std::vector<double> step_energy_j_;  // drawn since the last FinishStep [J]
   std::vector<double> step_power_w_;   // mean power of the last finished step [W]
+  std::vector<double> sample_w_;       // the latest rotor power sample [W]
+  std::vector<int> steps_to_sample_;   // physics steps until the next sample (0: this one)
+  int sample_every_ = 1;
   double initial_energy_j_ = 0.0;
 };
 

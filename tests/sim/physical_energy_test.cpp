@@ -127,6 +127,23 @@ TEST(PhysicalEnergyTest, AUavWhoseBatteryEmptiesLandsAndCountsAsCrashed) {
   EXPECT_EQ(r.metrics.coverage_final, MeasureCoverage(history.Boundary(s.steps - 1), r.final_states).weighted());
 }
 
+TEST(PhysicalEnergyTest, SamplingRotorPowerAt200HzChangesTheMeanPowerByLessThan1e4) {
+  Scenario s = ShortTrain1(3, 200);
+  const core::Gains gains = io::ReadGains("hand-tuned");
+  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
+  const FlightModel model{Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical};
+  ASSERT_EQ(s.rigid_body.power_sample_hz, 200.0);  // the default: every 2nd physics step at 400 Hz
+  const RunMetrics sampled = Fly(s, gains, history, model).metrics;
+  s.rigid_body.power_sample_hz = s.rigid_body.physics_hz;  // every physics step
+  const RunMetrics full = Fly(s, gains, history, model).metrics;
+  // The launch climb and the first manoeuvres included: the held samples change the mean
+  // power by < 1e-4 relative, and not the flight at all.
+  EXPECT_NEAR(sampled.mean_power_w, full.mean_power_w, 1e-4 * full.mean_power_w);
+  EXPECT_NE(sampled.mean_power_w, full.mean_power_w);  // it is a different estimate
+  EXPECT_EQ(sampled.distance_flown_m, full.distance_flown_m);
+}
+
 TEST(PhysicalEnergyTest, PhysicalEnergyNeedsRigidBodyDynamics) {
   const Scenario s = ShortTrain1(2, 10);
   const Airframe airframe = io::ReadAirframe("paper-quad");
