@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/calibrate_command.hpp"
 #include "app/evaluate_command.hpp"
 #include "app/evolve_command.hpp"
 #include "app/reproduce_command.hpp"
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
   CLI::App* evolve_cmd = app::AddEvolveCommand(app, evolve);
   app::ReproduceOptions reproduce;
   CLI::App* reproduce_cmd = app::AddReproduceCommand(app, reproduce);
+  app::CalibrateOptions calibrate;
+  CLI::App* calibrate_cmd = app::AddCalibrateCommand(app, calibrate);
 
   try {
     app.parse(argc, argv);
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
     if (*evaluate_cmd) app::RunEvaluate(evaluate);
     if (*evolve_cmd) app::RunEvolve(evolve);
     if (*reproduce_cmd) app::RunReproduce(reproduce);
+    if (*calibrate_cmd) app::RunCalibrate(calibrate);
   } catch (const core::InputError& e) {
     std::cerr << "firetrack: error: " << e.what() << "\n";
     return kExitBadInput;

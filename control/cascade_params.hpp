@@ -3,8 +3,9 @@
 // vector -> attitude P -> body-rate PID -> X-quad allocation. Physical units throughout
 // (accelerations per error, not PX4's normalised thrust), so the same gains fit any
 // airframe whose inertia and rotor limits are known. Defaults are tuned for the default
-// core::AirframeParams (1.9 kg, motor lag 0.03 s) against tests/control/; ranges are checked
-// by CascadeController's constructor.
+// core::AirframeParams (at 1.9 kg before the calibration, unchanged for the calibrated
+// 1.81 kg; motor lag 0.03 s) against tests/control/; ranges are checked by
+// CascadeController's constructor.
 
 #include <numbers>
 

@@ -1,9 +1,10 @@
 #pragma once
 // Physical description of an X-configuration quadrotor (DESIGN section 7), shared by the
 // rigid-body dynamics (forces and inertia), the low-level controller (allocation, limits)
-// and, later, the rotor power model. Defaults: models/airframes/paper-quad.yaml, a ~1.9 kg
-// quadrotor with 15-inch (0.19 m radius) rotors; every value is documented there and in
-// docs/configuration.md.
+// and the rotor power model. Defaults: models/airframes/paper-quad.yaml, a 1.81 kg quadrotor
+// with 15-inch (0.19 m radius) rotors whose mass and side drag area `firetrack calibrate`
+// fitted to the paper's energy constants (docs/model.md, "Calibration"); every value is
+// documented there and in docs/configuration.md.
 //
 // Rotor layout in the body frame B (x forward, y left, z up), order FR, RL, FL, RR (PX4's
 // quad-X numbering): the hubs sit at (+-a, -+a, 0) with a = arm_length_m / sqrt(2):
@@ -20,7 +21,7 @@
 namespace firetrack::core {
 
 struct AirframeParams {
-  double mass_kg = 1.9;                          // total take-off mass [kg], (0, 1000]
+  double mass_kg = 1.8124882660196355;           // total take-off mass [kg], (0, 1000]; calibrated (hover 138.24 W)
   Vec3 inertia_kg_m2{0.025, 0.025, 0.045};       // principal moments about x_B, y_B, z_B [kg m^2]
   double arm_length_m = 0.32;                    // hub distance from the centre of mass [m]
   double rotor_radius_m = 0.19;                  // rotor (propeller) radius R [m]
@@ -29,7 +30,7 @@ struct AirframeParams {
   double motor_time_constant_s = 0.03;           // first-order lag of rotor speed [s]
   double rotor_speed_min_rad_s = 100.0;          // idle rotor speed while armed [rad/s]
   double rotor_speed_max_rad_s = 540.0;          // full-throttle rotor speed [rad/s]
-  double drag_area_side_m2 = 0.04;               // S_fp: Cd x frontal area for horizontal air flow [m^2]
+  double drag_area_side_m2 = 0.019911157416520577; // S_fp: Cd x frontal area for horizontal air flow [m^2]; calibrated (level 109.44 W)
   double drag_area_top_m2 = 0.08;                // S_top: Cd x area for vertical air flow [m^2]
   double collision_radius_m = 0.5;               // radius of the sphere used for contacts [m]
   double air_density_kg_m3 = 1.225;              // rho, ISA sea level [kg/m^3]

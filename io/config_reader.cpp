@@ -20,6 +20,8 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "energy/battery_params.hpp"
+#include "sim/steady_flight.hpp"
 
 namespace firetrack::io {
 namespace {
@@ -690,7 +692,8 @@ void ReadOptimizer(MapReader& m, OptimizerConfig& o) {
 
 struct AirframeKeys {
   Given inertia, speed_min, speed_max, thrust_coefficient, mass, arm, radius;  // body, rotors
-  Given thrust_min, thrust_max;                                                // controller
+  Given thrust_min, thrust_max, max_ascent;                                    // controller
+  Given climb_rate;                                                            // calibration
 };
 
 Given ReadVec3(MapReader& m, std::string_view key, core::Vec3& out, const Range& range) {
@@ -738,7 +741,7 @@ void ReadController(MapReader& m, control::CascadeParams& p, AirframeKeys& k) {
   k.thrust_min = m.Number("thrust_min_fraction", p.thrust_min_fraction, ClosedOpen(0, 1));
   k.thrust_max = m.Number("thrust_max_fraction", p.thrust_max_fraction, OpenClosed(0, 1));
   m.Number("max_descent_rate_mps", p.max_descent_rate_mps, OpenClosed(0, 100));
-  m.Number("max_ascent_rate_mps", p.max_ascent_rate_mps, OpenClosed(0, 100));
+  k.max_ascent = m.Number("max_ascent_rate_mps", p.max_ascent_rate_mps, OpenClosed(0, 100));
   m.Number("attitude_roll_pitch_p", p.att_roll_pitch_p, OpenClosed(0, 50));
   m.Number("attitude_yaw_p", p.att_yaw_p, Closed(0, 50));
   double rp_deg = p.rate_roll_pitch_max_rad_s / kRadPerDeg;
@@ -753,6 +756,98 @@ void ReadController(MapReader& m, control::CascadeParams& p, AirframeKeys& k) {
 
 void ReadEnvironment(MapReader& m, core::AirframeParams& p) {
   m.Number("air_density_kg_m3", p.air_density_kg_m3, OpenClosed(0, 10));
+}
+
+// Ranges of energy/rotor_power_params.hpp (RotorPowerModel's checks).
+void ReadPower(MapReader& m, energy::RotorPowerParams& p) {
+  m.Number("induced_power_factor", p.induced_power_factor, Closed(0, 1));
+  m.Number("profile_drag_coefficient", p.profile_drag_coefficient, Closed(0, 0.1));
+  m.Number("solidity", p.solidity, OpenClosed(0, 1));
+  m.Number("electrical_efficiency", p.electrical_efficiency, OpenClosed(0, 1));
+  m.Number("avionics_power_w", p.avionics_power_w, Closed(0, 1000));
+}
+
+/// The battery keys, kept to name the one energy::ValidateBatteryParams objects to.
+struct BatteryKeys {
+  Given series_cells, capacity, r0, r1, c1, cutoff, soc_floor, initial_soc, ocv_curve;
+};
+
+constexpr std::size_t kMaxOcvPoints = 1000;  // table rows
+
+void ReadBattery(MapReader& m, energy::BatteryParams& p, BatteryKeys& k) {
+  k.series_cells = m.Integer("series_cells", p.series_cells, Closed(1, 100));
+  k.capacity = m.Number("capacity_ah", p.capacity_Ah, OpenClosed(0, 1e6));
+  k.r0 = m.Number("r0_ohm", p.r0_ohm, Closed(0, 100));
+  k.r1 = m.Number("r1_ohm", p.r1_ohm, Closed(0, 100));
+  k.c1 = m.Number("c1_f", p.c1_F, OpenClosed(0, 1e9));
+  k.cutoff = m.Number("cutoff_cell_v", p.cutoff_cell_V, OpenClosed(0, 10));
+  k.soc_floor = m.Number("soc_floor", p.soc_floor, ClosedOpen(0, 1));
+  k.initial_soc = m.Number("initial_soc", p.initial_soc, OpenClosed(0, 1));
+  k.ocv_curve = m.Get("ocv_curve");
+  if (k.ocv_curve) {
+    p.ocv_curve.clear();
+    for (const Value& point : k.ocv_curve->AsList(2, kMaxOcvPoints)) {
+      const std::array<double, 2> row = point.AsNumbers<2>(kAnyFinite);
+      if (!(row[0] >= 0.0 && row[0] <= 1.0)) point.Fail("soc must be in [0, 1], got " + FormatNumber(row[0]));
+      if (!(row[1] > 0.0 && row[1] <= 10.0)) point.Fail("cell_v must be in (0, 10], got " + FormatNumber(row[1]));
+      p.ocv_curve.push_back({row[0], row[1]});
+    }
+  }
+}
+
+/// energy::ValidateBatteryParams' verdict on the whole pack, as an InputError on the key
+/// its message names (the last given of them when it names two).
+void CheckBattery(const energy::BatteryParams& p, const BatteryKeys& k, const Value& fallback) {
+  try {
+    energy::ValidateBatteryParams(p);
+  } catch (const std::invalid_argument& e) {
+    std::string message = e.what();
+    if (const std::string prefix = "BatteryParams: "; message.starts_with(prefix)) message.erase(0, prefix.size());
+    // The struct's field names, and the keys they are read from.
+    const std::array<std::pair<std::string_view, const Given*>, 9> fields{{
+        {"series_cells", &k.series_cells}, {"capacity_Ah", &k.capacity}, {"r0_ohm", &k.r0},
+        {"r1_ohm", &k.r1}, {"c1_F", &k.c1}, {"cutoff_cell_V", &k.cutoff}, {"soc_floor", &k.soc_floor},
+        {"initial_soc", &k.initial_soc}, {"ocv_curve", &k.ocv_curve}}};
+    const std::array<std::pair<std::string_view, std::string_view>, 3> renamed{
+        {{"capacity_Ah", "capacity_ah"}, {"c1_F", "c1_f"}, {"cutoff_cell_V", "cutoff_cell_v"}}};
+    std::vector<const Given*> named;
+    for (const auto& [field, key] : fields) {
+      if (message.find(field) != std::string::npos) named.push_back(key);
+    }
+    for (const auto& [from, to] : renamed) {
+      for (std::size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size())) {
+        message.replace(at, from.size(), to);
+      }
+    }
+    const Value* blamed = nullptr;
+    for (const Given* key : named) {
+      if (key->has_value() && (blamed == nullptr || (*key)->After(*blamed))) blamed = &**key;
+    }
+    (blamed != nullptr ? *blamed : fallback).Fail(message);
+  }
+}
+
+/// The calibration section: targets, regimes and the names of the free parameters.
+void ReadCalibration(MapReader& m, sim::CalibrationSettings& c, AirframeKeys& k) {
+  m.Number("hover_target_w", c.hover_target_w, OpenClosed(0, 1e5));
+  m.Number("climb_target_w", c.climb_target_w, OpenClosed(0, 1e5));
+  m.Number("level_target_w", c.level_target_w, OpenClosed(0, 1e5));
+  k.climb_rate = m.Number("climb_rate_mps", c.climb_rate_mps, OpenClosed(0, 10));
+  m.Number("level_speed_mps", c.level_speed_mps, OpenClosed(0, 30));
+  if (Given list = m.Get("free")) {
+    const std::vector<std::string>& known = sim::CalibrationParameterNames();
+    c.free.clear();
+    for (const Value& item : list->AsList(0, sim::kCalibrationRegimes)) {
+      std::string name = item.AsString();
+      if (!sim::IsCalibrationParameter(name)) {
+        item.Fail("unknown calibration parameter '" + name + "'; known: " + Join(known));
+      }
+      if (std::find(c.free.begin(), c.free.end(), name) != c.free.end()) {
+        item.Fail("'" + name + "' is listed twice");
+      }
+      c.free.push_back(std::move(name));
+    }
+  }
 }
 
 /// Checks between keys of an airframe, each failing on the last-given key involved.
@@ -795,6 +890,13 @@ void CheckAirframe(const sim::Airframe& a, const AirframeKeys& k, const Value& r
                         FormatNumber(floor) + " N must be below the weight body.mass_kg x g = " +
                         FormatNumber(weight) + " N");
   }
+  // The climb regime must be one the controller flies (it clamps the climb setpoint).
+  if (!(a.calibration.climb_rate_mps <= a.controller.max_ascent_rate_mps)) {
+    FailOnLastGiven({&k.climb_rate, &k.max_ascent}, root,
+                    "need calibration.climb_rate_mps <= controller.max_ascent_rate_mps, got " +
+                        FormatNumber(a.calibration.climb_rate_mps) + " and " +
+                        FormatNumber(a.controller.max_ascent_rate_mps));
+  }
   // Neighbouring rotors must not overlap: hubs sqrt(2) x arm apart.
   if (!(2.0 * p.rotor_radius_m < std::sqrt(2.0) * p.arm_length_m)) {
     FailOnLastGiven({&k.arm, &k.radius}, root,
@@ -820,9 +922,20 @@ sim::Airframe ParseAirframe(const std::string& yaml_text, const std::string& fil
   top.Section("rotors", [&](MapReader& m) { ReadRotors(m, a.physics, keys); });
   top.Section("environment", [&](MapReader& m) { ReadEnvironment(m, a.physics); });
   top.Section("controller", [&](MapReader& m) { ReadController(m, a.controller, keys); });
+  top.Section("power", [&](MapReader& m) { ReadPower(m, a.power); });
+  BatteryKeys battery_keys;
+  const Given battery =
+      top.Section("battery", [&](MapReader& m) { ReadBattery(m, a.battery, battery_keys); });
+  top.Section("calibration", [&](MapReader& m) { ReadCalibration(m, a.calibration, keys); });
   top.Finish();
   CheckAirframe(a, keys, root);
+  CheckBattery(a.battery, battery_keys, battery ? *battery : root);
   return a;
+}
+
+AirframeSource ReadAirframeSource(const std::string& name_or_path) {
+  ModelText model = Resolve(name_or_path, kAirframeDir, "airframe");
+  return {std::move(model.text), std::move(model.label)};
 }
 
 sim::Airframe ReadAirframe(const std::string& name_or_path) {

@@ -36,7 +36,15 @@ ExperimentConfig ReadExperiment(const std::string& name_or_path);
 /// Reads an airframe file; names resolve among the embedded models/airframes/*.yaml.
 sim::Airframe ReadAirframe(const std::string& name_or_path);
 
-/// Parses airframe YAML text (sections body, rotors, environment, controller).
+/// An airframe file's text and the label used in messages, resolved like ReadAirframe.
+struct AirframeSource {
+  std::string text;
+  std::string label;  // the path as given, or "models/airframes/NAME.yaml (embedded)"
+};
+AirframeSource ReadAirframeSource(const std::string& name_or_path);
+
+/// Parses airframe YAML text (sections body, rotors, environment, controller, power,
+/// battery, calibration).
 sim::Airframe ParseAirframe(const std::string& yaml_text, const std::string& file);
 
 /// Parses scenario YAML text; `file` is the name used in error messages (and `source`).

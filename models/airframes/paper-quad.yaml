@@ -1,26 +1,28 @@
-# The default airframe: a ~1.9 kg X-quadrotor with 15-inch (0.19 m radius) rotors, sized so
-# that its physical hover, climb and level-flight power can match the paper's per-step
-# energy constants (138.24 / 164.16 / 109.44 J per 1 s step; the energy issue calibrates
-# mass, rotor radius and climb rate exactly). Values are those of a typical 15-inch
-# carbon-frame quad of this class (e.g. a 650 mm wheelbase frame with 4 x 70 g motors,
-# a 6S pack and 15x5 propellers); how each was arrived at is in docs/model.md ("Airframe").
-# Keys, units and ranges: docs/configuration.md ("Airframe files").
+# calibrated by firetrack calibrate: body.mass_kg 1.9 -> 1.81248827, body.drag_area_side_m2 0.04 -> 0.0199111574, calibration.climb_rate_mps 2.12 -> 2.09484297; Bullet at 400 Hz: hover 138.24 W, climb 164.16 W, level 109.44 W
+# The default airframe: a 1.81 kg X-quadrotor with 15-inch (0.19 m radius) rotors, calibrated
+# so that its physical hover, climb and level-flight power in Bullet match the paper's per-step
+# energy constants (138.24 / 164.16 / 109.44 J per 1 s step): `firetrack calibrate` fitted
+# body.mass_kg, body.drag_area_side_m2 and calibration.climb_rate_mps (the `free` list below)
+# from 1.9 kg, 0.04 m^2 and 2.12 m/s (docs/model.md, "Calibration"). The other values are those
+# of a typical 15-inch carbon-frame quad of this class (e.g. a 650 mm wheelbase frame with
+# 4 x 70 g motors, a 6S pack and 15x5 propellers); how each was arrived at is in docs/model.md
+# ("Airframe"). Keys, units and ranges: docs/configuration.md ("Airframe files").
 name: paper-quad
-description: 1.9 kg X-quadrotor, 0.19 m rotors, PX4-style cascade tuned in tests/control
+description: 1.81 kg X-quadrotor, 0.19 m rotors, PX4-style cascade tuned in tests/control, calibrated
 body:
-  mass_kg: 1.9                      # take-off mass, battery included [kg]
+  mass_kg: 1.8124882660196355       # take-off mass, battery included [kg]; fitted (hover power)
   inertia_kg_m2: [0.025, 0.025, 0.045]  # principal moments about x_B, y_B, z_B: 4 motors of 70 g at 0.32 m (0.029 about z) plus frame and battery
   arm_length_m: 0.32                # hub to centre of mass: a 640 mm motor-to-motor diagonal
   collision_radius_m: 0.5           # contact sphere: arm plus rotor radius
-  drag_area_side_m2: 0.04           # Cd x frontal area for horizontal flow: 0.6 N of drag at 5 m/s
+  drag_area_side_m2: 0.019911157416520577 # Cd x frontal area for horizontal flow: 0.30 N of drag at 5 m/s; fitted (level power)
   drag_area_top_m2: 0.08            # Cd x plan area for vertical flow (frame, battery, rotor wake)
 rotors:
   radius_m: 0.19                    # 15-inch propellers
-  thrust_coefficient: 3.6e-5        # k_f [N s^2/rad^2]: 4.66 N per rotor in hover at 360 rad/s (3440 rpm), C_T = 0.0072
-  torque_coefficient: 6.0e-7        # k_m [N m s^2/rad^2]: k_m / k_f = 0.0167 m, 0.078 N m of shaft torque in hover
+  thrust_coefficient: 3.6e-5        # k_f [N s^2/rad^2]: 4.45 N per rotor in hover at 351 rad/s (3360 rpm), C_T = 0.0072
+  torque_coefficient: 6.0e-7        # k_m [N m s^2/rad^2]: k_m / k_f = 0.0167 m, 0.074 N m of shaft torque in hover
   motor_time_constant_s: 0.03       # first-order lag of the rotor speed behind its command
   speed_min_rad_s: 100              # idle while armed: 0.36 N per rotor
-  speed_max_rad_s: 540              # full throttle: 10.5 N per rotor, thrust-to-weight 2.25
+  speed_max_rad_s: 540              # full throttle: 10.5 N per rotor, thrust-to-weight 2.36
 environment:
   air_density_kg_m3: 1.225          # ISA sea level
 controller:                         # PX4-style cascade (DESIGN section 8), physical units
@@ -46,3 +48,47 @@ controller:                         # PX4-style cascade (DESIGN section 8), phys
   rate_i: [10.0, 10.0, 5.0]         # body-rate I per axis [1/s^2]: trims a constant torque in ~2.5 s
   rate_d: [0.0, 0.0, 0.0]           # body-rate D per axis [-]: on the measurement it only slowed the loop
   rate_integrator_max_rad_s2: 20.0  # per-axis clamp of the rate integrators
+power:                              # rotor power model (DESIGN section 9; energy/rotor_power_params.hpp)
+  induced_power_factor: 0.15        # k in (1 + k) T v_i [-]: tip loss and uneven inflow, Leishman's hover kappa 1.15
+  profile_drag_coefficient: 0.012   # delta, mean blade drag coefficient [-]: 0.01 on helicopters, more at Re ~1e5
+  solidity: 0.1                     # s, blade area / disc area [-]: 2 blades x 30 mm chord at R = 0.19 m
+  electrical_efficiency: 0.8        # eta = shaft / battery power [-]: ~0.85 motor x ~0.95 ESC near hover
+  avionics_power_w: 5.0             # constant draw [W]: flight controller, GNSS, telemetry radio, sensors
+battery:                            # equivalent circuit on CVODE (energy/battery_params.hpp): a 6S LiPo storing 1 MJ
+  series_cells: 6                   # cells in series
+  capacity_ah: 11.99929924092433    # Q [Ah]: makes the stored energy 1e6 J with the OCV table below
+  r0_ohm: 0.018                     # series resistance of the pack: 6 x 3 mOhm
+  r1_ohm: 0.012                     # RC-pair resistance of the pack: 6 x 2 mOhm
+  c1_f: 3750.0                      # RC-pair capacitance [F]: tau = R1 C1 = 45 s of polarisation
+  cutoff_cell_v: 3.0                # empty when the loaded cell voltage falls to this [V]: LiPo minimum
+  soc_floor: 0.0                    # empty below this SoC: the whole 1 MJ is usable
+  initial_soc: 1.0                  # a full pack at the start
+  ocv_curve:                        # [soc, cell_v]: AMPOW's rested LiPo chart, 1S column, every 5 %
+    - [0.00, 3.27]
+    - [0.05, 3.61]
+    - [0.10, 3.69]
+    - [0.15, 3.71]
+    - [0.20, 3.73]
+    - [0.25, 3.75]
+    - [0.30, 3.77]
+    - [0.35, 3.79]
+    - [0.40, 3.80]
+    - [0.45, 3.82]
+    - [0.50, 3.84]
+    - [0.55, 3.85]
+    - [0.60, 3.87]
+    - [0.65, 3.91]
+    - [0.70, 3.95]
+    - [0.75, 3.98]
+    - [0.80, 4.02]
+    - [0.85, 4.08]
+    - [0.90, 4.11]
+    - [0.95, 4.15]
+    - [1.00, 4.20]
+calibration:                        # `firetrack calibrate` (DESIGN section 9; docs/model.md, "Calibration")
+  hover_target_w: 138.24            # paper Table I hover energy per 1 s step [W]
+  climb_target_w: 164.16            # paper Table I altitude energy per 1 s step [W]
+  level_target_w: 109.44            # paper Table I linear energy per 1 s step [W]
+  climb_rate_mps: 2.0948429661127164 # climb rate of the climb regime [m/s]; fitted (climb power)
+  level_speed_mps: 5.0              # speed of the level-flight regime [m/s]
+  free: [mass_kg, drag_area_side_m2, climb_rate_mps]  # fitted; the 0.19 m radius is the 15-inch propellers' and stays

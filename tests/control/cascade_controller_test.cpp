@@ -22,7 +22,7 @@ using core::Vec4;
 constexpr double kH = 1.0 / 400.0;  // physics step of the rigid-body fleet [s]
 constexpr double kPi = std::numbers::pi;
 const core::AirframeParams kAirframe{};
-const double kWeight = kAirframe.mass_kg * core::kGravity;  // 18.64 N
+const double kWeight = kAirframe.mass_kg * core::kGravity;  // 17.78 N
 
 Quat Yaw(double yaw_rad) { return Quat(Eigen::AngleAxisd(yaw_rad, Vec3::UnitZ())); }
 double TiltOf(const Quat& q) { return std::acos(std::clamp(q.toRotationMatrix()(2, 2), -1.0, 1.0)); }
@@ -468,14 +468,20 @@ TEST(CascadeControllerTest, ImpossibleHorizontalSetpointKeepsTheIntegratorsBound
 }
 
 TEST(CascadeControllerTest, BackCalculationBoundsTheIntegratorWhenItAloneSaturatesTheTilt) {
-  // A 24 m/s wind, beyond the 23.1 m/s airspeed the tilt limit can hold: the UAV drifts at
-  // ~0.9 m/s, a P demand below the limit, so only the integrator pushes past it.
-  auto fly = [](double anti_windup_scale, double* max_int, double* drift) {
+  // A wind 0.9 m/s beyond the airspeed the tilt limit can hold (31.95 m/s with the
+  // calibrated side drag area): the UAV drifts at ~0.9 m/s, a P demand below the limit, so
+  // only the integrator pushes past it.
+  const CascadeParams p;
+  const double a_max = core::kGravity * std::tan(p.tilt_max_rad);  // 6.87 m/s^2
+  const double airspeed_max = std::sqrt(2.0 * kWeight * std::tan(p.tilt_max_rad) /
+                                        (kAirframe.air_density_kg_m3 * kAirframe.drag_area_side_m2));
+  const double wind = airspeed_max + 0.9;
+  auto fly = [wind](double anti_windup_scale, double* max_int, double* drift) {
     CascadeParams p;
     p.anti_windup_scale = anti_windup_scale;
     p.vel_integrator_max_m_s2 = 20.0;  // out of the way
     test::QuadrotorTestPlant plant(kAirframe, HoverState());
-    plant.set_wind_W(Vec3(24.0, 0.0, 0.0));
+    plant.set_wind_W(Vec3(wind, 0.0, 0.0));
     CascadeController c(p, kAirframe);
     c.Reset(plant.state());
     *max_int = 0.0;
@@ -491,13 +497,9 @@ TEST(CascadeControllerTest, BackCalculationBoundsTheIntegratorWhenItAloneSaturat
     });
     return last_off;
   };
-  const CascadeParams p;
-  const double a_max = core::kGravity * std::tan(p.tilt_max_rad);  // 6.87 m/s^2
-  const double airspeed_max = std::sqrt(2.0 * kWeight * std::tan(p.tilt_max_rad) /
-                                        (kAirframe.air_density_kg_m3 * kAirframe.drag_area_side_m2));
   double max_int = 0.0, drift = 0.0;
   const double recovery_s = fly(p.anti_windup_scale, &max_int, &drift);
-  EXPECT_NEAR(drift, 24.0 - airspeed_max, 0.01 * airspeed_max);
+  EXPECT_NEAR(drift, wind - airspeed_max, 0.01 * airspeed_max);
   EXPECT_LT(max_int, a_max);
   EXPECT_LT(recovery_s, 15.0);
   // Without the back-calculation the same flight winds the integrator up to its clamp.

@@ -47,7 +47,9 @@ TEST(FleetControllerTest, EachUavFliesItsOwnControllerLikeAStandaloneOne) {
 TEST(FleetControllerTest, ResetClearsOnlyThatUav) {
   FleetController fleet({}, kAirframe, 2);
   core::RigidBodyState s = StateAtYaw(0.0);
-  s.v_WB = Vec3(2.0, 0.0, 0.0);
+  // 0.5 m/s off: a P demand of 1.75 m/s^2, inside the tilt limit, so the integrator runs
+  // (at 2 m/s, 7 m/s^2 > g tan 35 deg = 6.87 m/s^2 would hold it).
+  s.v_WB = Vec3(0.5, 0.0, 0.0);
   fleet.Update(0, s, Vec3::Zero(), kH);
   fleet.Update(1, s, Vec3::Zero(), kH);
   fleet.Reset(1, s);

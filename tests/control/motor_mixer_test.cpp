@@ -19,7 +19,7 @@ using test::RotorWrench;
 const core::AirframeParams kAirframe{};
 const double kFMin = kAirframe.RotorThrust_N(kAirframe.rotor_speed_min_rad_s);  // 0.36 N
 const double kFMax = kAirframe.RotorThrust_N(kAirframe.rotor_speed_max_rad_s);  // 10.50 N
-const double kWeight = kAirframe.mass_kg * core::kGravity;                        // 18.64 N
+const double kWeight = kAirframe.mass_kg * core::kGravity;                        // 17.78 N
 
 // Every command lies within the airframe's speed limits.
 void ExpectWithinSpeedLimits(const Allocation& a) {

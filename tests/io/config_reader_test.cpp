@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "energy/battery_params.hpp"
+#include "energy/rotor_power_params.hpp"
 
 namespace firetrack::io {
 namespace {
@@ -699,8 +701,35 @@ TEST(AirframeTest, TheShippedAirframeIsTheDocumentedDefault) {
   EXPECT_EQ(a.controller.rate_p, c.rate_p);
   EXPECT_EQ(a.controller.rate_i, c.rate_i);
   EXPECT_EQ(a.controller.rate_d, c.rate_d);
-  // Hover at 360 rad/s: 4 k_f w^2 = m g within the rounding of k_f.
-  EXPECT_NEAR(a.physics.HoverRotorSpeed_rad_s(), 360.0, 2.0);
+  const energy::RotorPowerParams pw;
+  EXPECT_EQ(a.power.induced_power_factor, pw.induced_power_factor);
+  EXPECT_EQ(a.power.profile_drag_coefficient, pw.profile_drag_coefficient);
+  EXPECT_EQ(a.power.solidity, pw.solidity);
+  EXPECT_EQ(a.power.electrical_efficiency, pw.electrical_efficiency);
+  EXPECT_EQ(a.power.avionics_power_w, pw.avionics_power_w);
+  const energy::BatteryParams b;
+  EXPECT_EQ(a.battery.series_cells, b.series_cells);
+  EXPECT_EQ(a.battery.capacity_Ah, b.capacity_Ah);
+  EXPECT_EQ(a.battery.r0_ohm, b.r0_ohm);
+  EXPECT_EQ(a.battery.r1_ohm, b.r1_ohm);
+  EXPECT_EQ(a.battery.c1_F, b.c1_F);
+  EXPECT_EQ(a.battery.cutoff_cell_V, b.cutoff_cell_V);
+  EXPECT_EQ(a.battery.soc_floor, b.soc_floor);
+  EXPECT_EQ(a.battery.initial_soc, b.initial_soc);
+  ASSERT_EQ(a.battery.ocv_curve.size(), b.ocv_curve.size());
+  for (std::size_t i = 0; i < b.ocv_curve.size(); ++i) {
+    EXPECT_EQ(a.battery.ocv_curve[i].soc, b.ocv_curve[i].soc) << i;
+    EXPECT_EQ(a.battery.ocv_curve[i].cell_V, b.ocv_curve[i].cell_V) << i;
+  }
+  const sim::CalibrationSettings cal;
+  EXPECT_EQ(a.calibration.hover_target_w, cal.hover_target_w);
+  EXPECT_EQ(a.calibration.climb_target_w, cal.climb_target_w);
+  EXPECT_EQ(a.calibration.level_target_w, cal.level_target_w);
+  EXPECT_EQ(a.calibration.climb_rate_mps, cal.climb_rate_mps);
+  EXPECT_EQ(a.calibration.level_speed_mps, cal.level_speed_mps);
+  EXPECT_EQ(a.calibration.free, cal.free);
+  // Hover: w = sqrt(m g / (4 k_f)) = sqrt(1.81249 x 9.81 / 1.44e-4) = 351.39 rad/s.
+  EXPECT_NEAR(a.physics.HoverRotorSpeed_rad_s(), 351.39, 0.01);
 }
 
 TEST(AirframeTest, ReadsDegreesAndBooleans) {
@@ -726,7 +755,7 @@ TEST(AirframeTest, BadValuesNameFileLineAndKey) {
 TEST(AirframeTest, PhysicallyImpossibleAirframesAreRejected) {
   // Too heavy to hover: 0.9 x 4 x 3.6e-5 x 540^2 = 37.8 N < 5 kg x g.
   ExpectAt(AirframeError("name: x\nbody:\n  mass_kg: 5\n"), "a.yaml", 3, "body.mass_kg", "cannot hover");
-  // Idle thrust 4 x 3.6e-5 x 400^2 = 23 N carries more than 1.9 kg: it could never descend.
+  // Idle thrust 4 x 3.6e-5 x 400^2 = 23 N carries more than 1.81 kg: it could never descend.
   ExpectAt(AirframeError("name: x\nrotors:\n  speed_min_rad_s: 400\n"), "a.yaml", 3,
            "rotors.speed_min_rad_s", "cannot descend");
   ExpectAt(AirframeError("name: x\nrotors:\n  speed_min_rad_s: 600\n"), "a.yaml", 3,

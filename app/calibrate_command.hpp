@@ -1,0 +1,25 @@
+#pragma once
+// `firetrack calibrate`: fits an airframe's free parameters so that its steady hover, climb
+// and level-flight power in Bullet hit the calibration targets (DESIGN section 9), and
+// writes the calibrated airframe and calibration.json.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace firetrack::app {
+
+struct CalibrateOptions {
+  std::string airframe = "paper-quad";  // name of an embedded airframe or a path
+  std::string out;                      // calibrated airframe YAML to write
+  std::string report;                   // calibration.json path; empty: beside `out`
+  double physics_hz = 400.0;            // physics rate of the flights [Hz]
+};
+
+/// Registers the subcommand and its options on `app`; returns it.
+CLI::App* AddCalibrateCommand(CLI::App& app, CalibrateOptions& options);
+
+/// Runs it. Throws core::InputError (exit 2) and core::RunError (exit 1).
+void RunCalibrate(const CalibrateOptions& options);
+
+}  // namespace firetrack::app

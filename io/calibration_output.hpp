@@ -1,0 +1,55 @@
+#pragma once
+// calibration.json, the record `firetrack calibrate` writes beside the calibrated airframe:
+// what was fitted to what, how well, and how.
+
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace firetrack::io {
+
+/// One calibration regime at the fitted values.
+struct CalibrationRegimeRecord {
+  std::string name;                              // "hover", "climb", "level"
+  core::Vec3 setpoint_mps = core::Vec3::Zero();  // velocity setpoint, world frame [m/s]
+  double target_w = 0.0;                         // [W]
+  double achieved_w = 0.0;                       // mean electrical power measured in Bullet [W]
+  double residual = 0.0;                         // (achieved - target) / target [-]
+  double model_w = 0.0;                          // the analytic steady-flight power [W]
+  core::Vec3 mean_velocity_mps = core::Vec3::Zero();  // flown, mean over the window [m/s]
+  double mean_tilt_deg = 0.0;                    // [deg]
+  double mean_rotor_speed_rad_s = 0.0;           // [rad/s]
+};
+
+/// One fitted parameter.
+struct CalibrationParameterRecord {
+  std::string name;        // "mass_kg", ...
+  std::string key;         // airframe YAML key, "body.mass_kg"
+  double before = 0.0;     // value in the input airframe
+  double model_fit = 0.0;  // where the analytic model alone put it (the flights' start)
+  double after = 0.0;      // the calibrated value
+};
+
+struct CalibrationRecord {
+  std::string airframe_in;   // the --airframe argument's file label
+  std::string airframe_out;  // path written
+  double physics_hz = 0.0;   // [Hz]
+  double settle_s = 0.0;     // [s]
+  double window_s = 0.0;     // [s]
+  double tolerance = 0.0;    // the fit's stop criterion on |residual| [-]
+  std::vector<CalibrationRegimeRecord> regimes;
+  std::vector<CalibrationParameterRecord> parameters;
+  int model_iterations = 0;  // Levenberg-Marquardt iterations on the analytic model
+  int iterations = 0;        // Levenberg-Marquardt iterations on the flights
+  int flights = 0;           // steady flights flown by the fit (each regime counts once)
+  double wall_time_s = 0.0;  // [s]
+};
+
+/// calibration.json text: airframe_in/out, physics_hz, settle_s, window_s, tolerance,
+/// targets / achieved / residuals / model_w (objects keyed by regime), regimes (details),
+/// parameters (name, key, before, model_fit, after), fitted (name -> value), iterations,
+/// model_iterations, flights, wall_time_s.
+std::string CalibrationJson(const CalibrationRecord& record);
+
+}  // namespace firetrack::io
