@@ -21,16 +21,16 @@
 namespace firetrack::core {
 
 struct AirframeParams {
-  double mass_kg = 1.8124882660196355;           // total take-off mass [kg], (0, 1000]; calibrated (hover 138.24 W)
+  double mass_kg = 1.8218856335089657;           // total take-off mass [kg], (0, 1000]; calibrated (hover 138.24 W)
   Vec3 inertia_kg_m2{0.025, 0.025, 0.045};       // principal moments about x_B, y_B, z_B [kg m^2]
   double arm_length_m = 0.32;                    // hub distance from the centre of mass [m]
-  double rotor_radius_m = 0.19;                  // rotor (propeller) radius R [m]
+  double rotor_radius_m = 0.1854586024401385;     // rotor (propeller) radius R [m]; calibrated (level 109.44 W at 5 m/s)
   double thrust_coefficient = 3.6e-5;            // k_f: thrust T = k_f w^2 [N s^2/rad^2]
   double torque_coefficient = 6.0e-7;            // k_m: reaction torque Q = k_m w^2 [N m s^2/rad^2]
   double motor_time_constant_s = 0.03;           // first-order lag of rotor speed [s]
   double rotor_speed_min_rad_s = 100.0;          // idle rotor speed while armed [rad/s]
   double rotor_speed_max_rad_s = 540.0;          // full-throttle rotor speed [rad/s]
-  double drag_area_side_m2 = 0.019911157416520577; // S_fp: Cd x frontal area for horizontal air flow [m^2]; calibrated (level 109.44 W)
+  double drag_area_side_m2 = 0.018;              // S_fp: Cd x frontal area for horizontal air flow [m^2]
   double drag_area_top_m2 = 0.08;                // S_top: Cd x area for vertical air flow [m^2]
   double collision_radius_m = 0.5;               // radius of the sphere used for contacts [m]
   double air_density_kg_m3 = 1.225;              // rho, ISA sea level [kg/m^3]

@@ -18,14 +18,13 @@ struct CalibrationSettings {
   double hover_target_w = 138.24;  // paper Table I hover energy per 1 s step [W]
   double climb_target_w = 164.16;  // paper Table I altitude energy per 1 s step [W]
   double level_target_w = 109.44;  // paper Table I linear energy per 1 s step [W]
-  double climb_rate_mps = 2.0948429661127164;  // the calibration climb rate [m/s], (0, 10]; fitted (climb 164.16 W)
+  double climb_rate_mps = 2.093628006204048;   // the calibration climb rate [m/s], (0, 10]; fitted (climb 164.16 W)
   double level_speed_mps = 5.0;    // level-flight speed of the calibration [m/s], (0, 30]
   // Parameters the fit changes, as many as targets or fewer: any of "mass_kg",
-  // "rotor_radius_m", "drag_area_side_m2", "climb_rate_mps". Not the radius by default: with
-  // the default power model no (mass, radius) gives both 138.24 W hover and 109.44 W level
-  // flight (the level/hover ratio cannot fall below 0.803, the paper's is 0.792; see
-  // docs/model.md, "Calibration"); the side drag area, the least known number, can.
-  std::vector<std::string> free = {"mass_kg", "drag_area_side_m2", "climb_rate_mps"};
+  // "rotor_radius_m", "drag_area_side_m2", "climb_rate_mps". By default DESIGN's three: mass,
+  // rotor radius and climb rate (solvable with the 0.018 m^2 side drag area; not with the
+  // first estimate of 0.04 m^2, see docs/model.md, "Calibration").
+  std::vector<std::string> free = {"mass_kg", "rotor_radius_m", "climb_rate_mps"};
 };
 
 struct Airframe {

@@ -93,7 +93,7 @@ SteadyFlightResult FlySteady(const Airframe& airframe, const core::Vec3& v_sp_W,
     observer.averaging = in_window >= 0;
     observer.half = 2 * in_window < window_slices ? 0 : 1;
     fleet.Advance(v_sp, kSliceS, uavs);
-    energy.FinishStep(0, kSliceS);
+    energy.FinishStep(kSliceS);
     if (uavs[0].crashed) {
       throw core::RunError("steady flight at setpoint (" + std::to_string(v_sp_W.x()) + ", " +
                            std::to_string(v_sp_W.y()) + ", " + std::to_string(v_sp_W.z()) +

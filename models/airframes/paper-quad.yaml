@@ -1,28 +1,28 @@
-# calibrated by firetrack calibrate: body.mass_kg 1.9 -> 1.81248827, body.drag_area_side_m2 0.04 -> 0.0199111574, calibration.climb_rate_mps 2.12 -> 2.09484297; Bullet at 400 Hz: hover 138.24 W, climb 164.16 W, level 109.44 W
-# The default airframe: a 1.81 kg X-quadrotor with 15-inch (0.19 m radius) rotors, calibrated
-# so that its physical hover, climb and level-flight power in Bullet match the paper's per-step
-# energy constants (138.24 / 164.16 / 109.44 J per 1 s step): `firetrack calibrate` fitted
-# body.mass_kg, body.drag_area_side_m2 and calibration.climb_rate_mps (the `free` list below)
-# from 1.9 kg, 0.04 m^2 and 2.12 m/s (docs/model.md, "Calibration"). The other values are those
+# calibrated by firetrack calibrate: body.mass_kg 1.9 -> 1.82188563, rotors.radius_m 0.19 -> 0.185458602, calibration.climb_rate_mps 2.12 -> 2.09362801; Bullet at 400 Hz: hover 138.24 W, climb 164.16 W, level 109.44 W
+# The default airframe: a ~1.8 kg X-quadrotor with ~15-inch rotors, calibrated so that its
+# physical hover, climb and level-flight power in Bullet match the paper's per-step energy
+# constants (138.24 / 164.16 / 109.44 J per 1 s step): `firetrack calibrate` fitted
+# body.mass_kg, rotors.radius_m and calibration.climb_rate_mps (the `free` list below) from
+# 1.9 kg, 0.19 m and 2.12 m/s (docs/model.md, "Calibration"). The other values are those
 # of a typical 15-inch carbon-frame quad of this class (e.g. a 650 mm wheelbase frame with
 # 4 x 70 g motors, a 6S pack and 15x5 propellers); how each was arrived at is in docs/model.md
 # ("Airframe"). Keys, units and ranges: docs/configuration.md ("Airframe files").
 name: paper-quad
-description: 1.81 kg X-quadrotor, 0.19 m rotors, PX4-style cascade tuned in tests/control, calibrated
+description: calibrated ~1.8 kg X-quadrotor with ~15-inch rotors, PX4-style cascade tuned in tests/control
 body:
-  mass_kg: 1.8124882660196355       # take-off mass, battery included [kg]; fitted (hover power)
+  mass_kg: 1.8218856335089657       # take-off mass, battery included [kg]; fitted (hover power)
   inertia_kg_m2: [0.025, 0.025, 0.045]  # principal moments about x_B, y_B, z_B: 4 motors of 70 g at 0.32 m (0.029 about z) plus frame and battery
   arm_length_m: 0.32                # hub to centre of mass: a 640 mm motor-to-motor diagonal
   collision_radius_m: 0.5           # contact sphere: arm plus rotor radius
-  drag_area_side_m2: 0.019911157416520577 # Cd x frontal area for horizontal flow: 0.30 N of drag at 5 m/s; fitted (level power)
+  drag_area_side_m2: 0.018          # Cd x frontal area for horizontal flow: ~0.036 m^2 (frame, battery, motors) x Cd 0.5; 0.28 N of drag at 5 m/s
   drag_area_top_m2: 0.08            # Cd x plan area for vertical flow (frame, battery, rotor wake)
 rotors:
-  radius_m: 0.19                    # 15-inch propellers
-  thrust_coefficient: 3.6e-5        # k_f [N s^2/rad^2]: 4.45 N per rotor in hover at 351 rad/s (3360 rpm), C_T = 0.0072
+  radius_m: 0.1854586024401385      # propeller radius (15-inch from the start); fitted (level-flight power)
+  thrust_coefficient: 3.6e-5        # k_f [N s^2/rad^2]: 4.47 N per rotor in hover at 352 rad/s (3364 rpm), C_T = 0.0079
   torque_coefficient: 6.0e-7        # k_m [N m s^2/rad^2]: k_m / k_f = 0.0167 m, 0.074 N m of shaft torque in hover
   motor_time_constant_s: 0.03       # first-order lag of the rotor speed behind its command
   speed_min_rad_s: 100              # idle while armed: 0.36 N per rotor
-  speed_max_rad_s: 540              # full throttle: 10.5 N per rotor, thrust-to-weight 2.36
+  speed_max_rad_s: 540              # full throttle: 10.5 N per rotor, thrust-to-weight 2.35
 environment:
   air_density_kg_m3: 1.225          # ISA sea level
 controller:                         # PX4-style cascade (DESIGN section 8), physical units
@@ -89,6 +89,6 @@ calibration:                        # `firetrack calibrate` (DESIGN section 9; d
   hover_target_w: 138.24            # paper Table I hover energy per 1 s step [W]
   climb_target_w: 164.16            # paper Table I altitude energy per 1 s step [W]
   level_target_w: 109.44            # paper Table I linear energy per 1 s step [W]
-  climb_rate_mps: 2.0948429661127164 # climb rate of the climb regime [m/s]; fitted (climb power)
+  climb_rate_mps: 2.093628006204048 # climb rate of the climb regime [m/s]; fitted (climb power)
   level_speed_mps: 5.0              # speed of the level-flight regime [m/s]
-  free: [mass_kg, drag_area_side_m2, climb_rate_mps]  # fitted; the 0.19 m radius is the 15-inch propellers' and stays
+  free: [mass_kg, rotor_radius_m, climb_rate_mps]  # fitted (DESIGN section 9 and issue 5: mass, rotor radius, climb rate)

@@ -39,7 +39,7 @@ class CalibrateCliTest : public ::testing::Test {
 
 TEST_F(CalibrateCliTest, APerturbedAirframeIsCalibratedBackToTheTargets) {
   std::string text = WithValue(ShippedText(), "  mass_kg:", "2.0");
-  text = WithValue(text, "  drag_area_side_m2:", "0.03");
+  text = WithValue(text, "  radius_m:", "0.2");
   const fs::path in = firetrack::test::WriteFile(dir_ / "perturbed.yaml", text);
   const fs::path out = dir_ / "out" / "calibrated.yaml";
   const RunOutcome o = Run("calibrate --airframe " + in.string() + " --out " + out.string());
@@ -63,11 +63,11 @@ TEST_F(CalibrateCliTest, APerturbedAirframeIsCalibratedBackToTheTargets) {
   // The written airframe holds the fitted values and the input's comments.
   const firetrack::sim::Airframe a = firetrack::io::ReadAirframe(out.string());
   EXPECT_EQ(a.physics.mass_kg, j["fitted"]["mass_kg"].get<double>());
-  EXPECT_EQ(a.physics.drag_area_side_m2, j["fitted"]["drag_area_side_m2"].get<double>());
+  EXPECT_EQ(a.physics.rotor_radius_m, j["fitted"]["rotor_radius_m"].get<double>());
   EXPECT_EQ(a.calibration.climb_rate_mps, j["fitted"]["climb_rate_mps"].get<double>());
   const std::string written = firetrack::test::ReadAll(out);
   EXPECT_EQ(written.rfind("# calibrated by firetrack calibrate: body.mass_kg 2 -> ", 0), 0u) << written;
-  EXPECT_NE(written.find("# 15-inch propellers"), std::string::npos);
+  EXPECT_NE(written.find("# propeller radius (15-inch from the start)"), std::string::npos);
 }
 
 TEST_F(CalibrateCliTest, ABadAirframeExitsWithTwoNamingFileLineAndKey) {

@@ -122,7 +122,7 @@ TEST(RigidBodyFleetTest, MotorSpeedFollowsItsCommandWithTheExactFirstOrderLag) {
 }
 
 TEST(RigidBodyFleetTest, WindDragsAHoveringBodyDownwindTowardsTheWindSpeed) {
-  const core::AirframeParams a;  // S_side = 0.0199 m^2 (calibrated), rho = 1.225 kg/m^3, m = 1.81 kg
+  const core::AirframeParams a;  // S_side = 0.018 m^2, rho = 1.225 kg/m^3, m = 1.82 kg (calibrated)
   const double wind = 5.0;
   ConstantController hover(Hover(a));
   RigidBodyFleet fleet(Params(a, core::Vec3(wind, 0.0, 0.0)), hover);
@@ -146,8 +146,8 @@ TEST(RigidBodyFleetTest, WindDragsAHoveringBodyDownwindTowardsTheWindSpeed) {
     const double v_exact = wind - 1.0 / (1.0 / wind + k * t);
     ASSERT_NEAR(uavs[0].v_WB.x(), v_exact, 1e-3) << "t = " << t;
   }
-  // 1 / (1 / 5 + 0.00673 x 61) = 1.64 m/s short: 3.36 m/s, two thirds of the wind.
-  EXPECT_GT(uavs[0].v_WB.x(), 0.65 * wind);
+  // 1 / (1 / 5 + 0.00605 x 61) = 1.76 m/s short: 3.24 m/s, two thirds of the wind.
+  EXPECT_GT(uavs[0].v_WB.x(), 0.6 * wind);
   EXPECT_LT(uavs[0].v_WB.x(), wind);
   EXPECT_LT(std::abs(uavs[0].v_WB.z()), 1e-9);  // thrust still carries exactly the weight
   EXPECT_LT(uavs[0].tilt_max_rad, 1e-12);       // drag acts at the centre of mass

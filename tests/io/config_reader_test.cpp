@@ -728,8 +728,8 @@ TEST(AirframeTest, TheShippedAirframeIsTheDocumentedDefault) {
   EXPECT_EQ(a.calibration.climb_rate_mps, cal.climb_rate_mps);
   EXPECT_EQ(a.calibration.level_speed_mps, cal.level_speed_mps);
   EXPECT_EQ(a.calibration.free, cal.free);
-  // Hover: w = sqrt(m g / (4 k_f)) = sqrt(1.81249 x 9.81 / 1.44e-4) = 351.39 rad/s.
-  EXPECT_NEAR(a.physics.HoverRotorSpeed_rad_s(), 351.39, 0.01);
+  // Hover: w = sqrt(m g / (4 k_f)) = sqrt(1.82189 x 9.81 / 1.44e-4) = 352.30 rad/s.
+  EXPECT_NEAR(a.physics.HoverRotorSpeed_rad_s(), 352.30, 0.01);
 }
 
 TEST(AirframeTest, ReadsDegreesAndBooleans) {

@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "io/config_reader.hpp"
@@ -95,12 +98,14 @@ TEST(CalibrationFitTest, IllFormedProblemsAreRejected) {
   EXPECT_THROW(FitCalibration(p, {}), std::invalid_argument);
 }
 
-// The real thing: the shipped airframe perturbed (2.1 kg, 0.03 m^2 side drag, 1.5 m/s) is
-// fitted back with Bullet flights.
-CalibrationProblem PerturbedShipped(sim::Airframe& base, const sim::SteadyFlightSettings& settings) {
+// The real thing: the shipped airframe perturbed in its free parameters (2.1 kg, 0.17 m
+// rotors, 1.5 m/s) is fitted back with Bullet flights.
+CalibrationProblem PerturbedShipped(sim::Airframe& base, const sim::SteadyFlightSettings& settings,
+                                    std::vector<std::string> free = {}) {
   base = io::ReadAirframe("paper-quad");
+  if (!free.empty()) base.calibration.free = std::move(free);
   base.physics.mass_kg = 2.1;
-  base.physics.drag_area_side_m2 = 0.03;
+  base.physics.rotor_radius_m = 0.17;
   base.calibration.climb_rate_mps = 1.5;
   CalibrationProblem p;
   for (int i = 0; i < sim::kCalibrationRegimes; ++i) {
@@ -135,18 +140,20 @@ TEST(CalibrationFitTest, APerturbedAirframeIsFittedBackToTheTargetsInBullet) {
   // Back where the shipped file's own calibration put them: the problem has one root.
   const sim::Airframe shipped = io::ReadAirframe("paper-quad");
   EXPECT_NEAR(fit.fitted[0], shipped.physics.mass_kg, 1e-6 * shipped.physics.mass_kg);
-  EXPECT_NEAR(fit.fitted[1], shipped.physics.drag_area_side_m2, 1e-3 * shipped.physics.drag_area_side_m2);
+  EXPECT_NEAR(fit.fitted[1], shipped.physics.rotor_radius_m, 1e-4 * shipped.physics.rotor_radius_m);
   EXPECT_NEAR(fit.fitted[2], shipped.calibration.climb_rate_mps, 1e-4 * shipped.calibration.climb_rate_mps);
   EXPECT_LE(fit.iterations, 2);
 }
 
 TEST(CalibrationFitTest, MassRadiusAndClimbRateCannotMeetAllThreeTargetsWithTheDefaultPowerModel) {
   // docs/model.md, "Calibration": along the (mass, radius) pairs that hover at 138.24 W the
-  // level/hover ratio stays >= 0.803 > 109.44 / 138.24 = 0.792, so the uncalibrated
-  // airframe (1.9 kg, 0.04 m^2 side drag) fitted on mass, radius and climb rate stalls at
-  // a non-zero least-squares minimum (about -0.7 % hover, +0.6 % level).
+  // level/hover ratio stays >= 0.803 > 109.44 / 138.24 = 0.792 with the first estimate of
+  // the side drag area (0.04 m^2), so that airframe (1.9 kg, 0.19 m) fitted on mass, radius
+  // and climb rate stalls at a non-zero least-squares minimum (about -0.7 % hover, +0.6 %
+  // level): why the shipped airframe has 0.018 m^2.
   sim::Airframe a = io::ReadAirframe("paper-quad");
   a.physics.mass_kg = 1.9;
+  a.physics.rotor_radius_m = 0.19;
   a.physics.drag_area_side_m2 = 0.04;
   a.calibration.climb_rate_mps = 2.12;
   const std::vector<std::string> names{"mass_kg", "rotor_radius_m", "climb_rate_mps"};
@@ -173,12 +180,15 @@ TEST(CalibrationFitTest, MassRadiusAndClimbRateCannotMeetAllThreeTargetsWithTheD
 
 TEST(CalibrationFitTest, TheSameInputsGiveTheSameFittedBits) {
   // Short flights (settle 2 s, average 1 s: not steady, but deterministic) and a tight
-  // tolerance, so that the flights stage has to iterate.
+  // tolerance, so that the flights stage has to iterate. The unsteady powers put the
+  // level/hover ratio out of reach of mass and radius (docs/model.md, "Calibration"), so
+  // this fits the well-conditioned set mass, side drag area, climb rate.
   sim::SteadyFlightSettings settings;
   settings.settle_s = 2.0;
   settings.window_s = 1.0;
   sim::Airframe base;
-  const CalibrationProblem p = PerturbedShipped(base, settings);
+  const CalibrationProblem p =
+      PerturbedShipped(base, settings, {"mass_kg", "drag_area_side_m2", "climb_rate_mps"});
   CalibrationOptions o;
   o.tolerance = 1e-9;
   const CalibrationFit a = FitCalibration(p, o);
