@@ -92,8 +92,9 @@ void WritePhysicsSection(std::ostringstream& md, const io::ExperimentConfig& e, 
   md << "## Rigid-body flight: idealised against physical energy\n\n"
      << "The balanced gains flown again under rigid-body dynamics (airframe `" << airframe.name << "`, "
      << set.scenario(0).rigid_body.physics_hz << " Hz physics, the scenario's wind on the UAVs), each flight paid "
-        "for twice: by the batteries (rotor power from every physics step, DESIGN section 9) and, on the same "
-        "path, by Table I's per-step rule. The airframe's calibration targets are Table I's constants: hover "
+        "for twice: by the batteries (rotor power sampled at "
+     << Fmt("%.0f", std::min(set.scenario(0).rigid_body.power_sample_hz, set.scenario(0).rigid_body.physics_hz))
+     << " Hz, DESIGN section 9) and, on the same path, by Table I's per-step rule. The airframe's calibration targets are Table I's constants: hover "
      << Fmt("%.2f", airframe.calibration.hover_target_w) << " W, climb at "
      << Fmt("%.2f", airframe.calibration.climb_rate_mps) << " m/s " << Fmt("%.2f", airframe.calibration.climb_target_w)
      << " W, level flight at " << Fmt("%.0f", airframe.calibration.level_speed_mps) << " m/s "
