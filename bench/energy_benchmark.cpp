@@ -1,12 +1,19 @@
-// Cost of physical energy in a rigid-body run (all times are thread CPU times) (issue target: the energy model's share of a
+// Cost of physical energy in a rigid-body run (all times are thread CPU times but the
+// sampled observer calls of BM_EnergyShareInOneRun, on the steady clock) (issue target: the energy model's share of a
 // rigid-body step <= 10 %; a prototype without warm start spent 45 % of the step in the
 // power model's Newton solves):
-//  - BM_EnergyShareOfRigidBodyRun: train-1 (15 UAVs, hand-tuned gains, first 1000 s) under
+//  - BM_EnergyShareOfRigidBodyRun: train-1 (15 UAVs, hand-tuned gains, first 500 s) under
 //    rigid-body dynamics with idealised energy (A) and with physical energy (B), A B B A so
-//    that clock and cache drift hit both alike. Counters: ns per UAV-physics-step of each,
-//    energy_share = (B - A) / B, and the real-time factor with energy on. /0: the rotor
+//    that clock and cache drift hit both alike, three rounds. Counters: ns per
+//    UAV-physics-step of each, energy_share = (B - A) / B from the summed times with the
+//    median, minimum and maximum of the rounds' shares, and the real-time factor with energy
+//    on. /0: the rotor
 //    power model at the default rigid_body.power_sample_hz (200 Hz, every 2nd physics
 //    step); /1: at every physics step;
+//  - BM_EnergyShareInOneRun: the same share measured inside one physical run: the observer
+//    (rotor power model) timed on a sample of its calls, the batteries replayed with the
+//    run's loads, over the run's time; /0 and /1 as above. The figure to quote: comparing
+//    two runs moves by +-5 % on this VM;
 //  - BM_RotorPowerPerUavStep: the rotor power model alone (4 rotors, warm-started Glauert
 //    solves) replaying 2 s of the states a real train-1 flight handed the observer;
 //  - BM_BatteryPerUavStep: one CVODE battery fed one high-level step (1 s) of a power that
@@ -18,6 +25,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -47,7 +55,8 @@ struct Clock {
   }
 };
 
-constexpr int kRunSteps = 1000;  // high-level steps of the shortened train-1 [1 s each]
+constexpr int kRunSteps = 500;  // high-level steps of the shortened train-1 [1 s each]
+constexpr int kRounds = 3;       // A B B A rounds per measurement (this VM is noisy: report the median too)
 
 sim::Scenario ShortTrain1() {
   sim::Scenario s = io::ReadScenario("train-1");
@@ -70,32 +79,123 @@ void BM_EnergyShareOfRigidBodyRun(benchmark::State& state) {
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const sim::FlightModel ideal{sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kIdealised};
   const sim::FlightModel physical{sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kPhysical};
+  const double uav_steps = 2.0 * UavPhysicsSteps(s) * s.fleet.uav_count;  // per A or B of one round
   Clock::duration a{}, b{};
+  std::vector<double> shares;
   sim::RunMetrics m;
   for (auto _ : state) {
-    auto t0 = Clock::now();
-    sim::Fly(s, gains, history, ideal);
-    auto t1 = Clock::now();
-    m = sim::Fly(s, gains, history, physical).metrics;
-    m = sim::Fly(s, gains, history, physical).metrics;
-    auto t2 = Clock::now();
-    sim::Fly(s, gains, history, ideal);
-    auto t3 = Clock::now();
-    a += (t1 - t0) + (t3 - t2);
-    b += t2 - t1;
-    benchmark::DoNotOptimize(m.per_uav.data());
-    benchmark::ClobberMemory();
+    for (int round = 0; round < kRounds; ++round) {
+      auto t0 = Clock::now();
+      sim::Fly(s, gains, history, ideal);
+      auto t1 = Clock::now();
+      m = sim::Fly(s, gains, history, physical).metrics;
+      m = sim::Fly(s, gains, history, physical).metrics;
+      auto t2 = Clock::now();
+      sim::Fly(s, gains, history, ideal);
+      auto t3 = Clock::now();
+      const Clock::duration ra = (t1 - t0) + (t3 - t2), rb = t2 - t1;
+      a += ra;
+      b += rb;
+      shares.push_back(1.0 - std::chrono::duration<double>(ra).count() / std::chrono::duration<double>(rb).count());
+      benchmark::DoNotOptimize(m.per_uav.data());
+      benchmark::ClobberMemory();
+    }
   }
-  const double uav_steps = 2.0 * static_cast<double>(state.iterations()) * UavPhysicsSteps(s) * s.fleet.uav_count;
-  const double a_ns = std::chrono::duration<double, std::nano>(a).count() / uav_steps;
-  const double b_ns = std::chrono::duration<double, std::nano>(b).count() / uav_steps;
+  const double rounds = static_cast<double>(state.iterations()) * kRounds;
+  const double a_ns = std::chrono::duration<double, std::nano>(a).count() / (rounds * uav_steps);
+  const double b_ns = std::chrono::duration<double, std::nano>(b).count() / (rounds * uav_steps);
+  std::sort(shares.begin(), shares.end());
   if (state.range(0) == 0) g_physical_ns_per_uav_step = b_ns;
   state.counters["power_sample_hz"] = s.rigid_body.power_sample_hz;
   state.counters["idealised_ns_per_uav_step"] = a_ns;
   state.counters["physical_ns_per_uav_step"] = b_ns;
-  state.counters["energy_share"] = (b_ns - a_ns) / b_ns;
+  state.counters["energy_share"] = (b_ns - a_ns) / b_ns;  // from the summed times
+  state.counters["energy_share_median"] = shares[shares.size() / 2];
+  state.counters["energy_share_min"] = shares.front();
+  state.counters["energy_share_max"] = shares.back();
   state.counters["real_time_factor_physical"] = 1e9 / (b_ns * s.rigid_body.physics_hz * s.fleet.uav_count);
   state.counters["mean_power_w"] = m.mean_power_w;
+}
+
+// Times every 17th call of the observer it wraps (17 is prime to the fleet size, so every
+// UAV is sampled at every phase of the power model's sampling), with the steady clock's own
+// cost measured and taken off.
+class TimedObserver final : public core::PhysicsObserver {
+ public:
+  explicit TimedObserver(core::PhysicsObserver& inner) : inner_(inner) {
+    using C = std::chrono::steady_clock;
+    constexpr int kProbes = 100000;
+    const auto start = C::now();
+    for (int k = 0; k < kProbes; ++k) {
+      const auto t0 = C::now();
+      benchmark::DoNotOptimize(&t0);
+      const auto t1 = C::now();
+      benchmark::DoNotOptimize(&t1);
+    }
+    clock_ns_ = std::chrono::duration<double, std::nano>(C::now() - start).count() / kProbes;
+  }
+  void OnPhysicsStep(int uav, const core::RigidBodyState& x, double h_s) override {
+    if (++calls_ % kEvery != 0) {
+      inner_.OnPhysicsStep(uav, x, h_s);
+      return;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    inner_.OnPhysicsStep(uav, x, h_s);
+    const auto t1 = std::chrono::steady_clock::now();
+    timed_ns_ += std::chrono::duration<double, std::nano>(t1 - t0).count();
+    ++timed_;
+  }
+  /// Estimated time of all calls [ns]: the sampled mean, less the clock's, times the calls.
+  double total_ns() const { return timed_ > 0 ? (timed_ns_ / timed_ - clock_ns_ / 2.0) * calls_ : 0.0; }
+  double clock_ns() const { return clock_ns_; }
+  long calls() const { return calls_; }
+
+ private:
+  static constexpr long kEvery = 17;
+  core::PhysicsObserver& inner_;
+  long calls_ = 0, timed_ = 0;
+  double timed_ns_ = 0.0, clock_ns_ = 0.0;
+};
+
+// In one physical run: the rotor power model's time inside the co-simulation (sampled, see
+// TimedObserver) plus the batteries' (timed around each step's FinishStep through
+// RunSimulation's own call: the run is timed whole, and the batteries alone by
+// BM_BatteryBankPerUavStep's figure per UAV step), over the whole run's time. Robust where
+// comparing two runs is not: this VM moves one run's time by +-5 % against another's.
+void BM_EnergyShareInOneRun(benchmark::State& state) {
+  sim::Scenario s = ShortTrain1();
+  if (state.range(0) == 1) s.rigid_body.power_sample_hz = s.rigid_body.physics_hz;
+  const core::Gains gains = io::ReadGains("hand-tuned");
+  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
+  double run_ns = 0.0, observer_ns = 0.0, battery_ns = 0.0, clock_ns = 0.0;
+  for (auto _ : state) {
+    sim::Fleet fleet(s, {sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kPhysical});
+    TimedObserver timed(*fleet.physical_energy());
+    dynamic_cast<dynamics::RigidBodyFleet&>(fleet.model()).set_observer(&timed);
+    const auto t0 = Clock::now();
+    const sim::RunResult r = sim::RunSimulation(s, gains, history, fleet.model(), {}, fleet.physical_energy());
+    run_ns += std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+    observer_ns += timed.total_ns();
+    clock_ns = timed.clock_ns();
+    benchmark::DoNotOptimize(r.metrics.per_uav.data());
+    // The batteries: the same loads again, one bank step per high-level step.
+    energy::BatteryBank bank(airframe.battery, s.fleet.uav_count);
+    std::vector<double> power(s.fleet.uav_count);
+    const auto b0 = Clock::now();
+    for (int k = 0; k < s.steps; ++k) {
+      for (int i = 0; i < s.fleet.uav_count; ++i) power[i] = r.metrics.per_uav[i].mean_power_w;
+      power[k % s.fleet.uav_count] *= 1.0 + 1e-3 * (k % 7);  // a changing load: CVODE restarts
+      bank.Advance(power, s.dt_s);
+    }
+    battery_ns += std::chrono::duration<double, std::nano>(Clock::now() - b0).count();
+    benchmark::DoNotOptimize(&bank);
+  }
+  state.counters["power_sample_hz"] = s.rigid_body.power_sample_hz;
+  state.counters["rotor_power_share"] = observer_ns / run_ns;
+  state.counters["battery_share"] = battery_ns / run_ns;
+  state.counters["energy_share"] = (observer_ns + battery_ns) / run_ns;
+  state.counters["clock_ns"] = clock_ns;
 }
 
 // Keeps the states a fleet of `uavs` showed its observer in physics steps [first, last).
@@ -215,6 +315,7 @@ void BM_BatteryBankPerUavStep(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_EnergyShareOfRigidBodyRun)->Unit(benchmark::kSecond)->Iterations(1)->Arg(0)->Arg(1);
+BENCHMARK(BM_EnergyShareInOneRun)->Unit(benchmark::kSecond)->Iterations(1)->Arg(0)->Arg(1);
 BENCHMARK(BM_RotorPowerPerUavStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatteryPerUavStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatteryBankPerUavStep)->Unit(benchmark::kMillisecond);
