@@ -275,11 +275,7 @@ std::vector<EvaluationOutcome> RunEvaluations(const sim::ScenarioSet& set,
       outcomes[i].metrics = std::move(r.metrics);
       outcomes[i].tracks = std::move(r.tracks);
       outcomes[i].final_states = std::move(r.final_states);
-      outcomes[i].energy_series.metrics = outcomes[i].metrics;
-      outcomes[i].energy_series.fleet_energy_j = std::move(r.fleet_energy_j);
-      outcomes[i].energy_series.fleet_energy_idealised_j = std::move(r.fleet_energy_idealised_j);
-      outcomes[i].energy_series.fleet_power_w = std::move(r.fleet_power_w);
-      outcomes[i].energy_series.fleet_power_idealised_w = std::move(r.fleet_power_idealised_w);
+      outcomes[i].fleet_energy = std::move(r.fleet_energy);
     } catch (const core::RunError& err) {
       outcomes[i].failure = err.what();
       outcomes[i].metrics.scenario = s.name;

@@ -64,7 +64,7 @@ struct EvaluationOutcome {
   sim::RunMetrics metrics;
   std::vector<std::vector<core::Vec2>> tracks;
   std::vector<core::UavState> final_states;
-  sim::RunResult energy_series;   // only its fleet_energy*_j and fleet_power*_w (for energy.png)
+  sim::FleetEnergySeries fleet_energy;  // per step (for energy.png)
   std::string failure;            // non-empty if the run stopped with a RunError
 };
 

@@ -86,7 +86,7 @@ void WritePhysicsSection(std::ostringstream& md, const io::ExperimentConfig& e, 
     r.power_w = m.mean_power_w;
     r.ideal_power_w = (1.0 - m.energy_remaining_idealised) * e0 / run_s;
     r.kin_ideal_power_w = (1.0 - kin.metrics.energy_remaining) * e0 / run_s;
-    r.climb_power_w = HeadMean(rigid[j].energy_series.fleet_power_w, 60, m.uav_count);
+    r.climb_power_w = HeadMean(rigid[j].fleet_energy.power_w, 60, m.uav_count);
     return r;
   };
   md << "## Rigid-body flight: idealised against physical energy\n\n"
@@ -306,7 +306,7 @@ void RunReproduce(const ReproduceOptions& o) {
     if (!rigid[j].failure.empty()) continue;
     const std::string stem = "energy-" + figure_name(rigid_jobs[j].scenario, rigid_jobs[j].uav_count);
     io::RenderEnergyFigure(out / "figures" / (stem + ".png"), out / "figures" / (stem + ".svg"),
-                           rigid[j].energy_series);
+                           rigid[j].metrics, rigid[j].fleet_energy);
   }
   const double fig_s = SecondsSince(fig_start);
   const double total_s = SecondsSince(start);

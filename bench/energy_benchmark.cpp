@@ -158,10 +158,9 @@ class TimedObserver final : public core::PhysicsObserver {
 };
 
 // In one physical run: the rotor power model's time inside the co-simulation (sampled, see
-// TimedObserver) plus the batteries' (timed around each step's FinishStep through
-// RunSimulation's own call: the run is timed whole, and the batteries alone by
-// BM_BatteryBankPerUavStep's figure per UAV step), over the whole run's time. Robust where
-// comparing two runs is not: this VM moves one run's time by +-5 % against another's.
+// TimedObserver) plus the batteries' (a bank fed the run's mean powers, one step per
+// high-level step, timed after the run), over the run's time. Robust where comparing two
+// runs is not: this VM moves one run's time by +-5 % against another's.
 void BM_EnergyShareInOneRun(benchmark::State& state) {
   sim::Scenario s = ShortTrain1();
   if (state.range(0) == 1) s.rigid_body.power_sample_hz = s.rigid_body.physics_hz;

@@ -90,10 +90,9 @@ void RenderTrackingFigure(const std::filesystem::path& png_path, const std::file
 }
 
 void RenderEnergyFigure(const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
-                        const sim::RunResult& result) {
-  const sim::RunMetrics& m = result.metrics;
+                        const sim::RunMetrics& m, const sim::FleetEnergySeries& fleet) {
   const bool physical = m.energy_model == "physical";
-  const std::size_t steps = result.fleet_energy_idealised_j.size();
+  const std::size_t steps = fleet.energy_idealised_j.size();
   std::vector<double> t(steps);
   for (std::size_t k = 0; k < steps; ++k) t[k] = (static_cast<double>(k) + 1.0) * m.dt_s;
   const auto scaled = [](const std::vector<double>& v, double f) {
@@ -103,11 +102,11 @@ void RenderEnergyFigure(const std::filesystem::path& png_path, const std::filesy
   };
   const int window = std::max(1, static_cast<int>(std::lround(kPowerWindowS / m.dt_s)));
   TimeSeriesPanel energy{"fleet energy left [MJ]", {}}, power{"fleet power [kW], 60 s mean", {}};
-  energy.series.push_back({"idealised (paper Table I rule)", 0, false, t, scaled(result.fleet_energy_idealised_j, 1e-6)});
-  power.series.push_back({"", 0, false, t, scaled(MovingMean(result.fleet_power_idealised_w, window), 1e-3)});
+  energy.series.push_back({"idealised (paper Table I rule)", 0, false, t, scaled(fleet.energy_idealised_j, 1e-6)});
+  power.series.push_back({"", 0, false, t, scaled(MovingMean(fleet.power_idealised_w, window), 1e-3)});
   if (physical) {
-    energy.series.push_back({"physical (rotor power, battery)", 1, false, t, scaled(result.fleet_energy_j, 1e-6)});
-    power.series.push_back({"", 1, false, t, scaled(MovingMean(result.fleet_power_w, window), 1e-3)});
+    energy.series.push_back({"physical (rotor power, battery)", 1, false, t, scaled(fleet.energy_j, 1e-6)});
+    power.series.push_back({"", 1, false, t, scaled(MovingMean(fleet.power_w, window), 1e-3)});
   }
   TimeSeriesFigure fig;
   fig.title = m.scenario + ": fleet energy, idealised vs physical, same flight (" + m.dynamics + ")";
@@ -223,7 +222,7 @@ void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenari
   if (m.dynamics == "rigid-body" && !result.trajectory.empty()) {
     RenderTrackingFigure(dir / "tracking.png", dir / "tracking.svg", result);
   }
-  if (m.energy_model == "physical") RenderEnergyFigure(dir / "energy.png", dir / "energy.svg", result);
+  if (m.energy_model == "physical") RenderEnergyFigure(dir / "energy.png", dir / "energy.svg", m, result.fleet_energy);
 }
 
 }  // namespace firetrack::io

@@ -37,7 +37,7 @@ void RenderTrackingFigure(const std::filesystem::path& png_path, const std::file
 /// counts it and as the batteries do, for the same flight, and the fleet's power under
 /// both (a 60 s moving mean). For a run under idealised energy only the first is drawn.
 void RenderEnergyFigure(const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
-                        const sim::RunResult& result);
+                        const sim::RunMetrics& m, const sim::FleetEnergySeries& fleet);
 
 /// Writes metrics.json, trajectory.csv (when recorded), final.png and final.svg into `dir`
 /// (which must exist), each atomically; rigid-body runs with a trajectory also get

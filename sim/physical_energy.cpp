@@ -7,7 +7,7 @@ namespace firetrack::sim {
 
 PhysicalEnergy::PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_W, int uav_count,
                                int sample_every)
-    : battery_params_(airframe.battery), wind_W_(wind_W), batteries_(airframe.battery, uav_count),
+    : wind_W_(wind_W), batteries_(airframe.battery, uav_count),
       sample_every_(sample_every) {
   if (sample_every < 1) {
     throw std::invalid_argument("PhysicalEnergy: sample_every must be >= 1, got " + std::to_string(sample_every));
@@ -18,7 +18,7 @@ PhysicalEnergy::PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_
   step_power_w_.assign(uav_count, 0.0);
   sample_w_.assign(uav_count, 0.0);
   steps_to_sample_.assign(uav_count, 0);
-  initial_energy_j_ = energy::StoredEnergy_J(battery_params_, battery_params_.initial_soc);
+  initial_energy_j_ = energy::StoredEnergy_J(batteries_.params(), batteries_.params().initial_soc);
 }
 
 void PhysicalEnergy::OnPhysicsStep(int uav, const core::RigidBodyState& state, double h_s) {
@@ -40,7 +40,7 @@ const std::vector<energy::BatteryStepResult>& PhysicalEnergy::FinishStep(double 
 }
 
 double PhysicalEnergy::stored_energy_j(int uav) const {
-  return energy::StoredEnergy_J(battery_params_, batteries_.state(uav).soc);
+  return energy::StoredEnergy_J(batteries_.params(), batteries_.state(uav).soc);
 }
 
 }  // namespace firetrack::sim

@@ -48,7 +48,6 @@ class PhysicalEnergy final : public core::PhysicsObserver {
   const energy::RotorPowerModel& rotor_power(int uav) const { return rotors_[uav]; }
 
  private:
-  energy::BatteryParams battery_params_;
   core::Vec3 wind_W_;
   std::vector<energy::RotorPowerModel> rotors_;
   energy::BatteryBank batteries_;

@@ -58,10 +58,10 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
     if (physical != nullptr) uavs[i].energy_j = physical->initial_energy_j();
     per_uav[i].energy_initial_j = uavs[i].energy_j;
   }
-  result.fleet_energy_j.reserve(scenario.steps);
-  result.fleet_energy_idealised_j.reserve(scenario.steps);
-  result.fleet_power_w.reserve(scenario.steps);
-  result.fleet_power_idealised_w.reserve(scenario.steps);
+  FleetEnergySeries& series = result.fleet_energy;
+  for (std::vector<double>* v : {&series.energy_j, &series.energy_idealised_j, &series.power_w, &series.power_idealised_w}) {
+    v->reserve(scenario.steps);
+  }
   if (options.record_tracks) {
     result.tracks.resize(n);
     for (int i = 0; i < n; ++i) result.tracks[i].push_back(uavs[i].p_WB.head<2>());
@@ -118,7 +118,7 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
     for (int i = 0; i < n; ++i) {
       core::UavState& u = uavs[i];
       UavSummary& s = per_uav[i];
-      double power_w = 0.0, soc = 0.0, voltage_v = std::numeric_limits<double>::quiet_NaN();
+      double power_w = 0.0;
       if (!s.crashed) {
         const core::Vec3 dp = u.p_WB - p_before[i];
         s.distance_m += dp.norm();
@@ -138,13 +138,10 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
         if (physical != nullptr) {
           u.energy_j = physical->stored_energy_j(i);
           power_w = physical->step_power_w(i);
-          soc = physical->soc(i);
-          voltage_v = physical->terminal_voltage_v(i);
           empty = (*battery_steps)[i].became_empty;
         } else {
           u.energy_j = ideal_j[i];
           power_w = ideal_step_j / dt;
-          soc = ideal_initial_j > 0.0 ? ideal_j[i] / ideal_initial_j : 0.0;
           empty = !crashed_in_flight && ideal_j[i] <= 0.0;
         }
         power_sum_w[i] += power_w;
@@ -160,23 +157,23 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
           s.crashed_step = k;
           s.crash_cause = u.crash_cause;
         }
-      } else if (physical != nullptr) {
-        soc = physical->soc(i);
-        voltage_v = physical->terminal_voltage_v(i);
-      } else {
-        soc = ideal_initial_j > 0.0 ? ideal_j[i] / ideal_initial_j : 0.0;
       }
       fleet_energy += u.energy_j;
       fleet_ideal += ideal_j[i];
       fleet_power += power_w;
       if (options.record_trajectory) {
+        const double soc = physical != nullptr ? physical->soc(i)
+                           : ideal_initial_j > 0.0 ? ideal_j[i] / ideal_initial_j
+                                                   : 0.0;
+        const double voltage_v =
+            physical != nullptr ? physical->terminal_voltage_v(i) : std::numeric_limits<double>::quiet_NaN();
         result.trajectory.push_back({k, i, u.p_WB, u.v_WB, v_sp[i], u.energy_j, power_w, soc, voltage_v});
       }
     }
-    result.fleet_energy_j.push_back(fleet_energy);
-    result.fleet_energy_idealised_j.push_back(fleet_ideal);
-    result.fleet_power_w.push_back(fleet_power);
-    result.fleet_power_idealised_w.push_back(fleet_power_ideal);
+    series.energy_j.push_back(fleet_energy);
+    series.energy_idealised_j.push_back(fleet_ideal);
+    series.power_w.push_back(fleet_power);
+    series.power_idealised_w.push_back(fleet_power_ideal);
     last = MeasureCoverage(b, uavs);
     coverage_sum += last.weighted();
     // Contacts (as the fleet model detects them) and separation between live UAVs.

@@ -34,18 +34,22 @@ struct TrajectorySample {
   double voltage_v;   // physical: the battery's terminal voltage [V]; idealised: NaN
 };
 
+/// Per step, summed over the fleet (energy.png): the energy left as the run's model counts
+/// it, the same under the paper's per-step rule applied to the same path, and the mean power
+/// drawn over the step under each.
+struct FleetEnergySeries {
+  std::vector<double> energy_j;            // [J]
+  std::vector<double> energy_idealised_j;  // [J]
+  std::vector<double> power_w;             // [W]
+  std::vector<double> power_idealised_w;   // [W]
+};
+
 struct RunResult {
   RunMetrics metrics;
   std::vector<TrajectorySample> trajectory;      // when recorded: steps x uavs, step-major
   std::vector<std::vector<core::Vec2>> tracks;   // when recorded: per UAV
   std::vector<core::UavState> final_states;
-  // Per step, summed over the fleet (energy.png): the energy left as the run's model counts
-  // it, the same under the paper's per-step rule applied to the same path, and the mean
-  // power drawn over the step under each [J, J, W, W].
-  std::vector<double> fleet_energy_j;
-  std::vector<double> fleet_energy_idealised_j;
-  std::vector<double> fleet_power_w;
-  std::vector<double> fleet_power_idealised_w;
+  FleetEnergySeries fleet_energy;                // always: one value per step
 };
 
 /// The initial fleet: the hexagonal packing at the start altitude, full batteries.

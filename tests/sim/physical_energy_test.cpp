@@ -100,7 +100,7 @@ TEST(PhysicalEnergyTest, TheTrajectoryPowerAddsUpToTheEnergyTheBatteriesLost) {
   // Fleet series: the last step's energy is the sum of what the UAVs have left.
   double left = 0.0;
   for (const UavSummary& u : r.metrics.per_uav) left += u.energy_remaining_j;
-  EXPECT_NEAR(r.fleet_energy_j.back(), left, 1e-9 * left);
+  EXPECT_NEAR(r.fleet_energy.energy_j.back(), left, 1e-9 * left);
 }
 
 TEST(PhysicalEnergyTest, AUavWhoseBatteryEmptiesLandsAndCountsAsCrashed) {
