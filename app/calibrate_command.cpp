@@ -86,7 +86,7 @@ void RunCalibrate(const CalibrateOptions& o) {
   for (int i = 0; i < sim::kCalibrationRegimes; ++i) {
     const auto regime = static_cast<sim::CalibrationRegime>(i);
     problem.regimes.emplace_back(sim::RegimeName(regime));
-    problem.targets_w.push_back(sim::RegimeTarget_W(airframe, regime));
+    problem.targets_w.push_back(sim::RegimeTarget_w(airframe, regime));
   }
   for (const std::string& name : free) {
     const sim::ParameterBounds b = sim::CalibrationParameterBounds(airframe, name);
@@ -101,7 +101,7 @@ void RunCalibrate(const CalibrateOptions& o) {
     problem.unknowns.push_back({name, start, b.lower, b.upper});
   }
   problem.model = [&](const std::vector<double>& x) {
-    return sim::ModelCalibrationPowers_W(WithValues(airframe, free, x));
+    return sim::ModelCalibrationPowers_w(WithValues(airframe, free, x));
   };
   problem.measure = [&](const std::vector<double>& x) {
     return MeanPowers(sim::FlyCalibrationRegimes(WithValues(airframe, free, x), settings));
@@ -126,7 +126,7 @@ void RunCalibrate(const CalibrateOptions& o) {
   // the same powers as the fit's last point).
   const sim::Airframe calibrated = WithValues(airframe, free, fit.fitted);
   const std::vector<sim::SteadyFlightResult> flights = sim::FlyCalibrationRegimes(calibrated, settings);
-  const std::vector<double> model_w = sim::ModelCalibrationPowers_W(calibrated);
+  const std::vector<double> model_w = sim::ModelCalibrationPowers_w(calibrated);
   io::CalibrationRecord record;
   record.airframe_in = source.label;
   record.airframe_out = out.string();

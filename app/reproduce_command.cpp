@@ -99,9 +99,9 @@ void WritePhysicsSection(std::ostringstream& md, const io::ExperimentConfig& e, 
      << Fmt("%.2f", airframe.calibration.climb_rate_mps) << " m/s " << Fmt("%.2f", airframe.calibration.climb_target_w)
      << " W, level flight at " << Fmt("%.0f", airframe.calibration.level_speed_mps) << " m/s "
      << Fmt("%.2f", airframe.calibration.level_target_w) << " W; its steady-flight power model gives "
-     << Fmt("%.2f", energy::SteadyPower_W(airframe.power, airframe.physics, 0.0, 0.0)) << ", "
-     << Fmt("%.2f", energy::SteadyPower_W(airframe.power, airframe.physics, airframe.calibration.climb_rate_mps, 0.0))
-     << " and " << Fmt("%.2f", energy::SteadyPower_W(airframe.power, airframe.physics, 0.0,
+     << Fmt("%.2f", energy::SteadyPower_w(airframe.power, airframe.physics, 0.0, 0.0)) << ", "
+     << Fmt("%.2f", energy::SteadyPower_w(airframe.power, airframe.physics, airframe.calibration.climb_rate_mps, 0.0))
+     << " and " << Fmt("%.2f", energy::SteadyPower_w(airframe.power, airframe.physics, 0.0,
                                                       airframe.calibration.level_speed_mps))
      << " W. The kinematic columns repeat the tables above. Power is per UAV, averaged over the run; "
         "\"first 60 s\" covers the climb from the launch altitude to the fleet's working altitude.\n\n";
@@ -157,8 +157,8 @@ void WritePhysicsSection(std::ostringstream& md, const io::ExperimentConfig& e, 
   }
   const double k = static_cast<double>(rows15.size());
   power /= k, ideal /= k, kin_ideal /= k, speed /= k, climb /= k;
-  const double steady_at_speed = energy::SteadyPower_W(airframe.power, airframe.physics, 0.0, speed);
-  const double steady_hover = energy::SteadyPower_W(airframe.power, airframe.physics, 0.0, 0.0);
+  const double steady_at_speed = energy::SteadyPower_w(airframe.power, airframe.physics, 0.0, speed);
+  const double steady_hover = energy::SteadyPower_w(airframe.power, airframe.physics, 0.0, 0.0);
   md << "**Where and why they differ** (" << e.uav_count << " UAVs, means over the six scenarios):\n\n"
      << "- **Table I on a rigid-body path.** The rule charges " << Fmt("%.2f", set.scenario(0).energy.altitude_energy_j)
      << " J for any step whose altitude changed by more than 1 mm. A kinematic UAV holds its altitude exactly, "

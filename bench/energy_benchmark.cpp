@@ -240,7 +240,7 @@ void BM_RotorPowerPerUavStep(benchmark::State& state) {
   Clock::duration elapsed{};
   for (auto _ : state) {
     const auto t0 = Clock::now();
-    for (std::size_t k = 0; k < states.size(); ++k) sum_w += models[k % kUavs].Update_W(states[k], wind);
+    for (std::size_t k = 0; k < states.size(); ++k) sum_w += models[k % kUavs].Update_w(states[k], wind);
     elapsed += Clock::now() - t0;
     benchmark::DoNotOptimize(&sum_w);
     benchmark::ClobberMemory();

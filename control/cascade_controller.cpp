@@ -29,15 +29,15 @@ void RequireIn(const core::Vec3& value, double lo, double hi, bool lo_open, cons
 
 // Returns p if it and the airframe's mass and inertia are in range; throws otherwise.
 const CascadeParams& Validated(const CascadeParams& p, const core::AirframeParams& a) {
-  RequireIn(p.vel_xy_p, 0.0, 50.0, true, "vel_xy_p", "(0, 50] 1/s");
-  RequireIn(p.vel_xy_i, 0.0, 50.0, false, "vel_xy_i", "[0, 50] 1/s^2");
-  RequireIn(p.vel_xy_d, 0.0, 5.0, false, "vel_xy_d", "[0, 5]");
-  RequireIn(p.vel_z_p, 0.0, 50.0, true, "vel_z_p", "(0, 50] 1/s");
-  RequireIn(p.vel_z_i, 0.0, 50.0, false, "vel_z_i", "[0, 50] 1/s^2");
-  RequireIn(p.vel_z_d, 0.0, 5.0, false, "vel_z_d", "[0, 5]");
-  RequireIn(p.vel_integrator_max_m_s2, 0.0, 20.0, false, "vel_integrator_max_m_s2", "[0, 20] m/s^2");
+  RequireIn(p.velocity_xy_p, 0.0, 50.0, true, "velocity_xy_p", "(0, 50] 1/s");
+  RequireIn(p.velocity_xy_i, 0.0, 50.0, false, "velocity_xy_i", "[0, 50] 1/s^2");
+  RequireIn(p.velocity_xy_d, 0.0, 5.0, false, "velocity_xy_d", "[0, 5]");
+  RequireIn(p.velocity_z_p, 0.0, 50.0, true, "velocity_z_p", "(0, 50] 1/s");
+  RequireIn(p.velocity_z_i, 0.0, 50.0, false, "velocity_z_i", "[0, 50] 1/s^2");
+  RequireIn(p.velocity_z_d, 0.0, 5.0, false, "velocity_z_d", "[0, 5]");
+  RequireIn(p.velocity_integrator_max_mps2, 0.0, 20.0, false, "velocity_integrator_max_mps2", "[0, 20] m/s^2");
   RequireIn(p.anti_windup_scale, 0.0, 10.0, false, "anti_windup_scale", "[0, 10]");
-  RequireIn(p.tilt_max_rad, 0.0, 80.0 / kDegPerRad, true, "tilt_max_rad", "(0, 80 deg]");
+  RequireIn(p.max_tilt_rad, 0.0, 80.0 / kDegPerRad, true, "max_tilt_rad", "(0, 80 deg]");
   RequireIn(p.thrust_min_fraction, 0.0, 1.0, false, "thrust_min_fraction", "[0, 1]");
   RequireIn(p.thrust_max_fraction, 0.0, 1.0, true, "thrust_max_fraction", "(0, 1]");
   if (p.thrust_min_fraction >= p.thrust_max_fraction) {
@@ -46,8 +46,8 @@ const CascadeParams& Validated(const CascadeParams& p, const core::AirframeParam
   }
   RequireIn(p.max_descent_rate_mps, 0.0, 100.0, true, "max_descent_rate_mps", "(0, 100] m/s");
   RequireIn(p.max_ascent_rate_mps, 0.0, 100.0, true, "max_ascent_rate_mps", "(0, 100] m/s");
-  RequireIn(p.att_roll_pitch_p, 0.0, 50.0, true, "att_roll_pitch_p", "(0, 50] 1/s");
-  RequireIn(p.att_yaw_p, 0.0, 50.0, false, "att_yaw_p", "[0, 50] 1/s");
+  RequireIn(p.attitude_roll_pitch_p, 0.0, 50.0, true, "attitude_roll_pitch_p", "(0, 50] 1/s");
+  RequireIn(p.attitude_yaw_p, 0.0, 50.0, false, "attitude_yaw_p", "[0, 50] 1/s");
   RequireIn(p.rate_roll_pitch_max_rad_s, 0.0, 20.0, true, "rate_roll_pitch_max_rad_s", "(0, 20] rad/s");
   RequireIn(p.rate_yaw_max_rad_s, 0.0, 20.0, true, "rate_yaw_max_rad_s", "(0, 20] rad/s");
   RequireIn(p.rate_p, 0.0, 200.0, true, "rate_p", "(0, 200] 1/s per axis");
@@ -68,22 +68,22 @@ CascadeController::CascadeController(const CascadeParams& params,
   mass_kg_ = airframe.mass_kg;
   inv_mass_kg_ = 1.0 / airframe.mass_kg;
   inertia_kg_m2_ = airframe.inertia_kg_m2;
-  vel_p_ = core::Vec3(params.vel_xy_p, params.vel_xy_p, params.vel_z_p);
-  vel_i_ = core::Vec3(params.vel_xy_i, params.vel_xy_i, params.vel_z_i);
-  vel_d_ = core::Vec3(params.vel_xy_d, params.vel_xy_d, params.vel_z_d);
+  vel_p_ = core::Vec3(params.velocity_xy_p, params.velocity_xy_p, params.velocity_z_p);
+  vel_i_ = core::Vec3(params.velocity_xy_i, params.velocity_xy_i, params.velocity_z_i);
+  vel_d_ = core::Vec3(params.velocity_xy_d, params.velocity_xy_d, params.velocity_z_d);
   vel_aw_ = params.anti_windup_scale * vel_p_.cwiseInverse();
-  vel_int_max_sq_ = params.vel_integrator_max_m_s2 * params.vel_integrator_max_m_s2;
-  thrust_min_N_ = params.thrust_min_fraction * mixer_.full_thrust_N();
-  thrust_max_N_ = params.thrust_max_fraction * mixer_.full_thrust_N();
-  const double weight_N = mass_kg_ * core::kGravity;
-  if (thrust_max_N_ <= weight_N || thrust_min_N_ >= weight_N) {
+  vel_int_max_sq_ = params.velocity_integrator_max_mps2 * params.velocity_integrator_max_mps2;
+  thrust_min_N_ = params.thrust_min_fraction * mixer_.full_thrust_n();
+  thrust_max_N_ = params.thrust_max_fraction * mixer_.full_thrust_n();
+  const double weight_n = mass_kg_ * core::kGravity;
+  if (thrust_max_N_ <= weight_n || thrust_min_N_ >= weight_n) {
     throw std::invalid_argument(
         "CascadeController: the weight must lie in (thrust_min_fraction, thrust_max_fraction) x "
         "4 k_f w_max^2");
   }
-  const double tan_tilt = std::tan(params.tilt_max_rad);
-  tan_tilt_max_sq_ = tan_tilt * tan_tilt;
-  att_p_ = core::Vec3(params.att_roll_pitch_p, params.att_roll_pitch_p, params.att_yaw_p);
+  const double tan_tilt = std::tan(params.max_tilt_rad);
+  tan_max_tilt_sq_ = tan_tilt * tan_tilt;
+  att_p_ = core::Vec3(params.attitude_roll_pitch_p, params.attitude_roll_pitch_p, params.attitude_yaw_p);
   rate_max_ = core::Vec3(params.rate_roll_pitch_max_rad_s, params.rate_roll_pitch_max_rad_s,
                          params.rate_yaw_max_rad_s);
   Reset(core::RigidBodyState{});
@@ -132,7 +132,7 @@ core::Vec4 CascadeController::Update(const core::RigidBodyState& state, const co
   core::Vec3 F_W = mass_kg_ * (a_unsat + g_W);
   F_W.z() = std::clamp(F_W.z(), thrust_min_N_, thrust_max_N_);
   const double xy_sq = F_W.x() * F_W.x() + F_W.y() * F_W.y();
-  const double xy_max_sq = std::min(tan_tilt_max_sq_ * F_W.z() * F_W.z(),
+  const double xy_max_sq = std::min(tan_max_tilt_sq_ * F_W.z() * F_W.z(),
                                     thrust_max_N_ * thrust_max_N_ - F_W.z() * F_W.z());
   if (xy_sq > xy_max_sq) {
     const double shrink = std::sqrt(std::max(xy_max_sq, 0.0) / xy_sq);
@@ -147,7 +147,7 @@ core::Vec4 CascadeController::Update(const core::RigidBodyState& state, const co
   // its P(+D) part alone exceeds the limits: the integrator is not the cause then, and the
   // back-calculation would drive it against the error. Then a magnitude clamp.
   core::Vec3 dI = vel_i_.cwiseProduct(e_v - vel_aw_.cwiseProduct(a_unsat - accel_sp_W_)) * h_s;
-  if (params_.vel_integrator_hold_on_p_saturation) {
+  if (params_.velocity_integrator_hold) {
     const core::Vec3 F_pd = mass_kg_ * (a_pd + g_W);
     if (F_pd.x() * F_pd.x() + F_pd.y() * F_pd.y() > xy_max_sq) dI.x() = dI.y() = 0.0;
     if (F_pd.z() < thrust_min_N_ || F_pd.z() > thrust_max_N_) dI.z() = 0.0;
@@ -161,10 +161,10 @@ core::Vec4 CascadeController::Update(const core::RigidBodyState& state, const co
   // side by side. |F| >= F_z >= thrust_min, and |y_heading x F| >= F_z since y_heading is
   // horizontal: the guards only catch a zero collective limit.
   const core::Vec3 x_dir = y_heading_W_.cross(F_W);
-  const double thrust_N = F_W.norm();
+  const double thrust_n = F_W.norm();
   const double x_norm = x_dir.norm();
   core::Mat3 R_sp;
-  R_sp.col(2) = thrust_N > kMinNorm ? core::Vec3(F_W * (1.0 / thrust_N)) : core::Vec3::UnitZ();
+  R_sp.col(2) = thrust_n > kMinNorm ? core::Vec3(F_W * (1.0 / thrust_n)) : core::Vec3::UnitZ();
   R_sp.col(0) = x_norm > kMinNorm ? core::Vec3(x_dir * (1.0 / x_norm))
                                   : core::Vec3(heading_W_.x(), heading_W_.y(), 0.0);
   R_sp.col(1) = R_sp.col(2).cross(R_sp.col(0));
@@ -190,7 +190,7 @@ core::Vec4 CascadeController::Update(const core::RigidBodyState& state, const co
   tau_sp_B_ = inertia_kg_m2_.cwiseProduct(alpha_B) + w_B.cross(Jw);
 
   // Allocation with thrust priority.
-  allocation_ = mixer_.Allocate(thrust_N, tau_sp_B_);
+  allocation_ = mixer_.Allocate(thrust_n, tau_sp_B_);
   return allocation_.w_rad_s;
 }
 

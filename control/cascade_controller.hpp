@@ -70,7 +70,7 @@ class CascadeController {
   double vel_int_max_sq_;        // squared velocity-integrator clamp [m^2/s^4]
   double thrust_min_N_;          // collective limits [N]
   double thrust_max_N_;
-  double tan_tilt_max_sq_;       // tan^2(tilt_max) [-]
+  double tan_max_tilt_sq_;       // tan^2(tilt_max) [-]
   core::Vec3 att_p_;             // attitude P per body axis [1/s]
   core::Vec3 rate_max_;          // body-rate setpoint limits per body axis [rad/s]
   // State.

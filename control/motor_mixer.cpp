@@ -41,8 +41,8 @@ MotorMixer::MotorMixer(const core::AirframeParams& airframe) {
   per_tau_z_ = inverse.col(3);
   w_min_rad_s_ = airframe.rotor_speed_min_rad_s;
   w_max_rad_s_ = airframe.rotor_speed_max_rad_s;
-  f_min_N_ = airframe.RotorThrust_N(w_min_rad_s_);
-  f_max_N_ = airframe.RotorThrust_N(w_max_rad_s_);
+  f_min_N_ = airframe.RotorThrust_n(w_min_rad_s_);
+  f_max_N_ = airframe.RotorThrust_n(w_max_rad_s_);
   inv_k_f_ = 1.0 / airframe.thrust_coefficient;
 }
 
@@ -62,11 +62,11 @@ double MotorMixer::MaxScale(const core::Vec4& f, const core::Vec4& d) const {
   return std::max(s, 0.0);
 }
 
-Allocation MotorMixer::Allocate(double thrust_N, const core::Vec3& tau_B_Nm) const {
+Allocation MotorMixer::Allocate(double thrust_n, const core::Vec3& tau_B_Nm) const {
   Allocation out;
   // Collective first: every rotor carries a quarter, within its thrust range.
-  const double f_each = std::clamp(0.25 * thrust_N, f_min_N_, f_max_N_);
-  out.collective_clamped = f_each != 0.25 * thrust_N;
+  const double f_each = std::clamp(0.25 * thrust_n, f_min_N_, f_max_N_);
+  out.collective_clamped = f_each != 0.25 * thrust_n;
   core::Vec4 f = core::Vec4::Constant(f_each);
   // Roll and pitch next, scaled to fit around the collective.
   const core::Vec4 d_rp = per_tau_x_ * tau_B_Nm.x() + per_tau_y_ * tau_B_Nm.y();
@@ -78,7 +78,7 @@ Allocation MotorMixer::Allocate(double thrust_N, const core::Vec3& tau_B_Nm) con
   f += out.yaw_scale * d_yaw;
   // Speeds (four square roots at once); the clamp only removes rounding beyond the limits.
   out.w_rad_s = (f.cwiseMax(0.0) * inv_k_f_).cwiseSqrt().cwiseMax(w_min_rad_s_).cwiseMin(w_max_rad_s_);
-  out.thrust_N = f.cwiseMax(f_min_N_).cwiseMin(f_max_N_);
+  out.thrust_n = f.cwiseMax(f_min_N_).cwiseMin(f_max_N_);
   return out;
 }
 

@@ -10,7 +10,7 @@ namespace firetrack::control {
 /// One allocation: what the rotors are asked for and how much of the request survived.
 struct Allocation {
   core::Vec4 w_rad_s = core::Vec4::Zero();   // rotor speed commands, order FR, RL, FL, RR, in [w_min, w_max] [rad/s]
-  core::Vec4 thrust_N = core::Vec4::Zero();  // rotor thrusts asked for (k_f w^2 up to rounding), same order [N]
+  core::Vec4 thrust_n = core::Vec4::Zero();  // rotor thrusts asked for (k_f w^2 up to rounding), same order [N]
   double roll_pitch_scale = 1.0;  // factor in [0, 1] applied to the roll/pitch torque request
   double yaw_scale = 1.0;         // factor in [0, 1] applied to the yaw torque request
   bool collective_clamped = false;  // the collective request lay outside [4 f_min, 4 f_max]
@@ -30,20 +30,20 @@ class MotorMixer {
   /// coefficients or speed limits are non-finite or out of range (0 < w_min < w_max).
   explicit MotorMixer(const core::AirframeParams& airframe);
 
-  /// Rotor commands for collective thrust `thrust_N` (along +z_B) and body torque `tau_B_Nm`.
+  /// Rotor commands for collective thrust `thrust_n` (along +z_B) and body torque `tau_B_Nm`.
   /// Saturation keeps thrust priority: the collective is clamped to [4 f_min, 4 f_max]
   /// first; the roll/pitch deltas are then scaled by the largest factor in [0, 1] that keeps
   /// every f_i in [f_min, f_max]; the yaw deltas likewise within what is left. Inputs must
   /// be finite.
-  Allocation Allocate(double thrust_N, const core::Vec3& tau_B_Nm) const;
+  Allocation Allocate(double thrust_n, const core::Vec3& tau_B_Nm) const;
 
-  /// The forward map: [T, tau_x, tau_y, tau_z] (N, N m in B) of rotor thrusts `thrust_N`.
-  core::Vec4 Wrench(const core::Vec4& thrust_N) const { return allocation_ * thrust_N; }
+  /// The forward map: [T, tau_x, tau_y, tau_z] (N, N m in B) of rotor thrusts `thrust_n`.
+  core::Vec4 Wrench(const core::Vec4& thrust_n) const { return allocation_ * thrust_n; }
 
   double rotor_thrust_min_N() const { return f_min_N_; }
   double rotor_thrust_max_N() const { return f_max_N_; }
   /// Full collective thrust 4 k_f w_max^2 [N].
-  double full_thrust_N() const { return 4.0 * f_max_N_; }
+  double full_thrust_n() const { return 4.0 * f_max_N_; }
 
  private:
   // Largest s in [0, 1] with f + s d inside [f_min, f_max] for every rotor (f inside already).

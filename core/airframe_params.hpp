@@ -45,7 +45,7 @@ struct AirframeParams {
   /// +1 for a rotor spinning CCW seen from above (FR, RL), -1 for CW (FL, RR).
   static constexpr double SpinDirection(int i) { return i < 2 ? 1.0 : -1.0; }
   /// Thrust of one rotor at speed w [N].
-  double RotorThrust_N(double w_rad_s) const { return thrust_coefficient * w_rad_s * w_rad_s; }
+  double RotorThrust_n(double w_rad_s) const { return thrust_coefficient * w_rad_s * w_rad_s; }
   /// Rotor speed that gives thrust t >= 0 [rad/s] (not clamped to the speed limits).
   double RotorSpeedFor_rad_s(double thrust_n) const { return std::sqrt(thrust_n / thrust_coefficient); }
   /// Rotor speed at which the four rotors together carry the weight [rad/s].

@@ -23,7 +23,7 @@ struct UavState {
   Vec3 p_WB = Vec3::Zero();      // position of the body in W [m]; z is height above flat ground
   Vec3 v_WB = Vec3::Zero();      // velocity of the body in W [m/s]
   Quat q_WB = Quat::Identity();  // attitude (kinematic fleet: always level)
-  double tilt_max_rad = 0.0;     // largest tilt of z_B from +z_W so far (rigid body: every physics step)
+  double max_tilt_rad = 0.0;     // largest tilt of z_B from +z_W so far (rigid body: every physics step)
   double energy_j = 0.0;         // energy left in the battery [J]
   bool crashed = false;          // stopped for good: covers nothing, draws no energy
   CrashCause crash_cause = CrashCause::kNone;

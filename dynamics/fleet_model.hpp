@@ -24,7 +24,7 @@ class FleetModel {
   virtual void Launch(std::span<const core::UavState> uavs) = 0;
 
   /// Advances every UAV that has not crashed by dt_s under its velocity setpoint v_sp_W
-  /// (world frame, [m/s]); updates p_WB, v_WB, q_WB and tilt_max_rad, and may crash a
+  /// (world frame, [m/s]); updates p_WB, v_WB, q_WB and max_tilt_rad, and may crash a
   /// UAV (sets crashed and crash_cause). A UAV that is already crashed when Advance is
   /// called (for instance by an empty battery) stays at the position the caller gave it and
   /// takes no part in contacts from then on.

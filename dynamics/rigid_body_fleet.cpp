@@ -147,8 +147,8 @@ struct RigidBodyFleet::Impl {
   std::vector<core::RigidBodyState> states_;  // per UAV, after the last physics step
   std::vector<char> live_;                    // per UAV: its body is in the world_
   std::vector<char> ground_hit_;              // per UAV: touched the ground in this physics step
-  std::vector<double> cos_tilt_min_;          // per UAV: cosine of tilt_max_rad_
-  std::vector<double> tilt_max_rad_;          // per UAV: largest tilt since Launch [rad]
+  std::vector<double> cos_tilt_min_;          // per UAV: cosine of max_tilt_rad_
+  std::vector<double> max_tilt_rad_;          // per UAV: largest tilt since Launch [rad]
   std::vector<char> touching_;                // n x n, upper triangle: pair (i, j) in contact
   std::vector<char> seen_;                    // n x n scratch: pair (i, j) has contact points now
   std::vector<UavPair> touching_pairs_;       // the pairs with touching_ set
@@ -183,7 +183,7 @@ void RigidBodyFleet::Impl::Launch(std::span<const core::UavState> uavs) {
   live_.assign(n_, 0);
   ground_hit_.assign(n_, 0);
   cos_tilt_min_.assign(n_, 1.0);
-  tilt_max_rad_.assign(n_, 0.0);
+  max_tilt_rad_.assign(n_, 0.0);
   touching_.assign(static_cast<std::size_t>(n_) * n_, 0);
   seen_.assign(static_cast<std::size_t>(n_) * n_, 0);
   touching_pairs_.clear();
@@ -277,7 +277,7 @@ double RigidBodyFleet::Impl::ReadState(int i) {
   const double cos_tilt = R_WB[2][2];
   if (cos_tilt < cos_tilt_min_[i]) {
     cos_tilt_min_[i] = cos_tilt;
-    tilt_max_rad_[i] = std::acos(std::max(-1.0, cos_tilt));
+    max_tilt_rad_[i] = std::acos(std::max(-1.0, cos_tilt));
   }
   return cos_tilt;
 }
@@ -390,7 +390,7 @@ void RigidBodyFleet::Impl::Advance(std::span<const core::Vec3> v_sp_W, double dt
     u.p_WB = s.p_WB;
     u.v_WB = s.v_WB;
     u.q_WB = s.q_WB;
-    u.tilt_max_rad = tilt_max_rad_[i];
+    u.max_tilt_rad = max_tilt_rad_[i];
   }
 }
 

@@ -35,8 +35,8 @@ constexpr int kRoots = 3;
 // energy to far better than 1e-6 over a full discharge.
 constexpr double kRelTol = 1e-10;
 constexpr double kAbsTolSoc = 1e-13;        // [-]
-constexpr double kAbsTolV1_V = 1e-11;       // [V]
-constexpr double kAbsTolEnergy_J = 1e-7;    // E_out and E_loss [J]
+constexpr double kAbsTolV1_v = 1e-11;       // [V]
+constexpr double kAbsTolEnergy_j = 1e-7;    // E_out and E_loss [J]
 constexpr long kMaxStepsPerCall = 100000;   // CVODE steps per call before it returns (we go on)
 constexpr int kFixedPointAcceleration = 0;  // Anderson vectors of the fixed-point solver (none)
 constexpr double kMinIntervalUlps = 8.0;    // shorter intervals (in units of eps x t) are skipped
@@ -69,9 +69,9 @@ using CvodePtr = std::unique_ptr<void, CvodeFree>;
 
 // Circuit quantities at one state under one load.
 struct Operating {
-  double a_V;           // OCV - V1 [V]
-  double current_A;     // pack current [A]
-  double terminal_V;    // a - R0 I [V]
+  double a_v;           // OCV - V1 [V]
+  double current_a;     // pack current [A]
+  double terminal_voltage_v;    // a - R0 I [V]
   double discriminant;  // a^2 - 4 R0 P [V^2] (power load; +1 for a current load)
 };
 
@@ -81,7 +81,7 @@ struct BatteryBank::Impl {
   Impl(const BatteryParams& p, int count);
 
   const std::vector<BatteryStepResult>& Run(LoadKind kind, std::span<const double> values, double dt_s);
-  Operating Evaluate(const Load& load, double soc, double v1_V) const;
+  Operating Evaluate(const Load& load, double soc, double v1_v) const;
   void Check(int flag, const char* call) const;
   // Restarts CVODE's history at time t from y (the right-hand side jumped).
   void Restart(double t);
@@ -95,7 +95,7 @@ struct BatteryBank::Impl {
   BatteryParams params;
   int n = 0;
   double t_s = 0.0;                    // the bank's time [s]
-  double cutoff_V = 0.0;               // pack cut-off voltage [V]
+  double cutoff_v = 0.0;               // pack cut-off voltage [V]
   std::vector<BatteryState> states;
   std::vector<Load> loads;             // of the interval being integrated (read by Rhs, Roots)
   std::vector<BatteryStepResult> results;
@@ -113,10 +113,10 @@ struct BatteryBank::Impl {
 BatteryBank::Impl::Impl(const BatteryParams& p, int count) : params(p), n(count) {
   ValidateBatteryParams(params);
   if (count < 1) throw std::invalid_argument("BatteryBank: count must be >= 1, got " + std::to_string(count));
-  cutoff_V = params.series_cells * params.cutoff_cell_V;
+  cutoff_v = params.series_cells * params.cutoff_cell_v;
   BatteryState full;
   full.soc = params.initial_soc;
-  full.terminal_V = OpenCircuitVoltage_V(params, full.soc);
+  full.terminal_voltage_v = OpenCircuitVoltage_v(params, full.soc);
   states.assign(n, full);
   loads.assign(n, Load{});
   results.assign(n, BatteryStepResult{});
@@ -133,14 +133,14 @@ BatteryBank::Impl::Impl(const BatteryParams& p, int count) : params(p), n(count)
   for (int i = 0; i < n; ++i) {
     sunrealtype* yi = yv + kStates * i;
     yi[kSoc] = full.soc;
-    yi[kV1] = full.v1_V;
-    yi[kEout] = full.e_out_J;
-    yi[kEloss] = full.e_loss_J;
+    yi[kV1] = full.v1_v;
+    yi[kEout] = full.e_out_j;
+    yi[kEloss] = full.e_loss_j;
     sunrealtype* ti = tol + kStates * i;
     ti[kSoc] = kAbsTolSoc;
-    ti[kV1] = kAbsTolV1_V;
-    ti[kEout] = kAbsTolEnergy_J;
-    ti[kEloss] = kAbsTolEnergy_J;
+    ti[kV1] = kAbsTolV1_v;
+    ti[kEout] = kAbsTolEnergy_j;
+    ti[kEloss] = kAbsTolEnergy_j;
   }
 
   cvode.reset(CVodeCreate(CV_ADAMS, ctx));
@@ -181,27 +181,27 @@ void BatteryBank::Impl::OnError(int /*code*/, const char* /*module*/, const char
   self->last_error += msg != nullptr ? msg : "";
 }
 
-Operating BatteryBank::Impl::Evaluate(const Load& l, double soc, double v1_V) const {
+Operating BatteryBank::Impl::Evaluate(const Load& l, double soc, double v1_v) const {
   const double r0 = params.r0_ohm;
   Operating op{};
-  op.a_V = OpenCircuitVoltage_V(params, soc) - v1_V;
+  op.a_v = OpenCircuitVoltage_v(params, soc) - v1_v;
   if (l.kind == LoadKind::kCurrent) {
-    op.current_A = l.value;
+    op.current_a = l.value;
     op.discriminant = 1.0;
   } else {
     const double p = l.value;
-    op.discriminant = op.a_V * op.a_V - 4.0 * r0 * p;
-    if (p == 0.0 || op.a_V <= 0.0) {
+    op.discriminant = op.a_v * op.a_v - 4.0 * r0 * p;
+    if (p == 0.0 || op.a_v <= 0.0) {
       // No load, or outside the physical region (only trial states past an event get here).
-      op.current_A = 0.0;
+      op.current_a = 0.0;
     } else if (op.discriminant <= 0.0) {
       // Past the maximum-power point: hold its current a / (2 R0), continuous at the root.
-      op.current_A = op.a_V / (2.0 * r0);
+      op.current_a = op.a_v / (2.0 * r0);
     } else {
-      op.current_A = 2.0 * p / (op.a_V + std::sqrt(op.discriminant));
+      op.current_a = 2.0 * p / (op.a_v + std::sqrt(op.discriminant));
     }
   }
-  op.terminal_V = op.a_V - r0 * op.current_A;
+  op.terminal_voltage_v = op.a_v - r0 * op.current_a;
   return op;
 }
 
@@ -219,11 +219,11 @@ int BatteryBank::Impl::Rhs(sunrealtype /*t*/, N_Vector y, N_Vector ydot, void* u
       continue;
     }
     const Operating op = self->Evaluate(self->loads[b], xb[kSoc], xb[kV1]);
-    const double i = op.current_A;
+    const double i = op.current_a;
     const double v1 = xb[kV1];
-    db[kSoc] = -i / (kSecondsPerHour * p.capacity_Ah);
-    db[kV1] = has_rc ? (i - v1 / p.r1_ohm) / p.c1_F : 0.0;
-    db[kEout] = op.terminal_V * i;
+    db[kSoc] = -i / (kSecondsPerHour * p.capacity_ah);
+    db[kV1] = has_rc ? (i - v1 / p.r1_ohm) / p.c1_f : 0.0;
+    db[kEout] = op.terminal_voltage_v * i;
     db[kEloss] = p.r0_ohm * i * i + (has_rc ? v1 * v1 / p.r1_ohm : 0.0);
   }
   return 0;
@@ -241,7 +241,7 @@ int BatteryBank::Impl::Roots(sunrealtype /*t*/, N_Vector y, sunrealtype* gout, v
     const sunrealtype* xb = x + kStates * b;
     const Operating op = self->Evaluate(self->loads[b], xb[kSoc], xb[kV1]);
     g[0] = xb[kSoc] - self->params.soc_floor;
-    g[1] = op.terminal_V - self->cutoff_V;
+    g[1] = op.terminal_voltage_v - self->cutoff_v;
     g[2] = op.discriminant;
   }
   return 0;
@@ -261,12 +261,12 @@ void BatteryBank::Impl::ReadState(int i, double t) {
   BatteryState& s = states[i];
   s.t_s = t;
   s.soc = x[kSoc];
-  s.v1_V = x[kV1];
-  s.e_out_J = x[kEout];
-  s.e_loss_J = x[kEloss];
-  const Operating end = Evaluate(loads[i], s.soc, s.v1_V);
-  s.current_A = end.current_A;
-  s.terminal_V = end.terminal_V;
+  s.v1_v = x[kV1];
+  s.e_out_j = x[kEout];
+  s.e_loss_j = x[kEloss];
+  const Operating end = Evaluate(loads[i], s.soc, s.v1_v);
+  s.current_a = end.current_a;
+  s.terminal_voltage_v = end.terminal_voltage_v;
 }
 
 const std::vector<BatteryStepResult>& BatteryBank::Impl::Run(LoadKind kind, std::span<const double> values,
@@ -287,18 +287,18 @@ const std::vector<BatteryStepResult>& BatteryBank::Impl::Run(LoadKind kind, std:
     const Load l{kind, values[i]};
     if (!(l == loads[i])) history_valid = false;  // the right-hand side jumps here
     loads[i] = l;
-    const Operating start = Evaluate(l, s.soc, s.v1_V);
+    const Operating start = Evaluate(l, s.soc, s.v1_v);
     BatteryEmptyCause at_start = BatteryEmptyCause::kNone;
     if (s.soc <= params.soc_floor) {
       at_start = BatteryEmptyCause::kSocFloor;
     } else if (start.discriminant <= 0.0) {
       at_start = BatteryEmptyCause::kPowerUndeliverable;
-    } else if (start.terminal_V <= cutoff_V) {
+    } else if (start.terminal_voltage_v <= cutoff_v) {
       at_start = BatteryEmptyCause::kCutOffVoltage;
     }
     if (at_start != BatteryEmptyCause::kNone) {
-      s.current_A = start.current_A;
-      s.terminal_V = start.terminal_V;
+      s.current_a = start.current_a;
+      s.terminal_voltage_v = start.terminal_voltage_v;
       s.empty = true;
       s.empty_cause = at_start;
       results[i].became_empty = true;
@@ -317,7 +317,7 @@ const std::vector<BatteryStepResult>& BatteryBank::Impl::Run(LoadKind kind, std:
 
   void* mem = cvode.get();
   std::vector<double> e_out_before(n);
-  for (int i = 0; i < n; ++i) e_out_before[i] = states[i].e_out_J;
+  for (int i = 0; i < n; ++i) e_out_before[i] = states[i].e_out_j;
   if (!history_valid) Restart(t_start);
   sunrealtype t = t_start;
   while (true) {
@@ -355,7 +355,7 @@ const std::vector<BatteryStepResult>& BatteryBank::Impl::Run(LoadKind kind, std:
       s.empty_cause = cause;
       results[i].became_empty = true;
       results[i].cause = cause;
-      results[i].delivered_J = s.e_out_J - e_out_before[i];
+      results[i].delivered_j = s.e_out_j - e_out_before[i];
       results[i].active_s = t - t_start;
     }
     if (!still_live || t >= t_end) break;
@@ -364,7 +364,7 @@ const std::vector<BatteryStepResult>& BatteryBank::Impl::Run(LoadKind kind, std:
   for (int i = 0; i < n; ++i) {
     if (states[i].empty) continue;
     ReadState(i, t);
-    results[i].delivered_J = states[i].e_out_J - e_out_before[i];
+    results[i].delivered_j = states[i].e_out_j - e_out_before[i];
     results[i].active_s = t - t_start;
   }
   t_s = t_end;
@@ -393,15 +393,15 @@ void CheckInterval(const char* what, std::span<const double> values, int n, doub
 }
 }  // namespace
 
-const std::vector<BatteryStepResult>& BatteryBank::Advance(std::span<const double> power_W, double dt_s) {
-  CheckInterval("power_W", power_W, impl_->n, dt_s);
-  return impl_->Run(LoadKind::kPower, power_W, dt_s);
+const std::vector<BatteryStepResult>& BatteryBank::Advance(std::span<const double> power_w, double dt_s) {
+  CheckInterval("power_w", power_w, impl_->n, dt_s);
+  return impl_->Run(LoadKind::kPower, power_w, dt_s);
 }
 
-const std::vector<BatteryStepResult>& BatteryBank::AdvanceAtCurrent(std::span<const double> current_A,
+const std::vector<BatteryStepResult>& BatteryBank::AdvanceAtCurrent(std::span<const double> current_a,
                                                                     double dt_s) {
-  CheckInterval("current_A", current_A, impl_->n, dt_s);
-  return impl_->Run(LoadKind::kCurrent, current_A, dt_s);
+  CheckInterval("current_a", current_a, impl_->n, dt_s);
+  return impl_->Run(LoadKind::kCurrent, current_a, dt_s);
 }
 
 int BatteryBank::size() const { return impl_->n; }

@@ -26,15 +26,15 @@ namespace firetrack::energy {
 /// One point of the open-circuit-voltage table of a cell.
 struct OcvPoint {
   double soc;     // state of charge [-], [0, 1]
-  double cell_V;  // open-circuit voltage of one cell at that SoC [V]
+  double cell_v;  // open-circuit voltage of one cell at that SoC [V]
 };
 
 struct BatteryParams {
   int series_cells = 6;                  // cells in series [-], [1, 100]; a 6S pack
-  double capacity_Ah = 11.99929924092433;  // Q [Ah], > 0; makes StoredEnergy_J = 1e6 J with the table below
+  double capacity_ah = 11.99929924092433;  // Q [Ah], > 0; makes StoredEnergy_j = 1e6 J with the table below
   double r0_ohm = 0.018;                 // series resistance of the pack [ohm], >= 0; 6 x 3 mOhm
   double r1_ohm = 0.012;                 // RC-pair resistance of the pack [ohm], >= 0 (0: no RC pair); 6 x 2 mOhm
-  double c1_F = 3750.0;                  // RC-pair capacitance of the pack [F], > 0 if r1_ohm > 0; tau = R1 C1 = 45 s
+  double c1_f = 3750.0;                  // RC-pair capacitance of the pack [F], > 0 if r1_ohm > 0; tau = R1 C1 = 45 s
   // OCV of one cell against SoC [V], piecewise linear: SoC from 0 to 1 strictly increasing,
   // volts > 0 and non-decreasing (AMPOW chart, see above).
   std::vector<OcvPoint> ocv_curve = {
@@ -43,7 +43,7 @@ struct BatteryParams {
       {0.60, 3.87}, {0.65, 3.91}, {0.70, 3.95}, {0.75, 3.98}, {0.80, 4.02}, {0.85, 4.08},
       {0.90, 4.11}, {0.95, 4.15}, {1.00, 4.20}};
   double soc_floor = 0.0;                // empty below this SoC [-], [0, initial_soc); 0: the whole 1 MJ is usable
-  double cutoff_cell_V = 3.0;            // empty when the loaded cell voltage falls to this [V], > 0; LiPo minimum
+  double cutoff_cell_v = 3.0;            // empty when the loaded cell voltage falls to this [V], > 0; LiPo minimum
   double initial_soc = 1.0;              // SoC at the start [-], (soc_floor, 1]; a full pack
 };
 
@@ -53,16 +53,16 @@ void ValidateBatteryParams(const BatteryParams& params);
 
 /// Open-circuit voltage of one cell at `soc` [V]: linear between table points, the end
 /// values outside [0, 1].
-double CellOpenCircuitVoltage_V(const BatteryParams& params, double soc);
+double CellOpenCircuitVoltage_v(const BatteryParams& params, double soc);
 
 /// Open-circuit voltage of the pack at `soc` [V]: series_cells x the cell OCV.
-double OpenCircuitVoltage_V(const BatteryParams& params, double soc);
+double OpenCircuitVoltage_v(const BatteryParams& params, double soc);
 
 /// Energy the pack stores between SoC 0 and `soc` in [0, 1] [J]:
 /// 3600 Q x series_cells x integral of OCV_cell over [0, soc] (exact for the table).
-double StoredEnergy_J(const BatteryParams& params, double soc);
+double StoredEnergy_j(const BatteryParams& params, double soc);
 
-/// Energy a full pack stores [J]: StoredEnergy_J(params, 1.0); 1e6 J by default.
-double StoredEnergy_J(const BatteryParams& params);
+/// Energy a full pack stores [J]: StoredEnergy_j(params, 1.0); 1e6 J by default.
+double StoredEnergy_j(const BatteryParams& params);
 
 }  // namespace firetrack::energy

@@ -61,7 +61,7 @@ struct ConvexLane {
 
 // SolveInduced's result for one rotor: InducedVelocitySolution without default member
 // initialisers, so that the hot path's arrays of them are not zeroed first (GCC clears such
-// arrays with `rep stos`, which cost a third of Update_W's time on this machine).
+// arrays with `rep stos`, which cost a third of Update_w's time on this machine).
 struct Induced {
   double v_i;         // [m/s]
   double root;        // Glauert root solved for [m/s]
@@ -134,18 +134,18 @@ Root LargestGlauertRootOffConvexPiece(double x, double mu2, double guess) {
   return SolveBracketed(x, mu2, lo, hi, hi);
 }
 
-// x < 0: v_i = v_G + (1 - min(1, mu)) (v_ax - v_h (-x/2 + sqrt(x^2/4 + 1))) [m/s]. The
+// x < 0: v_i = v_glauert + (1 - min(1, mu)) (v_ax - v_h (-x/2 + sqrt(x^2/4 + 1))) [m/s]. The
 // correction vanishes as x -> 0 (v_ax -> v_h, the momentum value -> v_h), so v_i meets the
 // x >= 0 branch at V_n = 0 whatever mu.
-double DescentInducedVelocity(double v_G, double v_h, double V_n, double Vt2) {
+double DescentInducedVelocity(double v_glauert, double v_h, double V_n, double Vt2) {
   const double inv_v_h = 1.0 / v_h;
   const double mu = std::sqrt(Vt2) * inv_v_h;
-  if (mu >= 1.0) return v_G;
+  if (mu >= 1.0) return v_glauert;
   const double x = V_n * inv_v_h;
   const double v_momentum = -0.5 * x + std::sqrt(0.25 * x * x + 1.0);
   const double v_fit = 1.0 + x * (kFit1 + x * (kFit2 + x * (kFit3 + x * kFit4)));
   const double v_axial = x >= kFitLowestX ? v_fit : std::max(v_fit, -0.5 * x - std::sqrt(0.25 * x * x - 1.0));
-  return v_G + v_h * (1.0 - mu) * (v_axial - v_momentum);
+  return v_glauert + v_h * (1.0 - mu) * (v_axial - v_momentum);
 }
 
 // DESIGN section 9's v_i for N rotors at once, from v_h^2, V_n, V_t^2 (the squares are what
@@ -177,8 +177,8 @@ void SolveInduced(const double* vh2, const double* V_n, const double* Vt2, const
       const double inv_v_h = 1.0 / v_h[r];
       const Root g = LargestGlauertRootOffConvexPiece(V_n[r] * inv_v_h, Vt2[r] * inv_v_h * inv_v_h,
                                                       guess[r] * inv_v_h);
-      const double v_G = g.v * v_h[r];
-      out[r] = {DescentInducedVelocity(v_G, v_h[r], V_n[r], Vt2[r]), v_G, g.iterations};
+      const double v_glauert = g.v * v_h[r];
+      out[r] = {DescentInducedVelocity(v_glauert, v_h[r], V_n[r], Vt2[r]), v_glauert, g.iterations};
       continue;
     }
     ConvexLane& l = lanes[r];
@@ -315,7 +315,7 @@ RotorPowerSample RotorPower(const RotorPowerParams& params, double rho_kg_m3, do
   return RotorPowerTerms(c, thrust_n, w_rad_s, V_n_mps, Vt2, induced.v_i);
 }
 
-double ElectricalPower_W(const RotorPowerParams& params, double shaft_sum_w) {
+double ElectricalPower_w(const RotorPowerParams& params, double shaft_sum_w) {
   return shaft_sum_w / params.electrical_efficiency + params.avionics_power_w;
 }
 
@@ -339,7 +339,7 @@ RotorPowerModel::RotorPowerModel(const RotorPowerParams& params,
   for (int i = 0; i < 4; ++i) r_B_[i] = airframe.RotorPosition_B(i);
 }
 
-double RotorPowerModel::Update_W(const core::RigidBodyState& x, const core::Vec3& wind_W) {
+double RotorPowerModel::Update_w(const core::RigidBodyState& x, const core::Vec3& wind_W) {
   core::Vec4 V_n, Vt2;
   HubAirVelocitySquared(x, wind_W, r_B_, V_n, Vt2);
   // Thrust from the rotor speeds; the last step's Glauert roots are the warm starts.
@@ -358,7 +358,7 @@ double RotorPowerModel::Update_W(const core::RigidBodyState& x, const core::Vec3
     newton_iterations_[i] = induced[i].iterations;
     shaft_sum_w += samples_[i].shaft_w;
   }
-  electrical_power_w_ = ElectricalPower_W(params_, shaft_sum_w);
+  electrical_power_w_ = ElectricalPower_w(params_, shaft_sum_w);
   return electrical_power_w_;
 }
 
@@ -401,11 +401,11 @@ SteadyFlight SolveSteadyFlight(const RotorPowerParams& params, const core::Airfr
   s.V_t_mps = (v_W - s.V_n_mps * z_B).norm();
   s.rotor = RotorPower(params, airframe.air_density_kg_m3, airframe.rotor_radius_m,
                        s.thrust_per_rotor_n, s.rotor_speed_rad_s, s.V_n_mps, s.V_t_mps, 0.0);
-  s.electrical_power_w = ElectricalPower_W(params, 4.0 * s.rotor.shaft_w);
+  s.electrical_power_w = ElectricalPower_w(params, 4.0 * s.rotor.shaft_w);
   return s;
 }
 
-double SteadyPower_W(const RotorPowerParams& params, const core::AirframeParams& airframe,
+double SteadyPower_w(const RotorPowerParams& params, const core::AirframeParams& airframe,
                      double climb_rate_mps, double forward_speed_mps) {
   return SolveSteadyFlight(params, airframe, climb_rate_mps, forward_speed_mps).electrical_power_w;
 }

@@ -20,16 +20,16 @@ namespace firetrack::energy {
 /// Induced velocity, the Glauert root behind it and the Newton steps it took.
 struct InducedVelocitySolution {
   double v_i_mps = 0.0;           // induced velocity at the disc [m/s]
-  double glauert_root_mps = 0.0;  // Glauert root solved for (v_i if x >= 0, v_G if x < 0): the next warm start [m/s]
+  double glauert_root_mps = 0.0;  // Glauert root solved for (v_i if x >= 0, v_glauert if x < 0): the next warm start [m/s]
   int newton_iterations = 0;      // Newton steps taken (tests, diagnostics, cost checks)
 };
 
 /// Induced velocity v_i by DESIGN section 9, with x = V_n / v_h and mu = V_t / v_h:
 /// - x >= 0: the root of v_i sqrt(V_t^2 + (V_n + v_i)^2) = v_h^2 by Newton from the guess
 ///   (from v_h when the guess is not finite, positive and <= v_h) until |dv| < 1e-9 v_h;
-/// - x < 0: v_G + (1 - min(1, mu)) (v_ax - v_h (-x/2 + sqrt(x^2/4 + 1))), v_G the largest
+/// - x < 0: v_glauert + (1 - min(1, mu)) (v_ax - v_h (-x/2 + sqrt(x^2/4 + 1))), v_glauert the largest
 ///   Glauert root, v_ax Leishman's axial fit / 1.15 for -2 <= x < 0 and the windmill-brake
-///   root -V_n/2 - sqrt(V_n^2/4 - v_h^2) below -2. v_G is found by Newton from -V_n + v_h,
+///   root -V_n/2 - sqrt(V_n^2/4 - v_h^2) below -2. v_glauert is found by Newton from -V_n + v_h,
 ///   above every root, or from the guess wherever that reaches the same root: a guess in
 ///   (-V_n, -V_n + v_h] when |x| mu < 1 (the largest root is then the only one above -V_n),
 ///   any guess in (0, -V_n + v_h) when x >= -1.5 (Glauert has a single root there).
@@ -58,7 +58,7 @@ RotorPowerSample RotorPower(const RotorPowerParams& params, double rho_kg_m3, do
                             double v_i_guess_mps);
 
 /// Battery-side power of the UAV: shaft_sum_w / eta + avionics [W].
-double ElectricalPower_W(const RotorPowerParams& params, double shaft_sum_w);
+double ElectricalPower_w(const RotorPowerParams& params, double shaft_sum_w);
 
 /// Air velocity at the four rotor hubs, order FR, RL, FL, RR.
 struct HubAirVelocity {
@@ -81,7 +81,7 @@ struct RotorConstants {
 };
 }  // namespace detail
 
-/// The rotor power model of one UAV. Update_W evaluates the four rotors at thrust k_f w_i^2
+/// The rotor power model of one UAV. Update_w evaluates the four rotors at thrust k_f w_i^2
 /// from the state's rotor speeds and remembers each rotor's Glauert root, which warm-starts
 /// the next call (DESIGN: "from the last step's v_i"): 2 Newton steps per rotor in steady
 /// flight at 400 Hz, 3 in brisk manoeuvres. Not thread-safe; use one per UAV.
@@ -93,17 +93,17 @@ class RotorPowerModel {
   RotorPowerModel(const RotorPowerParams& params, const core::AirframeParams& airframe);
 
   /// Electrical power of the UAV in state x with wind wind_W [W]; stores the per-rotor samples.
-  double Update_W(const core::RigidBodyState& x, const core::Vec3& wind_W);
+  double Update_w(const core::RigidBodyState& x, const core::Vec3& wind_W);
 
-  /// Forgets the warm start (the next Update_W starts every rotor from v_h) and the samples.
+  /// Forgets the warm start (the next Update_w starts every rotor from v_h) and the samples.
   void Reset();
 
   const RotorPowerParams& params() const { return params_; }
-  /// The last Update_W's rotor samples, order FR, RL, FL, RR (zero before the first call).
+  /// The last Update_w's rotor samples, order FR, RL, FL, RR (zero before the first call).
   const std::array<RotorPowerSample, 4>& samples() const { return samples_; }
-  /// Newton steps each rotor took in the last Update_W, order FR, RL, FL, RR.
+  /// Newton steps each rotor took in the last Update_w, order FR, RL, FL, RR.
   const std::array<int, 4>& newton_iterations() const { return newton_iterations_; }
-  /// The last Update_W's result [W] (0 before the first call).
+  /// The last Update_w's result [W] (0 before the first call).
   double electrical_power_w() const { return electrical_power_w_; }
 
  private:
@@ -125,7 +125,7 @@ struct SteadyFlight {
   double V_n_mps = 0.0;             // airspeed along the thrust axis [m/s]
   double V_t_mps = 0.0;             // airspeed in the disc plane [m/s]
   RotorPowerSample rotor;           // one rotor's power
-  double electrical_power_w = 0.0;  // ElectricalPower_W(4 x rotor.shaft_w) [W]
+  double electrical_power_w = 0.0;  // ElectricalPower_w(4 x rotor.shaft_w) [W]
 };
 
 /// Steady flight at velocity v = (forward_speed_mps, 0, climb_rate_mps) in still air: the
@@ -137,7 +137,7 @@ SteadyFlight SolveSteadyFlight(const RotorPowerParams& params, const core::Airfr
                                double climb_rate_mps, double forward_speed_mps);
 
 /// SolveSteadyFlight(...).electrical_power_w [W].
-double SteadyPower_W(const RotorPowerParams& params, const core::AirframeParams& airframe,
+double SteadyPower_w(const RotorPowerParams& params, const core::AirframeParams& airframe,
                      double climb_rate_mps, double forward_speed_mps);
 
 }  // namespace firetrack::energy

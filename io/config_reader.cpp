@@ -726,25 +726,25 @@ void ReadRotors(MapReader& m, core::AirframeParams& p, AirframeKeys& k) {
 
 void ReadController(MapReader& m, control::CascadeParams& p, AirframeKeys& k) {
   constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-  m.Number("velocity_xy_p", p.vel_xy_p, OpenClosed(0, 50));
-  m.Number("velocity_xy_i", p.vel_xy_i, Closed(0, 50));
-  m.Number("velocity_xy_d", p.vel_xy_d, Closed(0, 5));
-  m.Number("velocity_z_p", p.vel_z_p, OpenClosed(0, 50));
-  m.Number("velocity_z_i", p.vel_z_i, Closed(0, 50));
-  m.Number("velocity_z_d", p.vel_z_d, Closed(0, 5));
-  m.Number("velocity_integrator_max_mps2", p.vel_integrator_max_m_s2, Closed(0, 20));
+  m.Number("velocity_xy_p", p.velocity_xy_p, OpenClosed(0, 50));
+  m.Number("velocity_xy_i", p.velocity_xy_i, Closed(0, 50));
+  m.Number("velocity_xy_d", p.velocity_xy_d, Closed(0, 5));
+  m.Number("velocity_z_p", p.velocity_z_p, OpenClosed(0, 50));
+  m.Number("velocity_z_i", p.velocity_z_i, Closed(0, 50));
+  m.Number("velocity_z_d", p.velocity_z_d, Closed(0, 5));
+  m.Number("velocity_integrator_max_mps2", p.velocity_integrator_max_mps2, Closed(0, 20));
   m.Number("anti_windup_scale", p.anti_windup_scale, Closed(0, 10));
   if (Given v = m.Get("velocity_integrator_hold")) {
-    p.vel_integrator_hold_on_p_saturation = v->AsChoice<bool>({{"true", true}, {"false", false}});
+    p.velocity_integrator_hold = v->AsChoice<bool>({{"true", true}, {"false", false}});
   }
-  double tilt_deg = p.tilt_max_rad / kRadPerDeg;
-  if (m.Number("tilt_max_deg", tilt_deg, OpenClosed(0, 80))) p.tilt_max_rad = tilt_deg * kRadPerDeg;
+  double tilt_deg = p.max_tilt_rad / kRadPerDeg;
+  if (m.Number("tilt_max_deg", tilt_deg, OpenClosed(0, 80))) p.max_tilt_rad = tilt_deg * kRadPerDeg;
   k.thrust_min = m.Number("thrust_min_fraction", p.thrust_min_fraction, ClosedOpen(0, 1));
   k.thrust_max = m.Number("thrust_max_fraction", p.thrust_max_fraction, OpenClosed(0, 1));
   m.Number("max_descent_rate_mps", p.max_descent_rate_mps, OpenClosed(0, 100));
   k.max_ascent = m.Number("max_ascent_rate_mps", p.max_ascent_rate_mps, OpenClosed(0, 100));
-  m.Number("attitude_roll_pitch_p", p.att_roll_pitch_p, OpenClosed(0, 50));
-  m.Number("attitude_yaw_p", p.att_yaw_p, Closed(0, 50));
+  m.Number("attitude_roll_pitch_p", p.attitude_roll_pitch_p, OpenClosed(0, 50));
+  m.Number("attitude_yaw_p", p.attitude_yaw_p, Closed(0, 50));
   double rp_deg = p.rate_roll_pitch_max_rad_s / kRadPerDeg;
   if (m.Number("rate_roll_pitch_max_deg_s", rp_deg, OpenClosed(0, 1000))) p.rate_roll_pitch_max_rad_s = rp_deg * kRadPerDeg;
   double yaw_deg = p.rate_yaw_max_rad_s / kRadPerDeg;
@@ -777,11 +777,11 @@ constexpr std::size_t kMaxOcvPoints = 1000;  // table rows
 
 void ReadBattery(MapReader& m, energy::BatteryParams& p, BatteryKeys& k) {
   k.series_cells = m.Integer("series_cells", p.series_cells, Closed(1, 100));
-  k.capacity = m.Number("capacity_ah", p.capacity_Ah, OpenClosed(0, 1e6));
+  k.capacity = m.Number("capacity_ah", p.capacity_ah, OpenClosed(0, 1e6));
   k.r0 = m.Number("r0_ohm", p.r0_ohm, Closed(0, 100));
   k.r1 = m.Number("r1_ohm", p.r1_ohm, Closed(0, 100));
-  k.c1 = m.Number("c1_f", p.c1_F, OpenClosed(0, 1e9));
-  k.cutoff = m.Number("cutoff_cell_v", p.cutoff_cell_V, OpenClosed(0, 10));
+  k.c1 = m.Number("c1_f", p.c1_f, OpenClosed(0, 1e9));
+  k.cutoff = m.Number("cutoff_cell_v", p.cutoff_cell_v, OpenClosed(0, 10));
   k.soc_floor = m.Number("soc_floor", p.soc_floor, ClosedOpen(0, 1));
   k.initial_soc = m.Number("initial_soc", p.initial_soc, OpenClosed(0, 1));
   k.ocv_curve = m.Get("ocv_curve");
@@ -806,11 +806,11 @@ void CheckBattery(const energy::BatteryParams& p, const BatteryKeys& k, const Va
     if (const std::string prefix = "BatteryParams: "; message.starts_with(prefix)) message.erase(0, prefix.size());
     // The struct's field names, and the keys they are read from.
     const std::array<std::pair<std::string_view, const Given*>, 9> fields{{
-        {"series_cells", &k.series_cells}, {"capacity_Ah", &k.capacity}, {"r0_ohm", &k.r0},
-        {"r1_ohm", &k.r1}, {"c1_F", &k.c1}, {"cutoff_cell_V", &k.cutoff}, {"soc_floor", &k.soc_floor},
+        {"series_cells", &k.series_cells}, {"capacity_ah", &k.capacity}, {"r0_ohm", &k.r0},
+        {"r1_ohm", &k.r1}, {"c1_f", &k.c1}, {"cutoff_cell_v", &k.cutoff}, {"soc_floor", &k.soc_floor},
         {"initial_soc", &k.initial_soc}, {"ocv_curve", &k.ocv_curve}}};
     const std::array<std::pair<std::string_view, std::string_view>, 3> renamed{
-        {{"capacity_Ah", "capacity_ah"}, {"c1_F", "c1_f"}, {"cutoff_cell_V", "cutoff_cell_v"}}};
+        {{"capacity_ah", "capacity_ah"}, {"c1_f", "c1_f"}, {"cutoff_cell_v", "cutoff_cell_v"}}};
     std::vector<const Given*> named;
     for (const auto& [field, key] : fields) {
       if (message.find(field) != std::string::npos) named.push_back(key);
@@ -875,7 +875,7 @@ void CheckAirframe(const sim::Airframe& a, const AirframeKeys& k, const Value& r
   }
   // The controller's thrust ceiling must carry the weight.
   const double weight = p.mass_kg * core::kGravity;
-  const double ceiling = a.controller.thrust_max_fraction * 4.0 * p.RotorThrust_N(p.rotor_speed_max_rad_s);
+  const double ceiling = a.controller.thrust_max_fraction * 4.0 * p.RotorThrust_n(p.rotor_speed_max_rad_s);
   if (!(ceiling > weight)) {
     FailOnLastGiven({&k.mass, &k.thrust_coefficient, &k.speed_max, &k.thrust_max}, root,
                     "the airframe cannot hover: controller.thrust_max_fraction x 4 x "
@@ -883,7 +883,7 @@ void CheckAirframe(const sim::Airframe& a, const AirframeKeys& k, const Value& r
                         FormatNumber(ceiling) + " N must exceed the weight body.mass_kg x g = " +
                         FormatNumber(weight) + " N");
   }
-  const double floor = 4.0 * p.RotorThrust_N(p.rotor_speed_min_rad_s);
+  const double floor = 4.0 * p.RotorThrust_n(p.rotor_speed_min_rad_s);
   if (!(floor < weight)) {
     FailOnLastGiven({&k.mass, &k.thrust_coefficient, &k.speed_min}, root,
                     "the airframe cannot descend: 4 x rotors.thrust_coefficient x "

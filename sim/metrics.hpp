@@ -38,7 +38,7 @@ struct UavSummary {
   int crashed_step = -1;       // step at which it crashed, -1 if it did not
   core::CrashCause crash_cause = core::CrashCause::kNone;
   double tracking_error_mps = 0.0;  // mean over its live steps of |v_WB - v_sp| at the step's end [m/s]
-  double tilt_max_rad = 0.0;        // largest tilt from level during the run [rad]
+  double max_tilt_rad = 0.0;        // largest tilt from level during the run [rad]
   int live_steps = 0;               // steps it flew (ended without having crashed before)
   double mean_power_w = 0.0;        // mean power drawn over the steps it paid for [W]
   double soc_final = std::numeric_limits<double>::quiet_NaN();  // physical: battery SoC at the end [-]

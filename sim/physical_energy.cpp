@@ -18,12 +18,12 @@ PhysicalEnergy::PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_
   step_power_w_.assign(uav_count, 0.0);
   sample_w_.assign(uav_count, 0.0);
   steps_to_sample_.assign(uav_count, 0);
-  initial_energy_j_ = energy::StoredEnergy_J(batteries_.params(), batteries_.params().initial_soc);
+  initial_energy_j_ = energy::StoredEnergy_j(batteries_.params(), batteries_.params().initial_soc);
 }
 
 void PhysicalEnergy::OnPhysicsStep(int uav, const core::RigidBodyState& state, double h_s) {
   if (steps_to_sample_[uav] == 0) {
-    sample_w_[uav] = rotors_[uav].Update_W(state, wind_W_);
+    sample_w_[uav] = rotors_[uav].Update_w(state, wind_W_);
     steps_to_sample_[uav] = sample_every_;
   }
   --steps_to_sample_[uav];
@@ -40,7 +40,7 @@ const std::vector<energy::BatteryStepResult>& PhysicalEnergy::FinishStep(double 
 }
 
 double PhysicalEnergy::stored_energy_j(int uav) const {
-  return energy::StoredEnergy_J(batteries_.params(), batteries_.state(uav).soc);
+  return energy::StoredEnergy_j(batteries_.params(), batteries_.state(uav).soc);
 }
 
 }  // namespace firetrack::sim

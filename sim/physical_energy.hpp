@@ -37,13 +37,13 @@ class PhysicalEnergy final : public core::PhysicsObserver {
   double step_power_w(int uav) const { return step_power_w_[uav]; }
   double soc(int uav) const { return batteries_.state(uav).soc; }
   /// Terminal voltage at the end of the last finished step [V] (the OCV before the first).
-  double terminal_voltage_v(int uav) const { return batteries_.state(uav).terminal_V; }
-  /// Energy left in UAV `uav`'s battery: StoredEnergy_J at its SoC [J].
+  double terminal_voltage_v(int uav) const { return batteries_.state(uav).terminal_voltage_v; }
+  /// Energy left in UAV `uav`'s battery: StoredEnergy_j at its SoC [J].
   double stored_energy_j(int uav) const;
   /// Energy a full battery of this airframe stores at its initial SoC [J].
   double initial_energy_j() const { return initial_energy_j_; }
   /// Resistive losses of UAV `uav`'s battery so far [J].
-  double losses_j(int uav) const { return batteries_.state(uav).e_loss_J; }
+  double losses_j(int uav) const { return batteries_.state(uav).e_loss_j; }
   /// The rotor power model of UAV `uav` (its last samples, for diagnostics).
   const energy::RotorPowerModel& rotor_power(int uav) const { return rotors_[uav]; }
 

@@ -214,9 +214,9 @@ RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
     }
     per_uav[i].energy_remaining_j = uavs[i].energy_j;
     per_uav[i].final_state = uavs[i];
-    per_uav[i].tilt_max_rad = uavs[i].tilt_max_rad;
+    per_uav[i].max_tilt_rad = uavs[i].max_tilt_rad;
     if (per_uav[i].live_steps > 0) per_uav[i].tracking_error_mps /= per_uav[i].live_steps;
-    m.max_tilt_rad = std::max(m.max_tilt_rad, uavs[i].tilt_max_rad);
+    m.max_tilt_rad = std::max(m.max_tilt_rad, uavs[i].max_tilt_rad);
     remaining += uavs[i].energy_j;
     initial += per_uav[i].energy_initial_j;
     m.crashed += per_uav[i].crashed ? 1 : 0;

@@ -133,7 +133,7 @@ core::Vec3 RegimeSetpoint_W(const Airframe& airframe, CalibrationRegime regime) 
   return core::Vec3::Zero();
 }
 
-double RegimeTarget_W(const Airframe& airframe, CalibrationRegime regime) {
+double RegimeTarget_w(const Airframe& airframe, CalibrationRegime regime) {
   switch (regime) {
     case CalibrationRegime::kHover: return airframe.calibration.hover_target_w;
     case CalibrationRegime::kClimb: return airframe.calibration.climb_target_w;
@@ -151,11 +151,11 @@ std::vector<SteadyFlightResult> FlyCalibrationRegimes(const Airframe& airframe,
   return out;
 }
 
-std::vector<double> ModelCalibrationPowers_W(const Airframe& airframe) {
+std::vector<double> ModelCalibrationPowers_w(const Airframe& airframe) {
   std::vector<double> out;
   for (int i = 0; i < kCalibrationRegimes; ++i) {
     const core::Vec3 v = RegimeSetpoint_W(airframe, static_cast<CalibrationRegime>(i));
-    out.push_back(energy::SteadyPower_W(airframe.power, airframe.physics, v.z(), v.x()));
+    out.push_back(energy::SteadyPower_w(airframe.power, airframe.physics, v.z(), v.x()));
   }
   return out;
 }

@@ -58,14 +58,14 @@ const char* RegimeName(CalibrationRegime regime);
 /// The setpoint of a regime: 0; (0, 0, calibration.climb_rate_mps); (level_speed_mps, 0, 0).
 core::Vec3 RegimeSetpoint_W(const Airframe& airframe, CalibrationRegime regime);
 /// The regime's target power from airframe.calibration [W].
-double RegimeTarget_W(const Airframe& airframe, CalibrationRegime regime);
+double RegimeTarget_w(const Airframe& airframe, CalibrationRegime regime);
 
 /// Flies the three calibration regimes of `airframe`: hover, climb, level (FlySteady each).
 std::vector<SteadyFlightResult> FlyCalibrationRegimes(const Airframe& airframe,
                                                       const SteadyFlightSettings& settings);
 
-/// The analytic steady-flight power of the three regimes (energy::SteadyPower_W) [W].
-std::vector<double> ModelCalibrationPowers_W(const Airframe& airframe);
+/// The analytic steady-flight power of the three regimes (energy::SteadyPower_w) [W].
+std::vector<double> ModelCalibrationPowers_w(const Airframe& airframe);
 
 // The parameters a calibration may fit, by their names in CalibrationSettings::free.
 /// "mass_kg", "rotor_radius_m", "drag_area_side_m2", "climb_rate_mps".

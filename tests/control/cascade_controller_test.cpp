@@ -156,7 +156,7 @@ TEST(CascadeControllerTest, ResetHoldsTheYawOfTheStateEvenWhenTheNoseIsVertical)
 
 TEST(CascadeControllerTest, TiltLimitHoldsForAHugeHorizontalSetpoint) {
   const CascadeParams p;
-  const double full_thrust = 4.0 * kAirframe.RotorThrust_N(kAirframe.rotor_speed_max_rad_s);
+  const double full_thrust = 4.0 * kAirframe.RotorThrust_n(kAirframe.rotor_speed_max_rad_s);
   core::Rng rng(5);
   for (int trial = 0; trial < 500; ++trial) {
     CascadeController c(p, kAirframe);
@@ -166,7 +166,7 @@ TEST(CascadeControllerTest, TiltLimitHoldsForAHugeHorizontalSetpoint) {
     const Vec3 v_sp(1e4 * std::cos(heading), 1e4 * std::sin(heading), rng.Uniform(-10, 10));
     c.Update(s, v_sp, kH);
     const Vec3& F = c.thrust_sp_W();
-    EXPECT_LE(AngleFromVertical(F), p.tilt_max_rad + 1e-9) << "trial " << trial;
+    EXPECT_LE(AngleFromVertical(F), p.max_tilt_rad + 1e-9) << "trial " << trial;
     EXPECT_LE(F.norm(), p.thrust_max_fraction * full_thrust * (1.0 + 1e-12));
     EXPECT_GE(F.z(), p.thrust_min_fraction * full_thrust * (1.0 - 1e-12));
     // PX4 style: the horizontal part is shrunk, not turned (I = 0 and D = 0 right after Reset).
@@ -186,7 +186,7 @@ TEST(CascadeControllerTest, TiltLimitHoldsForAHugeHorizontalSetpoint) {
 
 TEST(CascadeControllerTest, VerticalPriorityKeepsTheVerticalThrustWhenTheCollectiveSaturates) {
   const CascadeParams p;
-  const double thrust_max = p.thrust_max_fraction * 4.0 * kAirframe.RotorThrust_N(kAirframe.rotor_speed_max_rad_s);
+  const double thrust_max = p.thrust_max_fraction * 4.0 * kAirframe.RotorThrust_n(kAirframe.rotor_speed_max_rad_s);
   const core::RigidBodyState s = HoverState();
   // 1.5 m/s up asks F_z = m (6 x 1.5 + g) = 35.7 N, above T_max cos(tilt_max) = 31.0 N: the
   // collective, not the tilt, limits the horizontal part, and F_z stays what was asked.
@@ -194,7 +194,7 @@ TEST(CascadeControllerTest, VerticalPriorityKeepsTheVerticalThrustWhenTheCollect
     CascadeController c(p, kAirframe);
     c.Reset(s);
     c.Update(s, Vec3(30.0, 0.0, 1.5), kH);
-    const double F_z_asked = kAirframe.mass_kg * (p.vel_z_p * 1.5 + core::kGravity);
+    const double F_z_asked = kAirframe.mass_kg * (p.velocity_z_p * 1.5 + core::kGravity);
     EXPECT_NEAR(c.thrust_sp_W().z() / F_z_asked, 1.0, 1e-12);
     EXPECT_NEAR(c.thrust_sp_W().norm() / thrust_max, 1.0, 1e-12);
   }
@@ -260,11 +260,11 @@ TEST(CascadeControllerTest, DerivativeTermsActOnTheMeasurementNotTheSetpoint) {
   Vec3 a0, t0, a0_d, t0_d;
   const CascadeController plain = fly_two_steps({}, &a0, &t0);
   CascadeParams vel_d;
-  vel_d.vel_xy_d = 0.1;
-  vel_d.vel_z_d = 0.2;
+  vel_d.velocity_xy_d = 0.1;
+  vel_d.velocity_z_d = 0.2;
   const CascadeController with_vel_d = fly_two_steps(vel_d, &a0_d, &t0_d);
   EXPECT_LT((a0_d - a0).norm(), 1e-12);  // no kick from the setpoint jump
-  const Vec3 k_v(vel_d.vel_xy_d, vel_d.vel_xy_d, vel_d.vel_z_d);
+  const Vec3 k_v(vel_d.velocity_xy_d, vel_d.velocity_xy_d, vel_d.velocity_z_d);
   EXPECT_LT((with_vel_d.accel_sp_W() - plain.accel_sp_W() + k_v.cwiseProduct(dv) / kH).norm(), 1e-9);
   CascadeParams rate_d;
   rate_d.rate_d = Vec3(0.05, 0.05, 0.02);
@@ -325,11 +325,11 @@ TEST(CascadeControllerTest, ConstructorRejectsOutOfRangeParametersNamingTheRange
     return std::string("no exception");
   };
   CascadeParams p;
-  p.vel_xy_p = 0.0;
-  EXPECT_NE(message(p).find("vel_xy_p must be in (0, 50]"), std::string::npos) << message(p);
+  p.velocity_xy_p = 0.0;
+  EXPECT_NE(message(p).find("velocity_xy_p must be in (0, 50]"), std::string::npos) << message(p);
   p = {};
-  p.tilt_max_rad = kPi / 2.0;
-  EXPECT_NE(message(p).find("tilt_max_rad must be in (0, 80 deg]"), std::string::npos) << message(p);
+  p.max_tilt_rad = kPi / 2.0;
+  EXPECT_NE(message(p).find("max_tilt_rad must be in (0, 80 deg]"), std::string::npos) << message(p);
   p = {};
   p.rate_i.y() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(message(p).find("rate_i must be in [0, 1000]"), std::string::npos) << message(p);
@@ -384,7 +384,7 @@ TEST(CascadeControllerTest, HorizontalVelocityStepSettlesWithin3sAndOvershootsAt
   EXPECT_LE(r.settle_s, 3.0);
   EXPECT_LE(r.overshoot, 0.10);
   EXPECT_LT(r.max_cross_mps, 0.1);
-  EXPECT_LE(r.max_tilt_rad, c.params().tilt_max_rad + 2.0 * kPi / 180.0);
+  EXPECT_LE(r.max_tilt_rad, c.params().max_tilt_rad + 2.0 * kPi / 180.0);
   RecordProperty("settle_s", std::to_string(r.settle_s));
   RecordProperty("overshoot", std::to_string(r.overshoot));
 }
@@ -402,7 +402,7 @@ TEST(CascadeControllerTest, StepAtAYawOf170DegreesWorksWhicheverSignTheQuaternio
     const StepResponse r = FlyStep(plant, c, Vec3(0.0, -5.0, 0.0), 20.0);
     EXPECT_LE(r.settle_s, 3.0);
     EXPECT_LE(r.overshoot, 0.10);
-    EXPECT_LE(r.max_tilt_rad, c.params().tilt_max_rad + 2.0 * kPi / 180.0);
+    EXPECT_LE(r.max_tilt_rad, c.params().max_tilt_rad + 2.0 * kPi / 180.0);
     EXPECT_LT(AngleBetween(YawOf(plant.state().q_WB), yaw), 1.0 * kPi / 180.0);
   }
 }
@@ -435,7 +435,7 @@ TEST(CascadeControllerTest, ImpossibleClimbSaturatesWithoutNanFlipOrIntegratorRu
   EXPECT_LT(max_int, 1.0);  // the clamp is 5 m/s^2: the anti-windup, not the clamp, holds it
   EXPECT_LT(c.rate_integral().norm(), 1.0);
   // Saturated at T_max: terminal climb where T_max - m g = 0.5 rho S_top v^2.
-  const double thrust_max = p.thrust_max_fraction * 4.0 * kAirframe.RotorThrust_N(kAirframe.rotor_speed_max_rad_s);
+  const double thrust_max = p.thrust_max_fraction * 4.0 * kAirframe.RotorThrust_n(kAirframe.rotor_speed_max_rad_s);
   const double v_terminal = std::sqrt(2.0 * (thrust_max - kWeight) /
                                       (kAirframe.air_density_kg_m3 * kAirframe.drag_area_top_m2));
   EXPECT_NEAR(plant.state().v_WB.z() / v_terminal, 1.0, 0.01);
@@ -458,7 +458,7 @@ TEST(CascadeControllerTest, ImpossibleHorizontalSetpointKeepsTheIntegratorsBound
   });
   EXPECT_LT(max_int, 1.0);  // far inside the 5 m/s^2 clamp
   // At the tilt limit with F_z = m g: terminal speed where m g tan(tilt) = 0.5 rho S_side v^2.
-  const double v_terminal = std::sqrt(2.0 * kWeight * std::tan(p.tilt_max_rad) /
+  const double v_terminal = std::sqrt(2.0 * kWeight * std::tan(p.max_tilt_rad) /
                                       (kAirframe.air_density_kg_m3 * kAirframe.drag_area_side_m2));
   EXPECT_NEAR(plant.state().v_WB.x() / v_terminal, 1.0, 0.01);
   // Reachable again: back to 5 m/s without large overshoot.
@@ -472,14 +472,14 @@ TEST(CascadeControllerTest, BackCalculationBoundsTheIntegratorWhenItAloneSaturat
   // calibrated side drag area): the UAV drifts at ~0.9 m/s, a P demand below the limit, so
   // only the integrator pushes past it.
   const CascadeParams p;
-  const double a_max = core::kGravity * std::tan(p.tilt_max_rad);  // 6.87 m/s^2
-  const double airspeed_max = std::sqrt(2.0 * kWeight * std::tan(p.tilt_max_rad) /
+  const double a_max = core::kGravity * std::tan(p.max_tilt_rad);  // 6.87 m/s^2
+  const double airspeed_max = std::sqrt(2.0 * kWeight * std::tan(p.max_tilt_rad) /
                                         (kAirframe.air_density_kg_m3 * kAirframe.drag_area_side_m2));
   const double wind = airspeed_max + 0.9;
   auto fly = [wind](double anti_windup_scale, double* max_int, double* drift) {
     CascadeParams p;
     p.anti_windup_scale = anti_windup_scale;
-    p.vel_integrator_max_m_s2 = 20.0;  // out of the way
+    p.velocity_integrator_max_mps2 = 20.0;  // out of the way
     test::QuadrotorTestPlant plant(kAirframe, HoverState());
     plant.set_wind_W(Vec3(wind, 0.0, 0.0));
     CascadeController c(p, kAirframe);

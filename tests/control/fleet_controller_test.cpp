@@ -60,7 +60,7 @@ TEST(FleetControllerTest, ResetClearsOnlyThatUav) {
 TEST(FleetControllerTest, RejectsABadCountAndOutOfRangeIndices) {
   EXPECT_THROW(FleetController({}, kAirframe, 0), std::invalid_argument);
   CascadeParams bad;
-  bad.att_roll_pitch_p = -1.0;
+  bad.attitude_roll_pitch_p = -1.0;
   EXPECT_THROW(FleetController(bad, kAirframe, 2), std::invalid_argument);
   FleetController fleet({}, kAirframe, 2);
   EXPECT_THROW(fleet.Reset(2, StateAtYaw(0.0)), std::out_of_range);

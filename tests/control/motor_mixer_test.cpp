@@ -17,8 +17,8 @@ using core::Vec4;
 using test::RotorWrench;
 
 const core::AirframeParams kAirframe{};
-const double kFMin = kAirframe.RotorThrust_N(kAirframe.rotor_speed_min_rad_s);  // 0.36 N
-const double kFMax = kAirframe.RotorThrust_N(kAirframe.rotor_speed_max_rad_s);  // 10.50 N
+const double kFMin = kAirframe.RotorThrust_n(kAirframe.rotor_speed_min_rad_s);  // 0.36 N
+const double kFMax = kAirframe.RotorThrust_n(kAirframe.rotor_speed_max_rad_s);  // 10.50 N
 const double kWeight = kAirframe.mass_kg * core::kGravity;                        // 17.78 N
 
 // Every command lies within the airframe's speed limits.
@@ -35,7 +35,7 @@ TEST(MotorMixerTest, UnsaturatedCommandsReproduceTheRequestedThrustAndTorque) {
   const MotorMixer mixer(kAirframe);
   core::Rng rng(7);
   for (int k = 0; k < 1000; ++k) {
-    const double T = rng.Uniform(0.3, 0.7) * mixer.full_thrust_N();
+    const double T = rng.Uniform(0.3, 0.7) * mixer.full_thrust_n();
     const Vec3 tau(rng.Uniform(-0.5, 0.5), rng.Uniform(-0.5, 0.5), rng.Uniform(-0.05, 0.05));
     const Allocation a = mixer.Allocate(T, tau);
     ASSERT_FALSE(a.saturated()) << "k = " << k;
@@ -85,7 +85,7 @@ TEST(MotorMixerTest, RollPitchSaturationKeepsTheCollectiveAndScalesTheTorque) {
   EXPECT_NEAR(wrench[1], a.roll_pitch_scale * tau.x(), 1e-9);
   EXPECT_NEAR(wrench[2], a.roll_pitch_scale * tau.y(), 1e-9);
   // The largest factor: some rotor sits on a limit.
-  const double lowest = a.thrust_N.minCoeff(), highest = a.thrust_N.maxCoeff();
+  const double lowest = a.thrust_n.minCoeff(), highest = a.thrust_n.maxCoeff();
   EXPECT_TRUE(std::abs(lowest - kFMin) < 1e-9 || std::abs(highest - kFMax) < 1e-9);
   ExpectWithinSpeedLimits(a);
 }
@@ -122,13 +122,13 @@ TEST(MotorMixerTest, CommandsNeverLeaveTheSpeedLimitsWhateverTheRequest) {
   core::Rng rng(11);
   for (int k = 0; k < 5000; ++k) {
     const double scale = std::pow(10.0, rng.Uniform(-3.0, 4.0));
-    const double T = rng.Uniform(-0.5, 2.0) * mixer.full_thrust_N();
+    const double T = rng.Uniform(-0.5, 2.0) * mixer.full_thrust_n();
     const Vec3 tau = scale * Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
     const Allocation a = mixer.Allocate(T, tau);
     ExpectWithinSpeedLimits(a);
     // Thrust priority: the collective survives whenever it was achievable.
     if (!a.collective_clamped) {
-      EXPECT_NEAR(RotorWrench(kAirframe, a.w_rad_s)[0], T, 1e-9 * mixer.full_thrust_N());
+      EXPECT_NEAR(RotorWrench(kAirframe, a.w_rad_s)[0], T, 1e-9 * mixer.full_thrust_n());
     }
     EXPECT_GE(a.roll_pitch_scale, 0.0);
     EXPECT_LE(a.roll_pitch_scale, 1.0);

@@ -18,16 +18,16 @@ namespace firetrack::test {
 /// w (order FR, RL, FL, RR), straight from the airframe's geometry: thrust k_f w^2 along
 /// +z_B at each hub, and the yaw reaction -spin_i k_m w_i^2 about z_B.
 inline core::Vec4 RotorWrench(const core::AirframeParams& a, const core::Vec4& w_rad_s) {
-  double thrust_N = 0.0;
+  double thrust_n = 0.0;
   core::Vec3 tau_B = core::Vec3::Zero();
   for (int i = 0; i < 4; ++i) {
     const double w2 = w_rad_s[i] * w_rad_s[i];
     const double f = a.thrust_coefficient * w2;
-    thrust_N += f;
+    thrust_n += f;
     tau_B += a.RotorPosition_B(i).cross(core::Vec3(0.0, 0.0, f));
     tau_B.z() += -core::AirframeParams::SpinDirection(i) * a.torque_coefficient * w2;
   }
-  return core::Vec4(thrust_N, tau_B.x(), tau_B.y(), tau_B.z());
+  return core::Vec4(thrust_n, tau_B.x(), tau_B.y(), tau_B.z());
 }
 
 class QuadrotorTestPlant {
@@ -55,14 +55,14 @@ class QuadrotorTestPlant {
     state_.w_rotor_rad_s += blend * (w_cmd_rad_s - state_.w_rotor_rad_s);
     // Rotor forces and torques in B.
     const core::Vec4 wrench = RotorWrench(a, state_.w_rotor_rad_s);
-    const double thrust_N = wrench[0];
+    const double thrust_n = wrench[0];
     const core::Vec3 tau_B = wrench.tail<3>();
     // Translational: thrust, drag against the air, gravity.
     const core::Mat3 R_WB = state_.q_WB.toRotationMatrix();
     const core::Vec3 v_air = state_.v_WB - wind_W_;
     const core::Vec3 drag_area(a.drag_area_side_m2, a.drag_area_side_m2, a.drag_area_top_m2);
     const core::Vec3 drag_W = -0.5 * a.air_density_kg_m3 * v_air.norm() * drag_area.cwiseProduct(v_air);
-    const core::Vec3 F_W = R_WB.col(2) * thrust_N + drag_W - core::Vec3(0.0, 0.0, a.mass_kg * core::kGravity);
+    const core::Vec3 F_W = R_WB.col(2) * thrust_n + drag_W - core::Vec3(0.0, 0.0, a.mass_kg * core::kGravity);
     state_.v_WB += F_W / a.mass_kg * h_s;
     state_.p_WB += state_.v_WB * h_s;
     // Rotational: Euler's equations in B.

@@ -97,7 +97,7 @@ TEST(RigidBodyFleetTest, HoverSpeedsWithoutDragHoldTheBodyStillAndLevel) {
 
   EXPECT_LT(uavs[0].v_WB.norm(), 1e-9);
   EXPECT_LT((uavs[0].p_WB - core::Vec3(100.0, 200.0, 50.0)).norm(), 1e-9);
-  EXPECT_LT(uavs[0].tilt_max_rad, 1e-12);
+  EXPECT_LT(uavs[0].max_tilt_rad, 1e-12);
   EXPECT_LT(fleet.rigid_state(0).w_WB_B.norm(), 1e-12);
   EXPECT_EQ(hover.resets, 1);
   EXPECT_EQ(hover.updates[0], 4000);
@@ -150,7 +150,7 @@ TEST(RigidBodyFleetTest, WindDragsAHoveringBodyDownwindTowardsTheWindSpeed) {
   EXPECT_GT(uavs[0].v_WB.x(), 0.6 * wind);
   EXPECT_LT(uavs[0].v_WB.x(), wind);
   EXPECT_LT(std::abs(uavs[0].v_WB.z()), 1e-9);  // thrust still carries exactly the weight
-  EXPECT_LT(uavs[0].tilt_max_rad, 1e-12);       // drag acts at the centre of mass
+  EXPECT_LT(uavs[0].max_tilt_rad, 1e-12);       // drag acts at the centre of mass
 }
 
 TEST(RigidBodyFleetTest, FasterCcwRotorsYawTheBodyClockwiseAtTauOverIzz) {
@@ -177,7 +177,7 @@ TEST(RigidBodyFleetTest, FasterCcwRotorsYawTheBodyClockwiseAtTauOverIzz) {
   // Yaw angle of semi-implicit Euler: alpha h^2 n (n + 1) / 2.
   const double yaw = 2.0 * std::atan2(s.q_WB.z(), s.q_WB.w());
   EXPECT_NEAR(yaw, alpha * kH * kH * 400.0 * 401.0 / 2.0, 1e-9);
-  EXPECT_LT(uavs[0].tilt_max_rad, 1e-9);
+  EXPECT_LT(uavs[0].max_tilt_rad, 1e-9);
 }
 
 TEST(RigidBodyFleetTest, AngularVelocityIsReportedInBodyAxes) {
@@ -275,8 +275,8 @@ TEST(RigidBodyFleetTest, StrongRollTorqueTiltsPastNinetyDegreesAndCrashes) {
 
   ASSERT_TRUE(uavs[0].crashed);
   EXPECT_EQ(uavs[0].crash_cause, core::CrashCause::kTilt);
-  EXPECT_GT(uavs[0].tilt_max_rad, std::numbers::pi / 2.0);
-  EXPECT_LT(uavs[0].tilt_max_rad, std::numbers::pi / 2.0 + 0.1);  // crashed in the step it passed 90
+  EXPECT_GT(uavs[0].max_tilt_rad, std::numbers::pi / 2.0);
+  EXPECT_LT(uavs[0].max_tilt_rad, std::numbers::pi / 2.0 + 0.1);  // crashed in the step it passed 90
   EXPECT_EQ(uavs[0].v_WB, core::Vec3::Zero());
   EXPECT_GT(uavs[0].p_WB.z(), 90.0);
   const core::Vec3 p = uavs[0].p_WB;
@@ -337,7 +337,7 @@ TEST(RigidBodyFleetTest, SameInputsGiveBitIdenticalStatesAndARelaunchRepeatsThem
       EXPECT_EQ(u1[i].p_WB, (*u)[i].p_WB) << i;
       EXPECT_EQ(u1[i].v_WB, (*u)[i].v_WB) << i;
       EXPECT_EQ(u1[i].q_WB.coeffs(), (*u)[i].q_WB.coeffs()) << i;
-      EXPECT_EQ(u1[i].tilt_max_rad, (*u)[i].tilt_max_rad) << i;
+      EXPECT_EQ(u1[i].max_tilt_rad, (*u)[i].max_tilt_rad) << i;
       EXPECT_EQ(u1[i].crashed, (*u)[i].crashed) << i;
     }
     EXPECT_EQ(f1.rigid_state(static_cast<int>(i)).w_WB_B, f2.rigid_state(static_cast<int>(i)).w_WB_B) << i;

@@ -44,7 +44,7 @@ double LargestRootByScan(double v_h, double V_n, double V_t) {
   return 0.0;
 }
 
-double HoverThrust_N(const core::AirframeParams& a) { return a.mass_kg * core::kGravity / 4.0; }
+double HoverThrust_n(const core::AirframeParams& a) { return a.mass_kg * core::kGravity / 4.0; }
 
 double DiscArea_m2(const core::AirframeParams& a) {
   return kPi * a.rotor_radius_m * a.rotor_radius_m;
@@ -55,7 +55,7 @@ double HoverInducedVelocity_mps(const core::AirframeParams& a, double thrust_n) 
 }
 
 // P0 = (delta / 8) rho s A U_tip^3 at rotor speed w.
-double ProfilePowerAtZeroEdgewiseFlow_W(const RotorPowerParams& p, const core::AirframeParams& a,
+double ProfilePowerAtZeroEdgewiseFlow_w(const RotorPowerParams& p, const core::AirframeParams& a,
                                         double w_rad_s) {
   const double u = w_rad_s * a.rotor_radius_m;
   return p.profile_drag_coefficient / 8.0 * a.air_density_kg_m3 * p.solidity * DiscArea_m2(a) *
@@ -108,7 +108,7 @@ TEST(InducedVelocityTest, FollowsTheAxialFitInDescentWithoutEdgewiseFlow) {
 }
 
 TEST(InducedVelocityTest, TakesGlauertsLargestRootOnceEdgewiseFlowReachesHoverInflow) {
-  // mu >= 1: the blend weight is 0 and v_i = v_G, checked against an independent scan, to
+  // mu >= 1: the blend weight is 0 and v_i = v_glauert, checked against an independent scan, to
   // 1e-7 v_h (the scan's bisection is exact; its grid only has to find the top crossing).
   const double v_h = 4.1;
   for (double x : {-0.2, -0.75, -1.5, -2.0, -3.0, -4.0}) {
@@ -121,14 +121,14 @@ TEST(InducedVelocityTest, TakesGlauertsLargestRootOnceEdgewiseFlowReachesHoverIn
 }
 
 TEST(InducedVelocityTest, BlendsGlauertTowardsTheAxialFitBelowMuOne) {
-  // v_i = v_G + (1 - mu) (v_ax - v_h (-x/2 + sqrt(x^2/4 + 1))), v_G from the independent
+  // v_i = v_glauert + (1 - mu) (v_ax - v_h (-x/2 + sqrt(x^2/4 + 1))), v_glauert from the independent
   // scan, including the multiple-root region below x = -1.76; to 1e-7 v_h.
   const double v_h = 4.1;
   for (double x : {-0.3, -1.0, -1.8, -2.5, -3.0}) {
     for (double mu : {0.1, 0.3, 0.6, 0.9}) {
-      const double v_G = LargestRootByScan(v_h, x * v_h, mu * v_h) / v_h;
+      const double v_glauert = LargestRootByScan(v_h, x * v_h, mu * v_h) / v_h;
       const double v_ax = x >= -2.0 ? AxialFit(x) : -0.5 * x - std::sqrt(0.25 * x * x - 1.0);
-      const double expected = v_G + (1.0 - mu) * (v_ax - (-0.5 * x + std::sqrt(0.25 * x * x + 1.0)));
+      const double expected = v_glauert + (1.0 - mu) * (v_ax - (-0.5 * x + std::sqrt(0.25 * x * x + 1.0)));
       EXPECT_NEAR(InducedVelocity_mps(v_h, x * v_h, mu * v_h, 0.0), v_h * expected, 1e-7 * v_h)
           << "x " << x << " mu " << mu;
     }
@@ -256,9 +256,9 @@ TEST(RotorPowerTest, HoverCostsIdealInducedPowerTimesOnePlusKPlusProfilePower) {
   // P_shaft = (1 + k) T^1.5 / sqrt(2 rho A) + P0, to 1e-9 relative.
   const RotorPowerParams p;
   const core::AirframeParams a;
-  for (double thrust_n : {0.5, HoverThrust_N(a), 10.0}) {
+  for (double thrust_n : {0.5, HoverThrust_n(a), 10.0}) {
     const double w = a.RotorSpeedFor_rad_s(thrust_n);
-    const double p0 = ProfilePowerAtZeroEdgewiseFlow_W(p, a, w);
+    const double p0 = ProfilePowerAtZeroEdgewiseFlow_w(p, a, w);
     const double expected = (1.0 + p.induced_power_factor) * std::pow(thrust_n, 1.5) /
                                 std::sqrt(2.0 * a.air_density_kg_m3 * DiscArea_m2(a)) +
                             p0;
@@ -277,7 +277,7 @@ TEST(RotorPowerTest, ProfilePowerGrowsWithEdgewiseFlowAndVanishesWithTheRotor) {
   const core::AirframeParams a;
   const double w = 360.0;
   const double u = w * a.rotor_radius_m;
-  const double p0 = ProfilePowerAtZeroEdgewiseFlow_W(p, a, w);
+  const double p0 = ProfilePowerAtZeroEdgewiseFlow_w(p, a, w);
   for (double V_t : {1.0, 5.0, 15.0}) {
     const RotorPowerSample s = RotorPower(p, a.air_density_kg_m3, a.rotor_radius_m, 4.0, w, 0.0, V_t, 0.0);
     const double expected = p0 * (1.0 + 3.0 * V_t * V_t / (u * u));
@@ -307,7 +307,7 @@ TEST(RotorPowerTest, IsFiniteAndNeverNegativeOverTheOperatingRange) {
   // thrust where T = 0), V_t in [0, 15] m/s; cold starts and warm starts from the neighbour.
   const RotorPowerParams p;
   const core::AirframeParams a;
-  const double hover_n = HoverThrust_N(a);
+  const double hover_n = HoverThrust_n(a);
   int points = 0;
   for (int it = 0; it <= 8; ++it) {
     const double thrust_n = 4.0 * hover_n * it / 8.0;
@@ -328,7 +328,7 @@ TEST(RotorPowerTest, IsFiniteAndNeverNegativeOverTheOperatingRange) {
                 << "T " << thrust_n << " w " << w << " V_n " << V_n << " V_t " << V_t;
             ASSERT_GE(s.shaft_w, 0.0);
             ASSERT_GE(s.profile_w, 0.0);
-            const double p_elec = ElectricalPower_W(p, 4.0 * s.shaft_w);
+            const double p_elec = ElectricalPower_w(p, 4.0 * s.shaft_w);
             ASSERT_TRUE(std::isfinite(p_elec));
             ASSERT_GE(p_elec, p.avionics_power_w);
             ++points;
@@ -345,8 +345,8 @@ TEST(RotorPowerTest, ElectricalPowerIsShaftPowerOverEfficiencyPlusAvionics) {
   RotorPowerParams p;
   p.electrical_efficiency = 0.75;
   p.avionics_power_w = 7.0;
-  EXPECT_DOUBLE_EQ(ElectricalPower_W(p, 120.0), 167.0);
-  EXPECT_DOUBLE_EQ(ElectricalPower_W(p, 0.0), 7.0);
+  EXPECT_DOUBLE_EQ(ElectricalPower_w(p, 120.0), 167.0);
+  EXPECT_DOUBLE_EQ(ElectricalPower_w(p, 0.0), 7.0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -414,10 +414,10 @@ TEST(RotorPowerModelTest, HoverCostsFourRotorsOverEfficiencyPlusAvionics) {
   core::RigidBodyState x;
   x.w_rotor_rad_s.setConstant(a.HoverRotorSpeed_rad_s());
   const RotorPowerSample one = RotorPower(p, a.air_density_kg_m3, a.rotor_radius_m,
-                                          a.RotorThrust_N(a.HoverRotorSpeed_rad_s()),
+                                          a.RotorThrust_n(a.HoverRotorSpeed_rad_s()),
                                           a.HoverRotorSpeed_rad_s(), 0.0, 0.0, 0.0);
   const double expected = 4.0 * one.shaft_w / p.electrical_efficiency + p.avionics_power_w;
-  EXPECT_NEAR(model.Update_W(x, core::Vec3::Zero()), expected, 1e-12 * expected);
+  EXPECT_NEAR(model.Update_w(x, core::Vec3::Zero()), expected, 1e-12 * expected);
   EXPECT_NEAR(model.electrical_power_w(), expected, 1e-12 * expected);
   for (const RotorPowerSample& s : model.samples()) EXPECT_NEAR(s.shaft_w, one.shaft_w, 1e-12 * one.shaft_w);
 }
@@ -437,19 +437,19 @@ TEST(RotorPowerModelTest, EachRotorMatchesRotorPowerAtItsHubInManoeuvringFlight)
   x.w_WB_B = core::Vec3(0.3, -0.5, 0.8);
   x.w_rotor_rad_s = core::Vec4(350.0, 365.0, 372.0, 340.0);
   const core::Vec3 wind_W(2.0, 3.0, 0.0);
-  const double p_elec = model.Update_W(x, wind_W);
+  const double p_elec = model.Update_w(x, wind_W);
   const HubAirVelocity hub = ComputeHubAirVelocity(x, wind_W, a);
   double shaft_sum_w = 0.0;
   for (int i = 0; i < 4; ++i) {
     const double w = x.w_rotor_rad_s[i];
     const RotorPowerSample expected = RotorPower(p, a.air_density_kg_m3, a.rotor_radius_m,
-                                                 a.RotorThrust_N(w), w, hub.V_n_mps[i],
+                                                 a.RotorThrust_n(w), w, hub.V_n_mps[i],
                                                  hub.V_t_mps[i], 0.0);
     EXPECT_NEAR(model.samples()[i].v_i_mps, expected.v_i_mps, 1e-9 * expected.v_i_mps) << i;
     EXPECT_NEAR(model.samples()[i].shaft_w, expected.shaft_w, 1e-9 * expected.shaft_w) << i;
     shaft_sum_w += model.samples()[i].shaft_w;
   }
-  EXPECT_NEAR(p_elec, ElectricalPower_W(p, shaft_sum_w), 1e-12 * p_elec);
+  EXPECT_NEAR(p_elec, ElectricalPower_w(p, shaft_sum_w), 1e-12 * p_elec);
 }
 
 TEST(RotorPowerModelTest, WarmStartsKeepSteadyFlightAtTwoNewtonStepsPerRotor) {
@@ -472,7 +472,7 @@ TEST(RotorPowerModelTest, WarmStartsKeepSteadyFlightAtTwoNewtonStepsPerRotor) {
       for (int r = 0; r < 4; ++r) {
         x.w_rotor_rad_s[r] = a.HoverRotorSpeed_rad_s() * (1.0 + 1e-3 * std::sin(5.0 * t + r));
       }
-      model.Update_W(x, core::Vec3::Zero());
+      model.Update_w(x, core::Vec3::Zero());
       if (k == 0) continue;
       for (int r = 0; r < 4; ++r) {
         ASSERT_LE(model.newton_iterations()[r], 2)
@@ -489,13 +489,13 @@ TEST(RotorPowerModelTest, ResetForgetsTheWarmStart) {
   core::RigidBodyState x;
   x.v_WB = core::Vec3(5.0, 0.0, 0.0);
   x.w_rotor_rad_s.setConstant(a.HoverRotorSpeed_rad_s());
-  const double first = model.Update_W(x, core::Vec3::Zero());
+  const double first = model.Update_w(x, core::Vec3::Zero());
   const int cold = model.newton_iterations()[0];
-  model.Update_W(x, core::Vec3::Zero());
+  model.Update_w(x, core::Vec3::Zero());
   EXPECT_EQ(model.newton_iterations()[0], 1);  // the same state: the first step is already < 1e-9 v_h
   model.Reset();
   EXPECT_EQ(model.electrical_power_w(), 0.0);
-  EXPECT_EQ(model.Update_W(x, core::Vec3::Zero()), first);
+  EXPECT_EQ(model.Update_w(x, core::Vec3::Zero()), first);
   EXPECT_EQ(model.newton_iterations()[0], cold);
   EXPECT_GT(cold, 2);
 }
@@ -535,15 +535,15 @@ TEST(SteadyPowerTest, HoverCarriesTheWeightOnFourLevelRotors) {
   const RotorPowerParams p;
   const core::AirframeParams a;
   const SteadyFlight s = SolveSteadyFlight(p, a, 0.0, 0.0);
-  const double thrust_n = HoverThrust_N(a);
+  const double thrust_n = HoverThrust_n(a);
   const double w = a.RotorSpeedFor_rad_s(thrust_n);
   const double shaft_w = (1.0 + p.induced_power_factor) * std::pow(thrust_n, 1.5) /
                              std::sqrt(2.0 * a.air_density_kg_m3 * DiscArea_m2(a)) +
-                         ProfilePowerAtZeroEdgewiseFlow_W(p, a, w);
+                         ProfilePowerAtZeroEdgewiseFlow_w(p, a, w);
   const double expected = 4.0 * shaft_w / p.electrical_efficiency + p.avionics_power_w;
   EXPECT_NEAR(s.thrust_per_rotor_n, thrust_n, 1e-12 * thrust_n);
   EXPECT_EQ(s.tilt_rad, 0.0);
-  EXPECT_NEAR(SteadyPower_W(p, a, 0.0, 0.0), expected, 1e-9 * expected);
+  EXPECT_NEAR(SteadyPower_w(p, a, 0.0, 0.0), expected, 1e-9 * expected);
 }
 
 TEST(SteadyPowerTest, ClimbPaysWeightAndVerticalDragTimesTheClimbRate) {
@@ -557,7 +557,7 @@ TEST(SteadyPowerTest, ClimbPaysWeightAndVerticalDragTimesTheClimbRate) {
   EXPECT_NEAR(4.0 * s.rotor.climb_w, thrust_total_n * v_c, 1e-12 * thrust_total_n * v_c);
   const double v_h = HoverInducedVelocity_mps(a, thrust_total_n / 4.0);
   EXPECT_NEAR(s.rotor.v_i_mps, -0.5 * v_c + std::sqrt(0.25 * v_c * v_c + v_h * v_h), 1e-9 * v_h);
-  EXPECT_GT(s.electrical_power_w, SteadyPower_W(p, a, 0.0, 0.0));
+  EXPECT_GT(s.electrical_power_w, SteadyPower_w(p, a, 0.0, 0.0));
 }
 
 TEST(SteadyPowerTest, LevelFlightPaysBodyDragTimesSpeedThroughTheTiltedDiscs) {
@@ -587,10 +587,10 @@ TEST(SteadyPowerTest, LevelFlightAtFiveMetresPerSecondCostsLessThanHover) {
 TEST(SteadyPowerTest, RejectsNonFiniteSpeedsAndMassOutOfRange) {
   const RotorPowerParams p;
   core::AirframeParams a;
-  EXPECT_THROW(SteadyPower_W(p, a, std::numeric_limits<double>::infinity(), 0.0),
+  EXPECT_THROW(SteadyPower_w(p, a, std::numeric_limits<double>::infinity(), 0.0),
                std::invalid_argument);
   a.mass_kg = 0.0;
-  EXPECT_THROW(SteadyPower_W(p, a, 0.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(SteadyPower_w(p, a, 0.0, 0.0), std::invalid_argument);
 }
 
 }  // namespace

@@ -64,16 +64,16 @@ TEST(AirframeCalibrationIoTest, PowerBatteryAndCalibrationSectionsAreRead) {
   EXPECT_EQ(a.power.electrical_efficiency, 0.75);
   EXPECT_EQ(a.power.avionics_power_w, 7.0);
   EXPECT_EQ(a.battery.series_cells, 4);
-  EXPECT_EQ(a.battery.capacity_Ah, 5.2);
+  EXPECT_EQ(a.battery.capacity_ah, 5.2);
   EXPECT_EQ(a.battery.r0_ohm, 0.02);
   EXPECT_EQ(a.battery.r1_ohm, 0.0);
-  EXPECT_EQ(a.battery.c1_F, 1000.0);
-  EXPECT_EQ(a.battery.cutoff_cell_V, 3.2);
+  EXPECT_EQ(a.battery.c1_f, 1000.0);
+  EXPECT_EQ(a.battery.cutoff_cell_v, 3.2);
   EXPECT_EQ(a.battery.soc_floor, 0.1);
   EXPECT_EQ(a.battery.initial_soc, 0.9);
   ASSERT_EQ(a.battery.ocv_curve.size(), 3u);
   EXPECT_EQ(a.battery.ocv_curve[1].soc, 0.5);
-  EXPECT_EQ(a.battery.ocv_curve[1].cell_V, 3.8);
+  EXPECT_EQ(a.battery.ocv_curve[1].cell_v, 3.8);
   EXPECT_EQ(a.calibration.hover_target_w, 100.0);
   EXPECT_EQ(a.calibration.climb_target_w, 120.0);
   EXPECT_EQ(a.calibration.level_target_w, 80.0);
@@ -89,7 +89,7 @@ TEST(AirframeCalibrationIoTest, BadValuesNameLineAndKey) {
   ExpectAt(AirframeError("name: x\npower:\n  efficiency: 0.8\n"), 3, "power.efficiency", "unknown key");
   ExpectAt(AirframeError("name: x\nbattery:\n  series_cells: 0\n"), 3, "battery.series_cells", "[1, 100]");
   ExpectAt(AirframeError("name: x\nbattery:\n  capacity_ah: -1\n"), 3, "battery.capacity_ah", "(0, 1000000]");
-  ExpectAt(AirframeError("name: x\nbattery:\n  capacity_Ah: 5\n"), 3, "battery.capacity_Ah", "unknown key");
+  ExpectAt(AirframeError("name: x\nbattery:\n  capacity_mah: 5000\n"), 3, "battery.capacity_mah", "unknown key");
   ExpectAt(AirframeError("name: x\nbattery:\n  initial_soc: .inf\n"), 3, "battery.initial_soc", "finite");
   ExpectAt(AirframeError("name: x\nbattery:\n  ocv_curve: [[0, 3.3], [0.5]]\n"), 3, "battery.ocv_curve[1]",
            "2 numbers");

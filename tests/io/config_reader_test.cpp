@@ -688,15 +688,15 @@ TEST(AirframeTest, TheShippedAirframeIsTheDocumentedDefault) {
   EXPECT_EQ(a.physics.drag_area_top_m2, d.drag_area_top_m2);
   EXPECT_EQ(a.physics.collision_radius_m, d.collision_radius_m);
   EXPECT_EQ(a.physics.air_density_kg_m3, d.air_density_kg_m3);
-  EXPECT_EQ(a.controller.vel_xy_p, c.vel_xy_p);
-  EXPECT_EQ(a.controller.vel_xy_i, c.vel_xy_i);
-  EXPECT_EQ(a.controller.vel_z_p, c.vel_z_p);
-  EXPECT_EQ(a.controller.vel_z_i, c.vel_z_i);
-  EXPECT_EQ(a.controller.vel_integrator_max_m_s2, c.vel_integrator_max_m_s2);
-  EXPECT_EQ(a.controller.vel_integrator_hold_on_p_saturation, c.vel_integrator_hold_on_p_saturation);
-  EXPECT_NEAR(a.controller.tilt_max_rad, c.tilt_max_rad, 1e-15);
+  EXPECT_EQ(a.controller.velocity_xy_p, c.velocity_xy_p);
+  EXPECT_EQ(a.controller.velocity_xy_i, c.velocity_xy_i);
+  EXPECT_EQ(a.controller.velocity_z_p, c.velocity_z_p);
+  EXPECT_EQ(a.controller.velocity_z_i, c.velocity_z_i);
+  EXPECT_EQ(a.controller.velocity_integrator_max_mps2, c.velocity_integrator_max_mps2);
+  EXPECT_EQ(a.controller.velocity_integrator_hold, c.velocity_integrator_hold);
+  EXPECT_NEAR(a.controller.max_tilt_rad, c.max_tilt_rad, 1e-15);
   EXPECT_EQ(a.controller.thrust_max_fraction, c.thrust_max_fraction);
-  EXPECT_EQ(a.controller.att_roll_pitch_p, c.att_roll_pitch_p);
+  EXPECT_EQ(a.controller.attitude_roll_pitch_p, c.attitude_roll_pitch_p);
   EXPECT_NEAR(a.controller.rate_roll_pitch_max_rad_s, c.rate_roll_pitch_max_rad_s, 1e-15);
   EXPECT_EQ(a.controller.rate_p, c.rate_p);
   EXPECT_EQ(a.controller.rate_i, c.rate_i);
@@ -709,17 +709,17 @@ TEST(AirframeTest, TheShippedAirframeIsTheDocumentedDefault) {
   EXPECT_EQ(a.power.avionics_power_w, pw.avionics_power_w);
   const energy::BatteryParams b;
   EXPECT_EQ(a.battery.series_cells, b.series_cells);
-  EXPECT_EQ(a.battery.capacity_Ah, b.capacity_Ah);
+  EXPECT_EQ(a.battery.capacity_ah, b.capacity_ah);
   EXPECT_EQ(a.battery.r0_ohm, b.r0_ohm);
   EXPECT_EQ(a.battery.r1_ohm, b.r1_ohm);
-  EXPECT_EQ(a.battery.c1_F, b.c1_F);
-  EXPECT_EQ(a.battery.cutoff_cell_V, b.cutoff_cell_V);
+  EXPECT_EQ(a.battery.c1_f, b.c1_f);
+  EXPECT_EQ(a.battery.cutoff_cell_v, b.cutoff_cell_v);
   EXPECT_EQ(a.battery.soc_floor, b.soc_floor);
   EXPECT_EQ(a.battery.initial_soc, b.initial_soc);
   ASSERT_EQ(a.battery.ocv_curve.size(), b.ocv_curve.size());
   for (std::size_t i = 0; i < b.ocv_curve.size(); ++i) {
     EXPECT_EQ(a.battery.ocv_curve[i].soc, b.ocv_curve[i].soc) << i;
-    EXPECT_EQ(a.battery.ocv_curve[i].cell_V, b.ocv_curve[i].cell_V) << i;
+    EXPECT_EQ(a.battery.ocv_curve[i].cell_v, b.ocv_curve[i].cell_v) << i;
   }
   const sim::CalibrationSettings cal;
   EXPECT_EQ(a.calibration.hover_target_w, cal.hover_target_w);
@@ -736,9 +736,9 @@ TEST(AirframeTest, ReadsDegreesAndBooleans) {
   const sim::Airframe a = ParseAirframe(
       "name: x\ncontroller:\n  tilt_max_deg: 20\n  rate_yaw_max_deg_s: 90\n  velocity_integrator_hold: false\n",
       "a.yaml");
-  EXPECT_NEAR(a.controller.tilt_max_rad, 20.0 * kRadPerDeg, 1e-15);
+  EXPECT_NEAR(a.controller.max_tilt_rad, 20.0 * kRadPerDeg, 1e-15);
   EXPECT_NEAR(a.controller.rate_yaw_max_rad_s, 90.0 * kRadPerDeg, 1e-15);
-  EXPECT_FALSE(a.controller.vel_integrator_hold_on_p_saturation);
+  EXPECT_FALSE(a.controller.velocity_integrator_hold);
 }
 
 TEST(AirframeTest, BadValuesNameFileLineAndKey) {

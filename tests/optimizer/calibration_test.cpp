@@ -111,7 +111,7 @@ CalibrationProblem PerturbedShipped(sim::Airframe& base, const sim::SteadyFlight
   for (int i = 0; i < sim::kCalibrationRegimes; ++i) {
     const auto regime = static_cast<sim::CalibrationRegime>(i);
     p.regimes.emplace_back(sim::RegimeName(regime));
-    p.targets_w.push_back(sim::RegimeTarget_W(base, regime));
+    p.targets_w.push_back(sim::RegimeTarget_w(base, regime));
   }
   for (const std::string& name : base.calibration.free) {
     const sim::ParameterBounds b = sim::CalibrationParameterBounds(base, name);
@@ -122,7 +122,7 @@ CalibrationProblem PerturbedShipped(sim::Airframe& base, const sim::SteadyFlight
     for (std::size_t j = 0; j < x.size(); ++j) sim::SetCalibrationParameter(a, a.calibration.free[j], x[j]);
     return a;
   };
-  p.model = [with](const std::vector<double>& x) { return sim::ModelCalibrationPowers_W(with(x)); };
+  p.model = [with](const std::vector<double>& x) { return sim::ModelCalibrationPowers_w(with(x)); };
   p.measure = [with, settings](const std::vector<double>& x) {
     std::vector<double> out;
     for (const sim::SteadyFlightResult& f : sim::FlyCalibrationRegimes(with(x), settings)) out.push_back(f.mean_power_w);
@@ -167,7 +167,7 @@ TEST(CalibrationFitTest, MassRadiusAndClimbRateCannotMeetAllThreeTargetsWithTheD
   p.model = [a, names](const std::vector<double>& x) {
     sim::Airframe b = a;
     for (std::size_t j = 0; j < x.size(); ++j) sim::SetCalibrationParameter(b, names[j], x[j]);
-    return sim::ModelCalibrationPowers_W(b);
+    return sim::ModelCalibrationPowers_w(b);
   };
   p.measure = p.model;
   try {

@@ -34,12 +34,12 @@ TEST(PhysicalEnergyTest, AHoveringUavDrawsTheSteadyHoverPowerFromItsBattery) {
   uavs[0].p_WB = core::Vec3(0.0, 0.0, 100.0);
   const std::vector<core::Vec3> hold(1, core::Vec3::Zero());
   fleet.Launch(uavs);
-  const double hover_w = energy::SteadyPower_W(airframe.power, airframe.physics, 0.0, 0.0);
+  const double hover_w = energy::SteadyPower_w(airframe.power, airframe.physics, 0.0, 0.0);
   double delivered_j = 0.0;
   for (int k = 0; k < 60; ++k) {
     fleet.Advance(hold, 1.0, uavs);
     const energy::BatteryStepResult r = energy.FinishStep(1.0).at(0);
-    delivered_j += r.delivered_J;
+    delivered_j += r.delivered_j;
     // Launched level at hover speed, the UAV hovers from the first step: the power of
     // every step is the steady hover power (within 0.01 %: motor lag transients only).
     EXPECT_NEAR(energy.step_power_w(0), hover_w, 1e-4 * hover_w) << "step " << k;
@@ -52,7 +52,7 @@ TEST(PhysicalEnergyTest, AHoveringUavDrawsTheSteadyHoverPowerFromItsBattery) {
   EXPECT_NEAR(drop_j, delivered_j + energy.losses_j(0), 1e-3 * drop_j);
   EXPECT_GT(energy.losses_j(0), 0.0);
   EXPECT_LT(energy.terminal_voltage_v(0),
-            energy::OpenCircuitVoltage_V(airframe.battery, energy.soc(0)));
+            energy::OpenCircuitVoltage_v(airframe.battery, energy.soc(0)));
 }
 
 TEST(PhysicalEnergyTest, WatchingTheFleetDoesNotChangeTheFlight) {
@@ -108,9 +108,9 @@ TEST(PhysicalEnergyTest, AUavWhoseBatteryEmptiesLandsAndCountsAsCrashed) {
   const core::Gains gains = io::ReadGains("hand-tuned");
   Airframe airframe = io::ReadAirframe("paper-quad");
   // A battery holding about 25 s of hover: it empties at its SoC floor well within the run.
-  const double hover_w = energy::SteadyPower_W(airframe.power, airframe.physics, 0.0, 0.0);
-  const double full_j = energy::StoredEnergy_J(airframe.battery);
-  airframe.battery.capacity_Ah *= 25.0 * hover_w / full_j;
+  const double hover_w = energy::SteadyPower_w(airframe.power, airframe.physics, 0.0, 0.0);
+  const double full_j = energy::StoredEnergy_j(airframe.battery);
+  airframe.battery.capacity_ah *= 25.0 * hover_w / full_j;
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const RunResult r = Fly(s, gains, history, {Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical});
   EXPECT_EQ(r.metrics.crashed, 2);

@@ -42,9 +42,9 @@ class Flight {
   const core::RigidBodyState& state(int i) const { return fleet_.rigid_state(i); }
   const dynamics::RigidBodyFleet& fleet() const { return fleet_; }
   const Airframe& airframe() const { return airframe_; }
-  double TotalThrust_N(int i) const {
+  double TotalThrust_n(int i) const {
     double t = 0.0;
-    for (int r = 0; r < 4; ++r) t += airframe_.physics.RotorThrust_N(state(i).w_rotor_rad_s[r]);
+    for (int r = 0; r < 4; ++r) t += airframe_.physics.RotorThrust_n(state(i).w_rotor_rad_s[r]);
     return t;
   }
 
@@ -70,7 +70,7 @@ TEST(RigidBodyFlightTest, HoverThrustEqualsWeightAndAltitudeHoldsFor60Seconds) {
   }
   EXPECT_LT(worst_dz, 0.05);  // the tolerance [m]
   const double weight = f.airframe().physics.mass_kg * core::kGravity;
-  EXPECT_NEAR(f.TotalThrust_N(0), weight, 1e-6 * weight);  // settled: thrust = m g
+  EXPECT_NEAR(f.TotalThrust_n(0), weight, 1e-6 * weight);  // settled: thrust = m g
   EXPECT_LT(f.uav(0).v_WB.norm(), 1e-6);
   EXPECT_FALSE(f.uav(0).crashed);
 }
@@ -111,7 +111,7 @@ TEST(RigidBodyFlightTest, AnImpossibleClimbSaturatesWithoutNanFlipOrIntegratorRu
   Airframe airframe = io::ReadAirframe("paper-quad");
   airframe.controller.max_ascent_rate_mps = 60.0;
   const core::AirframeParams& p = airframe.physics;
-  const double ceiling = airframe.controller.thrust_max_fraction * 4.0 * p.RotorThrust_N(p.rotor_speed_max_rad_s);
+  const double ceiling = airframe.controller.thrust_max_fraction * 4.0 * p.RotorThrust_n(p.rotor_speed_max_rad_s);
   const double terminal = std::sqrt((ceiling - p.mass_kg * core::kGravity) /
                                     (0.5 * p.air_density_kg_m3 * p.drag_area_top_m2));
   Flight f({core::Vec3(1000.0, 1000.0, 100.0)}, core::Vec3::Zero(), airframe);
