@@ -41,6 +41,7 @@ find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial)
 
 # One library per folder, dependencies only downward (docs/architecture.md).
 add_subdirectory(core)
+add_subdirectory(exec)
 add_subdirectory(fire)
 add_subdirectory(energy)
 add_subdirectory(dynamics)

@@ -1,0 +1,29 @@
+#pragma once
+// The executor of one machine: a TBB arena of a fixed number of threads, one job per task
+// (jobs are long and of uneven cost), results placed by index.
+
+#include <memory>
+
+#include "exec/executor.hpp"
+
+namespace firetrack::exec {
+
+class ThreadExecutor final : public Executor {
+ public:
+  /// `threads` workers; 0 means one per hardware thread.
+  explicit ThreadExecutor(unsigned threads = 0);
+  ~ThreadExecutor() override;
+  ThreadExecutor(const ThreadExecutor&) = delete;
+  ThreadExecutor& operator=(const ThreadExecutor&) = delete;
+
+  std::vector<JobResult> Map(const std::vector<Payload>& payloads, const JobFunction& job,
+                             const ProgressFunction& progress = {}) override;
+  int concurrency() const override { return threads_; }
+
+ private:
+  struct Arena;
+  int threads_;
+  std::unique_ptr<Arena> arena_;
+};
+
+}  // namespace firetrack::exec
