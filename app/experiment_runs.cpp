@@ -274,13 +274,13 @@ std::vector<EvaluationOutcome> RunEvaluations(const sim::ScenarioSet& set,
                                   sim::RunOptions{.record_tracks = job.record_tracks});
       outcomes[i].metrics = std::move(r.metrics);
       outcomes[i].tracks = std::move(r.tracks);
-      outcomes[i].final_states = std::move(r.final_states);
       outcomes[i].fleet_energy = std::move(r.fleet_energy);
     } catch (const core::RunError& err) {
       outcomes[i].failure = err.what();
       outcomes[i].metrics.scenario = s.name;
       outcomes[i].metrics.uav_count = s.fleet.uav_count;
-      outcomes[i].metrics.dynamics = sim::DynamicsName(job.flight.dynamics);
+      outcomes[i].metrics.dynamics = job.flight.dynamics;
+      outcomes[i].metrics.energy_model = job.flight.energy;
     }
     const std::size_t done = ++finished;
     if (!progress_label.empty() && job.flight.dynamics == sim::Dynamics::kRigidBody) {

@@ -14,6 +14,7 @@
 #include "io/experiment_config.hpp"
 #include "sim/evaluation.hpp"
 #include "sim/flight_model.hpp"
+#include "sim/simulation.hpp"
 #include "sim/metrics.hpp"
 #include "sim/scenario.hpp"
 
@@ -63,7 +64,6 @@ struct EvaluationJob {
 struct EvaluationOutcome {
   sim::RunMetrics metrics;
   std::vector<std::vector<core::Vec2>> tracks;
-  std::vector<core::UavState> final_states;
   sim::FleetEnergySeries fleet_energy;  // per step (for energy.png)
   std::string failure;            // non-empty if the run stopped with a RunError
 };

@@ -296,7 +296,6 @@ void RunReproduce(const ReproduceOptions& o) {
       sim::RunResult r;
       r.metrics = runs[j].metrics;
       r.tracks = runs[j].tracks;
-      r.final_states = runs[j].final_states;
       const std::string stem = figure_name(jobs[j].scenario, jobs[j].uav_count);
       io::RenderRunFigure(out / "figures" / (stem + ".png"), out / "figures" / (stem + ".svg"),
                           JobScenario(*set, jobs[j]), set->history(jobs[j].scenario), r);

@@ -80,8 +80,8 @@ void RunSimulate(const SimulateOptions& o) {
   io::EnsureDirectory(out);
   io::WriteSimulationOutputs(out, scenario, gains, history, result, provenance);
   std::cerr << "  wrote " << (out / "metrics.json").string() << ", trajectory.csv, final.png, final.svg"
-            << (m.dynamics == std::string("rigid-body") ? ", tracking.png, tracking.svg" : "")
-            << (m.energy_model == std::string("physical") ? ", energy.png, energy.svg" : "") << "\n";
+            << (m.dynamics == sim::Dynamics::kRigidBody ? ", tracking.png, tracking.svg" : "")
+            << (m.energy_model == sim::EnergyModel::kPhysical ? ", energy.png, energy.svg" : "") << "\n";
 }
 
 }  // namespace firetrack::app

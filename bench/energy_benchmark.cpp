@@ -169,11 +169,15 @@ void BM_EnergyShareInOneRun(benchmark::State& state) {
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   double run_ns = 0.0, observer_ns = 0.0, battery_ns = 0.0, clock_ns = 0.0;
   for (auto _ : state) {
-    sim::Fleet fleet(s, {sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kPhysical});
-    TimedObserver timed(*fleet.physical_energy());
-    dynamic_cast<dynamics::RigidBodyFleet&>(fleet.model()).set_observer(&timed);
+    // The run as Fly does it, step by step, with the timing observer put between the fleet
+    // and its physical energy model.
+    const sim::RunModel model(s, gains, history, {sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kPhysical});
+    sim::RunState run(model);
+    TimedObserver timed(*run.fleet.physical_energy());
+    dynamic_cast<dynamics::RigidBodyFleet&>(run.fleet.model()).set_observer(&timed);
     const auto t0 = Clock::now();
-    const sim::RunResult r = sim::RunSimulation(s, gains, history, fleet.model(), {}, fleet.physical_energy());
+    while (run.step < s.steps) sim::Step(model, run);
+    const sim::RunResult r = sim::Finish(model, run);
     run_ns += std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
     observer_ns += timed.total_ns();
     clock_ns = timed.clock_ns();
@@ -220,11 +224,13 @@ const std::vector<core::RigidBodyState>& RecordedStates(const sim::Airframe& air
     sim::Scenario s = ShortTrain1();
     s.steps = 102;
     const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-    sim::Fleet fleet(s, {sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kIdealised});
+    const core::Gains gains = io::ReadGains("hand-tuned");
+    const sim::RunModel model(s, gains, history, {sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kIdealised});
+    sim::RunState run(model);
     const long hz = std::lround(s.rigid_body.physics_hz);
     Recorder recorder(s.fleet.uav_count, 100 * hz, 102 * hz);
-    dynamic_cast<dynamics::RigidBodyFleet&>(fleet.model()).set_observer(&recorder);
-    sim::RunSimulation(s, io::ReadGains("hand-tuned"), history, fleet.model());
+    dynamic_cast<dynamics::RigidBodyFleet&>(run.fleet.model()).set_observer(&recorder);
+    while (run.step < s.steps) sim::Step(model, run);
     return recorder.states;
   }();
   return states;

@@ -32,11 +32,10 @@ void BM_KinematicRun(benchmark::State& state, const std::string& name) {
   const sim::Scenario s = io::ReadScenario(name);
   const core::Gains gains = io::ReadGains("hand-tuned");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-  dynamics::KinematicFleet fleet(s.fleet.collision_distance_m);
   double coverage = 0.0;
   for (auto _ : state) {
-    const sim::RunResult r = sim::RunSimulation(s, gains, history, fleet);
-    // The result is used below, and RunSimulation lives in another translation unit, so the
+    const sim::RunResult r = sim::Fly(s, gains, history, sim::FlightModel{});
+    // The result is used below, and Fly lives in another translation unit, so the
     // call cannot be elided. (Debian's benchmark 1.7 DoNotOptimize corrupts a double held
     // in a register with GCC 12: do not pass it doubles.)
     coverage = r.metrics.coverage_final;

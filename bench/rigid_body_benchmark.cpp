@@ -34,6 +34,7 @@
 #include "fire/fire_history.hpp"
 #include "io/config_reader.hpp"
 #include "sim/flight_model.hpp"
+#include "sim/simulation.hpp"
 
 namespace {
 

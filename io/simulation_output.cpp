@@ -80,7 +80,7 @@ void RenderTrackingFigure(const std::filesystem::path& png_path, const std::file
     altitude.series.push_back(std::move(z));
   }
   TimeSeriesFigure fig;
-  fig.title = m.scenario + ": velocity setpoints and their tracking (" + m.dynamics + ")";
+  fig.title = m.scenario + ": velocity setpoints and their tracking (" + std::string(sim::DynamicsName(m.dynamics)) + ")";
   const double window = std::min(kTrackingWindowS, m.steps * m.dt_s);
   fig.subtitle = "first " + Fixed(window, 0) + " s at the end of each step; dashed: setpoint, solid: flown; " +
                  "whole run: mean |v - v_sp| " + Fixed(m.tracking_error_mps, 2) + " m/s, max tilt " +
@@ -91,7 +91,7 @@ void RenderTrackingFigure(const std::filesystem::path& png_path, const std::file
 
 void RenderEnergyFigure(const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
                         const sim::RunMetrics& m, const sim::FleetEnergySeries& fleet) {
-  const bool physical = m.energy_model == "physical";
+  const bool physical = m.energy_model == sim::EnergyModel::kPhysical;
   const std::size_t steps = fleet.energy_idealised_j.size();
   std::vector<double> t(steps);
   for (std::size_t k = 0; k < steps; ++k) t[k] = (static_cast<double>(k) + 1.0) * m.dt_s;
@@ -109,7 +109,7 @@ void RenderEnergyFigure(const std::filesystem::path& png_path, const std::filesy
     power.series.push_back({"", 1, false, t, scaled(MovingMean(fleet.power_w, window), 1e-3)});
   }
   TimeSeriesFigure fig;
-  fig.title = m.scenario + ": fleet energy, idealised vs physical, same flight (" + m.dynamics + ")";
+  fig.title = m.scenario + ": fleet energy, idealised vs physical, same flight (" + std::string(sim::DynamicsName(m.dynamics)) + ")";
   fig.subtitle = std::to_string(m.uav_count) + " UAVs; energy left at the end: idealised RE " +
                  Fixed(m.energy_remaining_idealised, 3) +
                  (physical ? ", physical RE " + Fixed(m.energy_remaining_physical, 3) + ", mean power " +
@@ -132,7 +132,8 @@ void RenderRunFigure(const std::filesystem::path& png_path, const std::filesyste
   fig.fim_value = map.values();
   const core::BoundaryView last = history.Boundary(m.steps - 1);
   fig.boundary.assign(last.begin(), last.end());
-  for (const core::UavState& u : result.final_states) {
+  for (const sim::UavSummary& s : m.per_uav) {
+    const core::UavState& u = s.final_state;
     fig.uav_p_W.push_back(u.p_WB);
     fig.uav_crashed.push_back(u.crashed);
   }
@@ -140,7 +141,7 @@ void RenderRunFigure(const std::filesystem::path& png_path, const std::filesyste
   fig.title = scenario.name + "   FC " + Fixed(m.coverage_final, 3) + "   RE " +
               Fixed(m.energy_remaining, 3);
   fig.subtitle = std::to_string(m.uav_count) + " UAVs, " + std::to_string(m.steps) + " steps of " +
-                 Fixed(m.dt_s, 2) + " s, " + m.dynamics + " dynamics, " + m.energy_model +
+                 Fixed(m.dt_s, 2) + " s, " + sim::DynamicsName(m.dynamics) + " dynamics, " + sim::EnergyModelName(m.energy_model) +
                  " energy; mean FC " + Fixed(m.coverage_mean, 3) + ", points covered " +
                  Fixed(m.coverage_points_final, 3);
   RenderFireFigure(fig, png_path, svg_path);
@@ -153,8 +154,8 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
   j["uav_count"] = m.uav_count;
   j["steps"] = m.steps;
   j["dt_s"] = m.dt_s;
-  j["dynamics"] = m.dynamics;
-  j["energy_model"] = m.energy_model;
+  j["dynamics"] = sim::DynamicsName(m.dynamics);
+  j["energy_model"] = sim::EnergyModelName(m.energy_model);
   j["coverage_final"] = m.coverage_final;
   j["coverage_mean"] = m.coverage_mean;
   j["coverage_points_final"] = m.coverage_points_final;
@@ -168,7 +169,7 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
   j["distance_flown_m"] = m.distance_flown_m;
   j["tracking_error_mps"] = m.tracking_error_mps;
   j["max_tilt_deg"] = m.max_tilt_rad * kDegPerRad;
-  if (m.dynamics == "rigid-body") {
+  if (m.dynamics == sim::Dynamics::kRigidBody) {
     j["physics_hz"] = m.physics_hz;
     j["airframe"] = m.airframe;
   }
@@ -219,10 +220,10 @@ void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenari
   }
 
   RenderRunFigure(dir / "final.png", dir / "final.svg", scenario, history, result);
-  if (m.dynamics == "rigid-body" && !result.trajectory.empty()) {
+  if (m.dynamics == sim::Dynamics::kRigidBody && !result.trajectory.empty()) {
     RenderTrackingFigure(dir / "tracking.png", dir / "tracking.svg", result);
   }
-  if (m.energy_model == "physical") RenderEnergyFigure(dir / "energy.png", dir / "energy.svg", m, result.fleet_energy);
+  if (m.energy_model == sim::EnergyModel::kPhysical) RenderEnergyFigure(dir / "energy.png", dir / "energy.svg", m, result.fleet_energy);
 }
 
 }  // namespace firetrack::io

@@ -1,4 +1,5 @@
 # sim: scenario, deployment, the co-simulation loop and its metrics.
 add_library(sim deployment.cpp association.cpp simulation.cpp metrics.cpp evaluation.cpp flight_model.cpp
-            physical_energy.cpp steady_flight.cpp)
+            physical_energy.cpp steady_flight.cpp energy_ledger.cpp
+            metrics_accumulator.cpp)
 target_link_libraries(sim PUBLIC fire energy dynamics control core PRIVATE TBB::tbb)

@@ -3,7 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/error.hpp"
-#include "sim/flight_model.hpp"
+#include "sim/simulation.hpp"
 
 namespace firetrack::sim {
 

@@ -27,7 +27,7 @@ class ScenarioSet {
   std::vector<std::unique_ptr<const fire::FireHistory>> histories_;
 };
 
-/// One kinematic, idealised-energy run. Throws core::RunError like RunSimulation.
+/// One kinematic, idealised-energy run. Throws core::RunError like Fly.
 RunMetrics EvaluateScenario(const Scenario& scenario, const fire::FireHistory& history,
                             const core::Gains& gains);
 

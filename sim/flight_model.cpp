@@ -10,10 +10,6 @@
 
 namespace firetrack::sim {
 
-const char* DynamicsName(Dynamics d) { return d == Dynamics::kRigidBody ? "rigid-body" : "kinematic"; }
-
-const char* EnergyModelName(EnergyModel e) { return e == EnergyModel::kPhysical ? "physical" : "idealised"; }
-
 core::Vec3 WindOnUavs_W(const Scenario& scenario) {
   const double speed = scenario.rigid_body.wind_on_uav_scale * scenario.fire.wind_speed_mps;
   const double theta = scenario.fire.wind_direction_rad;
@@ -46,16 +42,5 @@ Fleet::Fleet(const Scenario& scenario, const FlightModel& model) {
 }
 
 Fleet::~Fleet() = default;
-
-RunResult Fly(const Scenario& scenario, const core::Gains& gains, const fire::FireHistory& history,
-              const FlightModel& model, const RunOptions& options) {
-  Fleet fleet(scenario, model);
-  RunResult result = RunSimulation(scenario, gains, history, fleet.model(), options, fleet.physical_energy());
-  if (model.dynamics == Dynamics::kRigidBody) {
-    result.metrics.physics_hz = scenario.rigid_body.physics_hz;
-    result.metrics.airframe = model.airframe->name;
-  }
-  return result;
-}
 
 }  // namespace firetrack::sim

@@ -1,31 +1,16 @@
 #pragma once
-// Which dynamics fly a run, and the fleet model built from that choice.
+// Which dynamics fly a run and how it is paid for, and the fleet model built from that choice.
 
 #include <memory>
-#include <string_view>
 
 #include "core/flight_controller.hpp"
-#include "core/gains.hpp"
 #include "dynamics/fleet_model.hpp"
-#include "fire/fire_history.hpp"
 #include "sim/airframe.hpp"
+#include "sim/model_kinds.hpp"
 #include "sim/physical_energy.hpp"
 #include "sim/scenario.hpp"
-#include "sim/simulation.hpp"
 
 namespace firetrack::sim {
-
-enum class Dynamics { kKinematic, kRigidBody };
-
-/// "kinematic" | "rigid-body" (the CLI's --dynamics values and metrics.json's `dynamics`).
-const char* DynamicsName(Dynamics d);
-
-/// How a run pays for flight (DESIGN section 9): the paper's per-step constants, or rotor
-/// power from every physics step into a battery (rigid body only).
-enum class EnergyModel { kIdealised, kPhysical };
-
-/// "idealised" | "physical" (the CLI's --energy values and metrics.json's `energy_model`).
-const char* EnergyModelName(EnergyModel e);
 
 struct FlightModel {
   Dynamics dynamics = Dynamics::kKinematic;
@@ -37,7 +22,7 @@ struct FlightModel {
 /// its controllers and, under physical energy, the rotor power models and batteries that
 /// watch it). Rigid body: the scenario's wind, times rigid_body.wind_on_uav_scale, blows on
 /// the UAVs; physics at rigid_body.physics_hz. Throws std::invalid_argument for physical
-/// energy under kinematic dynamics.
+/// energy under kinematic dynamics, or rigid-body dynamics without an airframe.
 class Fleet {
  public:
   Fleet(const Scenario& scenario, const FlightModel& model);
@@ -57,10 +42,5 @@ class Fleet {
 
 /// The wind the UAVs feel in `scenario`, world frame [m/s].
 core::Vec3 WindOnUavs_W(const Scenario& scenario);
-
-/// RunSimulation under `model` (its energy model included); the metrics also name the
-/// airframe and physics rate.
-RunResult Fly(const Scenario& scenario, const core::Gains& gains, const fire::FireHistory& history,
-              const FlightModel& model, const RunOptions& options = {});
 
 }  // namespace firetrack::sim

@@ -8,6 +8,7 @@
 
 #include "core/boundary_point.hpp"
 #include "core/uav_state.hpp"
+#include "sim/model_kinds.hpp"
 
 namespace firetrack::sim {
 
@@ -52,8 +53,8 @@ struct RunMetrics {
   int uav_count = 0;
   int steps = 0;
   double dt_s = 0.0;
-  std::string dynamics;        // "kinematic" | "rigid-body"
-  std::string energy_model;    // "idealised" | "physical"
+  Dynamics dynamics = Dynamics::kKinematic;
+  EnergyModel energy_model = EnergyModel::kIdealised;
   double coverage_final = 0.0;        // FC at the last step, [0, 1]
   double coverage_mean = 0.0;         // FC averaged over all steps, [0, 1]
   double coverage_points_final = 0.0; // unweighted share at the last step, [0, 1]

@@ -1,23 +1,32 @@
 #pragma once
-// The co-simulation loop (paper Algorithm 2, DESIGN section 3).
+// One run of the co-simulation (paper Algorithm 2, DESIGN section 3), split as MuJoCo splits
+// mj_step over mjModel and mjData: RunModel holds what a run does not change (the scenario,
+// the gains as a potential field, the fire history, the flight model, the options), RunState
+// what it does (the fleet and the models that watch it, the UAVs, the step, the energy
+// ledger, the metrics accumulator, the recordings), and Step(model, state) advances one
+// high-level step. Fly() is the whole run: a model, a state, every step, Finish.
 
 #include <functional>
+#include <string>
 #include <vector>
 
+#include "control/potential_field.hpp"
 #include "core/gains.hpp"
 #include "core/uav_state.hpp"
-#include "dynamics/fleet_model.hpp"
 #include "fire/fire_history.hpp"
+#include "sim/association.hpp"
+#include "sim/energy_ledger.hpp"
+#include "sim/flight_model.hpp"
 #include "sim/metrics.hpp"
+#include "sim/metrics_accumulator.hpp"
 #include "sim/scenario.hpp"
 
 namespace firetrack::sim {
 
-class PhysicalEnergy;
-
 struct RunOptions {
   bool record_trajectory = false;  // keep every UAV's state after every step
   bool record_tracks = false;      // keep every UAV's horizontal path (start included)
+  int replicate = 0;               // > 0: the launch positions are jittered (DeployFleet)
   std::function<void(int)> progress = {};  // if set, called with k + 1 after each step k
 };
 
@@ -34,36 +43,85 @@ struct TrajectorySample {
   double voltage_v;   // physical: the battery's terminal voltage [V]; idealised: NaN
 };
 
-/// Per step, summed over the fleet (energy.png): the energy left as the run's model counts
-/// it, the same under the paper's per-step rule applied to the same path, and the mean power
-/// drawn over the step under each.
-struct FleetEnergySeries {
-  std::vector<double> energy_j;            // [J]
-  std::vector<double> energy_idealised_j;  // [J]
-  std::vector<double> power_w;             // [W]
-  std::vector<double> power_idealised_w;   // [W]
-};
-
+/// What a run gives back.
 struct RunResult {
   RunMetrics metrics;
-  std::vector<TrajectorySample> trajectory;      // when recorded: steps x uavs, step-major
-  std::vector<std::vector<core::Vec2>> tracks;   // when recorded: per UAV
-  std::vector<core::UavState> final_states;
-  FleetEnergySeries fleet_energy;                // always: one value per step
+  std::vector<TrajectorySample> trajectory;     // when recorded: steps x uavs, step-major
+  std::vector<std::vector<core::Vec2>> tracks;  // when recorded: per UAV, steps + 1 points
+  FleetEnergySeries fleet_energy;               // always: one value per step
+  std::string failure;  // non-empty when the run stopped with core::RunError (a batch goes on);
+                        // the metrics then hold only scenario, uav_count, dynamics, energy_model
 };
 
-/// The initial fleet: the hexagonal packing at the start altitude, full batteries.
-std::vector<core::UavState> DeployFleet(const Scenario& scenario);
+/// Standard deviation of the launch jitter of replicates r > 0, per horizontal axis [m].
+inline constexpr double kLaunchJitterM = 1.0;
 
-/// Runs `scenario` with `gains` against its precomputed fire `history` (which must have at
-/// least scenario.steps steps) under the fleet model `fleet`. Energy: idealised (the paper's
-/// per-step rule) when `physical` is nullptr; else `physical`, which must watch `fleet`
-/// (sim::Fleet wires both) and have one battery per UAV. Either way the idealised rule is
-/// also applied to the flown path, for comparison. A UAV whose energy runs out lands (it is
-/// put on the ground below where it is) and counts as crashed, cause "energy".
-/// Throws core::RunError when the potential field is not finite.
-RunResult RunSimulation(const Scenario& scenario, const core::Gains& gains,
-                        const fire::FireHistory& history, dynamics::FleetModel& fleet,
-                        const RunOptions& options = {}, PhysicalEnergy* physical = nullptr);
+/// The initial fleet: the hexagonal packing at the start altitude, pulled inside the AOI,
+/// full batteries. Replicate r > 0 moves every launch position by a Normal(0, 1 m) draw in x
+/// and then y (UAV by UAV) from a generator seeded with fire.seed + r x 0x9E3779B97F4A7C15,
+/// before the pull into the AOI.
+std::vector<core::UavState> DeployFleet(const Scenario& scenario, int replicate = 0);
+
+/// What a run does not change (MuJoCo's mjModel). Refers to the scenario, history and
+/// airframe it was given: they must outlive it.
+class RunModel {
+ public:
+  /// Throws std::invalid_argument if `history` has fewer steps than the scenario or if a
+  /// gain is out of range, and Fleet's exceptions for a flight model the run cannot fly.
+  RunModel(const Scenario& scenario, const core::Gains& gains, const fire::FireHistory& history,
+           const FlightModel& flight, RunOptions options = {});
+
+  const Scenario& scenario() const { return scenario_; }
+  const fire::FireHistory& history() const { return history_; }
+  const control::PotentialField& field() const { return field_; }
+  const FlightModel& flight() const { return flight_; }
+  const RunOptions& options() const { return options_; }
+  int uav_count() const { return scenario_.fleet.uav_count; }
+
+ private:
+  const Scenario& scenario_;
+  const fire::FireHistory& history_;
+  control::PotentialField field_;
+  FlightModel flight_;
+  RunOptions options_;
+};
+
+/// What a run changes (MuJoCo's mjData). Built deployed and launched, at step 0.
+struct RunState {
+  explicit RunState(const RunModel& model);
+  RunState(const RunState&) = delete;
+  RunState& operator=(const RunState&) = delete;
+
+  Fleet fleet;                        // the fleet model, its controllers and batteries
+  int step = 0;                       // the next step k
+  std::vector<core::UavState> uavs;   // the fleet's state at the end of step k - 1
+  std::vector<core::Vec3> v_sp_W;     // per UAV: the last step's velocity setpoint [m/s]
+  std::vector<core::Vec3> p_start_W;  // per UAV: position at the last step's start [m]
+  std::vector<core::Vec3> dp_W;       // per UAV: displacement over the last step [m]
+  std::vector<char> was_live;         // per UAV: live at the last step's start (0 or 1)
+  Association association;            // of the last step's boundary
+  EnergyLedger energy;
+  MetricsAccumulator metrics;
+  std::vector<TrajectorySample> trajectory;     // when recorded
+  std::vector<std::vector<core::Vec2>> tracks;  // when recorded
+  std::vector<core::Vec3> neighbour_p_W;        // scratch: one UAV's neighbours' positions
+  std::vector<double> neighbour_nI;             // scratch: their covered intensities
+};
+
+/// Advances `state` by step k = state.step: B(k), association and neighbours, potential
+/// fields, MoveAll, energy, coverage (DESIGN section 3). Throws core::RunError when a
+/// potential field is not finite.
+void Step(const RunModel& model, RunState& state);
+
+/// The result of a run whose every step is done; moves the recordings out of `state`.
+RunResult Finish(const RunModel& model, RunState& state);
+
+/// The whole run of `scenario` with `gains` against its precomputed fire `history` (at
+/// least scenario.steps steps) under `flight`. Energy: the paper's per-step rule always, and
+/// the batteries under physical energy, which then pay; a UAV whose energy runs out lands
+/// and counts as crashed, cause "energy". Throws core::RunError when the potential field is
+/// not finite and std::invalid_argument like RunModel.
+RunResult Fly(const Scenario& scenario, const core::Gains& gains, const fire::FireHistory& history,
+              const FlightModel& flight, const RunOptions& options = {});
 
 }  // namespace firetrack::sim

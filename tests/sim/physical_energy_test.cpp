@@ -20,6 +20,12 @@
 namespace firetrack::sim {
 namespace {
 
+std::vector<core::UavState> FinalStates(const RunResult& r) {
+  std::vector<core::UavState> out;
+  for (const UavSummary& u : r.metrics.per_uav) out.push_back(u.final_state);
+  return out;
+}
+
 constexpr double kPhysicsHz = 400.0;
 
 Scenario ShortTrain1(int uavs, int steps) { return test::ShortScenario("train-1", uavs, steps); }
@@ -62,12 +68,12 @@ TEST(PhysicalEnergyTest, WatchingTheFleetDoesNotChangeTheFlight) {
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const RunResult ideal = Fly(s, gains, history, {Dynamics::kRigidBody, &airframe, EnergyModel::kIdealised});
   const RunResult phys = Fly(s, gains, history, {Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical});
-  for (std::size_t i = 0; i < ideal.final_states.size(); ++i) {
-    EXPECT_EQ(ideal.final_states[i].p_WB, phys.final_states[i].p_WB);
-    EXPECT_EQ(ideal.final_states[i].v_WB, phys.final_states[i].v_WB);
+  for (std::size_t i = 0; i < ideal.metrics.per_uav.size(); ++i) {
+    EXPECT_EQ(ideal.metrics.per_uav[i].final_state.p_WB, phys.metrics.per_uav[i].final_state.p_WB);
+    EXPECT_EQ(ideal.metrics.per_uav[i].final_state.v_WB, phys.metrics.per_uav[i].final_state.v_WB);
   }
-  EXPECT_EQ(phys.metrics.energy_model, "physical");
-  EXPECT_EQ(ideal.metrics.energy_model, "idealised");
+  EXPECT_EQ(phys.metrics.energy_model, EnergyModel::kPhysical);
+  EXPECT_EQ(ideal.metrics.energy_model, EnergyModel::kIdealised);
   // The idealised rule on the same path gives the same RE under either energy model.
   EXPECT_EQ(phys.metrics.energy_remaining_idealised, ideal.metrics.energy_remaining);
   EXPECT_TRUE(std::isnan(ideal.metrics.energy_remaining_physical));
@@ -124,7 +130,7 @@ TEST(PhysicalEnergyTest, AUavWhoseBatteryEmptiesLandsAndCountsAsCrashed) {
     EXPECT_NEAR(u.energy_remaining_j, 0.0, 1e-6 * full_j);  // at the SoC floor (0): nothing left
   }
   EXPECT_EQ(r.metrics.energy_remaining, 0.0);
-  EXPECT_EQ(r.metrics.coverage_final, MeasureCoverage(history.Boundary(s.steps - 1), r.final_states).weighted());
+  EXPECT_EQ(r.metrics.coverage_final, MeasureCoverage(history.Boundary(s.steps - 1), FinalStates(r)).weighted());
 }
 
 TEST(PhysicalEnergyTest, SamplingRotorPowerAt200HzChangesTheMeanPowerByLessThan1e4) {

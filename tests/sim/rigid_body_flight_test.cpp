@@ -161,7 +161,7 @@ TEST(RigidBodyFlightTest, TheRigidBodyFleetCoversTheFireLikeTheKinematicOne) {
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const RunMetrics kin = Fly(s, gains, history, FlightModel{}).metrics;
   const RunMetrics rb = Fly(s, gains, history, FlightModel{Dynamics::kRigidBody, &airframe}).metrics;
-  EXPECT_EQ(rb.dynamics, "rigid-body");
+  EXPECT_EQ(rb.dynamics, Dynamics::kRigidBody);
   EXPECT_EQ(rb.crashed, 0);
   EXPECT_EQ(rb.collisions, 0);
   EXPECT_NEAR(rb.coverage_final, kin.coverage_final, 0.05);
@@ -200,9 +200,9 @@ TEST(RigidBodyFlightTest, TheSameInputsGiveTheSameBits) {
   const FlightModel model{Dynamics::kRigidBody, &airframe};
   const RunResult a = Fly(s, gains, history, model);
   const RunResult b = Fly(s, gains, history, model);
-  for (std::size_t i = 0; i < a.final_states.size(); ++i) {
-    EXPECT_EQ(a.final_states[i].p_WB, b.final_states[i].p_WB);
-    EXPECT_EQ(a.final_states[i].v_WB, b.final_states[i].v_WB);
+  for (std::size_t i = 0; i < a.metrics.per_uav.size(); ++i) {
+    EXPECT_EQ(a.metrics.per_uav[i].final_state.p_WB, b.metrics.per_uav[i].final_state.p_WB);
+    EXPECT_EQ(a.metrics.per_uav[i].final_state.v_WB, b.metrics.per_uav[i].final_state.v_WB);
   }
   EXPECT_EQ(a.metrics.coverage_mean, b.metrics.coverage_mean);
 }

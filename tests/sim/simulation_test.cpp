@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "dynamics/kinematic_fleet.hpp"
 #include "core/error.hpp"
 #include "energy/idealised_energy.hpp"
 
@@ -25,11 +24,10 @@ TEST(SimulationTest, WithNoFireEveryUavHoldsStillAndPaysHoverEnergy) {
   g.c[8] = 1e4;  // an altitude pull that would move the UAVs if there were a fire
   g.e[8] = 1.0;
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-  dynamics::KinematicFleet fleet(s.fleet.collision_distance_m);
-  const RunResult r = RunSimulation(s, g, history, fleet);
+  const RunResult r = Fly(s, g, history, FlightModel{});
   const std::vector<core::UavState> start = DeployFleet(s);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(r.final_states[i].p_WB, start[i].p_WB);
+    EXPECT_EQ(r.metrics.per_uav[i].final_state.p_WB, start[i].p_WB);
     EXPECT_NEAR(r.metrics.per_uav[i].energy_remaining_j, 1e6 - 50 * 138.24, 1e-6);
   }
   EXPECT_DOUBLE_EQ(r.metrics.coverage_final, 1.0);  // nothing to cover
@@ -41,8 +39,7 @@ TEST(SimulationTest, AnAltitudePullClimbsAtTheClimbLimitToTheCeilingAndStops) {
   g.c[8] = 1e4;
   g.e[8] = 1.0;
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-  dynamics::KinematicFleet fleet(s.fleet.collision_distance_m);
-  const RunResult r = RunSimulation(s, g, history, fleet, RunOptions{.record_trajectory = true});
+  const RunResult r = Fly(s, g, history, FlightModel{}, RunOptions{.record_trajectory = true});
   ASSERT_EQ(r.trajectory.size(), 60u);
   for (int k = 0; k < 60; ++k) {
     EXPECT_NEAR(r.trajectory[k].p_WB.z(), std::min(100.0 + 2.0 * (k + 1), 150.0), 1e-9) << k;
@@ -61,8 +58,7 @@ TEST(SimulationTest, EnergyBalanceMatchesTheStepClassificationOfTheTrajectory) {
   g.c[8] = 1e4;
   g.e[8] = 1.0;
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-  dynamics::KinematicFleet fleet(s.fleet.collision_distance_m);
-  const RunResult r = RunSimulation(s, g, history, fleet, RunOptions{.record_trajectory = true});
+  const RunResult r = Fly(s, g, history, FlightModel{}, RunOptions{.record_trajectory = true});
   const std::vector<core::UavState> start = DeployFleet(s);
   std::vector<double> spent(15, 0.0);
   std::vector<core::Vec3> prev(15);
@@ -88,12 +84,11 @@ TEST(SimulationTest, SameInputsGiveBitIdenticalResults) {
   g.c[1] = 1e4;
   g.e[1] = -1.0;
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-  dynamics::KinematicFleet fleet(s.fleet.collision_distance_m);
-  const RunResult a = RunSimulation(s, g, history, fleet);
-  const RunResult b = RunSimulation(s, g, history, fleet);
+  const RunResult a = Fly(s, g, history, FlightModel{});
+  const RunResult b = Fly(s, g, history, FlightModel{});
   EXPECT_EQ(a.metrics.coverage_mean, b.metrics.coverage_mean);
   EXPECT_EQ(a.metrics.energy_remaining, b.metrics.energy_remaining);
-  for (int i = 0; i < 15; ++i) EXPECT_EQ(a.final_states[i].p_WB, b.final_states[i].p_WB);
+  for (int i = 0; i < 15; ++i) EXPECT_EQ(a.metrics.per_uav[i].final_state.p_WB, b.metrics.per_uav[i].final_state.p_WB);
 }
 
 TEST(SimulationTest, ANonFiniteFieldIsARunFailure) {
@@ -104,8 +99,7 @@ TEST(SimulationTest, ANonFiniteFieldIsARunFailure) {
   g.c[6] = 5e5;
   g.e[6] = 2.0;
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-  dynamics::KinematicFleet fleet(s.fleet.collision_distance_m);
-  EXPECT_THROW(RunSimulation(s, g, history, fleet), core::RunError);
+  EXPECT_THROW(Fly(s, g, history, FlightModel{}), core::RunError);
 }
 
 }  // namespace
