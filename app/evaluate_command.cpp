@@ -3,10 +3,14 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/experiment_runs.hpp"
+#include "app/progress.hpp"
 #include "core/error.hpp"
+#include "exec/thread_executor.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
+#include "io/evaluation_output.hpp"
+#include "io/experiment_config.hpp"
+#include "sim/batch.hpp"
 
 namespace firetrack::app {
 
@@ -27,62 +31,71 @@ CLI::App* AddEvaluateCommand(CLI::App& app, EvaluateOptions& o) {
   return cmd;
 }
 
-void RunEvaluate(const EvaluateOptions& o) {
-  if (o.scenarios.empty() == o.experiment.empty()) {
-    throw core::InputError("", 0, "--scenarios", "give either --scenarios or --experiment");
-  }
-  const core::Gains gains = io::ReadGains(o.gains);
-  std::vector<std::string> labels;
-  sim::ScenarioSet set;
-  AirframeCache airframes;
-  std::vector<sim::FlightModel> flights;  // per scenario
-  const auto add = [&](sim::Scenario s, std::string label) {
-    flights.push_back(ResolveFlight(o.flight, s, airframes));
-    set.Add(std::move(s));
-    labels.push_back(std::move(label));
-  };
+namespace {
+
+/// The scenarios the options name, with --uavs, --steps and --boundary-target applied, and
+/// the set each belongs to ("train", "test" or "").
+std::vector<std::pair<sim::Scenario, std::string>> ReadScenarios(const EvaluateOptions& o) {
+  std::vector<std::pair<sim::Scenario, std::string>> out;
   if (!o.experiment.empty()) {
     const io::ExperimentConfig e = io::ReadExperiment(o.experiment);
-    const int uavs = o.uavs > 0 ? o.uavs : e.uav_count;
-    const int steps = o.steps > 0 ? o.steps : e.steps;
-    for (const auto& [names, label] : {std::pair{&e.train_scenarios, "train"}, std::pair{&e.test_scenarios, "test"}}) {
-      for (const std::string& n : *names) add(ExperimentScenario(n, uavs, steps, e.dt_s), label);
+    for (const auto& [names, set] : {std::pair{&e.train_scenarios, "train"}, std::pair{&e.test_scenarios, "test"}}) {
+      for (const std::string& n : *names) out.emplace_back(io::ReadExperimentScenario(n, e, o.uavs, o.steps), set);
     }
   } else {
     for (const std::string& n : o.scenarios) {
       sim::Scenario s = io::ReadScenario(n);
       if (o.uavs > 0) s.fleet.uav_count = o.uavs;
       if (o.steps > 0) s.steps = o.steps;
-      add(std::move(s), "");
+      out.emplace_back(std::move(s), "");
     }
   }
-  const std::filesystem::path out(o.out);
-  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
-    throw core::InputError(o.out, 0, "--out", "exists and is not a directory");
+  for (auto& [s, set] : out) {
+    if (o.boundary_target == "centroid") s.control.boundary_target = control::BoundaryTarget::kCentroid;
+    if (o.boundary_target == "nearest") s.control.boundary_target = control::BoundaryTarget::kNearest;
   }
-  std::vector<EvaluationJob> jobs;
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    EvaluationJob job;
-    job.scenario = i;
-    job.uav_count = set.scenario(i).fleet.uav_count;
+  return out;
+}
+
+}  // namespace
+
+void RunEvaluate(const EvaluateOptions& o) {
+  if (o.scenarios.empty() == o.experiment.empty()) {
+    throw core::InputError("", 0, "--scenarios", "give either --scenarios or --experiment");
+  }
+  // Read and check every input before anything is written.
+  const core::Gains gains = io::ReadGains(o.gains);
+  FlightResolver flight(o.flight);
+  sim::RunContext context;
+  sim::Batch batch;
+  std::vector<io::EvaluationRow> rows;
+  for (auto& [scenario, set] : ReadScenarios(o)) {
+    sim::Job job;
     job.gains = gains;
-    job.gains_label = o.gains;
-    job.flight = flights[i];
-    if (o.boundary_target == "centroid") job.boundary_target = control::BoundaryTarget::kCentroid;
-    if (o.boundary_target == "nearest") job.boundary_target = control::BoundaryTarget::kNearest;
-    jobs.push_back(job);
+    flight.Resolve(scenario, job, context);
+    const bool centroid = scenario.control.boundary_target == control::BoundaryTarget::kCentroid;
+    rows.push_back({nullptr, centroid ? "centroid" : "nearest", set, o.gains});
+    job.scenario = context.AddScenario(std::move(scenario));
+    batch.push_back(job);
   }
-  std::cerr << "evaluate: " << jobs.size() << " runs\n";
-  const std::vector<EvaluationOutcome> outcomes = RunEvaluations(set, jobs, o.threads, "evaluate");
+  const std::filesystem::path out = CheckOutDir(o.out);
+
+  std::cerr << "evaluate: " << batch.size() << " runs\n";
+  exec::ThreadExecutor executor(o.threads);
+  const std::vector<sim::RunResult> results = sim::RunBatch(
+      context, batch, executor, BatchProgress("evaluate", [&](std::size_t i) {
+        return context.scenario(batch[i].scenario).name + ", " + sim::DynamicsName(batch[i].dynamics);
+      }));
+  for (std::size_t i = 0; i < results.size(); ++i) rows[i].result = &results[i];
   io::EnsureDirectory(out);
-  WriteEvaluationCsv(out / "evaluation.csv", set, jobs, outcomes, labels);
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const sim::RunMetrics& m = outcomes[i].metrics;
-    std::cerr << "  " << set.scenario(jobs[i].scenario).name << ": ";
-    if (!outcomes[i].failure.empty()) {
-      std::cerr << "failed: " << outcomes[i].failure << "\n";
+  io::WriteEvaluationCsv(out / "evaluation.csv", rows);
+  for (const sim::RunResult& r : results) {
+    std::cerr << "  " << r.metrics.scenario << ": ";
+    if (!r.failure.empty()) {
+      std::cerr << "failed: " << r.failure << "\n";
     } else {
-      std::cerr << "coverage_final " << m.coverage_final << ", energy_remaining " << m.energy_remaining << "\n";
+      std::cerr << "coverage_final " << r.metrics.coverage_final << ", energy_remaining " << r.metrics.energy_remaining
+                << "\n";
     }
   }
   std::cerr << "  wrote " << (out / "evaluation.csv").string() << "\n";

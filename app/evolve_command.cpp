@@ -1,10 +1,9 @@
 #include "app/evolve_command.hpp"
 
-#include <filesystem>
 #include <iostream>
 
-#include "app/experiment_runs.hpp"
-#include "core/error.hpp"
+#include "app/evolution.hpp"
+#include "app/progress.hpp"
 #include "io/config_reader.hpp"
 
 namespace firetrack::app {
@@ -33,22 +32,16 @@ CLI::App* AddEvolveCommand(CLI::App& app, EvolveOptions& o) {
 }
 
 void RunEvolve(const EvolveOptions& o) {
-  EvolveSettings s;
-  s.experiment = io::ReadExperiment(o.experiment);
-  if (o.generations > 0) s.experiment.optimizer.generations = o.generations;
-  if (o.population > 0) s.experiment.optimizer.population = o.population;
-  if (o.seed >= 0) s.experiment.optimizer.seed = static_cast<std::uint32_t>(o.seed);
-  s.threads = o.threads;
-  s.resume = o.resume;
-  const std::filesystem::path out(o.out);
-  if (std::filesystem::exists(out) && !std::filesystem::is_directory(out)) {
-    throw core::InputError(o.out, 0, "--out", "exists and is not a directory");
-  }
-  const EvolutionOutcome r = RunEvolution(s, out);
-  const io::Individual& b = r.front.at(static_cast<std::size_t>(r.balanced));
-  std::cerr << "evolve: " << r.evaluations << " evaluations; front of " << r.front.size()
-            << "; balanced FC " << b.coverage << ", RE " << b.energy_remaining << "; fire "
-            << r.fire_history_s << " s, evolution " << r.evolution_s << " s; wrote " << out.string() << "\n";
+  io::ExperimentConfig e = io::ReadExperiment(o.experiment);
+  if (o.generations > 0) e.optimizer.generations = o.generations;
+  if (o.population > 0) e.optimizer.population = o.population;
+  if (o.seed >= 0) e.optimizer.seed = static_cast<std::uint32_t>(o.seed);
+  const std::filesystem::path out = CheckOutDir(o.out);
+  const EvolutionSummary r = EvolveExperiment(e, o.threads, o.resume, out, "evolve");
+  const optimizer::Individual& b = r.front.at(static_cast<std::size_t>(r.balanced));
+  std::cerr << "evolve: " << r.evaluations << " evaluations; front of " << r.front.size() << "; balanced FC "
+            << b.coverage << ", RE " << b.energy_remaining << "; fire " << r.fire_history_s << " s, evolution "
+            << r.evolution_s << " s; wrote " << out.string() << "\n";
 }
 
 }  // namespace firetrack::app

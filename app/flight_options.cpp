@@ -20,27 +20,29 @@ void AddFlightOptions(CLI::App& cmd, FlightOptions& o) {
       ->check(CLI::IsMember({"idealised", "physical"}));
 }
 
-const sim::Airframe& AirframeCache::Get(const std::string& name_or_path) {
-  for (const auto& [name, airframe] : airframes_) {
-    if (name == name_or_path) return airframe;
+FlightResolver::FlightResolver(const FlightOptions& o)
+    : options_(o), dynamics_(sim::ParseDynamics(o.dynamics).value_or(sim::Dynamics::kKinematic)) {
+  const bool rigid = dynamics_ == sim::Dynamics::kRigidBody;
+  energy_ = sim::ParseEnergyModel(o.energy).value_or(rigid ? sim::EnergyModel::kPhysical : sim::EnergyModel::kIdealised);
+  if (!rigid && energy_ == sim::EnergyModel::kPhysical) {
+    throw core::InputError("", 0, "--energy", "physical energy needs --dynamics rigid-body (it integrates rotor power)");
   }
-  return airframes_.emplace_back(name_or_path, io::ReadAirframe(name_or_path)).second;
 }
 
-sim::FlightModel ResolveFlight(const FlightOptions& o, sim::Scenario& scenario, AirframeCache& cache) {
-  if (o.physics_hz > 0.0) scenario.rigid_body.physics_hz = o.physics_hz;
-  sim::FlightModel model;
-  if (o.dynamics != "rigid-body") {
-    if (o.energy == "physical") {
-      throw core::InputError("", 0, "--energy",
-                             "physical energy needs --dynamics rigid-body (it integrates rotor power)");
+void FlightResolver::Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunContext& context) {
+  if (options_.physics_hz > 0.0) scenario.rigid_body.physics_hz = options_.physics_hz;
+  job.dynamics = dynamics_;
+  job.energy = energy_;
+  if (dynamics_ != sim::Dynamics::kRigidBody) return;
+  const std::string& name = options_.airframe.empty() ? scenario.rigid_body.airframe : options_.airframe;
+  for (const auto& [known, index] : airframes_) {
+    if (known == name) {
+      job.airframe = index;
+      return;
     }
-    return model;
   }
-  model.dynamics = sim::Dynamics::kRigidBody;
-  model.airframe = &cache.Get(o.airframe.empty() ? scenario.rigid_body.airframe : o.airframe);
-  model.energy = o.energy == "idealised" ? sim::EnergyModel::kIdealised : sim::EnergyModel::kPhysical;
-  return model;
+  job.airframe = static_cast<int>(context.AddAirframe(io::ReadAirframe(name)));
+  airframes_.emplace_back(name, job.airframe);
 }
 
 }  // namespace firetrack::app

@@ -1,14 +1,15 @@
 #pragma once
 // The options simulate and evaluate share for choosing the dynamics and the energy model:
-// --dynamics, --airframe, --physics-hz and --energy, and the airframes they resolve to.
+// --dynamics, --airframe, --physics-hz and --energy, and what they make of a scenario's job.
 
-#include <deque>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "sim/airframe.hpp"
-#include "sim/flight_model.hpp"
+#include "sim/job.hpp"
+#include "sim/run_context.hpp"
 #include "sim/scenario.hpp"
 
 namespace firetrack::app {
@@ -23,20 +24,23 @@ struct FlightOptions {
 /// Registers --dynamics, --airframe, --physics-hz and --energy on `cmd`.
 void AddFlightOptions(CLI::App& cmd, FlightOptions& options);
 
-/// Airframes read for a command's scenarios, each once; pointers into it stay valid.
-class AirframeCache {
+/// Turns the options into each scenario's flight: reads every airframe once (into the run
+/// context) and hands out its index.
+class FlightResolver {
  public:
-  /// The airframe named by `name_or_path`, read on first use (core::InputError if bad).
-  const sim::Airframe& Get(const std::string& name_or_path);
+  /// Throws core::InputError for --energy physical without --dynamics rigid-body.
+  explicit FlightResolver(const FlightOptions& options);
+
+  /// Applies --physics-hz to `scenario` and sets `job`'s dynamics, energy model and (rigid
+  /// body) airframe: --airframe, else the scenario's, read on first use into `context`
+  /// (core::InputError if bad). Call before anything is written.
+  void Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunContext& context);
 
  private:
-  std::deque<std::pair<std::string, sim::Airframe>> airframes_;
+  FlightOptions options_;
+  sim::Dynamics dynamics_;
+  sim::EnergyModel energy_;
+  std::vector<std::pair<std::string, int>> airframes_;  // name or path -> index in the context
 };
-
-/// Applies --physics-hz to `scenario` and returns the flight model the options choose for
-/// it; rigid body reads the airframe (--airframe, else the scenario's) into `cache`.
-/// Call before writing anything: a bad airframe, or --energy physical without rigid-body
-/// dynamics, is an InputError.
-sim::FlightModel ResolveFlight(const FlightOptions& options, sim::Scenario& scenario, AirframeCache& cache);
 
 }  // namespace firetrack::app

@@ -1,19 +1,19 @@
 // Throughput of the paper problem's batch evaluation (issue 3): one NSGA-II generation's
 // worth of evaluations (20 chromosomes, each flown on the three training scenarios for
-// 6000 steps with 15 UAVs) on 1 and on 2 threads, timed side by side in one run.
+// 6000 steps with 15 UAVs: one batch of 60 jobs through the batch seam) on 1 and on 2
+// threads, timed side by side in one run.
 // Target: 2 threads >= 1.8x the evaluations per second of 1 thread on 2 cores.
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-#include <memory>
 
 #include "core/gains.hpp"
 #include "core/rng.hpp"
+#include "exec/thread_executor.hpp"
 #include "io/config_reader.hpp"
-#include "optimizer/fitness_problem.hpp"
-#include "optimizer/thread_evaluator.hpp"
-#include "sim/evaluation.hpp"
+#include "io/experiment_config.hpp"
+#include "sim/batch.hpp"
 
 namespace {
 
@@ -21,44 +21,33 @@ using namespace firetrack;
 
 void BM_PaperProblemEvaluations(benchmark::State& state) {
   const io::ExperimentConfig e = io::ReadExperiment("paper");
-  auto train = std::make_shared<sim::ScenarioSet>();
-  for (const std::string& name : e.train_scenarios) {
-    sim::Scenario s = io::ReadScenario(name);
-    s.fleet.uav_count = e.uav_count;
-    s.steps = e.steps;
-    train->Add(std::move(s));
-  }
-  auto fitness = std::make_shared<const optimizer::FitnessFunction>([train](const std::vector<double>& x) {
-    const sim::MeanObjectives m = sim::EvaluateMean(*train, core::Gains::FromGenes(x));
-    return std::vector<double>{-m.coverage, -m.energy_remaining};
-  });
-  std::vector<double> lo, hi;
-  for (int g = 0; g < core::kGeneCount; ++g) {
-    lo.push_back(core::Gains::LowerBound(g));
-    hi.push_back(core::Gains::UpperBound(g));
-  }
-  const pagmo::problem problem(optimizer::FitnessProblem(lo, hi, 2, "paper", fitness));
+  sim::RunContext train;
+  for (const std::string& name : e.train_scenarios) train.AddScenario(io::ReadExperimentScenario(name, e));
   // A generation of uniformly drawn chromosomes, as NSGA-II's initial population is.
   const int batch = e.optimizer.population;
   core::Rng rng(2026);
-  pagmo::vector_double dvs;
-  for (int i = 0; i < batch; ++i)
-    for (int g = 0; g < core::kGeneCount; ++g) dvs.push_back(rng.Uniform(lo[g], hi[g]));
+  std::vector<std::vector<double>> genes(batch, std::vector<double>(core::kGeneCount));
+  for (std::vector<double>& x : genes) {
+    for (int g = 0; g < core::kGeneCount; ++g) x[g] = rng.Uniform(core::Gains::LowerBound(g), core::Gains::UpperBound(g));
+  }
+  exec::ThreadExecutor one(1), two(2);
+  const sim::ObjectivesBatch fitness_1 = sim::MeanObjectivesFitness(train, one);
+  const sim::ObjectivesBatch fitness_2 = sim::MeanObjectivesFitness(train, two);
 
   // ABBA order (1, 2, 2, 1 threads) so that a drift of the machine's speed during the run
   // weighs on both thread counts alike.
   double seconds_1 = 0.0, seconds_2 = 0.0;
-  auto timed = [&](unsigned threads, double& seconds) {
+  auto timed = [&](const sim::ObjectivesBatch& fitness, double& seconds) {
     const auto t0 = std::chrono::steady_clock::now();
-    pagmo::vector_double f = optimizer::ThreadEvaluator(threads)(problem, dvs);
+    std::vector<std::vector<double>> f = fitness(genes);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return f;
   };
   for (auto _ : state) {
-    const pagmo::vector_double a = timed(1, seconds_1);
-    const pagmo::vector_double b = timed(2, seconds_2);
-    const pagmo::vector_double c = timed(2, seconds_2);
-    const pagmo::vector_double d = timed(1, seconds_1);
+    const auto a = timed(fitness_1, seconds_1);
+    const auto b = timed(fitness_2, seconds_2);
+    const auto c = timed(fitness_2, seconds_2);
+    const auto d = timed(fitness_1, seconds_1);
     if (a != b || b != c || c != d) state.SkipWithError("1 and 2 threads disagree");
   }
   const double evaluations = 2.0 * static_cast<double>(batch) * static_cast<double>(state.iterations());

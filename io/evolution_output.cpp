@@ -1,9 +1,16 @@
 #include "io/evolution_output.hpp"
 
 #include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <system_error>
 
+#include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/config_reader.hpp"
 #include "io/csv_writer.hpp"
+#include "io/front_figure.hpp"
 
 namespace firetrack::io {
 
@@ -51,13 +58,13 @@ std::string GainsYaml(const core::Gains& gains, const std::string& name, const s
   return out;
 }
 
-void WriteIndividualsCsv(const std::filesystem::path& path, const std::vector<Individual>& individuals) {
+void WriteIndividualsCsv(const std::filesystem::path& path, const std::vector<optimizer::Individual>& individuals) {
   std::vector<std::string> header = {"coverage", "energy_remaining"};
   for (const char* prefix : {"c", "e"}) {
     for (int i = 1; i <= core::kGainPairs; ++i) header.push_back(std::string(prefix).append(std::to_string(i)));
   }
   CsvWriter csv(std::move(header));
-  for (const Individual& ind : individuals) {
+  for (const optimizer::Individual& ind : individuals) {
     csv.Add(ind.coverage).Add(ind.energy_remaining);
     for (double c : ind.gains.c) csv.Add(c);
     for (double e : ind.gains.e) csv.Add(e);
@@ -66,13 +73,72 @@ void WriteIndividualsCsv(const std::filesystem::path& path, const std::vector<In
   csv.Save(path);
 }
 
-void WriteGenerationsCsv(const std::filesystem::path& path, const std::vector<GenerationRow>& rows) {
+void WriteGenerationsCsv(const std::filesystem::path& path, const std::vector<optimizer::GenerationRow>& rows) {
   CsvWriter csv({"generation", "evaluations", "hypervolume", "best_coverage", "best_energy", "wall_s"});
-  for (const GenerationRow& r : rows) {
+  for (const optimizer::GenerationRow& r : rows) {
     csv.Add(r.generation).Add(r.evaluations).Add(r.hypervolume).Add(r.best_coverage).Add(r.best_energy)
         .Add(r.wall_s).EndRow();
   }
   csv.Save(path);
+}
+
+std::optional<std::string> FileCheckpoint::Load() const {
+  std::error_code error;
+  if (!std::filesystem::exists(path_, error)) return std::nullopt;
+  std::ifstream in(path_, std::ios::binary);
+  if (!in) throw core::InputError(path_.string(), 0, "--resume", "cannot open the checkpoint");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void FileCheckpoint::Save(const std::string& text) { WriteFileAtomic(path_, text); }
+
+optimizer::EvolutionSettings EvolutionSettingsOf(const ExperimentConfig& e) {
+  optimizer::EvolutionSettings s;
+  const OptimizerConfig& o = e.optimizer;
+  s.nsga2.population = static_cast<unsigned>(o.population);
+  s.nsga2.crossover_probability = o.crossover_probability;
+  s.nsga2.mutation_probability = o.mutation_probability;
+  s.nsga2.eta_c = o.eta_c;
+  s.nsga2.eta_m = o.eta_m;
+  s.nsga2.seed = o.seed;
+  s.generations = o.generations;
+  for (const std::string& g : o.initial_gains) s.initial.push_back(ReadGains(g));
+  s.initial_names = o.initial_gains;
+  std::ostringstream problem;
+  problem.precision(17);
+  problem << "experiment=" << e.name << ";train=";
+  for (const std::string& name : e.train_scenarios) problem << name << ",";
+  problem << ";uavs=" << e.uav_count << ";steps=" << e.steps << ";dt=" << e.dt_s;
+  s.problem = problem.str();
+  return s;
+}
+
+void WriteEvolutionOutputs(const std::filesystem::path& dir, const optimizer::EvolutionSession& session,
+                           const ExperimentConfig& e) {
+  const std::vector<optimizer::Individual> population = session.Population();
+  const std::vector<optimizer::Individual> front = session.Front();
+  const int balanced = session.BalancedIndex();
+  WriteGenerationsCsv(dir / "generations.csv", session.generations());
+  WriteIndividualsCsv(dir / "front.csv", front);
+  WriteIndividualsCsv(dir / "population.csv", population);
+  const optimizer::Individual& b = front.at(static_cast<std::size_t>(balanced));
+  char description[200];
+  std::snprintf(description, sizeof description,
+                "balanced solution of NSGA-II on %s, seed %u, generation %d: mean FC %.6f, RE %.6f", e.name.c_str(),
+                e.optimizer.seed, session.generation(), b.coverage, b.energy_remaining);
+  WriteFileAtomic(dir / "balanced.yaml", GainsYaml(b.gains, e.name + "-balanced", description));
+
+  FrontFigure fig;
+  for (const optimizer::Individual& i : population) fig.population.push_back({i.coverage, i.energy_remaining});
+  for (const optimizer::Individual& i : front) fig.front.push_back({i.coverage, i.energy_remaining});
+  fig.balanced = balanced;
+  fig.title = "NSGA-II front, " + e.name + " experiment, generation " + std::to_string(session.generation());
+  fig.subtitle = "population " + std::to_string(e.optimizer.population) + ", seed " +
+                 std::to_string(e.optimizer.seed) + ", mean over " + std::to_string(e.train_scenarios.size()) +
+                 " training scenarios, " + std::to_string(e.uav_count) + " UAVs";
+  RenderFrontFigure(fig, dir / "front.png", dir / "front.svg");
 }
 
 }  // namespace firetrack::io

@@ -1,38 +1,47 @@
 #pragma once
 // The files `firetrack evolve` writes (DESIGN section 14): generations.csv, front.csv,
-// population.csv, balanced.yaml; and gains files in general.
+// population.csv, balanced.yaml, front.png/.svg and checkpoint.txt; gains files in general;
+// and the evolution settings an experiment file asks for.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/gains.hpp"
+#include "io/experiment_config.hpp"
+#include "optimizer/evolution_session.hpp"
 
 namespace firetrack::io {
-
-/// One individual: its chromosome (c1..c10, e1..e10) and averaged objectives.
-struct Individual {
-  core::Gains gains;
-  double coverage = 0.0;          // mean FC over the training scenarios
-  double energy_remaining = 0.0;  // mean RE over the training scenarios
-};
-
-/// One row of generations.csv.
-struct GenerationRow {
-  int generation = 0;
-  unsigned long long evaluations = 0;  // fitness evaluations so far, initial population included
-  double hypervolume = 0.0;            // of the front in (FC, RE) against (0, 0)
-  double best_coverage = 0.0;          // highest FC in the population
-  double best_energy = 0.0;            // highest RE in the population
-  double wall_s = 0.0;                 // wall time since the run began, resumes included
-};
 
 /// A gains file that ReadGains reads back bit-identically (numbers in shortest round-trip form).
 std::string GainsYaml(const core::Gains& gains, const std::string& name, const std::string& description);
 
 /// Writes individuals as CSV: coverage, energy_remaining, c1..c10, e1..e10 (front.csv, population.csv).
-void WriteIndividualsCsv(const std::filesystem::path& path, const std::vector<Individual>& individuals);
+void WriteIndividualsCsv(const std::filesystem::path& path, const std::vector<optimizer::Individual>& individuals);
 
-void WriteGenerationsCsv(const std::filesystem::path& path, const std::vector<GenerationRow>& rows);
+void WriteGenerationsCsv(const std::filesystem::path& path, const std::vector<optimizer::GenerationRow>& rows);
+
+/// A checkpoint kept in one file, written atomically (WriteFileAtomic).
+class FileCheckpoint final : public optimizer::CheckpointStore {
+ public:
+  explicit FileCheckpoint(std::filesystem::path path) : path_(std::move(path)) {}
+  std::optional<std::string> Load() const override;
+  void Save(const std::string& text) override;
+  std::string label() const override { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// The session settings of `experiment`: its optimizer section, its initial gains (read
+/// through ReadGains) and the problem part of the fingerprint (name, training scenarios,
+/// fleet, steps, dt).
+optimizer::EvolutionSettings EvolutionSettingsOf(const ExperimentConfig& experiment);
+
+/// Writes generations.csv, front.csv, population.csv, balanced.yaml and front.png/.svg of
+/// `session` into `dir` (which must exist), each atomically.
+void WriteEvolutionOutputs(const std::filesystem::path& dir, const optimizer::EvolutionSession& session,
+                           const ExperimentConfig& experiment);
 
 }  // namespace firetrack::io

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario.hpp"
+
 namespace firetrack::io {
 
 /// NSGA-II settings (pagmo::nsga2). Defaults: the paper's Table I where it gives a value.
@@ -37,5 +39,10 @@ struct ExperimentConfig {
   int ablation_uav_count = 8;           // fleet size of the reduced-fleet run, [1, 200] (paper: 8)
   OptimizerConfig optimizer;
 };
+
+/// The scenario `name_or_path` (io::ReadScenario) as `experiment` runs it: its fleet size,
+/// steps and dt_s replaced by the experiment's (uav_count > 0 and steps > 0 override those too).
+sim::Scenario ReadExperimentScenario(const std::string& name_or_path, const ExperimentConfig& experiment,
+                                     int uav_count = 0, int steps = 0);
 
 }  // namespace firetrack::io

@@ -8,7 +8,7 @@ namespace firetrack::optimizer {
 
 FitnessProblem::FitnessProblem(std::vector<double> lower, std::vector<double> upper,
                                unsigned objectives, std::string name,
-                               std::shared_ptr<const FitnessFunction> fitness)
+                               std::shared_ptr<const BatchFitness> fitness)
     : lower_(std::move(lower)),
       upper_(std::move(upper)),
       objectives_(objectives),
@@ -24,10 +24,24 @@ FitnessProblem::FitnessProblem(std::vector<double> lower, std::vector<double> up
 }
 
 pagmo::vector_double FitnessProblem::fitness(const pagmo::vector_double& x) const {
+  return batch_fitness(x);
+}
+
+pagmo::vector_double FitnessProblem::batch_fitness(const pagmo::vector_double& dvs) const {
   if (!fitness_) throw std::logic_error("FitnessProblem: no fitness function attached");
-  pagmo::vector_double f = (*fitness_)(x);
-  if (f.size() != objectives_) throw std::logic_error("FitnessProblem: wrong number of objectives");
-  return f;
+  const std::size_t dim = lower_.size();
+  if (dvs.size() % dim != 0) throw std::invalid_argument("FitnessProblem: bad batch size");
+  std::vector<std::vector<double>> batch;
+  for (std::size_t i = 0; i < dvs.size(); i += dim) batch.emplace_back(dvs.begin() + i, dvs.begin() + i + dim);
+  const std::vector<std::vector<double>> f = (*fitness_)(batch);
+  if (f.size() != batch.size()) throw std::logic_error("FitnessProblem: wrong number of fitness vectors");
+  pagmo::vector_double out;
+  out.reserve(f.size() * objectives_);
+  for (const std::vector<double>& fi : f) {
+    if (fi.size() != objectives_) throw std::logic_error("FitnessProblem: wrong number of objectives");
+    out.insert(out.end(), fi.begin(), fi.end());  // placed by index
+  }
+  return out;
 }
 
 }  // namespace firetrack::optimizer

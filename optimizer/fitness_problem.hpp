@@ -1,5 +1,7 @@
 #pragma once
-// A pagmo user-defined problem around a fitness function (DESIGN section 11).
+// A pagmo user-defined problem around a batch fitness function (DESIGN section 11): pagmo's
+// NSGA-II hands every generation's offspring to pagmo::member_bfe, which calls the problem's
+// batch_fitness once, so the whole generation becomes one batch of the batch seam.
 
 #include <functional>
 #include <memory>
@@ -15,27 +17,33 @@
 
 namespace firetrack::optimizer {
 
-/// Decision vector -> objectives (all minimised). Must be thread-safe and deterministic.
-using FitnessFunction = std::function<std::vector<double>(const std::vector<double>&)>;
+/// Decision vectors -> objective vectors (all minimised), result i for vector i. Must be
+/// deterministic: the same vectors give the same bits however the batch is run.
+using BatchFitness = std::function<std::vector<std::vector<double>>(const std::vector<std::vector<double>>&)>;
 
-/// Bounds, objective count and a fitness function. Only the bounds, the objective count and
-/// the name are serialised; after loading a checkpoint the function is attached again.
+/// Bounds, objective count and a batch fitness function. Only the bounds, the objective count
+/// and the name are serialised; after loading a checkpoint the function is attached again.
 class FitnessProblem {
  public:
   FitnessProblem() = default;
   /// Throws std::invalid_argument if the bounds differ in size, are empty or lo > hi.
   FitnessProblem(std::vector<double> lower, std::vector<double> upper, unsigned objectives,
-                 std::string name, std::shared_ptr<const FitnessFunction> fitness);
+                 std::string name, std::shared_ptr<const BatchFitness> fitness);
 
   // pagmo's problem interface.
+  /// One decision vector, as a batch of one.
   pagmo::vector_double fitness(const pagmo::vector_double& x) const;
+  /// n decision vectors back to back -> n fitness vectors back to back, in one call of the
+  /// batch function. pagmo's bfe wrapper counts the evaluations.
+  pagmo::vector_double batch_fitness(const pagmo::vector_double& dvs) const;
+  bool has_batch_fitness() const { return true; }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {lower_, upper_}; }
   pagmo::vector_double::size_type get_nobj() const { return objectives_; }
   std::string get_name() const { return name_; }
-  pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::constant; }
+  pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::basic; }
 
   /// Attaches (or replaces) the fitness function, e.g. after loading a checkpoint.
-  void Attach(std::shared_ptr<const FitnessFunction> fitness) { fitness_ = std::move(fitness); }
+  void Attach(std::shared_ptr<const BatchFitness> fitness) { fitness_ = std::move(fitness); }
 
   template <typename Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
@@ -49,7 +57,7 @@ class FitnessProblem {
   std::vector<double> lower_, upper_;
   unsigned objectives_ = 2;
   std::string name_ = "firetrack";
-  std::shared_ptr<const FitnessFunction> fitness_;  // not serialised
+  std::shared_ptr<const BatchFitness> fitness_;  // not serialised
 };
 
 }  // namespace firetrack::optimizer

@@ -10,7 +10,7 @@
 #include <pagmo/bfe.hpp>
 #include <pagmo/s11n.hpp>
 
-#include "optimizer/thread_evaluator.hpp"
+#include <pagmo/batch_evaluators/member_bfe.hpp>
 
 namespace firetrack::optimizer {
 
@@ -30,16 +30,16 @@ Nsga2Driver::Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& s, 
   if (initial.size() >= s.population) {
     throw std::invalid_argument("Nsga2Driver: at most population - 1 initial individuals");
   }
-  const pagmo::bfe evaluator{ThreadEvaluator(s.threads)};
+  // Every batch goes to the problem's batch_fitness in one call (member_bfe).
+  const pagmo::bfe evaluator{pagmo::member_bfe{}};
   algorithm_.set_bfe(evaluator);
   // Random individuals drawn from the seed, evaluated in one batch, then the given ones
-  // (evaluated one by one; there are few).
+  // (evaluated one by one: a batch of one each; there are few).
   population_ = pagmo::population(pagmo::problem(problem), evaluator, s.population - initial.size(), s.seed);
   for (const std::vector<double>& x : initial) population_.push_back(x);
 }
 
-Nsga2Driver Nsga2Driver::Deserialize(const std::string& text, std::shared_ptr<const FitnessFunction> fitness,
-                                     unsigned threads) {
+Nsga2Driver Nsga2Driver::Deserialize(const std::string& text, std::shared_ptr<const BatchFitness> fitness) {
   Nsga2Driver d;
   try {
     std::istringstream in(text);
@@ -51,7 +51,7 @@ Nsga2Driver Nsga2Driver::Deserialize(const std::string& text, std::shared_ptr<co
   FitnessProblem* udp = d.population_.get_problem().extract<FitnessProblem>();
   if (udp == nullptr) throw std::runtime_error("unreadable checkpoint: not a firetrack problem");
   udp->Attach(std::move(fitness));
-  d.algorithm_.set_bfe(pagmo::bfe{ThreadEvaluator(threads)});
+  d.algorithm_.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
   return d;
 }
 

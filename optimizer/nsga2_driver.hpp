@@ -22,22 +22,21 @@ struct Nsga2Settings {
   double mutation_probability = 0.05;    // [0, 1]
   double eta_m = 50.0;                   // polynomial mutation distribution index, [1, 100]
   unsigned seed = 1;                     // seeds both the population and the algorithm
-  unsigned threads = 0;                  // evaluator threads, 0 = one per hardware thread
 };
 
 class Nsga2Driver {
  public:
-  /// Evaluates a seeded initial population (generation 0) on the thread evaluator: random
-  /// individuals drawn from the seed, then the `initial` decision vectors, to the population size.
+  /// Evaluates a seeded initial population (generation 0), each batch through the problem's
+  /// batch fitness: random individuals drawn from the seed, then the `initial` decision
+  /// vectors, to the population size.
   /// Throws std::invalid_argument for settings pagmo's nsga2 rejects, or if `initial` does
   /// not leave room for at least one random individual.
   Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& settings, std::string fingerprint,
               const std::vector<std::vector<double>>& initial = {});
 
-  /// Restores a driver from Serialize() text and attaches `fitness` to its problem; the
-  /// evaluator gets `threads` workers. Throws std::runtime_error on unreadable text.
-  static Nsga2Driver Deserialize(const std::string& text, std::shared_ptr<const FitnessFunction> fitness,
-                                 unsigned threads);
+  /// Restores a driver from Serialize() text and attaches `fitness` to its problem. Throws
+  /// std::runtime_error on unreadable text.
+  static Nsga2Driver Deserialize(const std::string& text, std::shared_ptr<const BatchFitness> fitness);
 
   /// Evolves one generation.
   void Evolve();

@@ -1,5 +1,6 @@
-# sim: scenario, deployment, the co-simulation loop and its metrics.
-add_library(sim deployment.cpp association.cpp simulation.cpp metrics.cpp evaluation.cpp flight_model.cpp
-            physical_energy.cpp steady_flight.cpp energy_ledger.cpp
-            metrics_accumulator.cpp)
-target_link_libraries(sim PUBLIC fire energy dynamics control core PRIVATE TBB::tbb)
+# sim: scenario, deployment, the co-simulation step and loop, metrics, steady flights, and
+# jobs and batches of runs (the batch seam, run through exec/).
+add_library(sim deployment.cpp association.cpp simulation.cpp metrics.cpp flight_model.cpp physical_energy.cpp
+            steady_flight.cpp energy_ledger.cpp metrics_accumulator.cpp run_context.cpp job.cpp run_codec.cpp
+            batch.cpp reproduction.cpp)
+target_link_libraries(sim PUBLIC exec fire energy dynamics control core)

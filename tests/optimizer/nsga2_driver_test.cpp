@@ -5,6 +5,8 @@
 #include <cmath>
 #include <memory>
 
+#include "exec/thread_executor.hpp"
+
 #include <pagmo/utils/hypervolume.hpp>
 
 #include "optimizer/pareto.hpp"
@@ -21,16 +23,31 @@ std::vector<double> Zdt1(const std::vector<double>& x) {
   return {x[0], g * (1.0 - std::sqrt(x[0] / g))};
 }
 
-FitnessProblem Zdt1Problem() {
-  return FitnessProblem(std::vector<double>(30, 0.0), std::vector<double>(30, 1.0), 2, "ZDT1",
-                        std::make_shared<const FitnessFunction>(Zdt1));
+// ZDT1 of every decision vector of a batch, each a job of `executor` (the batch seam).
+std::shared_ptr<const BatchFitness> Zdt1Batch(exec::Executor& executor) {
+  return std::make_shared<const BatchFitness>([&executor](const std::vector<std::vector<double>>& xs) {
+    const std::vector<exec::JobResult> done =
+        executor.Map(xs, [](std::span<const double> x) { return Zdt1({x.begin(), x.end()}); });
+    std::vector<std::vector<double>> f;
+    for (const exec::JobResult& r : done) f.push_back(r.values);
+    return f;
+  });
 }
 
-Nsga2Settings Settings(unsigned threads) {
+exec::ThreadExecutor& Threads(unsigned n) {
+  static exec::ThreadExecutor one(1), two(2);
+  return n == 1 ? one : two;
+}
+
+FitnessProblem Zdt1Problem(unsigned threads = 1) {
+  return FitnessProblem(std::vector<double>(30, 0.0), std::vector<double>(30, 1.0), 2, "ZDT1",
+                        Zdt1Batch(Threads(threads)));
+}
+
+Nsga2Settings Settings() {
   Nsga2Settings s;
   s.population = 20;
   s.seed = 42;
-  s.threads = threads;
   return s;
 }
 
@@ -41,7 +58,7 @@ double HypervolumeAgainst11(const pagmo::population& pop) {
 }
 
 TEST(Nsga2DriverTest, ReachesTheZdt1HypervolumeInTwentyGenerations) {
-  Nsga2Driver d(Zdt1Problem(), Settings(1), "zdt1");
+  Nsga2Driver d(Zdt1Problem(), Settings(), "zdt1");
   EXPECT_EQ(d.evaluations(), 20u);
   for (int g = 0; g < 20; ++g) d.Evolve();
   EXPECT_EQ(d.generation(), 20);
@@ -51,8 +68,8 @@ TEST(Nsga2DriverTest, ReachesTheZdt1HypervolumeInTwentyGenerations) {
 }
 
 TEST(Nsga2DriverTest, OneAndTwoThreadsGiveTheSameFront) {
-  Nsga2Driver a(Zdt1Problem(), Settings(1), "zdt1");
-  Nsga2Driver b(Zdt1Problem(), Settings(2), "zdt1");
+  Nsga2Driver a(Zdt1Problem(1), Settings(), "zdt1");
+  Nsga2Driver b(Zdt1Problem(2), Settings(), "zdt1");
   for (int g = 0; g < 10; ++g) {
     a.Evolve();
     b.Evolve();
@@ -62,15 +79,15 @@ TEST(Nsga2DriverTest, OneAndTwoThreadsGiveTheSameFront) {
 }
 
 TEST(Nsga2DriverTest, AResumedRunFollowsTheUninterruptedOneBitForBit) {
-  Nsga2Driver straight(Zdt1Problem(), Settings(2), "zdt1");
+  Nsga2Driver straight(Zdt1Problem(2), Settings(), "zdt1");
   for (int g = 0; g < 12; ++g) straight.Evolve();
 
-  Nsga2Driver first(Zdt1Problem(), Settings(2), "zdt1");
+  Nsga2Driver first(Zdt1Problem(2), Settings(), "zdt1");
   for (int g = 0; g < 5; ++g) first.Evolve();
   first.records().push_back({5.0, 1.5});
   const std::string checkpoint = first.Serialize();
   // The killed process is gone; a new one loads the checkpoint, with another thread count.
-  Nsga2Driver resumed = Nsga2Driver::Deserialize(checkpoint, std::make_shared<const FitnessFunction>(Zdt1), 1);
+  Nsga2Driver resumed = Nsga2Driver::Deserialize(checkpoint, Zdt1Batch(Threads(1)));
   EXPECT_EQ(resumed.generation(), 5);
   EXPECT_EQ(resumed.fingerprint(), "zdt1");
   EXPECT_EQ(resumed.records(), (std::vector<std::vector<double>>{{5.0, 1.5}}));
@@ -81,7 +98,7 @@ TEST(Nsga2DriverTest, AResumedRunFollowsTheUninterruptedOneBitForBit) {
 }
 
 TEST(Nsga2DriverTest, RejectsAPopulationPagmoCannotUse) {
-  Nsga2Settings s = Settings(1);
+  Nsga2Settings s = Settings();
   s.population = 10;
   EXPECT_THROW(Nsga2Driver(Zdt1Problem(), s, "zdt1"), std::invalid_argument);
   s.population = 4;
@@ -89,8 +106,7 @@ TEST(Nsga2DriverTest, RejectsAPopulationPagmoCannotUse) {
 }
 
 TEST(Nsga2DriverTest, GarbageCheckpointIsRejected) {
-  EXPECT_THROW(Nsga2Driver::Deserialize("not an archive", std::make_shared<const FitnessFunction>(Zdt1), 1),
-               std::runtime_error);
+  EXPECT_THROW(Nsga2Driver::Deserialize("not an archive", Zdt1Batch(Threads(1))), std::runtime_error);
 }
 
 }  // namespace

@@ -1,0 +1,44 @@
+#include "app/evolution.hpp"
+
+#include <iostream>
+
+#include "app/progress.hpp"
+#include "core/error.hpp"
+#include "exec/thread_executor.hpp"
+#include "io/atomic_file.hpp"
+#include "io/evolution_output.hpp"
+#include "sim/batch.hpp"
+
+namespace firetrack::app {
+
+EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned threads, bool resume,
+                                  const std::filesystem::path& out, const std::string& label) {
+  EvolutionSummary summary;
+  const optimizer::EvolutionSettings settings = io::EvolutionSettingsOf(e);
+  io::FileCheckpoint checkpoint(out / "checkpoint.txt");
+  if (resume && !checkpoint.Load()) {  // a refused resume leaves nothing behind
+    throw core::InputError(checkpoint.label(), 0, "--resume", "no checkpoint to resume from");
+  }
+  // The training fires, built once and shared by every evaluation on every thread.
+  const auto start = Clock::now();
+  sim::RunContext train;
+  for (const std::string& name : e.train_scenarios) train.AddScenario(io::ReadExperimentScenario(name, e));
+  summary.fire_history_s = SecondsSince(start);
+  io::EnsureDirectory(out);
+  exec::ThreadExecutor executor(threads);
+  optimizer::EvolutionSession session =
+      optimizer::EvolutionSession::Open(settings, sim::MeanObjectivesFitness(train, executor), checkpoint, resume);
+  if (resume) std::cerr << label << ": resuming after generation " << session.generation() << "\n";
+  session.Run([&](const optimizer::EvolutionSession& s) {
+    io::WriteGenerationsCsv(out / "generations.csv", s.generations());
+    PrintGeneration(label, s);
+  });
+  io::WriteEvolutionOutputs(out, session, e);
+  summary.front = session.Front();
+  summary.balanced = session.BalancedIndex();
+  summary.evaluations = session.evaluations();
+  summary.evolution_s = session.elapsed_s();
+  return summary;
+}
+
+}  // namespace firetrack::app

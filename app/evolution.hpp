@@ -1,0 +1,29 @@
+#pragma once
+// NSGA-II on an experiment's training scenarios, as evolve and reproduce run it: the
+// training fires, the threaded executor, the fitness batch, the checkpoint file and the
+// session, wired together; the outputs written into the output directory.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/experiment_config.hpp"
+#include "optimizer/evolution_session.hpp"
+
+namespace firetrack::app {
+
+struct EvolutionSummary {
+  std::vector<optimizer::Individual> front;  // the last generation's non-dominated members, ascending FC
+  int balanced = -1;                         // index into front
+  unsigned long long evaluations = 0;
+  double fire_history_s = 0.0;               // building the training fires
+  double evolution_s = 0.0;                  // this invocation's evaluations and bookkeeping
+};
+
+/// Runs (or with `resume` continues) NSGA-II on `experiment`, `threads` evaluation threads,
+/// into `out` (created if missing; with `resume` the checkpoint must be there). Progress lines
+/// start with `label`.
+EvolutionSummary EvolveExperiment(const io::ExperimentConfig& experiment, unsigned threads, bool resume,
+                                  const std::filesystem::path& out, const std::string& label);
+
+}  // namespace firetrack::app

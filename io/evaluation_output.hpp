@@ -1,0 +1,26 @@
+#pragma once
+// evaluation.csv (DESIGN section 14): one row per run of an evaluation batch.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sim/simulation.hpp"
+
+namespace firetrack::io {
+
+/// One row: a run's result and what the batch knew of it.
+struct EvaluationRow {
+  const sim::RunResult* result = nullptr;
+  std::string boundary_target;  // "nearest" | "centroid": the rule the run flew
+  std::string set;              // "train", "test" or empty
+  std::string gains;            // the gains' label: "balanced", "hand-tuned", a file name
+};
+
+/// Writes evaluation.csv: scenario, uav_count, dynamics, energy_model, coverage_final,
+/// coverage_mean, energy_remaining, collisions, crashed, then coverage_points_final,
+/// min_separation_m, boundary_target, set, gains, failure, tracking_error_mps, max_tilt_deg,
+/// physics_hz, airframe, energy_remaining_idealised, energy_remaining_physical, mean_power_w.
+void WriteEvaluationCsv(const std::filesystem::path& path, const std::vector<EvaluationRow>& rows);
+
+}  // namespace firetrack::io

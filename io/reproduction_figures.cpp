@@ -1,0 +1,27 @@
+#include "io/reproduction_report.hpp"
+#include "io/simulation_output.hpp"
+#include "sim/batch.hpp"
+
+namespace firetrack::io {
+
+void RenderReproductionFigures(const std::filesystem::path& dir, const sim::RunContext& context,
+                               const sim::ReproductionSettings& settings, const sim::ReproductionPlan& plan,
+                               const std::vector<sim::RunResult>& results) {
+  for (std::size_t j = 0; j < plan.batch.size(); ++j) {
+    const sim::PlanKey& key = plan.keys[j];
+    const sim::RunResult& r = results[j];
+    if (!r.failure.empty() || key.gains != sim::PlanGains::kBalanced || key.target != control::BoundaryTarget::kNearest) {
+      continue;
+    }
+    const std::string stem = FigureStem(context.scenario(key.scenario).name, key.uav_count);
+    if (key.dynamics == sim::Dynamics::kKinematic) {
+      RenderRunFigure(dir / (stem + ".png"), dir / (stem + ".svg"), sim::JobScenario(context, plan.batch[j]),
+                      context.history(key.scenario), r);
+    } else if (key.uav_count == settings.uav_count) {
+      RenderEnergyFigure(dir / ("energy-" + stem + ".png"), dir / ("energy-" + stem + ".svg"), r.metrics,
+                         r.fleet_energy);
+    }
+  }
+}
+
+}  // namespace firetrack::io

@@ -1,0 +1,44 @@
+#pragma once
+// report.md of `firetrack reproduce`: formats what sim::SummariseReproduction computed, the
+// evolution's outcome and the paper's numbers (io/paper_results.hpp) side by side. It only
+// formats: every number comes from its arguments.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/experiment_config.hpp"
+#include "sim/reproduction.hpp"
+
+namespace firetrack::io {
+
+/// What the evolution gave.
+struct EvolutionFacts {
+  std::size_t front_size = 0;
+  double balanced_coverage = 0.0, balanced_energy = 0.0;
+  double front_energy_span = 0.0;  // RE of the front's first member minus its last's
+  unsigned long long evaluations = 0;
+};
+
+/// Wall times of the parts of the run [s], and how many runs the batch held.
+struct ReproductionTimes {
+  double training_fires_s = 0.0, evolution_s = 0.0, all_fires_s = 0.0, runs_s = 0.0, figures_s = 0.0, total_s = 0.0;
+  std::size_t runs = 0, rigid_body_runs = 0;
+};
+
+/// The whole report.md.
+std::string ReproductionMarkdown(const ExperimentConfig& experiment, const EvolutionFacts& evolution,
+                                 const sim::ReproductionSummary& summary, const ReproductionTimes& times);
+
+/// The stem of a run's figure files: "train-1-15uav".
+std::string FigureStem(const std::string& scenario, int uav_count);
+
+/// Renders into `dir` (which must exist) the map of every completed kinematic run of the
+/// balanced gains at the nearest-point rule (STEM.png/.svg, FigureStem) and the energy figure
+/// of every completed rigid-body run of the main fleet (energy-STEM.png/.svg).
+void RenderReproductionFigures(const std::filesystem::path& dir, const sim::RunContext& context,
+                               const sim::ReproductionSettings& settings, const sim::ReproductionPlan& plan,
+                               const std::vector<sim::RunResult>& results);
+
+}  // namespace firetrack::io

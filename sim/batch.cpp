@@ -1,0 +1,124 @@
+#include "sim/batch.hpp"
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "sim/run_codec.hpp"
+
+namespace firetrack::sim {
+
+Scenario JobScenario(const RunContext& context, const Job& job) {
+  if (job.scenario >= context.scenario_count()) {
+    throw std::invalid_argument("job: no scenario " + std::to_string(job.scenario));
+  }
+  Scenario scenario = context.scenario(job.scenario);
+  const int history_steps = context.history(job.scenario).steps();
+  if (job.steps < 0 || job.steps > history_steps) {
+    throw std::invalid_argument("job: " + std::to_string(job.steps) + " steps, the fire history of " +
+                                scenario.name + " has " + std::to_string(history_steps));
+  }
+  if (job.steps > 0) scenario.steps = job.steps;
+  for (const Override& o : job.overrides) {
+    if (!IsAirframePath(o.path)) ApplyScenarioOverride(o, scenario);
+  }
+  return scenario;
+}
+
+RunResult RunJob(const RunContext& context, const Job& job, const std::function<void(int)>& progress) {
+  const Scenario scenario = JobScenario(context, job);
+  FlightModel flight{job.dynamics, nullptr, job.energy};
+  std::optional<Airframe> airframe;
+  if (job.dynamics == Dynamics::kRigidBody) {
+    if (job.airframe < 0 || static_cast<std::size_t>(job.airframe) >= context.airframe_count()) {
+      throw std::invalid_argument("job: rigid-body dynamics need an airframe, got index " +
+                                  std::to_string(job.airframe));
+    }
+    airframe = context.airframe(static_cast<std::size_t>(job.airframe));
+    flight.airframe = &*airframe;
+  }
+  for (const Override& o : job.overrides) {
+    if (!IsAirframePath(o.path)) continue;
+    if (!airframe) throw std::invalid_argument("job: the override " + o.path + " needs rigid-body dynamics");
+    ApplyAirframeOverride(o, *airframe);
+  }
+  RunOptions options{.record_trajectory = job.record.trajectory, .record_tracks = job.record.tracks,
+                     .replicate = job.replicate, .progress = progress};
+  return Fly(scenario, job.gains, context.history(job.scenario), flight, options);
+}
+
+std::vector<RunResult> RunBatch(const RunContext& context, const Batch& batch, exec::Executor& executor,
+                                const exec::ProgressFunction& progress) {
+  std::vector<exec::Payload> payloads;
+  payloads.reserve(batch.size());
+  for (const Job& job : batch) payloads.push_back(EncodeJob(job));
+  // What every worker runs: the numbers of a job in, the numbers of its result out.
+  const exec::JobFunction run = [&context](std::span<const double> payload) {
+    const Job job = DecodeJob(payload);
+    return EncodeRunResult(RunJob(context, job), job.record.summary_only);
+  };
+  const std::vector<exec::JobResult> done = executor.Map(payloads, run, progress);
+  exec::ThrowOnError(done, false, [&](std::size_t i) {
+    const Job& job = batch[i];
+    const std::string name = job.scenario < context.scenario_count() ? context.scenario(job.scenario).name : "?";
+    return name + ", " + DynamicsName(job.dynamics) + ", " + EnergyModelName(job.energy);
+  });
+  std::vector<RunResult> results;
+  results.reserve(batch.size());
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    results.push_back(done[i].status == exec::JobStatus::kOk ? DecodeRunResult(done[i].values, batch[i], context)
+                                                             : FailedRunResult(batch[i], context, done[i].error));
+  }
+  return results;
+}
+
+std::vector<MeanObjectives> EvaluateMeans(const RunContext& context, const std::vector<core::Gains>& gains,
+                                          exec::Executor& executor, const Job& base) {
+  const std::size_t n = context.scenario_count();
+  Batch batch;
+  batch.reserve(gains.size() * n);
+  for (const core::Gains& g : gains) {
+    for (std::size_t i = 0; i < n; ++i) {
+      Job job = base;
+      job.scenario = i;
+      job.gains = g;
+      job.record = {.summary_only = true};
+      batch.push_back(job);
+    }
+  }
+  const std::vector<RunResult> results = RunBatch(context, batch, executor);
+  std::vector<MeanObjectives> means(gains.size());
+  if (n == 0) return means;
+  for (std::size_t g = 0; g < gains.size(); ++g) {
+    // Summed in scenario order; a run that stopped with a RunError contributes FC = RE = 0.
+    MeanObjectives& mean = means[g];
+    for (std::size_t i = 0; i < n; ++i) {
+      const RunResult& r = results[g * n + i];
+      if (!r.failure.empty()) {
+        ++mean.failed_runs;
+        continue;
+      }
+      mean.coverage += r.metrics.coverage_final;
+      mean.energy_remaining += r.metrics.energy_remaining;
+    }
+    mean.coverage /= static_cast<double>(n);
+    mean.energy_remaining /= static_cast<double>(n);
+  }
+  return means;
+}
+
+ObjectivesBatch MeanObjectivesFitness(const RunContext& context, exec::Executor& executor, const Job& base) {
+  return [&context, &executor, base](const std::vector<std::vector<double>>& decision_vectors) {
+    std::vector<core::Gains> gains;
+    gains.reserve(decision_vectors.size());
+    for (const std::vector<double>& x : decision_vectors) gains.push_back(core::Gains::FromGenes(x));
+    std::vector<std::vector<double>> objectives;
+    objectives.reserve(gains.size());
+    for (const MeanObjectives& m : EvaluateMeans(context, gains, executor, base)) {
+      objectives.push_back({-m.coverage, -m.energy_remaining});  // both minimised
+    }
+    return objectives;
+  };
+}
+
+}  // namespace firetrack::sim

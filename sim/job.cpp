@@ -1,0 +1,74 @@
+#include "sim/job.hpp"
+
+#include <stdexcept>
+
+#include "exec/payload.hpp"
+#include "sim/airframe.hpp"
+#include "sim/scenario.hpp"
+
+namespace firetrack::sim {
+
+exec::Payload EncodeJob(const Job& job) {
+  exec::PayloadWriter w;
+  w.Integer(static_cast<long long>(job.scenario)).Integer(job.airframe);
+  w.Integer(static_cast<int>(job.dynamics)).Integer(static_cast<int>(job.energy));
+  w.Integer(job.steps).Integer(job.replicate);
+  w.Flag(job.record.trajectory).Flag(job.record.tracks).Flag(job.record.summary_only);
+  w.Numbers(job.gains.ToGenes());
+  w.Integer(static_cast<long long>(job.overrides.size()));
+  for (const Override& o : job.overrides) w.Text(o.path).Number(o.value);
+  return w.Take();
+}
+
+Job DecodeJob(std::span<const double> payload) {
+  exec::PayloadReader r(payload);
+  Job job;
+  const long long scenario = r.Integer();
+  if (scenario < 0) throw std::invalid_argument("job payload: negative scenario index");
+  job.scenario = static_cast<std::size_t>(scenario);
+  job.airframe = static_cast<int>(r.Integer());
+  const long long dynamics = r.Integer(), energy = r.Integer();
+  if (dynamics < 0 || dynamics > 1 || energy < 0 || energy > 1) {
+    throw std::invalid_argument("job payload: unknown dynamics or energy model");
+  }
+  job.dynamics = static_cast<Dynamics>(dynamics);
+  job.energy = static_cast<EnergyModel>(energy);
+  job.steps = static_cast<int>(r.Integer());
+  job.replicate = static_cast<int>(r.Integer());
+  job.record.trajectory = r.Flag();
+  job.record.tracks = r.Flag();
+  job.record.summary_only = r.Flag();
+  job.gains = core::Gains::FromGenes(r.Numbers());
+  job.overrides.resize(static_cast<std::size_t>(r.Size()));
+  for (Override& o : job.overrides) {
+    o.path = r.Text();
+    o.value = r.Number();
+  }
+  if (!r.done()) throw std::invalid_argument("job payload: numbers left over");
+  return job;
+}
+
+bool IsAirframePath(const std::string& path) { return path.starts_with("airframe."); }
+
+void ApplyScenarioOverride(const Override& o, Scenario& scenario) {
+  if (o.path == "scenario.fleet.uav_count") {
+    if (!(o.value >= 1 && o.value <= 200 && o.value == static_cast<int>(o.value))) {
+      throw std::invalid_argument("override " + o.path + ": must be an integer in [1, 200]");
+    }
+    scenario.fleet.uav_count = static_cast<int>(o.value);
+    return;
+  }
+  if (o.path == "scenario.control.boundary_target") {
+    if (o.value != 0.0 && o.value != 1.0) throw std::invalid_argument("override " + o.path + ": must be 0 or 1");
+    scenario.control.boundary_target =
+        o.value == 0.0 ? control::BoundaryTarget::kNearest : control::BoundaryTarget::kCentroid;
+    return;
+  }
+  throw std::invalid_argument("override: unknown scenario path '" + o.path + "'");
+}
+
+void ApplyAirframeOverride(const Override& o, Airframe& /*airframe*/) {
+  throw std::invalid_argument("override: unknown airframe path '" + o.path + "'");
+}
+
+}  // namespace firetrack::sim
