@@ -1,0 +1,177 @@
+// The batch seam's sim side (sim/job, sim/run_codec, sim/batch): jobs and results cross as
+// numbers bit for bit, a batch gives the bits of its runs flown one by one on any thread
+// count, and a failed job is reported with its index.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "exec/thread_executor.hpp"
+#include "io/config_reader.hpp"
+#include "sim/batch.hpp"
+#include "sim/run_codec.hpp"
+#include "tests/sim/short_scenario.hpp"
+
+namespace firetrack::sim {
+namespace {
+
+core::Gains SomeGains() {
+  core::Gains g;
+  for (int i = 0; i < core::kGainPairs; ++i) {
+    g.c[i] = 1000.0 * i - 3141.5;
+    g.e[i] = 0.1 * i - 0.7;
+  }
+  return g;
+}
+
+TEST(JobCodecTest, AJobCrossesAsNumbersAndBack) {
+  Job job;
+  job.scenario = 4;
+  job.gains = SomeGains();
+  job.overrides = {{"scenario.fleet.uav_count", 8.0}, {"airframe.body.mass_kg", 1.234567890123}};
+  job.dynamics = Dynamics::kRigidBody;
+  job.energy = EnergyModel::kPhysical;
+  job.airframe = 2;
+  job.steps = 300;
+  job.replicate = 3;
+  job.record = {.trajectory = false, .tracks = true, .summary_only = false};
+  const Job back = DecodeJob(EncodeJob(job));
+  EXPECT_EQ(back.scenario, 4u);
+  EXPECT_EQ(back.gains.ToGenes(), job.gains.ToGenes());
+  ASSERT_EQ(back.overrides.size(), 2u);
+  EXPECT_EQ(back.overrides[1].path, "airframe.body.mass_kg");
+  EXPECT_EQ(back.overrides[1].value, 1.234567890123);
+  EXPECT_EQ(back.dynamics, Dynamics::kRigidBody);
+  EXPECT_EQ(back.energy, EnergyModel::kPhysical);
+  EXPECT_EQ(back.airframe, 2);
+  EXPECT_EQ(back.steps, 300);
+  EXPECT_EQ(back.replicate, 3);
+  EXPECT_TRUE(back.record.tracks);
+  EXPECT_FALSE(back.record.trajectory);
+}
+
+TEST(JobCodecTest, NumbersThatAreNoJobAreRefused) {
+  exec::Payload p = EncodeJob(Job{});
+  EXPECT_THROW(DecodeJob(std::span<const double>(p.data(), p.size() - 1)), std::invalid_argument);  // cut short
+  p.push_back(0.0);
+  EXPECT_THROW(DecodeJob(p), std::invalid_argument);  // one too many
+  p.pop_back();
+  p[2] = 7.0;  // no such dynamics
+  EXPECT_THROW(DecodeJob(p), std::invalid_argument);
+  p[2] = 0.5;  // not an integer
+  EXPECT_THROW(DecodeJob(p), std::invalid_argument);
+}
+
+class BatchTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    context_.AddScenario(test::ShortScenario("train-1", 5, 200));
+    context_.AddScenario(test::ShortScenario("test-2", 7, 150));
+    gains_ = io::ReadGains("hand-tuned");
+  }
+  RunContext context_;
+  core::Gains gains_;
+};
+
+TEST_F(BatchTest, AResultCrossesAsNumbersBitForBit) {
+  Job job;
+  job.gains = gains_;
+  job.record = {.trajectory = true, .tracks = true};
+  const RunResult r = RunJob(context_, job);
+  const RunResult back = DecodeRunResult(EncodeRunResult(r, false), job, context_);
+  // The encoding of the decoded result is the encoding of the result: every number survived.
+  const std::vector<double> a = EncodeRunResult(r, false), b = EncodeRunResult(back, false);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_TRUE(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))) << i;
+  }
+  EXPECT_EQ(back.metrics.scenario, "train-1");
+  EXPECT_TRUE(std::isnan(back.metrics.energy_remaining_physical));  // NaN under idealised energy
+  EXPECT_EQ(back.trajectory.size(), 5u * 200u);
+  EXPECT_EQ(back.tracks[4].size(), 201u);
+  EXPECT_EQ(back.metrics.per_uav[3].final_state.p_WB, r.metrics.per_uav[3].final_state.p_WB);
+  EXPECT_EQ(back.fleet_energy.power_w, r.fleet_energy.power_w);
+  // A summary carries the scalars only.
+  const RunResult summary = DecodeRunResult(EncodeRunResult(r, true), job, context_);
+  EXPECT_EQ(summary.metrics.coverage_mean, r.metrics.coverage_mean);
+  EXPECT_TRUE(summary.metrics.per_uav.empty());
+}
+
+TEST_F(BatchTest, ABatchGivesTheBitsOfItsRunsFlownOneByOneOnAnyThreadCount) {
+  Batch batch;
+  for (std::size_t s : {0u, 1u, 0u, 1u}) {
+    Job job;
+    job.scenario = s;
+    job.gains = gains_;
+    job.replicate = static_cast<int>(batch.size());
+    batch.push_back(job);
+  }
+  batch[2].overrides = {{"scenario.fleet.uav_count", 3.0}};
+  exec::ThreadExecutor one(1), two(2);
+  const std::vector<RunResult> a = RunBatch(context_, batch, one);
+  const std::vector<RunResult> b = RunBatch(context_, batch, two);
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    const RunResult alone = RunJob(context_, batch[i]);
+    EXPECT_EQ(a[i].metrics.coverage_mean, alone.metrics.coverage_mean) << i;
+    EXPECT_EQ(b[i].metrics.coverage_mean, alone.metrics.coverage_mean) << i;
+    EXPECT_EQ(b[i].metrics.energy_remaining, alone.metrics.energy_remaining) << i;
+    EXPECT_EQ(b[i].fleet_energy.energy_j, alone.fleet_energy.energy_j) << i;
+  }
+  EXPECT_EQ(a[2].metrics.uav_count, 3);
+  EXPECT_EQ(a[1].metrics.scenario, "test-2");
+}
+
+TEST_F(BatchTest, ARunFailureComesBackWithItsIndexAndABadJobStopsTheBatch) {
+  // No real fire overflows a double; a source of 1e300 kW/m pulled on with c7 fI^2 does, so
+  // the run of that scenario stops with a RunError at its first step with a boundary.
+  Scenario overflowing = test::ShortScenario("train-1", 3, 20);
+  overflowing.fire.sources = {{1000.0, 1000.0, 1e300}};
+  const std::size_t bad = context_.AddScenario(overflowing);
+  Batch batch(3);
+  for (Job& job : batch) job.gains = gains_;
+  batch[1].scenario = bad;
+  batch[1].gains.c[6] = 5e5;
+  batch[1].gains.e[6] = 2.0;
+  exec::ThreadExecutor two(2);
+  const std::vector<RunResult> r = RunBatch(context_, batch, two);
+  EXPECT_TRUE(r[0].failure.empty());
+  EXPECT_TRUE(r[2].failure.empty());
+  EXPECT_NE(r[1].failure.find("the potential field is not finite"), std::string::npos) << r[1].failure;
+  EXPECT_EQ(r[1].metrics.scenario, "train-1");
+  EXPECT_EQ(r[1].metrics.uav_count, 3);
+  // Rigid body without an airframe is no run at all: the batch stops, naming the job.
+  batch[2].dynamics = Dynamics::kRigidBody;
+  try {
+    RunBatch(context_, batch, two);
+    FAIL() << "no JobError";
+  } catch (const exec::JobError& e) {
+    EXPECT_EQ(e.index(), 2u);
+    EXPECT_NE(std::string(e.what()).find("job 2: train-1, rigid-body"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(BatchTest, MeanObjectivesAverageTheRunsOverTheScenarios) {
+  exec::ThreadExecutor two(2);
+  core::Gains other = gains_;
+  other.c[4] *= 0.5;
+  const std::vector<MeanObjectives> m = EvaluateMeans(context_, {gains_, other}, two);
+  ASSERT_EQ(m.size(), 2u);
+  for (std::size_t g = 0; g < 2; ++g) {
+    const core::Gains& gains = g == 0 ? gains_ : other;
+    double fc = 0.0, re = 0.0;
+    for (std::size_t s = 0; s < 2; ++s) {
+      const RunMetrics r = Fly(context_.scenario(s), gains, context_.history(s), FlightModel{}).metrics;
+      fc += r.coverage_final;
+      re += r.energy_remaining;
+    }
+    EXPECT_EQ(m[g].coverage, fc / 2.0) << g;
+    EXPECT_EQ(m[g].energy_remaining, re / 2.0) << g;
+    EXPECT_EQ(m[g].failed_runs, 0);
+  }
+  const std::vector<std::vector<double>> f = MeanObjectivesFitness(context_, two)({gains_.ToGenes()});
+  EXPECT_EQ(f, (std::vector<std::vector<double>>{{-m[0].coverage, -m[0].energy_remaining}}));
+}
+
+}  // namespace
+}  // namespace firetrack::sim

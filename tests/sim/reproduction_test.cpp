@@ -1,0 +1,101 @@
+// The plan and summary of `firetrack reproduce` (sim/reproduction): the job table, one batch,
+// and the numbers the report shows, checked against the runs themselves.
+
+#include "sim/reproduction.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "exec/thread_executor.hpp"
+#include "io/config_reader.hpp"
+#include "sim/batch.hpp"
+#include "tests/sim/short_scenario.hpp"
+
+namespace firetrack::sim {
+namespace {
+
+ReproductionSettings Settings(int uavs, int ablation, bool rigid) {
+  ReproductionSettings s;
+  s.uav_count = uavs;
+  s.ablation_uav_count = ablation;
+  s.train_count = 1;
+  s.balanced = io::ReadGains("paper-balanced");
+  s.hand_tuned = io::ReadGains("hand-tuned");
+  s.rigid_body = rigid;
+  return s;
+}
+
+TEST(ReproductionPlanTest, OneJobPerKeyRigidBodyFirst) {
+  RunContext context;
+  for (const char* name : {"train-1", "test-1", "test-2"}) context.AddScenario(test::ShortScenario(name, 4, 10));
+  ReproductionSettings s = Settings(4, 2, true);
+  s.airframes.assign(3, static_cast<int>(context.AddAirframe(io::ReadAirframe("paper-quad"))));
+  const ReproductionPlan plan = PlanReproduction(context, s);
+  // Per scenario: two rigid-body runs, nearest and centroid for both fleets, hand-tuned.
+  ASSERT_EQ(plan.batch.size(), 3u * (2 + 4 + 1));
+  for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(plan.batch[j].dynamics, Dynamics::kRigidBody) << j;
+  for (std::size_t a = 0; a < plan.keys.size(); ++a) {
+    for (std::size_t b = a + 1; b < plan.keys.size(); ++b) EXPECT_FALSE(plan.keys[a] == plan.keys[b]);
+  }
+  const PlanKey centroid{1, 2, Dynamics::kKinematic, EnergyModel::kIdealised, control::BoundaryTarget::kCentroid,
+                         PlanGains::kBalanced};
+  const Job& job = plan.batch[plan.Index(centroid)];
+  EXPECT_EQ(JobScenario(context, job).fleet.uav_count, 2);
+  EXPECT_EQ(JobScenario(context, job).control.boundary_target, control::BoundaryTarget::kCentroid);
+  EXPECT_THROW(plan.Index({0, 3, Dynamics::kKinematic, EnergyModel::kIdealised, control::BoundaryTarget::kNearest,
+                           PlanGains::kBalanced}),
+               std::out_of_range);
+}
+
+TEST(ReproductionPlanTest, AReducedFleetEqualToTheMainOneIsFlownOnce) {
+  RunContext context;
+  context.AddScenario(test::ShortScenario("train-1", 4, 10));
+  context.AddScenario(test::ShortScenario("test-3", 4, 10));
+  ReproductionSettings s = Settings(4, 4, false);
+  const ReproductionPlan plan = PlanReproduction(context, s);
+  EXPECT_EQ(plan.batch.size(), 2u * 3u);  // nearest, centroid, hand-tuned
+  exec::ThreadExecutor two(2);
+  const ReproductionSummary summary = SummariseReproduction(context, s, plan, RunBatch(context, plan.batch, two));
+  EXPECT_EQ(summary.ablation.fc_nearest, summary.main.fc_nearest);
+  EXPECT_EQ(summary.ablation.nearest.size(), 2u);
+}
+
+TEST(ReproductionSummaryTest, MeansAndTheFirstMinuteComeFromTheRuns) {
+  // Steps of 2 s: the first minute is 30 steps, not 60.
+  RunContext context;
+  Scenario a = test::ShortScenario("train-2", 3, 45), b = test::ShortScenario("test-1", 3, 45);
+  a.dt_s = b.dt_s = 2.0;
+  context.AddScenario(a);
+  context.AddScenario(b);
+  ReproductionSettings s = Settings(3, 2, true);
+  s.airframes.assign(2, static_cast<int>(context.AddAirframe(io::ReadAirframe("paper-quad"))));
+  const ReproductionPlan plan = PlanReproduction(context, s);
+  exec::ThreadExecutor two(2);
+  const std::vector<RunResult> results = RunBatch(context, plan.batch, two);
+  const ReproductionSummary r = SummariseReproduction(context, s, plan, results);
+  const auto run = [&](std::size_t scenario, int uavs, Dynamics d, control::BoundaryTarget t) -> const RunResult& {
+    return results[plan.Index(
+        {scenario, uavs, d, d == Dynamics::kRigidBody ? EnergyModel::kPhysical : EnergyModel::kIdealised, t,
+         PlanGains::kBalanced})];
+  };
+  using control::BoundaryTarget;
+  const double fc = (run(0, 3, Dynamics::kKinematic, BoundaryTarget::kNearest).metrics.coverage_final +
+                     run(1, 3, Dynamics::kKinematic, BoundaryTarget::kNearest).metrics.coverage_final) / 2.0;
+  EXPECT_EQ(r.main.fc_nearest, fc);
+  const RunResult& rigid = run(1, 3, Dynamics::kRigidBody, BoundaryTarget::kNearest);
+  ASSERT_TRUE(rigid.failure.empty()) << rigid.failure;
+  double sum_w = 0.0;
+  for (int k = 0; k < 30; ++k) sum_w += rigid.fleet_energy.power_w[k];
+  EXPECT_DOUBLE_EQ(r.main.rigid[1].power_first_minute_w, sum_w / 30.0 / 3.0);
+  // Run time 90 s: the mean speed is the path over UAVs x 90 s.
+  EXPECT_DOUBLE_EQ(r.main.rigid[1].mean_speed_mps, rigid.metrics.distance_flown_m / (3 * 90.0));
+  const double gap = std::max(std::abs(r.main.rigid[0].coverage_rigid - r.main.rigid[0].coverage_kinematic),
+                              std::abs(r.main.rigid[1].coverage_rigid - r.main.rigid[1].coverage_kinematic));
+  EXPECT_EQ(r.main.max_fc_gap, gap);
+  EXPECT_EQ(r.findings.runs, 2);
+  EXPECT_NEAR(r.steady_hover_w, r.calibration.hover_target_w, 0.5);  // the airframe is calibrated to it
+}
+
+}  // namespace
+}  // namespace firetrack::sim
