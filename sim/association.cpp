@@ -56,7 +56,16 @@ void Association::Compute(core::BoundaryView b, std::span<const core::UavState> 
   const int m = params.boundary_points;
   const bool centroid = params.boundary_target == control::BoundaryTarget::kCentroid;
   target_weight_ = centroid ? static_cast<double>(m) : 1.0;
+  Reset(uavs, m);
+  MeasureDistances(b);
+  Associate(b, m);
+  AssignUnassociated(b, m, centroid);
+  CollectTargets(b, n, m, centroid);
+  FindNeighbours(uavs, params.neighbour_range_m);
+}
 
+void Association::Reset(std::span<const core::UavState> uavs, int m) {
+  const int n = static_cast<int>(uavs.size());
   live_.clear();
   ux_.clear();
   uy_.clear();
@@ -68,7 +77,6 @@ void Association::Compute(core::BoundaryView b, std::span<const core::UavState> 
     uy_.push_back(uavs[k].p_WB.y());
     ur2_.push_back(uavs[k].p_WB.z() * uavs[k].p_WB.z());
   }
-  const int live = static_cast<int>(live_.size());
   best_.assign(static_cast<std::size_t>(n) * m, Candidate{0.0, 0});
   best_count_.assign(n, 0);
   cx_.assign(n, 0.0);
@@ -76,10 +84,13 @@ void Association::Compute(core::BoundaryView b, std::span<const core::UavState> 
   cv_.assign(n, 0.0);
   covered_intensity_.assign(n, 0.0);
   associated_count_.assign(n, 0);
+}
 
+void Association::MeasureDistances(core::BoundaryView b) {
   // Distances, UAV by UAV over all points (structure of arrays, so the inner loop has no
   // branch and vectorises): every UAV-point distance, each point's nearest live UAV and,
   // 64 UAVs at a time, which coverage circles hold each point.
+  const int live = static_cast<int>(live_.size());
   const std::size_t np = b.size();
   px_.resize(np);
   py_.resize(np);
@@ -106,8 +117,12 @@ void Association::Compute(core::BoundaryView b, std::span<const core::UavState> 
       }
     }
   }
-  // Then per point, in boundary order: association, the m nearest, centroid sums.
-  for (std::size_t i = 0; i < np && live > 0; ++i) {
+}
+
+void Association::Associate(core::BoundaryView b, int m) {
+  // Per point, in boundary order: association, the m nearest, centroid sums.
+  const std::size_t np = b.size();
+  for (std::size_t i = 0; i < np && !live_.empty(); ++i) {
     const int k = live_[static_cast<int>(nearest_j_[i])];
     ++associated_count_[k];
     Offer(best_, static_cast<std::size_t>(k) * m, best_count_[k], m,
@@ -116,8 +131,12 @@ void Association::Compute(core::BoundaryView b, std::span<const core::UavState> 
     cy_[k] += py_[i];
     cv_[k] += b[i].fim_value;
   }
+}
 
+void Association::AssignUnassociated(core::BoundaryView b, int m, bool centroid) {
   // UAVs that got no point use the m nearest overall.
+  const int live = static_cast<int>(live_.size());
+  const std::size_t np = b.size();
   for (int j = 0; j < live && np > 0; ++j) {
     const int k = live_[j];
     if (associated_count_[k] > 0) continue;
@@ -156,8 +175,9 @@ void Association::Compute(core::BoundaryView b, std::span<const core::UavState> 
       }
     }
   }
+}
 
-  // Targets per UAV.
+void Association::CollectTargets(core::BoundaryView b, int n, int m, bool centroid) {
   targets_.clear();
   target_offset_.assign(n + 1, 0);
   for (int k = 0; k < n; ++k) {
@@ -173,9 +193,13 @@ void Association::Compute(core::BoundaryView b, std::span<const core::UavState> 
     }
   }
   target_offset_[n] = targets_.size();
+}
 
+void Association::FindNeighbours(std::span<const core::UavState> uavs, double range_m) {
   // Neighbours within range, horizontal distance, inclusive.
-  const double range2 = params.neighbour_range_m * params.neighbour_range_m;
+  const int n = static_cast<int>(uavs.size());
+  const int live = static_cast<int>(live_.size());
+  const double range2 = range_m * range_m;
   neighbours_.clear();
   neighbour_offset_.assign(n + 1, 0);
   for (int a = 0; a < n; ++a) {

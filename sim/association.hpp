@@ -44,6 +44,13 @@ class Association {
   };
   // Inserts into the sorted list of the m best (strictly nearer wins, so the earlier index keeps ties).
   static void Offer(std::vector<Candidate>& best, std::size_t begin, int& count, int m, Candidate c);
+  // The phases of Compute, in order.
+  void Reset(std::span<const core::UavState> uavs, int m);            // live UAVs, cleared sums
+  void MeasureDistances(core::BoundaryView b);                         // distances, nearest UAV, nI
+  void Associate(core::BoundaryView b, int m);                         // each point to its nearest UAV
+  void AssignUnassociated(core::BoundaryView b, int m, bool centroid); // m nearest for UAVs with none
+  void CollectTargets(core::BoundaryView b, int n, int m, bool centroid);
+  void FindNeighbours(std::span<const core::UavState> uavs, double range_m);
 
   std::vector<double> ux_, uy_, ur2_;           // live UAVs: x, y, coverage radius^2
   std::vector<int> live_;                       // live UAV indices
