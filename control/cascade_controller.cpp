@@ -73,10 +73,10 @@ CascadeController::CascadeController(const CascadeParams& params,
   vel_d_ = core::Vec3(params.velocity_xy_d, params.velocity_xy_d, params.velocity_z_d);
   vel_aw_ = params.anti_windup_scale * vel_p_.cwiseInverse();
   vel_int_max_sq_ = params.velocity_integrator_max_mps2 * params.velocity_integrator_max_mps2;
-  thrust_min_N_ = params.thrust_min_fraction * mixer_.full_thrust_n();
-  thrust_max_N_ = params.thrust_max_fraction * mixer_.full_thrust_n();
+  thrust_min_n_ = params.thrust_min_fraction * mixer_.full_thrust_n();
+  thrust_max_n_ = params.thrust_max_fraction * mixer_.full_thrust_n();
   const double weight_n = mass_kg_ * core::kGravity;
-  if (thrust_max_N_ <= weight_n || thrust_min_N_ >= weight_n) {
+  if (thrust_max_n_ <= weight_n || thrust_min_n_ >= weight_n) {
     throw std::invalid_argument(
         "CascadeController: the weight must lie in (thrust_min_fraction, thrust_max_fraction) x "
         "4 k_f w_max^2");
@@ -130,10 +130,10 @@ core::Vec4 CascadeController::Update(const core::RigidBodyState& state, const co
   // Thrust vector, vertical priority: clamp the vertical part to the collective limits, then
   // shrink the horizontal part to the tilt limit and to what the collective limit leaves.
   core::Vec3 F_W = mass_kg_ * (a_unsat + g_W);
-  F_W.z() = std::clamp(F_W.z(), thrust_min_N_, thrust_max_N_);
+  F_W.z() = std::clamp(F_W.z(), thrust_min_n_, thrust_max_n_);
   const double xy_sq = F_W.x() * F_W.x() + F_W.y() * F_W.y();
   const double xy_max_sq = std::min(tan_max_tilt_sq_ * F_W.z() * F_W.z(),
-                                    thrust_max_N_ * thrust_max_N_ - F_W.z() * F_W.z());
+                                    thrust_max_n_ * thrust_max_n_ - F_W.z() * F_W.z());
   if (xy_sq > xy_max_sq) {
     const double shrink = std::sqrt(std::max(xy_max_sq, 0.0) / xy_sq);
     F_W.x() *= shrink;
@@ -150,7 +150,7 @@ core::Vec4 CascadeController::Update(const core::RigidBodyState& state, const co
   if (params_.velocity_integrator_hold) {
     const core::Vec3 F_pd = mass_kg_ * (a_pd + g_W);
     if (F_pd.x() * F_pd.x() + F_pd.y() * F_pd.y() > xy_max_sq) dI.x() = dI.y() = 0.0;
-    if (F_pd.z() < thrust_min_N_ || F_pd.z() > thrust_max_N_) dI.z() = 0.0;
+    if (F_pd.z() < thrust_min_n_ || F_pd.z() > thrust_max_n_) dI.z() = 0.0;
   }
   vel_int_ += dI;
   const double int_sq = vel_int_.squaredNorm();

@@ -68,8 +68,8 @@ class CascadeController {
   core::Vec3 vel_p_, vel_i_, vel_d_;  // per world axis (xy, xy, z) [1/s], [1/s^2], [-]
   core::Vec3 vel_aw_;            // back-calculation gain per world axis: scale / K_p [s]
   double vel_int_max_sq_;        // squared velocity-integrator clamp [m^2/s^4]
-  double thrust_min_N_;          // collective limits [N]
-  double thrust_max_N_;
+  double thrust_min_n_;          // collective limits [N]
+  double thrust_max_n_;
   double tan_max_tilt_sq_;       // tan^2(tilt_max) [-]
   core::Vec3 att_p_;             // attitude P per body axis [1/s]
   core::Vec3 rate_max_;          // body-rate setpoint limits per body axis [rad/s]

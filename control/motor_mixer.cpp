@@ -41,8 +41,8 @@ MotorMixer::MotorMixer(const core::AirframeParams& airframe) {
   per_tau_z_ = inverse.col(3);
   w_min_rad_s_ = airframe.rotor_speed_min_rad_s;
   w_max_rad_s_ = airframe.rotor_speed_max_rad_s;
-  f_min_N_ = airframe.RotorThrust_n(w_min_rad_s_);
-  f_max_N_ = airframe.RotorThrust_n(w_max_rad_s_);
+  f_min_n_ = airframe.RotorThrust_n(w_min_rad_s_);
+  f_max_n_ = airframe.RotorThrust_n(w_max_rad_s_);
   inv_k_f_ = 1.0 / airframe.thrust_coefficient;
 }
 
@@ -52,33 +52,33 @@ double MotorMixer::MaxScale(const core::Vec4& f, const core::Vec4& d) const {
     // Room left towards the limit that d_i pushes against; room >= 0 since f is inside.
     // Divides only for a rotor whose delta does not fit (in the common case, none).
     if (d[i] > 0.0) {
-      const double room = f_max_N_ - f[i];
+      const double room = f_max_n_ - f[i];
       if (s * d[i] > room) s = room / d[i];
     } else if (d[i] < 0.0) {
-      const double room = f_min_N_ - f[i];
+      const double room = f_min_n_ - f[i];
       if (s * d[i] < room) s = room / d[i];
     }
   }
   return std::max(s, 0.0);
 }
 
-Allocation MotorMixer::Allocate(double thrust_n, const core::Vec3& tau_B_Nm) const {
+Allocation MotorMixer::Allocate(double thrust_n, const core::Vec3& tau_B_n_m) const {
   Allocation out;
   // Collective first: every rotor carries a quarter, within its thrust range.
-  const double f_each = std::clamp(0.25 * thrust_n, f_min_N_, f_max_N_);
+  const double f_each = std::clamp(0.25 * thrust_n, f_min_n_, f_max_n_);
   out.collective_clamped = f_each != 0.25 * thrust_n;
   core::Vec4 f = core::Vec4::Constant(f_each);
   // Roll and pitch next, scaled to fit around the collective.
-  const core::Vec4 d_rp = per_tau_x_ * tau_B_Nm.x() + per_tau_y_ * tau_B_Nm.y();
+  const core::Vec4 d_rp = per_tau_x_ * tau_B_n_m.x() + per_tau_y_ * tau_B_n_m.y();
   out.roll_pitch_scale = MaxScale(f, d_rp);
   f += out.roll_pitch_scale * d_rp;
   // Yaw last, within what roll and pitch left.
-  const core::Vec4 d_yaw = per_tau_z_ * tau_B_Nm.z();
+  const core::Vec4 d_yaw = per_tau_z_ * tau_B_n_m.z();
   out.yaw_scale = MaxScale(f, d_yaw);
   f += out.yaw_scale * d_yaw;
   // Speeds (four square roots at once); the clamp only removes rounding beyond the limits.
   out.w_rad_s = (f.cwiseMax(0.0) * inv_k_f_).cwiseSqrt().cwiseMax(w_min_rad_s_).cwiseMin(w_max_rad_s_);
-  out.thrust_n = f.cwiseMax(f_min_N_).cwiseMin(f_max_N_);
+  out.thrust_n = f.cwiseMax(f_min_n_).cwiseMin(f_max_n_);
   return out;
 }
 

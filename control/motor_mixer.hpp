@@ -30,20 +30,18 @@ class MotorMixer {
   /// coefficients or speed limits are non-finite or out of range (0 < w_min < w_max).
   explicit MotorMixer(const core::AirframeParams& airframe);
 
-  /// Rotor commands for collective thrust `thrust_n` (along +z_B) and body torque `tau_B_Nm`.
+  /// Rotor commands for collective thrust `thrust_n` (along +z_B) and body torque `tau_B_n_m`.
   /// Saturation keeps thrust priority: the collective is clamped to [4 f_min, 4 f_max]
   /// first; the roll/pitch deltas are then scaled by the largest factor in [0, 1] that keeps
   /// every f_i in [f_min, f_max]; the yaw deltas likewise within what is left. Inputs must
   /// be finite.
-  Allocation Allocate(double thrust_n, const core::Vec3& tau_B_Nm) const;
+  Allocation Allocate(double thrust_n, const core::Vec3& tau_B_n_m) const;
 
   /// The forward map: [T, tau_x, tau_y, tau_z] (N, N m in B) of rotor thrusts `thrust_n`.
   core::Vec4 Wrench(const core::Vec4& thrust_n) const { return allocation_ * thrust_n; }
 
-  double rotor_thrust_min_N() const { return f_min_N_; }
-  double rotor_thrust_max_N() const { return f_max_N_; }
   /// Full collective thrust 4 k_f w_max^2 [N].
-  double full_thrust_n() const { return 4.0 * f_max_N_; }
+  double full_thrust_n() const { return 4.0 * f_max_n_; }
 
  private:
   // Largest s in [0, 1] with f + s d inside [f_min, f_max] for every rotor (f inside already).
@@ -53,8 +51,8 @@ class MotorMixer {
   core::Vec4 per_tau_x_;        // rotor thrust per unit roll torque (column 1 of the inverse) [1/m]
   core::Vec4 per_tau_y_;        // rotor thrust per unit pitch torque [1/m]
   core::Vec4 per_tau_z_;        // rotor thrust per unit yaw torque [1/m]
-  double f_min_N_;              // rotor thrust at w_min [N]
-  double f_max_N_;              // rotor thrust at w_max [N]
+  double f_min_n_;              // rotor thrust at w_min [N]
+  double f_max_n_;              // rotor thrust at w_max [N]
   double w_min_rad_s_;          // idle rotor speed [rad/s]
   double w_max_rad_s_;          // full rotor speed [rad/s]
   double inv_k_f_;              // 1 / k_f [rad^2 / (N s^2)]

@@ -20,8 +20,6 @@ class Rng {
   double Normal(double mean, double sd);
   /// Normal(mean, sd) redrawn until inside [lo, hi]; requires lo <= hi.
   double TruncatedNormal(double mean, double sd, double lo, double hi);
-  /// Raw 64-bit output.
-  std::uint64_t Next() { return engine_(); }
 
  private:
   std::mt19937_64 engine_;

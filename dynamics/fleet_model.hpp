@@ -16,9 +16,6 @@ class FleetModel {
  public:
   virtual ~FleetModel() = default;
 
-  /// "kinematic" or "rigid-body": the `dynamics` field of metrics.json.
-  virtual const char* name() const = 0;
-
   /// Places the fleet at its launch states (at rest, level); call once before the first
   /// Advance. Launching again starts a new flight.
   virtual void Launch(std::span<const core::UavState> uavs) = 0;

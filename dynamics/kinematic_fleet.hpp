@@ -12,7 +12,6 @@ class KinematicFleet final : public FleetModel {
   /// UAV centres closer than `collision_distance_m` [m] after a step are in contact.
   explicit KinematicFleet(double collision_distance_m = 0.5);
 
-  const char* name() const override { return "kinematic"; }
   void Launch(std::span<const core::UavState> uavs) override;
   void Advance(std::span<const core::Vec3> v_sp_W, double dt_s,
                std::span<core::UavState> uavs) override;

@@ -49,7 +49,6 @@ class RigidBodyFleet final : public FleetModel {
   RigidBodyFleet(const RigidBodyFleet&) = delete;
   RigidBodyFleet& operator=(const RigidBodyFleet&) = delete;
 
-  const char* name() const override { return "rigid-body"; }
   /// Builds a new world with one body per UAV at p_WB, level, not rotating, rotors at
   /// hover speed, and calls controller.Reset for each. Unlike the interface's "at rest",
   /// a non-zero v_WB is honoured (tests launch UAVs moving). A UAV launched crashed gets

@@ -46,10 +46,6 @@ struct PlotFrame {
     return {left_px + (x - x_min) / (x_max - x_min) * width_px,
             top_px + (y_max - y) / (y_max - y_min) * height_px};
   }
-  /// Pixels per data unit along x.
-  double x_scale() const { return width_px / (x_max - x_min); }
-  /// Pixels per data unit along y.
-  double y_scale() const { return height_px / (y_max - y_min); }
 };
 
 /// The symbol drawn beside a legend label.

@@ -193,6 +193,7 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
                        {"mean_power_w", u.mean_power_w},
                        {"soc_final", Number(u.soc_final)},
                        {"battery_losses_j", u.battery_losses_j},
+                       {"battery_empty_cause", energy::BatteryEmptyCauseName(u.battery_empty_cause)},
                        {"final_position_m", {p.x(), p.y(), p.z()}}});
   }
   j["per_uav"] = std::move(per_uav);

@@ -21,6 +21,7 @@ EnergyLedger::EnergyLedger(const energy::IdealisedEnergyParams& params, int uav_
   power_sum_w_.assign(uav_count, 0.0);
   paid_steps_.assign(uav_count, 0);
   step_power_w_.assign(uav_count, 0.0);
+  empty_cause_.assign(uav_count, energy::BatteryEmptyCause::kNone);
   for (std::vector<double>* v : {&series_.energy_j, &series_.energy_idealised_j, &series_.power_w,
                                  &series_.power_idealised_w}) {
     v->reserve(steps);
@@ -45,6 +46,7 @@ void EnergyLedger::PayStep(double dt_s, std::span<const char> was_live, std::spa
         u.energy_j = physical_->stored_energy_j(static_cast<int>(i));
         power_w = physical_->step_power_w(static_cast<int>(i));
         empty = (*battery)[i].became_empty;
+        if (empty) empty_cause_[i] = (*battery)[i].cause;
       } else {
         u.energy_j = ideal_j_[i];
         power_w = ideal_step_j / dt_s;
@@ -93,6 +95,7 @@ void EnergyLedger::Finish(std::span<const core::UavState> uavs, RunMetrics& m) c
     if (physical_ != nullptr) {
       s.soc_final = physical_->soc(i);
       s.battery_losses_j = physical_->losses_j(i);
+      s.battery_empty_cause = empty_cause_[i];
     }
     s.energy_initial_j = initial_j_;
     s.energy_remaining_j = uavs[i].energy_j;

@@ -63,6 +63,7 @@ class EnergyLedger {
   std::vector<double> power_sum_w_;   // per UAV: sum of its step powers [W]
   std::vector<int> paid_steps_;       // per UAV: steps it was paid for
   std::vector<double> step_power_w_;  // per UAV: the last step's power [W]
+  std::vector<energy::BatteryEmptyCause> empty_cause_;  // per UAV: why its battery emptied
   FleetEnergySeries series_;
 };
 

@@ -8,6 +8,7 @@
 
 #include "core/boundary_point.hpp"
 #include "core/uav_state.hpp"
+#include "energy/battery_model.hpp"
 #include "sim/model_kinds.hpp"
 
 namespace firetrack::sim {
@@ -44,6 +45,7 @@ struct UavSummary {
   double mean_power_w = 0.0;        // mean power drawn over the steps it paid for [W]
   double soc_final = std::numeric_limits<double>::quiet_NaN();  // physical: battery SoC at the end [-]
   double battery_losses_j = 0.0;    // physical: heat in the battery's resistances [J]
+  energy::BatteryEmptyCause battery_empty_cause = energy::BatteryEmptyCause::kNone;  // physical: why it emptied
   core::UavState final_state;
 };
 

@@ -42,7 +42,7 @@ void WriteSummary(exec::PayloadWriter& w, const UavSummary& s) {
   w.Number(s.energy_initial_j).Number(s.energy_remaining_j).Number(s.distance_m).Flag(s.crashed);
   w.Integer(s.crashed_step).Integer(static_cast<int>(s.crash_cause)).Number(s.tracking_error_mps);
   w.Number(s.max_tilt_rad).Integer(s.live_steps).Number(s.mean_power_w).Number(s.soc_final);
-  w.Number(s.battery_losses_j);
+  w.Number(s.battery_losses_j).Integer(static_cast<int>(s.battery_empty_cause));
   WriteState(w, s.final_state);
 }
 
@@ -60,6 +60,11 @@ UavSummary ReadSummary(exec::PayloadReader& r) {
   s.mean_power_w = r.Number();
   s.soc_final = r.Number();
   s.battery_losses_j = r.Number();
+  const long long cause = r.Integer();
+  if (cause < 0 || cause > static_cast<int>(energy::BatteryEmptyCause::kPowerUndeliverable)) {
+    throw std::invalid_argument("result: bad battery empty cause");
+  }
+  s.battery_empty_cause = static_cast<energy::BatteryEmptyCause>(cause);
   s.final_state = ReadState(r);
   return s;
 }

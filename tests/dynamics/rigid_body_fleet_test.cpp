@@ -355,7 +355,6 @@ TEST(RigidBodyFleetTest, StepCountIsRoundedAndAtLeastOne) {
   EXPECT_DOUBLE_EQ(hover.last_h_s, 0.0051 / 2.0);
   fleet.Advance(v_sp, 1e-4, uavs);  // 0.04 steps -> 1
   EXPECT_EQ(fleet.physics_steps(), 3);
-  EXPECT_EQ(fleet.name(), std::string("rigid-body"));
 }
 
 TEST(RigidBodyFleetTest, BadParametersAndCallsThrow) {

@@ -123,6 +123,7 @@ TEST(PhysicalEnergyTest, AUavWhoseBatteryEmptiesLandsAndCountsAsCrashed) {
   for (const UavSummary& u : r.metrics.per_uav) {
     EXPECT_TRUE(u.crashed);
     EXPECT_EQ(u.crash_cause, core::CrashCause::kEnergy);
+    EXPECT_EQ(u.battery_empty_cause, energy::BatteryEmptyCause::kSocFloor);  // the OCV table's 0 % is above cut-off
     // The launch climb costs more than hovering, so the pack lasts a little under 25 s.
     EXPECT_GE(u.crashed_step, 15);
     EXPECT_LE(u.crashed_step, 25);
