@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up (scripts/setup.sh), builds and runs the main job: `firetrack reproduce`, the
 # paper's whole experiment on the embedded defaults, into out/reproduce (or the directory
-# given). About 2 minutes on a 2-core machine after the build.
+# given). report.md says how long each part took.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh build
