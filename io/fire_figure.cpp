@@ -206,58 +206,41 @@ bool Crashed(const FireFigure& fig, std::size_t i) {
   return !fig.uav_crashed.empty() && fig.uav_crashed[i];
 }
 
-// Draws the whole figure on `cr`.
-void DrawFireFigure(cairo_t* cr, const FireFigure& fig, const FigureLayout& layout) {
-  const PlotFrame frame{layout.plot_left_px, layout.plot_top_px, layout.plot_width_px,
-                        layout.plot_height_px, 0.0, fig.aoi.size_x_m, 0.0, fig.aoi.size_y_m};
-  const PlotCanvas canvas(cr, frame);
-  const auto to_px = [&layout](const core::Vec2& p) { return layout.ToPixel(p); };
-  const double tau = 2.0 * std::numbers::pi;
+// A sub-path of UAV i's coverage disc; false (and nothing added) for a crashed or
+// placeless UAV.
+bool CoveragePath(cairo_t* cr, const FireFigure& fig, const FigureLayout& layout, std::size_t i) {
+  const core::Vec3& p = fig.uav_p_W[i];
+  const double radius_px = p.z() * layout.px_per_m;
+  if (Crashed(fig, i) || !p.allFinite() || !(radius_px > 0.0)) return false;
+  const core::Vec2 c = layout.ToPixel(p.head<2>());
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, c.x(), c.y(), radius_px, 0.0, 2.0 * std::numbers::pi);
+  return true;
+}
 
-  canvas.FillBackground(kBackground);
-  canvas.PushClip();
-  canvas.DrawGrid(kTickStepM, kTickStepM, kGrid);
+// Burnt cells: an image scaled up with nearest-neighbour filtering, one pixel per cell.
+// SVG viewers smooth embedded images whatever the filter, so for vector output every cell is
+// first blown up to about its on-screen size and only the cell edges blur.
+void DrawBurntCells(cairo_t* cr, const FireFigure& fig, const FigureLayout& layout) {
+  if (fig.nx <= 0 || fig.ny <= 0) return;
+  const double px_per_cell = fig.cell_m * layout.px_per_m;
+  const int k = IsVectorTarget(cr) ? VectorPixelsPerCell(fig, px_per_cell) : 1;
+  const auto image = BurntImage(fig, k);
+  const core::Vec2 top_left = layout.ToPixel(core::Vec2(0.0, fig.ny * fig.cell_m));
+  cairo_save(cr);
+  cairo_translate(cr, top_left.x(), top_left.y());
+  cairo_scale(cr, px_per_cell / k, px_per_cell / k);
+  cairo_set_source_surface(cr, image.get(), 0.0, 0.0);
+  // Cells smaller than a pixel are averaged rather than sampled, so none vanish.
+  cairo_pattern_set_filter(cairo_get_source(cr), px_per_cell >= 1.0 ? CAIRO_FILTER_NEAREST : CAIRO_FILTER_GOOD);
+  cairo_rectangle(cr, 0.0, 0.0, fig.nx * k, fig.ny * k);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
 
-  // Coverage discs of flying UAVs: a light fill under the burnt cells, so the fire keeps
-  // its colours and the discs tint only unburnt ground (the outlines come later).
-  const auto coverage_path = [&](std::size_t i) {
-    const core::Vec3& p = fig.uav_p_W[i];
-    const double radius_px = p.z() * layout.px_per_m;
-    if (Crashed(fig, i) || !p.allFinite() || !(radius_px > 0.0)) return false;
-    const core::Vec2 c = to_px(p.head<2>());
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, c.x(), c.y(), radius_px, 0.0, tau);
-    return true;
-  };
-  for (std::size_t i = 0; i < fig.uav_p_W.size(); ++i) {
-    if (coverage_path(i)) {
-      SetColour(cr, kCoverageFill);
-      cairo_fill(cr);
-    }
-  }
-
-  // Burnt cells: an image scaled up with nearest-neighbour filtering, one pixel per cell.
-  // SVG viewers smooth embedded images whatever the filter, so for vector output every
-  // cell is first blown up to about its on-screen size and only the cell edges blur.
-  if (fig.nx > 0 && fig.ny > 0) {
-    const double px_per_cell = fig.cell_m * layout.px_per_m;
-    const int k = IsVectorTarget(cr) ? VectorPixelsPerCell(fig, px_per_cell) : 1;
-    const auto image = BurntImage(fig, k);
-    const core::Vec2 top_left = to_px(core::Vec2(0.0, fig.ny * fig.cell_m));
-    cairo_save(cr);
-    cairo_translate(cr, top_left.x(), top_left.y());
-    cairo_scale(cr, px_per_cell / k, px_per_cell / k);
-    cairo_set_source_surface(cr, image.get(), 0.0, 0.0);
-    // Cells smaller than a pixel are averaged rather than sampled, so none vanish.
-    cairo_pattern_set_filter(cairo_get_source(cr),
-                             px_per_cell >= 1.0 ? CAIRO_FILTER_NEAREST : CAIRO_FILTER_GOOD);
-    cairo_rectangle(cr, 0.0, 0.0, fig.nx * k, fig.ny * k);
-    cairo_fill(cr);
-    cairo_restore(cr);
-  }
-
-  // Tracks: thin translucent polylines, simplified to within kTrackTolerancePx (a 6000-step
-  // track has thousands of sub-pixel wiggles that only bloat the SVG).
+// Tracks: thin translucent polylines, simplified to within kTrackTolerancePx (a 6000-step
+// track has thousands of sub-pixel wiggles that only bloat the SVG).
+void DrawTracks(cairo_t* cr, const FireFigure& fig, const FigureLayout& layout) {
   cairo_set_line_width(cr, kTrackWidthPx);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
@@ -277,7 +260,7 @@ void DrawFireFigure(cairo_t* cr, const FireFigure& fig, const FigureLayout& layo
   for (const auto& track : fig.tracks) {
     for (const core::Vec2& p : track) {
       if (Finite(p)) {
-        run_px.push_back(to_px(p));
+        run_px.push_back(layout.ToPixel(p));
       } else {
         stroke_run();  // a gap: lift the pen
       }
@@ -285,23 +268,18 @@ void DrawFireFigure(cairo_t* cr, const FireFigure& fig, const FigureLayout& layo
     stroke_run();
     cairo_stroke(cr);  // one stroke per track so overlaps of different UAVs darken
   }
+}
 
-  // Coverage outlines of flying UAVs, over the cells and tracks.
-  cairo_set_line_width(cr, kCoverageWidthPx);
-  SetColour(cr, kCoverageStroke);
-  for (std::size_t i = 0; i < fig.uav_p_W.size(); ++i) {
-    if (coverage_path(i)) cairo_stroke(cr);
-  }
-
-  // Boundary points: small red dots on top of cells, tracks and circles; all white halos
-  // first, so that a chain of neighbouring dots reads as one outlined red line.
+// Boundary points: small red dots on top of cells, tracks and circles; all white halos
+// first, so that a chain of neighbouring dots reads as one outlined red line.
+void DrawBoundary(cairo_t* cr, const FireFigure& fig, const FigureLayout& layout) {
   const auto boundary_path = [&](double radius_px) {
     for (const core::BoundaryPoint& b : fig.boundary) {
       const core::Vec2 p(b.x_m, b.y_m);
       if (!Finite(p)) continue;
-      const core::Vec2 c = to_px(p);
+      const core::Vec2 c = layout.ToPixel(p);
       cairo_new_sub_path(cr);
-      cairo_arc(cr, c.x(), c.y(), radius_px, 0.0, tau);
+      cairo_arc(cr, c.x(), c.y(), radius_px, 0.0, 2.0 * std::numbers::pi);
     }
   };
   boundary_path(kBoundaryDotRadiusPx + kHaloWidthPx);
@@ -310,13 +288,16 @@ void DrawFireFigure(cairo_t* cr, const FireFigure& fig, const FigureLayout& layo
   boundary_path(kBoundaryDotRadiusPx);
   SetColour(cr, kBoundary);
   cairo_fill(cr);
+}
 
-  // UAV centres last, as the few marks that must not hide: dark-green dots with a white
-  // ring; crashed UAVs as black crosses.
+// UAV centres last, as the few marks that must not hide: dark-green dots with a white ring;
+// crashed UAVs as black crosses.
+void DrawUavs(cairo_t* cr, const FireFigure& fig, const FigureLayout& layout) {
+  const double tau = 2.0 * std::numbers::pi;
   for (std::size_t i = 0; i < fig.uav_p_W.size(); ++i) {
     const core::Vec2 p = fig.uav_p_W[i].head<2>();
     if (!Finite(p)) continue;
-    const core::Vec2 c = to_px(p);
+    const core::Vec2 c = layout.ToPixel(p);
     if (Crashed(fig, i)) {
       SetColour(cr, kCrashed);
       cairo_set_line_width(cr, kCrossWidthPx);
@@ -336,9 +317,10 @@ void DrawFireFigure(cairo_t* cr, const FireFigure& fig, const FigureLayout& layo
       cairo_fill(cr);
     }
   }
-  canvas.PopClip();
+}
 
-  // Frame, ticks every 500 m, labels, title and legend.
+// Frame, ticks every 500 m, labels, title and legend.
+void DrawDecorations(const PlotCanvas& canvas, const FireFigure& fig, const FigureLayout& layout) {
   canvas.DrawAxes(kTickStepM, kTickStepM, "x [m]", "y [m]");
   canvas.DrawTitle(fig.title, fig.subtitle, layout.plot_left_px, kTitleBaselinePx);
   std::vector<LegendEntry> legend = {
@@ -351,9 +333,38 @@ void DrawFireFigure(cairo_t* cr, const FireFigure& fig, const FigureLayout& layo
   if (std::find(fig.uav_crashed.begin(), fig.uav_crashed.end(), true) != fig.uav_crashed.end()) {
     legend.push_back({LegendSymbol::kCross, kCrashed, kCrashed, "crashed"});
   }
-  const double legend_y =
-      fig.subtitle.empty() ? kLegendCentrePx - kLegendRaisePx : kLegendCentrePx;
+  const double legend_y = fig.subtitle.empty() ? kLegendCentrePx - kLegendRaisePx : kLegendCentrePx;
   canvas.DrawLegend(legend, layout.plot_left_px, legend_y);
+}
+
+// Draws the whole figure on `cr`, back to front.
+void DrawFireFigure(cairo_t* cr, const FireFigure& fig, const FigureLayout& layout) {
+  const PlotFrame frame{layout.plot_left_px, layout.plot_top_px, layout.plot_width_px,
+                        layout.plot_height_px, 0.0, fig.aoi.size_x_m, 0.0, fig.aoi.size_y_m};
+  const PlotCanvas canvas(cr, frame);
+  canvas.FillBackground(kBackground);
+  canvas.PushClip();
+  canvas.DrawGrid(kTickStepM, kTickStepM, kGrid);
+  // Coverage discs of flying UAVs: a light fill under the burnt cells, so the fire keeps its
+  // colours and the discs tint only unburnt ground (the outlines come later).
+  for (std::size_t i = 0; i < fig.uav_p_W.size(); ++i) {
+    if (CoveragePath(cr, fig, layout, i)) {
+      SetColour(cr, kCoverageFill);
+      cairo_fill(cr);
+    }
+  }
+  DrawBurntCells(cr, fig, layout);
+  DrawTracks(cr, fig, layout);
+  // Coverage outlines of flying UAVs, over the cells and tracks.
+  cairo_set_line_width(cr, kCoverageWidthPx);
+  SetColour(cr, kCoverageStroke);
+  for (std::size_t i = 0; i < fig.uav_p_W.size(); ++i) {
+    if (CoveragePath(cr, fig, layout, i)) cairo_stroke(cr);
+  }
+  DrawBoundary(cr, fig, layout);
+  DrawUavs(cr, fig, layout);
+  canvas.PopClip();
+  DrawDecorations(canvas, fig, layout);
 }
 
 }  // namespace
