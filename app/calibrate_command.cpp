@@ -15,6 +15,7 @@
 #include "io/calibration_output.hpp"
 #include "io/config_reader.hpp"
 #include "optimizer/calibration.hpp"
+#include "sim/parameter_paths.hpp"
 #include "sim/steady_flight.hpp"
 
 namespace firetrack::app {
@@ -27,12 +28,21 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// `base` with the free parameters set to x (problem order).
-sim::Airframe WithValues(const sim::Airframe& base, const std::vector<std::string>& names,
+/// `base` with the free keys (paths) set to x (problem order); each x_j must be in its range.
+sim::Airframe WithValues(const sim::Airframe& base, const std::vector<std::string>& paths,
                          const std::vector<double>& x) {
   sim::Airframe a = base;
-  for (std::size_t j = 0; j < names.size(); ++j) sim::SetCalibrationParameter(a, names[j], x[j]);
+  for (std::size_t j = 0; j < paths.size(); ++j) sim::SetAirframeValue(a, paths[j], x[j]);
   return a;
+}
+
+/// True when every x_j is in its key's range and the airframe with them passes every check
+/// between keys (sim::AirframeVerdict): the points the fit may fly.
+bool Feasible(const sim::Airframe& base, const std::vector<std::string>& paths, const std::vector<double>& x) {
+  for (std::size_t j = 0; j < paths.size(); ++j) {
+    if (!sim::AirframeKeyInfo(paths[j]).Accepts(x[j])) return false;
+  }
+  return !sim::AirframeVerdict(WithValues(base, paths, x));
 }
 
 std::vector<double> MeanPowers(const std::vector<sim::SteadyFlightResult>& flights) {
@@ -88,18 +98,16 @@ void RunCalibrate(const CalibrateOptions& o) {
     problem.regimes.emplace_back(sim::RegimeName(regime));
     problem.targets_w.push_back(sim::RegimeTarget_w(airframe, regime));
   }
-  for (const std::string& name : free) {
-    const sim::ParameterBounds b = sim::CalibrationParameterBounds(airframe, name);
-    const double start = sim::CalibrationParameter(airframe, name);
-    if (!(start > b.lower && start <= b.upper)) {
-      std::ostringstream range;
-      range << "(" << b.lower << ", " << b.upper << "]";
-      throw core::InputError(source.label, 0, io::AirframeKeyOf(name),
-                             "must lie in " + range.str() + " to be fitted (calibration.free names it), got " +
-                                 io::ShortestNumber(start));
+  for (const std::string& path : free) {
+    const double start = sim::AirframeValue(airframe, path);
+    if (start == 0.0) {
+      throw core::InputError(source.label, 0, path,
+                             "is 0; the fit scales each key calibration.free names by its start value, so it must "
+                             "start non-zero");
     }
-    problem.unknowns.push_back({name, start, b.lower, b.upper});
+    problem.unknowns.push_back({path, start});
   }
+  problem.feasible = [&](const std::vector<double>& x) { return Feasible(airframe, free, x); };
   problem.model = [&](const std::vector<double>& x) {
     return sim::ModelCalibrationPowers_w(WithValues(airframe, free, x));
   };
@@ -145,8 +153,8 @@ void RunCalibrate(const CalibrateOptions& o) {
   std::ostringstream comment;
   comment << std::setprecision(9);
   for (std::size_t j = 0; j < free.size(); ++j) {
-    const std::string key = io::AirframeKeyOf(free[j]);
-    record.parameters.push_back({free[j], key, fit.start[j], fit.model_fit[j], fit.fitted[j]});
+    const std::string& key = free[j];
+    record.parameters.push_back({key, key, fit.start[j], fit.model_fit[j], fit.fitted[j]});
     values.push_back({key, fit.fitted[j]});
     comment << (j ? ", " : "") << key << " " << fit.start[j] << " -> " << fit.fitted[j];
   }

@@ -2,61 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "core/param_table.hpp"
 
 namespace firetrack::control {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kMinNorm = 1e-9;  // below this a vector has no direction
 
-// Throws unless lo < value <= hi (lo_open) or lo <= value <= hi; `range` names the interval.
-void RequireIn(double value, double lo, double hi, bool lo_open, const char* name,
-               const char* range) {
-  const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
-  if (!ok) {
-    throw std::invalid_argument(std::string("CascadeController: ") + name + " must be in " + range);
-  }
-}
-
-void RequireIn(const core::Vec3& value, double lo, double hi, bool lo_open, const char* name,
-               const char* range) {
-  for (int k = 0; k < 3; ++k) RequireIn(value[k], lo, hi, lo_open, name, range);
-}
-
-// Returns p if it and the airframe's mass and inertia are in range; throws otherwise.
+// Returns p if it, the airframe and the two together are valid (their tables and checks);
+// throws std::invalid_argument naming the key, its range and the value otherwise.
 const CascadeParams& Validated(const CascadeParams& p, const core::AirframeParams& a) {
-  RequireIn(p.velocity_xy_p, 0.0, 50.0, true, "velocity_xy_p", "(0, 50] 1/s");
-  RequireIn(p.velocity_xy_i, 0.0, 50.0, false, "velocity_xy_i", "[0, 50] 1/s^2");
-  RequireIn(p.velocity_xy_d, 0.0, 5.0, false, "velocity_xy_d", "[0, 5]");
-  RequireIn(p.velocity_z_p, 0.0, 50.0, true, "velocity_z_p", "(0, 50] 1/s");
-  RequireIn(p.velocity_z_i, 0.0, 50.0, false, "velocity_z_i", "[0, 50] 1/s^2");
-  RequireIn(p.velocity_z_d, 0.0, 5.0, false, "velocity_z_d", "[0, 5]");
-  RequireIn(p.velocity_integrator_max_mps2, 0.0, 20.0, false, "velocity_integrator_max_mps2", "[0, 20] m/s^2");
-  RequireIn(p.anti_windup_scale, 0.0, 10.0, false, "anti_windup_scale", "[0, 10]");
-  RequireIn(p.max_tilt_rad, 0.0, 80.0 / kDegPerRad, true, "max_tilt_rad", "(0, 80 deg]");
-  RequireIn(p.thrust_min_fraction, 0.0, 1.0, false, "thrust_min_fraction", "[0, 1]");
-  RequireIn(p.thrust_max_fraction, 0.0, 1.0, true, "thrust_max_fraction", "(0, 1]");
-  if (p.thrust_min_fraction >= p.thrust_max_fraction) {
-    throw std::invalid_argument(
-        "CascadeController: thrust_min_fraction must be in [0, thrust_max_fraction)");
-  }
-  RequireIn(p.max_descent_rate_mps, 0.0, 100.0, true, "max_descent_rate_mps", "(0, 100] m/s");
-  RequireIn(p.max_ascent_rate_mps, 0.0, 100.0, true, "max_ascent_rate_mps", "(0, 100] m/s");
-  RequireIn(p.attitude_roll_pitch_p, 0.0, 50.0, true, "attitude_roll_pitch_p", "(0, 50] 1/s");
-  RequireIn(p.attitude_yaw_p, 0.0, 50.0, false, "attitude_yaw_p", "[0, 50] 1/s");
-  RequireIn(p.rate_roll_pitch_max_rad_s, 0.0, 20.0, true, "rate_roll_pitch_max_rad_s", "(0, 20] rad/s");
-  RequireIn(p.rate_yaw_max_rad_s, 0.0, 20.0, true, "rate_yaw_max_rad_s", "(0, 20] rad/s");
-  RequireIn(p.rate_p, 0.0, 200.0, true, "rate_p", "(0, 200] 1/s per axis");
-  RequireIn(p.rate_i, 0.0, 1000.0, false, "rate_i", "[0, 1000] 1/s^2 per axis");
-  RequireIn(p.rate_d, 0.0, 2.0, false, "rate_d", "[0, 2] per axis");
-  RequireIn(p.rate_integrator_max_rad_s2, 0.0, 1000.0, false, "rate_integrator_max_rad_s2",
-            "[0, 1000] rad/s^2");
-  RequireIn(a.mass_kg, 0.0, 1000.0, true, "airframe mass_kg", "(0, 1000] kg");
-  RequireIn(a.inertia_kg_m2, 0.0, 1e4, true, "airframe inertia_kg_m2", "(0, 1e4] kg m^2 per axis");
+  constexpr const char* kWho = "CascadeController";
+  core::ValidateAirframeParams(a, kWho);
+  CascadeParamTable().Validate(p, kWho);
+  core::RequireValid(kWho, CascadeParamsVerdict(p, a));
   return p;
 }
 
@@ -75,12 +38,6 @@ CascadeController::CascadeController(const CascadeParams& params,
   vel_int_max_sq_ = params.velocity_integrator_max_mps2 * params.velocity_integrator_max_mps2;
   thrust_min_N_ = params.thrust_min_fraction * mixer_.full_thrust_n();
   thrust_max_N_ = params.thrust_max_fraction * mixer_.full_thrust_n();
-  const double weight_n = mass_kg_ * core::kGravity;
-  if (thrust_max_N_ <= weight_n || thrust_min_N_ >= weight_n) {
-    throw std::invalid_argument(
-        "CascadeController: the weight must lie in (thrust_min_fraction, thrust_max_fraction) x "
-        "4 k_f w_max^2");
-  }
   const double tan_tilt = std::tan(params.max_tilt_rad);
   tan_max_tilt_sq_ = tan_tilt * tan_tilt;
   att_p_ = core::Vec3(params.attitude_roll_pitch_p, params.attitude_roll_pitch_p, params.attitude_yaw_p);

@@ -7,24 +7,8 @@
 
 namespace firetrack::control {
 
-namespace {
-void RequirePositive(double value, const char* what) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(std::string("MotorMixer: ") + what + " must be finite and > 0");
-  }
-}
-}  // namespace
-
 MotorMixer::MotorMixer(const core::AirframeParams& airframe) {
-  RequirePositive(airframe.arm_length_m, "arm_length_m");
-  RequirePositive(airframe.thrust_coefficient, "thrust_coefficient");
-  RequirePositive(airframe.torque_coefficient, "torque_coefficient");
-  RequirePositive(airframe.rotor_speed_min_rad_s, "rotor_speed_min_rad_s");
-  if (!std::isfinite(airframe.rotor_speed_max_rad_s) ||
-      airframe.rotor_speed_max_rad_s <= airframe.rotor_speed_min_rad_s) {
-    throw std::invalid_argument(
-        "MotorMixer: rotor_speed_max_rad_s must be finite and in (rotor_speed_min_rad_s, inf)");
-  }
+  core::ValidateAirframeParams(airframe, "MotorMixer");
   // The forward map, column by rotor: thrust, r x (0, 0, f) and the yaw reaction.
   const double yaw_arm_m = airframe.torque_coefficient / airframe.thrust_coefficient;
   for (int i = 0; i < 4; ++i) {

@@ -26,8 +26,8 @@ struct Allocation {
 /// i.e. tau_x = sum y_i f_i, tau_y = -sum x_i f_i, tau_z = -sum spin_i (k_m / k_f) f_i.
 class MotorMixer {
  public:
-  /// Throws std::invalid_argument if the airframe's mass, inertia, arm length, rotor
-  /// coefficients or speed limits are non-finite or out of range (0 < w_min < w_max).
+  /// Throws std::invalid_argument, naming the key, its range and the value, unless the
+  /// airframe is valid (core::ValidateAirframeParams: every key in range, w_min < w_max, ...).
   explicit MotorMixer(const core::AirframeParams& airframe);
 
   /// Rotor commands for collective thrust `thrust_n` (along +z_B) and body torque `tau_B_Nm`.

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/param_table.hpp"
+
 namespace firetrack::control {
 
 namespace {
@@ -19,16 +21,8 @@ constexpr double kNoDirection_m = 1e-9; // closer than this, a term has no direc
 
 PotentialField::PotentialField(const PotentialFieldParams& params, const core::Gains& gains)
     : params_(params), gains_(gains) {
-  for (int i = 0; i < core::kGainPairs; ++i) {
-    const double c = gains.c[i], e = gains.e[i];
-    if (!std::isfinite(c) || std::abs(c) > core::kCoefficientBound) {
-      throw std::invalid_argument("PotentialField: c" + std::to_string(i + 1) +
-                                  " must be in [-500000, 500000]");
-    }
-    if (!std::isfinite(e) || std::abs(e) > core::kExponentBound) {
-      throw std::invalid_argument("PotentialField: e" + std::to_string(i + 1) + " must be in [-2, 2]");
-    }
-  }
+  core::GainsParamTable().Validate(gains, "PotentialField");
+  PotentialFieldParamTable().Validate(params, "PotentialField");
 }
 
 double PotentialField::PairMagnitude(int pair, double x) const {

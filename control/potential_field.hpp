@@ -24,7 +24,9 @@ struct PotentialFieldInput {
 /// Evaluates the five terms for given gains. Immutable; cheap to copy.
 class PotentialField {
  public:
-  /// Throws std::invalid_argument if a gain is non-finite or outside the paper's bounds.
+  /// Throws std::invalid_argument, naming the key, its range and the value, if a gain or a
+  /// parameter is outside its table's range (core::GainsParamTable, PotentialFieldParamTable)
+  /// or the altitude band is empty.
   PotentialField(const PotentialFieldParams& params, const core::Gains& gains);
 
   /// The unsaturated resultant F = PF_nd + PF_nI + PF_fb + PF_fI + PF_alt [m/s].

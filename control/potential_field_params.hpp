@@ -1,7 +1,10 @@
 #pragma once
-// Parameters of the high-level potential-field controller (DESIGN section 6).
+// Parameters of the high-level potential-field controller (DESIGN section 6): the scenario
+// file's control section. Keys, units and ranges: PotentialFieldParamTable()
+// (docs/configuration.md), which PotentialField's constructor checks.
 
 #include "core/gains.hpp"
+#include "core/param_table_fwd.hpp"
 
 namespace firetrack::control {
 
@@ -12,15 +15,19 @@ enum class BoundaryTarget {
 };
 
 struct PotentialFieldParams {
-  int boundary_points = 5;              // m: boundary points used per UAV, [1, 100]
-  BoundaryTarget boundary_target = BoundaryTarget::kNearest;
-  double neighbour_range_m = 300.0;     // air-to-air range (Table I), horizontal, inclusive
-  double max_speed_mps = 5.0;           // horizontal saturation (Table I)
-  double max_climb_rate_mps = 2.0;      // vertical saturation, both ways
-  double min_altitude_m = 100.0;        // altitude band (paper section V)
-  double max_altitude_m = 150.0;
-  double min_distance_m = 1.0;          // distances clamp below at this for magnitudes
-  double min_intensity = 1e-3;          // intensities clamp below at this
+  int boundary_points = 5;              // m: boundary points used per UAV [-], [1, 100]
+  BoundaryTarget boundary_target = BoundaryTarget::kNearest;  // nearest (the paper) or centroid
+  double neighbour_range_m = 300.0;     // air-to-air range, horizontal, inclusive [m], [0, 1e5] (Table I)
+  double max_speed_mps = 5.0;           // horizontal saturation [m/s], (0, 50] (Table I)
+  double max_climb_rate_mps = 2.0;      // vertical saturation, both ways [m/s], (0, 20]
+  double min_altitude_m = 100.0;        // altitude band, lower end [m], (0, 1e4), below the max (paper section V)
+  double max_altitude_m = 150.0;        // altitude band, upper end [m], (0, 1e4]
+  double min_distance_m = 1.0;          // distances clamp below at this for magnitudes [m] (not a YAML key)
+  double min_intensity = 1e-3;          // intensities clamp below at this [-] (not a YAML key)
 };
+
+/// The scenario file's control keys (control/potential_field_params.cpp); its check
+/// between keys: min_altitude_m < max_altitude_m.
+const core::ParamTable<PotentialFieldParams>& PotentialFieldParamTable();
 
 }  // namespace firetrack::control

@@ -1,10 +1,11 @@
 #pragma once
 // Physical description of an X-configuration quadrotor (DESIGN section 7), shared by the
 // rigid-body dynamics (forces and inertia), the low-level controller (allocation, limits)
-// and the rotor power model. Defaults: models/airframes/paper-quad.yaml, a 1.81 kg quadrotor
-// with 15-inch (0.19 m radius) rotors whose mass and side drag area `firetrack calibrate`
-// fitted to the paper's energy constants (docs/model.md, "Calibration"); every value is
-// documented there and in docs/configuration.md.
+// and the rotor power model. Defaults: models/airframes/paper-quad.yaml, a 1.8219 kg
+// quadrotor with 15-inch-class rotors (radius 0.18546 m) whose mass, rotor radius and
+// calibration climb rate `firetrack calibrate` fitted to the paper's energy constants
+// (docs/model.md, "Calibration"). Keys, units and ranges: AirframeParamTable() (the
+// airframe file's body, rotors and environment sections; docs/configuration.md).
 //
 // Rotor layout in the body frame B (x forward, y left, z up), order FR, RL, FL, RR (PX4's
 // quad-X numbering): the hubs sit at (+-a, -+a, 0) with a = arm_length_m / sqrt(2):
@@ -16,24 +17,25 @@
 #include <array>
 #include <cmath>
 
+#include "core/param_table_fwd.hpp"
 #include "core/types.hpp"
 
 namespace firetrack::core {
 
 struct AirframeParams {
-  double mass_kg = 1.8218856335089657;           // total take-off mass [kg], (0, 1000]; calibrated (hover 138.24 W)
-  Vec3 inertia_kg_m2{0.025, 0.025, 0.045};       // principal moments about x_B, y_B, z_B [kg m^2]
-  double arm_length_m = 0.32;                    // hub distance from the centre of mass [m]
-  double rotor_radius_m = 0.1854586024401385;     // rotor (propeller) radius R [m]; calibrated (level 109.44 W at 5 m/s)
-  double thrust_coefficient = 3.6e-5;            // k_f: thrust T = k_f w^2 [N s^2/rad^2]
-  double torque_coefficient = 6.0e-7;            // k_m: reaction torque Q = k_m w^2 [N m s^2/rad^2]
-  double motor_time_constant_s = 0.03;           // first-order lag of rotor speed [s]
-  double rotor_speed_min_rad_s = 100.0;          // idle rotor speed while armed [rad/s]
-  double rotor_speed_max_rad_s = 540.0;          // full-throttle rotor speed [rad/s]
-  double drag_area_side_m2 = 0.018;              // S_fp: Cd x frontal area for horizontal air flow [m^2]
-  double drag_area_top_m2 = 0.08;                // S_top: Cd x area for vertical air flow [m^2]
-  double collision_radius_m = 0.5;               // radius of the sphere used for contacts [m]
-  double air_density_kg_m3 = 1.225;              // rho, ISA sea level [kg/m^3]
+  double mass_kg = 1.8218856335089657;        // take-off mass [kg], (0, 1000]; calibrated (hover power)
+  Vec3 inertia_kg_m2{0.025, 0.025, 0.045};    // principal moments about x_B, y_B, z_B [kg m^2], each (0, 1e4], a triangle
+  double arm_length_m = 0.32;                 // hub distance from the centre of mass [m], (0, 10]
+  double rotor_radius_m = 0.1854586024401385; // rotor radius R [m], (0, 5], 2 R < sqrt(2) arm; calibrated (level power)
+  double thrust_coefficient = 3.6e-5;         // k_f: thrust T = k_f w^2 [N s^2/rad^2], (0, 1]
+  double torque_coefficient = 6.0e-7;         // k_m: reaction torque Q = k_m w^2 [N m s^2/rad^2], (0, 1]
+  double motor_time_constant_s = 0.03;        // first-order lag of the rotor speed [s], (0, 1]
+  double rotor_speed_min_rad_s = 100.0;       // idle rotor speed while armed [rad/s], [0, 1e5), below the max
+  double rotor_speed_max_rad_s = 540.0;       // full-throttle rotor speed [rad/s], (0, 1e5]
+  double drag_area_side_m2 = 0.018;           // S_fp: Cd x frontal area for horizontal air flow [m^2], [0, 100]
+  double drag_area_top_m2 = 0.08;             // S_top: Cd x area for vertical air flow [m^2], [0, 100]
+  double collision_radius_m = 0.5;            // radius of the contact sphere [m], (0, 20]
+  double air_density_kg_m3 = 1.225;           // rho [kg/m^3], (0, 10]; ISA sea level
 
   /// Hub position of rotor i (0..3, order FR, RL, FL, RR) in B [m].
   Vec3 RotorPosition_B(int i) const {
@@ -51,5 +53,16 @@ struct AirframeParams {
   /// Rotor speed at which the four rotors together carry the weight [rad/s].
   double HoverRotorSpeed_rad_s() const { return RotorSpeedFor_rad_s(mass_kg * kGravity / 4.0); }
 };
+
+/// The airframe file's body, rotors and environment keys (core/airframe_params.cpp).
+const ParamTable<AirframeParams>& AirframeParamTable();
+
+/// The airframe's checks between keys: inertia triangle inequalities, idle speed below
+/// full speed, idle thrust below the weight (it can descend), rotors that do not overlap.
+Verdict AirframeParamsVerdict(const AirframeParams& airframe);
+
+/// Throws std::invalid_argument("<who>: ...") unless every key is in range and the checks
+/// between keys hold (the table's Validate).
+void ValidateAirframeParams(const AirframeParams& airframe, const char* who);
 
 }  // namespace firetrack::core

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/param_table.hpp"
+
 namespace firetrack::core {
 
 std::vector<double> Gains::ToGenes() const {
@@ -22,6 +24,20 @@ Gains Gains::FromGenes(const std::vector<double>& genes) {
     g.e[i] = genes[kGainPairs + i];
   }
   return g;
+}
+
+const ParamTable<Gains>& GainsParamTable() {
+  static const ParamTable<Gains> table = [] {
+    ParamTable<Gains> t;
+    t.IgnoredText("name", "label, not used by the program");
+    t.IgnoredText("description", "free text, not used by the program");
+    t.InSection("potential_fields");
+    t.Vector("c", &Gains::c, "see below", Closed(-kCoefficientBound, kCoefficientBound), "coefficients c1..c10")
+        .Required();
+    t.Vector("e", &Gains::e, "-", Closed(-kExponentBound, kExponentBound), "exponents e1..e10").Required();
+    return t;
+  }();
+  return table;
 }
 
 }  // namespace firetrack::core

@@ -4,6 +4,8 @@
 #include <array>
 #include <vector>
 
+#include "core/param_table_fwd.hpp"
+
 namespace firetrack::core {
 
 constexpr int kGainPairs = 10;                  // coefficients (and exponents) per chromosome
@@ -25,5 +27,8 @@ struct Gains {
   static double LowerBound(int gene) { return gene < kGainPairs ? -kCoefficientBound : -kExponentBound; }
   static double UpperBound(int gene) { return gene < kGainPairs ? kCoefficientBound : kExponentBound; }
 };
+
+/// The gains file's keys (name, description, potential_fields.c and .e): the gains schema.
+const ParamTable<Gains>& GainsParamTable();
 
 }  // namespace firetrack::core

@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/param_table_fwd.hpp"
+
 namespace firetrack::core {
 
 using Vec2 = Eigen::Vector2d;  // horizontal vector in world frame W (x east, y north) [m or m/s]
@@ -16,12 +18,15 @@ constexpr double kGravity = 9.81;  // [m/s^2]
 
 /// The rectangular Area of Interest [0, size_x_m] x [0, size_y_m] in W.
 struct Aoi {
-  double size_x_m = 2000.0;  // extent along +x [m]
-  double size_y_m = 2000.0;  // extent along +y [m]
+  double size_x_m = 2000.0;  // extent along +x [m], (0, 1e5]; a multiple of fire.cell_m
+  double size_y_m = 2000.0;  // extent along +y [m], (0, 1e5]; a multiple of fire.cell_m
 
   bool Contains(const Vec2& p) const {
     return p.x() >= 0.0 && p.x() <= size_x_m && p.y() >= 0.0 && p.y() <= size_y_m;
   }
 };
+
+/// The scenario file's `aoi` keys (core/types.cpp).
+const ParamTable<Aoi>& AoiParamTable();
 
 }  // namespace firetrack::core

@@ -28,38 +28,10 @@ btVector3 ToBullet(const core::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 }
 
 void CheckParams(const RigidBodyFleetParams& p) {
-  const core::AirframeParams& a = p.airframe;
   if (!(p.physics_hz >= kMinPhysicsHz && p.physics_hz <= kMaxPhysicsHz)) {
     Invalid("physics_hz must be in [50, 10000], got " + std::to_string(p.physics_hz));
   }
-  if (!(a.mass_kg > 0.0 && a.mass_kg <= 1000.0)) {
-    Invalid("airframe mass_kg must be in (0, 1000], got " + std::to_string(a.mass_kg));
-  }
-  if (!(a.inertia_kg_m2.minCoeff() > 0.0 && a.inertia_kg_m2.allFinite())) {
-    Invalid("airframe inertia_kg_m2 must be > 0 and finite on every axis");
-  }
-  if (!(a.arm_length_m >= 0.0 && std::isfinite(a.arm_length_m))) {
-    Invalid("airframe arm_length_m must be >= 0, got " + std::to_string(a.arm_length_m));
-  }
-  if (!(a.thrust_coefficient > 0.0 && std::isfinite(a.thrust_coefficient))) {
-    Invalid("airframe thrust_coefficient must be > 0, got " + std::to_string(a.thrust_coefficient));
-  }
-  if (!(a.torque_coefficient >= 0.0 && std::isfinite(a.torque_coefficient))) {
-    Invalid("airframe torque_coefficient must be >= 0, got " + std::to_string(a.torque_coefficient));
-  }
-  if (!(a.motor_time_constant_s >= 0.0 && std::isfinite(a.motor_time_constant_s))) {
-    Invalid("airframe motor_time_constant_s must be >= 0, got " + std::to_string(a.motor_time_constant_s));
-  }
-  if (!(a.drag_area_side_m2 >= 0.0 && a.drag_area_top_m2 >= 0.0 &&
-        std::isfinite(a.drag_area_side_m2) && std::isfinite(a.drag_area_top_m2))) {
-    Invalid("airframe drag areas must be >= 0 and finite");
-  }
-  if (!(a.collision_radius_m > 0.0 && std::isfinite(a.collision_radius_m))) {
-    Invalid("airframe collision_radius_m must be > 0, got " + std::to_string(a.collision_radius_m));
-  }
-  if (!(a.air_density_kg_m3 >= 0.0 && std::isfinite(a.air_density_kg_m3))) {
-    Invalid("airframe air_density_kg_m3 must be >= 0, got " + std::to_string(a.air_density_kg_m3));
-  }
+  core::ValidateAirframeParams(p.airframe, "RigidBodyFleet");
   if (!p.wind_W.allFinite()) Invalid("wind_W must be finite");
 }
 

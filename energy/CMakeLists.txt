@@ -1,5 +1,6 @@
 # energy: idealised per-step model, physical rotor power and the battery equivalent circuit on CVODE.
-add_library(energy idealised_energy.cpp rotor_power.cpp battery_params.cpp battery_model.cpp)
+add_library(energy idealised_energy.cpp rotor_power.cpp battery_params.cpp battery_model.cpp
+            idealised_energy_params.cpp rotor_power_params.cpp)
 target_link_libraries(energy PUBLIC core)
 # CVODE stays an implementation detail: no SUNDIALS header is reachable from energy's headers.
 target_link_libraries(energy PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)

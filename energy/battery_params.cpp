@@ -6,17 +6,33 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/param_table.hpp"
+
 namespace firetrack::energy {
 namespace {
 
 constexpr double kSecondsPerHour = 3600.0;  // [s/h]: 1 Ah = 3600 C
-constexpr int kMaxSeriesCells = 100;         // a sanity bound, far above any UAV pack [-]
+constexpr double kMaxSeriesCells = 100;      // a sanity bound, far above any UAV pack [-]
 
-[[noreturn]] void Fail(const std::string& what) {
-  throw std::invalid_argument("BatteryParams: " + what);
+constexpr std::size_t kMinOcvPoints = 2;     // table rows
+constexpr std::size_t kMaxOcvPoints = 1000;  // table rows
+
+std::string Number(double x) { return core::FormatNumber(x); }
+
+// Every point's SoC in [0, 1] and volts in (0, 10].
+core::Verdict OcvPointRanges(const BatteryParams& p) {
+  for (std::size_t k = 0; k < p.ocv_curve.size(); ++k) {
+    const OcvPoint& point = p.ocv_curve[k];
+    const std::string key = "battery.ocv_curve[" + std::to_string(k) + "]";
+    if (!core::Closed(0, 1).Contains(point.soc)) {
+      return core::ParamVerdict{{"battery.ocv_curve"}, key + " soc must be in [0, 1], got " + Number(point.soc)};
+    }
+    if (!core::OpenClosed(0, 10).Contains(point.cell_v)) {
+      return core::ParamVerdict{{"battery.ocv_curve"}, key + " cell_v must be in (0, 10], got " + Number(point.cell_v)};
+    }
+  }
+  return std::nullopt;
 }
-
-std::string Str(double x) { return std::to_string(x); }
 
 // Index k of the table segment [k, k + 1] that holds `soc` (first or last outside the table).
 std::size_t Segment(const std::vector<OcvPoint>& curve, double soc) {
@@ -36,40 +52,73 @@ double Interpolate(const std::vector<OcvPoint>& curve, std::size_t k, double soc
 
 }  // namespace
 
-void ValidateBatteryParams(const BatteryParams& p) {
-  if (p.series_cells < 1 || p.series_cells > kMaxSeriesCells)
-    Fail("series_cells must be in [1, 100], got " + std::to_string(p.series_cells));
-  if (!(p.capacity_ah > 0.0) || !std::isfinite(p.capacity_ah))
-    Fail("capacity_ah must be finite and > 0, got " + Str(p.capacity_ah));
-  if (!(p.r0_ohm >= 0.0) || !std::isfinite(p.r0_ohm))
-    Fail("r0_ohm must be finite and >= 0, got " + Str(p.r0_ohm));
-  if (!(p.r1_ohm >= 0.0) || !std::isfinite(p.r1_ohm))
-    Fail("r1_ohm must be finite and >= 0, got " + Str(p.r1_ohm));
-  if (p.r1_ohm > 0.0 && (!(p.c1_f > 0.0) || !std::isfinite(p.c1_f)))
-    Fail("c1_f must be finite and > 0 when r1_ohm > 0, got " + Str(p.c1_f));
-  const auto& curve = p.ocv_curve;
-  if (curve.size() < 2) Fail("ocv_curve needs at least 2 points, got " + std::to_string(curve.size()));
-  if (curve.front().soc != 0.0 || curve.back().soc != 1.0)
-    Fail("ocv_curve must run from soc 0 to soc 1, got " + Str(curve.front().soc) + " to " +
-         Str(curve.back().soc));
-  for (std::size_t k = 0; k < curve.size(); ++k) {
-    if (!(curve[k].cell_v > 0.0) || !std::isfinite(curve[k].cell_v))
-      Fail("ocv_curve volts must be finite and > 0, got " + Str(curve[k].cell_v) + " at point " +
-           std::to_string(k));
-    if (k > 0 && !(curve[k].soc > curve[k - 1].soc))
-      Fail("ocv_curve soc must increase strictly, got " + Str(curve[k].soc) + " after " +
-           Str(curve[k - 1].soc));
-    if (k > 0 && curve[k].cell_v < curve[k - 1].cell_v)
-      Fail("ocv_curve volts must not decrease with soc, got " + Str(curve[k].cell_v) + " after " +
-           Str(curve[k - 1].cell_v));
-  }
-  if (!(p.initial_soc > 0.0 && p.initial_soc <= 1.0))
-    Fail("initial_soc must be in (0, 1], got " + Str(p.initial_soc));
-  if (!(p.soc_floor >= 0.0 && p.soc_floor < p.initial_soc))
-    Fail("soc_floor must be in [0, initial_soc), got " + Str(p.soc_floor));
-  if (!(p.cutoff_cell_v > 0.0) || !std::isfinite(p.cutoff_cell_v))
-    Fail("cutoff_cell_v must be finite and > 0, got " + Str(p.cutoff_cell_v));
+const core::ParamTable<BatteryParams>& BatteryParamTable() {
+  static const core::ParamTable<BatteryParams> table = [] {
+    using core::Closed, core::OpenClosed, core::ClosedOpen;
+    using P = BatteryParams;
+    core::ParamTable<P> t("battery");
+    t.Integer("series_cells", &P::series_cells, Closed(1, kMaxSeriesCells), "cells in series");
+    t.Real("capacity_ah", &P::capacity_ah, "Ah", OpenClosed(0, 1e6),
+           "Q; with the default OCV table the pack stores 1 MJ");
+    t.Real("r0_ohm", &P::r0_ohm, "ohm", Closed(0, 100), "series resistance of the pack");
+    t.Real("r1_ohm", &P::r1_ohm, "ohm", Closed(0, 100), "RC-pair resistance of the pack (0: no RC pair)");
+    t.Real("c1_f", &P::c1_f, "F", Closed(0, 1e9), "RC-pair capacitance (tau = R1 C1 = 45 s)")
+        .Note("> 0 when `r1_ohm` > 0");
+    t.Real("cutoff_cell_v", &P::cutoff_cell_v, "V", OpenClosed(0, 10),
+           "the pack is empty when the loaded cell voltage falls to this");
+    t.Real("soc_floor", &P::soc_floor, "-", ClosedOpen(0, 1), "the pack is empty below this state of charge")
+        .Note("below `initial_soc`");
+    t.Real("initial_soc", &P::initial_soc, "-", OpenClosed(0, 1), "state of charge at the start");
+    t.Custom("ocv_curve", "-, V",
+             std::to_string(kMinOcvPoints) + " to " + std::to_string(kMaxOcvPoints) +
+                 " pairs `[soc, cell_v]`, soc in [0, 1], cell_v in (0, 10]",
+             "open-circuit voltage of one cell, piecewise linear; soc must run from 0 to 1, strictly increasing, "
+             "volts non-decreasing",
+             [](const P& p) { return "AMPOW's LiPo chart, " + std::to_string(p.ocv_curve.size()) + " points"; },
+             OcvPointRanges);
+    t.AddCheck(BatteryParamsVerdict);
+    return t;
+  }();
+  return table;
 }
+
+core::Verdict BatteryParamsVerdict(const BatteryParams& p) {
+  const auto fail = [](std::vector<std::string> keys, std::string message) {
+    return core::Verdict(core::ParamVerdict{std::move(keys), std::move(message)});
+  };
+  const auto& curve = p.ocv_curve;
+  if (curve.size() < kMinOcvPoints || curve.size() > kMaxOcvPoints) {
+    return fail({"battery.ocv_curve"}, "battery.ocv_curve needs " + std::to_string(kMinOcvPoints) + " to " +
+                                           std::to_string(kMaxOcvPoints) + " points, got " +
+                                           std::to_string(curve.size()));
+  }
+  if (curve.front().soc != 0.0 || curve.back().soc != 1.0) {
+    return fail({"battery.ocv_curve"}, "battery.ocv_curve must run from soc 0 to soc 1, got " +
+                                           Number(curve.front().soc) + " to " + Number(curve.back().soc));
+  }
+  for (std::size_t k = 1; k < curve.size(); ++k) {
+    if (!(curve[k].soc > curve[k - 1].soc)) {
+      return fail({"battery.ocv_curve"}, "battery.ocv_curve soc must increase strictly, got " +
+                                             Number(curve[k].soc) + " after " + Number(curve[k - 1].soc));
+    }
+    if (curve[k].cell_v < curve[k - 1].cell_v) {
+      return fail({"battery.ocv_curve"}, "battery.ocv_curve volts must not decrease with soc, got " +
+                                             Number(curve[k].cell_v) + " after " + Number(curve[k - 1].cell_v));
+    }
+  }
+  if (!(p.soc_floor < p.initial_soc)) {
+    return fail({"battery.soc_floor", "battery.initial_soc"}, "need battery.soc_floor < battery.initial_soc, got " +
+                                                                  Number(p.soc_floor) + " and " +
+                                                                  Number(p.initial_soc));
+  }
+  if (p.r1_ohm > 0.0 && !(p.c1_f > 0.0)) {
+    return fail({"battery.r1_ohm", "battery.c1_f"},
+                "battery.c1_f must be > 0 when battery.r1_ohm > 0, got " + Number(p.c1_f));
+  }
+  return std::nullopt;
+}
+
+void ValidateBatteryParams(const BatteryParams& p) { BatteryParamTable().Validate(p, "BatteryParams"); }
 
 double CellOpenCircuitVoltage_v(const BatteryParams& params, double soc) {
   const auto& curve = params.ocv_curve;

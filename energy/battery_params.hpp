@@ -21,6 +21,8 @@
 
 #include <vector>
 
+#include "core/param_table_fwd.hpp"
+
 namespace firetrack::energy {
 
 /// One point of the open-circuit-voltage table of a cell.
@@ -30,25 +32,33 @@ struct OcvPoint {
 };
 
 struct BatteryParams {
-  int series_cells = 6;                  // cells in series [-], [1, 100]; a 6S pack
-  double capacity_ah = 11.99929924092433;  // Q [Ah], > 0; makes StoredEnergy_j = 1e6 J with the table below
-  double r0_ohm = 0.018;                 // series resistance of the pack [ohm], >= 0; 6 x 3 mOhm
-  double r1_ohm = 0.012;                 // RC-pair resistance of the pack [ohm], >= 0 (0: no RC pair); 6 x 2 mOhm
-  double c1_f = 3750.0;                  // RC-pair capacitance of the pack [F], > 0 if r1_ohm > 0; tau = R1 C1 = 45 s
-  // OCV of one cell against SoC [V], piecewise linear: SoC from 0 to 1 strictly increasing,
-  // volts > 0 and non-decreasing (AMPOW chart, see above).
+  int series_cells = 6;                    // cells in series [-], [1, 100]; a 6S pack
+  double capacity_ah = 11.99929924092433;  // Q [Ah], (0, 1e6]; makes StoredEnergy_j = 1e6 J with the table below
+  double r0_ohm = 0.018;                   // series resistance of the pack [ohm], [0, 100]; 6 x 3 mOhm
+  double r1_ohm = 0.012;                   // RC-pair resistance of the pack [ohm], [0, 100] (0: no RC pair); 6 x 2 mOhm
+  double c1_f = 3750.0;                    // RC-pair capacitance of the pack [F], [0, 1e9], > 0 if r1_ohm > 0; tau = R1 C1 = 45 s
+  // OCV of one cell against SoC [V], piecewise linear: 2 to 1000 points, SoC from 0 to 1
+  // strictly increasing, volts in (0, 10] and non-decreasing (AMPOW chart, see above).
   std::vector<OcvPoint> ocv_curve = {
       {0.00, 3.27}, {0.05, 3.61}, {0.10, 3.69}, {0.15, 3.71}, {0.20, 3.73}, {0.25, 3.75},
       {0.30, 3.77}, {0.35, 3.79}, {0.40, 3.80}, {0.45, 3.82}, {0.50, 3.84}, {0.55, 3.85},
       {0.60, 3.87}, {0.65, 3.91}, {0.70, 3.95}, {0.75, 3.98}, {0.80, 4.02}, {0.85, 4.08},
       {0.90, 4.11}, {0.95, 4.15}, {1.00, 4.20}};
-  double soc_floor = 0.0;                // empty below this SoC [-], [0, initial_soc); 0: the whole 1 MJ is usable
-  double cutoff_cell_v = 3.0;            // empty when the loaded cell voltage falls to this [V], > 0; LiPo minimum
-  double initial_soc = 1.0;              // SoC at the start [-], (soc_floor, 1]; a full pack
+  double soc_floor = 0.0;                  // empty below this SoC [-], [0, 1), below initial_soc; 0: the whole 1 MJ is usable
+  double cutoff_cell_v = 3.0;              // empty when the loaded cell voltage falls to this [V], (0, 10]; LiPo minimum
+  double initial_soc = 1.0;                // SoC at the start [-], (0, 1]; a full pack
 };
 
-/// Throws std::invalid_argument, naming the field and its valid range, if a field is out of
-/// range (see the comments of BatteryParams).
+/// The airframe file's battery keys (energy/battery_params.cpp); its checks between keys
+/// are BatteryParamsVerdict's.
+const core::ParamTable<BatteryParams>& BatteryParamTable();
+
+/// The pack's checks between keys: the OCV table's shape (from SoC 0 to 1, SoC strictly
+/// increasing, volts non-decreasing), soc_floor < initial_soc, c1_f > 0 when r1_ohm > 0.
+core::Verdict BatteryParamsVerdict(const BatteryParams& params);
+
+/// Throws std::invalid_argument, naming the key, its range and the value, if a key is out
+/// of range or a check between keys fails (BatteryParamTable().Validate).
 void ValidateBatteryParams(const BatteryParams& params);
 
 /// Open-circuit voltage of one cell at `soc` [V]: linear between table points, the end

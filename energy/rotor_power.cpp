@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/param_table.hpp"
+
 namespace firetrack::energy {
 
 namespace {
@@ -208,30 +210,10 @@ void SolveInduced(const double* vh2, const double* V_n, const double* Vt2, const
   }
 }
 
-// Throws unless value is finite and in (lo, hi] (lo_open) or [lo, hi]; `range` names it.
-void RequireIn(double value, double lo, double hi, bool lo_open, const char* who,
-               const char* name, const char* range) {
-  const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
-  if (!ok) {
-    throw std::invalid_argument(std::string(who) + ": " + name + " must be in " + range +
-                                ", got " + std::to_string(value));
-  }
-}
-
-// The ranges of docs/configuration.md for the airframe fields the rotor model reads.
+// The power keys and the airframe (every key in range, the checks between its keys).
 void Validate(const RotorPowerParams& p, const core::AirframeParams& a, const char* who) {
-  RequireIn(p.induced_power_factor, 0.0, 1.0, false, who, "induced_power_factor", "[0, 1]");
-  RequireIn(p.profile_drag_coefficient, 0.0, 0.1, false, who, "profile_drag_coefficient",
-            "[0, 0.1]");
-  RequireIn(p.solidity, 0.0, 1.0, true, who, "solidity", "(0, 1]");
-  RequireIn(p.electrical_efficiency, 0.0, 1.0, true, who, "electrical_efficiency", "(0, 1]");
-  RequireIn(p.avionics_power_w, 0.0, 1000.0, false, who, "avionics_power_w", "[0, 1000] W");
-  RequireIn(a.air_density_kg_m3, 0.0, 10.0, true, who, "airframe air_density_kg_m3",
-            "(0, 10] kg/m^3");
-  RequireIn(a.rotor_radius_m, 0.0, 5.0, true, who, "airframe rotor_radius_m", "(0, 5] m");
-  RequireIn(a.thrust_coefficient, 0.0, 1.0, true, who, "airframe thrust_coefficient",
-            "(0, 1] N s^2/rad^2");
-  RequireIn(a.arm_length_m, 0.0, 10.0, true, who, "airframe arm_length_m", "(0, 10] m");
+  core::ValidateAirframeParams(a, who);
+  RotorPowerParamTable().Validate(p, who);
 }
 
 detail::RotorConstants MakeRotorConstants(const RotorPowerParams& p, double rho_kg_m3,
@@ -373,11 +355,6 @@ SteadyFlight SolveSteadyFlight(const RotorPowerParams& params, const core::Airfr
                                double climb_rate_mps, double forward_speed_mps) {
   constexpr const char* kWho = "SolveSteadyFlight";
   Validate(params, airframe, kWho);
-  RequireIn(airframe.mass_kg, 0.0, 1000.0, true, kWho, "airframe mass_kg", "(0, 1000] kg");
-  RequireIn(airframe.drag_area_side_m2, 0.0, 100.0, false, kWho, "airframe drag_area_side_m2",
-            "[0, 100] m^2");
-  RequireIn(airframe.drag_area_top_m2, 0.0, 100.0, false, kWho, "airframe drag_area_top_m2",
-            "[0, 100] m^2");
   if (!std::isfinite(climb_rate_mps) || !std::isfinite(forward_speed_mps)) {
     throw std::invalid_argument("SolveSteadyFlight: climb_rate_mps and forward_speed_mps must be finite");
   }

@@ -87,9 +87,8 @@ struct RotorConstants {
 /// flight at 400 Hz, 3 in brisk manoeuvres. Not thread-safe; use one per UAV.
 class RotorPowerModel {
  public:
-  /// Throws std::invalid_argument (naming the valid range) for parameters out of range, or
-  /// for an airframe whose air density, rotor radius, k_f or arm length is out of the range
-  /// of docs/configuration.md.
+  /// Throws std::invalid_argument, naming the key, its range and the value, for a power key
+  /// out of range (RotorPowerParamTable) or an invalid airframe (core::ValidateAirframeParams).
   RotorPowerModel(const RotorPowerParams& params, const core::AirframeParams& airframe);
 
   /// Electrical power of the UAV in state x with wind wind_W [W]; stores the per-rotor samples.
@@ -132,7 +131,7 @@ struct SteadyFlight {
 /// thrust of the four equal rotors balances the weight plus the body drag
 /// 0.5 rho |v| diag(S_side, S_side, S_top) v, the discs tilt with it, and V_n, V_t are v
 /// along and across the thrust axis. Throws std::invalid_argument like RotorPowerModel, and
-/// for a non-positive mass or non-finite speeds.
+/// for non-finite speeds.
 SteadyFlight SolveSteadyFlight(const RotorPowerParams& params, const core::AirframeParams& airframe,
                                double climb_rate_mps, double forward_speed_mps);
 

@@ -1,9 +1,11 @@
 #pragma once
-// Parameters of the physical rotor power model (DESIGN section 9). The defaults are
-// typical values for 15-inch two-blade propellers on brushless motors. The calibration
-// fits the airframe (mass, rotor radius) and the calibration climb rate so that hover,
-// climb and level flight cost 138.24 / 164.16 / 109.44 W; these five values stay as they
-// are unless a user measures better ones.
+// Parameters of the physical rotor power model (DESIGN section 9): the airframe file's power
+// section. The defaults are typical values for 15-inch two-blade propellers on brushless
+// motors (docs/model.md, "Rotor power"); the calibration fits the airframe, not these.
+// Keys, units and ranges: RotorPowerParamTable() (docs/configuration.md), which
+// RotorPowerModel's constructor checks.
+
+#include "core/param_table_fwd.hpp"
 
 namespace firetrack::energy {
 
@@ -14,5 +16,8 @@ struct RotorPowerParams {
   double electrical_efficiency = 0.8;       // eta = shaft / battery power [-], (0, 1]: ~0.85 motor x ~0.95 ESC near hover
   double avionics_power_w = 5.0;            // constant draw [W], [0, 1000]: flight controller, GNSS, telemetry radio, sensors
 };
+
+/// The airframe file's power keys (energy/rotor_power_params.cpp).
+const core::ParamTable<RotorPowerParams>& RotorPowerParamTable();
 
 }  // namespace firetrack::energy

@@ -122,14 +122,6 @@ std::string SetValue(const std::string& text, const std::string& file, const Air
 
 }  // namespace
 
-std::string AirframeKeyOf(const std::string& parameter) {
-  if (parameter == "mass_kg") return "body.mass_kg";
-  if (parameter == "rotor_radius_m") return "rotors.radius_m";
-  if (parameter == "drag_area_side_m2") return "body.drag_area_side_m2";
-  if (parameter == "climb_rate_mps") return "calibration.climb_rate_mps";
-  throw std::invalid_argument("AirframeKeyOf: unknown calibration parameter '" + parameter + "'");
-}
-
 std::string ShortestNumber(double value) {
   std::array<char, 32> buffer{};
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);

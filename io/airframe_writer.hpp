@@ -15,11 +15,6 @@ struct AirframeValue {
   double value;
 };
 
-/// The YAML key a calibration parameter is read from: mass_kg -> "body.mass_kg",
-/// rotor_radius_m -> "rotors.radius_m", drag_area_side_m2 -> "body.drag_area_side_m2", climb_rate_mps -> "calibration.climb_rate_mps".
-/// Throws std::invalid_argument for another name.
-std::string AirframeKeyOf(const std::string& parameter);
-
 /// `yaml_text` (an airframe file; `file` names it in messages) with each value replaced:
 /// the scalar of an existing key is rewritten in place (shortest text that reads back to
 /// the same double; a trailing comment keeps its column where the new text fits); a missing

@@ -24,8 +24,8 @@ struct CalibrationRegimeRecord {
 
 /// One fitted parameter.
 struct CalibrationParameterRecord {
-  std::string name;        // "mass_kg", ...
-  std::string key;         // airframe YAML key, "body.mass_kg"
+  std::string name;        // the key path calibration.free lists, "body.mass_kg"
+  std::string key;         // the airframe YAML key written, the same path
   double before = 0.0;     // value in the input airframe
   double model_fit = 0.0;  // where the analytic model alone put it (the flights' start)
   double after = 0.0;      // the calibrated value

@@ -1,11 +1,14 @@
 #pragma once
 // The experiment file's content (models/experiments/*.yaml): which scenarios to train and
 // test on, the fleet and run length applied to all of them, and the NSGA-II settings.
-// Plain data; ranges are checked once, where the YAML is read (io/config_reader.cpp).
+// Plain data. Keys, units and ranges: ExperimentSchema() (io/experiment_config.cpp;
+// docs/configuration.md, "Experiment files").
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "core/param_table_fwd.hpp"
 
 namespace firetrack::io {
 
@@ -37,5 +40,12 @@ struct ExperimentConfig {
   int ablation_uav_count = 8;           // fleet size of the reduced-fleet run, [1, 200] (paper: 8)
   OptimizerConfig optimizer;
 };
+
+/// The experiment file's optimizer keys; its check: population a multiple of 4, and at most
+/// population - 1 initial gains.
+const core::ParamTable<OptimizerConfig>& OptimizerParamTable();
+
+/// The experiment schema: the top-level keys and the optimizer section.
+const core::ParamTable<ExperimentConfig>& ExperimentSchema();
 
 }  // namespace firetrack::io

@@ -13,6 +13,14 @@
 namespace firetrack::optimizer {
 namespace {
 
+/// x is finite and the problem's predicate (if any) accepts it.
+bool Feasible(const CalibrationProblem& problem, const std::vector<double>& x) {
+  for (const double v : x) {
+    if (!std::isfinite(v)) return false;
+  }
+  return !problem.feasible || problem.feasible(x);
+}
+
 /// Residuals of one stage as Eigen's Levenberg-Marquardt wants them: r(u) with u the
 /// scaled unknowns, and a forward-difference Jacobian. Every point evaluated is kept, so
 /// the Jacobian's base point (the last accepted trial) is never measured twice.
@@ -37,14 +45,7 @@ class ScaledResiduals {
     return x;
   }
 
-  bool InBounds(const Eigen::VectorXd& u) const {
-    const std::vector<double> x = Unscale(u);
-    for (std::size_t j = 0; j < x.size(); ++j) {
-      const CalibrationUnknown& k = problem_.unknowns[j];
-      if (!(x[j] > k.lower && x[j] <= k.upper)) return false;
-    }
-    return true;
-  }
+  bool InBounds(const Eigen::VectorXd& u) const { return Feasible(problem_, Unscale(u)); }
 
   int operator()(const Eigen::VectorXd& u, Eigen::VectorXd& r) {
     r = Evaluate(u);
@@ -187,11 +188,14 @@ void Validate(const CalibrationProblem& p, const CalibrationOptions& o) {
   for (const double t : p.targets_w) {
     if (!(t > 0.0) || !std::isfinite(t)) fail("targets must be finite and > 0");
   }
+  std::vector<double> start;
   for (const CalibrationUnknown& k : p.unknowns) {
-    if (!(k.start != 0.0) || !(k.start > k.lower && k.start <= k.upper) || !std::isfinite(k.start)) {
-      fail("the start of " + k.name + " must be non-zero and inside its bounds, got " + std::to_string(k.start));
+    if (!(k.start != 0.0) || !std::isfinite(k.start)) {
+      fail("the start of " + k.name + " must be finite and non-zero, got " + std::to_string(k.start));
     }
+    start.push_back(k.start);
   }
+  if (!Feasible(p, start)) fail("the start point is not feasible");
   if (!p.measure) fail("no measure function");
   if (!(o.tolerance > 0.0 && o.tolerance <= 0.01)) fail("tolerance must be in (0, 0.01]");
   if (!(o.model_tolerance > 0.0)) fail("model_tolerance must be > 0");

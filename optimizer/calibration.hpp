@@ -14,8 +14,9 @@
 //  2. The same Levenberg-Marquardt on the measured powers, from there, until every
 //     |r_i| < tolerance. Each Jacobian costs one measurement per unknown (the flights are
 //     deterministic, so forward differences of relative step fd_step are clean).
-// A point outside the parameters' bounds is not evaluated: its residuals are reported as
-// kOutOfBoundsResidual each, so Levenberg-Marquardt rejects the step and shortens it.
+// A point the problem's feasibility predicate rejects (a value outside its range, a broken
+// check between keys) is not evaluated: its residuals are reported as kOutOfBoundsResidual
+// each, so Levenberg-Marquardt rejects the step and shortens it.
 // Deterministic: the same problem gives the same bits.
 
 #include <functional>
@@ -27,11 +28,12 @@ namespace firetrack::optimizer {
 /// Powers of the regimes [W], one per target, at the parameter values x (problem order).
 using PowerFunction = std::function<std::vector<double>(const std::vector<double>& x)>;
 
+/// True when the power functions may be evaluated at x (problem order).
+using FeasibleFunction = std::function<bool(const std::vector<double>& x)>;
+
 struct CalibrationUnknown {
-  std::string name;    // e.g. "mass_kg" (for messages and reports)
-  double start = 0.0;  // starting value, != 0, inside the bounds
-  double lower = 0.0;  // the value must stay > lower
-  double upper = 0.0;  // and <= upper
+  std::string name;    // e.g. "body.mass_kg" (for messages and reports)
+  double start = 0.0;  // starting value, != 0; the start point must be feasible
 };
 
 struct CalibrationProblem {
@@ -40,6 +42,7 @@ struct CalibrationProblem {
   std::vector<CalibrationUnknown> unknowns;  // 1 to targets_w.size() of them
   PowerFunction model;                     // cheap analytic powers; empty: skip stage 1
   PowerFunction measure;                   // the measured powers the fit must hit
+  FeasibleFunction feasible;               // where model and measure may be evaluated; empty: every finite x
 };
 
 /// One accepted or tried point, for progress output.
@@ -72,11 +75,11 @@ struct CalibrationFit {
   int measurements = 0;               // stage 2 measure calls (each one flight per regime)
 };
 
-/// Residual reported for a point outside the bounds [-].
+/// Residual reported for an infeasible point [-].
 inline constexpr double kOutOfBoundsResidual = 1e3;
 
-/// Runs the fit. Throws std::invalid_argument for an ill-formed problem (sizes, a start
-/// outside its bounds, a target <= 0) and core::RunError, with the residuals reached, when
+/// Runs the fit. Throws std::invalid_argument for an ill-formed problem (sizes, a zero or
+/// infeasible start, a target <= 0) and core::RunError, with the residuals reached, when
 /// a stage does not converge within max_iterations.
 CalibrationFit FitCalibration(const CalibrationProblem& problem, const CalibrationOptions& options);
 

@@ -17,10 +17,7 @@
 namespace firetrack::sim {
 namespace {
 
-constexpr double kSliceS = 1.0;            // the fleet advances, and the energy is booked, per 1 s
-constexpr double kMaxMassKg = 1000.0;      // the airframe reader's mass range (0, 1000] [kg]
-constexpr double kMaxClimbRateMps = 10.0;  // the reader's climb-rate range (0, 10] [m/s]
-constexpr double kMaxDragAreaM2 = 100.0;   // the reader's drag-area range [0, 100] [m^2]
+constexpr double kSliceS = 1.0;  // the fleet advances, and the energy is booked, per 1 s
 
 /// Forwards every physics step to PhysicalEnergy and, while `averaging`, sums the step's
 /// electrical power, velocity, tilt and rotor speed, each weighted by the step length.
@@ -158,48 +155,6 @@ std::vector<double> ModelCalibrationPowers_w(const Airframe& airframe) {
     out.push_back(energy::SteadyPower_w(airframe.power, airframe.physics, v.z(), v.x()));
   }
   return out;
-}
-
-const std::vector<std::string>& CalibrationParameterNames() {
-  static const std::vector<std::string> kNames{"mass_kg", "rotor_radius_m", "drag_area_side_m2", "climb_rate_mps"};
-  return kNames;
-}
-
-bool IsCalibrationParameter(const std::string& name) {
-  const std::vector<std::string>& names = CalibrationParameterNames();
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-namespace {
-/// The field a parameter name stands for (const or not, as the airframe).
-template <class A>
-auto* ParameterSlot(A& airframe, const std::string& name) {
-  if (name == "mass_kg") return &airframe.physics.mass_kg;
-  if (name == "rotor_radius_m") return &airframe.physics.rotor_radius_m;
-  if (name == "drag_area_side_m2") return &airframe.physics.drag_area_side_m2;
-  if (name == "climb_rate_mps") return &airframe.calibration.climb_rate_mps;
-  throw std::invalid_argument("unknown calibration parameter '" + name +
-                              "'; known: mass_kg, rotor_radius_m, drag_area_side_m2, climb_rate_mps");
-}
-}  // namespace
-
-double CalibrationParameter(const Airframe& airframe, const std::string& name) {
-  return *ParameterSlot(airframe, name);
-}
-
-void SetCalibrationParameter(Airframe& airframe, const std::string& name, double value) {
-  *ParameterSlot(airframe, name) = value;
-}
-
-ParameterBounds CalibrationParameterBounds(const Airframe& airframe, const std::string& name) {
-  if (name == "mass_kg") return {0.0, kMaxMassKg};
-  if (name == "rotor_radius_m") return {0.0, airframe.physics.arm_length_m / std::sqrt(2.0)};
-  if (name == "drag_area_side_m2") return {0.0, kMaxDragAreaM2};
-  if (name == "climb_rate_mps") {
-    return {0.0, std::min(kMaxClimbRateMps, airframe.controller.max_ascent_rate_mps)};
-  }
-  ParameterSlot(airframe, name);  // throws for the unknown name
-  return {};
 }
 
 }  // namespace firetrack::sim

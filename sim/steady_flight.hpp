@@ -67,24 +67,4 @@ std::vector<SteadyFlightResult> FlyCalibrationRegimes(const Airframe& airframe,
 /// The analytic steady-flight power of the three regimes (energy::SteadyPower_w) [W].
 std::vector<double> ModelCalibrationPowers_w(const Airframe& airframe);
 
-// The parameters a calibration may fit, by their names in CalibrationSettings::free.
-/// "mass_kg", "rotor_radius_m", "drag_area_side_m2", "climb_rate_mps".
-const std::vector<std::string>& CalibrationParameterNames();
-bool IsCalibrationParameter(const std::string& name);
-/// physics.mass_kg, physics.rotor_radius_m, physics.drag_area_side_m2 or
-/// calibration.climb_rate_mps; throws
-/// std::invalid_argument for another name.
-double CalibrationParameter(const Airframe& airframe, const std::string& name);
-void SetCalibrationParameter(Airframe& airframe, const std::string& name, double value);
-
-/// The open interval a calibration parameter must stay in: mass (0, 1000] kg; rotor radius
-/// (0, arm_length_m / sqrt(2)) so that neighbouring rotors do not overlap (the rule the
-/// airframe reader checks); side drag area (0, 100] m^2; climb rate
-/// (0, min(10, controller.max_ascent_rate_mps)] m/s.
-struct ParameterBounds {
-  double lower = 0.0;  // exclusive
-  double upper = 0.0;  // inclusive for mass and climb rate, exclusive for the radius
-};
-ParameterBounds CalibrationParameterBounds(const Airframe& airframe, const std::string& name);
-
 }  // namespace firetrack::sim

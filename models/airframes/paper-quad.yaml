@@ -91,4 +91,4 @@ calibration:                        # `firetrack calibrate` (DESIGN section 9; d
   level_target_w: 109.44            # paper Table I linear energy per 1 s step [W]
   climb_rate_mps: 2.093628006204048 # climb rate of the climb regime [m/s]; fitted (climb power)
   level_speed_mps: 5.0              # speed of the level-flight regime [m/s]
-  free: [mass_kg, rotor_radius_m, climb_rate_mps]  # fitted (DESIGN section 9 and issue 5: mass, rotor radius, climb rate)
+  free: [body.mass_kg, rotors.radius_m, calibration.climb_rate_mps]  # fitted (DESIGN section 9 and issue 5: mass, rotor radius, climb rate)

@@ -62,9 +62,9 @@ TEST_F(CalibrateCliTest, APerturbedAirframeIsCalibratedBackToTheTargets) {
 
   // The written airframe holds the fitted values and the input's comments.
   const firetrack::sim::Airframe a = firetrack::io::ReadAirframe(out.string());
-  EXPECT_EQ(a.physics.mass_kg, j["fitted"]["mass_kg"].get<double>());
-  EXPECT_EQ(a.physics.rotor_radius_m, j["fitted"]["rotor_radius_m"].get<double>());
-  EXPECT_EQ(a.calibration.climb_rate_mps, j["fitted"]["climb_rate_mps"].get<double>());
+  EXPECT_EQ(a.physics.mass_kg, j["fitted"]["body.mass_kg"].get<double>());
+  EXPECT_EQ(a.physics.rotor_radius_m, j["fitted"]["rotors.radius_m"].get<double>());
+  EXPECT_EQ(a.calibration.climb_rate_mps, j["fitted"]["calibration.climb_rate_mps"].get<double>());
   const std::string written = firetrack::test::ReadAll(out);
   EXPECT_EQ(written.rfind("# calibrated by firetrack calibrate: body.mass_kg 2 -> ", 0), 0u) << written;
   EXPECT_NE(written.find("# propeller radius (15-inch from the start)"), std::string::npos);

@@ -329,23 +329,50 @@ TEST(CascadeControllerTest, ConstructorRejectsOutOfRangeParametersNamingTheRange
   EXPECT_NE(message(p).find("velocity_xy_p must be in (0, 50]"), std::string::npos) << message(p);
   p = {};
   p.max_tilt_rad = kPi / 2.0;
-  EXPECT_NE(message(p).find("max_tilt_rad must be in (0, 80 deg]"), std::string::npos) << message(p);
+  EXPECT_NE(message(p).find("controller.tilt_max_deg must be in (0, 80], got 90"), std::string::npos) << message(p);
   p = {};
   p.rate_i.y() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(message(p).find("rate_i must be in [0, 1000]"), std::string::npos) << message(p);
+  EXPECT_NE(message(p).find("controller.rate_i[1] must be in [0, 1000], got nan"), std::string::npos) << message(p);
   p = {};
   p.thrust_min_fraction = 0.5;
   p.thrust_max_fraction = 0.4;
-  EXPECT_NE(message(p).find("thrust_min_fraction must be in [0, thrust_max_fraction)"), std::string::npos);
+  EXPECT_NE(message(p).find("need controller.thrust_min_fraction < controller.thrust_max_fraction"), std::string::npos)
+      << message(p);
   p = {};
   p.thrust_max_fraction = 0.4;  // 16.8 N < 18.64 N weight: cannot hover
-  EXPECT_NE(message(p).find("the weight must lie in"), std::string::npos) << message(p);
+  EXPECT_NE(message(p).find("the airframe cannot hover"), std::string::npos) << message(p);
+  p = {};
+  p.thrust_min_fraction = 0.5;  // 21 N > 17.9 N weight: cannot descend
+  EXPECT_NE(message(p).find("the controller cannot descend"), std::string::npos) << message(p);
   core::AirframeParams a;
   a.mass_kg = -1.0;
   EXPECT_NE(message({}, a).find("mass_kg must be in (0, 1000]"), std::string::npos) << message({}, a);
   a = {};
   a.thrust_coefficient = 0.0;
-  EXPECT_NE(message({}, a).find("MotorMixer: thrust_coefficient"), std::string::npos) << message({}, a);
+  EXPECT_NE(message({}, a).find("CascadeController: rotors.thrust_coefficient must be in (0, 1], got 0"),
+            std::string::npos)
+      << message({}, a);
+}
+
+TEST(CascadeControllerTest, TheRateLimitsAreAtMost1000DegreesPerSecond) {
+  // One range for the YAML key and the constructor: (0, 1000] deg/s, held in rad/s.
+  const double k1000_deg_s = 1000.0 * (kPi / 180.0);  // 17.45 rad/s, as the reader stores 1000 deg/s
+  CascadeParams p;
+  p.rate_roll_pitch_max_rad_s = k1000_deg_s;
+  p.rate_yaw_max_rad_s = k1000_deg_s;
+  EXPECT_NO_THROW(CascadeController(p, kAirframe));
+  p.rate_roll_pitch_max_rad_s = std::nextafter(k1000_deg_s, 2.0 * k1000_deg_s);
+  EXPECT_THROW(CascadeController(p, kAirframe), std::invalid_argument);
+  p = {};
+  p.rate_yaw_max_rad_s = 19.0;  // 1089 deg/s: inside the old (0, 20] rad/s, outside (0, 1000] deg/s
+  try {
+    CascadeController c(p, kAirframe);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.rate_yaw_max_deg_s must be in (0, 1000], got 1088.6"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(CascadeControllerTest, UpdateRejectsANonPositiveStep) {

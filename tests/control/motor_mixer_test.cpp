@@ -150,7 +150,8 @@ TEST(MotorMixerTest, ConstructorRejectsAnAirframeThatCannotBeAllocated) {
     MotorMixer m(a);
     ADD_FAILURE() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("(rotor_speed_min_rad_s, inf)"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("need rotors.speed_min_rad_s < rotors.speed_max_rad_s"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -521,7 +521,7 @@ TEST(RotorPowerModelTest, RejectsParametersOutOfRangeAndNamesTheRange) {
   EXPECT_NE(message(p, a).find("solidity must be in (0, 1]"), std::string::npos);
   core::AirframeParams bad = a;
   bad.rotor_radius_m = 0.0;
-  EXPECT_NE(message(RotorPowerParams{}, bad).find("rotor_radius_m must be in (0, 5] m"), std::string::npos);
+  EXPECT_NE(message(RotorPowerParams{}, bad).find("rotors.radius_m must be in (0, 5], got 0"), std::string::npos);
   bad = a;
   bad.air_density_kg_m3 = -1.0;
   EXPECT_NE(message(RotorPowerParams{}, bad).find("air_density_kg_m3 must be in (0, 10]"), std::string::npos);

@@ -54,7 +54,7 @@ const std::string kGood =
     "  level_target_w: 80\n"
     "  climb_rate_mps: 1.5\n"
     "  level_speed_mps: 6\n"
-    "  free: [mass_kg, rotor_radius_m]\n";
+    "  free: [body.mass_kg, rotors.radius_m]\n";
 
 TEST(AirframeCalibrationIoTest, PowerBatteryAndCalibrationSectionsAreRead) {
   const sim::Airframe a = ParseAirframe(kGood, "a.yaml");
@@ -79,7 +79,7 @@ TEST(AirframeCalibrationIoTest, PowerBatteryAndCalibrationSectionsAreRead) {
   EXPECT_EQ(a.calibration.level_target_w, 80.0);
   EXPECT_EQ(a.calibration.climb_rate_mps, 1.5);
   EXPECT_EQ(a.calibration.level_speed_mps, 6.0);
-  EXPECT_EQ(a.calibration.free, (std::vector<std::string>{"mass_kg", "rotor_radius_m"}));
+  EXPECT_EQ(a.calibration.free, (std::vector<std::string>{"body.mass_kg", "rotors.radius_m"}));
 }
 
 TEST(AirframeCalibrationIoTest, BadValuesNameLineAndKey) {
@@ -97,23 +97,39 @@ TEST(AirframeCalibrationIoTest, BadValuesNameLineAndKey) {
            "(0, 10]");
   ExpectAt(AirframeError("name: x\ncalibration:\n  level_target_w: .nan\n"), 3, "calibration.level_target_w",
            "finite");
-  ExpectAt(AirframeError("name: x\ncalibration:\n  free: [mass_kg, arm_length_m]\n"), 3, "calibration.free[1]",
-           "unknown calibration parameter 'arm_length_m'");
-  ExpectAt(AirframeError("name: x\ncalibration:\n  free: [mass_kg, mass_kg]\n"), 3, "calibration.free[1]",
+  ExpectAt(AirframeError("name: x\ncalibration:\n  free: [body.mass_kg, body.arm_length]\n"), 3,
+           "calibration.free[1]", "unknown calibration parameter 'body.arm_length'");
+  ExpectAt(AirframeError("name: x\ncalibration:\n  free: [body.mass_kg, battery.series_cells]\n"), 3,
+           "calibration.free[1]", "'battery.series_cells' is not a real-valued key");
+  ExpectAt(AirframeError("name: x\ncalibration:\n  free: [body.mass_kg, body.mass_kg]\n"), 3, "calibration.free[1]",
            "twice");
   ExpectAt(AirframeError("name: x\ncalibration:\n  target_w: 5\n"), 3, "calibration.target_w", "unknown key");
-  ExpectAt(AirframeError("name: x\ncalibration:\n  free: [mass_kg, rotor_radius_m, drag_area_side_m2, climb_rate_mps]\n"),
+  ExpectAt(AirframeError("name: x\ncalibration:\n  free: [body.mass_kg, rotors.radius_m, body.drag_area_side_m2, "
+                         "calibration.climb_rate_mps]\n"),
            3, "calibration.free", "0 to 3 entries");
   // A climb the controller's setpoint clamp would not let it fly.
   ExpectAt(AirframeError("name: x\ncontroller:\n  max_ascent_rate_mps: 2\ncalibration:\n  climb_rate_mps: 2.5\n"), 5,
            "calibration.climb_rate_mps", "controller.max_ascent_rate_mps");
 }
 
+TEST(AirframeCalibrationIoTest, OldCalibrationNamesAreErrorsThatNameTheNewPath) {
+  // calibration.free lists key paths since the parameter tables; the four old names say
+  // what they are now (no deprecation period).
+  ExpectAt(AirframeError("name: x\ncalibration:\n  free: [mass_kg]\n"), 3, "calibration.free[0]",
+           "'mass_kg' is now 'body.mass_kg'");
+  ExpectAt(AirframeError("name: x\ncalibration:\n  free: [body.mass_kg, rotor_radius_m]\n"), 3, "calibration.free[1]",
+           "'rotor_radius_m' is now 'rotors.radius_m'");
+  ExpectAt(AirframeError("name: x\ncalibration:\n  free:\n    - drag_area_side_m2\n"), 4, "calibration.free[0]",
+           "'drag_area_side_m2' is now 'body.drag_area_side_m2'");
+  ExpectAt(AirframeError("name: x\ncalibration:\n  free: [climb_rate_mps]\n"), 3, "calibration.free[0]",
+           "'climb_rate_mps' is now 'calibration.climb_rate_mps'");
+}
+
 TEST(AirframeCalibrationIoTest, TheBatteryValidatorsVerdictNamesTheKeyItObjectsTo) {
-  // energy::ValidateBatteryParams: soc_floor < initial_soc; an OCV table from 0 to 1,
-  // rising; the message uses the file's key names.
+  // energy::BatteryParamsVerdict: soc_floor < initial_soc; an OCV table from 0 to 1,
+  // rising; the message names the keys by their paths, the error the last given of them.
   ExpectAt(AirframeError("name: x\nbattery:\n  soc_floor: 0.5\n  initial_soc: 0.4\n"), 4, "battery.initial_soc",
-           "soc_floor must be in [0, initial_soc)");
+           "need battery.soc_floor < battery.initial_soc, got 0.5 and 0.4");
   // A block list's node starts at its first entry (line 4).
   ExpectAt(AirframeError("name: x\nbattery:\n  ocv_curve:\n    - [0, 3.3]\n    - [0.9, 4.2]\n"), 4,
            "battery.ocv_curve", "from soc 0 to soc 1");
@@ -183,9 +199,9 @@ TEST(AirframeWriterTest, TheShippedAirframeRewrittenWithItsOwnValuesReadsBackThe
   const sim::Airframe a = ParseAirframe(source.text, source.label);
   const std::string out = RewriteAirframeValues(
       source.text, source.label,
-      {{AirframeKeyOf("mass_kg"), a.physics.mass_kg},
-       {AirframeKeyOf("drag_area_side_m2"), a.physics.drag_area_side_m2},
-       {AirframeKeyOf("climb_rate_mps"), a.calibration.climb_rate_mps}},
+      {{"body.mass_kg", a.physics.mass_kg},
+       {"body.drag_area_side_m2", a.physics.drag_area_side_m2},
+       {"calibration.climb_rate_mps", a.calibration.climb_rate_mps}},
       "same values");
   const sim::Airframe b = ParseAirframe(out, "b.yaml");
   EXPECT_EQ(b.physics.mass_kg, a.physics.mass_kg);

@@ -748,7 +748,7 @@ TEST(AirframeTest, BadValuesNameFileLineAndKey) {
   ExpectAt(AirframeError("name: x\nbody:\n  inertia_kg_m2: [0.02, 0.02]\n"), "a.yaml", 3,
            "body.inertia_kg_m2", "3");
   ExpectAt(AirframeError("name: x\ncontroller:\n  velocity_integrator_hold: yes\n"), "a.yaml", 3,
-           "controller.velocity_integrator_hold", "true, false");
+           "controller.velocity_integrator_hold", "must be one of false, true, got 'yes'");
   ExpectAt(AirframeError("body:\n  mass_kg: 2\n"), "a.yaml", 1, "name", "missing");
 }
 

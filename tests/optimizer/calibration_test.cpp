@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "io/config_reader.hpp"
 #include "optimizer/calibration.hpp"
+#include "sim/parameter_paths.hpp"
 #include "sim/steady_flight.hpp"
 
 namespace firetrack::optimizer {
@@ -32,7 +33,8 @@ CalibrationProblem Toy() {
   CalibrationProblem p;
   p.regimes = {"a", "b"};
   p.targets_w = ToyModel({2.0, 0.5});
-  p.unknowns = {{"x0", 1.5, 0.0, 10.0}, {"x1", 0.8, 0.0, 10.0}};
+  p.unknowns = {{"x0", 1.5}, {"x1", 0.8}};
+  p.feasible = [](const std::vector<double>& x) { return x[0] > 0.0 && x[0] <= 10.0 && x[1] > 0.0 && x[1] <= 10.0; };
   p.model = ToyModel;
   p.measure = ToyMeasure;
   return p;
@@ -62,7 +64,8 @@ TEST(CalibrationFitTest, AnUnreachableTargetIsARunErrorNamingTheResiduals) {
   CalibrationProblem p;
   p.regimes = {"a"};
   p.targets_w = {5.0};
-  p.unknowns = {{"x0", 1.5, -10.0, 10.0}};
+  p.unknowns = {{"x0", 1.5}};
+  p.feasible = [](const std::vector<double>& x) { return x[0] > -10.0 && x[0] <= 10.0; };
   p.measure = [](const std::vector<double>& x) { return std::vector<double>{x[0] * x[0] + 10.0}; };
   try {
     FitCalibration(p, CalibrationOptions{});
@@ -73,11 +76,12 @@ TEST(CalibrationFitTest, AnUnreachableTargetIsARunErrorNamingTheResiduals) {
   }
 }
 
-TEST(CalibrationFitTest, StepsOutsideTheBoundsAreRejectedNotEvaluated) {
+TEST(CalibrationFitTest, InfeasibleStepsAreRejectedNotEvaluated) {
   // The root x0 = 2 lies inside (0, 2.5]; a start at 2.4 near the upper bound, a model
-  // that throws outside the bounds.
+  // that throws outside the feasible set.
   CalibrationProblem p = Toy();
-  p.unknowns = {{"x0", 2.4, 0.0, 2.5}, {"x1", 0.8, 0.0, 10.0}};
+  p.unknowns = {{"x0", 2.4}, {"x1", 0.8}};
+  p.feasible = [](const std::vector<double>& x) { return x[0] > 0.0 && x[0] <= 2.5 && x[1] > 0.0 && x[1] <= 10.0; };
   p.model = [](const std::vector<double>& x) {
     if (!(x[0] > 0.0 && x[0] <= 2.5)) throw std::logic_error("evaluated outside the bounds");
     return ToyModel(x);
@@ -88,14 +92,32 @@ TEST(CalibrationFitTest, StepsOutsideTheBoundsAreRejectedNotEvaluated) {
 
 TEST(CalibrationFitTest, IllFormedProblemsAreRejected) {
   CalibrationProblem p = Toy();
-  p.unknowns.push_back({"x2", 1.0, 0.0, 2.0});  // three unknowns, two targets
+  p.unknowns.push_back({"x2", 1.0});  // three unknowns, two targets
   EXPECT_THROW(FitCalibration(p, {}), std::invalid_argument);
   p = Toy();
-  p.unknowns[0].start = 20.0;  // outside (0, 10]
+  p.unknowns[0].start = 20.0;  // outside (0, 10]: an infeasible start
+  EXPECT_THROW(FitCalibration(p, {}), std::invalid_argument);
+  p = Toy();
+  p.unknowns[0].start = 0.0;  // the unknowns are scaled by their starts
   EXPECT_THROW(FitCalibration(p, {}), std::invalid_argument);
   p = Toy();
   p.targets_w[1] = 0.0;
   EXPECT_THROW(FitCalibration(p, {}), std::invalid_argument);
+}
+
+// `base` with the keys `paths` set to x, as firetrack calibrate sets them.
+sim::Airframe With(const sim::Airframe& base, const std::vector<std::string>& paths, const std::vector<double>& x) {
+  sim::Airframe a = base;
+  for (std::size_t j = 0; j < x.size(); ++j) sim::SetAirframeValue(a, paths[j], x[j]);
+  return a;
+}
+
+// Every value in its key's range and the airframe's checks between keys passed.
+bool Feasible(const sim::Airframe& base, const std::vector<std::string>& paths, const std::vector<double>& x) {
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    if (!sim::AirframeKeyInfo(paths[j]).Accepts(x[j])) return false;
+  }
+  return !sim::AirframeVerdict(With(base, paths, x));
 }
 
 // The real thing: the shipped airframe perturbed in its free parameters (2.1 kg, 0.17 m
@@ -113,15 +135,9 @@ CalibrationProblem PerturbedShipped(sim::Airframe& base, const sim::SteadyFlight
     p.regimes.emplace_back(sim::RegimeName(regime));
     p.targets_w.push_back(sim::RegimeTarget_w(base, regime));
   }
-  for (const std::string& name : base.calibration.free) {
-    const sim::ParameterBounds b = sim::CalibrationParameterBounds(base, name);
-    p.unknowns.push_back({name, sim::CalibrationParameter(base, name), b.lower, b.upper});
-  }
-  const auto with = [&base](const std::vector<double>& x) {
-    sim::Airframe a = base;
-    for (std::size_t j = 0; j < x.size(); ++j) sim::SetCalibrationParameter(a, a.calibration.free[j], x[j]);
-    return a;
-  };
+  for (const std::string& path : base.calibration.free) p.unknowns.push_back({path, sim::AirframeValue(base, path)});
+  const auto with = [&base](const std::vector<double>& x) { return With(base, base.calibration.free, x); };
+  p.feasible = [&base](const std::vector<double>& x) { return Feasible(base, base.calibration.free, x); };
   p.model = [with](const std::vector<double>& x) { return sim::ModelCalibrationPowers_w(with(x)); };
   p.measure = [with, settings](const std::vector<double>& x) {
     std::vector<double> out;
@@ -156,19 +172,13 @@ TEST(CalibrationFitTest, MassRadiusAndClimbRateCannotMeetAllThreeTargetsWithTheD
   a.physics.rotor_radius_m = 0.19;
   a.physics.drag_area_side_m2 = 0.04;
   a.calibration.climb_rate_mps = 2.12;
-  const std::vector<std::string> names{"mass_kg", "rotor_radius_m", "climb_rate_mps"};
+  const std::vector<std::string> names{"body.mass_kg", "rotors.radius_m", "calibration.climb_rate_mps"};
   CalibrationProblem p;
   p.regimes = {"hover", "climb", "level"};
   p.targets_w = {138.24, 164.16, 109.44};
-  for (const std::string& name : names) {
-    const sim::ParameterBounds b = sim::CalibrationParameterBounds(a, name);
-    p.unknowns.push_back({name, sim::CalibrationParameter(a, name), b.lower, b.upper});
-  }
-  p.model = [a, names](const std::vector<double>& x) {
-    sim::Airframe b = a;
-    for (std::size_t j = 0; j < x.size(); ++j) sim::SetCalibrationParameter(b, names[j], x[j]);
-    return sim::ModelCalibrationPowers_w(b);
-  };
+  for (const std::string& path : names) p.unknowns.push_back({path, sim::AirframeValue(a, path)});
+  p.feasible = [a, names](const std::vector<double>& x) { return Feasible(a, names, x); };
+  p.model = [a, names](const std::vector<double>& x) { return sim::ModelCalibrationPowers_w(With(a, names, x)); };
   p.measure = p.model;
   try {
     FitCalibration(p, CalibrationOptions{});
@@ -188,7 +198,7 @@ TEST(CalibrationFitTest, TheSameInputsGiveTheSameFittedBits) {
   settings.window_s = 1.0;
   sim::Airframe base;
   const CalibrationProblem p =
-      PerturbedShipped(base, settings, {"mass_kg", "drag_area_side_m2", "climb_rate_mps"});
+      PerturbedShipped(base, settings, {"body.mass_kg", "body.drag_area_side_m2", "calibration.climb_rate_mps"});
   CalibrationOptions o;
   o.tolerance = 1e-9;
   const CalibrationFit a = FitCalibration(p, o);

@@ -133,23 +133,5 @@ TEST(SteadyFlightTest, ACrashIsARunError) {
   EXPECT_THROW(FlySteady(Shipped(), core::Vec3(0.0, 0.0, -3.0), s), core::RunError);
 }
 
-TEST(SteadyFlightTest, CalibrationParametersMapToTheirFieldsAndBounds) {
-  Airframe a = Shipped();
-  SetCalibrationParameter(a, "mass_kg", 2.1);
-  SetCalibrationParameter(a, "rotor_radius_m", 0.17);
-  SetCalibrationParameter(a, "drag_area_side_m2", 0.05);
-  SetCalibrationParameter(a, "climb_rate_mps", 1.5);
-  EXPECT_EQ(a.physics.mass_kg, 2.1);
-  EXPECT_EQ(a.physics.rotor_radius_m, 0.17);
-  EXPECT_EQ(a.physics.drag_area_side_m2, 0.05);
-  EXPECT_EQ(a.calibration.climb_rate_mps, 1.5);
-  EXPECT_EQ(CalibrationParameter(a, "mass_kg"), 2.1);
-  // Neighbouring hubs sit sqrt(2) x arm apart: 2 R < sqrt(2) arm.
-  EXPECT_DOUBLE_EQ(CalibrationParameterBounds(a, "rotor_radius_m").upper, 0.32 / std::sqrt(2.0));
-  EXPECT_EQ(CalibrationParameterBounds(a, "climb_rate_mps").upper, a.controller.max_ascent_rate_mps);
-  EXPECT_THROW(CalibrationParameter(a, "arm_length_m"), std::invalid_argument);
-  EXPECT_FALSE(IsCalibrationParameter("arm_length_m"));
-}
-
 }  // namespace
 }  // namespace firetrack::sim

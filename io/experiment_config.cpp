@@ -1,0 +1,81 @@
+#include "io/experiment_config.hpp"
+
+#include "core/param_table.hpp"
+
+namespace firetrack::io {
+namespace {
+
+constexpr int kPopulationMultiple = 4;  // pagmo's NSGA-II takes populations of 4 k
+
+std::string List(const std::vector<std::string>& names) { return core::detail::DocList(names); }
+
+core::Verdict PopulationVerdict(const OptimizerConfig& o) {
+  if (o.population % kPopulationMultiple != 0) {
+    return core::ParamVerdict{{"optimizer.population"},
+                              "optimizer.population must be a multiple of 4 (pagmo's NSGA-II), got " +
+                                  std::to_string(o.population)};
+  }
+  if (o.initial_gains.size() >= static_cast<std::size_t>(o.population)) {
+    return core::ParamVerdict{{"optimizer.initial_gains", "optimizer.population"},
+                              "optimizer.initial_gains may have at most population - 1 = " +
+                                  std::to_string(o.population - 1) + " entries, got " +
+                                  std::to_string(o.initial_gains.size())};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+const core::ParamTable<OptimizerConfig>& OptimizerParamTable() {
+  static const core::ParamTable<OptimizerConfig> table = [] {
+    using core::Closed, core::ClosedOpen;
+    using O = OptimizerConfig;
+    core::ParamTable<O> t("optimizer");
+    t.Integer("population", &O::population, Closed(8, 100000),
+              "NSGA-II population (Table I: 20; pagmo's NSGA-II needs a multiple of 4)")
+        .Note("a multiple of 4");
+    t.Integer("generations", &O::generations, Closed(1, 100000), "generations evolved (Table I: 20)");
+    t.Real("crossover_probability", &O::crossover_probability, "-", ClosedOpen(0, 1),
+           "SBX crossover probability (Table I: 0.95)");
+    t.Real("mutation_probability", &O::mutation_probability, "-", Closed(0, 1),
+           "polynomial mutation probability (Table I: 0.05)");
+    t.Real("eta_c", &O::eta_c, "-", Closed(1, 100), "SBX distribution index");
+    t.Real("eta_m", &O::eta_m, "-", Closed(1, 100), "polynomial mutation distribution index");
+    t.Unsigned("seed", &O::seed, "NSGA-II seed (pagmo takes a 32-bit unsigned)");
+    t.Custom("initial_gains", "-", "list of gains names or files, at most population - 1",
+             "placed in the initial population in place of as many random individuals (see below)",
+             [](const O& o) {
+               std::string text = "`";
+               text += List(o.initial_gains);
+               text += "`";
+               return text;
+             });
+    t.AddCheck(PopulationVerdict);
+    return t;
+  }();
+  return table;
+}
+
+const core::ParamTable<ExperimentConfig>& ExperimentSchema() {
+  static const core::ParamTable<ExperimentConfig> table = [] {
+    using core::Closed, core::OpenClosed;
+    using E = ExperimentConfig;
+    core::ParamTable<E> t;
+    t.Text("name", &E::name, "label for reports");
+    t.Integer("uav_count", &E::uav_count, Closed(1, 200),
+              "UAVs in every run; replaces each scenario's `fleet.uav_count` (Table I: 15)");
+    t.Integer("steps", &E::steps, Closed(1, 1e6), "steps per run; replaces each scenario's `steps` (paper: 6000)");
+    t.Real("dt_s", &E::dt_s, "s", OpenClosed(0, 60), "time step; replaces each scenario's `dt_s`");
+    t.Custom("train_scenarios", "-", "list of 1 to 1000 scenario names or files",
+             "the fitness averages (FC, RE) over these", [](const E& e) { return List(e.train_scenarios); });
+    t.Custom("test_scenarios", "-", "list of 0 to 1000 scenario names or files",
+             "flown with the evolved gains only, never trained on", [](const E& e) { return List(e.test_scenarios); });
+    t.Integer("ablation_uav_count", &E::ablation_uav_count, Closed(1, 200),
+              "fleet size of the reduced-fleet comparison (paper: 8)");
+    t.Embed(OptimizerParamTable(), &E::optimizer);
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace firetrack::io

@@ -1,0 +1,63 @@
+// Gains files (models/gains/) and experiment files (models/experiments/): core::GainsParamTable
+// and io::ExperimentSchema read key by key.
+
+#include "io/config_reader.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace firetrack::io {
+namespace {
+
+using detail::Value;
+
+/// A list of names or files of `dir`'s models, each of which must resolve.
+void ReadModelList(const Value& list, std::vector<std::string>& out, std::size_t min_size, std::string_view dir,
+                   const std::string& kind) {
+  out.clear();
+  for (const Value& item : list.AsList(min_size, detail::kMaxListEntries)) {
+    std::string name = item.AsString();
+    if (!detail::ModelExists(name, dir)) {
+      item.Fail("unknown " + kind + " '" + name + "': no such file, and no embedded " + kind +
+                " of that name; known names: " + detail::Join(EmbeddedNames(std::string(dir))));
+    }
+    out.push_back(std::move(name));
+  }
+}
+
+}  // namespace
+
+core::Gains ParseGains(const std::string& yaml_text, const std::string& file) {
+  const Value root = detail::LoadRoot(yaml_text, &file);
+  core::Gains gains;
+  detail::ReadSchema(root, core::GainsParamTable(), gains);
+  return gains;
+}
+
+core::Gains ReadGains(const std::string& name_or_path) {
+  const detail::ModelText model = detail::Resolve(name_or_path, detail::kGainsDir, "gains");
+  return ParseGains(model.text, model.label);
+}
+
+ExperimentConfig ParseExperiment(const std::string& yaml_text, const std::string& file) {
+  const Value root = detail::LoadRoot(yaml_text, &file);
+  ExperimentConfig e;
+  using Reader = detail::CustomReader<ExperimentConfig>;
+  const std::vector<Reader> lists{
+      {"train_scenarios",
+       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.train_scenarios, 1, detail::kScenarioDir, "scenario"); }},
+      {"test_scenarios",
+       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.test_scenarios, 0, detail::kScenarioDir, "scenario"); }},
+      {"optimizer.initial_gains",
+       [](const Value& v, ExperimentConfig& x) {
+         ReadModelList(v, x.optimizer.initial_gains, 0, detail::kGainsDir, "gains");
+       }},
+  };
+  detail::ReadSchema(root, ExperimentSchema(), e, lists);
+  return e;
+}
+
+ExperimentConfig ReadExperiment(const std::string& name_or_path) {
+  const detail::ModelText model = detail::Resolve(name_or_path, detail::kExperimentDir, "experiment");
+  return ParseExperiment(model.text, model.label);
+}
+
+}  // namespace firetrack::io

@@ -1,0 +1,31 @@
+#pragma once
+// Parameter paths: a scenario's or an airframe's numbers by their YAML key path, relative to
+// the file: "fire.wind_speed_mps", "fleet.uav_count", "control.boundary_target" (a choice:
+// the value is the choice's index), "body.mass_kg", "controller.rate_p[0]" (an element of
+// a list of numbers). Values are in the key's unit (degrees for *_deg keys); the struct
+// holds them exactly as the reader would have stored them. The schemas behind them:
+// sim::ScenarioSchema, sim::AirframeSchema (docs/configuration.md).
+//
+// Unknown paths, keys that are not numbers (names, lists with their own reader) and values
+// outside the key's range throw std::invalid_argument naming the path, the range and the
+// value. Setting one value checks that key alone; ScenarioVerdict / AirframeVerdict check
+// the checks between keys.
+
+#include <string_view>
+
+#include "core/param_table.hpp"
+#include "sim/airframe.hpp"
+#include "sim/scenario.hpp"
+
+namespace firetrack::sim {
+
+double ScenarioValue(const Scenario& scenario, std::string_view path);
+void SetScenarioValue(Scenario& scenario, std::string_view path, double value);
+/// The key's unit, range (in that unit), meaning, kind, choices.
+core::ParamKeyInfo ScenarioKeyInfo(std::string_view path);
+
+double AirframeValue(const Airframe& airframe, std::string_view path);
+void SetAirframeValue(Airframe& airframe, std::string_view path, double value);
+core::ParamKeyInfo AirframeKeyInfo(std::string_view path);
+
+}  // namespace firetrack::sim
