@@ -29,7 +29,7 @@ const core::ParamTable<CascadeParams>& CascadeParamTable() {
     t.Choice("velocity_integrator_hold", &P::velocity_integrator_hold, {"false", "true"},
              "hold an axis' velocity integrator while its P (+D) part alone exceeds the limits; `false` is "
              "PX4's plain back-calculation");
-    t.Real("tilt_max_deg", &P::max_tilt_rad, "deg", OpenClosed(0, 80),
+    t.Real("max_tilt_deg", &P::max_tilt_rad, "deg", OpenClosed(0, 80),
            "largest tilt of the thrust vector from vertical")
         .Scaled(kRadPerDeg);
     t.Real("thrust_min_fraction", &P::thrust_min_fraction, "-", ClosedOpen(0, 1),
@@ -57,6 +57,7 @@ const core::ParamTable<CascadeParams>& CascadeParamTable() {
     t.Vector("rate_d", &P::rate_d, "-", Closed(0, 2), "body-rate D per axis (on the measured angular acceleration)");
     t.Real("rate_integrator_max_rad_s2", &P::rate_integrator_max_rad_s2, "rad/s^2", Closed(0, 1000),
            "per-axis clamp of the rate integrators");
+    t.Renamed("controller.tilt_max_deg", "max_tilt_deg");
     t.AddCheck([](const P& p) -> core::Verdict {
       if (p.thrust_min_fraction < p.thrust_max_fraction) return std::nullopt;
       return core::ParamVerdict{{"controller.thrust_min_fraction", "controller.thrust_max_fraction"},

@@ -35,7 +35,7 @@ controller:                         # PX4-style cascade (DESIGN section 8), phys
   velocity_integrator_max_mps2: 5.0 # clamp of the velocity integrators: carries drag up to ~19 m/s of airspeed
   anti_windup_scale: 2.0            # back-calculation dI = K_i (e - scale / K_p x cut acceleration) h (PX4: 2)
   velocity_integrator_hold: true    # hold an axis' integrator while its P part alone saturates (a 5 -> -5 m/s reversal settles in 1.8 s, not 9 s)
-  tilt_max_deg: 35                  # thrust tilt limit
+  max_tilt_deg: 35                  # thrust tilt limit
   thrust_min_fraction: 0.1          # collective thrust limits, fractions of 4 k_f w_max^2
   thrust_max_fraction: 0.9          # leaves 10 % of the thrust for attitude control
   max_descent_rate_mps: 3.0         # about 0.75 v_h: keeps out of the vortex ring state

@@ -81,6 +81,23 @@ TEST_F(CalibrateCliTest, ABadAirframeExitsWithTwoNamingFileLineAndKey) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
+TEST_F(CalibrateCliTest, OldKeyAndParameterNamesExitWithTwoNamingTheNewOnes) {
+  std::string text = ShippedText();
+  text.replace(text.find("  max_tilt_deg:"), std::string("  max_tilt_deg:").size(), "  tilt_max_deg:");
+  const fs::path old_key = firetrack::test::WriteFile(dir_ / "old-key.yaml", text);
+  RunOutcome o = Run("calibrate --airframe " + old_key.string() + " --out " + (dir_ / "o.yaml").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("key 'controller.tilt_max_deg': unknown key 'tilt_max_deg'; renamed 'max_tilt_deg'"),
+            std::string::npos)
+      << o.output;
+  const fs::path old_free = firetrack::test::WriteFile(
+      dir_ / "old-free.yaml", "name: x\ncalibration:\n  free: [mass_kg, rotor_radius_m, climb_rate_mps]\n");
+  o = Run("calibrate --airframe " + old_free.string() + " --out " + (dir_ / "o.yaml").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("key 'calibration.free[0]': 'mass_kg' is now 'body.mass_kg'"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir_ / "o.yaml"));
+}
+
 TEST_F(CalibrateCliTest, NothingToFitAndAMissingOutAreBadUsage) {
   const fs::path in = firetrack::test::WriteFile(dir_ / "none.yaml", "name: x\ncalibration:\n  free: []\n");
   EXPECT_EQ(Run("calibrate --airframe " + in.string() + " --out " + (dir_ / "o.yaml").string()).exit_code, 2);

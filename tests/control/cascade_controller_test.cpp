@@ -329,7 +329,7 @@ TEST(CascadeControllerTest, ConstructorRejectsOutOfRangeParametersNamingTheRange
   EXPECT_NE(message(p).find("velocity_xy_p must be in (0, 50]"), std::string::npos) << message(p);
   p = {};
   p.max_tilt_rad = kPi / 2.0;
-  EXPECT_NE(message(p).find("controller.tilt_max_deg must be in (0, 80], got 90"), std::string::npos) << message(p);
+  EXPECT_NE(message(p).find("controller.max_tilt_deg must be in (0, 80], got 90"), std::string::npos) << message(p);
   p = {};
   p.rate_i.y() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(message(p).find("controller.rate_i[1] must be in [0, 1000], got nan"), std::string::npos) << message(p);

@@ -734,11 +734,19 @@ TEST(AirframeTest, TheShippedAirframeIsTheDocumentedDefault) {
 
 TEST(AirframeTest, ReadsDegreesAndBooleans) {
   const sim::Airframe a = ParseAirframe(
-      "name: x\ncontroller:\n  tilt_max_deg: 20\n  rate_yaw_max_deg_s: 90\n  velocity_integrator_hold: false\n",
+      "name: x\ncontroller:\n  max_tilt_deg: 20\n  rate_yaw_max_deg_s: 90\n  velocity_integrator_hold: false\n",
       "a.yaml");
   EXPECT_NEAR(a.controller.max_tilt_rad, 20.0 * kRadPerDeg, 1e-15);
   EXPECT_NEAR(a.controller.rate_yaw_max_rad_s, 90.0 * kRadPerDeg, 1e-15);
   EXPECT_FALSE(a.controller.velocity_integrator_hold);
+}
+
+TEST(AirframeTest, ARenamedKeyIsAnErrorThatNamesTheNewKey) {
+  // Old keys go without a deprecation period (docs/configuration.md, "Renamed keys").
+  const core::InputError e = AirframeError("name: x\ncontroller:\n  velocity_xy_p: 3\n  tilt_max_deg: 30\n");
+  EXPECT_EQ(std::string(e.what()), "a.yaml:4: key 'controller.tilt_max_deg': unknown key 'tilt_max_deg'; renamed 'max_tilt_deg'");
+  // A key of that name elsewhere is only unknown.
+  ExpectAt(AirframeError("name: x\nbody:\n  tilt_max_deg: 30\n"), "a.yaml", 3, "body.tilt_max_deg", "allowed keys");
 }
 
 TEST(AirframeTest, BadValuesNameFileLineAndKey) {
