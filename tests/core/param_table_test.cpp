@@ -1,0 +1,144 @@
+// core/param_table: ranges, number formatting, and a table over a toy struct (its get/set
+// by path, range checks, checks between keys, embedding and docs rows).
+
+#include "core/param_table.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "core/types.hpp"
+
+namespace firetrack::core {
+namespace {
+
+TEST(RangeTest, ContainsOnlyFiniteValuesBetweenItsEnds) {
+  EXPECT_TRUE(Closed(0, 30).Contains(0.0));
+  EXPECT_TRUE(Closed(0, 30).Contains(30.0));
+  EXPECT_FALSE(OpenClosed(0, 30).Contains(0.0));
+  EXPECT_FALSE(ClosedOpen(0, 1).Contains(1.0));
+  EXPECT_TRUE(ClosedOpen(0, 1).Contains(std::nextafter(1.0, 0.0)));
+  EXPECT_FALSE(kAnyFinite.Contains(std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_FALSE(kAnyFinite.Contains(kInfinity));
+  EXPECT_TRUE(kAnyFinite.Contains(-1e308));
+}
+
+TEST(RangeTest, PrintsAsTheReadersAlwaysDid) {
+  EXPECT_EQ(OpenClosed(0, 1e6).ToString(), "(0, 1000000]");
+  EXPECT_EQ(ClosedOpen(0, 1).ToString(), "[0, 1)");
+  EXPECT_EQ(Closed(-500000, 500000).ToString(), "[-500000, 500000]");
+  EXPECT_EQ(Closed(0, 0.1).ToString(), "[0, 0.1]");
+  EXPECT_EQ(FormatNumber(30.0), "30");
+  EXPECT_EQ(FormatNumber(-1.0), "-1");
+  EXPECT_EQ(FormatNumber(0.05), "0.05");
+  EXPECT_EQ(FormatNumber(1e20), "1e+20");
+  EXPECT_EQ(FormatNumber(std::numeric_limits<double>::quiet_NaN()), "nan");
+}
+
+struct Inner {
+  double gain = 2.0;
+  Vec3 axes{1.0, 2.0, 3.0};
+};
+struct Toy {
+  double angle_rad = 0.5;
+  int count = 3;
+  bool on = true;
+  bool launched = false;
+  Inner inner;
+};
+
+const ParamTable<Inner>& InnerTable() {
+  static const ParamTable<Inner> t = [] {
+    ParamTable<Inner> t("inner");
+    t.Real("gain", &Inner::gain, "1/s", OpenClosed(0, 10), "a gain");
+    t.Vector("axes", &Inner::axes, "m", Closed(0, 5), "three lengths");
+    t.Renamed("inner.k", "gain");
+    t.AddCheck([](const Inner& i) -> Verdict {
+      if (i.axes.x() <= i.axes.y()) return std::nullopt;
+      return ParamVerdict{{"inner.axes"}, "need axes[0] <= axes[1]"};
+    });
+    return t;
+  }();
+  return t;
+}
+
+const ParamTable<Toy>& ToyTable() {
+  static const ParamTable<Toy> t = [] {
+    ParamTable<Toy> t("toy");
+    t.Real("angle_deg", &Toy::angle_rad, "deg", Closed(0, 90), "an angle").Scaled(std::numbers::pi / 180.0);
+    t.Integer("count", &Toy::count, Closed(1, 9), "a count").AfterSet([](Toy& s) { s.launched = true; });
+    t.Choice("on", &Toy::on, {"false", "true"}, "a switch");
+    t.Embed(InnerTable(), &Toy::inner);
+    return t;
+  }();
+  return t;
+}
+
+TEST(ParamTableTest, PathsReachTheFieldsInTheKeysUnit) {
+  Toy s;
+  ToyTable().Set(s, "toy.angle_deg", 45.0);
+  EXPECT_EQ(s.angle_rad, 45.0 * (std::numbers::pi / 180.0));
+  EXPECT_NEAR(ToyTable().Get(s, "toy.angle_deg"), 45.0, 1e-12);
+  ToyTable().Set(s, "toy.count", 7);
+  EXPECT_EQ(s.count, 7);
+  EXPECT_TRUE(s.launched);
+  ToyTable().Set(s, "toy.on", 0);
+  EXPECT_FALSE(s.on);
+  ToyTable().Set(s, "inner.axes[2]", 4.5);  // an embedded table keeps its section
+  EXPECT_EQ(s.inner.axes.z(), 4.5);
+  EXPECT_EQ(ToyTable().Get(s, "inner.gain"), 2.0);
+  EXPECT_THROW(ToyTable().Set(s, "toy.angle_deg", 91.0), std::invalid_argument);
+  EXPECT_THROW(ToyTable().Set(s, "toy.count", 2.5), std::invalid_argument);
+  EXPECT_THROW(ToyTable().Get(s, "inner.axes"), std::invalid_argument);
+  EXPECT_THROW(ToyTable().Get(s, "toy.nothing"), std::invalid_argument);
+}
+
+TEST(ParamTableTest, ChecksNameTheKeyItsRangeAndTheValueInTheKeysUnit) {
+  Toy s;
+  EXPECT_FALSE(ToyTable().CheckAll(s).has_value());
+  s.angle_rad = 2.0;  // 114.6 deg
+  const Verdict v = ToyTable().CheckRanges(s);
+  ASSERT_TRUE(v.has_value());
+  EXPECT_EQ(v->keys, std::vector<std::string>{"toy.angle_deg"});
+  EXPECT_EQ(v->message.rfind("toy.angle_deg must be in [0, 90], got 114.59", 0), 0u) << v->message;
+  s = Toy{};
+  s.inner.axes.y() = 6.0;
+  ASSERT_TRUE(ToyTable().CheckRanges(s).has_value());
+  EXPECT_EQ(ToyTable().CheckRanges(s)->message, "inner.axes[1] must be in [0, 5], got 6");
+  s = Toy{};
+  s.inner.axes.x() = 3.0;  // in range, but breaks the embedded check
+  EXPECT_FALSE(ToyTable().CheckRanges(s).has_value());
+  ASSERT_TRUE(ToyTable().CheckRules(s).has_value());
+  EXPECT_EQ(ToyTable().CheckRules(s)->keys, std::vector<std::string>{"inner.axes"});
+  try {
+    ToyTable().Validate(s, "Toy");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "Toy: need axes[0] <= axes[1]");
+  }
+}
+
+TEST(ParamTableTest, DocsRowsTakeTheDefaultsFromADefaultStruct) {
+  const std::vector<KeyDoc> rows = ToyTable().Docs();
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].key, "toy.angle_deg");
+  EXPECT_EQ(rows[0].default_value, "28.6478897565");  // 0.5 rad, in degrees, 12 digits
+  EXPECT_EQ(rows[1].range, "integer [1, 9]");
+  EXPECT_EQ(rows[2].range, "`false` or `true`");
+  EXPECT_EQ(rows[2].default_value, "`true`");
+  EXPECT_EQ(rows[4].range, "3 numbers, each [0, 5]");
+  EXPECT_EQ(rows[4].default_value, "[1, 2, 3]");
+  EXPECT_EQ(KeyTableMarkdown({rows[3]}),
+            "| key | unit | range | default | meaning |\n| --- | --- | --- | --- | --- |\n"
+            "| `inner.gain` | 1/s | (0, 10] | 2 | a gain |\n");
+  EXPECT_EQ(ToyTable().Sections(), (std::vector<std::string>{"toy", "inner"}));
+  ASSERT_NE(ToyTable().RenamedKey("inner.k"), nullptr);
+  EXPECT_EQ(*ToyTable().RenamedKey("inner.k"), "gain");
+}
+
+}  // namespace
+}  // namespace firetrack::core
