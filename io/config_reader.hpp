@@ -1,7 +1,7 @@
 #pragma once
 // YAML configuration readers: scenario, gains, experiment and airframe files -> plain config structs.
 // The only yaml-cpp user in firetrack. Each file kind is read from its schema, a parameter
-// table (sim::ScenarioSchema, core::GainsParamTable, io::ExperimentSchema,
+// table (sim::ScenarioSchema, core::GainsParamTable, io::ExperimentSchema (io/experiment_schema.hpp),
 // sim::AirframeSchema): every key is checked (type, range, the checks between keys) here,
 // once; unknown keys are errors, and a renamed key's error names the new key. Keys and
 // ranges: docs/configuration.md. Implemented in io/scenario_reader.cpp,

@@ -1,14 +1,11 @@
 #pragma once
 // The experiment file's content (models/experiments/*.yaml): which scenarios to train and
 // test on, the fleet and run length applied to all of them, and the NSGA-II settings.
-// Plain data. Keys, units and ranges: ExperimentSchema() (io/experiment_config.cpp;
-// docs/configuration.md, "Experiment files").
+// Plain data. Keys, units and ranges: io/experiment_schema.hpp (docs/configuration.md).
 
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include "core/param_table_fwd.hpp"
 
 namespace firetrack::io {
 
@@ -40,12 +37,5 @@ struct ExperimentConfig {
   int ablation_uav_count = 8;           // fleet size of the reduced-fleet run, [1, 200] (paper: 8)
   OptimizerConfig optimizer;
 };
-
-/// The experiment file's optimizer keys; its check: population a multiple of 4, and at most
-/// population - 1 initial gains.
-const core::ParamTable<OptimizerConfig>& OptimizerParamTable();
-
-/// The experiment schema: the top-level keys and the optimizer section.
-const core::ParamTable<ExperimentConfig>& ExperimentSchema();
 
 }  // namespace firetrack::io

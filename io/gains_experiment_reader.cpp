@@ -1,7 +1,8 @@
 // Gains files (models/gains/) and experiment files (models/experiments/): core::GainsParamTable
-// and io::ExperimentSchema read key by key.
+// and io::ExperimentSchema (io/experiment_schema.hpp) read key by key.
 
 #include "io/config_reader.hpp"
+#include "io/experiment_schema.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace firetrack::io {

@@ -14,7 +14,7 @@
 
 #include "core/gains.hpp"
 #include "core/param_table.hpp"
-#include "io/experiment_config.hpp"
+#include "io/experiment_schema.hpp"
 #include "sim/airframe.hpp"
 #include "sim/scenario.hpp"
 

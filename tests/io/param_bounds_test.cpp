@@ -30,7 +30,7 @@
 #include "energy/rotor_power.hpp"
 #include "fire/fire_params.hpp"
 #include "io/config_reader.hpp"
-#include "io/experiment_config.hpp"
+#include "io/experiment_schema.hpp"
 #include "sim/airframe.hpp"
 #include "sim/scenario.hpp"
 

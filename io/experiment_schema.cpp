@@ -1,4 +1,4 @@
-#include "io/experiment_config.hpp"
+#include "io/experiment_schema.hpp"
 
 #include "core/param_table.hpp"
 
