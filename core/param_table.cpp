@@ -19,6 +19,12 @@ std::string FormatNumber(double v) {
   return std::string(buffer.data(), result.ptr);
 }
 
+std::string FormatList(const std::vector<std::string>& items) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+  return out + "]";
+}
+
 bool Range::Contains(double v) const {
   return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
 }
@@ -101,12 +107,6 @@ std::string DocNumber(const ParamFacts& f, double yaml_value) {
   std::array<char, 32> buffer{};
   std::snprintf(buffer.data(), buffer.size(), "%.12g", yaml_value);
   return FormatNumber(std::strtod(buffer.data(), nullptr));
-}
-
-std::string DocList(const std::vector<std::string>& items) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
-  return out + "]";
 }
 
 std::string PathValueProblem(const ParamFacts& f, std::string_view path, double value) {

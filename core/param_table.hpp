@@ -31,6 +31,8 @@ inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 /// A number as the readers write it: "30", "-1", "0.05", "1000000" (not "1e+06").
 std::string FormatNumber(double v);
+/// A list as the docs write it: "[a, b, c]".
+std::string FormatList(const std::vector<std::string>& items);
 
 /// An interval of allowed values; either end may be open. Only finite values lie inside.
 struct Range {
@@ -485,7 +487,7 @@ class ParamTable {
         case ParamKind::kVector: {
           std::vector<std::string> items;
           for (int i = 0; i < e.size; ++i) items.push_back(detail::DocNumber(e, e.ToYaml(e.get(d, i))));
-          row.default_value = detail::DocList(items);
+          row.default_value = FormatList(items);
           break;
         }
         case ParamKind::kText: row.default_value = e.get_text ? "`" + e.get_text(d) + "`" : "none"; break;

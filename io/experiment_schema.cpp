@@ -7,8 +7,6 @@ namespace {
 
 constexpr int kPopulationMultiple = 4;  // pagmo's NSGA-II takes populations of 4 k
 
-std::string List(const std::vector<std::string>& names) { return core::detail::DocList(names); }
-
 core::Verdict PopulationVerdict(const OptimizerConfig& o) {
   if (o.population % kPopulationMultiple != 0) {
     return core::ParamVerdict{{"optimizer.population"},
@@ -46,7 +44,7 @@ const core::ParamTable<OptimizerConfig>& OptimizerParamTable() {
              "placed in the initial population in place of as many random individuals (see below)",
              [](const O& o) {
                std::string text = "`";
-               text += List(o.initial_gains);
+               text += core::FormatList(o.initial_gains);
                text += "`";
                return text;
              });
@@ -67,9 +65,11 @@ const core::ParamTable<ExperimentConfig>& ExperimentSchema() {
     t.Integer("steps", &E::steps, Closed(1, 1e6), "steps per run; replaces each scenario's `steps` (paper: 6000)");
     t.Real("dt_s", &E::dt_s, "s", OpenClosed(0, 60), "time step; replaces each scenario's `dt_s`");
     t.Custom("train_scenarios", "-", "list of 1 to 1000 scenario names or files",
-             "the fitness averages (FC, RE) over these", [](const E& e) { return List(e.train_scenarios); });
+             "the fitness averages (FC, RE) over these",
+             [](const E& e) { return core::FormatList(e.train_scenarios); });
     t.Custom("test_scenarios", "-", "list of 0 to 1000 scenario names or files",
-             "flown with the evolved gains only, never trained on", [](const E& e) { return List(e.test_scenarios); });
+             "flown with the evolved gains only, never trained on",
+             [](const E& e) { return core::FormatList(e.test_scenarios); });
     t.Integer("ablation_uav_count", &E::ablation_uav_count, Closed(1, 200),
               "fleet size of the reduced-fleet comparison (paper: 8)");
     t.Embed(OptimizerParamTable(), &E::optimizer);

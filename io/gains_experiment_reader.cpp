@@ -42,15 +42,14 @@ ExperimentConfig ParseExperiment(const std::string& yaml_text, const std::string
   const Value root = detail::LoadRoot(yaml_text, &file);
   ExperimentConfig e;
   using Reader = detail::CustomReader<ExperimentConfig>;
+  using detail::kGainsDir, detail::kScenarioDir;
   const std::vector<Reader> lists{
       {"train_scenarios",
-       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.train_scenarios, 1, detail::kScenarioDir, "scenario"); }},
+       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.train_scenarios, 1, kScenarioDir, "scenario"); }},
       {"test_scenarios",
-       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.test_scenarios, 0, detail::kScenarioDir, "scenario"); }},
+       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.test_scenarios, 0, kScenarioDir, "scenario"); }},
       {"optimizer.initial_gains",
-       [](const Value& v, ExperimentConfig& x) {
-         ReadModelList(v, x.optimizer.initial_gains, 0, detail::kGainsDir, "gains");
-       }},
+       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.optimizer.initial_gains, 0, kGainsDir, "gains"); }},
   };
   detail::ReadSchema(root, ExperimentSchema(), e, lists);
   return e;

@@ -63,7 +63,7 @@ const core::ParamTable<CalibrationSettings>& CalibrationParamTable() {
     t.Custom("free", "-",
              "list of distinct real-valued airframe key paths, at most " + std::to_string(kCalibrationRegimes),
              "the keys `firetrack calibrate` fits, each kept inside its range and the checks between keys",
-             [](const C& c) { return core::detail::DocList(c.free); });
+             [](const C& c) { return core::FormatList(c.free); });
     return t;
   }();
   return table;

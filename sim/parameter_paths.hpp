@@ -3,7 +3,8 @@
 // the file: "fire.wind_speed_mps", "fleet.uav_count", "control.boundary_target" (a choice:
 // the value is the choice's index), "body.mass_kg", "controller.rate_p[0]" (an element of
 // a list of numbers). Values are in the key's unit (degrees for *_deg keys); the struct
-// holds them exactly as the reader would have stored them. The schemas behind them:
+// holds them exactly as the reader would have stored them. Integers (a seed included) are
+// doubles here, exact up to 2^53. The schemas behind them:
 // sim::ScenarioSchema, sim::AirframeSchema (docs/configuration.md).
 //
 // Unknown paths, keys that are not numbers (names, lists with their own reader) and values
