@@ -1,7 +1,7 @@
 #pragma once
 // The experiment file's content (models/experiments/*.yaml): which scenarios to train and
 // test on, the fleet and run length applied to all of them, and the NSGA-II settings.
-// Plain data; ranges are checked once, where the YAML is read (io/config_reader.cpp).
+// Plain data. Keys, units and ranges: io/experiment_schema.hpp (docs/configuration.md).
 
 #include <cstdint>
 #include <string>

@@ -62,9 +62,9 @@ TEST_F(CalibrateCliTest, APerturbedAirframeIsCalibratedBackToTheTargets) {
 
   // The written airframe holds the fitted values and the input's comments.
   const firetrack::sim::Airframe a = firetrack::io::ReadAirframe(out.string());
-  EXPECT_EQ(a.physics.mass_kg, j["fitted"]["mass_kg"].get<double>());
-  EXPECT_EQ(a.physics.rotor_radius_m, j["fitted"]["rotor_radius_m"].get<double>());
-  EXPECT_EQ(a.calibration.climb_rate_mps, j["fitted"]["climb_rate_mps"].get<double>());
+  EXPECT_EQ(a.physics.mass_kg, j["fitted"]["body.mass_kg"].get<double>());
+  EXPECT_EQ(a.physics.rotor_radius_m, j["fitted"]["rotors.radius_m"].get<double>());
+  EXPECT_EQ(a.calibration.climb_rate_mps, j["fitted"]["calibration.climb_rate_mps"].get<double>());
   const std::string written = firetrack::test::ReadAll(out);
   EXPECT_EQ(written.rfind("# calibrated by firetrack calibrate: body.mass_kg 2 -> ", 0), 0u) << written;
   EXPECT_NE(written.find("# propeller radius (15-inch from the start)"), std::string::npos);
@@ -79,6 +79,23 @@ TEST_F(CalibrateCliTest, ABadAirframeExitsWithTwoNamingFileLineAndKey) {
   EXPECT_NE(o.output.find(in.string() + ":"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("power.solidity"), std::string::npos) << o.output;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(CalibrateCliTest, OldKeyAndParameterNamesExitWithTwoNamingTheNewOnes) {
+  std::string text = ShippedText();
+  text.replace(text.find("  max_tilt_deg:"), std::string("  max_tilt_deg:").size(), "  tilt_max_deg:");
+  const fs::path old_key = firetrack::test::WriteFile(dir_ / "old-key.yaml", text);
+  RunOutcome o = Run("calibrate --airframe " + old_key.string() + " --out " + (dir_ / "o.yaml").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("key 'controller.tilt_max_deg': unknown key 'tilt_max_deg'; renamed 'max_tilt_deg'"),
+            std::string::npos)
+      << o.output;
+  const fs::path old_free = firetrack::test::WriteFile(
+      dir_ / "old-free.yaml", "name: x\ncalibration:\n  free: [mass_kg, rotor_radius_m, climb_rate_mps]\n");
+  o = Run("calibrate --airframe " + old_free.string() + " --out " + (dir_ / "o.yaml").string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("key 'calibration.free[0]': 'mass_kg' is now 'body.mass_kg'"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(dir_ / "o.yaml"));
 }
 
 TEST_F(CalibrateCliTest, NothingToFitAndAMissingOutAreBadUsage) {
