@@ -14,6 +14,7 @@ struct CalibrateOptions {
   std::string out;                      // calibrated airframe YAML to write
   std::string report;                   // calibration.json path; empty: beside `out`
   double physics_hz = 400.0;            // physics rate of the flights [Hz]
+  unsigned threads = 0;                 // flights in parallel; 0: one per hardware thread
 };
 
 /// Registers the subcommand and its options on `app`; returns it.

@@ -11,6 +11,7 @@
 #include "io/evaluation_output.hpp"
 #include "io/experiment_config.hpp"
 #include "sim/batch.hpp"
+#include "sim/parameter_paths.hpp"
 
 namespace firetrack::app {
 
@@ -33,6 +34,8 @@ CLI::App* AddEvaluateCommand(CLI::App& app, EvaluateOptions& o) {
 
 namespace {
 
+constexpr const char* kBoundaryTarget = "control.boundary_target";
+
 /// The scenarios the options name, with --uavs, --steps and --boundary-target applied, and
 /// the set each belongs to ("train", "test" or "").
 std::vector<std::pair<sim::Scenario, std::string>> ReadScenarios(const EvaluateOptions& o) {
@@ -50,9 +53,8 @@ std::vector<std::pair<sim::Scenario, std::string>> ReadScenarios(const EvaluateO
       out.emplace_back(std::move(s), "");
     }
   }
-  for (auto& [s, set] : out) {
-    if (o.boundary_target == "centroid") s.control.boundary_target = control::BoundaryTarget::kCentroid;
-    if (o.boundary_target == "nearest") s.control.boundary_target = control::BoundaryTarget::kNearest;
+  if (!o.boundary_target.empty()) {
+    for (auto& [s, set] : out) sim::SetScenarioChoice(s, kBoundaryTarget, o.boundary_target);
   }
   return out;
 }
@@ -73,8 +75,7 @@ void RunEvaluate(const EvaluateOptions& o) {
     sim::Job job;
     job.gains = gains;
     flight.Resolve(scenario, job, context);
-    const bool centroid = scenario.control.boundary_target == control::BoundaryTarget::kCentroid;
-    rows.push_back({nullptr, centroid ? "centroid" : "nearest", set, o.gains});
+    rows.push_back({nullptr, sim::ScenarioChoice(scenario, kBoundaryTarget), set, o.gains});
     job.scenario = context.AddScenario(std::move(scenario));
     batch.push_back(job);
   }

@@ -13,6 +13,7 @@
 #include "io/evolution_output.hpp"
 #include "io/reproduction_report.hpp"
 #include "sim/batch.hpp"
+#include "sim/parameter_paths.hpp"
 #include "sim/reproduction.hpp"
 
 namespace firetrack::app {
@@ -42,13 +43,13 @@ ReproductionInputs ReadInputs(const ReproduceOptions& o) {
 }
 
 /// evaluation.csv (kinematic runs) or evaluation-rigid-body.csv (rigid-body runs).
-void WriteRuns(const std::filesystem::path& path, const sim::ReproductionPlan& plan,
+void WriteRuns(const std::filesystem::path& path, const sim::RunContext& context, const sim::ReproductionPlan& plan,
                const std::vector<sim::RunResult>& results, std::size_t train_count, bool rigid) {
   std::vector<io::EvaluationRow> rows;
   for (std::size_t j = 0; j < plan.keys.size(); ++j) {
     const sim::PlanKey& k = plan.keys[j];
     if ((k.dynamics == sim::Dynamics::kRigidBody) != rigid) continue;
-    rows.push_back({&results[j], k.target == control::BoundaryTarget::kCentroid ? "centroid" : "nearest",
+    rows.push_back({&results[j], sim::ScenarioChoice(sim::JobScenario(context, plan.batch[j]), "control.boundary_target"),
                     k.scenario < train_count ? "train" : "test",
                     k.gains == sim::PlanGains::kBalanced ? "balanced" : "hand-tuned"});
   }
@@ -113,8 +114,8 @@ void RunReproduce(const ReproduceOptions& o) {
                sim::DynamicsName(k.dynamics);
       }, 5));
   times.runs_s = SecondsSince(runs_start);
-  WriteRuns(out / "evaluation.csv", plan, results, settings.train_count, false);
-  WriteRuns(out / "evaluation-rigid-body.csv", plan, results, settings.train_count, true);
+  WriteRuns(out / "evaluation.csv", context, plan, results, settings.train_count, false);
+  WriteRuns(out / "evaluation-rigid-body.csv", context, plan, results, settings.train_count, true);
 
   // 3. Figures, 4. the report.
   const auto figures_start = Clock::now();

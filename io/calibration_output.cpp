@@ -1,6 +1,14 @@
 #include "io/calibration_output.hpp"
 
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
 #include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "io/airframe_writer.hpp"
+#include "io/atomic_file.hpp"
 
 namespace firetrack::io {
 namespace {
@@ -53,6 +61,68 @@ std::string CalibrationJson(const CalibrationRecord& r) {
   j["flights"] = r.flights;
   j["wall_time_s"] = r.wall_time_s;
   return j.dump(2) + "\n";
+}
+
+namespace {
+
+CalibrationRecord Record(const CalibrationOutcome& c, const std::filesystem::path& out) {
+  constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+  const optimizer::CalibrationFit& fit = *c.fit;
+  CalibrationRecord record;
+  record.airframe_in = c.source->label;
+  record.airframe_out = out.string();
+  record.physics_hz = c.settings.physics_hz;
+  record.settle_s = c.settings.settle_s;
+  record.window_s = c.settings.window_s;
+  record.tolerance = c.options.tolerance;
+  for (std::size_t i = 0; i < c.flights.size(); ++i) {
+    const sim::SteadyFlightResult& f = c.flights[i];
+    const double target = c.problem->targets_w[i];
+    record.regimes.push_back({c.problem->regimes[i], f.v_sp_W, target, f.mean_power_w,
+                              (f.mean_power_w - target) / target, c.model_w[i], f.mean_v_WB,
+                              f.mean_tilt_rad * kDegPerRad, f.mean_rotor_speed_rad_s});
+  }
+  for (std::size_t j = 0; j < c.free.size(); ++j) {
+    record.parameters.push_back({c.free[j], c.free[j], fit.start[j], fit.model_fit[j], fit.fitted[j]});
+  }
+  record.model_iterations = fit.model_iterations;
+  record.iterations = fit.iterations;
+  record.flights = sim::kCalibrationRegimes * (fit.measurements + 1);
+  record.wall_time_s = c.wall_time_s;
+  return record;
+}
+
+// The input airframe's text with the fitted values and the comment line that says so.
+std::string CalibratedText(const CalibrationOutcome& c) {
+  std::vector<AirframeValue> values;
+  std::ostringstream comment;
+  comment << std::setprecision(9);
+  for (std::size_t j = 0; j < c.free.size(); ++j) {
+    values.push_back({c.free[j], c.fit->fitted[j]});
+    comment << (j ? ", " : "") << c.free[j] << " " << c.fit->start[j] << " -> " << c.fit->fitted[j];
+  }
+  comment << std::setprecision(6) << "; Bullet at " << c.settings.physics_hz << " Hz: hover "
+          << c.flights[0].mean_power_w << " W, climb " << c.flights[1].mean_power_w << " W, level "
+          << c.flights[2].mean_power_w << " W";
+  return RewriteAirframeValues(c.source->text, c.source->label, values, comment.str());
+}
+
+}  // namespace
+
+CalibrationRecord WriteCalibration(const CalibrationOutcome& c, const std::filesystem::path& out,
+                                   const std::filesystem::path& report) {
+  const std::string text = CalibratedText(c);
+  try {
+    ParseAirframe(text, out.string());  // the written file must read back
+  } catch (const core::InputError& e) {
+    throw core::RunError(std::string("the calibrated airframe does not read back: ") + e.what());
+  }
+  const CalibrationRecord record = Record(c, out);
+  if (!out.parent_path().empty()) EnsureDirectory(out.parent_path());
+  if (!report.parent_path().empty()) EnsureDirectory(report.parent_path());
+  WriteFileAtomic(out, text);
+  WriteFileAtomic(report, CalibrationJson(record));
+  return record;
 }
 
 }  // namespace firetrack::io

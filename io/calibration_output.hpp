@@ -2,10 +2,14 @@
 // calibration.json, the record `firetrack calibrate` writes beside the calibrated airframe:
 // what was fitted to what, how well, and how.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "core/types.hpp"
+#include "io/config_reader.hpp"
+#include "optimizer/calibration.hpp"
+#include "sim/steady_flight.hpp"
 
 namespace firetrack::io {
 
@@ -51,5 +55,24 @@ struct CalibrationRecord {
 /// parameters (name, key, before, model_fit, after), fitted (name -> value), iterations,
 /// model_iterations, flights, wall_time_s.
 std::string CalibrationJson(const CalibrationRecord& record);
+
+/// Everything a finished calibration leaves for its outputs.
+struct CalibrationOutcome {
+  const AirframeSource* source = nullptr;               // the input airframe's text and label
+  std::vector<std::string> free;                        // the fitted keys (airframe key paths)
+  sim::SteadyFlightSettings settings;                   // how the flights were flown
+  const optimizer::CalibrationProblem* problem = nullptr;
+  optimizer::CalibrationOptions options;
+  const optimizer::CalibrationFit* fit = nullptr;
+  std::vector<sim::SteadyFlightResult> flights;         // the calibrated airframe's regimes, flown again
+  std::vector<double> model_w;                          // its analytic steady-flight powers [W]
+  double wall_time_s = 0.0;
+};
+
+/// Writes the calibrated airframe to `out` (the input's text with only the fitted values
+/// changed and one comment line; it must read back, else core::RunError) and `report`
+/// (calibration.json), creating their directories; returns the record written.
+CalibrationRecord WriteCalibration(const CalibrationOutcome& outcome, const std::filesystem::path& out,
+                                   const std::filesystem::path& report);
 
 }  // namespace firetrack::io

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <unsupported/Eigen/NonLinearOptimization>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -22,8 +23,9 @@ bool Feasible(const CalibrationProblem& problem, const std::vector<double>& x) {
 }
 
 /// Residuals of one stage as Eigen's Levenberg-Marquardt wants them: r(u) with u the
-/// scaled unknowns, and a forward-difference Jacobian. Every point evaluated is kept, so
-/// the Jacobian's base point (the last accepted trial) is never measured twice.
+/// scaled unknowns, and a forward-difference Jacobian whose points are measured in one batch.
+/// Every point evaluated is kept, so the Jacobian's base point (the last accepted trial) is
+/// never measured twice.
 class ScaledResiduals {
  public:
   using Scalar = double;
@@ -32,7 +34,7 @@ class ScaledResiduals {
   using ValueType = Eigen::VectorXd;
   using JacobianType = Eigen::MatrixXd;
 
-  ScaledResiduals(const CalibrationProblem& problem, const PowerFunction& powers, double fd_step)
+  ScaledResiduals(const CalibrationProblem& problem, const BatchPowerFunction& powers, double fd_step)
       : problem_(problem), powers_(powers), fd_step_(fd_step) {}
 
   int inputs() const { return static_cast<int>(problem_.unknowns.size()); }
@@ -53,18 +55,25 @@ class ScaledResiduals {
   }
 
   int df(const Eigen::VectorXd& u, Eigen::MatrixXd& jacobian) {
-    const Eigen::VectorXd r0 = Evaluate(u);
-    jacobian.resize(values(), inputs());
+    // The base point and one step along each unknown, forwards unless that leaves the
+    // feasible set (at an upper bound: backwards), all measured in one batch.
+    std::vector<Eigen::VectorXd> points{u};
+    std::vector<double> steps;
     for (int j = 0; j < inputs(); ++j) {
       Eigen::VectorXd uj = u;
       uj[j] += fd_step_;
       double step = fd_step_;
-      if (!InBounds(uj)) {  // at an upper bound: difference backwards
+      if (!InBounds(uj)) {
         uj[j] = u[j] - fd_step_;
         step = -fd_step_;
       }
-      jacobian.col(j) = (Evaluate(uj) - r0) / step;
+      points.push_back(uj);
+      steps.push_back(step);
     }
+    Measure(points);
+    const Eigen::VectorXd r0 = Evaluate(u);
+    jacobian.resize(values(), inputs());
+    for (int j = 0; j < inputs(); ++j) jacobian.col(j) = (Evaluate(points[j + 1]) - r0) / steps[j];
     return 0;
   }
 
@@ -84,33 +93,60 @@ class ScaledResiduals {
     std::vector<double> powers_w;
   };
 
-  Eigen::VectorXd Evaluate(const Eigen::VectorXd& u) {
+  const Point* Find(const Eigen::VectorXd& u) const {
     for (const Point& p : points_) {
-      if (p.u == u) return p.r;
+      if (p.u == u) return &p;
     }
-    Eigen::VectorXd r = Eigen::VectorXd::Constant(values(), kOutOfBoundsResidual);
-    std::vector<double> powers;
-    if (InBounds(u)) {
-      powers = powers_(Unscale(u));
-      ++evaluations_;
-      if (powers.size() != problem_.targets_w.size()) {
-        throw std::invalid_argument("FitCalibration: the power function returned " +
-                                    std::to_string(powers.size()) + " powers for " +
-                                    std::to_string(problem_.targets_w.size()) + " targets");
+    return nullptr;
+  }
+
+  // Measures, in one call of the power function, every feasible point not measured yet.
+  void Measure(const std::vector<Eigen::VectorXd>& points) {
+    std::vector<Eigen::VectorXd> todo;
+    for (const Eigen::VectorXd& u : points) {
+      const bool seen = Find(u) != nullptr || std::find(todo.begin(), todo.end(), u) != todo.end();
+      if (!seen && InBounds(u)) todo.push_back(u);
+    }
+    if (todo.empty()) return;
+    std::vector<std::vector<double>> xs;
+    for (const Eigen::VectorXd& u : todo) xs.push_back(Unscale(u));
+    std::vector<std::vector<double>> powers = powers_(xs);
+    if (powers.size() != todo.size()) {
+      throw std::invalid_argument("FitCalibration: the power function returned " + std::to_string(powers.size()) +
+                                  " results for " + std::to_string(todo.size()) + " points");
+    }
+    for (std::size_t k = 0; k < todo.size(); ++k) Keep(todo[k], std::move(powers[k]));
+  }
+
+  // Records the powers measured at u and their residuals.
+  void Keep(const Eigen::VectorXd& u, std::vector<double> powers) {
+    ++evaluations_;
+    if (powers.size() != problem_.targets_w.size()) {
+      throw std::invalid_argument("FitCalibration: the power function returned " + std::to_string(powers.size()) +
+                                  " powers for " + std::to_string(problem_.targets_w.size()) + " targets");
+    }
+    Eigen::VectorXd r(values());
+    for (int i = 0; i < values(); ++i) {
+      if (!std::isfinite(powers[i])) {
+        throw core::RunError("calibration: the " + problem_.regimes[i] + " power is not finite");
       }
-      for (int i = 0; i < values(); ++i) {
-        if (!std::isfinite(powers[i])) {
-          throw core::RunError("calibration: the " + problem_.regimes[i] + " power is not finite");
-        }
-        r[i] = (powers[i] - problem_.targets_w[i]) / problem_.targets_w[i];
-      }
+      r[i] = (powers[i] - problem_.targets_w[i]) / problem_.targets_w[i];
     }
     points_.push_back({u, r, std::move(powers)});
-    return r;
+  }
+
+  Eigen::VectorXd Evaluate(const Eigen::VectorXd& u) {
+    if (const Point* p = Find(u)) return p->r;
+    if (!InBounds(u)) {
+      points_.push_back({u, Eigen::VectorXd::Constant(values(), kOutOfBoundsResidual), {}});
+      return points_.back().r;
+    }
+    Measure({u});
+    return Find(u)->r;
   }
 
   const CalibrationProblem& problem_;
-  const PowerFunction& powers_;
+  const BatchPowerFunction& powers_;
   double fd_step_;
   int evaluations_ = 0;
   std::vector<Point> points_;
@@ -140,7 +176,7 @@ struct StageResult {
 };
 
 /// Levenberg-Marquardt on `powers` from x_start until every |r_i| < tolerance.
-StageResult RunStage(const CalibrationProblem& problem, const PowerFunction& powers,
+StageResult RunStage(const CalibrationProblem& problem, const BatchPowerFunction& powers,
                      const std::vector<double>& x_start, double tolerance, const CalibrationOptions& options,
                      const std::string& stage) {
   ScaledResiduals functor(problem, powers, options.fd_step);
@@ -205,13 +241,23 @@ void Validate(const CalibrationProblem& p, const CalibrationOptions& o) {
 
 }  // namespace
 
+BatchPowerFunction PointByPoint(PowerFunction f) {
+  return [f = std::move(f)](const std::vector<std::vector<double>>& points) {
+    std::vector<std::vector<double>> out;
+    out.reserve(points.size());
+    for (const std::vector<double>& x : points) out.push_back(f(x));
+    return out;
+  };
+}
+
 CalibrationFit FitCalibration(const CalibrationProblem& problem, const CalibrationOptions& options) {
   Validate(problem, options);
   CalibrationFit fit;
   for (const CalibrationUnknown& k : problem.unknowns) fit.start.push_back(k.start);
   fit.model_fit = fit.start;
   if (problem.model) {
-    const StageResult model = RunStage(problem, problem.model, fit.start, options.model_tolerance, options, "model");
+    const BatchPowerFunction model_batch = PointByPoint(problem.model);
+    const StageResult model = RunStage(problem, model_batch, fit.start, options.model_tolerance, options, "model");
     fit.model_fit = model.x;
     fit.model_iterations = model.iterations;
     fit.model_evaluations = model.evaluations;

@@ -2,8 +2,8 @@
 // The airframe calibration fit (DESIGN sections 2 and 9): find the free parameters that
 // make measured powers hit their targets. Like the rest of the optimizer it sees the
 // simulation only through functions, here "parameter values -> powers of the regimes";
-// sim/steady_flight provides them (the analytic steady-flight model and the Bullet flights)
-// and app/calibrate_command wires them together.
+// sim/steady_flight provides the analytic steady-flight model, sim/calibration_flights the
+// Bullet flights as batches through the batch seam, and app/calibrate_command wires them.
 //
 // Method. The unknowns are scaled, u_j = x_j / x0_j, so every column of the Jacobian has
 // the same order whatever the unit; residuals r_i = (P_i(x) - target_i) / target_i.
@@ -13,7 +13,8 @@
 //     model's disagreement with the flights (a few 1e-3) of the answer.
 //  2. The same Levenberg-Marquardt on the measured powers, from there, until every
 //     |r_i| < tolerance. Each Jacobian costs one measurement per unknown (the flights are
-//     deterministic, so forward differences of relative step fd_step are clean).
+//     deterministic, so forward differences of relative step fd_step are clean), all of
+//     them one batch, so the flights of its points run in parallel.
 // A point the problem's feasibility predicate rejects (a value outside its range, a broken
 // check between keys) is not evaluated: its residuals are reported as kOutOfBoundsResidual
 // each, so Levenberg-Marquardt rejects the step and shortens it.
@@ -28,6 +29,14 @@ namespace firetrack::optimizer {
 /// Powers of the regimes [W], one per target, at the parameter values x (problem order).
 using PowerFunction = std::function<std::vector<double>(const std::vector<double>& x)>;
 
+/// The powers at each of several points, result k for point k: the measured powers come in
+/// batches (a Jacobian's points are measured at once, through the batch seam).
+using BatchPowerFunction =
+    std::function<std::vector<std::vector<double>>(const std::vector<std::vector<double>>& points)>;
+
+/// A batch power function that calls `f` at each point in turn.
+BatchPowerFunction PointByPoint(PowerFunction f);
+
 /// True when the power functions may be evaluated at x (problem order).
 using FeasibleFunction = std::function<bool(const std::vector<double>& x)>;
 
@@ -41,7 +50,7 @@ struct CalibrationProblem {
   std::vector<double> targets_w;           // target powers [W], > 0
   std::vector<CalibrationUnknown> unknowns;  // 1 to targets_w.size() of them
   PowerFunction model;                     // cheap analytic powers; empty: skip stage 1
-  PowerFunction measure;                   // the measured powers the fit must hit
+  BatchPowerFunction measure;              // the measured powers the fit must hit
   FeasibleFunction feasible;               // where model and measure may be evaluated; empty: every finite x
 };
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/param_table.hpp"
 #include "sim/run_codec.hpp"
 
 namespace firetrack::sim {
@@ -22,6 +23,8 @@ Scenario JobScenario(const RunContext& context, const Job& job) {
   for (const Override& o : job.overrides) {
     if (!IsAirframePath(o.path)) ApplyScenarioOverride(o, scenario);
   }
+  // The values each keep their key's range; together they must keep the checks between keys.
+  if (!job.overrides.empty()) core::RequireValid("job", ScenarioVerdict(scenario));
   return scenario;
 }
 
@@ -42,6 +45,7 @@ RunResult RunJob(const RunContext& context, const Job& job, const std::function<
     if (!airframe) throw std::invalid_argument("job: the override " + o.path + " needs rigid-body dynamics");
     ApplyAirframeOverride(o, *airframe);
   }
+  if (airframe && !job.overrides.empty()) core::RequireValid("job", AirframeVerdict(*airframe));
   RunOptions options{.record_trajectory = job.record.trajectory, .record_tracks = job.record.tracks,
                      .replicate = job.replicate, .progress = progress};
   return Fly(scenario, job.gains, context.history(job.scenario), flight, options);

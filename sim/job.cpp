@@ -4,9 +4,15 @@
 
 #include "exec/payload.hpp"
 #include "sim/airframe.hpp"
+#include "sim/parameter_paths.hpp"
 #include "sim/scenario.hpp"
 
 namespace firetrack::sim {
+
+namespace {
+constexpr std::string_view kScenarioPrefix = "scenario.";
+constexpr std::string_view kAirframePrefix = "airframe.";
+}  // namespace
 
 exec::Payload EncodeJob(const Job& job) {
   exec::PayloadWriter w;
@@ -48,27 +54,20 @@ Job DecodeJob(std::span<const double> payload) {
   return job;
 }
 
-bool IsAirframePath(const std::string& path) { return path.starts_with("airframe."); }
+bool IsAirframePath(const std::string& path) { return path.starts_with(kAirframePrefix); }
 
 void ApplyScenarioOverride(const Override& o, Scenario& scenario) {
-  if (o.path == "scenario.fleet.uav_count") {
-    if (!(o.value >= 1 && o.value <= 200 && o.value == static_cast<int>(o.value))) {
-      throw std::invalid_argument("override " + o.path + ": must be an integer in [1, 200]");
-    }
-    scenario.fleet.uav_count = static_cast<int>(o.value);
-    return;
+  if (!o.path.starts_with(kScenarioPrefix)) {
+    throw std::invalid_argument("override '" + o.path + "': not a scenario path (scenario.KEY)");
   }
-  if (o.path == "scenario.control.boundary_target") {
-    if (o.value != 0.0 && o.value != 1.0) throw std::invalid_argument("override " + o.path + ": must be 0 or 1");
-    scenario.control.boundary_target =
-        o.value == 0.0 ? control::BoundaryTarget::kNearest : control::BoundaryTarget::kCentroid;
-    return;
-  }
-  throw std::invalid_argument("override: unknown scenario path '" + o.path + "'");
+  SetScenarioValue(scenario, std::string_view(o.path).substr(kScenarioPrefix.size()), o.value);
 }
 
-void ApplyAirframeOverride(const Override& o, Airframe& /*airframe*/) {
-  throw std::invalid_argument("override: unknown airframe path '" + o.path + "'");
+void ApplyAirframeOverride(const Override& o, Airframe& airframe) {
+  if (!IsAirframePath(o.path)) {
+    throw std::invalid_argument("override '" + o.path + "': not an airframe path (airframe.KEY)");
+  }
+  SetAirframeValue(airframe, std::string_view(o.path).substr(kAirframePrefix.size()), o.value);
 }
 
 }  // namespace firetrack::sim

@@ -54,9 +54,10 @@ using Batch = std::vector<Job>;
 exec::Payload EncodeJob(const Job& job);
 Job DecodeJob(std::span<const double> payload);
 
-/// Applies a "scenario." override to `scenario`, or an "airframe." one to `airframe`. Throws
-/// std::invalid_argument for a path of the other kind, an unknown key or a value outside the
-/// key's range.
+/// Applies a "scenario." override to `scenario`, or an "airframe." one to `airframe`, through
+/// the parameter paths (sim/parameter_paths.hpp: the rest of the path is the key's path in
+/// its file, the value in the key's unit). Throws std::invalid_argument for a path of the
+/// other kind, an unknown or non-numeric key, or a value outside the key's range.
 void ApplyScenarioOverride(const Override& o, Scenario& scenario);
 void ApplyAirframeOverride(const Override& o, Airframe& airframe);
 

@@ -12,6 +12,7 @@
 // value. Setting one value checks that key alone; ScenarioVerdict / AirframeVerdict check
 // the checks between keys.
 
+#include <string>
 #include <string_view>
 
 #include "core/param_table.hpp"
@@ -24,6 +25,13 @@ double ScenarioValue(const Scenario& scenario, std::string_view path);
 void SetScenarioValue(Scenario& scenario, std::string_view path, double value);
 /// The key's unit, range (in that unit), meaning, kind, choices.
 core::ParamKeyInfo ScenarioKeyInfo(std::string_view path);
+
+/// A choice key's value by name ("nearest", "centroid" for "control.boundary_target"), and
+/// the index a name stands for. Throws std::invalid_argument for a key that is no choice or
+/// a name it does not list (the message lists them).
+std::string ScenarioChoice(const Scenario& scenario, std::string_view path);
+void SetScenarioChoice(Scenario& scenario, std::string_view path, std::string_view name);
+double ScenarioChoiceIndex(std::string_view path, std::string_view name);
 
 double AirframeValue(const Airframe& airframe, std::string_view path);
 void SetAirframeValue(Airframe& airframe, std::string_view path, double value);

@@ -6,6 +6,7 @@
 
 #include "energy/rotor_power.hpp"
 #include "sim/flight_model.hpp"
+#include "sim/parameter_paths.hpp"
 
 namespace firetrack::sim {
 
@@ -27,7 +28,9 @@ void Add(ReproductionPlan& plan, const PlanKey& key, const ReproductionSettings&
   job.scenario = key.scenario;
   job.gains = key.gains == PlanGains::kBalanced ? s.balanced : s.hand_tuned;
   job.overrides = {{"scenario.fleet.uav_count", static_cast<double>(key.uav_count)},
-                   {"scenario.control.boundary_target", key.target == BoundaryTarget::kCentroid ? 1.0 : 0.0}};
+                   {"scenario.control.boundary_target",
+                    ScenarioChoiceIndex("control.boundary_target",
+                                        key.target == BoundaryTarget::kCentroid ? "centroid" : "nearest")}};
   job.dynamics = key.dynamics;
   job.energy = key.energy;
   const bool rigid = key.dynamics == Dynamics::kRigidBody;

@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "exec/thread_executor.hpp"
 #include "io/config_reader.hpp"
+#include "sim/calibration_flights.hpp"
 #include "optimizer/calibration.hpp"
 #include "sim/parameter_paths.hpp"
 #include "sim/steady_flight.hpp"
@@ -36,7 +38,7 @@ CalibrationProblem Toy() {
   p.unknowns = {{"x0", 1.5}, {"x1", 0.8}};
   p.feasible = [](const std::vector<double>& x) { return x[0] > 0.0 && x[0] <= 10.0 && x[1] > 0.0 && x[1] <= 10.0; };
   p.model = ToyModel;
-  p.measure = ToyMeasure;
+  p.measure = PointByPoint(ToyMeasure);
   return p;
 }
 
@@ -66,7 +68,7 @@ TEST(CalibrationFitTest, AnUnreachableTargetIsARunErrorNamingTheResiduals) {
   p.targets_w = {5.0};
   p.unknowns = {{"x0", 1.5}};
   p.feasible = [](const std::vector<double>& x) { return x[0] > -10.0 && x[0] <= 10.0; };
-  p.measure = [](const std::vector<double>& x) { return std::vector<double>{x[0] * x[0] + 10.0}; };
+  p.measure = PointByPoint([](const std::vector<double>& x) { return std::vector<double>{x[0] * x[0] + 10.0}; });
   try {
     FitCalibration(p, CalibrationOptions{});
     FAIL() << "no error";
@@ -105,51 +107,45 @@ TEST(CalibrationFitTest, IllFormedProblemsAreRejected) {
   EXPECT_THROW(FitCalibration(p, {}), std::invalid_argument);
 }
 
-// `base` with the keys `paths` set to x, as firetrack calibrate sets them.
-sim::Airframe With(const sim::Airframe& base, const std::vector<std::string>& paths, const std::vector<double>& x) {
-  sim::Airframe a = base;
-  for (std::size_t j = 0; j < x.size(); ++j) sim::SetAirframeValue(a, paths[j], x[j]);
-  return a;
-}
-
-// Every value in its key's range and the airframe's checks between keys passed.
-bool Feasible(const sim::Airframe& base, const std::vector<std::string>& paths, const std::vector<double>& x) {
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    if (!sim::AirframeKeyInfo(paths[j]).Accepts(x[j])) return false;
-  }
-  return !sim::AirframeVerdict(With(base, paths, x));
-}
-
 // The real thing: the shipped airframe perturbed in its free parameters (2.1 kg, 0.17 m
-// rotors, 1.5 m/s) is fitted back with Bullet flights.
-CalibrationProblem PerturbedShipped(sim::Airframe& base, const sim::SteadyFlightSettings& settings,
-                                    std::vector<std::string> free = {}) {
-  base = io::ReadAirframe("paper-quad");
-  if (!free.empty()) base.calibration.free = std::move(free);
-  base.physics.mass_kg = 2.1;
-  base.physics.rotor_radius_m = 0.17;
-  base.calibration.climb_rate_mps = 1.5;
-  CalibrationProblem p;
-  for (int i = 0; i < sim::kCalibrationRegimes; ++i) {
-    const auto regime = static_cast<sim::CalibrationRegime>(i);
-    p.regimes.emplace_back(sim::RegimeName(regime));
-    p.targets_w.push_back(sim::RegimeTarget_w(base, regime));
+// rotors, 1.5 m/s) is fitted back with Bullet flights, through the batch seam on `threads`
+// threads as firetrack calibrate flies them.
+struct PerturbedShipped {
+  PerturbedShipped(const sim::SteadyFlightSettings& settings, std::vector<std::string> free = {},
+                   unsigned threads = 2)
+      : base(Perturbed(std::move(free))), executor(threads), flights(base, base.calibration.free, settings, executor) {
+    for (int i = 0; i < sim::kCalibrationRegimes; ++i) {
+      const auto regime = static_cast<sim::CalibrationRegime>(i);
+      problem.regimes.emplace_back(sim::RegimeName(regime));
+      problem.targets_w.push_back(sim::RegimeTarget_w(base, regime));
+    }
+    for (const std::string& path : base.calibration.free) {
+      problem.unknowns.push_back({path, sim::AirframeValue(base, path)});
+    }
+    problem.feasible = [this](const std::vector<double>& x) { return flights.Feasible(x); };
+    problem.model = [this](const std::vector<double>& x) { return sim::ModelCalibrationPowers_w(flights.With(x)); };
+    problem.measure = [this](const std::vector<std::vector<double>>& xs) { return flights.MeanPowers(xs); };
   }
-  for (const std::string& path : base.calibration.free) p.unknowns.push_back({path, sim::AirframeValue(base, path)});
-  const auto with = [&base](const std::vector<double>& x) { return With(base, base.calibration.free, x); };
-  p.feasible = [&base](const std::vector<double>& x) { return Feasible(base, base.calibration.free, x); };
-  p.model = [with](const std::vector<double>& x) { return sim::ModelCalibrationPowers_w(with(x)); };
-  p.measure = [with, settings](const std::vector<double>& x) {
-    std::vector<double> out;
-    for (const sim::SteadyFlightResult& f : sim::FlyCalibrationRegimes(with(x), settings)) out.push_back(f.mean_power_w);
-    return out;
-  };
-  return p;
-}
+  PerturbedShipped(const PerturbedShipped&) = delete;
+
+  static sim::Airframe Perturbed(std::vector<std::string> free) {
+    sim::Airframe a = io::ReadAirframe("paper-quad");
+    if (!free.empty()) a.calibration.free = std::move(free);
+    a.physics.mass_kg = 2.1;
+    a.physics.rotor_radius_m = 0.17;
+    a.calibration.climb_rate_mps = 1.5;
+    return a;
+  }
+
+  const sim::Airframe base;
+  exec::ThreadExecutor executor;
+  const sim::CalibrationFlights flights;
+  CalibrationProblem problem;
+};
 
 TEST(CalibrationFitTest, APerturbedAirframeIsFittedBackToTheTargetsInBullet) {
-  sim::Airframe base;
-  const CalibrationProblem p = PerturbedShipped(base, sim::SteadyFlightSettings{});
+  const PerturbedShipped shipped_problem(sim::SteadyFlightSettings{});
+  const CalibrationProblem& p = shipped_problem.problem;
   ASSERT_EQ(p.unknowns.size(), 3u);
   const CalibrationFit fit = FitCalibration(p, CalibrationOptions{});
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(fit.achieved_w[i], p.targets_w[i], 1e-5 * p.targets_w[i]) << p.regimes[i];
@@ -173,13 +169,15 @@ TEST(CalibrationFitTest, MassRadiusAndClimbRateCannotMeetAllThreeTargetsWithTheD
   a.physics.drag_area_side_m2 = 0.04;
   a.calibration.climb_rate_mps = 2.12;
   const std::vector<std::string> names{"body.mass_kg", "rotors.radius_m", "calibration.climb_rate_mps"};
+  exec::ThreadExecutor one(1);
+  const sim::CalibrationFlights flights(a, names, sim::SteadyFlightSettings{}, one);
   CalibrationProblem p;
   p.regimes = {"hover", "climb", "level"};
   p.targets_w = {138.24, 164.16, 109.44};
   for (const std::string& path : names) p.unknowns.push_back({path, sim::AirframeValue(a, path)});
-  p.feasible = [a, names](const std::vector<double>& x) { return Feasible(a, names, x); };
-  p.model = [a, names](const std::vector<double>& x) { return sim::ModelCalibrationPowers_w(With(a, names, x)); };
-  p.measure = p.model;
+  p.feasible = [&flights](const std::vector<double>& x) { return flights.Feasible(x); };
+  p.model = [&flights](const std::vector<double>& x) { return sim::ModelCalibrationPowers_w(flights.With(x)); };
+  p.measure = PointByPoint(p.model);
   try {
     FitCalibration(p, CalibrationOptions{});
     FAIL() << "the fit converged";
@@ -188,7 +186,7 @@ TEST(CalibrationFitTest, MassRadiusAndClimbRateCannotMeetAllThreeTargetsWithTheD
   }
 }
 
-TEST(CalibrationFitTest, TheSameInputsGiveTheSameFittedBits) {
+TEST(CalibrationFitTest, TheSameInputsGiveTheSameFittedBitsOnOneAndTwoThreads) {
   // Short flights (settle 2 s, average 1 s: not steady, but deterministic) and a tight
   // tolerance, so that the flights stage has to iterate. The unsteady powers put the
   // level/hover ratio out of reach of mass and radius (docs/model.md, "Calibration"), so
@@ -196,13 +194,12 @@ TEST(CalibrationFitTest, TheSameInputsGiveTheSameFittedBits) {
   sim::SteadyFlightSettings settings;
   settings.settle_s = 2.0;
   settings.window_s = 1.0;
-  sim::Airframe base;
-  const CalibrationProblem p =
-      PerturbedShipped(base, settings, {"body.mass_kg", "body.drag_area_side_m2", "calibration.climb_rate_mps"});
+  const std::vector<std::string> free{"body.mass_kg", "body.drag_area_side_m2", "calibration.climb_rate_mps"};
+  const PerturbedShipped one(settings, free, 1), two(settings, free, 2);
   CalibrationOptions o;
   o.tolerance = 1e-9;
-  const CalibrationFit a = FitCalibration(p, o);
-  const CalibrationFit b = FitCalibration(p, o);
+  const CalibrationFit a = FitCalibration(one.problem, o);
+  const CalibrationFit b = FitCalibration(two.problem, o);
   EXPECT_GT(a.iterations, 0);
   EXPECT_EQ(a.fitted, b.fitted);
   EXPECT_EQ(a.achieved_w, b.achieved_w);
