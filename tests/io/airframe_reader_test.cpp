@@ -16,18 +16,12 @@
 namespace firetrack::io {
 namespace {
 
-using test::CatchInputError;
-using test::ExpectAt;
+using reader_test::CatchInputError;
+using reader_test::ExpectAt;
+using reader_test::ScenarioError;
+using reader_test::AirframeError;
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
-core::InputError ScenarioError(const std::string& yaml) {
-  return CatchInputError([&] { ParseScenario(yaml, "s.yaml"); });
-}
-
-core::InputError AirframeError(const std::string& yaml) {
-  return CatchInputError([&] { ParseAirframe(yaml, "a.yaml"); });
-}
 
 TEST(AirframeTest, TheShippedAirframeIsTheDocumentedDefault) {
   // The struct defaults and paper-quad.yaml must not drift apart: docs/configuration.md

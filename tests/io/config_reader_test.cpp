@@ -20,20 +20,13 @@
 namespace firetrack::io {
 namespace {
 
-using test::CatchInputError;
-using test::ExpectAt;
+using reader_test::CatchInputError;
+using reader_test::ExpectAt;
+using reader_test::ScenarioError;
+using reader_test::GainsError;
+using reader_test::ExperimentError;
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
-core::InputError ScenarioError(const std::string& yaml) {
-  return CatchInputError([&] { ParseScenario(yaml, "s.yaml"); });
-}
-core::InputError GainsError(const std::string& yaml) {
-  return CatchInputError([&] { ParseGains(yaml, "g.yaml"); });
-}
-core::InputError ExperimentError(const std::string& yaml) {
-  return CatchInputError([&] { ParseExperiment(yaml, "e.yaml"); });
-}
 
 std::string ReadSourceFile(const std::string& relative) {
   std::ifstream in(std::string(FIRETRACK_SOURCE_DIR) + "/" + relative, std::ios::binary);

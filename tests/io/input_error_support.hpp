@@ -7,8 +7,9 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/config_reader.hpp"
 
-namespace firetrack::io::test {
+namespace firetrack::io::reader_test {
 
 /// Runs `read` and returns the InputError it throws; fails the test if it throws none.
 inline core::InputError CatchInputError(const std::function<void()>& read) {
@@ -31,4 +32,18 @@ inline void ExpectAt(const core::InputError& e, const std::string& file, int lin
       << "message '" << e.what() << "' lacks '" << text << "'";
 }
 
-}  // namespace firetrack::io::test
+/// The InputError parsing each kind of file throws (file names s.yaml, g.yaml, e.yaml, a.yaml).
+inline core::InputError ScenarioError(const std::string& yaml) {
+  return CatchInputError([&] { ParseScenario(yaml, "s.yaml"); });
+}
+inline core::InputError GainsError(const std::string& yaml) {
+  return CatchInputError([&] { ParseGains(yaml, "g.yaml"); });
+}
+inline core::InputError ExperimentError(const std::string& yaml) {
+  return CatchInputError([&] { ParseExperiment(yaml, "e.yaml"); });
+}
+inline core::InputError AirframeError(const std::string& yaml) {
+  return CatchInputError([&] { ParseAirframe(yaml, "a.yaml"); });
+}
+
+}  // namespace firetrack::io::reader_test
