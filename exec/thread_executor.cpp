@@ -1,11 +1,11 @@
 #include "exec/thread_executor.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <mutex>
 #include <thread>
 
-#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -51,20 +51,22 @@ std::vector<JobResult> ThreadExecutor::Map(const std::vector<Payload>& payloads,
   std::vector<JobResult> results(payloads.size());
   std::mutex progress_mutex;
   std::size_t done = 0;
-  auto run = [&](std::size_t i) {
-    results[i] = RunOne(job, payloads[i]);  // placed by index
-    if (!progress) return;
-    const std::lock_guard lock(progress_mutex);
-    progress(++done, payloads.size(), i);
+  std::atomic<std::size_t> next{0};
+  // Dynamic hand-out in index order: each worker takes the next job not yet taken, as a
+  // master hands the next free job to the first idle worker, so a batch that puts its
+  // longest jobs first (reproduce's rigid-body runs) keeps every thread busy to the end.
+  const auto work = [&] {
+    for (std::size_t i = next++; i < payloads.size(); i = next++) {
+      results[i] = RunOne(job, payloads[i]);  // placed by index
+      if (!progress) continue;
+      const std::lock_guard lock(progress_mutex);
+      progress(++done, payloads.size(), i);
+    }
   };
-  // One job per task, in an arena of threads_ threads, so that parallel work inside a job is
-  // bounded by it too.
+  // One worker per thread of the arena; parallel work inside a job stays in the arena too.
+  const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads_), payloads.size()));
   arena_->arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, payloads.size(), 1),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) run(i);
-                      },
-                      tbb::simple_partitioner());
+    tbb::parallel_for(0, workers, [&](int) { work(); }, tbb::simple_partitioner());
   });
   return results;
 }

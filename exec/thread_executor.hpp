@@ -1,6 +1,7 @@
 #pragma once
-// The executor of one machine: a TBB arena of a fixed number of threads, one job per task
-// (jobs are long and of uneven cost), results placed by index.
+// The executor of one machine: a TBB arena of a fixed number of threads, each taking the next
+// job not yet taken (jobs are long and of uneven cost; a batch puts its longest first),
+// results placed by index.
 
 #include <memory>
 

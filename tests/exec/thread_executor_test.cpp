@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -130,6 +131,34 @@ TEST(ThreadExecutorTest, RunsAsManyJobsAtOnceAsItHasThreadsAndNoMore) {
     EXPECT_EQ(executor.concurrency(), static_cast<int>(threads));
     executor.Map(Starts(12), job);
     EXPECT_EQ(most.load(), static_cast<int>(threads)) << threads << " threads";
+  }
+}
+
+TEST(ThreadExecutorTest, JobsAreHandedOutInIndexOrder) {
+  // Each worker takes the next job not yet taken: one thread starts them 0, 1, 2, ...; two
+  // start 0 and 1 first. A batch that puts its longest jobs first is therefore balanced.
+  for (unsigned threads : {1u, 2u}) {
+    std::mutex m;
+    std::vector<int> started;
+    const JobFunction job = [&](std::span<const double> p) {
+      {
+        const std::lock_guard lock(m);
+        started.push_back(static_cast<int>(p[0]));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      return std::vector<double>{p[0]};
+    };
+    std::vector<Payload> payloads;
+    for (int i = 0; i < 10; ++i) payloads.push_back({static_cast<double>(i)});
+    ThreadExecutor executor(threads);
+    executor.Map(payloads, job);
+    ASSERT_EQ(started.size(), 10u);
+    if (threads == 1) {
+      for (int i = 0; i < 10; ++i) EXPECT_EQ(started[i], i);
+    } else {
+      EXPECT_EQ(std::min(started[0], started[1]), 0);
+      EXPECT_EQ(std::max(started[0], started[1]), 1);
+    }
   }
 }
 
