@@ -151,6 +151,42 @@ TEST_F(BatchTest, ARunFailureComesBackWithItsIndexAndABadJobStopsTheBatch) {
   }
 }
 
+TEST_F(BatchTest, OverridesSetKeysByTheirPathsAndAreCheckedLikeTheFiles) {
+  // A heavier airframe by override flies the very run of a heavier airframe in the context.
+  Airframe heavy = io::ReadAirframe("paper-quad");
+  heavy.physics.mass_kg = 2.25;
+  const int standard = static_cast<int>(context_.AddAirframe(io::ReadAirframe("paper-quad")));
+  const int heavier = static_cast<int>(context_.AddAirframe(heavy));
+  Job job;
+  job.gains = gains_;
+  job.steps = 5;
+  job.dynamics = Dynamics::kRigidBody;
+  job.energy = EnergyModel::kPhysical;
+  job.airframe = standard;
+  job.overrides = {{"airframe.body.mass_kg", 2.25}, {"scenario.fleet.uav_count", 2.0}};
+  Job reference = job;
+  reference.airframe = heavier;
+  reference.overrides = {{"scenario.fleet.uav_count", 2.0}};
+  exec::ThreadExecutor two(2);
+  const std::vector<RunResult> r = RunBatch(context_, {job, reference}, two);
+  EXPECT_EQ(r[0].metrics.uav_count, 2);
+  EXPECT_EQ(r[0].metrics.mean_power_w, r[1].metrics.mean_power_w);
+  EXPECT_EQ(r[0].fleet_energy.energy_j, r[1].fleet_energy.energy_j);
+  // Out of its key's range, an airframe key on a kinematic run, an unknown key: no run at all.
+  for (const Override& bad : {Override{"scenario.fleet.uav_count", 0.0}, Override{"airframe.body.mass_kg", 2.0},
+                              Override{"scenario.fire.wind_knots", 3.0}}) {
+    Job k;
+    k.gains = gains_;
+    k.overrides = {bad};
+    EXPECT_THROW(RunBatch(context_, {k}, two), exec::JobError) << bad.path;
+  }
+  // Each value in range, together breaking a check between keys (start altitude above the band).
+  Job band;
+  band.gains = gains_;
+  band.overrides = {{"scenario.fleet.start_altitude_m", 140.0}, {"scenario.control.max_altitude_m", 120.0}};
+  EXPECT_THROW(RunBatch(context_, {band}, two), exec::JobError);
+}
+
 TEST_F(BatchTest, MeanObjectivesAverageTheRunsOverTheScenarios) {
   exec::ThreadExecutor two(2);
   core::Gains other = gains_;
