@@ -87,6 +87,11 @@ struct BatteryBank::Impl {
   void Restart(double t);
   // Copies battery i's part of y into its state, with its current and voltage under its load.
   void ReadState(int i, double t);
+  // Takes the interval's loads; a battery whose event already holds under its load is empty
+  // at the interval start. True when some battery is still live.
+  bool TakeLoads(LoadKind kind, std::span<const double> values);
+  // Freezes the batteries whose events CVODE found at t. True when some battery is still live.
+  bool FreezeAtRoots(double t, double t_start, const std::vector<double>& e_out_before);
 
   static int Rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data);
   static int Roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data);
@@ -278,6 +283,43 @@ const std::vector<BatteryStepResult>& BatteryBank::Impl::Run(LoadKind kind, std:
                               std::max(1.0, std::abs(t_s));
   if (dt_s <= resolvable_s) return results;
 
+  const bool any_live = TakeLoads(kind, values);
+  const double t_start = t_s;
+  const double t_end = t_start + dt_s;
+  if (!any_live) {
+    t_s = t_end;
+    return results;
+  }
+
+  void* mem = cvode.get();
+  std::vector<double> e_out_before(n);
+  for (int i = 0; i < n; ++i) e_out_before[i] = states[i].e_out_j;
+  if (!history_valid) Restart(t_start);
+  sunrealtype t = t_start;
+  while (true) {
+    // Set the stop time every time: 6.4 has no CVodeClearStopTime, and whether a reached
+    // stop time stays set differs between SUNDIALS versions.
+    Check(CVodeSetStopTime(mem, t_end), "CVodeSetStopTime");
+    int flag = CV_SUCCESS;
+    do {
+      flag = CVode(mem, t_end, y.get(), &t, CV_NORMAL);
+    } while (flag == CV_TOO_MUCH_WORK);
+    Check(flag, "CVode");
+    if (flag != CV_ROOT_RETURN) break;
+    if (!FreezeAtRoots(t, t_start, e_out_before) || t >= t_end) break;
+    Restart(t);  // the frozen batteries' right-hand sides jumped to zero
+  }
+  for (int i = 0; i < n; ++i) {
+    if (states[i].empty) continue;
+    ReadState(i, t);
+    results[i].delivered_j = states[i].e_out_j - e_out_before[i];
+    results[i].active_s = t - t_start;
+  }
+  t_s = t_end;
+  return results;
+}
+
+bool BatteryBank::Impl::TakeLoads(LoadKind kind, std::span<const double> values) {
   // The new loads; an event that already holds under its load ends a battery's discharge at
   // the interval start (root finding only sees crossings inside the interval).
   bool any_live = false;
@@ -308,67 +350,39 @@ const std::vector<BatteryStepResult>& BatteryBank::Impl::Run(LoadKind kind, std:
     }
     any_live = true;
   }
-  const double t_start = t_s;
-  const double t_end = t_start + dt_s;
-  if (!any_live) {
-    t_s = t_end;
-    return results;
-  }
+  return any_live;
+}
 
-  void* mem = cvode.get();
-  std::vector<double> e_out_before(n);
-  for (int i = 0; i < n; ++i) e_out_before[i] = states[i].e_out_j;
-  if (!history_valid) Restart(t_start);
-  sunrealtype t = t_start;
-  while (true) {
-    // Set the stop time every time: 6.4 has no CVodeClearStopTime, and whether a reached
-    // stop time stays set differs between SUNDIALS versions.
-    Check(CVodeSetStopTime(mem, t_end), "CVodeSetStopTime");
-    int flag = CV_SUCCESS;
-    do {
-      flag = CVode(mem, t_end, y.get(), &t, CV_NORMAL);
-    } while (flag == CV_TOO_MUCH_WORK);
-    Check(flag, "CVode");
-    if (flag != CV_ROOT_RETURN) break;
-    // Some batteries reached an event at t: freeze them there.
-    std::vector<int> found(static_cast<std::size_t>(kRoots) * n, 0);
-    Check(CVodeGetRootInfo(mem, found.data()), "CVodeGetRootInfo");
-    bool still_live = false;
-    for (int i = 0; i < n; ++i) {
-      BatteryState& s = states[i];
-      if (s.empty) continue;
-      const int* f = found.data() + kRoots * i;
-      if (f[0] == 0 && f[1] == 0 && f[2] == 0) {
-        still_live = true;
-        continue;
-      }
-      const BatteryEmptyCause cause = f[0] != 0   ? BatteryEmptyCause::kSocFloor
-                                      : f[1] != 0 ? BatteryEmptyCause::kCutOffVoltage
-                                                  : BatteryEmptyCause::kPowerUndeliverable;
-      ReadState(i, t);
-      // The root lies within CVODE's root tolerance: put SoC exactly on the floor.
-      if (cause == BatteryEmptyCause::kSocFloor) {
-        s.soc = params.soc_floor;
-        N_VGetArrayPointer(y.get())[kStates * i + kSoc] = s.soc;
-      }
-      s.empty = true;
-      s.empty_cause = cause;
-      results[i].became_empty = true;
-      results[i].cause = cause;
-      results[i].delivered_j = s.e_out_j - e_out_before[i];
-      results[i].active_s = t - t_start;
-    }
-    if (!still_live || t >= t_end) break;
-    Restart(t);  // the frozen batteries' right-hand sides jumped to zero
-  }
+bool BatteryBank::Impl::FreezeAtRoots(double t, double t_start, const std::vector<double>& e_out_before) {
+  // Some batteries reached an event at t: freeze them there.
+  std::vector<int> found(static_cast<std::size_t>(kRoots) * n, 0);
+  Check(CVodeGetRootInfo(cvode.get(), found.data()), "CVodeGetRootInfo");
+  bool still_live = false;
   for (int i = 0; i < n; ++i) {
-    if (states[i].empty) continue;
+    BatteryState& s = states[i];
+    if (s.empty) continue;
+    const int* f = found.data() + kRoots * i;
+    if (f[0] == 0 && f[1] == 0 && f[2] == 0) {
+      still_live = true;
+      continue;
+    }
+    const BatteryEmptyCause cause = f[0] != 0   ? BatteryEmptyCause::kSocFloor
+                                    : f[1] != 0 ? BatteryEmptyCause::kCutOffVoltage
+                                                : BatteryEmptyCause::kPowerUndeliverable;
     ReadState(i, t);
-    results[i].delivered_j = states[i].e_out_j - e_out_before[i];
+    // The root lies within CVODE's root tolerance: put SoC exactly on the floor.
+    if (cause == BatteryEmptyCause::kSocFloor) {
+      s.soc = params.soc_floor;
+      N_VGetArrayPointer(y.get())[kStates * i + kSoc] = s.soc;
+    }
+    s.empty = true;
+    s.empty_cause = cause;
+    results[i].became_empty = true;
+    results[i].cause = cause;
+    results[i].delivered_j = s.e_out_j - e_out_before[i];
     results[i].active_s = t - t_start;
   }
-  t_s = t_end;
-  return results;
+  return still_live;
 }
 
 BatteryBank::BatteryBank(const BatteryParams& params, int count)

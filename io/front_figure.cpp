@@ -116,92 +116,100 @@ const FrontPoint* BalancedPoint(const FrontFigure& fig) {
   return Finite(p) ? &p : nullptr;
 }
 
-// Draws the whole figure on `cr`.
-void DrawFrontFigure(cairo_t* cr, const FrontFigure& fig, const FrontFigureLayout& layout) {
-  const PlotFrame frame{layout.plot_left_px, layout.plot_top_px, layout.plot_width_px,
-                        layout.plot_height_px, layout.fc_min,      layout.fc_max,
-                        layout.re_min,       layout.re_max};
-  const PlotCanvas canvas(cr, frame);
-  const auto to_px = [&layout](const FrontPoint& p) { return layout.ToPixel(p); };
-  const double tau = 2.0 * std::numbers::pi;
-  const auto disc = [&](const core::Vec2& c, double radius_px) {
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, c.x(), c.y(), radius_px, 0.0, tau);
-  };
-  // The attainment staircase of a front sorted by coverage: from each point down to the
-  // next one's RE, then right to it (the edge of the region the front dominates).
-  const auto staircase = [&](const std::vector<FrontPoint>& sorted) {
-    for (std::size_t i = 0; i < sorted.size(); ++i) {
-      const core::Vec2 c = to_px(sorted[i]);
-      if (i == 0) {
-        cairo_move_to(cr, c.x(), c.y());
-      } else {
-        cairo_line_to(cr, to_px(sorted[i - 1]).x(), c.y());
-        cairo_line_to(cr, c.x(), c.y());
-      }
+// A sub-path of a disc of radius_px around c.
+void Disc(cairo_t* cr, const core::Vec2& c, double radius_px) {
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, c.x(), c.y(), radius_px, 0.0, 2.0 * std::numbers::pi);
+}
+
+// The attainment staircase of a front sorted by coverage: from each point down to the next
+// one's RE, then right to it (the edge of the region the front dominates).
+void Staircase(cairo_t* cr, const FrontFigureLayout& layout, const std::vector<FrontPoint>& sorted) {
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    const core::Vec2 c = layout.ToPixel(sorted[i]);
+    if (i == 0) {
+      cairo_move_to(cr, c.x(), c.y());
+    } else {
+      cairo_line_to(cr, layout.ToPixel(sorted[i - 1]).x(), c.y());
+      cairo_line_to(cr, c.x(), c.y());
     }
-  };
+  }
+}
 
-  canvas.FillBackground(kBackground);
-  canvas.PushClip();
-  canvas.DrawGrid(layout.fc_step, layout.re_step, kGrid);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-
-  // Earlier fronts, oldest first so newer ones lie on top, lighter as older.
+// Earlier fronts, oldest first so newer ones lie on top, lighter as older.
+void DrawHistory(cairo_t* cr, const FrontFigure& fig, const FrontFigureLayout& layout) {
   const std::size_t generations = fig.history.size();
   for (std::size_t g = 0; g < generations; ++g) {
     const double age = generations > 1 ? static_cast<double>(g) / (generations - 1) : 1.0;
-    const Rgba colour =
-        Lighten(kFront, kHistoryLightOldest + age * (kHistoryLightNewest - kHistoryLightOldest));
+    const Rgba colour = Lighten(kFront, kHistoryLightOldest + age * (kHistoryLightNewest - kHistoryLightOldest));
     const std::vector<FrontPoint> sorted = SortedFinite(fig.history[g]);
     SetColour(cr, colour);
     cairo_set_line_width(cr, kHistoryLineWidthPx);
-    staircase(sorted);
+    Staircase(cr, layout, sorted);
     cairo_stroke(cr);
-    for (const FrontPoint& p : sorted) disc(to_px(p), kHistoryRadiusPx);
+    for (const FrontPoint& p : sorted) Disc(cr, layout.ToPixel(p), kHistoryRadiusPx);
     cairo_fill(cr);
   }
+}
 
-  // The population: grey dots, translucent so that stacked individuals darken.
+// The population as grey dots, translucent so that stacked individuals darken; then the
+// front: its staircase and haloed dots.
+void DrawPopulationAndFront(cairo_t* cr, const FrontFigure& fig, const FrontFigureLayout& layout,
+                            const std::vector<FrontPoint>& front) {
   SetColour(cr, kPopulation);
   for (const FrontPoint& p : fig.population) {
     if (Finite(p)) {
-      disc(to_px(p), kPopulationRadiusPx);
+      Disc(cr, layout.ToPixel(p), kPopulationRadiusPx);
       cairo_fill(cr);
     }
   }
-
-  // The front: its staircase, then haloed dots.
-  const std::vector<FrontPoint> front = SortedFinite(fig.front);
   SetColour(cr, kFrontLine);
   cairo_set_line_width(cr, kFrontLineWidthPx);
-  staircase(front);
+  Staircase(cr, layout, front);
   cairo_stroke(cr);
-  for (const FrontPoint& p : front) disc(to_px(p), kFrontRadiusPx + kHaloWidthPx);
+  for (const FrontPoint& p : front) Disc(cr, layout.ToPixel(p), kFrontRadiusPx + kHaloWidthPx);
   SetColour(cr, kHalo);
   cairo_fill(cr);
-  for (const FrontPoint& p : front) disc(to_px(p), kFrontRadiusPx);
+  for (const FrontPoint& p : front) Disc(cr, layout.ToPixel(p), kFrontRadiusPx);
   SetColour(cr, kFront);
   cairo_fill(cr);
+}
 
-  // The balanced solution: a large orange disc with a dark ring and a white halo.
-  const FrontPoint* balanced = BalancedPoint(fig);
-  if (balanced != nullptr) {
-    const core::Vec2 c = to_px(*balanced);
-    disc(c, kBalancedRadiusPx + kHaloWidthPx);
-    SetColour(cr, kHalo);
-    cairo_fill(cr);
-    disc(c, kBalancedRadiusPx - 0.5 * kBalancedRingWidthPx);
-    SetColour(cr, kBalanced);
-    cairo_fill_preserve(cr);
-    SetColour(cr, kBalancedRing);
-    cairo_set_line_width(cr, kBalancedRingWidthPx);
-    cairo_stroke(cr);
+// The balanced solution: a large orange disc with a dark ring and a white halo.
+void DrawBalanced(cairo_t* cr, const FrontFigureLayout& layout, const FrontPoint& balanced) {
+  const core::Vec2 c = layout.ToPixel(balanced);
+  Disc(cr, c, kBalancedRadiusPx + kHaloWidthPx);
+  SetColour(cr, kHalo);
+  cairo_fill(cr);
+  Disc(cr, c, kBalancedRadiusPx - 0.5 * kBalancedRingWidthPx);
+  SetColour(cr, kBalanced);
+  cairo_fill_preserve(cr);
+  SetColour(cr, kBalancedRing);
+  cairo_set_line_width(cr, kBalancedRingWidthPx);
+  cairo_stroke(cr);
+}
+
+// The balanced solution's values beside its marker, where they hide the fewest dots and
+// staircase corners.
+void DrawBalancedCallout(const PlotCanvas& canvas, const FrontFigure& fig, const FrontFigureLayout& layout,
+                         const std::vector<FrontPoint>& front, const FrontPoint& balanced) {
+  const std::string label =
+      "balanced (FC " + FormatFixed(balanced.coverage, std::max(kMinValueDecimals, layout.fc_decimals + 1)) +
+      ", RE " + FormatFixed(balanced.energy_remaining, std::max(kMinValueDecimals, layout.re_decimals + 1)) + ")";
+  std::vector<core::Vec2> marks_px;
+  for (const FrontPoint& p : fig.population) {
+    if (Finite(p)) marks_px.push_back(layout.ToPixel(p));
   }
-  canvas.PopClip();
+  for (std::size_t i = 0; i < front.size(); ++i) {
+    marks_px.push_back(layout.ToPixel(front[i]));
+    if (i > 0) marks_px.push_back(layout.ToPixel({front[i - 1].coverage, front[i].energy_remaining}));
+  }
+  canvas.DrawCallout(label, layout.ToPixel(balanced), kCalloutGapPx, marks_px);
+}
 
-  // Frame, ticks, labels, title, legend, and the balanced solution's values.
+// Frame, ticks, labels, title and legend.
+void DrawDecorations(const PlotCanvas& canvas, const FrontFigure& fig, const FrontFigureLayout& layout,
+                     bool has_balanced) {
   const int fc_decimals = layout.fc_decimals;
   const int re_decimals = layout.re_decimals;
   canvas.DrawAxes(
@@ -213,34 +221,34 @@ void DrawFrontFigure(cairo_t* cr, const FrontFigure& fig, const FrontFigureLayou
       {LegendSymbol::kDot, kPopulation, kPopulation, "population"},
       {LegendSymbol::kDot, kFront, kFront, "front"},
   };
-  if (balanced != nullptr) {
-    legend.push_back({LegendSymbol::kCircle, kBalancedRing, kBalanced, "balanced"});
-  }
+  if (has_balanced) legend.push_back({LegendSymbol::kCircle, kBalancedRing, kBalanced, "balanced"});
   if (!fig.history.empty()) {
     legend.push_back({LegendSymbol::kLine, Lighten(kFront, kHistoryLightNewest),
                       Lighten(kFront, kHistoryLightNewest), "earlier fronts"});
   }
-  const double legend_y =
-      fig.subtitle.empty() ? kLegendCentrePx - kLegendRaisePx : kLegendCentrePx;
+  const double legend_y = fig.subtitle.empty() ? kLegendCentrePx - kLegendRaisePx : kLegendCentrePx;
   canvas.DrawLegend(legend, layout.plot_left_px, legend_y);
-  if (balanced != nullptr) {
-    const std::string label =
-        "balanced (FC " +
-        FormatFixed(balanced->coverage, std::max(kMinValueDecimals, fc_decimals + 1)) +
-        ", RE " +
-        FormatFixed(balanced->energy_remaining, std::max(kMinValueDecimals, re_decimals + 1)) +
-        ")";
-    // Beside the marker where it hides the fewest dots and staircase corners.
-    std::vector<core::Vec2> marks_px;
-    for (const FrontPoint& p : fig.population) {
-      if (Finite(p)) marks_px.push_back(to_px(p));
-    }
-    for (std::size_t i = 0; i < front.size(); ++i) {
-      marks_px.push_back(to_px(front[i]));
-      if (i > 0) marks_px.push_back(to_px({front[i - 1].coverage, front[i].energy_remaining}));
-    }
-    canvas.DrawCallout(label, to_px(*balanced), kCalloutGapPx, marks_px);
-  }
+}
+
+// Draws the whole figure on `cr`, back to front.
+void DrawFrontFigure(cairo_t* cr, const FrontFigure& fig, const FrontFigureLayout& layout) {
+  const PlotFrame frame{layout.plot_left_px, layout.plot_top_px, layout.plot_width_px,
+                        layout.plot_height_px, layout.fc_min,      layout.fc_max,
+                        layout.re_min,       layout.re_max};
+  const PlotCanvas canvas(cr, frame);
+  canvas.FillBackground(kBackground);
+  canvas.PushClip();
+  canvas.DrawGrid(layout.fc_step, layout.re_step, kGrid);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  DrawHistory(cr, fig, layout);
+  const std::vector<FrontPoint> front = SortedFinite(fig.front);
+  DrawPopulationAndFront(cr, fig, layout, front);
+  const FrontPoint* balanced = BalancedPoint(fig);
+  if (balanced != nullptr) DrawBalanced(cr, layout, *balanced);
+  canvas.PopClip();
+  DrawDecorations(canvas, fig, layout, balanced != nullptr);
+  if (balanced != nullptr) DrawBalancedCallout(canvas, fig, layout, front, *balanced);
 }
 
 }  // namespace
