@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "exec/thread_executor.hpp"
 #include "io/calibration_output.hpp"
 #include "io/config_reader.hpp"
+#include "io/staged_output.hpp"
 #include "optimizer/calibration.hpp"
 #include "sim/calibration_flights.hpp"
 #include "sim/parameter_paths.hpp"
@@ -65,6 +67,20 @@ optimizer::CalibrationOptions Options(const optimizer::CalibrationProblem& probl
   return options;
 }
 
+// An output file option: a file path (not a directory, not empty).
+std::filesystem::path OutputFile(const std::string& value, const std::string& key) {
+  const std::filesystem::path path = std::filesystem::path(value).lexically_normal();
+  if (value.empty() || !path.has_filename() || std::filesystem::is_directory(path)) {
+    throw core::InputError(value, 0, key, "is a directory or empty; give a file");
+  }
+  return path;
+}
+
+// The directory a file goes in ("." for a bare name).
+std::filesystem::path DirectoryOf(const std::filesystem::path& file) {
+  return file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+}
+
 }  // namespace
 
 CLI::App* AddCalibrateCommand(CLI::App& app, CalibrateOptions& o) {
@@ -89,12 +105,13 @@ void RunCalibrate(const CalibrateOptions& o) {
   if (airframe.calibration.free.empty()) {
     throw core::InputError(source.label, 0, "calibration.free", "lists no parameter to fit");
   }
-  const std::filesystem::path out(o.out);
-  if (std::filesystem::is_directory(out)) throw core::InputError(o.out, 0, "--out", "is a directory; give a file");
-  const std::filesystem::path report = o.report.empty() ? out.parent_path() / kReportName : std::filesystem::path(o.report);
-  if (std::filesystem::is_directory(report)) {
-    throw core::InputError(report.string(), 0, "--report", "is a directory; give a file");
-  }
+  const std::filesystem::path out = OutputFile(o.out, "--out");
+  const std::filesystem::path report = OutputFile(o.report.empty() ? (out.parent_path() / kReportName).string() : o.report, "--report");
+  // Both files are staged and moved into place together at the end (io/staged_output.hpp).
+  io::StagedOutput out_stage(DirectoryOf(out).string(), "--out");
+  std::optional<io::StagedOutput> report_stage;
+  if (DirectoryOf(report) != DirectoryOf(out)) report_stage.emplace(DirectoryOf(report).string(), "--report");
+  const std::filesystem::path& report_dir = report_stage ? report_stage->dir() : out_stage.dir();
   io::CalibrationOutcome outcome;
   outcome.source = &source;
   outcome.free = airframe.calibration.free;
@@ -116,7 +133,10 @@ void RunCalibrate(const CalibrateOptions& o) {
   outcome.flights = flights.Fly({fit.fitted}).front();
   outcome.model_w = sim::ModelCalibrationPowers_w(flights.With(fit.fitted));
   outcome.wall_time_s = SecondsSince(start);
-  const io::CalibrationRecord record = io::WriteCalibration(outcome, out, report);
+  const io::CalibrationRecord record =
+      io::WriteCalibration(outcome, out, report, out_stage.dir() / out.filename(), report_dir / report.filename());
+  out_stage.Commit();
+  if (report_stage) report_stage->Commit();
   std::cerr << "  fitted in " << fit.iterations << " iterations, " << record.flights << " flights, "
             << record.wall_time_s << " s; residuals " << Residuals(problem.regimes, fit.residuals) << "\n  wrote "
             << out.string() << ", " << report.string() << "\n";

@@ -6,7 +6,7 @@
 #include "app/progress.hpp"
 #include "core/error.hpp"
 #include "exec/thread_executor.hpp"
-#include "io/atomic_file.hpp"
+#include "io/staged_output.hpp"
 #include "io/config_reader.hpp"
 #include "io/evaluation_output.hpp"
 #include "io/experiment_config.hpp"
@@ -79,7 +79,8 @@ void RunEvaluate(const EvaluateOptions& o) {
     job.scenario = context.AddScenario(std::move(scenario));
     batch.push_back(job);
   }
-  const std::filesystem::path out = CheckOutDir(o.out);
+  io::StagedOutput staged(o.out);  // --out checked (and writable) before any run
+  const std::filesystem::path& out = staged.out();
 
   std::cerr << "evaluate: " << batch.size() << " runs\n";
   exec::ThreadExecutor executor(o.threads);
@@ -88,8 +89,8 @@ void RunEvaluate(const EvaluateOptions& o) {
         return context.scenario(batch[i].scenario).name + ", " + sim::DynamicsName(batch[i].dynamics);
       }));
   for (std::size_t i = 0; i < results.size(); ++i) rows[i].result = &results[i];
-  io::EnsureDirectory(out);
-  io::WriteEvaluationCsv(out / "evaluation.csv", rows);
+  io::WriteEvaluationCsv(staged.dir() / "evaluation.csv", rows);
+  staged.Commit();
   for (const sim::RunResult& r : results) {
     std::cerr << "  " << r.metrics.scenario << ": ";
     if (!r.failure.empty()) {

@@ -25,6 +25,7 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   for (const std::string& name : e.train_scenarios) train.AddScenario(io::ReadExperimentScenario(name, e));
   summary.fire_history_s = SecondsSince(start);
   io::EnsureDirectory(out);
+  std::filesystem::remove(out / kDoneMarker);  // the set is incomplete until the end
   exec::ThreadExecutor executor(threads);
   optimizer::EvolutionSession session =
       optimizer::EvolutionSession::Open(settings, sim::MeanObjectivesFitness(train, executor), checkpoint, resume);
@@ -34,6 +35,8 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
     PrintGeneration(label, s);
   });
   io::WriteEvolutionOutputs(out, session, e);
+  io::WriteFileAtomic(out / kDoneMarker, "firetrack evolve: complete after generation " +
+                                             std::to_string(session.generation()) + "\n");
   summary.front = session.Front();
   summary.balanced = session.BalancedIndex();
   summary.evaluations = session.evaluations();

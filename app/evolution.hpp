@@ -12,6 +12,10 @@
 
 namespace firetrack::app {
 
+/// Written into `out` last, when every artifact is complete; removed when a run (or a
+/// resume) starts. A resumable command's outputs are a complete set only beside it.
+inline constexpr const char* kDoneMarker = "done";
+
 struct EvolutionSummary {
   std::vector<optimizer::Individual> front;  // the last generation's non-dominated members, ascending FC
   int balanced = -1;                         // index into front
@@ -22,7 +26,7 @@ struct EvolutionSummary {
 
 /// Runs (or with `resume` continues) NSGA-II on `experiment`, `threads` evaluation threads,
 /// into `out` (created if missing; with `resume` the checkpoint must be there). Progress lines
-/// start with `label`.
+/// start with `label`. Each artifact is written atomically, then kDoneMarker.
 EvolutionSummary EvolveExperiment(const io::ExperimentConfig& experiment, unsigned threads, bool resume,
                                   const std::filesystem::path& out, const std::string& label);
 

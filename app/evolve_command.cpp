@@ -5,6 +5,7 @@
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
 #include "io/config_reader.hpp"
+#include "io/staged_output.hpp"
 
 namespace firetrack::app {
 
@@ -36,7 +37,8 @@ void RunEvolve(const EvolveOptions& o) {
   if (o.generations > 0) e.optimizer.generations = o.generations;
   if (o.population > 0) e.optimizer.population = o.population;
   if (o.seed >= 0) e.optimizer.seed = static_cast<std::uint32_t>(o.seed);
-  const std::filesystem::path out = CheckOutDir(o.out);
+  io::CheckWritableDirectory(o.out);  // before the fire histories and any generation
+  const std::filesystem::path out(o.out);
   const EvolutionSummary r = EvolveExperiment(e, o.threads, o.resume, out, "evolve");
   const optimizer::Individual& b = r.front.at(static_cast<std::size_t>(r.balanced));
   std::cerr << "evolve: " << r.evaluations << " evaluations; front of " << r.front.size() << "; balanced FC "

@@ -37,12 +37,4 @@ void PrintGeneration(const std::string& label, const optimizer::EvolutionSession
   std::cerr << line << "\n";
 }
 
-std::filesystem::path CheckOutDir(const std::string& out) {
-  const std::filesystem::path dir(out);
-  if (std::filesystem::exists(dir) && !std::filesystem::is_directory(dir)) {
-    throw core::InputError(out, 0, "--out", "exists and is not a directory");
-  }
-  return dir;
-}
-
 }  // namespace firetrack::app

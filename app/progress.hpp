@@ -1,6 +1,5 @@
 #pragma once
-// Progress lines on stderr (what, how far, ETA) and the output-directory check every command
-// makes before it does any work.
+// Progress lines on stderr (what, how far, ETA).
 
 #include <chrono>
 #include <filesystem>
@@ -23,8 +22,5 @@ exec::ProgressFunction BatchProgress(const std::string& label, std::function<std
 
 /// "LABEL: generation G/T, N evaluations, best FC, best RE, hypervolume, wall, ETA".
 void PrintGeneration(const std::string& label, const optimizer::EvolutionSession& session);
-
-/// `out` as a directory path; core::InputError (key --out) if it exists and is not one.
-std::filesystem::path CheckOutDir(const std::string& out);
 
 }  // namespace firetrack::app

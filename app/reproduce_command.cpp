@@ -12,6 +12,7 @@
 #include "io/evaluation_output.hpp"
 #include "io/evolution_output.hpp"
 #include "io/reproduction_report.hpp"
+#include "io/staged_output.hpp"
 #include "sim/batch.hpp"
 #include "sim/parameter_paths.hpp"
 #include "sim/reproduction.hpp"
@@ -79,7 +80,8 @@ void RunReproduce(const ReproduceOptions& o) {
   const auto start = Clock::now();
   ReproductionInputs in = ReadInputs(o);
   const io::ExperimentConfig& e = in.experiment;
-  const std::filesystem::path out = CheckOutDir(o.out);
+  io::StagedOutput staged(o.out);  // --out checked (and writable) before any run; filled at the end
+  const std::filesystem::path& out = staged.dir();
   io::EnsureDirectory(out / "evolve");
   io::EnsureDirectory(out / "figures");
   io::ReproductionTimes times;
@@ -124,11 +126,12 @@ void RunReproduce(const ReproduceOptions& o) {
   times.total_s = SecondsSince(start);
   const sim::ReproductionSummary summary = sim::SummariseReproduction(context, settings, plan, results);
   io::WriteFileAtomic(out / "report.md", io::ReproductionMarkdown(e, Facts(evo), summary, times));
+  staged.Commit();
   std::fprintf(stderr,
                "reproduce: time: training fires %.1f s, evolution %.1f s, all fires %.1f s, %zu runs %.1f s, figures "
                "%.1f s, total %.1f s\nreproduce: wrote %s\n",
                times.training_fires_s, times.evolution_s, times.all_fires_s, times.runs, times.runs_s,
-               times.figures_s, times.total_s, (out / "report.md").string().c_str());
+               times.figures_s, times.total_s, (staged.out() / "report.md").string().c_str());
 }
 
 }  // namespace firetrack::app

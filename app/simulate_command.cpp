@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "app/progress.hpp"
-#include "io/atomic_file.hpp"
+#include "io/staged_output.hpp"
 #include "io/config_reader.hpp"
 #include "io/simulation_output.hpp"
 #include "sim/batch.hpp"
@@ -38,7 +38,8 @@ void RunSimulate(const SimulateOptions& o) {
   if (o.steps > 0) scenario.steps = o.steps;
   sim::RunContext context;
   FlightResolver(o.flight).Resolve(scenario, job, context);
-  const std::filesystem::path out = CheckOutDir(o.out);
+  io::StagedOutput staged(o.out);  // --out checked (and writable) before the run
+  const std::filesystem::path& out = staged.out();
 
   std::cerr << "firetrack simulate: " << scenario.name << ", " << scenario.fleet.uav_count << " UAVs, "
             << scenario.steps << " steps, " << sim::DynamicsName(job.dynamics) << ", "
@@ -65,9 +66,9 @@ void RunSimulate(const SimulateOptions& o) {
             << ", coverage_mean " << m.coverage_mean << ", energy_remaining " << m.energy_remaining
             << ", collisions " << m.collisions << ", crashed " << m.crashed << "\n";
 
-  io::EnsureDirectory(out);
-  io::WriteSimulationOutputs(out, context.scenario(job.scenario), job.gains, context.history(job.scenario), result,
+  io::WriteSimulationOutputs(staged.dir(), context.scenario(job.scenario), job.gains, context.history(job.scenario), result,
                              provenance);
+  staged.Commit();
   std::cerr << "  wrote " << (out / "metrics.json").string() << ", trajectory.csv, final.png, final.svg"
             << (m.dynamics == sim::Dynamics::kRigidBody ? ", tracking.png, tracking.svg" : "")
             << (m.energy_model == sim::EnergyModel::kPhysical ? ", energy.png, energy.svg" : "") << "\n";

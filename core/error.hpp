@@ -24,7 +24,8 @@ class InputError : public std::runtime_error {
   static std::string Format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
     // Appends, not operator+ chains: GCC 12 at -O3 warns falsely (-Wrestrict) on those.
-    std::string out = file.empty() ? std::string("input") : file;
+    // A command-line option with no file of its own ("--out") is blamed on the command line.
+    std::string out = !file.empty() ? file : key.rfind("--", 0) == 0 ? std::string("command line") : std::string("input");
     if (line > 0) {
       out += ':';
       out += std::to_string(line);

@@ -110,7 +110,8 @@ std::string CalibratedText(const CalibrationOutcome& c) {
 }  // namespace
 
 CalibrationRecord WriteCalibration(const CalibrationOutcome& c, const std::filesystem::path& out,
-                                   const std::filesystem::path& report) {
+                                   const std::filesystem::path& report, const std::filesystem::path& write_out,
+                                   const std::filesystem::path& write_report) {
   const std::string text = CalibratedText(c);
   try {
     ParseAirframe(text, out.string());  // the written file must read back
@@ -118,10 +119,12 @@ CalibrationRecord WriteCalibration(const CalibrationOutcome& c, const std::files
     throw core::RunError(std::string("the calibrated airframe does not read back: ") + e.what());
   }
   const CalibrationRecord record = Record(c, out);
-  if (!out.parent_path().empty()) EnsureDirectory(out.parent_path());
-  if (!report.parent_path().empty()) EnsureDirectory(report.parent_path());
-  WriteFileAtomic(out, text);
-  WriteFileAtomic(report, CalibrationJson(record));
+  const std::filesystem::path& to_out = write_out.empty() ? out : write_out;
+  const std::filesystem::path& to_report = write_report.empty() ? report : write_report;
+  if (!to_out.parent_path().empty()) EnsureDirectory(to_out.parent_path());
+  if (!to_report.parent_path().empty()) EnsureDirectory(to_report.parent_path());
+  WriteFileAtomic(to_out, text);
+  WriteFileAtomic(to_report, CalibrationJson(record));
   return record;
 }
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "core/text.hpp"
 #include "io/embedded_models.hpp"
+#include "io/input_file.hpp"
 
 namespace firetrack::io::detail {
 namespace {
@@ -38,6 +38,78 @@ std::optional<double> ParseNumber(const YAML::Node& node) {
   return negative ? -v : v;
 }
 
+// The 1-based line of byte `offset` of `text`.
+int LineOf(std::string_view text, std::size_t offset) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+}
+
+// The first line whose indentation holds a tab, up to and including `last_line`; 0 if none.
+int TabIndentedLine(std::string_view text, int last_line) {
+  int line = 1;
+  bool in_indent = true;
+  for (const char ch : text) {
+    if (line > last_line) break;
+    if (ch == '\n') {
+      ++line;
+      in_indent = true;
+    } else if (in_indent && ch == '\t') {
+      return line;
+    } else if (ch != ' ') {
+      in_indent = false;
+    }
+  }
+  return 0;
+}
+
+// Every scalar of the tree (keys and values) well-formed UTF-8 and at most kMaxTextBytes,
+// at most kMaxDepth levels of nesting and kMaxNodes values (aliases count each time they
+// are used), so nothing the reader or the outputs do later meets such text.
+void CheckTree(const Value& root) {
+  struct Item {
+    Value value;
+    int depth;
+  };
+  std::vector<Item> stack{{root, 0}};
+  std::size_t nodes = 0;
+  const auto check_scalar = [](const Value& v, const YAML::Node& scalar) {
+    const std::string& text = scalar.Scalar();
+    if (const std::size_t bad = core::InvalidUtf8Offset(text); bad != std::string::npos) {
+      v.Fail("text is not valid UTF-8 (byte " + std::to_string(bad + 1) + " of " + core::Printable(text) + ")");
+    }
+    if (text.size() > kMaxTextBytes) {
+      v.Fail("text of " + std::to_string(text.size()) + " bytes; text values are capped at " +
+             std::to_string(kMaxTextBytes) + " bytes");
+    }
+  };
+  while (!stack.empty()) {
+    const Item item = stack.back();
+    stack.pop_back();
+    const Value& v = item.value;
+    if (++nodes > kMaxNodes) v.Fail("the file holds more than " + std::to_string(kMaxNodes) + " values");
+    if (item.depth > kMaxDepth) v.Fail("nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    const YAML::Node& node = v.node();
+    if (node.IsScalar()) check_scalar(v, node);
+    if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        stack.push_back({Value(&v.file(), node[i], v.key() + "[" + std::to_string(i) + "]", v.line()), item.depth + 1});
+      }
+    }
+    if (!node.IsMap()) continue;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.IsScalar() ? it->first.Scalar() : "?";
+      const std::string key = v.key().empty() ? core::Printable(name) : v.key() + "." + core::Printable(name);
+      const int line = it->first.Mark().line + 1;
+      const Value key_value(&v.file(), it->first, key, line);
+      if (it->first.IsScalar()) {
+        check_scalar(key_value, it->first);
+      } else {
+        stack.push_back({key_value, item.depth + 1});
+      }
+      stack.push_back({Value(&v.file(), it->second, key, line), item.depth + 1});
+    }
+  }
+}
+
 }  // namespace
 
 std::string Join(const std::vector<std::string>& items) {
@@ -55,7 +127,8 @@ std::string Describe(const YAML::Node& node) {
     case YAML::NodeType::Map: return "a map";
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Scalar:
-      return IsStringTagged(node) ? "the quoted string \"" + node.Scalar() + "\"" : "'" + node.Scalar() + "'";
+      return IsStringTagged(node) ? "the quoted string \"" + core::Printable(node.Scalar()) + "\""
+                                  : "'" + core::Printable(node.Scalar()) + "'";
     default: return "an undefined value";
   }
 }
@@ -85,8 +158,8 @@ void Value::Fail(const std::string& message) const { throw InputError(*file_, li
 double Value::AsNumber(const Range& range) const {
   const std::optional<double> v = ParseNumber(node_);
   if (!v) Fail("expected a number, got " + Describe(node_));
-  if (!std::isfinite(*v)) Fail("expected a finite number, got " + node_.Scalar());
-  if (!range.Contains(*v)) Fail("must be in " + range.ToString() + ", got " + node_.Scalar());
+  if (!std::isfinite(*v)) Fail("expected a finite number, got " + core::Printable(node_.Scalar()));
+  if (!range.Contains(*v)) Fail("must be in " + range.ToString() + ", got " + core::Printable(node_.Scalar()));
   return *v;
 }
 
@@ -99,7 +172,7 @@ long long Value::AsInteger(const Range& range) const {
   long long v = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (error != std::errc() || end != text.data() + text.size() || !range.Contains(static_cast<double>(v))) {
-    Fail("must be in " + range.ToString() + ", got " + node_.Scalar());
+    Fail("must be in " + range.ToString() + ", got " + core::Printable(node_.Scalar()));
   }
   return v;
 }
@@ -239,6 +312,10 @@ Value LoadRoot(const std::string& text, const std::string* file) {
     const int last_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) +
                           (!text.empty() && text.back() != '\n' ? 1 : 0);
     const int line = e.mark.line >= 0 ? std::min(e.mark.line + 1, std::max(last_line, 1)) : 0;
+    // yaml-cpp's message for a tab in the indentation does not say "tab".
+    if (const int tab = TabIndentedLine(text, std::max(line, 1)); tab > 0) {
+      throw InputError(*file, tab, "", "malformed YAML: a tab in the indentation; YAML indents with spaces only");
+    }
     throw InputError(*file, line, "", "malformed YAML: " + e.msg);
   }
   if (documents.empty() || (documents.size() == 1 && documents[0].IsNull())) {
@@ -250,6 +327,11 @@ Value LoadRoot(const std::string& text, const std::string* file) {
   }
   Value root(file, documents[0], "", 1);
   if (!root.node().IsMap()) root.Fail("the top level must be a map of keys, got " + Describe(root.node()));
+  CheckTree(root);
+  // What is left is outside every value: a comment.
+  if (const std::size_t bad = core::InvalidUtf8Offset(text); bad != std::string::npos) {
+    throw InputError(*file, LineOf(text, bad), "", "the file is not valid UTF-8 (byte " + std::to_string(bad + 1) + ")");
+  }
   return root;
 }
 
@@ -270,11 +352,7 @@ ModelText Resolve(const std::string& name_or_path, std::string_view dir, const s
     if (fs::is_directory(name_or_path, error)) {
       throw InputError(name_or_path, 0, "", "cannot open file: it is a directory");
     }
-    std::ifstream in(name_or_path, std::ios::binary);
-    if (!in) throw InputError(name_or_path, 0, "", "cannot open file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return {text.str(), name_or_path};
+    return {ReadInputFile(name_or_path), name_or_path};
   }
   if (!IsPlainName(name_or_path)) throw InputError(name_or_path, 0, "", "cannot open file");
   const std::string path = EmbeddedPath(dir, name_or_path);

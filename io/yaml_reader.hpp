@@ -22,6 +22,7 @@
 
 #include "core/error.hpp"
 #include "core/param_table.hpp"
+#include "core/text.hpp"
 
 namespace firetrack::io::detail {
 
@@ -33,6 +34,9 @@ inline constexpr std::string_view kGainsDir = "models/gains";
 inline constexpr std::string_view kAirframeDir = "models/airframes";
 inline constexpr std::string_view kExperimentDir = "models/experiments";
 inline constexpr std::size_t kMaxListEntries = 1000;  // scenario lists, initial gains, OCV points
+inline constexpr std::size_t kMaxTextBytes = 1024;    // any scalar: a name, a path, a number
+inline constexpr int kMaxDepth = 32;                  // nesting levels of maps and lists
+inline constexpr std::size_t kMaxNodes = 1000000;     // values in one file, aliases counted as used
 
 /// "a, b, c"; "(none)" for no items.
 std::string Join(const std::vector<std::string>& items);
@@ -97,7 +101,7 @@ T Value::AsUnsigned() const {
   T v = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.front() == '-' || error != std::errc() || end != text.data() + text.size()) {
-    Fail("must be in [0, " + std::to_string(std::numeric_limits<T>::max()) + "], got " + node_.Scalar());
+    Fail("must be in [0, " + std::to_string(std::numeric_limits<T>::max()) + "], got " + core::Printable(node_.Scalar()));
   }
   return v;
 }
@@ -243,7 +247,9 @@ void ReadSchema(const Value& root, const core::ParamTable<S>& schema, S& s,
   if (const core::Verdict verdict = schema.CheckRules(s)) given.Blame(*verdict, root);
 }
 
-/// Parses `text` into its single document, which must be a map.
+/// Parses `text` into its single document, which must be a map, with every scalar
+/// well-formed UTF-8 of at most kMaxTextBytes, at most kMaxDepth levels and kMaxNodes values,
+/// and no invalid UTF-8 in the comments either; a tab in the indentation is named as such.
 Value LoadRoot(const std::string& text, const std::string* file);
 
 /// A model file's text and the name used in messages.
