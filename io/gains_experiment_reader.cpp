@@ -10,19 +10,20 @@ namespace {
 
 using detail::Value;
 
-/// A list of names or files of `dir`'s models, each of which must resolve.
-void ReadModelList(const Value& list, std::vector<std::string>& out, std::size_t min_size, std::string_view dir,
-                   const std::string& kind) {
+/// A list of names or files of models, each of which must read with `read`.
+template <class Read>
+void ReadModelList(const Value& list, std::vector<std::string>& out, std::size_t min_size, const std::string& kind,
+                   Read read) {
   out.clear();
   for (const Value& item : list.AsList(min_size, detail::kMaxListEntries)) {
     std::string name = item.AsString();
-    if (!detail::ModelExists(name, dir)) {
-      item.Fail("unknown " + kind + " '" + name + "': no such file, and no embedded " + kind +
-                " of that name; known names: " + detail::Join(EmbeddedNames(std::string(dir))));
-    }
+    detail::ReadReferenced(item, name, kind, read);
     out.push_back(std::move(name));
   }
 }
+
+void ReadScenarioFile(const std::string& name) { ReadScenario(name); }
+void ReadGainsFile(const std::string& name) { ReadGains(name); }
 
 }  // namespace
 
@@ -42,14 +43,14 @@ ExperimentConfig ParseExperiment(const std::string& yaml_text, const std::string
   const Value root = detail::LoadRoot(yaml_text, &file);
   ExperimentConfig e;
   using Reader = detail::CustomReader<ExperimentConfig>;
-  using detail::kGainsDir, detail::kScenarioDir;
+  // Each scenario and gains file named is read here, so a bad one is refused before any run.
   const std::vector<Reader> lists{
       {"train_scenarios",
-       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.train_scenarios, 1, kScenarioDir, "scenario"); }},
+       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.train_scenarios, 1, "scenario", ReadScenarioFile); }},
       {"test_scenarios",
-       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.test_scenarios, 0, kScenarioDir, "scenario"); }},
+       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.test_scenarios, 0, "scenario", ReadScenarioFile); }},
       {"optimizer.initial_gains",
-       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.optimizer.initial_gains, 0, kGainsDir, "gains"); }},
+       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.optimizer.initial_gains, 0, "gains file", ReadGainsFile); }},
   };
   detail::ReadSchema(root, ExperimentSchema(), e, lists);
   return e;

@@ -364,10 +364,4 @@ ModelText Resolve(const std::string& name_or_path, std::string_view dir, const s
                        " of that name; known names: " + Join(EmbeddedNames(std::string(dir))));
 }
 
-bool ModelExists(const std::string& name, std::string_view dir) {
-  std::error_code error;
-  if (std::filesystem::is_regular_file(name, error)) return true;
-  return IsPlainName(name) && FindEmbeddedModel(EmbeddedPath(dir, name)) != nullptr;
-}
-
 }  // namespace firetrack::io::detail

@@ -252,6 +252,18 @@ void ReadSchema(const Value& root, const core::ParamTable<S>& schema, S& s,
 /// and no invalid UTF-8 in the comments either; a tab in the indentation is named as such.
 Value LoadRoot(const std::string& text, const std::string* file);
 
+/// Reads the file `at` names with `read(name)` (a reader of config_reader.hpp), so that a
+/// file is refused for a bad file it refers to before anything runs; its InputError is
+/// rethrown on `at` (the referring file, line and key), the inner file's message quoted.
+template <class Read>
+void ReadReferenced(const Value& at, const std::string& name, const std::string& kind, Read&& read) {
+  try {
+    read(name);
+  } catch (const InputError& e) {
+    at.Fail("the " + kind + " it names cannot be used: " + e.what());
+  }
+}
+
 /// A model file's text and the name used in messages.
 struct ModelText {
   std::string text;   // the YAML
@@ -264,7 +276,5 @@ bool IsPlainName(std::string_view s);
 std::string EmbeddedPath(std::string_view dir, const std::string& name);
 /// An existing file, else an embedded model of `dir` by name; InputError otherwise.
 ModelText Resolve(const std::string& name_or_path, std::string_view dir, const std::string& kind);
-/// True when `name` is an existing file or the name of an embedded model of `dir`.
-bool ModelExists(const std::string& name, std::string_view dir);
 
 }  // namespace firetrack::io::detail
