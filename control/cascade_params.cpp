@@ -14,12 +14,12 @@ const core::ParamTable<CascadeParams>& CascadeParamTable() {
     using core::Closed, core::OpenClosed, core::ClosedOpen;
     using P = CascadeParams;
     core::ParamTable<P> t("controller");
-    t.Real("velocity_xy_p", &P::velocity_xy_p, "1/s", OpenClosed(0, 50),
+    t.Real("velocity_xy_p", &P::velocity_xy_p, "1/s", Closed(0.01, 50),
            "horizontal velocity P: acceleration command per velocity error");
     t.Real("velocity_xy_i", &P::velocity_xy_i, "1/s^2", Closed(0, 50), "horizontal velocity I");
     t.Real("velocity_xy_d", &P::velocity_xy_d, "-", Closed(0, 5),
            "horizontal velocity D (on the measured acceleration)");
-    t.Real("velocity_z_p", &P::velocity_z_p, "1/s", OpenClosed(0, 50), "vertical velocity P");
+    t.Real("velocity_z_p", &P::velocity_z_p, "1/s", Closed(0.01, 50), "vertical velocity P");
     t.Real("velocity_z_i", &P::velocity_z_i, "1/s^2", Closed(0, 50), "vertical velocity I");
     t.Real("velocity_z_d", &P::velocity_z_d, "-", Closed(0, 5), "vertical velocity D");
     t.Real("velocity_integrator_max_mps2", &P::velocity_integrator_max_mps2, "m/s^2", Closed(0, 20),
@@ -29,29 +29,29 @@ const core::ParamTable<CascadeParams>& CascadeParamTable() {
     t.Choice("velocity_integrator_hold", &P::velocity_integrator_hold, {"false", "true"},
              "hold an axis' velocity integrator while its P (+D) part alone exceeds the limits; `false` is "
              "PX4's plain back-calculation");
-    t.Real("max_tilt_deg", &P::max_tilt_rad, "deg", OpenClosed(0, 80),
+    t.Real("max_tilt_deg", &P::max_tilt_rad, "deg", Closed(1, 80),
            "largest tilt of the thrust vector from vertical")
         .Scaled(kRadPerDeg);
     t.Real("thrust_min_fraction", &P::thrust_min_fraction, "-", ClosedOpen(0, 1),
            "lowest collective thrust, a fraction of 4 k_f w_max^2; it must be below the weight")
         .Note("below the max");
-    t.Real("thrust_max_fraction", &P::thrust_max_fraction, "-", OpenClosed(0, 1),
+    t.Real("thrust_max_fraction", &P::thrust_max_fraction, "-", Closed(0.01, 1),
            "highest collective thrust; the rest is kept for attitude control; it must exceed the weight");
-    t.Real("max_descent_rate_mps", &P::max_descent_rate_mps, "m/s", OpenClosed(0, 100),
+    t.Real("max_descent_rate_mps", &P::max_descent_rate_mps, "m/s", Closed(0.1, 100),
            "sink-rate limit of the velocity setpoint (about 0.75 v_h: out of the vortex ring state)");
-    t.Real("max_ascent_rate_mps", &P::max_ascent_rate_mps, "m/s", OpenClosed(0, 100),
+    t.Real("max_ascent_rate_mps", &P::max_ascent_rate_mps, "m/s", Closed(0.1, 100),
            "climb-rate limit of the velocity setpoint");
-    t.Real("attitude_roll_pitch_p", &P::attitude_roll_pitch_p, "1/s", OpenClosed(0, 50),
+    t.Real("attitude_roll_pitch_p", &P::attitude_roll_pitch_p, "1/s", Closed(0.01, 50),
            "attitude P for roll and pitch (PX4's MC_ROLL_P)");
     t.Real("attitude_yaw_p", &P::attitude_yaw_p, "1/s", Closed(0, 50),
            "attitude P for yaw (PX4's MC_YAW_P); the yaw is held at its launch value");
-    t.Real("rate_roll_pitch_max_deg_s", &P::rate_roll_pitch_max_rad_s, "deg/s", OpenClosed(0, 1000),
+    t.Real("rate_roll_pitch_max_deg_s", &P::rate_roll_pitch_max_rad_s, "deg/s", Closed(1, 1000),
            "roll and pitch rate limit (PX4's MC_ROLLRATE_MAX)")
         .Scaled(kRadPerDeg);
-    t.Real("rate_yaw_max_deg_s", &P::rate_yaw_max_rad_s, "deg/s", OpenClosed(0, 1000),
+    t.Real("rate_yaw_max_deg_s", &P::rate_yaw_max_rad_s, "deg/s", Closed(1, 1000),
            "yaw rate limit (PX4's MC_YAWRATE_MAX)")
         .Scaled(kRadPerDeg);
-    t.Vector("rate_p", &P::rate_p, "1/s", OpenClosed(0, 200),
+    t.Vector("rate_p", &P::rate_p, "1/s", Closed(0.001, 200),
              "body-rate P per axis (roll, pitch, yaw): angular acceleration per rate error");
     t.Vector("rate_i", &P::rate_i, "1/s^2", Closed(0, 1000), "body-rate I per axis");
     t.Vector("rate_d", &P::rate_d, "-", Closed(0, 2), "body-rate D per axis (on the measured angular acceleration)");

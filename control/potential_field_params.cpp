@@ -15,13 +15,13 @@ const core::ParamTable<PotentialFieldParams>& PotentialFieldParamTable() {
              "the UAV's points");
     t.Real("neighbour_range_m", &P::neighbour_range_m, "m", Closed(0, 1e5),
            "air-to-air range for neighbours, horizontal, inclusive (Table I)");
-    t.Real("max_speed_mps", &P::max_speed_mps, "m/s", OpenClosed(0, 50),
+    t.Real("max_speed_mps", &P::max_speed_mps, "m/s", Closed(0.01, 50),
            "horizontal speed limit of the setpoint (Table I)");
-    t.Real("max_climb_rate_mps", &P::max_climb_rate_mps, "m/s", OpenClosed(0, 20), "vertical speed limit, both ways");
-    t.Real("min_altitude_m", &P::min_altitude_m, "m", core::Range{0, 1e4, true, true},
+    t.Real("max_climb_rate_mps", &P::max_climb_rate_mps, "m/s", Closed(0.01, 20), "vertical speed limit, both ways");
+    t.Real("min_altitude_m", &P::min_altitude_m, "m", ClosedOpen(1, 1e4),
            "lowest allowed altitude (paper section V)")
         .Note("below `max_altitude_m`");
-    t.Real("max_altitude_m", &P::max_altitude_m, "m", OpenClosed(0, 1e4), "highest allowed altitude");
+    t.Real("max_altitude_m", &P::max_altitude_m, "m", Closed(2, 1e4), "highest allowed altitude");
     t.AddCheck([](const P& c) -> core::Verdict {
       if (c.min_altitude_m < c.max_altitude_m) return std::nullopt;
       return core::ParamVerdict{{"control.min_altitude_m", "control.max_altitude_m"},

@@ -8,31 +8,31 @@ const ParamTable<AirframeParams>& AirframeParamTable() {
   static const ParamTable<AirframeParams> table = [] {
     using A = AirframeParams;
     ParamTable<A> t("body");
-    t.Real("mass_kg", &A::mass_kg, "kg", OpenClosed(0, 1000), "take-off mass, battery included; calibrated");
-    t.Vector("inertia_kg_m2", &A::inertia_kg_m2, "kg m^2", OpenClosed(0, 1e4),
+    t.Real("mass_kg", &A::mass_kg, "kg", Closed(0.01, 1000), "take-off mass, battery included; calibrated");
+    t.Vector("inertia_kg_m2", &A::inertia_kg_m2, "kg m^2", Closed(1e-7, 1e4),
              "principal moments about x_B (forward), y_B (left), z_B (up); must satisfy the triangle "
              "inequalities of a rigid body");
-    t.Real("arm_length_m", &A::arm_length_m, "m", OpenClosed(0, 10), "hub distance from the centre of mass");
-    t.Real("collision_radius_m", &A::collision_radius_m, "m", OpenClosed(0, 20),
+    t.Real("arm_length_m", &A::arm_length_m, "m", Closed(0.01, 10), "hub distance from the centre of mass");
+    t.Real("collision_radius_m", &A::collision_radius_m, "m", Closed(0.01, 20),
            "radius of the contact sphere; two UAVs closer than twice this touch");
     t.Real("drag_area_side_m2", &A::drag_area_side_m2, "m^2", Closed(0, 100),
            "S_fp: drag coefficient times area for horizontal air flow (docs/model.md, \"Calibration\")");
     t.Real("drag_area_top_m2", &A::drag_area_top_m2, "m^2", Closed(0, 100), "S_top: the same for vertical air flow");
     t.InSection("rotors");
-    t.Real("radius_m", &A::rotor_radius_m, "m", OpenClosed(0, 5),
+    t.Real("radius_m", &A::rotor_radius_m, "m", Closed(0.005, 5),
            "rotor radius R, calibrated; neighbouring rotors must not overlap (2 R < sqrt(2) x arm)");
-    t.Real("thrust_coefficient", &A::thrust_coefficient, "N s^2/rad^2", OpenClosed(0, 1),
+    t.Real("thrust_coefficient", &A::thrust_coefficient, "N s^2/rad^2", Closed(1e-10, 1),
            "k_f: rotor thrust T = k_f w^2");
-    t.Real("torque_coefficient", &A::torque_coefficient, "N m s^2/rad^2", OpenClosed(0, 1),
+    t.Real("torque_coefficient", &A::torque_coefficient, "N m s^2/rad^2", Closed(1e-14, 1),
            "k_m: reaction torque Q = k_m w^2");
-    t.Real("motor_time_constant_s", &A::motor_time_constant_s, "s", OpenClosed(0, 1),
+    t.Real("motor_time_constant_s", &A::motor_time_constant_s, "s", Closed(1e-4, 1),
            "first-order lag of the rotor speed behind its command");
     t.Real("speed_min_rad_s", &A::rotor_speed_min_rad_s, "rad/s", ClosedOpen(0, 1e5),
            "idle speed; 4 k_f w_min^2 must be below the weight")
         .Note("below `speed_max_rad_s`");
-    t.Real("speed_max_rad_s", &A::rotor_speed_max_rad_s, "rad/s", OpenClosed(0, 1e5), "full-throttle speed");
+    t.Real("speed_max_rad_s", &A::rotor_speed_max_rad_s, "rad/s", Closed(1, 1e5), "full-throttle speed");
     t.InSection("environment");
-    t.Real("air_density_kg_m3", &A::air_density_kg_m3, "kg/m^3", OpenClosed(0, 10),
+    t.Real("air_density_kg_m3", &A::air_density_kg_m3, "kg/m^3", Closed(0.01, 10),
            "air density rho (drag and rotor power)");
     t.AddCheck(AirframeParamsVerdict);
     return t;

@@ -19,7 +19,7 @@ constexpr std::size_t kMaxOcvPoints = 1000;  // table rows
 
 std::string Number(double x) { return core::FormatNumber(x); }
 
-// Every point's SoC in [0, 1] and volts in (0, 10].
+// Every point's SoC in [0, 1] and volts in [0.1, 10].
 core::Verdict OcvPointRanges(const BatteryParams& p) {
   for (std::size_t k = 0; k < p.ocv_curve.size(); ++k) {
     const OcvPoint& point = p.ocv_curve[k];
@@ -27,8 +27,8 @@ core::Verdict OcvPointRanges(const BatteryParams& p) {
     if (!core::Closed(0, 1).Contains(point.soc)) {
       return core::ParamVerdict{{"battery.ocv_curve"}, key + " soc must be in [0, 1], got " + Number(point.soc)};
     }
-    if (!core::OpenClosed(0, 10).Contains(point.cell_v)) {
-      return core::ParamVerdict{{"battery.ocv_curve"}, key + " cell_v must be in (0, 10], got " + Number(point.cell_v)};
+    if (!core::Closed(0.1, 10).Contains(point.cell_v)) {
+      return core::ParamVerdict{{"battery.ocv_curve"}, key + " cell_v must be in [0.1, 10], got " + Number(point.cell_v)};
     }
   }
   return std::nullopt;
@@ -58,20 +58,20 @@ const core::ParamTable<BatteryParams>& BatteryParamTable() {
     using P = BatteryParams;
     core::ParamTable<P> t("battery");
     t.Integer("series_cells", &P::series_cells, Closed(1, kMaxSeriesCells), "cells in series");
-    t.Real("capacity_ah", &P::capacity_ah, "Ah", OpenClosed(0, 1e6),
+    t.Real("capacity_ah", &P::capacity_ah, "Ah", Closed(0.001, 1e6),
            "Q; with the default OCV table the pack stores 1 MJ");
     t.Real("r0_ohm", &P::r0_ohm, "ohm", Closed(0, 100), "series resistance of the pack");
     t.Real("r1_ohm", &P::r1_ohm, "ohm", Closed(0, 100), "RC-pair resistance of the pack (0: no RC pair)");
     t.Real("c1_f", &P::c1_f, "F", Closed(0, 1e9), "RC-pair capacitance (tau = R1 C1 = 45 s)")
         .Note("> 0 when `r1_ohm` > 0");
-    t.Real("cutoff_cell_v", &P::cutoff_cell_v, "V", OpenClosed(0, 10),
+    t.Real("cutoff_cell_v", &P::cutoff_cell_v, "V", Closed(0.1, 10),
            "the pack is empty when the loaded cell voltage falls to this");
     t.Real("soc_floor", &P::soc_floor, "-", ClosedOpen(0, 1), "the pack is empty below this state of charge")
         .Note("below `initial_soc`");
-    t.Real("initial_soc", &P::initial_soc, "-", OpenClosed(0, 1), "state of charge at the start");
+    t.Real("initial_soc", &P::initial_soc, "-", Closed(0.001, 1), "state of charge at the start");
     t.Custom("ocv_curve", "-, V",
              std::to_string(kMinOcvPoints) + " to " + std::to_string(kMaxOcvPoints) +
-                 " pairs `[soc, cell_v]`, soc in [0, 1], cell_v in (0, 10]",
+                 " pairs `[soc, cell_v]`, soc in [0, 1], cell_v in [0.1, 10]",
              "open-circuit voltage of one cell, piecewise linear; soc must run from 0 to 1, strictly increasing, "
              "volts non-decreasing",
              [](const P& p) { return "AMPOW's LiPo chart, " + std::to_string(p.ocv_curve.size()) + " points"; },

@@ -13,8 +13,8 @@ const core::ParamTable<RotorPowerParams>& RotorPowerParamTable() {
            "k in (1 + k) T v_i: tip loss and uneven inflow");
     t.Real("profile_drag_coefficient", &P::profile_drag_coefficient, "-", Closed(0, 0.1),
            "delta, mean blade drag coefficient of the profile power (delta / 8) rho s A U_tip^3");
-    t.Real("solidity", &P::solidity, "-", OpenClosed(0, 1), "s, blade area over disc area");
-    t.Real("electrical_efficiency", &P::electrical_efficiency, "-", OpenClosed(0, 1),
+    t.Real("solidity", &P::solidity, "-", Closed(0.001, 1), "s, blade area over disc area");
+    t.Real("electrical_efficiency", &P::electrical_efficiency, "-", Closed(0.01, 1),
            "eta, shaft power over battery power (motor x ESC)");
     t.Real("avionics_power_w", &P::avionics_power_w, "W", Closed(0, 1000),
            "constant electrical draw besides the rotors");

@@ -60,7 +60,7 @@ const core::ParamTable<HeatSourceSpec>& HeatSourceParamTable() {
     core::ParamTable<H> t;
     t.Real("x_m", &H::x_m, "m", core::kAnyFinite, "source position x (outside the AOI it draws nothing)").Required();
     t.Real("y_m", &H::y_m, "m", core::kAnyFinite, "source position y").Required();
-    t.Real("intensity_kw_per_m", &H::intensity_kw_per_m, "kW/m", core::OpenClosed(0, 1e5),
+    t.Real("intensity_kw_per_m", &H::intensity_kw_per_m, "kW/m", core::Closed(0.001, 1e5),
            "the source's constant intensity");
     return t;
   }();
@@ -77,7 +77,7 @@ const core::ParamTable<FireParams>& FireParamTable() {
         .Wrapped(kDegPerTurn)
         .Scaled(kRadPerDeg);
     t.Real("wind_speed_mps", &F::wind_speed_mps, "m/s", Closed(0, 30), "wind speed U of the spread model (Table I: 5)");
-    t.Real("spread_rate_m_per_min", &F::spread_rate_m_per_min, "m/min", OpenClosed(0, 200),
+    t.Real("spread_rate_m_per_min", &F::spread_rate_m_per_min, "m/min", Closed(0.01, 200),
            "head spread rate R (Table I: 25; the paper's \"m/s\" is a typo)");
     t.Integer("source_count", &F::source_count, Closed(1, kMaxSources),
               "heat sources drawn at ignition (paper: 33); ignored when `fire.sources` is given");
@@ -86,14 +86,14 @@ const core::ParamTable<FireParams>& FireParamTable() {
         .RangeText("point inside the AOI");
     t.Real("ignition_spread_m", &F::ignition_spread_m, "m", Closed(0, 1000),
            "standard deviation of the drawn source positions");
-    t.Real("intensity_mean_kw_per_m", &F::intensity_mean_kw_per_m, "kW/m", OpenClosed(0, 1e5),
+    t.Real("intensity_mean_kw_per_m", &F::intensity_mean_kw_per_m, "kW/m", Closed(0.001, 1e5),
            "mean of the truncated normal of source intensities (Table I)");
     t.Real("intensity_sd_kw_per_m", &F::intensity_sd_kw_per_m, "kW/m", Closed(0, 1e5),
            "its standard deviation (Table I)");
-    t.Real("intensity_min_kw_per_m", &F::intensity_min_kw_per_m, "kW/m", OpenClosed(0, 1e5),
+    t.Real("intensity_min_kw_per_m", &F::intensity_min_kw_per_m, "kW/m", Closed(0.001, 1e5),
            "lower truncation; draws below are redrawn")
         .Note("at most the mean");
-    t.Real("intensity_max_kw_per_m", &F::intensity_max_kw_per_m, "kW/m", OpenClosed(0, 1e5),
+    t.Real("intensity_max_kw_per_m", &F::intensity_max_kw_per_m, "kW/m", Closed(0.001, 1e5),
            "upper truncation; draws above are redrawn")
         .Note("at least the mean");
     t.Real("cell_m", &F::cell_m, "m", Closed(0.5, 100), "cell size of the fire influence map");

@@ -12,14 +12,14 @@ namespace {
 
 using detail::Value;
 
-/// battery.ocv_curve: 2 to 1000 pairs [soc, cell_v], soc in [0, 1], cell_v in (0, 10].
+/// battery.ocv_curve: 2 to 1000 pairs [soc, cell_v], soc in [0, 1], cell_v in [0.1, 10].
 void ReadOcvCurve(const Value& list, sim::Airframe& a) {
   a.battery.ocv_curve.clear();
   for (const Value& point : list.AsList(2, detail::kMaxListEntries)) {
     const std::vector<double> row = point.AsNumbers(2, core::kAnyFinite);
     if (!core::Closed(0, 1).Contains(row[0])) point.Fail("soc must be in [0, 1], got " + core::FormatNumber(row[0]));
-    if (!core::OpenClosed(0, 10).Contains(row[1])) {
-      point.Fail("cell_v must be in (0, 10], got " + core::FormatNumber(row[1]));
+    if (!core::Closed(0.1, 10).Contains(row[1])) {
+      point.Fail("cell_v must be in [0.1, 10], got " + core::FormatNumber(row[1]));
     }
     a.battery.ocv_curve.push_back({row[0], row[1]});
   }

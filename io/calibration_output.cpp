@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "io/airframe_writer.hpp"
 #include "io/atomic_file.hpp"
 
@@ -19,8 +20,8 @@ nlohmann::ordered_json Vec(const core::Vec3& v) { return nlohmann::ordered_json:
 
 std::string CalibrationJson(const CalibrationRecord& r) {
   nlohmann::ordered_json j;
-  j["airframe_in"] = r.airframe_in;
-  j["airframe_out"] = r.airframe_out;
+  j["airframe_in"] = core::EscapeInvalidUtf8(r.airframe_in);  // file names need not be UTF-8
+  j["airframe_out"] = core::EscapeInvalidUtf8(r.airframe_out);
   j["physics_hz"] = r.physics_hz;
   j["settle_s"] = r.settle_s;
   j["window_s"] = r.window_s;

@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "core/text.hpp"
 #include "io/csv_writer.hpp"
 
 namespace firetrack::io {
@@ -16,7 +17,7 @@ void WriteEvaluationCsv(const std::filesystem::path& path, const std::vector<Eva
     csv.Add(m.scenario).Add(m.uav_count).Add(sim::DynamicsName(m.dynamics)).Add(sim::EnergyModelName(m.energy_model));
     csv.Add(m.coverage_final).Add(m.coverage_mean).Add(m.energy_remaining).Add(m.collisions).Add(m.crashed);
     csv.Add(m.coverage_points_final).Add(m.min_separation_m);
-    csv.Add(row.boundary_target).Add(row.set).Add(row.gains).Add(row.result->failure);
+    csv.Add(row.boundary_target).Add(row.set).Add(core::EscapeInvalidUtf8(row.gains)).Add(row.result->failure);
     csv.Add(m.tracking_error_mps).Add(m.max_tilt_rad * 180.0 / std::numbers::pi).Add(m.physics_hz).Add(m.airframe);
     csv.Add(m.energy_remaining_idealised).Add(m.energy_remaining_physical).Add(m.mean_power_w).EndRow();
   }

@@ -63,7 +63,7 @@ const core::ParamTable<ExperimentConfig>& ExperimentSchema() {
     t.Integer("uav_count", &E::uav_count, Closed(1, 200),
               "UAVs in every run; replaces each scenario's `fleet.uav_count` (Table I: 15)");
     t.Integer("steps", &E::steps, Closed(1, 1e6), "steps per run; replaces each scenario's `steps` (paper: 6000)");
-    t.Real("dt_s", &E::dt_s, "s", OpenClosed(0, 60), "time step; replaces each scenario's `dt_s`");
+    t.Real("dt_s", &E::dt_s, "s", Closed(0.01, 60), "time step; replaces each scenario's `dt_s`");
     t.Custom("train_scenarios", "-", "list of 1 to 1000 scenario names or files",
              "the fitness averages (FC, RE) over these",
              [](const E& e) { return core::FormatList(e.train_scenarios); });

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/text.hpp"
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/fire_figure.hpp"
@@ -150,7 +151,7 @@ void RenderRunFigure(const std::filesystem::path& png_path, const std::filesyste
 std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
                         const RunProvenance& provenance) {
   nlohmann::ordered_json j;
-  j["scenario"] = m.scenario;
+  j["scenario"] = core::EscapeInvalidUtf8(m.scenario);
   j["uav_count"] = m.uav_count;
   j["steps"] = m.steps;
   j["dt_s"] = m.dt_s;
@@ -171,11 +172,11 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
   j["max_tilt_deg"] = m.max_tilt_rad * kDegPerRad;
   if (m.dynamics == sim::Dynamics::kRigidBody) {
     j["physics_hz"] = m.physics_hz;
-    j["airframe"] = m.airframe;
+    j["airframe"] = core::EscapeInvalidUtf8(m.airframe);
   }
   j["wall_time_s"] = m.wall_time_s;
   j["fire_history_s"] = provenance.fire_history_s;
-  j["gains_file"] = provenance.gains_file;
+  j["gains_file"] = core::EscapeInvalidUtf8(provenance.gains_file);  // a file name need not be UTF-8
   j["gains"] = {{"c", gains.c}, {"e", gains.e}};
   nlohmann::ordered_json per_uav = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < m.per_uav.size(); ++i) {

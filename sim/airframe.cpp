@@ -49,17 +49,17 @@ core::Verdict FreeParameters(const Airframe& a) {
 
 const core::ParamTable<CalibrationSettings>& CalibrationParamTable() {
   static const core::ParamTable<CalibrationSettings> table = [] {
-    using core::OpenClosed;
+    using core::Closed;
     using C = CalibrationSettings;
     core::ParamTable<C> t("calibration");
-    t.Real("hover_target_w", &C::hover_target_w, "W", OpenClosed(0, 1e5),
+    t.Real("hover_target_w", &C::hover_target_w, "W", Closed(1, 1e5),
            "target of the hover regime (paper Table I, per 1 s step)");
-    t.Real("climb_target_w", &C::climb_target_w, "W", OpenClosed(0, 1e5), "target of the climb regime");
-    t.Real("level_target_w", &C::level_target_w, "W", OpenClosed(0, 1e5), "target of the level-flight regime");
-    t.Real("climb_rate_mps", &C::climb_rate_mps, "m/s", OpenClosed(0, 10),
+    t.Real("climb_target_w", &C::climb_target_w, "W", Closed(1, 1e5), "target of the climb regime");
+    t.Real("level_target_w", &C::level_target_w, "W", Closed(1, 1e5), "target of the level-flight regime");
+    t.Real("climb_rate_mps", &C::climb_rate_mps, "m/s", Closed(0.1, 10),
            "climb rate of the climb regime; calibrated")
         .Note("at most `controller.max_ascent_rate_mps`");
-    t.Real("level_speed_mps", &C::level_speed_mps, "m/s", OpenClosed(0, 30), "speed of the level-flight regime");
+    t.Real("level_speed_mps", &C::level_speed_mps, "m/s", Closed(0.1, 30), "speed of the level-flight regime");
     t.Custom("free", "-",
              "list of distinct real-valued airframe key paths, at most " + std::to_string(kCalibrationRegimes),
              "the keys `firetrack calibrate` fits, each kept inside its range and the checks between keys",

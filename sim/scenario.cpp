@@ -35,7 +35,7 @@ const core::ParamTable<FleetParams>& FleetParamTable() {
     using F = FleetParams;
     core::ParamTable<F> t("fleet");
     t.Integer("uav_count", &F::uav_count, Closed(1, 200), "number of UAVs n (Table I: 15)");
-    t.Real("start_altitude_m", &F::start_altitude_m, "m", OpenClosed(0, 1e4),
+    t.Real("start_altitude_m", &F::start_altitude_m, "m", Closed(1, 1e4),
            "deployment altitude = initial coverage radius")
         .Note("within [`control.min_altitude_m`, `control.max_altitude_m`]");
     t.Vector("launch_center_m", &F::launch_center_m, "m", core::kAnyFinite,
@@ -81,7 +81,7 @@ const core::ParamTable<Scenario>& ScenarioParamTable() {
     t.Unsigned("seed", [](auto& s) -> auto& { return s.fire.seed; },
                "draws the heat sources (positions, intensities)");
     t.Integer("steps", &Scenario::steps, Closed(1, 1e6), "high-level steps per run (paper: 6000)");
-    t.Real("dt_s", &Scenario::dt_s, "s", OpenClosed(0, 60), "high-level time step (the paper's \"time step\")");
+    t.Real("dt_s", &Scenario::dt_s, "s", Closed(0.01, 60), "high-level time step (the paper's \"time step\")");
     return t;
   }();
   return table;

@@ -326,10 +326,10 @@ TEST(CascadeControllerTest, ConstructorRejectsOutOfRangeParametersNamingTheRange
   };
   CascadeParams p;
   p.velocity_xy_p = 0.0;
-  EXPECT_NE(message(p).find("velocity_xy_p must be in (0, 50]"), std::string::npos) << message(p);
+  EXPECT_NE(message(p).find("velocity_xy_p must be in [0.01, 50]"), std::string::npos) << message(p);
   p = {};
   p.max_tilt_rad = kPi / 2.0;
-  EXPECT_NE(message(p).find("controller.max_tilt_deg must be in (0, 80], got 90"), std::string::npos) << message(p);
+  EXPECT_NE(message(p).find("controller.max_tilt_deg must be in [1, 80], got 90"), std::string::npos) << message(p);
   p = {};
   p.rate_i.y() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(message(p).find("controller.rate_i[1] must be in [0, 1000], got nan"), std::string::npos) << message(p);
@@ -346,10 +346,10 @@ TEST(CascadeControllerTest, ConstructorRejectsOutOfRangeParametersNamingTheRange
   EXPECT_NE(message(p).find("the controller cannot descend"), std::string::npos) << message(p);
   core::AirframeParams a;
   a.mass_kg = -1.0;
-  EXPECT_NE(message({}, a).find("mass_kg must be in (0, 1000]"), std::string::npos) << message({}, a);
+  EXPECT_NE(message({}, a).find("mass_kg must be in [0.01, 1000]"), std::string::npos) << message({}, a);
   a = {};
   a.thrust_coefficient = 0.0;
-  EXPECT_NE(message({}, a).find("CascadeController: rotors.thrust_coefficient must be in (0, 1], got 0"),
+  EXPECT_NE(message({}, a).find("CascadeController: rotors.thrust_coefficient must be in [1e-10, 1], got 0"),
             std::string::npos)
       << message({}, a);
 }
@@ -369,7 +369,7 @@ TEST(CascadeControllerTest, TheRateLimitsAreAtMost1000DegreesPerSecond) {
     CascadeController c(p, kAirframe);
     ADD_FAILURE() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("controller.rate_yaw_max_deg_s must be in (0, 1000], got 1088.6"),
+    EXPECT_NE(std::string(e.what()).find("controller.rate_yaw_max_deg_s must be in [1, 1000], got 1088.6"),
               std::string::npos)
         << e.what();
   }

@@ -512,19 +512,19 @@ TEST(RotorPowerModelTest, RejectsParametersOutOfRangeAndNamesTheRange) {
   };
   RotorPowerParams p;
   p.electrical_efficiency = 0.0;
-  EXPECT_NE(message(p, a).find("electrical_efficiency must be in (0, 1]"), std::string::npos);
+  EXPECT_NE(message(p, a).find("electrical_efficiency must be in [0.01, 1]"), std::string::npos);
   p = RotorPowerParams{};
   p.induced_power_factor = -0.1;
   EXPECT_NE(message(p, a).find("induced_power_factor must be in [0, 1]"), std::string::npos);
   p = RotorPowerParams{};
   p.solidity = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(message(p, a).find("solidity must be in (0, 1]"), std::string::npos);
+  EXPECT_NE(message(p, a).find("solidity must be in [0.001, 1]"), std::string::npos);
   core::AirframeParams bad = a;
   bad.rotor_radius_m = 0.0;
-  EXPECT_NE(message(RotorPowerParams{}, bad).find("rotors.radius_m must be in (0, 5], got 0"), std::string::npos);
+  EXPECT_NE(message(RotorPowerParams{}, bad).find("rotors.radius_m must be in [0.005, 5], got 0"), std::string::npos);
   bad = a;
   bad.air_density_kg_m3 = -1.0;
-  EXPECT_NE(message(RotorPowerParams{}, bad).find("air_density_kg_m3 must be in (0, 10]"), std::string::npos);
+  EXPECT_NE(message(RotorPowerParams{}, bad).find("air_density_kg_m3 must be in [0.01, 10]"), std::string::npos);
   EXPECT_EQ(message(RotorPowerParams{}, a), "no exception");
 }
 

@@ -83,18 +83,18 @@ TEST(AirframeCalibrationIoTest, PowerBatteryAndCalibrationSectionsAreRead) {
 }
 
 TEST(AirframeCalibrationIoTest, BadValuesNameLineAndKey) {
-  ExpectAt(AirframeError("name: x\npower:\n  solidity: 0\n"), 3, "power.solidity", "(0, 1]");
+  ExpectAt(AirframeError("name: x\npower:\n  solidity: 0\n"), 3, "power.solidity", "[0.001, 1]");
   ExpectAt(AirframeError("name: x\npower:\n  electrical_efficiency: .nan\n"), 3, "power.electrical_efficiency",
            "finite");
   ExpectAt(AirframeError("name: x\npower:\n  efficiency: 0.8\n"), 3, "power.efficiency", "unknown key");
   ExpectAt(AirframeError("name: x\nbattery:\n  series_cells: 0\n"), 3, "battery.series_cells", "[1, 100]");
-  ExpectAt(AirframeError("name: x\nbattery:\n  capacity_ah: -1\n"), 3, "battery.capacity_ah", "(0, 1000000]");
+  ExpectAt(AirframeError("name: x\nbattery:\n  capacity_ah: -1\n"), 3, "battery.capacity_ah", "[0.001, 1000000]");
   ExpectAt(AirframeError("name: x\nbattery:\n  capacity_mah: 5000\n"), 3, "battery.capacity_mah", "unknown key");
   ExpectAt(AirframeError("name: x\nbattery:\n  initial_soc: .inf\n"), 3, "battery.initial_soc", "finite");
   ExpectAt(AirframeError("name: x\nbattery:\n  ocv_curve: [[0, 3.3], [0.5]]\n"), 3, "battery.ocv_curve[1]",
            "2 numbers");
   ExpectAt(AirframeError("name: x\ncalibration:\n  climb_rate_mps: 0\n"), 3, "calibration.climb_rate_mps",
-           "(0, 10]");
+           "[0.1, 10]");
   ExpectAt(AirframeError("name: x\ncalibration:\n  level_target_w: .nan\n"), 3, "calibration.level_target_w",
            "finite");
   ExpectAt(AirframeError("name: x\ncalibration:\n  free: [body.mass_kg, body.arm_length]\n"), 3,

@@ -105,7 +105,7 @@ TEST(AirframeTest, ARenamedKeyIsAnErrorThatNamesTheNewKey) {
 }
 
 TEST(AirframeTest, BadValuesNameFileLineAndKey) {
-  ExpectAt(AirframeError("name: x\nbody:\n  mass_kg: -1\n"), "a.yaml", 3, "body.mass_kg", "(0, 1000]");
+  ExpectAt(AirframeError("name: x\nbody:\n  mass_kg: -1\n"), "a.yaml", 3, "body.mass_kg", "[0.01, 1000]");
   ExpectAt(AirframeError("name: x\nrotors:\n  radius_m: .nan\n"), "a.yaml", 3, "rotors.radius_m", "");
   ExpectAt(AirframeError("name: x\nbody:\n  masss_kg: 2\n"), "a.yaml", 3, "body.masss_kg", "unknown key");
   ExpectAt(AirframeError("name: x\nbody:\n  inertia_kg_m2: [0.02, 0.02]\n"), "a.yaml", 3,
@@ -132,12 +132,18 @@ TEST(AirframeTest, PhysicallyImpossibleAirframesAreRejected) {
 
 TEST(AirframeTest, ScenarioRigidBodySectionIsReadAndChecked) {
   const sim::Scenario s = ParseScenario(
-      "name: x\nrigid_body:\n  airframe: my.yaml\n  physics_hz: 1000\n  wind_on_uav_scale: 0.5\n", "s.yaml");
-  EXPECT_EQ(s.rigid_body.airframe, "my.yaml");
+      "name: x\nrigid_body:\n  airframe: paper-quad\n  physics_hz: 1000\n  wind_on_uav_scale: 0.5\n", "s.yaml");
+  EXPECT_EQ(s.rigid_body.airframe, "paper-quad");
   EXPECT_EQ(s.rigid_body.physics_hz, 1000.0);
   EXPECT_EQ(s.rigid_body.wind_on_uav_scale, 0.5);
   ExpectAt(ScenarioError("name: x\nrigid_body:\n  physics_hz: 10\n"), "s.yaml", 3, "rigid_body.physics_hz",
            "[50, 10000]");
+}
+
+TEST(AirframeTest, AScenarioNamingAMissingAirframeIsRefusedNamingBoth) {
+  // In a kinematic run too: the scenario is read whole, and the airframe is part of it.
+  ExpectAt(ScenarioError("name: x\nsteps: 5\nrigid_body:\n  airframe: no-such-quad.yaml\n"), "s.yaml", 4,
+           "rigid_body.airframe", "no-such-quad.yaml: cannot open file");
 }
 
 TEST(AirframeTest, UnknownAirframeNameListsTheKnownOnes) {

@@ -397,7 +397,7 @@ TEST(ConfigErrorTest, OutOfRangeValuesStateTheRangeAndTheValue) {
   ExpectAt(e, "s.yaml", 3, "fire.wind_speed_mps", "must be in [0, 30], got -1");
   EXPECT_STREQ(e.what(), "s.yaml:3: key 'fire.wind_speed_mps': must be in [0, 30], got -1");
   ExpectAt(ScenarioError("name: a\nfire: {spread_rate_m_per_min: 0}\n"), "s.yaml", 2,
-           "fire.spread_rate_m_per_min", "must be in (0, 200], got 0");
+           "fire.spread_rate_m_per_min", "must be in [0.01, 200], got 0");
   ExpectAt(ScenarioError("name: a\nfire: {cell_m: 0.25}\n"), "s.yaml", 2, "fire.cell_m",
            "must be in [0.5, 100], got 0.25");
   ExpectAt(ScenarioError("name: a\nfleet: {uav_count: 0}\n"), "s.yaml", 2, "fleet.uav_count",
@@ -426,7 +426,7 @@ TEST(ConfigErrorTest, SourceListEntriesAreChecked) {
   ExpectAt(
       ScenarioError("name: a\nfire:\n  sources:\n    - {x_m: 1, y_m: 2}\n    - {x_m: 1, y_m: 2, "
                     "intensity_kw_per_m: 0}\n"),
-      "s.yaml", 5, "fire.sources[1].intensity_kw_per_m", "must be in (0, 100000], got 0");
+      "s.yaml", 5, "fire.sources[1].intensity_kw_per_m", "must be in [0.001, 100000], got 0");
 }
 
 // ---------------------------------------------------------------------------------------
@@ -559,7 +559,7 @@ TEST(ConfigErrorTest, ExperimentOptimizerSettingsAreChecked) {
 
 TEST(ConfigErrorTest, ExperimentScenarioListsMustResolve) {
   ExpectAt(ExperimentError("train_scenarios:\n  - train-1\n  - trian-2\n"), "e.yaml", 3,
-           "train_scenarios[1]", "unknown scenario 'trian-2'");
+           "train_scenarios[1]", "the scenario it names cannot be used: trian-2: no such file, and no embedded scenario");
   ExpectAt(ExperimentError("train_scenarios: []\n"), "e.yaml", 1, "train_scenarios",
            "expected a list of 1 to 1000 entries, got 0");
   EXPECT_TRUE(ParseExperiment("test_scenarios: []\n", "e.yaml").test_scenarios.empty());
@@ -624,7 +624,7 @@ TEST(ConfigErrorTest, ExperimentInitialGainsMustResolveAndLeaveRoom) {
             std::vector<std::string>{"hand-tuned"});
   EXPECT_TRUE(ParseExperiment("name: x\n", "e.yaml").optimizer.initial_gains.empty());
   ExpectAt(ExperimentError("optimizer:\n  initial_gains:\n    - hand-tuned\n    - handtuned\n"), "e.yaml", 4,
-           "optimizer.initial_gains[1]", "unknown gains 'handtuned'");
+           "optimizer.initial_gains[1]", "the gains file it names cannot be used: handtuned: no such file, and no embedded gains");
   std::string eight = "optimizer:\n  population: 8\n  initial_gains: [";
   for (int i = 0; i < 8; ++i) eight += i ? ", hand-tuned" : "hand-tuned";
   ExpectAt(ExperimentError(eight + "]\n"), "e.yaml", 3, "optimizer.initial_gains",

@@ -115,6 +115,30 @@ const std::map<std::pair<std::string, std::string>, std::vector<std::pair<std::s
     {{"battery.c1_f", "lo"}, {{"battery.r1_ohm", "0"}}},
     // A 10 m/s calibration climb needs a 10 m/s ascent limit.
     {{"calibration.climb_rate_mps", "hi"}, {{"controller.max_ascent_rate_mps", "10"}}},
+    // The floors (docs/configuration.md): a 10 m AOI of 1 m cells with the fire and the
+    // fleet inside it; the lowest intensities with the distribution collapsed onto them;
+    // a band of [1, 2] m.
+    {{"aoi.size_x_m", "lo"}, {{"fire.cell_m", "1"}, {"fire.ignition_center_m", "[5, 500]"}, {"fleet.launch_center_m", "[5, 500]"}}},
+    {{"aoi.size_y_m", "lo"}, {{"fire.cell_m", "1"}, {"fire.ignition_center_m", "[500, 5]"}, {"fleet.launch_center_m", "[500, 5]"}}},
+    {{"fire.intensity_mean_kw_per_m", "lo"}, {{"fire.intensity_min_kw_per_m", "0.001"}}},
+    {{"fire.intensity_max_kw_per_m", "lo"},
+     {{"fire.intensity_min_kw_per_m", "0.001"}, {"fire.intensity_mean_kw_per_m", "0.001"}, {"fire.intensity_sd_kw_per_m", "0"}}},
+    {{"fleet.start_altitude_m", "lo"}, {{"control.min_altitude_m", "1"}}},
+    {{"control.min_altitude_m", "lo"}, {{"fleet.start_altitude_m", "1"}}},
+    {{"control.max_altitude_m", "lo"}, {{"control.min_altitude_m", "1"}, {"fleet.start_altitude_m", "1"}}},
+    // A 10 g airframe descends only with idling rotors at 0 rad/s and no thrust floor; 1 cm
+    // arms carry only the smallest rotors; the weakest rotors lift 10 g at full speed.
+    {{"body.mass_kg", "lo"}, {{"rotors.speed_min_rad_s", "0"}, {"controller.thrust_min_fraction", "0"}}},
+    {{"body.arm_length_m", "lo"}, {{"rotors.radius_m", "0.005"}}},
+    {{"rotors.thrust_coefficient", "lo"},
+     {{"body.mass_kg", "0.01"}, {"rotors.speed_max_rad_s", "100000"}, {"rotors.speed_min_rad_s", "0"},
+      {"controller.thrust_min_fraction", "0"}}},
+    {{"rotors.speed_max_rad_s", "lo"},
+     {{"rotors.speed_min_rad_s", "0"}, {"rotors.thrust_coefficient", "1"}, {"body.mass_kg", "0.1"},
+      {"controller.thrust_min_fraction", "0"}}},
+    {{"controller.thrust_max_fraction", "lo"},
+     {{"controller.thrust_min_fraction", "0"}, {"body.mass_kg", "0.02"}, {"rotors.speed_min_rad_s", "0"}}},
+    {{"controller.max_ascent_rate_mps", "lo"}, {{"calibration.climb_rate_mps", "0.1"}}},
 };
 
 /// One file kind: the keys every file needs, how to read it, and the struct-side checks.
@@ -224,8 +248,8 @@ TEST(ParamBoundsTest, ScenarioBoundsAreTheReadersAndTheConstructors) {
   const Kind<sim::Scenario> kind{"scenario", &sim::ScenarioSchema(), {{"name", "x"}},
                                  [](const std::string& yaml) { return ParseScenario(yaml, "b.yaml"); },
                                  ValidateScenario};
-  // Every closed finite bound of the scenario keys: seed's 0, steps' two, dt_s' 60, ...
-  EXPECT_EQ(CheckBounds(kind), 45);
+  // Every closed finite bound of the scenario keys: seed's 0, steps' two, dt_s' 0.01 and 60, ...
+  EXPECT_EQ(CheckBounds(kind), 58);
 }
 
 TEST(ParamBoundsTest, AFireSourcesIntensityBoundIsTheReadersAndTheValidators) {
@@ -248,7 +272,7 @@ TEST(ParamBoundsTest, AFireSourcesIntensityBoundIsTheReadersAndTheValidators) {
     fire::ValidateFireParams(bad, s.aoi);
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("fire.sources[0].intensity_kw_per_m must be in (0, 100000]"),
+    EXPECT_NE(std::string(e.what()).find("fire.sources[0].intensity_kw_per_m must be in [0.001, 100000]"),
               std::string::npos)
         << e.what();
   }
@@ -258,7 +282,7 @@ TEST(ParamBoundsTest, AirframeBoundsAreTheReadersAndTheConstructors) {
   const Kind<sim::Airframe> kind{"airframe", &sim::AirframeSchema(), {{"name", "x"}},
                                  [](const std::string& yaml) { return ParseAirframe(yaml, "b.yaml"); },
                                  ValidateAirframe};
-  EXPECT_EQ(CheckBounds(kind), 71);
+  EXPECT_EQ(CheckBounds(kind), 101);
 }
 
 TEST(ParamBoundsTest, GainsBoundsAreTheReadersAndThePotentialFields) {
@@ -274,7 +298,7 @@ TEST(ParamBoundsTest, ExperimentBoundsAreTheReadersAndTheSchemas) {
   const Kind<ExperimentConfig> kind{"experiment", &ExperimentSchema(), {{"name", "x"}},
                                     [](const std::string& yaml) { return ParseExperiment(yaml, "b.yaml"); },
                                     [](const ExperimentConfig& e) { ExperimentSchema().Validate(e, "Experiment"); }};
-  EXPECT_EQ(CheckBounds(kind), 19);
+  EXPECT_EQ(CheckBounds(kind), 20);
 }
 
 }  // namespace

@@ -86,7 +86,7 @@ TEST(ScenarioPathsTest, OutOfRangeValuesAreRejectedNamingPathRangeAndValueAndCha
   EXPECT_EQ(s.fire.wind_speed_mps, 5.0);
   ExpectMentions(Rejection([&] { SetScenarioValue(s, "fleet.uav_count", 201); }), {"fleet.uav_count", "[1, 200]", "201"});
   ExpectMentions(Rejection([&] { SetScenarioValue(s, "fleet.uav_count", 7.5); }), {"integer", "7.5"});
-  ExpectMentions(Rejection([&] { SetScenarioValue(s, "dt_s", 0.0); }), {"dt_s", "(0, 60]", "got 0"});
+  ExpectMentions(Rejection([&] { SetScenarioValue(s, "dt_s", 0.0); }), {"dt_s", "[0.01, 60]", "got 0"});
   ExpectMentions(Rejection([&] { SetScenarioValue(s, "energy.hover_energy_j", std::nan("")); }),
                  {"energy.hover_energy_j", "nan"});
   ExpectMentions(Rejection([&] { SetScenarioValue(s, "seed", -1); }), {"seed", "2^64 - 1"});
@@ -170,10 +170,10 @@ TEST(AirframePathsTest, EveryNumberOfTheDefaultAirframeSetToItselfLeavesItUnchan
 TEST(AirframePathsTest, OutOfRangeValuesAndUnknownPathsAreRejected) {
   Airframe a;
   ExpectMentions(Rejection([&] { SetAirframeValue(a, "controller.rate_roll_pitch_max_deg_s", 1001.0); }),
-                 {"controller.rate_roll_pitch_max_deg_s", "(0, 1000]", "1001"});
-  ExpectMentions(Rejection([&] { SetAirframeValue(a, "body.mass_kg", 0.0); }), {"body.mass_kg", "(0, 1000]", "got 0"});
+                 {"controller.rate_roll_pitch_max_deg_s", "[1, 1000]", "1001"});
+  ExpectMentions(Rejection([&] { SetAirframeValue(a, "body.mass_kg", 0.0); }), {"body.mass_kg", "[0.01, 1000]", "got 0"});
   ExpectMentions(Rejection([&] { SetAirframeValue(a, "controller.rate_p[0]", 201.0); }),
-                 {"controller.rate_p[0]", "(0, 200]", "201"});
+                 {"controller.rate_p[0]", "[0.001, 200]", "201"});
   EXPECT_EQ(a.controller.rate_p.x(), 25.0);
   ExpectMentions(Rejection([&] { AirframeValue(a, "body.mass"); }), {"body.mass", "unknown"});
   ExpectMentions(Rejection([&] { AirframeValue(a, "mass_kg"); }), {"unknown"});
@@ -181,7 +181,8 @@ TEST(AirframePathsTest, OutOfRangeValuesAndUnknownPathsAreRejected) {
   ExpectMentions(Rejection([&] { AirframeValue(a, "calibration.free"); }), {"not a number"});
   ExpectMentions(Rejection([&] { AirframeValue(a, "controller.tilt_max_deg"); }), {"unknown"});
   EXPECT_EQ(AirframeKeyInfo("rotors.radius_m").unit, "m");
-  EXPECT_TRUE(AirframeKeyInfo("rotors.radius_m").range.lo_open);
+  EXPECT_FALSE(AirframeKeyInfo("rotors.radius_m").range.lo_open);
+  EXPECT_EQ(AirframeKeyInfo("rotors.radius_m").range.lo, 0.005);
   EXPECT_EQ(AirframeKeyInfo("rotors.radius_m").range.hi, 5.0);
 }
 

@@ -1,0 +1,26 @@
+#pragma once
+// Checks of command-line values in firetrack's own words, before any file is read: every
+// number finite and inside its documented range ("--uavs: expected an integer in [1, 200],
+// got 'abc'"), every choice one of its names. Ranges: docs/cli.md.
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace firetrack::app {
+
+/// An integer (decimal digits, optional sign) in [lo, hi].
+CLI::Validator IntegerIn(long long lo, long long hi);
+/// A finite number in [lo, hi] (NaN and infinities refused).
+CLI::Validator NumberIn(double lo, double hi);
+/// One of `names`.
+CLI::Validator OneOf(std::vector<std::string> names);
+/// --threads: an integer in [1, 1024]; more than the machine's cores runs on as many as it has.
+CLI::Validator ThreadCount();
+
+/// The message for argv when its first argument is not a command ("unknown command 'fly';
+/// commands: ..."), or empty when it is one (or an option such as --help).
+std::string CommandProblem(int argc, char** argv, const std::vector<std::string>& commands);
+
+}  // namespace firetrack::app
