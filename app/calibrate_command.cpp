@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/progress.hpp"
 #include "core/error.hpp"
 #include "exec/thread_executor.hpp"
@@ -91,9 +92,9 @@ CLI::App* AddCalibrateCommand(CLI::App& app, CalibrateOptions& o) {
       ->required();
   cmd->add_option("--report", o.report, "calibration.json path (default: calibration.json beside --out)");
   cmd->add_option("--physics-hz", o.physics_hz, "Physics rate of the flights [Hz]")
-      ->check(CLI::Range(50.0, 10000.0))
+      ->check(NumberIn(50.0, 10000.0))
       ->capture_default_str();
-  cmd->add_option("--threads", o.threads, "Flights in parallel (default: one per core)")->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--threads", o.threads, "Flights in parallel (default: one per core)")->check(ThreadCount());
   return cmd;
 }
 
@@ -117,6 +118,7 @@ void RunCalibrate(const CalibrateOptions& o) {
   outcome.free = airframe.calibration.free;
   outcome.settings.physics_hz = o.physics_hz;
   exec::ThreadExecutor executor(o.threads);
+  NoteThreads(o.threads, executor);
   const sim::CalibrationFlights flights(airframe, outcome.free, outcome.settings, executor);
   const optimizer::CalibrationProblem problem = Problem(airframe, source.label, flights);
   outcome.problem = &problem;

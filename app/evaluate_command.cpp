@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/cli_checks.hpp"
 #include "app/progress.hpp"
 #include "core/error.hpp"
 #include "exec/thread_executor.hpp"
@@ -22,11 +23,11 @@ CLI::App* AddEvaluateCommand(CLI::App& app, EvaluateOptions& o) {
                         ->delimiter(',');
   auto* experiment = cmd->add_option("--experiment", o.experiment, "Experiment: its train and test scenarios");
   scenarios->excludes(experiment);
-  cmd->add_option("--uavs", o.uavs, "Number of UAVs")->check(CLI::Range(1, 200));
-  cmd->add_option("--steps", o.steps, "Number of steps")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--uavs", o.uavs, "Number of UAVs")->check(IntegerIn(1, 200));
+  cmd->add_option("--steps", o.steps, "Number of steps")->check(IntegerIn(1, 1000000));
   cmd->add_option("--boundary-target", o.boundary_target, "Override the scenarios' boundary target")
-      ->check(CLI::IsMember({"nearest", "centroid"}));
-  cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(CLI::Range(1u, 1024u));
+      ->check(OneOf({"nearest", "centroid"}));
+  cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(ThreadCount());
   AddFlightOptions(*cmd, o.flight);
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
   return cmd;
@@ -84,6 +85,7 @@ void RunEvaluate(const EvaluateOptions& o) {
 
   std::cerr << "evaluate: " << batch.size() << " runs\n";
   exec::ThreadExecutor executor(o.threads);
+  NoteThreads(o.threads, executor);
   const std::vector<sim::RunResult> results = sim::RunBatch(
       context, batch, executor, BatchProgress("evaluate", [&](std::size_t i) {
         return context.scenario(batch[i].scenario).name + ", " + sim::DynamicsName(batch[i].dynamics);

@@ -27,6 +27,7 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   io::EnsureDirectory(out);
   std::filesystem::remove(out / kDoneMarker);  // the set is incomplete until the end
   exec::ThreadExecutor executor(threads);
+  NoteThreads(threads, executor);
   optimizer::EvolutionSession session =
       optimizer::EvolutionSession::Open(settings, sim::MeanObjectivesFitness(train, executor), checkpoint, resume);
   if (resume) std::cerr << label << ": resuming after generation " << session.generation() << "\n";

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "app/cli_checks.hpp"
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
 #include "io/config_reader.hpp"
@@ -9,24 +10,21 @@
 
 namespace firetrack::app {
 
-std::string CheckPopulation(const std::string& value) {
-  try {
-    const long long p = std::stoll(value);
-    if (p >= 8 && p % 4 == 0) return {};
-  } catch (const std::exception&) {
-  }
-  return "population must be a multiple of 4 and at least 8 (pagmo's NSGA-II), got " + value;
+std::string CheckPopulation(std::string& value) {
+  std::string problem = IntegerIn(8, 100000)(value);
+  if (problem.empty() && std::stoll(value) % 4 == 0) return {};
+  return "expected a multiple of 4 in [8, 100000] (pagmo's NSGA-II), got '" + value + "'";
 }
 
 CLI::App* AddEvolveCommand(CLI::App& app, EvolveOptions& o) {
   CLI::App* cmd = app.add_subcommand("evolve", "Tune the 20 potential-field gains with NSGA-II");
   cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str();
   cmd->add_option("--generations", o.generations, "Generations (default: the experiment's)")
-      ->check(CLI::Range(1, 100000));
+      ->check(IntegerIn(1, 100000));
   cmd->add_option("--population", o.population, "Population size, a multiple of 4 and >= 8")
       ->check(CLI::Validator(CheckPopulation, "MULTIPLE OF 4, >= 8"));
-  cmd->add_option("--seed", o.seed, "NSGA-II seed (default: the experiment's)")->check(CLI::Range(0LL, 4294967295LL));
-  cmd->add_option("--threads", o.threads, "Evaluation threads (default: one per core)")->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--seed", o.seed, "NSGA-II seed (default: the experiment's)")->check(IntegerIn(0, 4294967295LL));
+  cmd->add_option("--threads", o.threads, "Evaluation threads (default: one per core)")->check(ThreadCount());
   cmd->add_flag("--resume", o.resume, "Continue from the checkpoint in --out");
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
   return cmd;

@@ -21,6 +21,6 @@ CLI::App* AddEvolveCommand(CLI::App& app, EvolveOptions& options);
 void RunEvolve(const EvolveOptions& options);
 
 /// CLI11 check: a multiple of 4 and at least 8 (what pagmo's nsga2 accepts).
-std::string CheckPopulation(const std::string& value);
+std::string CheckPopulation(std::string& value);
 
 }  // namespace firetrack::app

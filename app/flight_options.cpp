@@ -1,5 +1,6 @@
 #include "app/flight_options.hpp"
 
+#include "app/cli_checks.hpp"
 #include "core/error.hpp"
 #include "io/config_reader.hpp"
 
@@ -8,16 +9,16 @@ namespace firetrack::app {
 void AddFlightOptions(CLI::App& cmd, FlightOptions& o) {
   cmd.add_option("--dynamics", o.dynamics,
                  "Fleet dynamics: kinematic (the paper's instant velocity) or rigid-body (Bullet)")
-      ->check(CLI::IsMember({"kinematic", "rigid-body"}))
+      ->check(OneOf({"kinematic", "rigid-body"}))
       ->capture_default_str();
   cmd.add_option("--airframe", o.airframe,
                  "Rigid body: airframe name (paper-quad) or YAML file (default: the scenario's)");
   cmd.add_option("--physics-hz", o.physics_hz, "Rigid body: physics rate [Hz] (default: the scenario's)")
-      ->check(CLI::Range(50.0, 10000.0));
+      ->check(NumberIn(50.0, 10000.0));
   cmd.add_option("--energy", o.energy,
                  "Energy model: idealised (the paper's per-step constants) or physical (rotor power into a "
                  "battery; rigid body only). Default: physical for rigid-body runs, else idealised")
-      ->check(CLI::IsMember({"idealised", "physical"}));
+      ->check(OneOf({"idealised", "physical"}));
 }
 
 FlightResolver::FlightResolver(const FlightOptions& o)
@@ -31,6 +32,12 @@ FlightResolver::FlightResolver(const FlightOptions& o)
 
 void FlightResolver::Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunContext& context) {
   if (options_.physics_hz > 0.0) scenario.rigid_body.physics_hz = options_.physics_hz;
+  // The scenario as the options changed it (--uavs, --steps, --physics-hz, ...) must still
+  // hold together: checked here, before any run.
+  if (const core::Verdict verdict = sim::ScenarioVerdict(scenario)) {
+    throw core::InputError(scenario.source, 0, verdict->keys.empty() ? "" : verdict->keys.front(),
+                           "with the command-line options: " + verdict->message);
+  }
   job.dynamics = dynamics_;
   job.energy = energy_;
   if (dynamics_ != sim::Dynamics::kRigidBody) return;

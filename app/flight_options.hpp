@@ -31,7 +31,8 @@ class FlightResolver {
   /// Throws core::InputError for --energy physical without --dynamics rigid-body.
   explicit FlightResolver(const FlightOptions& options);
 
-  /// Applies --physics-hz to `scenario` and sets `job`'s dynamics, energy model and (rigid
+  /// Applies --physics-hz to `scenario`, checks the scenario so changed (core::InputError
+  /// naming the scenario file and the key), and sets `job`'s dynamics, energy model and (rigid
   /// body) airframe: --airframe, else the scenario's, read on first use into `context`
   /// (core::InputError if bad). Call before anything is written.
   void Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunContext& context);

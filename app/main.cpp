@@ -4,10 +4,13 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "app/calibrate_command.hpp"
+#include "app/cli_checks.hpp"
 #include "app/evaluate_command.hpp"
 #include "app/evolve_command.hpp"
 #include "app/reproduce_command.hpp"
@@ -38,6 +41,16 @@ int main(int argc, char** argv) {
   app::CalibrateOptions calibrate;
   CLI::App* calibrate_cmd = app::AddCalibrateCommand(app, calibrate);
 
+  // Usage errors in firetrack's words: "firetrack: error: command line: --uavs: expected ...".
+  const auto usage_error = [](const std::string& message) {
+    std::cerr << "firetrack: error: command line: " << message << "\n";
+    return kExitBadInput;
+  };
+  std::vector<std::string> commands;
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(c->get_name());
+  if (const std::string problem = app::CommandProblem(argc, argv, commands); !problem.empty()) {
+    return usage_error(problem);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -47,8 +60,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
+    return usage_error(std::string(e.what()) + " (firetrack COMMAND --help lists the options)");
   }
 
   try {

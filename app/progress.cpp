@@ -37,4 +37,10 @@ void PrintGeneration(const std::string& label, const optimizer::EvolutionSession
   std::cerr << line << "\n";
 }
 
+void NoteThreads(unsigned requested, const exec::Executor& executor) {
+  if (requested == 0 || static_cast<long long>(requested) <= executor.concurrency()) return;
+  std::cerr << "note: --threads " << requested << ": this machine runs " << executor.concurrency()
+            << " at once; using " << executor.concurrency() << "\n";
+}
+
 }  // namespace firetrack::app

@@ -20,6 +20,9 @@ double SecondsSince(Clock::time_point start);
 exec::ProgressFunction BatchProgress(const std::string& label, std::function<std::string(std::size_t)> describe,
                                      std::size_t every = 1);
 
+/// Says on stderr when --threads asked for more threads than the executor runs at once.
+void NoteThreads(unsigned requested, const exec::Executor& executor);
+
 /// "LABEL: generation G/T, N evaluations, best FC, best RE, hypervolume, wall, ETA".
 void PrintGeneration(const std::string& label, const optimizer::EvolutionSession& session);
 

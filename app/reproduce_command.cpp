@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/cli_checks.hpp"
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
 #include "exec/thread_executor.hpp"
@@ -69,7 +70,7 @@ io::EvolutionFacts Facts(const EvolutionSummary& evo) {
 CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& o) {
   CLI::App* cmd = app.add_subcommand("reproduce", "Run the paper's whole experiment and write report.md");
   cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str();
-  cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(CLI::Range(1u, 1024u));
+  cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(ThreadCount());
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->capture_default_str();
   cmd->add_flag("--kinematic-only", o.kinematic_only,
                 "Skip the rigid-body flights that compare idealised and physical energy");
@@ -109,6 +110,7 @@ void RunReproduce(const ReproduceOptions& o) {
   std::cerr << "reproduce: " << times.runs << " runs (" << times.rigid_body_runs << " rigid body) in one batch\n";
   const auto runs_start = Clock::now();
   exec::ThreadExecutor executor(o.threads);
+  NoteThreads(o.threads, executor);
   const std::vector<sim::RunResult> results =
       sim::RunBatch(context, plan.batch, executor, BatchProgress("reproduce", [&](std::size_t j) {
         const sim::PlanKey& k = plan.keys[j];

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/cli_checks.hpp"
 #include "app/progress.hpp"
 #include "io/staged_output.hpp"
 #include "io/config_reader.hpp"
@@ -21,8 +22,8 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateOptions& o) {
   CLI::App* cmd = app.add_subcommand("simulate", "Fly one scenario with one set of gains");
   cmd->add_option("--scenario", o.scenario, "Scenario name (train-1 ... test-3) or YAML file")->required();
   cmd->add_option("--gains", o.gains, "Gains name (hand-tuned) or YAML file")->required();
-  cmd->add_option("--uavs", o.uavs, "Number of UAVs (default: the scenario's)")->check(CLI::Range(1, 200));
-  cmd->add_option("--steps", o.steps, "Number of steps (default: the scenario's)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--uavs", o.uavs, "Number of UAVs (default: the scenario's)")->check(IntegerIn(1, 200));
+  cmd->add_option("--steps", o.steps, "Number of steps (default: the scenario's)")->check(IntegerIn(1, 1000000));
   AddFlightOptions(*cmd, o.flight);
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
   return cmd;

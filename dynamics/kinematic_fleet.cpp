@@ -3,12 +3,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/param_table.hpp"
+
 namespace firetrack::dynamics {
 
 KinematicFleet::KinematicFleet(double collision_distance_m) : collision_distance_m_(collision_distance_m) {
   if (!(collision_distance_m >= 0.0)) {
     throw std::invalid_argument("KinematicFleet: collision_distance_m must be >= 0, got " +
-                                std::to_string(collision_distance_m));
+                                core::FormatNumber(collision_distance_m));
   }
 }
 

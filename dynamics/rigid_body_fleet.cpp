@@ -9,6 +9,8 @@
 #include <string>
 #include <type_traits>
 
+#include "core/param_table.hpp"
+
 namespace firetrack::dynamics {
 namespace {
 
@@ -29,7 +31,7 @@ btVector3 ToBullet(const core::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 void CheckParams(const RigidBodyFleetParams& p) {
   if (!(p.physics_hz >= kMinPhysicsHz && p.physics_hz <= kMaxPhysicsHz)) {
-    Invalid("physics_hz must be in [50, 10000], got " + std::to_string(p.physics_hz));
+    Invalid("physics_hz must be in [50, 10000], got " + core::FormatNumber(p.physics_hz));
   }
   core::ValidateAirframeParams(p.airframe, "RigidBodyFleet");
   if (!p.wind_W.allFinite()) Invalid("wind_W must be finite");
@@ -311,7 +313,7 @@ void RigidBodyFleet::Impl::Advance(std::span<const core::Vec3> v_sp_W, double dt
                                 " setpoints, launched " + std::to_string(n_));
   }
   if (!(dt_s > 0.0 && std::isfinite(dt_s))) {
-    Invalid("dt_s must be > 0 and finite, got " + std::to_string(dt_s));
+    Invalid("dt_s must be > 0 and finite, got " + core::FormatNumber(dt_s));
   }
   const long n_sub = std::max(1L, std::lround(dt_s * params_.physics_hz));
   const double h = dt_s / static_cast<double>(n_sub);

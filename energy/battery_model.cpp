@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/param_table.hpp"
 
 namespace firetrack::energy {
 namespace {
@@ -400,10 +401,10 @@ void CheckInterval(const char* what, std::span<const double> values, int n, doub
   for (double value : values) {
     if (!std::isfinite(value) || value < 0.0)
       throw std::invalid_argument(std::string("BatteryModel: ") + what + " must be finite and >= 0, got " +
-                                  std::to_string(value));
+                                  core::FormatNumber(value));
   }
   if (!std::isfinite(dt_s) || dt_s < 0.0)
-    throw std::invalid_argument("BatteryModel: dt_s must be finite and >= 0, got " + std::to_string(dt_s));
+    throw std::invalid_argument("BatteryModel: dt_s must be finite and >= 0, got " + core::FormatNumber(dt_s));
 }
 }  // namespace
 

@@ -21,7 +21,8 @@ struct ThreadExecutor::Arena {
 namespace {
 
 int ThreadCount(unsigned threads) {
-  return static_cast<int>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency()));
+  const int hardware = std::max(1, tbb::this_task_arena::max_concurrency());
+  return threads > 0 ? std::min(static_cast<int>(std::min(threads, 1u << 20)), hardware) : hardware;
 }
 
 // Runs one job, turning its exception (if any) into the result's status.

@@ -11,7 +11,8 @@ namespace firetrack::exec {
 
 class ThreadExecutor final : public Executor {
  public:
-  /// `threads` workers; 0 means one per hardware thread.
+  /// `threads` workers; 0 means one per hardware thread, and more than that are as many
+  /// (TBB runs no more at once; asking it for more only makes it print a warning).
   explicit ThreadExecutor(unsigned threads = 0);
   ~ThreadExecutor() override;
   ThreadExecutor(const ThreadExecutor&) = delete;

@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "core/param_table.hpp"
 #include "io/plot_canvas.hpp"
 
 namespace firetrack::io {
@@ -183,7 +184,7 @@ int VectorPixelsPerCell(const FireFigure& fig, double px_per_cell) {
 void Validate(const FireFigure& fig) {
   if (!(fig.cell_m > 0.0) || !std::isfinite(fig.cell_m)) {
     throw std::invalid_argument("FireFigure: cell_m must be positive and finite, got " +
-                                std::to_string(fig.cell_m));
+                                core::FormatNumber(fig.cell_m));
   }
   if (fig.nx < 0 || fig.ny < 0) {
     throw std::invalid_argument("FireFigure: nx and ny must be >= 0, got " +
@@ -373,8 +374,8 @@ FigureLayout MakeFireFigureLayout(const core::Aoi& aoi) {
   if (!(aoi.size_x_m > 0.0) || !(aoi.size_y_m > 0.0) || !std::isfinite(aoi.size_x_m) ||
       !std::isfinite(aoi.size_y_m)) {
     throw std::invalid_argument("FireFigure: AOI sizes must be positive and finite, got " +
-                                std::to_string(aoi.size_x_m) + " x " +
-                                std::to_string(aoi.size_y_m) + " m");
+                                core::FormatNumber(aoi.size_x_m) + " x " +
+                                core::FormatNumber(aoi.size_y_m) + " m");
   }
   FigureLayout layout;
   layout.aoi = aoi;

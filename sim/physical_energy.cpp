@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/param_table.hpp"
+
 namespace firetrack::sim {
 
 PhysicalEnergy::PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_W, int uav_count,
@@ -31,7 +33,7 @@ void PhysicalEnergy::OnPhysicsStep(int uav, const core::RigidBodyState& state, d
 }
 
 const std::vector<energy::BatteryStepResult>& PhysicalEnergy::FinishStep(double dt_s) {
-  if (!(dt_s > 0.0)) throw std::invalid_argument("PhysicalEnergy: dt_s must be > 0, got " + std::to_string(dt_s));
+  if (!(dt_s > 0.0)) throw std::invalid_argument("PhysicalEnergy: dt_s must be > 0, got " + core::FormatNumber(dt_s));
   for (std::size_t i = 0; i < step_energy_j_.size(); ++i) {
     step_power_w_[i] = step_energy_j_[i] / dt_s;
     step_energy_j_[i] = 0.0;

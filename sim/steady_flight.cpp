@@ -9,6 +9,7 @@
 
 #include "control/fleet_controller.hpp"
 #include "core/error.hpp"
+#include "core/param_table.hpp"
 #include "core/uav_state.hpp"
 #include "dynamics/rigid_body_fleet.hpp"
 #include "energy/rotor_power.hpp"
@@ -56,11 +57,11 @@ SteadyFlightResult FlySteady(const Airframe& airframe, const core::Vec3& v_sp_W,
                              const SteadyFlightSettings& settings) {
   if (!(settings.settle_s >= 0.0) || !WholeSeconds(settings.settle_s)) {
     throw std::invalid_argument("FlySteady: settle_s must be a whole number of seconds >= 0, got " +
-                                std::to_string(settings.settle_s));
+                                core::FormatNumber(settings.settle_s));
   }
   if (!(settings.window_s >= kSliceS) || !WholeSeconds(settings.window_s)) {
     throw std::invalid_argument("FlySteady: window_s must be a whole number of seconds >= 1, got " +
-                                std::to_string(settings.window_s));
+                                core::FormatNumber(settings.window_s));
   }
   if (!(settings.start_altitude_m > 0.0) || !std::isfinite(settings.start_altitude_m)) {
     throw std::invalid_argument("FlySteady: start_altitude_m must be finite and > 0");
@@ -92,8 +93,8 @@ SteadyFlightResult FlySteady(const Airframe& airframe, const core::Vec3& v_sp_W,
     fleet.Advance(v_sp, kSliceS, uavs);
     energy.FinishStep(kSliceS);
     if (uavs[0].crashed) {
-      throw core::RunError("steady flight at setpoint (" + std::to_string(v_sp_W.x()) + ", " +
-                           std::to_string(v_sp_W.y()) + ", " + std::to_string(v_sp_W.z()) +
+      throw core::RunError("steady flight at setpoint (" + core::FormatNumber(v_sp_W.x()) + ", " +
+                           core::FormatNumber(v_sp_W.y()) + ", " + core::FormatNumber(v_sp_W.z()) +
                            ") m/s: the UAV crashed after " + std::to_string(k + 1) + " s");
     }
   }

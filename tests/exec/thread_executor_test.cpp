@@ -134,6 +134,15 @@ TEST(ThreadExecutorTest, RunsAsManyJobsAtOnceAsItHasThreadsAndNoMore) {
   }
 }
 
+TEST(ThreadExecutorTest, MoreThreadsThanTheMachineRunsAreAsManyAsItRuns) {
+  // TBB runs at most its default concurrency at once (the CPUs this process may use); an
+  // executor asked for 1000 runs that many, as one asked for "one per hardware thread".
+  const ThreadExecutor all(0), many(1000);
+  EXPECT_EQ(many.concurrency(), all.concurrency());
+  EXPECT_GE(many.concurrency(), 1);
+  EXPECT_LE(many.concurrency(), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+}
+
 TEST(ThreadExecutorTest, JobsAreHandedOutInIndexOrder) {
   // Each worker takes the next job not yet taken: one thread starts them 0, 1, 2, ...; two
   // start 0 and 1 first. A batch that puts its longest jobs first is therefore balanced.
