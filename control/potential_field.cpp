@@ -91,8 +91,20 @@ core::Vec3 PotentialField::Setpoint(const core::Vec3& resultant, const core::Vec
   // Stay inside the altitude band and the AOI over one step.
   vz = std::clamp(vz, (params_.min_altitude_m - p_WB.z()) / dt_s,
                   (params_.max_altitude_m - p_WB.z()) / dt_s);
+  const core::Vec2 v_saturated = v;
   v.x() = std::clamp(v.x(), -p_WB.x() / dt_s, (aoi.size_x_m - p_WB.x()) / dt_s);
   v.y() = std::clamp(v.y(), -p_WB.y() / dt_s, (aoi.size_y_m - p_WB.y()) / dt_s);
+  // Saturate again: a UAV a gust carried out of the box returns at the limits, not at
+  // (x - limit) / dt. Inside the box every clamp bound lies on the far side of zero, so the
+  // clamps only shrink components; only a clamp that made the setpoint faster than the
+  // first saturation left it is rescaled, and a kinematic setpoint keeps its bits.
+  vz = std::clamp(vz, -params_.max_climb_rate_mps, params_.max_climb_rate_mps);
+  if (std::abs(v.x()) > std::abs(v_saturated.x()) || std::abs(v.y()) > std::abs(v_saturated.y())) {
+    const double clamped_speed = v.norm();
+    if (clamped_speed > params_.max_speed_mps && clamped_speed > v_saturated.norm()) {
+      v *= params_.max_speed_mps / clamped_speed;
+    }
+  }
   return {v.x(), v.y(), vz};
 }
 

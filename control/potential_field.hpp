@@ -36,7 +36,10 @@ class PotentialField {
 
   /// The velocity setpoint from a resultant: horizontal part saturated to max_speed_mps,
   /// vertical to max_climb_rate_mps, then clamped so that one step of dt_s keeps the UAV
-  /// inside [min_altitude_m, max_altitude_m] and inside the AOI.
+  /// inside [min_altitude_m, max_altitude_m] and inside the AOI, then saturated again (v_z
+  /// to +-max_climb_rate_mps, the horizontal part to max_speed_mps where a clamp made it
+  /// faster), so a UAV outside the box returns at the limits. Inside the box the second
+  /// saturation changes no bit.
   core::Vec3 Setpoint(const core::Vec3& resultant, const core::Vec3& p_WB, const core::Aoi& aoi,
                       double dt_s) const;
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -142,6 +143,106 @@ TEST(PotentialFieldTest, SetpointKeepsTheUavInsideTheAltitudeBandAndTheAoi) {
   EXPECT_NEAR(v.x(), 2.0, 1e-12);
   const Vec3 w = pf.Setpoint(Vec3(0, -10, 0), Vec3(500, 1, 120), kAoi, 1.0);
   EXPECT_NEAR(w.y(), -1.0, 1e-12);
+}
+
+// A rigid body a gust carried out of the box: the AOI clamp alone asks for (x - limit) / dt
+// (300 m/s here); saturated again, the setpoint returns at the speed limit, inwards.
+TEST(PotentialFieldTest, AUavFarOutsideTheAoiReturnsAtTheSpeedLimit) {
+  PotentialField pf({}, core::Gains{});
+  const double dts[] = {1.0, 0.5};
+  const Vec3 resultants[] = {Vec3::Zero(), Vec3(-50, 30, 0), Vec3(40, 0, 0), Vec3(0.5, -0.25, 0)};
+  struct Case {
+    Vec3 p_WB;
+    double inward_x, inward_y;  // sign of the component that points back inside, 0: free
+  };
+  const Case cases[] = {{Vec3(-300, 1000, 120), 1, 0},   {Vec3(2300, 1000, 120), -1, 0},
+                        {Vec3(1000, -300, 120), 0, 1},   {Vec3(1000, 2300, 120), 0, -1},
+                        {Vec3(-300, -300, 120), 1, 1},   {Vec3(2300, 2300, 120), -1, -1}};
+  for (double dt : dts) {
+    for (const Vec3& f : resultants) {
+      for (const Case& c : cases) {
+        const Vec3 v = pf.Setpoint(f, c.p_WB, kAoi, dt);
+        const double speed = v.head<2>().norm();
+        EXPECT_LE(speed, 5.0 + 1e-12) << c.p_WB.transpose() << " dt " << dt;
+        EXPECT_GE(speed, 5.0 - 1e-12) << c.p_WB.transpose() << " dt " << dt;  // at the limit
+        // Back inside along every axis it is out on.
+        EXPECT_TRUE(c.inward_x == 0 || c.inward_x * v.x() > 0.0) << c.p_WB.transpose() << ": " << v.transpose();
+        EXPECT_TRUE(c.inward_y == 0 || c.inward_y * v.y() > 0.0) << c.p_WB.transpose() << ": " << v.transpose();
+        EXPECT_LE(std::abs(v.z()), 2.0 + 1e-12);
+      }
+    }
+  }
+  // x = -300 m, asked for (-50, 30): the first saturation gives (-5 * 5/sqrt(34),
+  // 3 * 5/sqrt(34)); the AOI clamp lifts v_x to 300 m/s; the second saturation scales
+  // (300, 15/sqrt(34)) back to 5 m/s.
+  const Vec3 v = pf.Setpoint(Vec3(-50, 30, 0), Vec3(-300, 1000, 120), kAoi, 1.0);
+  const double vy = 15.0 / std::sqrt(34.0);
+  const double scale = 5.0 / std::hypot(300.0, vy);
+  EXPECT_NEAR(v.x(), 300.0 * scale, 1e-12);
+  EXPECT_NEAR(v.y(), vy * scale, 1e-12);
+}
+
+TEST(PotentialFieldTest, AUavFarAboveOrBelowTheAltitudeBandReturnsAtTheClimbLimit) {
+  PotentialField pf({}, core::Gains{});
+  for (double dt : {1.0, 0.5}) {
+    // 250 m above the ceiling, even asked to climb: the band clamp alone says -250 m/s.
+    Vec3 v = pf.Setpoint(Vec3(3, -4, 9), Vec3(1000, 1000, 400), kAoi, dt);
+    EXPECT_NEAR(v.z(), -2.0, 1e-12);
+    EXPECT_NEAR(v.x(), 3.0, 1e-12);  // horizontally inside: untouched
+    EXPECT_NEAR(v.y(), -4.0, 1e-12);
+    // 80 m below the floor, asked to descend.
+    v = pf.Setpoint(Vec3(0, 0, -9), Vec3(1000, 1000, 20), kAoi, dt);
+    EXPECT_NEAR(v.z(), 2.0, 1e-12);
+    // Both: beyond a corner and below the floor.
+    v = pf.Setpoint(Vec3(-9, 9, -9), Vec3(2300, -300, 20), kAoi, dt);
+    EXPECT_NEAR(v.z(), 2.0, 1e-12);
+    EXPECT_LE(v.head<2>().norm(), 5.0 + 1e-12);
+    EXPECT_LT(v.x(), 0.0);
+    EXPECT_GT(v.y(), 0.0);
+  }
+}
+
+// The clamp-only setpoint of 12a003b (before the second saturation), kept here as the
+// reference that the kinematic bits are measured against.
+Vec3 ClampOnlySetpoint(const PotentialFieldParams& c, const Vec3& f, const Vec3& p, const core::Aoi& aoi,
+                       double dt) {
+  core::Vec2 v = f.head<2>();
+  const double speed = v.norm();
+  if (speed > c.max_speed_mps) v *= c.max_speed_mps / speed;
+  double vz = std::clamp(f.z(), -c.max_climb_rate_mps, c.max_climb_rate_mps);
+  vz = std::clamp(vz, (c.min_altitude_m - p.z()) / dt, (c.max_altitude_m - p.z()) / dt);
+  v.x() = std::clamp(v.x(), -p.x() / dt, (aoi.size_x_m - p.x()) / dt);
+  v.y() = std::clamp(v.y(), -p.y() / dt, (aoi.size_y_m - p.y()) / dt);
+  return {v.x(), v.y(), vz};
+}
+
+TEST(PotentialFieldTest, InsideTheBoxTheSecondSaturationChangesNoBit) {
+  PotentialField pf({}, core::Gains{});
+  // Inside the limits: the resultant itself, bit for bit.
+  EXPECT_EQ(pf.Setpoint(Vec3(1.5, -2.25, 0.75), Vec3(1000, 1000, 120), kAoi, 1.0), Vec3(1.5, -2.25, 0.75));
+  EXPECT_EQ(pf.Setpoint(Vec3(-3, 4, -2), Vec3(0, 2000, 150), kAoi, 1.0), Vec3(0, 0, -2));  // on a corner
+  // Saturated (whose norm may come out one ulp above 5) and clamped at the edges: the same
+  // bits as the clamp alone, for positions on, near and inside the edges of box and band.
+  core::Rng rng(77);
+  const double xs[] = {0.0, 1e-300, 0.3, 2.0, 1000.0, 1998.0, 1999.7, 2000.0};
+  const double zs[] = {100.0, 100.3, 125.0, 149.9, 150.0};
+  int saturated = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double scale = trial % 3 == 0 ? 3.0 : 50.0;
+    const Vec3 f(rng.Uniform(-scale, scale), rng.Uniform(-scale, scale), rng.Uniform(-5.0, 5.0));
+    const Vec3 p(trial % 4 == 0 ? rng.Uniform(0.0, 2000.0) : xs[trial % 8],
+                 trial % 5 == 0 ? rng.Uniform(0.0, 2000.0) : xs[(trial / 8) % 8], zs[trial % 5]);
+    const double dt = trial % 2 ? 1.0 : 0.3;
+    const Vec3 expected = ClampOnlySetpoint(pf.params(), f, p, kAoi, dt);
+    const Vec3 v = pf.Setpoint(f, p, kAoi, dt);
+    ASSERT_EQ(v.x(), expected.x()) << "trial " << trial;
+    ASSERT_EQ(v.y(), expected.y()) << "trial " << trial;
+    ASSERT_EQ(v.z(), expected.z()) << "trial " << trial;
+    saturated += expected.head<2>().norm() > 5.0 ? 1 : 0;
+  }
+  // The trials include setpoints whose recomputed norm exceeds 5 by rounding: rescaling
+  // those again would change their bits.
+  EXPECT_GT(saturated, 100);
 }
 
 TEST(PotentialFieldTest, RejectsGainsOutsideTheBounds) {
