@@ -1,5 +1,8 @@
 #include "sim/metrics.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace firetrack::sim {
 
 namespace {
@@ -19,6 +22,12 @@ void MarkCovered(const double* __restrict x, const double* __restrict y, std::si
 }
 
 }  // namespace
+
+double DistanceOutsideAoi_m(const core::Vec2& p_W, const core::Aoi& aoi) {
+  const double dx = std::max({0.0, -p_W.x(), p_W.x() - aoi.size_x_m});
+  const double dy = std::max({0.0, -p_W.y(), p_W.y() - aoi.size_y_m});
+  return std::hypot(dx, dy);
+}
 
 CoverageSample MeasureCoverage(core::BoundaryView b, std::span<const core::UavState> uavs) {
   const std::size_t np = b.size();

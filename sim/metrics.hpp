@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/boundary_point.hpp"
+#include "core/types.hpp"
 #include "core/uav_state.hpp"
 #include "energy/battery_model.hpp"
 #include "sim/model_kinds.hpp"
@@ -31,6 +32,17 @@ struct CoverageSample {
 
 CoverageSample MeasureCoverage(core::BoundaryView b, std::span<const core::UavState> uavs);
 
+/// How far the horizontal position p_W lies outside the AOI rectangle: the distance to its
+/// nearest point [m]; 0 on and inside the edges.
+double DistanceOutsideAoi_m(const core::Vec2& p_W, const core::Aoi& aoi);
+
+/// Whether a live UAV at p_WB has left the AOI by more than its coverage radius (= its
+/// altitude, DESIGN section 10): its coverage circle then misses the AOI, and with it every
+/// boundary point (they lie inside the AOI).
+inline bool IsBeyondAoi(const core::Vec3& p_WB, const core::Aoi& aoi) {
+  return DistanceOutsideAoi_m(p_WB.head<2>(), aoi) > p_WB.z();
+}
+
 /// Per-UAV summary of a run.
 struct UavSummary {
   double energy_initial_j = 0.0;
@@ -42,6 +54,8 @@ struct UavSummary {
   double tracking_error_mps = 0.0;  // mean over its live steps of |v_WB - v_sp| at the step's end [m/s]
   double max_tilt_rad = 0.0;        // largest tilt from level during the run [rad]
   int live_steps = 0;               // steps it flew (ended without having crashed before)
+  double time_outside_aoi_s = 0.0;  // dt for each step it ended live and beyond the AOI by more
+                                    // than its coverage radius (IsBeyondAoi) [s]
   double mean_power_w = 0.0;        // mean power drawn over the steps it paid for [W]
   double soc_final = std::numeric_limits<double>::quiet_NaN();  // physical: battery SoC at the end [-]
   double battery_losses_j = 0.0;    // physical: heat in the battery's resistances [J]
@@ -72,6 +86,8 @@ struct RunMetrics {
   double tracking_error_mps = 0.0;    // mean over live UAV-steps of |v_WB - v_sp| at the end of
                                       // each step [m/s]; 0 under kinematic dynamics
   double max_tilt_rad = 0.0;          // largest tilt from level of any UAV, any physics step [rad]
+  double time_outside_aoi_s = 0.0;    // sum of the per-UAV time_outside_aoi_s, in UAV order [s];
+                                      // 0 under kinematic dynamics (the setpoint keeps UAVs inside)
   double physics_hz = 0.0;            // rigid body: physics rate [Hz]; 0 for kinematic runs
   std::string airframe;               // rigid body: the airframe's name; empty for kinematic runs
   double wall_time_s = 0.0;           // simulation loop only (the fire history excluded)

@@ -41,6 +41,12 @@ void MetricsAccumulator::AddStepEnd(int k, std::span<const char> was_live, std::
   }
 }
 
+void MetricsAccumulator::AddTimeOutside(std::span<const core::UavState> uavs, const core::Aoi& aoi, double dt_s) {
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    if (!uavs[i].crashed && IsBeyondAoi(uavs[i].p_WB, aoi)) per_uav_[i].time_outside_aoi_s += dt_s;
+  }
+}
+
 RunMetrics MetricsAccumulator::Finish(int steps, std::span<const core::UavState> uavs) const {
   RunMetrics m;
   m.uav_count = static_cast<int>(uavs.size());
@@ -58,6 +64,7 @@ RunMetrics MetricsAccumulator::Finish(int steps, std::span<const core::UavState>
     m.max_tilt_rad = std::max(m.max_tilt_rad, uavs[i].max_tilt_rad);
     m.crashed += s.crashed ? 1 : 0;
     m.distance_flown_m += s.distance_m;
+    m.time_outside_aoi_s += s.time_outside_aoi_s;
   }
   m.tracking_error_mps = tracking_samples_ > 0 ? tracking_sum_ / tracking_samples_ : 0.0;
   m.min_separation_m = std::sqrt(min_sep2_);  // infinite with fewer than two live UAVs

@@ -1,6 +1,7 @@
 #pragma once
 // What a run measures step by step (DESIGN section 10), apart from energy (EnergyLedger):
-// path lengths, tracking errors, crashes, coverage of each B(k), separations and contacts.
+// path lengths, tracking errors, crashes, coverage of each B(k), separations and contacts,
+// time spent beyond the AOI.
 
 #include <limits>
 #include <span>
@@ -26,6 +27,10 @@ class MetricsAccumulator {
   /// live UAVs, separation between them and `new_contacts` contacts.
   void AddStepEnd(int k, std::span<const char> was_live, std::span<const core::UavState> uavs,
                   core::BoundaryView b, int new_contacts);
+
+  /// The end of a step of dt_s: each UAV live at its end and beyond the AOI by more than
+  /// its coverage radius (IsBeyondAoi) adds dt_s to its time_outside_aoi_s.
+  void AddTimeOutside(std::span<const core::UavState> uavs, const core::Aoi& aoi, double dt_s);
 
   /// The metrics after `steps` steps, with per-UAV summaries ending in `uavs`; the energy
   /// fields are left for EnergyLedger::Finish.

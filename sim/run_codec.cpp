@@ -42,7 +42,7 @@ void WriteSummary(exec::PayloadWriter& w, const UavSummary& s) {
   w.Number(s.energy_initial_j).Number(s.energy_remaining_j).Number(s.distance_m).Flag(s.crashed);
   w.Integer(s.crashed_step).Integer(static_cast<int>(s.crash_cause)).Number(s.tracking_error_mps);
   w.Number(s.max_tilt_rad).Integer(s.live_steps).Number(s.mean_power_w).Number(s.soc_final);
-  w.Number(s.battery_losses_j).Integer(static_cast<int>(s.battery_empty_cause));
+  w.Number(s.battery_losses_j).Integer(static_cast<int>(s.battery_empty_cause)).Number(s.time_outside_aoi_s);
   WriteState(w, s.final_state);
 }
 
@@ -65,6 +65,7 @@ UavSummary ReadSummary(exec::PayloadReader& r) {
     throw std::invalid_argument("result: bad battery empty cause");
   }
   s.battery_empty_cause = static_cast<energy::BatteryEmptyCause>(cause);
+  s.time_outside_aoi_s = r.Number();
   s.final_state = ReadState(r);
   return s;
 }
@@ -76,8 +77,8 @@ void WriteScalars(exec::PayloadWriter& w, const RunMetrics& m) {
   w.Number(m.coverage_final).Number(m.coverage_mean).Number(m.coverage_points_final);
   w.Number(m.energy_remaining).Number(m.energy_remaining_idealised).Number(m.energy_remaining_physical);
   w.Number(m.mean_power_w).Integer(m.collisions).Integer(m.crashed).Number(m.min_separation_m);
-  w.Number(m.distance_flown_m).Number(m.tracking_error_mps).Number(m.max_tilt_rad).Number(m.physics_hz);
-  w.Number(m.wall_time_s);
+  w.Number(m.distance_flown_m).Number(m.tracking_error_mps).Number(m.max_tilt_rad).Number(m.time_outside_aoi_s);
+  w.Number(m.physics_hz).Number(m.wall_time_s);
 }
 
 void ReadScalars(exec::PayloadReader& r, RunMetrics& m) {
@@ -95,7 +96,7 @@ void ReadScalars(exec::PayloadReader& r, RunMetrics& m) {
   m.collisions = static_cast<int>(r.Integer());
   m.crashed = static_cast<int>(r.Integer());
   for (double* v : {&m.min_separation_m, &m.distance_flown_m, &m.tracking_error_mps, &m.max_tilt_rad,
-                    &m.physics_hz, &m.wall_time_s}) {
+                    &m.time_outside_aoi_s, &m.physics_hz, &m.wall_time_s}) {
     *v = r.Number();
   }
 }

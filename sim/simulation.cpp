@@ -122,10 +122,12 @@ void Step(const RunModel& m, RunState& d) {
   // 5: MoveAll.
   d.fleet.model().Advance(d.v_sp_W, m.scenario().dt_s, d.uavs);
   for (std::size_t i = 0; i < d.uavs.size(); ++i) d.dp_W[i] = d.uavs[i].p_WB - d.p_start_W[i];
-  // 6: motion, energy (which may land a UAV), then crashes, coverage of B(k) and contacts.
+  // 6: motion, energy (which may land a UAV), then crashes, coverage of B(k), contacts and
+  // the time beyond the AOI.
   d.metrics.AddMotion(d.was_live, d.dp_W, d.uavs, d.v_sp_W);
   d.energy.PayStep(m.scenario().dt_s, d.was_live, d.dp_W, d.uavs);
   d.metrics.AddStepEnd(d.step, d.was_live, d.uavs, b, static_cast<int>(d.fleet.model().new_contacts().size()));
+  d.metrics.AddTimeOutside(d.uavs, m.scenario().aoi, m.scenario().dt_s);
   Record(m, d);
   ++d.step;
 }

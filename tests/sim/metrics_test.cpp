@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "sim/metrics_accumulator.hpp"
+
 namespace firetrack::sim {
 namespace {
 
@@ -41,6 +43,43 @@ TEST(MetricsTest, AnEmptyBoundaryCountsAsCovered) {
   const CoverageSample s = MeasureCoverage({}, uavs);
   EXPECT_DOUBLE_EQ(s.weighted(), 1.0);
   EXPECT_DOUBLE_EQ(s.points(), 1.0);
+}
+
+TEST(MetricsTest, DistanceOutsideTheAoiIsTheDistanceToItsNearestPoint) {
+  const core::Aoi aoi{2000.0, 1000.0};
+  EXPECT_EQ(DistanceOutsideAoi_m({500, 500}, aoi), 0.0);
+  EXPECT_EQ(DistanceOutsideAoi_m({0, 1000}, aoi), 0.0);     // on a corner
+  EXPECT_EQ(DistanceOutsideAoi_m({2100, 500}, aoi), 100.0);  // beyond the east edge
+  EXPECT_EQ(DistanceOutsideAoi_m({500, -7}, aoi), 7.0);
+  EXPECT_EQ(DistanceOutsideAoi_m({-30, 1040}, aoi), 50.0);   // beyond the north-west corner: 3-4-5
+  EXPECT_EQ(DistanceOutsideAoi_m({2060, -80}, aoi), 100.0);  // south-east: 6-8-10
+}
+
+// A hand-made path of 6 steps of 0.5 s on a 2000 m x 1000 m AOI, worked out by hand: UAV 0
+// is beyond the AOI by more than its coverage radius (its altitude, strictly) in steps 3
+// and 4 only (1 s); UAV 1 in every step (3 s); UAV 2, beyond it throughout, crashes in
+// step 2 and from then on counts nothing (steps 0 and 1: 1 s).
+TEST(MetricsTest, TimeOutsideTheAoiCountsLiveStepsBeyondTheCoverageRadius) {
+  const core::Aoi aoi{2000.0, 1000.0};
+  const std::vector<std::vector<core::Vec3>> path = {
+      {{1000, 500, 120}, {2500, 500, 100}, {-150, 500, 100}},   // 0: inside; 500 > 100; 150 > 100
+      {{-100, 500, 120}, {2500, 500, 100}, {-150, 500, 100}},   // 1: 100 < 120
+      {{-120, 500, 120}, {2500, 500, 100}, {-150, 500, 100}},   // 2: 120 = 120, not more; 2 crashes
+      {{-121, 500, 120}, {2500, 500, 100}, {-150, 500, 100}},   // 3: 121 > 120
+      {{-90, -90, 120}, {2500, 500, 100}, {-150, 500, 100}},    // 4: 127.3 > 120 (a corner)
+      {{-90, -90, 130}, {2500, 500, 100}, {-150, 500, 100}}};   // 5: 127.3 < 130
+  MetricsAccumulator acc(3);
+  std::vector<core::UavState> uavs(3);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    for (std::size_t i = 0; i < 3; ++i) uavs[i].p_WB = path[k][i];
+    uavs[2].crashed = k >= 2;
+    acc.AddTimeOutside(uavs, aoi, 0.5);
+  }
+  const RunMetrics m = acc.Finish(static_cast<int>(path.size()), uavs);
+  EXPECT_EQ(m.per_uav[0].time_outside_aoi_s, 1.0);
+  EXPECT_EQ(m.per_uav[1].time_outside_aoi_s, 3.0);
+  EXPECT_EQ(m.per_uav[2].time_outside_aoi_s, 1.0);
+  EXPECT_EQ(m.time_outside_aoi_s, 5.0);
 }
 
 }  // namespace

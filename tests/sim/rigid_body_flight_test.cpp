@@ -207,5 +207,42 @@ TEST(RigidBodyFlightTest, TheSameInputsGiveTheSameBits) {
   EXPECT_EQ(a.metrics.coverage_mean, b.metrics.coverage_mean);
 }
 
+// A gale (issue 11, item 7): 30 m/s of fire wind felt twice over carries the rigid bodies of
+// a shortened test-2 out of the AOI. Before the second saturation the AOI clamp asked for
+// setpoints of thousands of m/s; now every setpoint is within the limits, and the time
+// spent beyond the AOI shows that the gale won.
+TEST(RigidBodyFlightTest, InAGaleEverySetpointStaysWithinTheLimitsAndTheTimeOutsideIsReported) {
+  Scenario s = test::ShortScenario("test-2", 3, 200);
+  s.fire.wind_speed_mps = 30.0;
+  s.rigid_body.wind_on_uav_scale = 2.0;
+  const core::Gains gains = io::ReadGains("hand-tuned");
+  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
+  const RunResult r = Fly(s, gains, history, FlightModel{Dynamics::kRigidBody, &airframe},
+                          RunOptions{.record_trajectory = true});
+  const double max_speed = s.control.max_speed_mps, max_climb = s.control.max_climb_rate_mps;
+  std::vector<double> outside_s(3, 0.0);  // counted here from the trajectory, per UAV
+  double farthest_m = 0.0;
+  for (const TrajectorySample& t : r.trajectory) {
+    EXPECT_LE(t.v_sp_W.head<2>().norm(), max_speed + 1e-12) << "step " << t.step << " uav " << t.uav;
+    EXPECT_LE(std::abs(t.v_sp_W.z()), max_climb + 1e-12) << "step " << t.step << " uav " << t.uav;
+    const double dx = std::max({0.0, -t.p_WB.x(), t.p_WB.x() - s.aoi.size_x_m});
+    const double dy = std::max({0.0, -t.p_WB.y(), t.p_WB.y() - s.aoi.size_y_m});
+    const double outside_m = std::sqrt(dx * dx + dy * dy);
+    farthest_m = std::max(farthest_m, outside_m);
+    const UavSummary& u = r.metrics.per_uav[static_cast<std::size_t>(t.uav)];
+    const bool live = !u.crashed || t.step < u.crashed_step;
+    if (live && outside_m > t.p_WB.z()) outside_s[static_cast<std::size_t>(t.uav)] += s.dt_s;
+  }
+  EXPECT_GT(farthest_m, 500.0);  // the gale did carry them out
+  double sum_s = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(r.metrics.per_uav[i].time_outside_aoi_s, outside_s[i]) << "uav " << i;
+    sum_s += r.metrics.per_uav[i].time_outside_aoi_s;
+  }
+  EXPECT_GT(r.metrics.time_outside_aoi_s, 0.0);
+  EXPECT_EQ(r.metrics.time_outside_aoi_s, sum_s);
+}
+
 }  // namespace
 }  // namespace firetrack::sim

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.hpp"
 #include "energy/idealised_energy.hpp"
 
@@ -89,6 +92,32 @@ TEST(SimulationTest, SameInputsGiveBitIdenticalResults) {
   EXPECT_EQ(a.metrics.coverage_mean, b.metrics.coverage_mean);
   EXPECT_EQ(a.metrics.energy_remaining, b.metrics.energy_remaining);
   for (int i = 0; i < 15; ++i) EXPECT_EQ(a.metrics.per_uav[i].final_state.p_WB, b.metrics.per_uav[i].final_state.p_WB);
+}
+
+// Neighbours repelling each other at the speed limit in a 400 m box press the UAVs against
+// its edges and corners, where the AOI clamp holds them: a kinematic UAV never leaves it.
+TEST(SimulationTest, KinematicUavsPressedAgainstTheAoiEdgesNeverCountTimeOutside) {
+  for (double dt : {1.0, 0.3}) {
+    Scenario s = SmallScenario(6, 300);
+    s.dt_s = dt;
+    s.aoi = core::Aoi{400.0, 400.0};
+    s.fire.ignition_center_m = core::Vec2(200.0, 200.0);
+    s.fire.sources = {{200.0, 200.0, 6.0}};
+    core::Gains g;
+    g.c[1] = 100.0;  // PF_nd = -100 u_kj: a constant repulsion, saturated to 5 m/s
+    const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
+    const RunResult r = Fly(s, g, history, FlightModel{}, RunOptions{.record_trajectory = true});
+    int on_edge = 0;
+    for (const TrajectorySample& t : r.trajectory) {
+      const double x = t.p_WB.x(), y = t.p_WB.y();
+      const double to_edge = std::min({x, 400.0 - x, y, 400.0 - y});
+      EXPECT_GE(to_edge, -1e-9) << "dt " << dt << " step " << t.step << " uav " << t.uav;
+      on_edge += std::abs(to_edge) <= 1e-9 ? 1 : 0;
+    }
+    EXPECT_GT(on_edge, 6 * 200) << "dt " << dt;  // most of the run is spent on an edge (1443 and 1483 of 1800)
+    for (const UavSummary& u : r.metrics.per_uav) EXPECT_EQ(u.time_outside_aoi_s, 0.0);
+    EXPECT_EQ(r.metrics.time_outside_aoi_s, 0.0);
+  }
 }
 
 TEST(SimulationTest, ANonFiniteFieldIsARunFailure) {
