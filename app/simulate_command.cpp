@@ -63,7 +63,11 @@ void RunSimulate(const SimulateOptions& o) {
   const sim::RunMetrics& m = result.metrics;
   std::cerr << "  simulation: " << m.wall_time_s << " s; coverage_final " << m.coverage_final
             << ", coverage_mean " << m.coverage_mean << ", energy_remaining " << m.energy_remaining
-            << ", collisions " << m.collisions << ", crashed " << m.crashed << "\n";
+            << ", collisions " << m.collisions << ", crashed " << m.crashed;
+  if (m.time_outside_aoi_s > 0.0) {
+    std::cerr << ", time_outside_aoi_s " << m.time_outside_aoi_s << " (beyond the AOI by more than the coverage radius)";
+  }
+  std::cerr << "\n";
 
   io::EnsureDirectory(out);
   io::WriteSimulationOutputs(out, context.scenario(job.scenario), job.gains, context.history(job.scenario), result,

@@ -10,7 +10,8 @@ void WriteEvaluationCsv(const std::filesystem::path& path, const std::vector<Eva
   CsvWriter csv({"scenario", "uav_count", "dynamics", "energy_model", "coverage_final", "coverage_mean",
                  "energy_remaining", "collisions", "crashed", "coverage_points_final", "min_separation_m",
                  "boundary_target", "set", "gains", "failure", "tracking_error_mps", "max_tilt_deg", "physics_hz",
-                 "airframe", "energy_remaining_idealised", "energy_remaining_physical", "mean_power_w"});
+                 "airframe", "energy_remaining_idealised", "energy_remaining_physical", "mean_power_w",
+                 "time_outside_aoi_s"});
   for (const EvaluationRow& row : rows) {
     const sim::RunMetrics& m = row.result->metrics;
     csv.Add(m.scenario).Add(m.uav_count).Add(sim::DynamicsName(m.dynamics)).Add(sim::EnergyModelName(m.energy_model));
@@ -18,7 +19,8 @@ void WriteEvaluationCsv(const std::filesystem::path& path, const std::vector<Eva
     csv.Add(m.coverage_points_final).Add(m.min_separation_m);
     csv.Add(row.boundary_target).Add(row.set).Add(row.gains).Add(row.result->failure);
     csv.Add(m.tracking_error_mps).Add(m.max_tilt_rad * 180.0 / std::numbers::pi).Add(m.physics_hz).Add(m.airframe);
-    csv.Add(m.energy_remaining_idealised).Add(m.energy_remaining_physical).Add(m.mean_power_w).EndRow();
+    csv.Add(m.energy_remaining_idealised).Add(m.energy_remaining_physical).Add(m.mean_power_w);
+    csv.Add(m.time_outside_aoi_s).EndRow();
   }
   csv.Save(path);
 }

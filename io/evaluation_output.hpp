@@ -20,7 +20,8 @@ struct EvaluationRow {
 /// Writes evaluation.csv: scenario, uav_count, dynamics, energy_model, coverage_final,
 /// coverage_mean, energy_remaining, collisions, crashed, then coverage_points_final,
 /// min_separation_m, boundary_target, set, gains, failure, tracking_error_mps, max_tilt_deg,
-/// physics_hz, airframe, energy_remaining_idealised, energy_remaining_physical, mean_power_w.
+/// physics_hz, airframe, energy_remaining_idealised, energy_remaining_physical, mean_power_w,
+/// time_outside_aoi_s.
 void WriteEvaluationCsv(const std::filesystem::path& path, const std::vector<EvaluationRow>& rows);
 
 }  // namespace firetrack::io

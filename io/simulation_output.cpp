@@ -169,6 +169,7 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
   j["distance_flown_m"] = m.distance_flown_m;
   j["tracking_error_mps"] = m.tracking_error_mps;
   j["max_tilt_deg"] = m.max_tilt_rad * kDegPerRad;
+  j["time_outside_aoi_s"] = m.time_outside_aoi_s;
   if (m.dynamics == sim::Dynamics::kRigidBody) {
     j["physics_hz"] = m.physics_hz;
     j["airframe"] = m.airframe;
@@ -185,6 +186,7 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
                        {"energy_initial_j", u.energy_initial_j},
                        {"energy_remaining_j", u.energy_remaining_j},
                        {"distance_m", u.distance_m},
+                       {"time_outside_aoi_s", u.time_outside_aoi_s},
                        {"crashed", u.crashed},
                        {"crashed_step", u.crashed_step},
                        {"crash_cause", core::CrashCauseName(u.crash_cause)},
