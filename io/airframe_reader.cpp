@@ -13,15 +13,29 @@ namespace {
 using detail::Value;
 
 /// battery.ocv_curve: 2 to 1000 pairs [soc, cell_v], soc in [0, 1], cell_v in [0.1, 10].
+/// The curve's order (energy::BatteryParamsVerdict's rules) is checked here too, entry by
+/// entry, so that the message names the entry at fault and its line.
 void ReadOcvCurve(const Value& list, sim::Airframe& a) {
-  a.battery.ocv_curve.clear();
-  for (const Value& point : list.AsList(2, detail::kMaxListEntries)) {
+  auto& curve = a.battery.ocv_curve;
+  curve.clear();
+  const std::vector<Value> points = list.AsList(2, detail::kMaxListEntries);
+  for (const Value& point : points) {
     const std::vector<double> row = point.AsNumbers(2, core::kAnyFinite);
-    if (!core::Closed(0, 1).Contains(row[0])) point.Fail("soc must be in [0, 1], got " + core::FormatNumber(row[0]));
-    if (!core::Closed(0.1, 10).Contains(row[1])) {
-      point.Fail("cell_v must be in [0.1, 10], got " + core::FormatNumber(row[1]));
+    const auto number = [](double v) { return core::FormatNumber(v); };
+    if (!core::Closed(0, 1).Contains(row[0])) point.Fail("soc must be in [0, 1], got " + number(row[0]));
+    if (!core::Closed(0.1, 10).Contains(row[1])) point.Fail("cell_v must be in [0.1, 10], got " + number(row[1]));
+    if (curve.empty() && row[0] != 0.0) point.Fail("the curve must start at soc 0, got " + number(row[0]));
+    if (!curve.empty() && !(row[0] > curve.back().soc)) {
+      point.Fail("soc must increase strictly along the curve, got " + number(row[0]) + " after " +
+                 number(curve.back().soc));
     }
-    a.battery.ocv_curve.push_back({row[0], row[1]});
+    if (!curve.empty() && row[1] < curve.back().cell_v) {
+      point.Fail("cell_v must not decrease with soc, got " + number(row[1]) + " after " + number(curve.back().cell_v));
+    }
+    curve.push_back({row[0], row[1]});
+  }
+  if (curve.back().soc != 1.0) {
+    points.back().Fail("the curve must end at soc 1, got " + core::FormatNumber(curve.back().soc));
   }
 }
 

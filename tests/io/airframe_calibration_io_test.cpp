@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/param_table.hpp"
 #include "io/airframe_writer.hpp"
 #include "io/config_reader.hpp"
 
@@ -130,11 +131,18 @@ TEST(AirframeCalibrationIoTest, TheBatteryValidatorsVerdictNamesTheKeyItObjectsT
   // rising; the message names the keys by their paths, the error the last given of them.
   ExpectAt(AirframeError("name: x\nbattery:\n  soc_floor: 0.5\n  initial_soc: 0.4\n"), 4, "battery.initial_soc",
            "need battery.soc_floor < battery.initial_soc, got 0.5 and 0.4");
-  // A block list's node starts at its first entry (line 4).
-  ExpectAt(AirframeError("name: x\nbattery:\n  ocv_curve:\n    - [0, 3.3]\n    - [0.9, 4.2]\n"), 4,
-           "battery.ocv_curve", "from soc 0 to soc 1");
-  ExpectAt(AirframeError("name: x\nbattery:\n  ocv_curve: [[0, 3.9], [1, 3.5]]\n"), 3, "battery.ocv_curve",
-           "must not decrease");
+  // The curve's own rules name the entry at fault and its line: the last entry (line 5)
+  // that does not end at soc 1; entry 10 (line 14) that does not rise.
+  ExpectAt(AirframeError("name: x\nbattery:\n  ocv_curve:\n    - [0, 3.3]\n    - [0.9, 4.2]\n"), 5,
+           "battery.ocv_curve[1]", "must end at soc 1, got 0.9");
+  ExpectAt(AirframeError("name: x\nbattery:\n  ocv_curve: [[0, 3.9], [1, 3.5]]\n"), 3, "battery.ocv_curve[1]",
+           "cell_v must not decrease with soc, got 3.5 after 3.9");
+  std::string curve = "name: x\nbattery:\n  ocv_curve:\n";
+  for (int k = 0; k <= 11; ++k) {
+    const double soc = k == 10 ? 0.8 : k / 11.0;  // entry 10 (0.8) falls below entry 9 (9/11 = 0.818)
+    curve += "    - [" + (k == 11 ? std::string("1") : core::FormatNumber(soc)) + ", " + std::to_string(3 + k / 10) + "]\n";
+  }
+  ExpectAt(AirframeError(curve), 4 + 10, "battery.ocv_curve[10]", "soc must increase strictly");
 }
 
 const std::string kCommented =
