@@ -45,6 +45,35 @@ const std::string kGoodScenario =
     "  wind_direction_deg: 45\n"
     "  wind_speed_mps: 5\n";
 
+// A disk that fills up (here: a file-size limit, so every write past 32 KiB fails with
+// EFBIG) fails the run (exit 1) and leaves --out as it was: no partial set of files.
+TEST_F(CliTest, AFullDiskLeavesNoPartialOutputs) {
+  const fs::path out = dir_ / "out";
+  const auto run_limited = [&] {
+    const std::string cmd = "sh -c \"trap '' XFSZ; ulimit -f 64; exec " + std::string(FIRETRACK_BINARY) +
+                            " simulate --scenario train-1 --gains hand-tuned --out " + out.string() + "\" > " +
+                            (dir_ / "log.txt").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    return RunOutcome{WEXITSTATUS(status), firetrack::test::ReadAll(dir_ / "log.txt")};
+  };
+  const RunOutcome fresh = run_limited();
+  EXPECT_EQ(fresh.exit_code, 1) << fresh.output;
+  EXPECT_NE(fresh.output.find("File too large"), std::string::npos) << fresh.output;
+  EXPECT_FALSE(fs::exists(out));
+  // Into an --out holding an earlier run's files: they stay as they were.
+  fs::create_directories(out);
+  Write("out/metrics.json", "{\"earlier\": true}\n");
+  const RunOutcome again = run_limited();
+  EXPECT_EQ(again.exit_code, 1) << again.output;
+  EXPECT_EQ(firetrack::test::ReadAll(out / "metrics.json"), "{\"earlier\": true}\n");
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const fs::directory_entry& e : fs::directory_iterator(out)) ++entries;
+  EXPECT_EQ(entries, 1u);
+  for (const fs::directory_entry& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path().filename().string().find("staging"), std::string::npos) << e.path();
+  }
+}
+
 TEST_F(CliTest, MalformedYamlNamesFileAndLine) {
   const fs::path f = Write("bad.yaml", "name: tiny\nfire:\n  wind_speed_mps: [1, 2\n  cell_m: 5\n");
   ExpectBadInput("simulate --scenario " + f.string() + " --gains hand-tuned", {f.string() + ":"});

@@ -1,0 +1,271 @@
+// The bad-input table: each case is a command line with the files it reads, run through the
+// firetrack executable. Every case must exit 2 before any run starts, with one message that
+// names the file (or "command line"), the line and the key at fault, and leave nothing at
+// --out (no directory, no staging directory beside it). The classes: inputs that are not
+// regular files, text that is not UTF-8 or too long, files referred to by other files,
+// numbers (NaN, infinities, ranges, floors), command-line values, output directories, and
+// where an error is located (entries, tabs, YAML structure).
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tests/test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadInput {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> files;  // name -> content ("<fifo>", "<dir>", "<17MiB>")
+  std::string args;                                        // "{d}" is the case's directory
+  std::vector<std::string> mentions;                       // each must be in the message ({d} too)
+  std::string out = "{d}/out";                             // --out; "" to give none
+};
+
+std::string Expand(std::string text, const std::string& dir) {
+  for (std::size_t at = text.find("{d}"); at != std::string::npos; at = text.find("{d}", at + dir.size())) {
+    text.replace(at, 3, dir);
+  }
+  return text;
+}
+
+const std::string kZeros = "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0]";
+const std::string kGains = "potential_fields:\n  c: " + kZeros + "\n  e: " + kZeros + "\n";
+const std::string kScenario = "name: tiny\nsteps: 20\nfire:\n  wind_speed_mps: 5\n";  // line 4: fire.wind_speed_mps
+const std::string kSim = "simulate --scenario {d}/s.yaml --gains hand-tuned";
+const std::string kSimGains = "simulate --scenario train-1 --gains {d}/g.yaml";
+const std::string kSimAirframe = "simulate --scenario train-1 --gains hand-tuned --dynamics rigid-body --airframe {d}/a.yaml";
+const std::string kEvolve = "evolve --experiment {d}/e.yaml";
+
+// A scenario whose line 2 is `KEY: VALUE` (top-level) or whose line 3 is `  KEY: VALUE` in SECTION.
+std::pair<std::string, std::string> ScenarioWith(const std::string& section, const std::string& line) {
+  return {"s.yaml", "name: tiny\n" + (section.empty() ? line + "\n" : section + ":\n  " + line + "\n")};
+}
+std::pair<std::string, std::string> AirframeWith(const std::string& section, const std::string& line) {
+  return {"a.yaml", "name: quad\n" + section + ":\n  " + line + "\n"};
+}
+
+std::vector<BadInput> Cases() {
+  std::vector<BadInput> c;
+  // 1. Inputs that are not regular files, or too big: refused at once, never read.
+  c.push_back({"scenario_dev_zero", {}, "simulate --scenario /dev/zero --gains hand-tuned", {"/dev/zero", "character device"}});
+  c.push_back({"gains_dev_null", {}, "simulate --scenario train-1 --gains /dev/null", {"/dev/null", "not a regular file"}});
+  c.push_back({"gains_fifo", {{"g.yaml", "<fifo>"}}, kSimGains, {"{d}/g.yaml", "FIFO"}});
+  c.push_back({"scenario_fifo", {{"s.yaml", "<fifo>"}}, kSim, {"{d}/s.yaml", "FIFO"}});
+  c.push_back({"scenario_directory", {{"s.yaml", "<dir>"}}, kSim, {"{d}/s.yaml", "directory"}});
+  c.push_back({"experiment_fifo", {{"e.yaml", "<fifo>"}}, kEvolve, {"{d}/e.yaml", "FIFO"}});
+  c.push_back({"airframe_dev_zero", {}, "simulate --scenario train-1 --gains hand-tuned --dynamics rigid-body --airframe /dev/zero",
+               {"/dev/zero", "character device"}});
+  c.push_back({"scenario_over_16_mib", {{"s.yaml", "<17MiB>"}}, kSim, {"{d}/s.yaml", "capped at 16 MiB"}});
+  c.push_back({"calibrate_airframe_fifo", {{"a.yaml", "<fifo>"}}, "calibrate --airframe {d}/a.yaml", {"{d}/a.yaml", "FIFO"},
+               "{d}/out/quad.yaml"});
+  c.push_back({"missing_scenario_file", {}, "simulate --scenario {d}/none.yaml --gains hand-tuned", {"{d}/none.yaml", "cannot open"}});
+  c.push_back({"unknown_scenario_name", {}, "simulate --scenario train-9 --gains hand-tuned", {"train-9", "known names"}});
+
+  // 2. Text that is not UTF-8, or too long.
+  c.push_back({"scenario_name_invalid_byte", {{"s.yaml", "name: caf\xff\nsteps: 20\n"}}, kSim, {"{d}/s.yaml:1", "'name'", "UTF-8"}});
+  c.push_back({"airframe_name_invalid_byte", {{"a.yaml", "description: ok\nname: quad\xc3\x28\n"}}, kSimAirframe,
+               {"{d}/a.yaml:2", "'name'", "UTF-8"}});
+  c.push_back({"gains_description_invalid", {{"g.yaml", kGains + "description: \xe2\x82\n"}}, kSimGains,
+               {"{d}/g.yaml:4", "'description'", "UTF-8"}});
+  c.push_back({"overlong_encoding", {{"s.yaml", "steps: 20\nname: a\xc0\xaf\n"}}, kSim, {"{d}/s.yaml:2", "'name'", "UTF-8"}});
+  c.push_back({"surrogate_encoding", {{"s.yaml", "steps: 20\nname: a\xed\xa0\x80\n"}}, kSim, {"{d}/s.yaml:2", "'name'", "UTF-8"}});
+  c.push_back({"above_u10ffff", {{"s.yaml", "steps: 20\nname: a\xf4\x90\x80\x80\n"}}, kSim, {"{d}/s.yaml:2", "'name'", "UTF-8"}});
+  c.push_back({"invalid_byte_in_key", {{"s.yaml", "name: tiny\nfire:\n  wind\xff: 3\n"}}, kSim, {"{d}/s.yaml:3", "fire.wind\\xFF", "UTF-8"}});
+  c.push_back({"invalid_byte_in_comment", {{"s.yaml", "name: tiny\n# caf\xe9\nsteps: 20\n"}}, kSim, {"{d}/s.yaml:2", "UTF-8"}});
+  c.push_back({"name_of_5000_bytes", {{"s.yaml", "steps: 20\nname: " + std::string(5000, 'x') + "\n"}}, kSim,
+               {"{d}/s.yaml:2", "'name'", "capped at 1024 bytes"}});
+  c.push_back({"experiment_name_too_long", {{"e.yaml", "name: " + std::string(2000, 'e') + "\n"}}, kEvolve,
+               {"{d}/e.yaml:1", "'name'", "capped at 1024 bytes"}});
+
+  // 3. Files another file names: read first, the error naming both.
+  c.push_back({"experiment_bad_scenario",
+               {{"s.yaml", "name: tiny\nfire:\n  wind_speed_mps: 99\n"}, {"e.yaml", "name: e\ntrain_scenarios: [train-1, {d}/s.yaml]\n"}},
+               kEvolve, {"{d}/e.yaml:2", "train_scenarios[1]", "{d}/s.yaml:3", "fire.wind_speed_mps"}});
+  c.push_back({"experiment_missing_scenario", {{"e.yaml", "name: e\ntrain_scenarios:\n  - train-1\n  - {d}/gone.yaml\n"}}, kEvolve,
+               {"{d}/e.yaml:4", "train_scenarios[1]", "{d}/gone.yaml"}});
+  c.push_back({"experiment_test_scenario_unknown", {{"e.yaml", "name: e\ntest_scenarios: [test-1, tset-2]\n"}}, kEvolve,
+               {"{d}/e.yaml:2", "test_scenarios[1]", "tset-2", "known names"}});
+  c.push_back({"experiment_gains_fifo", {{"g.yaml", "<fifo>"}, {"e.yaml", "name: e\noptimizer:\n  initial_gains: [{d}/g.yaml]\n"}},
+               kEvolve, {"{d}/e.yaml:3", "optimizer.initial_gains[0]", "{d}/g.yaml", "FIFO"}});
+  c.push_back({"experiment_gains_out_of_bounds",
+               {{"g.yaml", "potential_fields:\n  c: " + kZeros + "\n  e: [0, 0, 0, 0, 0, 0, 0, 0, 0, 3]\n"},
+                {"e.yaml", "name: e\noptimizer:\n  initial_gains: [{d}/g.yaml]\n"}},
+               kEvolve, {"{d}/e.yaml:3", "optimizer.initial_gains[0]", "{d}/g.yaml:3", "potential_fields.e"}});
+  c.push_back({"scenario_unknown_airframe_kinematic", {ScenarioWith("rigid_body", "airframe: no-such-quad")}, kSim,
+               {"{d}/s.yaml:3", "rigid_body.airframe", "no-such-quad", "known names"}});
+  c.push_back({"scenario_airframe_bad_key",
+               {{"a.yaml", "name: q\nbody:\n  mass_g: 3\n"}, {"s.yaml", "name: tiny\nrigid_body:\n  airframe: {d}/a.yaml\n"}},
+               kSim, {"{d}/s.yaml:3", "rigid_body.airframe", "{d}/a.yaml:3", "body.mass_g"}});
+  c.push_back({"evaluate_experiment_scenario_bad_airframe",
+               {{"s.yaml", "name: tiny\nrigid_body:\n  airframe: {d}/gone.yaml\n"}, {"e.yaml", "name: e\ntrain_scenarios: [{d}/s.yaml]\n"}},
+               "evaluate --gains hand-tuned --experiment {d}/e.yaml", {"{d}/e.yaml:2", "{d}/s.yaml:3", "rigid_body.airframe"}});
+  c.push_back({"reproduce_bad_test_scenario",
+               {{"s.yaml", "name: tiny\nfleet:\n  uav_count: 0\n"}, {"e.yaml", "name: e\ntest_scenarios: [{d}/s.yaml]\n"}},
+               "reproduce --experiment {d}/e.yaml", {"{d}/e.yaml:2", "test_scenarios[0]", "{d}/s.yaml:3", "fleet.uav_count"}});
+
+  // 4. Numbers in files: NaN, infinities, out of range, below the physical floors.
+  c.push_back({"dt_denormal", {ScenarioWith("", "dt_s: 1e-320")}, kSim, {"{d}/s.yaml:2", "dt_s", "[0.01, 60]"}});
+  c.push_back({"dt_nan", {ScenarioWith("", "dt_s: .nan")}, kSim, {"{d}/s.yaml:2", "dt_s", "finite"}});
+  c.push_back({"dt_inf", {ScenarioWith("", "dt_s: .inf")}, kSim, {"{d}/s.yaml:2", "dt_s", "finite"}});
+  c.push_back({"number_overflows_double", {ScenarioWith("fire", "wind_speed_mps: 1e400")}, kSim, {"{d}/s.yaml:3", "fire.wind_speed_mps"}});
+  c.push_back({"negative_wind", {ScenarioWith("fire", "wind_speed_mps: -1")}, kSim, {"{d}/s.yaml:3", "fire.wind_speed_mps", "[0, 30]"}});
+  c.push_back({"spread_rate_zero", {ScenarioWith("fire", "spread_rate_m_per_min: 0")}, kSim,
+               {"{d}/s.yaml:3", "fire.spread_rate_m_per_min", "[0.01, 200]"}});
+  c.push_back({"mass_below_floor", {AirframeWith("body", "mass_kg: 1e-300")}, kSimAirframe, {"{d}/a.yaml:3", "body.mass_kg", "[0.01, 1000]"}});
+  c.push_back({"rotor_radius_nan", {AirframeWith("rotors", "radius_m: .NaN")}, kSimAirframe, {"{d}/a.yaml:3", "rotors.radius_m", "finite"}});
+  c.push_back({"capacity_negative_inf", {AirframeWith("battery", "capacity_ah: -.inf")}, kSimAirframe,
+               {"{d}/a.yaml:3", "battery.capacity_ah", "finite"}});
+  c.push_back({"experiment_dt_tiny", {{"e.yaml", "name: e\ndt_s: 0.001\n"}}, kEvolve, {"{d}/e.yaml:2", "dt_s", "[0.01, 60]"}});
+  c.push_back({"uav_count_float", {ScenarioWith("fleet", "uav_count: 15.0")}, kSim, {"{d}/s.yaml:3", "fleet.uav_count", "integer"}});
+  c.push_back({"uav_count_quoted", {ScenarioWith("fleet", "uav_count: \"15\"")}, kSim, {"{d}/s.yaml:3", "fleet.uav_count", "integer"}});
+  c.push_back({"seed_negative", {ScenarioWith("", "seed: -3")}, kSim, {"{d}/s.yaml:2", "seed"}});
+  c.push_back({"gain_exponent_out_of_bounds", {{"g.yaml", "potential_fields:\n  c: " + kZeros + "\n  e: [0, 0, 2.5, 0, 0, 0, 0, 0, 0, 0]\n"}},
+               kSimGains, {"{d}/g.yaml:3", "potential_fields.e"}});
+  c.push_back({"gain_coefficient_out_of_bounds", {{"g.yaml", "potential_fields:\n  c: [600000, 0, 0, 0, 0, 0, 0, 0, 0, 0]\n  e: " + kZeros + "\n"}},
+               kSimGains, {"{d}/g.yaml:2", "potential_fields.c", "[-500000, 500000]"}});
+  c.push_back({"gains_nine_numbers", {{"g.yaml", "potential_fields:\n  c: [0, 0, 0, 0, 0, 0, 0, 0, 0]\n  e: " + kZeros + "\n"}},
+               kSimGains, {"{d}/g.yaml:2", "potential_fields.c", "10 numbers"}});
+  c.push_back({"population_not_multiple_of_4", {{"e.yaml", "name: e\noptimizer:\n  population: 10\n"}}, kEvolve,
+               {"{d}/e.yaml:3", "optimizer.population"}});
+  c.push_back({"physics_hz_below_range", {ScenarioWith("rigid_body", "physics_hz: 10")}, kSim,
+               {"{d}/s.yaml:3", "rigid_body.physics_hz", "[50, 10000]"}});
+
+  // 5. Command-line values: in firetrack's words, naming the option.
+  c.push_back({"cli_physics_hz_nan", {}, "simulate --scenario train-1 --gains hand-tuned --physics-hz nan",
+               {"command line", "--physics-hz", "finite"}});
+  c.push_back({"cli_physics_hz_inf", {}, "simulate --scenario train-1 --gains hand-tuned --physics-hz inf", {"command line", "--physics-hz"}});
+  c.push_back({"cli_physics_hz_low", {}, "evaluate --gains hand-tuned --scenarios train-1 --physics-hz 3.7",
+               {"command line", "--physics-hz", "[50, 10000]", "got '3.7'"}});
+  c.push_back({"cli_uavs_text", {}, "simulate --scenario train-1 --gains hand-tuned --uavs abc",
+               {"command line", "--uavs", "expected an integer in [1, 200], got 'abc'"}});
+  c.push_back({"cli_uavs_zero", {}, "simulate --scenario train-1 --gains hand-tuned --uavs 0", {"command line", "--uavs", "[1, 200]"}});
+  c.push_back({"cli_uavs_fraction", {}, "evaluate --gains hand-tuned --scenarios train-1 --uavs 1.5", {"command line", "--uavs", "integer"}});
+  c.push_back({"cli_steps_negative", {}, "simulate --scenario train-1 --gains hand-tuned --steps -1", {"command line", "--steps"}});
+  c.push_back({"cli_threads_zero", {}, "evaluate --gains hand-tuned --scenarios train-1 --threads 0", {"command line", "--threads", "[1, 1024]"}});
+  c.push_back({"cli_threads_text", {}, "evolve --threads many", {"command line", "--threads", "got 'many'"}});
+  c.push_back({"cli_seed_negative", {}, "evolve --seed -1", {"command line", "--seed", "[0, 4294967295]"}});
+  c.push_back({"cli_generations_zero", {}, "evolve --generations 0", {"command line", "--generations"}});
+  c.push_back({"cli_population_10", {}, "evolve --population 10", {"command line", "--population", "multiple of 4"}});
+  c.push_back({"cli_dynamics_unknown", {}, "simulate --scenario train-1 --gains hand-tuned --dynamics fast",
+               {"command line", "--dynamics", "kinematic, rigid-body", "got 'fast'"}});
+  c.push_back({"cli_energy_unknown", {}, "simulate --scenario train-1 --gains hand-tuned --energy solar", {"command line", "--energy"}});
+  c.push_back({"cli_boundary_target_unknown", {}, "evaluate --gains hand-tuned --scenarios train-1 --boundary-target edge",
+               {"command line", "--boundary-target", "nearest, centroid"}});
+  c.push_back({"cli_physical_energy_kinematic", {}, "simulate --scenario train-1 --gains hand-tuned --energy physical",
+               {"command line", "--energy", "rigid-body"}});
+  c.push_back({"cli_unknown_command", {}, "fly --scenario train-1", {"command line", "unknown command 'fly'", "simulate"}, ""});
+  c.push_back({"cli_no_command", {}, "", {"command line", "no command"}, ""});
+  c.push_back({"cli_unknown_option", {}, "simulate --scenario train-1 --gains hand-tuned --bogus 1", {"command line", "--bogus"}});
+  c.push_back({"cli_missing_required", {}, "simulate --scenario train-1", {"command line", "--gains"}});
+  c.push_back({"cli_calibrate_physics_hz_nan", {}, "calibrate --physics-hz nan", {"command line", "--physics-hz"}, "{d}/out/q.yaml"});
+  c.push_back({"cli_scenarios_and_experiment", {}, "evaluate --gains hand-tuned", {"command line", "--scenarios"}});
+  c.push_back({"cli_resume_without_checkpoint", {}, "evolve --resume", {"{d}/out/checkpoint.txt", "--resume", "no checkpoint"}});
+  c.push_back({"cli_uavs_above_range", {}, "simulate --scenario train-1 --gains hand-tuned --uavs 201", {"command line", "--uavs", "got '201'"}});
+
+  // 6. Output directories: checked before any run.
+  c.push_back({"out_empty", {}, "simulate --scenario train-1 --gains hand-tuned --out ''", {"command line", "--out", "empty"}, ""});
+  c.push_back({"out_under_a_file", {{"f.txt", "x"}}, "simulate --scenario train-1 --gains hand-tuned", {"{d}/f.txt/out", "--out", "not a directory"},
+               "{d}/f.txt/out"});
+  c.push_back({"out_is_a_file", {{"f.txt", "x"}}, "evaluate --gains hand-tuned --scenarios train-1", {"{d}/f.txt", "--out", "not a directory"},
+               "{d}/f.txt"});
+  c.push_back({"out_in_proc", {}, "simulate --scenario train-1 --gains hand-tuned --dynamics rigid-body --out /proc/firetrack-out",
+               {"/proc/firetrack-out", "--out"}, ""});
+  c.push_back({"evolve_out_in_proc", {}, "evolve --out /proc/firetrack-out", {"/proc/firetrack-out", "--out"}, ""});
+  c.push_back({"calibrate_out_is_a_directory", {{"d", "<dir>"}}, "calibrate", {"{d}/d", "--out", "give a file"}, "{d}/d"});
+
+  // 7. Where errors are: the entry, the tab, the YAML structure, unknown and missing keys.
+  c.push_back({"tab_in_indentation", {{"s.yaml", "name: tiny\nfire:\n\twind_speed_mps: 3\n"}}, kSim, {"{d}/s.yaml:3", "tab"}});
+  c.push_back({"tab_deeper", {{"s.yaml", "name: tiny\nfire:\n  wind_speed_mps: 3\n  \tcell_m: 5\n"}}, kSim, {"{d}/s.yaml:4", "tab"}});
+  c.push_back({"ocv_not_rising",
+               {{"a.yaml", "name: q\nbattery:\n  ocv_curve:\n    - [0, 3.3]\n    - [0.5, 3.7]\n    - [0.4, 3.8]\n    - [1, 4.2]\n"}},
+               kSimAirframe, {"{d}/a.yaml:6", "battery.ocv_curve[2]", "increase strictly", "0.4 after 0.5"}});
+  c.push_back({"ocv_volts_falling", {{"a.yaml", "name: q\nbattery:\n  ocv_curve: [[0, 3.3], [0.5, 3.7], [1, 3.6]]\n"}}, kSimAirframe,
+               {"{d}/a.yaml:3", "battery.ocv_curve[2]", "3.6 after 3.7"}});
+  c.push_back({"ocv_not_ending_at_one", {{"a.yaml", "name: q\nbattery:\n  ocv_curve:\n    - [0, 3.3]\n    - [0.9, 4.2]\n"}},
+               kSimAirframe, {"{d}/a.yaml:5", "battery.ocv_curve[1]", "end at soc 1"}});
+  c.push_back({"ocv_point_of_three", {{"a.yaml", "name: q\nbattery:\n  ocv_curve: [[0, 3.3, 1], [1, 4.2]]\n"}}, kSimAirframe,
+               {"{d}/a.yaml:3", "battery.ocv_curve[0]", "2 numbers"}});
+  c.push_back({"unknown_key", {{"s.yaml", kScenario + "  wind_gust_mps: 3\n"}}, kSim, {"{d}/s.yaml:5", "fire.wind_gust_mps", "unknown key"}});
+  c.push_back({"renamed_key", {AirframeWith("controller", "tilt_max_deg: 30")}, kSimAirframe,
+               {"{d}/a.yaml:3", "controller.tilt_max_deg", "max_tilt_deg"}});
+  c.push_back({"duplicate_key", {{"s.yaml", "name: tiny\nsteps: 20\nsteps: 30\n"}}, kSim, {"{d}/s.yaml:3", "steps", "duplicate"}});
+  c.push_back({"missing_required_name", {{"a.yaml", "body:\n  mass_kg: 1.5\n"}}, kSimAirframe, {"{d}/a.yaml", "name", "missing required key"}});
+  c.push_back({"gains_missing_e", {{"g.yaml", "potential_fields:\n  c: " + kZeros + "\n"}}, kSimGains, {"{d}/g.yaml", "potential_fields.e", "missing"}});
+  c.push_back({"list_for_number", {ScenarioWith("fire", "wind_speed_mps: [1, 2]")}, kSim, {"{d}/s.yaml:3", "fire.wind_speed_mps", "a list"}});
+  c.push_back({"map_for_section_list", {ScenarioWith("fire", "sources: {x_m: 1}")}, kSim, {"{d}/s.yaml:3", "fire.sources"}});
+  c.push_back({"truncated_flow_list", {{"s.yaml", "name: tiny\nfire:\n  sources: [{x_m: 10, y_m:"}}, kSim, {"{d}/s.yaml:3", "malformed YAML"}});
+  c.push_back({"two_documents", {{"s.yaml", "name: a\n---\nname: b\n"}}, kSim, {"{d}/s.yaml:3", "one YAML document"}});
+  c.push_back({"empty_file", {{"s.yaml", ""}}, kSim, {"{d}/s.yaml", "empty"}});
+  c.push_back({"top_level_list", {{"s.yaml", "- name: a\n"}}, kSim, {"{d}/s.yaml:1", "top level"}});
+  c.push_back({"nested_too_deep", {{"s.yaml", "name: t\nx: " + std::string(40, '[') + std::string(40, ']') + "\n"}}, kSim,
+               {"{d}/s.yaml:2", "nested deeper"}});
+  c.push_back({"calibration_free_unknown_path", {{"a.yaml", "name: q\ncalibration:\n  free: [body.mass_kg, body.colour]\n"}},
+               "calibrate --airframe {d}/a.yaml", {"{d}/a.yaml:3", "calibration.free[1]", "body.colour"}, "{d}/out/q.yaml"});
+  c.push_back({"calibration_free_empty", {{"a.yaml", "name: q\ncalibration:\n  free: []\n"}}, "calibrate --airframe {d}/a.yaml",
+               {"{d}/a.yaml", "calibration.free"}, "{d}/out/q.yaml"});
+  c.push_back({"experiment_no_train_scenarios", {{"e.yaml", "name: e\ntrain_scenarios: []\n"}}, kEvolve,
+               {"{d}/e.yaml:2", "train_scenarios"}});
+  c.push_back({"experiment_too_many_initial_gains", {{"e.yaml", "name: e\noptimizer:\n  population: 8\n  initial_gains: [hand-tuned, hand-tuned, "
+                                                                "hand-tuned, hand-tuned, hand-tuned, hand-tuned, hand-tuned, hand-tuned]\n"}},
+               kEvolve, {"{d}/e.yaml:4", "optimizer.initial_gains"}});
+  c.push_back({"aoi_not_whole_cells", {{"s.yaml", "name: t\naoi:\n  size_x_m: 1003\n"}}, kSim, {"{d}/s.yaml:3", "aoi.size_x_m", "multiple"}});
+  return c;
+}
+
+class BadInputTableTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTableTest, ExitsTwoNamingFileLineAndKeyAndLeavesNothingAtOut) {
+  const firetrack::test::TempDir temp;
+  const std::string d = temp.path().string();
+  const BadInput& c = GetParam();
+  for (const auto& [name, content] : c.files) {
+    const fs::path path = temp.path() / name;
+    if (content == "<fifo>") {
+      ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+    } else if (content == "<dir>") {
+      fs::create_directories(path);
+    } else if (content == "<17MiB>") {
+      firetrack::test::WriteFile(path, "name: big\n# " + std::string(17u << 20, 'x') + "\n");
+    } else {
+      firetrack::test::WriteFile(path, Expand(content, d));
+    }
+  }
+  const std::string out = Expand(c.out, d);
+  std::string args = Expand(c.args, d);
+  if (!out.empty()) args += " --out '" + out + "'";
+  const firetrack::test::RunOutcome o = firetrack::test::RunFiretrack(args, temp.path() / "log.txt");
+  EXPECT_EQ(o.exit_code, 2) << args << "\n" << o.output;
+  for (const std::string& m : c.mentions) {
+    EXPECT_NE(o.output.find(Expand(m, d)), std::string::npos) << "'" << Expand(m, d) << "' not in: " << o.output;
+  }
+  // One message, on one line, and no C++ internals.
+  EXPECT_EQ(o.output.find("firetrack: error: "), 0u) << o.output;
+  EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << o.output;
+  for (const char* internal : {"std::", "vector::", "bad_alloc", "basic_string", "yaml-cpp", "TBB"}) {
+    EXPECT_EQ(o.output.find(internal), std::string::npos) << internal << " in: " << o.output;
+  }
+  // Nothing at --out: no directory (unless it was there before), no staging directory.
+  const bool existed = std::any_of(c.files.begin(), c.files.end(), [&](const auto& f) { return Expand("{d}/" + f.first, d) == out; });
+  if (!out.empty() && !existed) {
+    EXPECT_FALSE(fs::exists(out)) << out;
+  }
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(temp.path())) {
+    EXPECT_EQ(e.path().filename().string().find("staging"), std::string::npos) << e.path();
+    EXPECT_EQ(e.path().filename().string().find("probe"), std::string::npos) << e.path();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadInputTableTest, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+
+TEST(BadInputTableSizeTest, TheTableHoldsAtLeastEightyCases) { EXPECT_GE(Cases().size(), 80u); }
+
+}  // namespace
