@@ -4,6 +4,8 @@
 
 #include <exception>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,6 +76,12 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   } catch (const core::RunError& e) {
     std::cerr << "firetrack: run failed: " << e.what() << "\n";
+    return kExitRunFailure;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "firetrack: run failed: out of memory\n";
+    return kExitRunFailure;
+  } catch (const std::length_error&) {
+    std::cerr << "firetrack: run failed: out of memory (a table grew past its largest size)\n";
     return kExitRunFailure;
   } catch (const std::exception& e) {
     std::cerr << "firetrack: run failed: " << e.what() << "\n";

@@ -54,12 +54,14 @@ void ReadFreeParameters(const Value& list, sim::Airframe& a) {
 }  // namespace
 
 sim::Airframe ParseAirframe(const std::string& yaml_text, const std::string& file) {
-  const Value root = detail::LoadRoot(yaml_text, &file);
-  sim::Airframe a;
-  a.source = file;
-  detail::ReadSchema(root, sim::AirframeSchema(), a,
-                     {{"battery.ocv_curve", ReadOcvCurve}, {"calibration.free", ReadFreeParameters}});
-  return a;
+  return detail::GuardYaml(file, [&] {
+    const Value root = detail::LoadRoot(yaml_text, &file);
+    sim::Airframe a;
+    a.source = file;
+    detail::ReadSchema(root, sim::AirframeSchema(), a,
+                       {{"battery.ocv_curve", ReadOcvCurve}, {"calibration.free", ReadFreeParameters}});
+    return a;
+  });
 }
 
 AirframeSource ReadAirframeSource(const std::string& name_or_path) {

@@ -28,10 +28,12 @@ void ReadGainsFile(const std::string& name) { ReadGains(name); }
 }  // namespace
 
 core::Gains ParseGains(const std::string& yaml_text, const std::string& file) {
-  const Value root = detail::LoadRoot(yaml_text, &file);
-  core::Gains gains;
-  detail::ReadSchema(root, core::GainsParamTable(), gains);
-  return gains;
+  return detail::GuardYaml(file, [&] {
+    const Value root = detail::LoadRoot(yaml_text, &file);
+    core::Gains gains;
+    detail::ReadSchema(root, core::GainsParamTable(), gains);
+    return gains;
+  });
 }
 
 core::Gains ReadGains(const std::string& name_or_path) {
@@ -40,20 +42,22 @@ core::Gains ReadGains(const std::string& name_or_path) {
 }
 
 ExperimentConfig ParseExperiment(const std::string& yaml_text, const std::string& file) {
-  const Value root = detail::LoadRoot(yaml_text, &file);
-  ExperimentConfig e;
-  using Reader = detail::CustomReader<ExperimentConfig>;
-  // Each scenario and gains file named is read here, so a bad one is refused before any run.
-  const std::vector<Reader> lists{
-      {"train_scenarios",
-       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.train_scenarios, 1, "scenario", ReadScenarioFile); }},
-      {"test_scenarios",
-       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.test_scenarios, 0, "scenario", ReadScenarioFile); }},
-      {"optimizer.initial_gains",
-       [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.optimizer.initial_gains, 0, "gains file", ReadGainsFile); }},
-  };
-  detail::ReadSchema(root, ExperimentSchema(), e, lists);
-  return e;
+  return detail::GuardYaml(file, [&] {
+    const Value root = detail::LoadRoot(yaml_text, &file);
+    ExperimentConfig e;
+    using Reader = detail::CustomReader<ExperimentConfig>;
+    // Each scenario and gains file named is read here, so a bad one is refused before any run.
+    const std::vector<Reader> lists{
+        {"train_scenarios",
+         [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.train_scenarios, 1, "scenario", ReadScenarioFile); }},
+        {"test_scenarios",
+         [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.test_scenarios, 0, "scenario", ReadScenarioFile); }},
+        {"optimizer.initial_gains",
+         [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.optimizer.initial_gains, 0, "gains file", ReadGainsFile); }},
+    };
+    detail::ReadSchema(root, ExperimentSchema(), e, lists);
+    return e;
+  });
 }
 
 ExperimentConfig ReadExperiment(const std::string& name_or_path) {

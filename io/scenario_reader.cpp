@@ -26,17 +26,19 @@ void ReadSources(const Value& list, sim::Scenario& s) {
 }  // namespace
 
 sim::Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
-  const Value root = detail::LoadRoot(yaml_text, &file);
-  sim::Scenario s;
-  s.source = file;
-  detail::ReadSchema(root, sim::ScenarioSchema(), s, {{"fire.sources", ReadSources}});
-  // The airframe it names is read now, in a kinematic run too (a bad one is bad input).
-  const YAML::Node rigid_body = root.node()["rigid_body"];
-  if (rigid_body && rigid_body.IsMap() && rigid_body["airframe"]) {
-    const Value at(&file, rigid_body["airframe"], "rigid_body.airframe", root.line());
-    detail::ReadReferenced(at, s.rigid_body.airframe, "airframe", [](const std::string& name) { ReadAirframe(name); });
-  }
-  return s;
+  return detail::GuardYaml(file, [&] {
+    const Value root = detail::LoadRoot(yaml_text, &file);
+    sim::Scenario s;
+    s.source = file;
+    detail::ReadSchema(root, sim::ScenarioSchema(), s, {{"fire.sources", ReadSources}});
+    // The airframe it names is read now, in a kinematic run too (a bad one is bad input).
+    const YAML::Node rigid_body = root.node()["rigid_body"];
+    if (rigid_body && rigid_body.IsMap() && rigid_body["airframe"]) {
+      const Value at(&file, rigid_body["airframe"], "rigid_body.airframe", root.line());
+      detail::ReadReferenced(at, s.rigid_body.airframe, "airframe", [](const std::string& name) { ReadAirframe(name); });
+    }
+    return s;
+  });
 }
 
 sim::Scenario ReadScenario(const std::string& name_or_path) {

@@ -264,6 +264,17 @@ void ReadReferenced(const Value& at, const std::string& name, const std::string&
   }
 }
 
+/// Runs `parse()`; a yaml-cpp exception escaping it (a node used as what it is not) is
+/// rethrown as an InputError on `file` at the node's line, so no library text reaches the user.
+template <class Parse>
+auto GuardYaml(const std::string& file, Parse&& parse) -> decltype(parse()) {
+  try {
+    return parse();
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "malformed YAML: " + e.msg);
+  }
+}
+
 /// A model file's text and the name used in messages.
 struct ModelText {
   std::string text;   // the YAML

@@ -74,6 +74,17 @@ TEST_F(CliTest, AFullDiskLeavesNoPartialOutputs) {
   }
 }
 
+// A gains file whose own name is not UTF-8 is a fine input; metrics.json, which must be
+// UTF-8, names it with the bad byte written as \xFF.
+TEST_F(CliTest, AFileNameThatIsNotUtf8IsEscapedInTheOutputs) {
+  const fs::path gains = Write("g\xff.yaml", firetrack::test::ReadAll(fs::path(FIRETRACK_SOURCE_DIR) / "models/gains/hand-tuned.yaml"));
+  const fs::path out = dir_ / "out";
+  const RunOutcome o = Run("simulate --scenario train-1 --gains '" + gains.string() + "' --uavs 2 --steps 5 --out " + out.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const nlohmann::json m = nlohmann::json::parse(firetrack::test::ReadAll(out / "metrics.json"));
+  EXPECT_EQ(m["gains_file"].get<std::string>(), (dir_ / "g\\xFF.yaml").string());
+}
+
 TEST_F(CliTest, MalformedYamlNamesFileAndLine) {
   const fs::path f = Write("bad.yaml", "name: tiny\nfire:\n  wind_speed_mps: [1, 2\n  cell_m: 5\n");
   ExpectBadInput("simulate --scenario " + f.string() + " --gains hand-tuned", {f.string() + ":"});
