@@ -1,10 +1,12 @@
 #include "optimizer/evolution_session.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "optimizer/checkpoint_format.hpp"
 #include "optimizer/pareto.hpp"
 
 namespace firetrack::optimizer {
@@ -54,9 +56,9 @@ std::vector<double> ToRecord(const GenerationRow& r) {
           r.best_coverage, r.best_energy, r.wall_s};
 }
 
+constexpr std::size_t kRecordSize = 6;  // the numbers of ToRecord
+
 GenerationRow FromRecord(const std::vector<double>& v) {
-  if (v.size() != 6) throw std::runtime_error("unreadable checkpoint: a generation record of " +
-                                              std::to_string(v.size()) + " numbers");
   GenerationRow r;
   r.generation = static_cast<int>(v[0]);
   r.evaluations = static_cast<unsigned long long>(v[1]);
@@ -65,6 +67,63 @@ GenerationRow FromRecord(const std::vector<double>& v) {
   r.best_energy = v[4];
   r.wall_s = v[5];
   return r;
+}
+
+bool InUnit(double v) { return v >= 0.0 && v <= 1.0; }  // false for NaN too
+
+// The per-generation records must be those Record() wrote: one per generation 0..G, the
+// evaluations of a population evaluated once per generation, fractions in [0, 1], wall time
+// finite and never decreasing, and the last row the summary of the stored population.
+std::vector<GenerationRow> CheckedRows(const Nsga2Driver& d, const std::vector<Individual>& pop) {
+  const std::vector<std::vector<double>>& records = d.records();
+  if (d.generation() < 0 || records.size() != static_cast<std::size_t>(d.generation()) + 1) {
+    throw std::runtime_error("unreadable checkpoint: " + std::to_string(records.size()) +
+                             " generation records for generation " + std::to_string(d.generation()));
+  }
+  std::vector<GenerationRow> rows;
+  for (std::size_t g = 0; g < records.size(); ++g) {
+    const std::vector<double>& v = records[g];
+    const std::string which = "unreadable checkpoint: the record of generation " + std::to_string(g);
+    if (v.size() != kRecordSize) throw std::runtime_error(which + " does not have " + std::to_string(kRecordSize) + " numbers");
+    const double evaluations = static_cast<double>(pop.size()) * static_cast<double>(g + 1);
+    const double wall_before = rows.empty() ? 0.0 : rows.back().wall_s;
+    if (v[0] != static_cast<double>(g) || v[1] != evaluations || !InUnit(v[2]) || !InUnit(v[3]) || !InUnit(v[4]) ||
+        !std::isfinite(v[5]) || !(v[5] >= wall_before)) {
+      throw std::runtime_error(which + " is inconsistent (generation, evaluations, fractions in [0, 1], wall time)");
+    }
+    rows.push_back(FromRecord(v));
+  }
+  const GenerationRow now = Summarise(d.generation(), d.evaluations(), pop, rows.back().wall_s);
+  const GenerationRow& last = rows.back();
+  if (now.evaluations != last.evaluations || now.hypervolume != last.hypervolume ||
+      now.best_coverage != last.best_coverage || now.best_energy != last.best_energy) {
+    throw std::runtime_error("unreadable checkpoint: the last generation's record does not summarise its population "
+                             "(or the evaluation count is damaged)");
+  }
+  return rows;
+}
+
+// Genes inside core::Gains' bounds (the problem's bounds are those) and both objectives,
+// -FC and -RE, in [-1, 0].
+void CheckFiretrackPopulation(const Nsga2Driver& d) {
+  const auto [lower, upper] = d.population().get_problem().get_bounds();
+  for (int g = 0; g < core::kGeneCount; ++g) {
+    if (lower.size() != static_cast<std::size_t>(core::kGeneCount) || lower[g] != core::Gains::LowerBound(g) ||
+        upper[g] != core::Gains::UpperBound(g)) {
+      throw std::runtime_error("unreadable checkpoint: its problem's bounds are not the gains' bounds");
+    }
+  }
+  if (d.population().get_problem().get_nf() != 2) {
+    throw std::runtime_error("unreadable checkpoint: its problem does not have two objectives");
+  }
+  for (std::size_t i = 0; i < d.population().size(); ++i) {
+    for (double f : d.population().get_f()[i]) {
+      if (!(f >= -1.0 && f <= 0.0)) {
+        throw std::runtime_error("unreadable checkpoint: individual " + std::to_string(i) +
+                                 " has an objective outside [-1, 0] (coverage and energy are fractions)");
+      }
+    }
+  }
 }
 
 std::shared_ptr<const BatchFitness> Shared(BatchFitness fitness) {
@@ -107,26 +166,43 @@ EvolutionSession EvolutionSession::Start(const EvolutionSettings& settings, Batc
   return session;
 }
 
-EvolutionSession EvolutionSession::Resume(const EvolutionSettings& settings, BatchFitness fitness,
-                                          CheckpointStore& store) {
+CheckedCheckpoint EvolutionSession::ReadCheckpoint(const EvolutionSettings& settings, const CheckpointStore& store) {
   const std::optional<std::string> text = store.Load();
   if (!text) throw core::InputError(store.label(), 0, "--resume", "no checkpoint to resume from");
-  std::unique_ptr<Nsga2Driver> driver;
-  std::vector<GenerationRow> rows;
+  return ParseCheckpoint(*text, settings, store.label());
+}
+
+CheckedCheckpoint EvolutionSession::ParseCheckpoint(const std::string& text, const EvolutionSettings& settings,
+                                                    const std::string& label) {
+  const std::string body = UnsealCheckpoint(text, label);
+  CheckedCheckpoint c;
   try {
-    driver = std::make_unique<Nsga2Driver>(Nsga2Driver::Deserialize(*text, Shared(std::move(fitness))));
-    for (const std::vector<double>& r : driver->records()) rows.push_back(FromRecord(r));
+    c.driver = std::make_unique<Nsga2Driver>(Nsga2Driver::Deserialize(body));
   } catch (const std::runtime_error& e) {
-    throw core::InputError(store.label(), 0, "--resume", e.what());
+    throw core::InputError(label, 0, "--resume", e.what());
   }
   const std::string expected = Fingerprint(settings);
-  if (driver->fingerprint() != expected) {
-    throw core::InputError(store.label(), 0, "--resume",
-                           "the checkpoint belongs to another run (" + driver->fingerprint() +
+  if (c.driver->fingerprint() != expected) {
+    throw core::InputError(label, 0, "--resume",
+                           "the checkpoint belongs to another run (" + c.driver->fingerprint() +
                                "), not to this one (" + expected + ")");
   }
-  EvolutionSession session(settings, std::move(driver), store);
-  session.rows_ = std::move(rows);
+  try {
+    c.driver->Validate(settings.nsga2);
+    CheckFiretrackPopulation(*c.driver);
+    c.rows = CheckedRows(*c.driver, Individuals(c.driver->population()));
+  } catch (const std::runtime_error& e) {
+    throw core::InputError(label, 0, "--resume", e.what());
+  }
+  return c;
+}
+
+EvolutionSession EvolutionSession::Resume(const EvolutionSettings& settings, BatchFitness fitness,
+                                          CheckpointStore& store, CheckedCheckpoint checkpoint) {
+  if (!checkpoint.driver) throw std::invalid_argument("EvolutionSession::Resume: an empty checkpoint");
+  checkpoint.driver->Attach(Shared(std::move(fitness)));
+  EvolutionSession session(settings, std::move(checkpoint.driver), store);
+  session.rows_ = std::move(checkpoint.rows);
   if (!session.rows_.empty()) session.wall_before_s_ = session.rows_.back().wall_s;
   return session;
 }
@@ -135,7 +211,7 @@ void EvolutionSession::Record() {
   const double wall_s = wall_before_s_ + std::chrono::duration<double>(Clock::now() - started_).count();
   rows_.push_back(Summarise(driver_->generation(), driver_->evaluations(), Population(), wall_s));
   driver_->records().push_back(ToRecord(rows_.back()));
-  store_->Save(driver_->Serialize());
+  store_->Save(SealCheckpoint(driver_->Serialize()));
 }
 
 const GenerationRow& EvolutionSession::Evolve() {

@@ -57,15 +57,39 @@ struct EvolutionSettings {
                         // steps=...;dt=..."): the first part of the fingerprint
 };
 
+/// A stored checkpoint, read and checked (EvolutionSession::ReadCheckpoint), not yet resumed.
+struct CheckedCheckpoint {
+  std::unique_ptr<Nsga2Driver> driver;  // no fitness attached yet
+  std::vector<GenerationRow> rows;      // one per generation, generation 0 first
+};
+
 class EvolutionSession {
  public:
   /// A new run: evaluates generation 0 and checkpoints it. Throws std::invalid_argument for
   /// settings NSGA-II cannot run.
   static EvolutionSession Start(const EvolutionSettings& settings, BatchFitness fitness, CheckpointStore& store);
-  /// The run `store` holds, to be continued up to settings.generations (which may exceed the
-  /// stored run's). Throws core::InputError (the store's label, key "--resume") when there is
-  /// no checkpoint, it cannot be read, or it belongs to another run.
-  static EvolutionSession Resume(const EvolutionSettings& settings, BatchFitness fitness, CheckpointStore& store);
+  /// Reads the checkpoint `store` holds and checks it for a resume under `settings`, without
+  /// evaluating anything (so a caller can refuse a resume before any work). Throws
+  /// core::InputError (the store's label, key "--resume") when there is no checkpoint, or it
+  /// is refused by ParseCheckpoint.
+  static CheckedCheckpoint ReadCheckpoint(const EvolutionSettings& settings, const CheckpointStore& store);
+  /// The checkpoint text `text` (labelled `label` in messages) checked for a resume under
+  /// `settings`. Throws core::InputError(label, line, "--resume", ...) when its envelope is
+  /// refused (UnsealCheckpoint: old format, changed, truncated), its body cannot be read, it
+  /// belongs to another run (fingerprint), or its state is not one this run could have
+  /// reached (Nsga2Driver::Validate; genes outside core::Gains' bounds; objectives outside
+  /// [-1, 0]; records that do not match the generation count, the evaluations or the
+  /// population).
+  static CheckedCheckpoint ParseCheckpoint(const std::string& text, const EvolutionSettings& settings,
+                                           const std::string& label);
+  /// Continues `checkpoint` (from ReadCheckpoint with the same settings and store) up to
+  /// settings.generations (which may exceed the stored run's), with `fitness`.
+  static EvolutionSession Resume(const EvolutionSettings& settings, BatchFitness fitness, CheckpointStore& store,
+                                 CheckedCheckpoint checkpoint);
+  /// ReadCheckpoint, then Resume.
+  static EvolutionSession Resume(const EvolutionSettings& settings, BatchFitness fitness, CheckpointStore& store) {
+    return Resume(settings, std::move(fitness), store, ReadCheckpoint(settings, store));
+  }
   /// Resume when `resume`, else Start.
   static EvolutionSession Open(const EvolutionSettings& settings, BatchFitness fitness, CheckpointStore& store,
                                bool resume) {

@@ -1,8 +1,18 @@
 #include "optimizer/nsga2_driver.hpp"
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <locale>
+#include <new>
+#include <optional>
+#include <random>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
+#include <system_error>
 
+#include <boost/archive/archive_exception.hpp>
 #include <boost/archive/text_iarchive.hpp>
 #include <boost/archive/text_oarchive.hpp>
 #include <boost/serialization/string.hpp>
@@ -15,7 +25,139 @@
 namespace firetrack::optimizer {
 
 namespace {
+
 constexpr unsigned kGenerationsPerCall = 1;  // one generation per evolve() call, checkpointed
+constexpr std::size_t kEngineWords = 624;    // std::mt19937's state (pagmo's random engine)
+
+// Fails every std::size_t the archive reads above `bound`. Boost's text archives read each
+// collection count and string length as a std::size_t, before they reserve memory for it;
+// a real count is at most the archive's length (each element takes at least one byte), so
+// a damaged one fails the read instead of asking for gigabytes. pagmo's and Boost's other
+// integers (IDs, seeds, counters, versions) have other types and are not bounded here.
+class BoundedSizeNumGet final : public std::num_get<char> {
+ public:
+  explicit BoundedSizeNumGet(unsigned long bound) : bound_(bound) {}
+
+ protected:
+  iter_type do_get(iter_type in, iter_type end, std::ios_base& str, std::ios_base::iostate& err,
+                   unsigned long& v) const override {
+    in = std::num_get<char>::do_get(in, end, str, err, v);
+    if (v > bound_) {
+      err |= std::ios_base::failbit;
+      v = 0;
+    }
+    return in;
+  }
+
+ private:
+  unsigned long bound_;
+};
+
+[[noreturn]] void Unreadable(const std::string& what) { throw std::runtime_error("unreadable checkpoint: " + what); }
+
+// What a Boost archive exception means for a checkpoint, in words (never the library's text).
+std::string ArchiveProblem(const boost::archive::archive_exception& e) {
+  switch (e.code) {
+    case boost::archive::archive_exception::invalid_signature:
+      return "its body is not a Boost text archive";
+    case boost::archive::archive_exception::unsupported_version:
+    case boost::archive::archive_exception::unsupported_class_version:
+      return "its archive was written by another version of Boost or pagmo";
+    case boost::archive::archive_exception::unregistered_class:
+      return "its archive names a type firetrack does not know";
+    case boost::archive::archive_exception::input_stream_error:
+      return "its archive ends early or holds a value that does not fit (a count or length longer than the file)";
+    default:
+      return "its archive is damaged";
+  }
+}
+
+std::string AlgorithmArchive(const pagmo::nsga2& algorithm) {
+  std::ostringstream out;
+  {
+    boost::archive::text_oarchive ar(out);
+    ar << algorithm;
+  }
+  return out.str();
+}
+
+// pagmo's text of a random engine's state (pagmo/s11n.hpp: the engine streamed, "C" locale).
+std::string EngineText(const std::mt19937& engine) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out << engine;
+  return out.str();
+}
+
+// True for libstdc++'s text of a std::mt19937: 624 words below 2^32 and the index (<= 624),
+// separated by single spaces.
+bool IsEngineText(std::string_view text) {
+  std::size_t pos = 0;
+  for (std::size_t i = 0; i <= kEngineWords; ++i) {
+    if (i > 0 && (pos >= text.size() || text[pos++] != ' ')) return false;
+    unsigned long long v = 0;
+    const auto [end, error] = std::from_chars(text.data() + pos, text.data() + text.size(), v);
+    if (error != std::errc{} || v > (i < kEngineWords ? 0xffffffffULL : kEngineWords)) return false;
+    pos = static_cast<std::size_t>(end - text.data());
+  }
+  return pos == text.size();
+}
+
+// The algorithm must be the one Nsga2Driver's constructor makes from `s`, up to the state of
+// its random engine: compared as archives, the engine's text cut out of both.
+void CheckAlgorithm(const pagmo::nsga2& algorithm, const Nsga2Settings& s) {
+  pagmo::nsga2 fresh(kGenerationsPerCall, s.crossover_probability, s.eta_c, s.mutation_probability, s.eta_m, s.seed);
+  fresh.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
+  const std::string expected = AlgorithmArchive(fresh);
+  const std::string engine = EngineText(std::mt19937(s.seed));
+  const std::size_t at = expected.find(" " + std::to_string(engine.size()) + " " + engine + " ");
+  if (at == std::string::npos) throw std::logic_error("Nsga2Driver: pagmo's nsga2 archive has an unknown layout");
+  const std::string before = expected.substr(0, at + 1);
+  const std::string after = expected.substr(at + 1 + std::to_string(engine.size()).size() + 1 + engine.size());
+  const std::string loaded = AlgorithmArchive(algorithm);
+  const std::string_view middle = std::string_view(loaded).substr(
+      before.size(), loaded.size() >= before.size() + after.size() ? loaded.size() - before.size() - after.size() : 0);
+  const std::size_t space = middle.find(' ');
+  const bool same = loaded.size() > before.size() + after.size() && loaded.compare(0, before.size(), before) == 0 &&
+                    loaded.compare(loaded.size() - after.size(), after.size(), after) == 0 &&
+                    space != std::string_view::npos &&
+                    middle.substr(0, space) == std::to_string(middle.size() - space - 1) &&
+                    IsEngineText(middle.substr(space + 1));
+  if (!same) {
+    Unreadable("its NSGA-II settings are not those of this run (one generation per call, crossover " +
+               std::to_string(s.crossover_probability) + ", eta_c " + std::to_string(s.eta_c) + ", mutation " +
+               std::to_string(s.mutation_probability) + ", eta_m " + std::to_string(s.eta_m) + ", seed " +
+               std::to_string(s.seed) + "), or its random engine's state is damaged");
+  }
+}
+
+bool AllFinite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+// The problem pagmo cached in the archive must be the one pagmo derives from its own UDP.
+void CheckProblem(const pagmo::problem& loaded) {
+  const FitnessProblem* udp = loaded.extract<FitnessProblem>();
+  if (udp == nullptr) Unreadable("not a firetrack problem");
+  std::optional<pagmo::problem> derived;
+  try {
+    derived.emplace(*udp);
+  } catch (const std::invalid_argument&) {
+    Unreadable("the problem's bounds are invalid");
+  }
+  const pagmo::problem& d = *derived;
+  const bool same = loaded.get_bounds() == d.get_bounds() && loaded.get_nobj() == d.get_nobj() &&
+                    loaded.get_nec() == d.get_nec() && loaded.get_nic() == d.get_nic() &&
+                    loaded.get_nix() == d.get_nix() && loaded.get_c_tol() == d.get_c_tol() &&
+                    loaded.has_batch_fitness() == d.has_batch_fitness() && loaded.has_gradient() == d.has_gradient() &&
+                    loaded.has_gradient_sparsity() == d.has_gradient_sparsity() &&
+                    loaded.has_hessians() == d.has_hessians() &&
+                    loaded.has_hessians_sparsity() == d.has_hessians_sparsity() &&
+                    loaded.has_set_seed() == d.has_set_seed() && loaded.get_name() == d.get_name() &&
+                    loaded.get_thread_safety() == d.get_thread_safety();
+  if (!same) Unreadable("the problem's dimensions or bounds do not match its definition");
+}
+
 }  // namespace
 
 Nsga2Driver::Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& s, std::string fingerprint,
@@ -41,18 +183,61 @@ Nsga2Driver::Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& s, 
 
 Nsga2Driver Nsga2Driver::Deserialize(const std::string& text, std::shared_ptr<const BatchFitness> fitness) {
   Nsga2Driver d;
+  bool complete = false;
   try {
     std::istringstream in(text);
+    in.imbue(std::locale(std::locale::classic(), new BoundedSizeNumGet(text.size())));
     boost::archive::text_iarchive ar(in);
     ar >> d.algorithm_ >> d.population_ >> d.generation_ >> d.fingerprint_ >> d.records_;
-  } catch (const std::exception& e) {
-    throw std::runtime_error(std::string("unreadable checkpoint: ") + e.what());
+    in >> std::ws;
+    complete = in.eof();
+  } catch (const boost::archive::archive_exception& e) {
+    Unreadable(ArchiveProblem(e));
+  } catch (const std::exception&) {
+    // std::length_error, std::bad_alloc and the like: their text means nothing to a user.
+    Unreadable("its archive is damaged (a count, length or value that does not fit)");
   }
-  FitnessProblem* udp = d.population_.get_problem().extract<FitnessProblem>();
-  if (udp == nullptr) throw std::runtime_error("unreadable checkpoint: not a firetrack problem");
-  udp->Attach(std::move(fitness));
+  if (!complete) Unreadable("bytes after the end of its archive");
+  if (d.population_.get_problem().extract<FitnessProblem>() == nullptr) Unreadable("not a firetrack problem");
+  d.Attach(std::move(fitness));
   d.algorithm_.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
   return d;
+}
+
+void Nsga2Driver::Validate(const Nsga2Settings& s) const {
+  CheckAlgorithm(algorithm_, s);
+  const pagmo::problem& problem = population_.get_problem();
+  CheckProblem(problem);
+  const std::size_t n = population_.size();
+  if (n != s.population) {
+    Unreadable("a population of " + std::to_string(n) + ", but this run's is " + std::to_string(s.population));
+  }
+  if (population_.get_f().size() != n || population_.get_ID().size() != n) {
+    Unreadable("the population's decision and fitness vectors differ in number");
+  }
+  const auto [lower, upper] = problem.get_bounds();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<double>& x = population_.get_x()[i];
+    if (x.size() != lower.size() || !AllFinite(x)) {
+      Unreadable("individual " + std::to_string(i) + " does not have " + std::to_string(lower.size()) +
+                 " finite genes");
+    }
+    for (std::size_t g = 0; g < x.size(); ++g) {
+      if (x[g] < lower[g] || x[g] > upper[g]) {
+        Unreadable("gene " + std::to_string(g + 1) + " of individual " + std::to_string(i) + " is outside [" +
+                   std::to_string(lower[g]) + ", " + std::to_string(upper[g]) + "]");
+      }
+    }
+    const std::vector<double>& f = population_.get_f()[i];
+    if (f.size() != problem.get_nf() || !AllFinite(f)) {
+      Unreadable("individual " + std::to_string(i) + " does not have " + std::to_string(problem.get_nf()) +
+                 " finite objectives");
+    }
+  }
+}
+
+void Nsga2Driver::Attach(std::shared_ptr<const BatchFitness> fitness) {
+  population_.get_problem().extract<FitnessProblem>()->Attach(std::move(fitness));
 }
 
 void Nsga2Driver::Evolve() {

@@ -34,9 +34,22 @@ class Nsga2Driver {
   Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& settings, std::string fingerprint,
               const std::vector<std::vector<double>>& initial = {});
 
-  /// Restores a driver from Serialize() text and attaches `fitness` to its problem. Throws
-  /// std::runtime_error on unreadable text.
-  static Nsga2Driver Deserialize(const std::string& text, std::shared_ptr<const BatchFitness> fitness);
+  /// Restores a driver from Serialize() text, with `fitness` attached to its problem (or
+  /// none yet: Attach it before Evolve). Throws std::runtime_error on unreadable text: one
+  /// that is not such an archive, ends early, or holds a count or length larger than the
+  /// text itself (so a damaged length field cannot ask for gigabytes); the message never
+  /// quotes a library's exception text alone.
+  static Nsga2Driver Deserialize(const std::string& text, std::shared_ptr<const BatchFitness> fitness = nullptr);
+
+  /// Throws std::runtime_error naming the first way a deserialized state is not one that
+  /// Nsga2Driver(problem, settings, ...) and Evolve() calls produce: an algorithm other than
+  /// a one-generation nsga2 of `settings` (its random engine's state aside), a population of
+  /// another size, a problem whose cached dimensions or bounds differ from its own, genes
+  /// outside the bounds or non-finite, fitness vectors of another length or non-finite.
+  void Validate(const Nsga2Settings& settings) const;
+
+  /// Attaches (or replaces) the problem's fitness function.
+  void Attach(std::shared_ptr<const BatchFitness> fitness);
 
   /// Evolves one generation.
   void Evolve();

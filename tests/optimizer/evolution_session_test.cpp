@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "tests/optimizer/checkpoint_reseal.hpp"
 
 namespace firetrack::optimizer {
 namespace {
@@ -126,6 +127,102 @@ TEST(EvolutionSessionTest, TheFingerprintNamesTheProblemTheSettingsAndTheWarmSta
   EXPECT_NE(f.find(";seed=5;initial=hand-tuned,"), std::string::npos) << f;
   s.nsga2.eta_m = 20.0;
   EXPECT_NE(Fingerprint(s), f);
+}
+
+TEST(EvolutionSessionTest, TheTestsOwnDigestIsFnv1a64) {
+  EXPECT_EQ(test::IndependentFnv1a64("a"), 0xaf63dc4c8601ec8cULL);  // published test vector
+  EXPECT_EQ(test::IndependentFnv1a64("foobar"), 0x85944171f73967e8ULL);
+}
+
+// A stored two-generation run, the fitness counting its calls, and the refusal of a resume.
+class CheckpointRefusalTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    EvolutionSession s = EvolutionSession::Start(Settings(2), Zdt1OnGenes, store_);
+    s.Run();
+    population_ = s.Population();
+    body_ = test::CheckpointBody(*store_.text);
+    ASSERT_EQ(test::Reseal(body_), *store_.text);  // the test's header is firetrack's
+  }
+  // The message with which resuming from `text` is refused; fails the test if it is not, or
+  // if anything was evaluated.
+  std::string Refusal(const std::string& text) {
+    MemoryStore store;
+    store.text = text;
+    int calls = 0;
+    const BatchFitness counting = [&calls](const std::vector<std::vector<double>>& xs) {
+      ++calls;
+      return Zdt1OnGenes(xs);
+    };
+    std::string message;
+    try {
+      EvolutionSession::Resume(Settings(4), counting, store).Run();
+      ADD_FAILURE() << "resumed";
+    } catch (const core::InputError& e) {
+      EXPECT_EQ(e.file(), "memory");
+      EXPECT_EQ(e.key(), "--resume");
+      message = e.what();
+    }
+    EXPECT_EQ(calls, 0);
+    EXPECT_EQ(store.saves, 0);
+    for (const char* raw : {"vector::", "bad_alloc", "basic_string", "input stream error", "std::"}) {
+      EXPECT_EQ(message.find(raw), std::string::npos) << message;
+    }
+    return message;
+  }
+
+  MemoryStore store_;
+  std::vector<Individual> population_;
+  std::string body_;
+};
+
+TEST_F(CheckpointRefusalTest, ADigitChangedInRangeIsRefusedByTheChecksum) {
+  const double gene = population_[3].gains.c[4];
+  const std::string spelled = test::ArchiveDouble(gene);
+  // The ninth significant digit changed: still well inside [-5e5, 5e5].
+  std::string changed = spelled;
+  changed[9] = changed[9] == '5' ? '6' : '5';
+  const std::string tampered = test::ReplaceOnce(*store_.text, spelled, changed);
+  EXPECT_NE(Refusal(tampered).find("checksum does not match"), std::string::npos) << Refusal(tampered);
+  EXPECT_NE(Refusal(store_.text->substr(0, store_.text->size() / 2)).find("truncated"), std::string::npos);
+  EXPECT_NE(Refusal(body_).find("older firetrack"), std::string::npos);
+}
+
+TEST_F(CheckpointRefusalTest, AResealedGeneOutsideTheGainsBoundsIsRefused) {
+  const std::string spelled = test::ArchiveDouble(population_[2].gains.c[0]);
+  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, spelled, "6.00000000000000000e+05")));
+  EXPECT_NE(message.find("gene 1 of individual 2 is outside"), std::string::npos) << message;
+  const std::string nan = Refusal(test::Reseal(test::ReplaceOnce(body_, spelled, "nan")));
+  EXPECT_FALSE(nan.empty());
+}
+
+TEST_F(CheckpointRefusalTest, AResealedObjectiveOutOfRangeIsRefused) {
+  // Individual 1's -FC, the first number after its genes.
+  const std::string spelled = test::ArchiveDouble(-population_[1].coverage);
+  const std::size_t after = body_.find(test::ArchiveDouble(population_.back().gains.e.back()));
+  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, spelled, "-1.50000000000000000e+00", after)));
+  EXPECT_NE(message.find("outside [-1, 0]"), std::string::npos) << message;
+}
+
+TEST_F(CheckpointRefusalTest, AResealedGenerationCountOtherThanTheRecordsIsRefused) {
+  const std::string fingerprint = Fingerprint(Settings(2));
+  const std::string spelled = " " + std::to_string(fingerprint.size()) + " " + fingerprint;
+  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, " 2" + spelled, " 5" + spelled)));
+  EXPECT_NE(message.find("3 generation records for generation 5"), std::string::npos) << message;
+}
+
+TEST_F(CheckpointRefusalTest, AResealedAlgorithmOfOtherSettingsIsRefused) {
+  // The crossover probability 0.95 in the archived nsga2, made 0.9: a valid probability.
+  const std::string message =
+      Refusal(test::Reseal(test::ReplaceOnce(body_, test::ArchiveDouble(0.95), test::ArchiveDouble(0.9))));
+  EXPECT_NE(message.find("NSGA-II settings are not those of this run"), std::string::npos) << message;
+}
+
+TEST_F(CheckpointRefusalTest, AResealedLengthLongerThanTheFileIsRefusedWithoutAllocatingIt) {
+  const std::string fingerprint = Fingerprint(Settings(2));
+  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(
+      body_, " " + std::to_string(fingerprint.size()) + " " + fingerprint, " 4611686018427387904 " + fingerprint)));
+  EXPECT_NE(message.find("longer than the file"), std::string::npos) << message;
 }
 
 }  // namespace
