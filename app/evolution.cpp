@@ -1,6 +1,8 @@
 #include "app/evolution.hpp"
 
 #include <iostream>
+#include <optional>
+#include <utility>
 
 #include "app/progress.hpp"
 #include "core/error.hpp"
@@ -16,9 +18,9 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   EvolutionSummary summary;
   const optimizer::EvolutionSettings settings = io::EvolutionSettingsOf(e);
   io::FileCheckpoint checkpoint(out / "checkpoint.txt");
-  if (resume && !checkpoint.Load()) {  // a refused resume leaves nothing behind
-    throw core::InputError(checkpoint.label(), 0, "--resume", "no checkpoint to resume from");
-  }
+  // Read and checked once, before any work: a refused resume builds no fire, runs nothing.
+  std::optional<optimizer::CheckedCheckpoint> stored;
+  if (resume) stored = optimizer::EvolutionSession::ReadCheckpoint(settings, checkpoint);
   // The training fires, built once and shared by every evaluation on every thread.
   const auto start = Clock::now();
   sim::RunContext train;
@@ -26,8 +28,10 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   summary.fire_history_s = SecondsSince(start);
   io::EnsureDirectory(out);
   exec::ThreadExecutor executor(threads);
+  optimizer::BatchFitness fitness = sim::MeanObjectivesFitness(train, executor);
   optimizer::EvolutionSession session =
-      optimizer::EvolutionSession::Open(settings, sim::MeanObjectivesFitness(train, executor), checkpoint, resume);
+      stored ? optimizer::EvolutionSession::Resume(settings, std::move(fitness), checkpoint, std::move(*stored))
+             : optimizer::EvolutionSession::Start(settings, std::move(fitness), checkpoint);
   if (resume) std::cerr << label << ": resuming after generation " << session.generation() << "\n";
   session.Run([&](const optimizer::EvolutionSession& s) {
     io::WriteGenerationsCsv(out / "generations.csv", s.generations());

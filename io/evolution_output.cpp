@@ -84,12 +84,26 @@ void WriteGenerationsCsv(const std::filesystem::path& path, const std::vector<op
 
 std::optional<std::string> FileCheckpoint::Load() const {
   std::error_code error;
-  if (!std::filesystem::exists(path_, error)) return std::nullopt;
+  const std::filesystem::file_status status = std::filesystem::status(path_, error);
+  if (status.type() == std::filesystem::file_type::not_found) return std::nullopt;
+  if (status.type() != std::filesystem::file_type::regular) {
+    throw core::InputError(path_.string(), 0, "--resume", "the checkpoint is not a regular file");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(path_, error);
+  if (error || size > kMaxCheckpointBytes) {
+    throw core::InputError(path_.string(), 0, "--resume",
+                           "the checkpoint is larger than " + std::to_string(kMaxCheckpointBytes >> 20) +
+                               " MiB, more than any run writes");
+  }
   std::ifstream in(path_, std::ios::binary);
   if (!in) throw core::InputError(path_.string(), 0, "--resume", "cannot open the checkpoint");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  // One byte more than the size probed means the file grew meanwhile: not a checkpoint at rest.
+  if (static_cast<std::uintmax_t>(in.gcount()) != size || in.peek() != std::ifstream::traits_type::eof()) {
+    throw core::InputError(path_.string(), 0, "--resume", "the checkpoint changed while it was read");
+  }
+  return text;
 }
 
 void FileCheckpoint::Save(const std::string& text) { WriteFileAtomic(path_, text); }

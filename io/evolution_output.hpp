@@ -3,6 +3,7 @@
 // population.csv, balanced.yaml, front.png/.svg and checkpoint.txt; gains files in general;
 // and the evolution settings an experiment file asks for.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,7 +26,14 @@ void WriteGenerationsCsv(const std::filesystem::path& path, const std::vector<op
 /// A checkpoint kept in one file, written atomically (WriteFileAtomic).
 class FileCheckpoint final : public optimizer::CheckpointStore {
  public:
+  /// The largest checkpoint Load reads: population 100000 (the experiment schema's most)
+  /// takes about 60 MiB.
+  static constexpr std::uintmax_t kMaxCheckpointBytes = std::uintmax_t{256} << 20;
+
   explicit FileCheckpoint(std::filesystem::path path) : path_(std::move(path)) {}
+  /// The file's text, or nullopt when it does not exist. Throws core::InputError (the path,
+  /// key "--resume") for a file that is not a regular file, is larger than
+  /// kMaxCheckpointBytes or cannot be read.
   std::optional<std::string> Load() const override;
   void Save(const std::string& text) override;
   std::string label() const override { return path_.string(); }

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 
+#include "tests/optimizer/checkpoint_reseal.hpp"
 #include "tests/test_support.hpp"
 
 namespace {
@@ -78,6 +80,53 @@ TEST_F(EvolveCliTest, ResumingAnotherRunOrNothingIsABadInput) {
   ASSERT_EQ(Run("evolve --experiment " + experiment_.string() + " --generations 1 --out " + (dir_ / "a").string()), 0);
   EXPECT_EQ(Run("evolve --experiment " + experiment_.string() + " --seed 8 --resume --out " + (dir_ / "a").string(), &output), 2);
   EXPECT_NE(output.find("another run"), std::string::npos) << output;
+}
+
+// The first gene (c1) of population.csv's first individual.
+double FirstGene(const std::string& population_csv) {
+  std::istringstream rows(population_csv);
+  std::string header, row, cell;
+  std::getline(rows, header);
+  std::getline(rows, row);
+  std::istringstream cells(row);
+  for (int column = 0; column < 3; ++column) std::getline(cells, cell, ',');  // coverage, energy_remaining, c1
+  return std::stod(cell);
+}
+
+TEST_F(EvolveCliTest, AChangedCheckpointIsRefusedBeforeAnyWork) {
+  const fs::path out = dir_ / "cp";
+  const std::string common = "evolve --experiment " + experiment_.string() + " --threads 2";
+  ASSERT_EQ(Run(common + " --generations 1 --out " + out.string()), 0);
+  const fs::path checkpoint = out / "checkpoint.txt";
+  const std::string original = Read(checkpoint), generations = Read(out / "generations.csv");
+  const std::string body = firetrack::test::CheckpointBody(original);
+  const std::string gene = firetrack::test::ArchiveDouble(FirstGene(Read(out / "population.csv")));
+  std::string in_range = gene;
+  in_range[8] = in_range[8] == '3' ? '4' : '3';  // the eighth significant digit
+  const std::pair<std::string, std::string> cases[] = {
+      {firetrack::test::ReplaceOnce(original, gene, in_range), "checksum does not match"},
+      {original.substr(0, original.size() - 100), "truncated"},
+      {body, "written by an older firetrack"},
+      {"", "not a firetrack checkpoint"},
+      {firetrack::test::Reseal(firetrack::test::ReplaceOnce(body, gene, "-7.00000000000000000e+05")), "is outside"},
+  };
+  for (const auto& [text, says] : cases) {
+    Write("cp/checkpoint.txt", text);
+    std::string output;
+    EXPECT_EQ(Run(common + " --generations 3 --resume --out " + out.string(), &output), 2) << says;
+    EXPECT_NE(output.find(checkpoint.string() + ":"), std::string::npos) << output;
+    EXPECT_NE(output.find("key '--resume'"), std::string::npos) << output;
+    EXPECT_NE(output.find(says), std::string::npos) << output;
+    // Nothing ran: no progress line, and the files are as they were left.
+    EXPECT_EQ(output.find("generation"), std::string::npos) << output;
+    EXPECT_EQ(Read(checkpoint), text);
+    EXPECT_EQ(Read(out / "generations.csv"), generations);
+  }
+  // The untouched checkpoint still resumes.
+  Write("cp/checkpoint.txt", original);
+  std::string output;
+  EXPECT_EQ(Run(common + " --generations 2 --resume --out " + out.string(), &output), 0) << output;
+  EXPECT_NE(output.find("resuming after generation 1"), std::string::npos) << output;
 }
 
 TEST_F(EvolveCliTest, PopulationMustBeAMultipleOfFourAndAtLeastEight) {
