@@ -109,5 +109,29 @@ TEST(Nsga2DriverTest, GarbageCheckpointIsRejected) {
   EXPECT_THROW(Nsga2Driver::Deserialize("not an archive", Zdt1Batch(Threads(1))), std::runtime_error);
 }
 
+TEST(Nsga2DriverTest, ValidateAcceptsItsOwnStateAndRefusesOtherSettings) {
+  Nsga2Driver first(Zdt1Problem(), Settings(), "zdt1");
+  for (int g = 0; g < 3; ++g) first.Evolve();
+  const Nsga2Driver loaded = Nsga2Driver::Deserialize(first.Serialize());
+  EXPECT_NO_THROW(loaded.Validate(Settings()));
+  const auto refused = [&](Nsga2Settings s) {
+    try {
+      loaded.Validate(s);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Nsga2Settings s = Settings();
+  s.population = 24;
+  EXPECT_NE(refused(s).find("a population of 20, but this run's is 24"), std::string::npos) << refused(s);
+  for (auto change : {+[](Nsga2Settings& o) { o.seed = 43; }, +[](Nsga2Settings& o) { o.eta_m = 20.0; },
+                      +[](Nsga2Settings& o) { o.crossover_probability = 0.9; }}) {
+    s = Settings();
+    change(s);
+    EXPECT_NE(refused(s).find("NSGA-II settings are not those of this run"), std::string::npos) << refused(s);
+  }
+}
+
 }  // namespace
 }  // namespace firetrack::optimizer
