@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/embedded_models.hpp"
+#include "io/yaml_documents.hpp"
 
 namespace firetrack::io::detail {
 namespace {
@@ -233,7 +234,7 @@ void GivenKeys::Blame(const core::ParamVerdict& verdict, const Value& root) cons
 Value LoadRoot(const std::string& text, const std::string* file) {
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(text);
+    documents = LoadDocuments(text);  // YAML::LoadAll, which can hang on yaml-cpp 0.7
   } catch (const YAML::Exception& e) {
     // A truncated file fails at its end: name its last line, not the one past it.
     const int last_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) +
