@@ -3,12 +3,14 @@
 // NSGA-II hands every generation's offspring to pagmo::member_bfe, which calls the problem's
 // batch_fitness once, so the whole generation becomes one batch of the batch seam.
 
+#include <exception>
 #include <functional>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include <boost/serialization/split_member.hpp>
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 #include <pagmo/problem.hpp>
@@ -46,12 +48,23 @@ class FitnessProblem {
   void Attach(std::shared_ptr<const BatchFitness> fitness) { fitness_ = std::move(fitness); }
 
   template <typename Archive>
-  void serialize(Archive& ar, unsigned /*version*/) {
-    ar & lower_;
-    ar & upper_;
-    ar & objectives_;
-    ar & name_;
+  void save(Archive& ar, unsigned /*version*/) const {
+    ar << lower_ << upper_ << objectives_ << name_;
   }
+  /// Never throws: Boost 1.74 leaks an object it loads through a pointer (pagmo's problem
+  /// holds this one so) when loading the object's members throws. A damaged archive leaves
+  /// the bounds empty here, which pagmo and Nsga2Driver::Validate refuse, and the stream's
+  /// error makes the archive's next read throw, outside this object.
+  template <typename Archive>
+  void load(Archive& ar, unsigned /*version*/) {
+    try {
+      ar >> lower_ >> upper_ >> objectives_ >> name_;
+    } catch (const std::exception&) {
+      lower_.clear();
+      upper_.clear();
+    }
+  }
+  BOOST_SERIALIZATION_SPLIT_MEMBER()
 
  private:
   std::vector<double> lower_, upper_;

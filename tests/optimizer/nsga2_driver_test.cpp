@@ -133,5 +133,25 @@ TEST(Nsga2DriverTest, ValidateAcceptsItsOwnStateAndRefusesOtherSettings) {
   }
 }
 
+// Found by fuzz_checkpoint: an archive that breaks inside the problem's own members (here a
+// bound spelled "1.0_+00", so the objective count after it cannot be read) used to leak the
+// half-loaded problem (Boost 1.74 frees no object it loads through a pointer when loading
+// its members throws); LeakSanitizer (scripts/test.sh --sanitize) reported it.
+TEST(Nsga2DriverTest, AnArchiveBrokenInsideTheProblemIsRefusedWithoutALeak) {
+  const std::string text = Nsga2Driver(Zdt1Problem(), Settings(), "zdt1").Serialize();
+  const std::string whole = "1.00000000000000000e+00 2 ";  // the last upper bound, then the objective count
+  const std::size_t at = text.find(whole);
+  ASSERT_NE(at, std::string::npos);
+  std::string broken = text;
+  broken[at + 19] = '_';
+  try {
+    Nsga2Driver::Deserialize(broken);
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("unreadable checkpoint"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(Nsga2Driver::Deserialize(text).Validate(Settings()));
+}
+
 }  // namespace
 }  // namespace firetrack::optimizer
