@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages firetrack needs (only those missing), then configures and
 # builds with CMake and Ninja. Usage: scripts/setup.sh [BUILD_DIR] [extra cmake args...]
+#        scripts/setup.sh --packages-only   (installs, builds nothing; scripts/fuzz.sh uses it)
 # Nothing is downloaded at build time; every library comes from Debian.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,6 +10,7 @@ packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
           libcli11-dev nlohmann-json3-dev libcairo2-dev fonts-dejavu-core
           libbullet-dev libsundials-dev libpagmo-dev libboost-serialization-dev libtbb-dev
+          clang-14 libfuzzer-14-dev  # only scripts/fuzz.sh: libFuzzer targets (tests/fuzz)
           python3)  # python3: only scripts/check-rigid-body.sh reads metrics.json with it
 missing=()
 for p in "${packages[@]}"; do
@@ -22,6 +24,7 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
+[ "${1:-}" = "--packages-only" ] && exit 0
 build_dir=${1:-build}
 shift || true
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >&2
