@@ -11,6 +11,7 @@
 #include "io/config_reader.hpp"
 #include "io/csv_writer.hpp"
 #include "io/front_figure.hpp"
+#include "io/input_file.hpp"
 
 namespace firetrack::io {
 
@@ -84,12 +85,8 @@ void WriteGenerationsCsv(const std::filesystem::path& path, const std::vector<op
 
 std::optional<std::string> FileCheckpoint::Load() const {
   std::error_code error;
-  if (!std::filesystem::exists(path_, error)) return std::nullopt;
-  std::ifstream in(path_, std::ios::binary);
-  if (!in) throw core::InputError(path_.string(), 0, "--resume", "cannot open the checkpoint");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  if (std::filesystem::status(path_, error).type() == std::filesystem::file_type::not_found) return std::nullopt;
+  return ReadInputFile(path_.string(), "--resume", kMaxCheckpointBytes);  // a regular file, capped
 }
 
 void FileCheckpoint::Save(const std::string& text) { WriteFileAtomic(path_, text); }

@@ -21,7 +21,7 @@ std::string KindOf(mode_t mode) {
   return "not a regular file";
 }
 
-std::string CapText() { return std::to_string(kMaxInputBytes >> 20) + " MiB"; }
+std::string CapText(std::size_t max_bytes) { return std::to_string(max_bytes >> 20) + " MiB"; }
 
 // Closes the descriptor on every path out.
 struct Descriptor {
@@ -36,13 +36,13 @@ struct Descriptor {
 
 }  // namespace
 
-std::string ReadInputFile(const std::string& path, const std::string& key) {
+std::string ReadInputFile(const std::string& path, const std::string& key, std::size_t max_bytes) {
   const auto fail = [&](const std::string& message) { throw core::InputError(path, 0, key, message); };
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0) fail(std::string("cannot open file: ") + std::strerror(errno));
   if (!S_ISREG(info.st_mode)) fail("cannot read it: it is " + KindOf(info.st_mode) + ", not a regular file");
-  if (static_cast<unsigned long long>(info.st_size) > kMaxInputBytes) {
-    fail("the file has " + std::to_string(info.st_size) + " bytes; input files are capped at " + CapText());
+  if (static_cast<unsigned long long>(info.st_size) > max_bytes) {
+    fail("the file has " + std::to_string(info.st_size) + " bytes; input files are capped at " + CapText(max_bytes));
   }
   // O_NONBLOCK: should the path turn into a FIFO between stat and open, open does not wait.
   const Descriptor in(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC));
@@ -56,7 +56,7 @@ std::string ReadInputFile(const std::string& path, const std::string& key) {
     if (n == 0) break;
     text.append(buffer, static_cast<std::size_t>(n));
     // A file that grows while read, or a /proc file that reports size 0.
-    if (text.size() > kMaxInputBytes) fail("the file has more than " + CapText() + "; input files are capped there");
+    if (text.size() > max_bytes) fail("the file has more than " + CapText(max_bytes) + "; input files are capped there");
   }
   return text;
 }

@@ -14,7 +14,7 @@ inline constexpr std::size_t kMaxInputBytes = std::size_t{16} << 20;
 
 /// The whole content of the regular file `path`. Throws core::InputError(path, 0, key,
 /// ...) when it does not exist, is a directory, a FIFO, a device or a socket, cannot be
-/// opened, or holds more than kMaxInputBytes (checked before and while reading).
-std::string ReadInputFile(const std::string& path, const std::string& key = "");
+/// opened, or holds more than `max_bytes` (checked before and while reading).
+std::string ReadInputFile(const std::string& path, const std::string& key = "", std::size_t max_bytes = kMaxInputBytes);
 
 }  // namespace firetrack::io

@@ -109,5 +109,49 @@ TEST(Nsga2DriverTest, GarbageCheckpointIsRejected) {
   EXPECT_THROW(Nsga2Driver::Deserialize("not an archive", Zdt1Batch(Threads(1))), std::runtime_error);
 }
 
+TEST(Nsga2DriverTest, ValidateAcceptsItsOwnStateAndRefusesOtherSettings) {
+  Nsga2Driver first(Zdt1Problem(), Settings(), "zdt1");
+  for (int g = 0; g < 3; ++g) first.Evolve();
+  const Nsga2Driver loaded = Nsga2Driver::Deserialize(first.Serialize());
+  EXPECT_NO_THROW(loaded.Validate(Settings()));
+  const auto refused = [&](Nsga2Settings s) {
+    try {
+      loaded.Validate(s);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Nsga2Settings s = Settings();
+  s.population = 24;
+  EXPECT_NE(refused(s).find("a population of 20, but this run's is 24"), std::string::npos) << refused(s);
+  for (auto change : {+[](Nsga2Settings& o) { o.seed = 43; }, +[](Nsga2Settings& o) { o.eta_m = 20.0; },
+                      +[](Nsga2Settings& o) { o.crossover_probability = 0.9; }}) {
+    s = Settings();
+    change(s);
+    EXPECT_NE(refused(s).find("NSGA-II settings are not those of this run"), std::string::npos) << refused(s);
+  }
+}
+
+// Found by fuzz_checkpoint: an archive that breaks inside the problem's own members (here a
+// bound spelled "1.0_+00", so the objective count after it cannot be read) used to leak the
+// half-loaded problem (Boost 1.74 frees no object it loads through a pointer when loading
+// its members throws); LeakSanitizer (scripts/test.sh --sanitize) reported it.
+TEST(Nsga2DriverTest, AnArchiveBrokenInsideTheProblemIsRefusedWithoutALeak) {
+  const std::string text = Nsga2Driver(Zdt1Problem(), Settings(), "zdt1").Serialize();
+  const std::string whole = "1.00000000000000000e+00 2 ";  // the last upper bound, then the objective count
+  const std::size_t at = text.find(whole);
+  ASSERT_NE(at, std::string::npos);
+  std::string broken = text;
+  broken[at + 19] = '_';
+  try {
+    Nsga2Driver::Deserialize(broken);
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("unreadable checkpoint"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(Nsga2Driver::Deserialize(text).Validate(Settings()));
+}
+
 }  // namespace
 }  // namespace firetrack::optimizer
