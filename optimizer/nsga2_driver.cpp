@@ -183,21 +183,29 @@ Nsga2Driver::Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& s, 
 
 Nsga2Driver Nsga2Driver::Deserialize(const std::string& text, std::shared_ptr<const BatchFitness> fitness) {
   Nsga2Driver d;
-  bool complete = false;
+  std::string problem;  // what is wrong, empty if nothing
   try {
     std::istringstream in(text);
     in.imbue(std::locale(std::locale::classic(), new BoundedSizeNumGet(text.size())));
     boost::archive::text_iarchive ar(in);
     ar >> d.algorithm_ >> d.population_ >> d.generation_ >> d.fingerprint_ >> d.records_;
     in >> std::ws;
-    complete = in.eof();
+    if (!in.eof()) problem = "bytes after the end of its archive";
   } catch (const boost::archive::archive_exception& e) {
-    Unreadable(ArchiveProblem(e));
+    problem = ArchiveProblem(e);
   } catch (const std::exception&) {
     // std::length_error, std::bad_alloc and the like: their text means nothing to a user.
-    Unreadable("its archive is damaged (a count, length or value that does not fit)");
+    problem = "its archive is damaged (a count, length or value that does not fit)";
   }
-  if (!complete) Unreadable("bytes after the end of its archive");
+  // pagmo asserts (also in Debian's release build) that a population it destroys has as many
+  // IDs as decision and fitness vectors, and that a problem it uses holds one: a damaged
+  // archive can break both, so such a population is replaced before anything touches it.
+  if (!d.population_.get_problem().is_valid() || d.population_.get_ID().size() != d.population_.get_x().size() ||
+      d.population_.get_ID().size() != d.population_.get_f().size()) {
+    d.population_ = pagmo::population{};
+    if (problem.empty()) problem = "the population's IDs, decision and fitness vectors differ in number";
+  }
+  if (!problem.empty()) Unreadable(problem);
   if (d.population_.get_problem().extract<FitnessProblem>() == nullptr) Unreadable("not a firetrack problem");
   d.Attach(std::move(fitness));
   d.algorithm_.set_bfe(pagmo::bfe{pagmo::member_bfe{}});

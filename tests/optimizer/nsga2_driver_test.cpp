@@ -153,5 +153,26 @@ TEST(Nsga2DriverTest, AnArchiveBrokenInsideTheProblemIsRefusedWithoutALeak) {
   EXPECT_NO_THROW(Nsga2Driver::Deserialize(text).Validate(Settings()));
 }
 
+// Found by fuzz_checkpoint: an archive whose population has fewer IDs than decision vectors
+// (here its first ID cut out and the count lowered) made pagmo's ~population assertion
+// abort the process (Debian's libpagmo keeps its asserts) when the refused driver was
+// destroyed.
+TEST(Nsga2DriverTest, APopulationOfMismatchedVectorsIsRefusedWithoutAbort) {
+  const Nsga2Driver d(Zdt1Problem(), Settings(), "zdt1");
+  const std::string text = d.Serialize();
+  const std::string ids = " 20 0 " + std::to_string(d.population().get_ID()[0]) + " ";
+  const std::size_t at = text.find(ids);
+  ASSERT_NE(at, std::string::npos);
+  std::string broken = text;
+  broken.replace(at, ids.size(), " 19 0 ");
+  try {
+    Nsga2Driver::Deserialize(broken);
+    FAIL() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("IDs, decision and fitness vectors differ in number"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace firetrack::optimizer
