@@ -90,11 +90,6 @@ class EvolutionSession {
   static EvolutionSession Resume(const EvolutionSettings& settings, BatchFitness fitness, CheckpointStore& store) {
     return Resume(settings, std::move(fitness), store, ReadCheckpoint(settings, store));
   }
-  /// Resume when `resume`, else Start.
-  static EvolutionSession Open(const EvolutionSettings& settings, BatchFitness fitness, CheckpointStore& store,
-                               bool resume) {
-    return resume ? Resume(settings, std::move(fitness), store) : Start(settings, std::move(fitness), store);
-  }
 
   /// Evolves one generation, records it and checkpoints; returns its row.
   const GenerationRow& Evolve();

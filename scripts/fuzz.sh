@@ -3,7 +3,9 @@
 # runs each for SECONDS_PER_TARGET (default 30) on a temporary copy of its seed corpus, so
 # nothing is written into the repository. Fails (exit 1) on any finding: a crash, a sanitizer
 # report, an exception other than core::InputError, a hang (-timeout), a leak or too much
-# memory (-rss_limit_mb, -malloc_limit_mb). Prints the executions of each target.
+# memory (-rss_limit_mb, -malloc_limit_mb). Prints the executions of each target. The
+# mutations are seeded (FIRETRACK_FUZZ_SEED, default 1), so a run is repeatable up to how
+# many executions fit in the time.
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]   (targets: scenario gains
 #        experiment airframe checkpoint; default all). A finding's input is kept and named.
 set -euo pipefail
@@ -35,7 +37,7 @@ for t in "${targets[@]}"; do
   [ -f "tests/fuzz/$t.dict" ] && dict=("-dict=$root/tests/fuzz/$t.dict")
   # Run in the work directory: an experiment's scenario paths resolve relative to it.
   status=0
-  (cd "$work/$t" && "$root/build-fuzz/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 \
+  (cd "$work/$t" && "$root/build-fuzz/tests/fuzz/fuzz_$t" -seed="${FIRETRACK_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 \
      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/$t/findings/" "${dict[@]}" corpus \
      > "$work/$t/log.txt" 2>&1) || status=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/$t/log.txt" | tail -n 1)
