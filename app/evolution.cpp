@@ -9,6 +9,7 @@
 #include "exec/thread_executor.hpp"
 #include "io/atomic_file.hpp"
 #include "io/evolution_output.hpp"
+#include "io/staged_output.hpp"
 #include "sim/batch.hpp"
 
 namespace firetrack::app {
@@ -21,6 +22,7 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   // Read and checked once, before any work: a refused resume builds no fire, runs nothing.
   std::optional<optimizer::CheckedCheckpoint> stored;
   if (resume) stored = optimizer::EvolutionSession::ReadCheckpoint(settings, checkpoint);
+  io::CheckWritableDirectory(out.string());  // --out must take files, before the fires are built
   // The training fires, built once and shared by every evaluation on every thread.
   const auto start = Clock::now();
   sim::RunContext train;

@@ -25,7 +25,8 @@ struct EvolutionSummary {
 };
 
 /// Runs (or with `resume` continues) NSGA-II on `experiment`, `threads` evaluation threads,
-/// into `out` (created if missing; with `resume` the checkpoint must be there). Progress lines
+/// into `out` (created if missing, and checked writable before any work; with `resume` the
+/// checkpoint must be there, and is read and checked first). Progress lines
 /// start with `label`. Each artifact is written atomically, then kDoneMarker.
 EvolutionSummary EvolveExperiment(const io::ExperimentConfig& experiment, unsigned threads, bool resume,
                                   const std::filesystem::path& out, const std::string& label);

@@ -5,9 +5,7 @@
 #include "app/cli_checks.hpp"
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
-#include "core/error.hpp"
 #include "io/config_reader.hpp"
-#include "io/staged_output.hpp"
 
 namespace firetrack::app {
 
@@ -36,13 +34,7 @@ void RunEvolve(const EvolveOptions& o) {
   if (o.generations > 0) e.optimizer.generations = o.generations;
   if (o.population > 0) e.optimizer.population = o.population;
   if (o.seed >= 0) e.optimizer.seed = static_cast<std::uint32_t>(o.seed);
-  // A resume needs its checkpoint; then --out must take files. Both before any work.
-  if (o.resume && !std::filesystem::is_regular_file(std::filesystem::path(o.out) / "checkpoint.txt")) {
-    throw core::InputError((std::filesystem::path(o.out) / "checkpoint.txt").string(), 0, "--resume",
-                           "no checkpoint to resume from");
-  }
-  io::CheckWritableDirectory(o.out);
-  const std::filesystem::path out(o.out);
+  const std::filesystem::path out(o.out);  // checked by EvolveExperiment before any work
   const EvolutionSummary r = EvolveExperiment(e, o.threads, o.resume, out, "evolve");
   const optimizer::Individual& b = r.front.at(static_cast<std::size_t>(r.balanced));
   std::cerr << "evolve: " << r.evaluations << " evaluations; front of " << r.front.size() << "; balanced FC "
