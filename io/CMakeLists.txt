@@ -2,7 +2,7 @@
 # (JSON, CSV) and figures (cairo PNG/SVG). Files are globbed so each part can grow alone.
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(io ${IO_SOURCES})
-target_link_libraries(io PUBLIC optimizer sim core PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+target_link_libraries(io PUBLIC optimizer sensitivity sim core PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 # Embed models/**/*.yaml so names such as "train-1" resolve from any directory.
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedModels.cmake)
 firetrack_embed_models(io ${PROJECT_SOURCE_DIR}/models)

@@ -19,6 +19,7 @@
 #include "core/gains.hpp"
 #include "io/embedded_models.hpp"
 #include "io/experiment_config.hpp"
+#include "io/study_config.hpp"
 #include "sim/airframe.hpp"
 #include "sim/scenario.hpp"
 
@@ -60,5 +61,13 @@ core::Gains ParseGains(const std::string& yaml_text, const std::string& file);
 /// Parses experiment YAML text. Each scenario entry must be an embedded scenario name or
 /// an existing file (relative to the working directory); entries are kept as written.
 ExperimentConfig ParseExperiment(const std::string& yaml_text, const std::string& file);
+
+/// Reads a study file; names resolve among the embedded models/studies/*.yaml. The
+/// scenarios, gains and airframe it names are read too, and each parameter's bounds are
+/// checked against its key's range (io::StudyParameterProblem).
+StudyConfig ReadStudy(const std::string& name_or_path);
+
+/// Parses study YAML text; `file` is the name used in error messages (and `source`).
+StudyConfig ParseStudy(const std::string& yaml_text, const std::string& file);
 
 }  // namespace firetrack::io

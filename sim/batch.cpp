@@ -21,6 +21,9 @@ Scenario JobScenario(const RunContext& context, const Job& job) {
   }
   if (job.steps > 0) scenario.steps = job.steps;
   for (const Override& o : job.overrides) {
+    if (AffectsFireHistory(o.path)) {
+      throw std::invalid_argument("job: the override " + o.path + " changes the fire, whose history is the context's");
+    }
     if (!IsAirframePath(o.path)) ApplyScenarioOverride(o, scenario);
   }
   // The values each keep their key's range; together they must keep the checks between keys.

@@ -56,6 +56,12 @@ Job DecodeJob(std::span<const double> payload) {
 
 bool IsAirframePath(const std::string& path) { return path.starts_with(kAirframePrefix); }
 
+bool AffectsFireHistory(std::string_view path) {
+  if (!path.starts_with(kScenarioPrefix)) return false;
+  const std::string_view key = path.substr(kScenarioPrefix.size());
+  return key == "seed" || key == "steps" || key == "dt_s" || key.starts_with("aoi.") || key.starts_with("fire.");
+}
+
 void ApplyScenarioOverride(const Override& o, Scenario& scenario) {
   if (!o.path.starts_with(kScenarioPrefix)) {
     throw std::invalid_argument("override '" + o.path + "': not a scenario path (scenario.KEY)");

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/gains.hpp"
@@ -63,5 +64,10 @@ void ApplyAirframeOverride(const Override& o, Airframe& airframe);
 
 /// True for a path behind "airframe.".
 bool IsAirframePath(const std::string& path);
+
+/// True for a "scenario." path the fire history depends on: the seed, steps, dt_s and every
+/// aoi and fire key. A job cannot override those (its fire history is its RunContext's):
+/// JobScenario refuses them; a study builds the scenario with them first.
+bool AffectsFireHistory(std::string_view path);
 
 }  // namespace firetrack::sim

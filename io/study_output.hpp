@@ -1,0 +1,59 @@
+#pragma once
+// A finished study's files (DESIGN section 17): problem.json (SALib's problem dictionary
+// plus scales and the design's settings), samples.csv (the design in physical units),
+// results.csv (row, each output's mean, then each output's replicate standard deviation),
+// indices.csv (long form: output, parameter, the method's indices, below_noise),
+// report.md and the figures (io/study_report.hpp). Every file is written atomically.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "io/study_config.hpp"
+#include "sensitivity/morris.hpp"
+#include "sensitivity/oat.hpp"
+#include "sensitivity/sobol.hpp"
+
+namespace firetrack::io {
+
+/// The indices of one output.
+struct StudyOutputIndices {
+  std::string output;
+  sensitivity::MorrisIndices morris;  // method morris
+  sensitivity::SobolIndices sobol;    // method sobol
+  sensitivity::OatIndices oat;        // method oat
+  double noise_floor = 0.0;           // in the units of mu_star (Morris), ST (Sobol) or range (OAT); NaN: unknown
+  std::vector<bool> below_noise;      // per parameter: its effect is below noise_floor
+};
+
+/// Everything a study produced.
+struct StudyOutcome {
+  const StudyConfig* config = nullptr;
+  std::vector<sensitivity::Factor> factors;  // the parameters, in the file's order
+  Eigen::MatrixXd samples;                   // the design, rows x factors, physical units
+  std::vector<std::string> outputs;          // output names
+  std::vector<std::vector<double>> mean;     // [row][output]
+  std::vector<std::vector<double>> std;      // [row][output]: replicate standard deviation, NaN with one replicate
+  std::vector<int> failed_runs;              // [row]
+  std::vector<StudyOutputIndices> indices;   // per output
+  std::vector<double> oat_base;              // OAT: the base point's value per factor (physical)
+  std::vector<std::string> base_description; // report lines describing the base point
+  int jobs_per_point = 1;
+  double wall_s = 0.0;                       // this invocation's runs
+  unsigned threads = 1;
+};
+
+/// The SALib problem dictionary: {"num_vars", "names", "bounds", "scales", "method", ...}.
+std::string ProblemJson(const StudyOutcome& outcome);
+
+void WriteProblemJson(const std::filesystem::path& path, const StudyOutcome& outcome);
+void WriteSamplesCsv(const std::filesystem::path& path, const StudyOutcome& outcome);
+void WriteResultsCsv(const std::filesystem::path& path, const StudyOutcome& outcome);
+void WriteIndicesCsv(const std::filesystem::path& path, const StudyOutcome& outcome);
+
+/// All of them, report.md and the figures, into `out`.
+void WriteStudyOutputs(const std::filesystem::path& out, const StudyOutcome& outcome);
+
+}  // namespace firetrack::io

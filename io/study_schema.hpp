@@ -1,0 +1,21 @@
+#pragma once
+// The parameter table of study files (core/param_table.hpp): the keys io::ReadStudy reads
+// and docs/configuration.md ("Study files") shows.
+
+#include "core/param_table_fwd.hpp"
+#include "io/study_config.hpp"
+
+namespace firetrack::io {
+
+/// The study schema: the top-level keys, the sections morris, sobol, oat and bootstrap, and
+/// the checks between keys (an even Morris level count, no second-order Sobol indices,
+/// physical energy and its metrics only with rigid-body dynamics, integer keys only in OAT,
+/// the Ishigami model's factors x1..x3 and output y).
+const core::ParamTable<StudyConfig>& StudySchema();
+
+/// Why `path` with `bounds` cannot be a parameter of a study ("" if it can): it must name
+/// a gene ("gains.c5"), or a real or integer scenario or airframe key ("scenario.fire.wind_speed_mps",
+/// "airframe.body.mass_kg") whose range holds both bounds; `integer` is set for an integer key.
+std::string StudyParameterProblem(const sensitivity::Factor& factor, bool& integer);
+
+}  // namespace firetrack::io

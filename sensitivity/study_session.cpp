@@ -1,0 +1,117 @@
+#include "sensitivity/study_session.hpp"
+
+#include <bit>
+#include <charconv>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include "core/error.hpp"
+#include "core/sealed_text.hpp"
+
+namespace firetrack::sensitivity {
+
+namespace {
+
+constexpr core::SealKind kKind{"firetrack-study-checkpoint", 1, "--resume", "firetrack study checkpoint"};
+constexpr int kHexDigits = 16;
+
+// A double as the 16 hex digits of its bits: every value (NaN included) comes back exactly.
+std::string Bits(double v) {
+  std::uint64_t b = std::bit_cast<std::uint64_t>(v);
+  std::string hex(kHexDigits, '0');
+  for (int i = kHexDigits - 1; i >= 0; --i, b >>= 4) hex[static_cast<std::size_t>(i)] = "0123456789abcdef"[b & 0xf];
+  return hex;
+}
+
+bool ParseBits(const std::string& word, double& v) {
+  std::uint64_t b = 0;
+  if (word.size() != kHexDigits) return false;
+  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), b, 16);
+  if (error != std::errc{} || end != word.data() + word.size()) return false;
+  v = std::bit_cast<double>(b);
+  return true;
+}
+
+}  // namespace
+
+StudySession::StudySession(std::string fingerprint, std::vector<std::vector<double>> rows, std::size_t outputs,
+                           std::size_t block_rows)
+    : fingerprint_(std::move(fingerprint)), rows_(std::move(rows)), output_count_(outputs), block_rows_(block_rows) {
+  if (block_rows_ == 0) throw std::invalid_argument("StudySession: block_rows must be >= 1");
+}
+
+std::string StudySession::Checkpoint() const {
+  std::string body = "fingerprint " + Bits(std::bit_cast<double>(core::Fnv1a64(fingerprint_))) + "\n";
+  body += "rows " + std::to_string(rows_.size()) + " outputs " + std::to_string(output_count_) + " done " +
+          std::to_string(done_) + "\n";
+  for (const RowOutputs& row : outputs_) {
+    body += std::to_string(row.failed_runs);
+    for (double v : row.mean) (body += ' ') += Bits(v);
+    for (double v : row.std) (body += ' ') += Bits(v);
+    body += '\n';
+  }
+  return core::SealText(kKind, body);
+}
+
+void StudySession::Resume(const StudyStore& store) {
+  const std::optional<std::string> text = store.Load();
+  const std::string label = store.label();
+  const auto refuse = [&](int line, const std::string& message) {
+    throw core::InputError(label, line, "--resume", message);
+  };
+  if (!text) refuse(0, "there is no checkpoint to resume from (run the study without --resume first)");
+  std::istringstream in(core::UnsealText(kKind, *text, label));
+  std::string word, fingerprint;
+  std::size_t rows = 0, outputs = 0, done = 0;
+  std::string w_rows, w_outputs, w_done;
+  if (!(in >> word >> fingerprint) || word != "fingerprint" || !(in >> w_rows >> rows >> w_outputs >> outputs >> w_done >> done) ||
+      w_rows != "rows" || w_outputs != "outputs" || w_done != "done") {
+    refuse(2, "the checkpoint's body is damaged");
+  }
+  if (fingerprint != Bits(std::bit_cast<double>(core::Fnv1a64(fingerprint_))) || rows != rows_.size() ||
+      outputs != output_count_) {
+    refuse(2, "the checkpoint belongs to another study (another study file, design, base point or --steps, "
+              "--trajectories, --base-samples, --replicates); resume with the same ones, or start again without "
+              "--resume");
+  }
+  if (done > rows) refuse(3, "the checkpoint's body is damaged");
+  std::vector<RowOutputs> read(done);
+  for (std::size_t r = 0; r < done; ++r) {
+    RowOutputs& row = read[r];
+    row.mean.resize(outputs);
+    row.std.resize(outputs);
+    if (!(in >> row.failed_runs) || row.failed_runs < 0) refuse(0, "the checkpoint's body is damaged");
+    for (std::vector<double>* values : {&row.mean, &row.std}) {
+      for (double& v : *values) {
+        if (!(in >> word) || !ParseBits(word, v)) refuse(0, "the checkpoint's body is damaged");
+      }
+    }
+  }
+  if (in >> word) refuse(0, "the checkpoint's body is damaged");
+  outputs_ = std::move(read);
+  done_ = done;
+}
+
+void StudySession::Run(const RowsFunction& evaluate, StudyStore& store,
+                       const std::function<void(const StudySession&)>& after_block) {
+  while (done_ < rows_.size()) {
+    const std::size_t end = std::min(rows_.size(), done_ + block_rows_);
+    const std::vector<std::vector<double>> block(rows_.begin() + static_cast<std::ptrdiff_t>(done_),
+                                                 rows_.begin() + static_cast<std::ptrdiff_t>(end));
+    std::vector<RowOutputs> results = evaluate(block);
+    if (results.size() != block.size()) throw std::logic_error("StudySession: the evaluator lost rows");
+    for (RowOutputs& r : results) {
+      if (r.mean.size() != output_count_ || r.std.size() != output_count_) {
+        throw std::logic_error("StudySession: a row with the wrong number of outputs");
+      }
+      outputs_.push_back(std::move(r));
+    }
+    done_ = end;
+    store.Save(Checkpoint());
+    if (after_block) after_block(*this);
+  }
+}
+
+}  // namespace firetrack::sensitivity

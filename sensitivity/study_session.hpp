@@ -1,0 +1,74 @@
+#pragma once
+// A study's points run in blocks of rows with a checkpoint after each block (DESIGN
+// sections 16 and 17), so that a killed study resumes where it stopped and finishes with
+// the same bits, on any thread or rank count: a row's outputs depend on its values alone.
+// The session sees the simulation only through a function (rows -> outputs); where the
+// checkpoint text goes is the caller's (a StudyStore).
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace firetrack::sensitivity {
+
+/// The outputs of one row: per output the mean over its runs and their replicate standard
+/// deviation (NaN when unknown), and the runs that failed.
+struct RowOutputs {
+  std::vector<double> mean;
+  std::vector<double> std;
+  int failed_runs = 0;
+};
+
+/// Rows (one value per factor, NaN: the base value) -> their outputs, by index.
+using RowsFunction = std::function<std::vector<RowOutputs>(const std::vector<std::vector<double>>& rows)>;
+
+/// Where the checkpoint lives.
+class StudyStore {
+ public:
+  virtual ~StudyStore() = default;
+  /// Replaces the stored checkpoint, atomically.
+  virtual void Save(const std::string& text) = 0;
+  /// The stored checkpoint's text, or nullopt when there is none.
+  virtual std::optional<std::string> Load() const = 0;
+  /// The name errors give the checkpoint ("out/checkpoint.txt").
+  virtual std::string label() const = 0;
+};
+
+class StudySession {
+ public:
+  /// `fingerprint` names everything the rows' outputs depend on (the study's problem,
+  /// design and base point, as text); a checkpoint of another fingerprint is refused.
+  /// `rows` is the design to run; `outputs` the number of outputs per row; `block_rows` the
+  /// rows run between checkpoints (>= 1).
+  StudySession(std::string fingerprint, std::vector<std::vector<double>> rows, std::size_t outputs,
+               std::size_t block_rows);
+
+  /// Continues from the checkpoint in `store`. Throws core::InputError(store.label(), ...)
+  /// when there is none, it is damaged (core::UnsealText), or it belongs to another study
+  /// (another fingerprint, design size or output count).
+  void Resume(const StudyStore& store);
+
+  /// Runs the rows not yet done, block by block; after each block saves the checkpoint and
+  /// calls `after_block`.
+  void Run(const RowsFunction& evaluate, StudyStore& store, const std::function<void(const StudySession&)>& after_block = {});
+
+  std::size_t rows_done() const { return done_; }
+  std::size_t row_count() const { return rows_.size(); }
+  const std::vector<RowOutputs>& outputs() const { return outputs_; }  // rows_done() entries
+
+  /// The checkpoint text of the rows done so far (sealed).
+  std::string Checkpoint() const;
+
+ private:
+  std::string fingerprint_;
+  std::vector<std::vector<double>> rows_;
+  std::size_t output_count_;
+  std::size_t block_rows_;
+  std::size_t done_ = 0;
+  std::vector<RowOutputs> outputs_;
+};
+
+}  // namespace firetrack::sensitivity

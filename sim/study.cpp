@@ -1,0 +1,274 @@
+#include "sim/study.hpp"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "core/param_table.hpp"
+#include "sim/batch.hpp"
+#include "sim/parameter_paths.hpp"
+
+namespace firetrack::sim {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::string_view kGainsPrefix = "gains.";
+constexpr std::string_view kScenarioPrefix = "scenario.";
+
+struct MetricEntry {
+  const char* name;
+  double (*get)(const RunMetrics&);
+  bool needs_physical;
+};
+
+// metrics.json's scalar numbers, in its order (wall_time_s left out: it is the machine's).
+const std::vector<MetricEntry>& Metrics() {
+  static const std::vector<MetricEntry> metrics = {
+      {"coverage_final", [](const RunMetrics& m) { return m.coverage_final; }, false},
+      {"coverage_mean", [](const RunMetrics& m) { return m.coverage_mean; }, false},
+      {"coverage_points_final", [](const RunMetrics& m) { return m.coverage_points_final; }, false},
+      {"energy_remaining", [](const RunMetrics& m) { return m.energy_remaining; }, false},
+      {"energy_remaining_idealised", [](const RunMetrics& m) { return m.energy_remaining_idealised; }, false},
+      {"energy_remaining_physical", [](const RunMetrics& m) { return m.energy_remaining_physical; }, true},
+      {"mean_power_w", [](const RunMetrics& m) { return m.mean_power_w; }, false},
+      {"collisions", [](const RunMetrics& m) { return static_cast<double>(m.collisions); }, false},
+      {"crashed", [](const RunMetrics& m) { return static_cast<double>(m.crashed); }, false},
+      {"min_separation_m", [](const RunMetrics& m) { return m.min_separation_m; }, false},
+      {"distance_flown_m", [](const RunMetrics& m) { return m.distance_flown_m; }, false},
+      {"tracking_error_mps", [](const RunMetrics& m) { return m.tracking_error_mps; }, false},
+      {"max_tilt_rad", [](const RunMetrics& m) { return m.max_tilt_rad; }, false},
+      {"time_outside_aoi_s", [](const RunMetrics& m) { return m.time_outside_aoi_s; }, false},
+  };
+  return metrics;
+}
+
+const MetricEntry* FindMetric(std::string_view name) {
+  for (const MetricEntry& m : Metrics()) {
+    if (name == m.name) return &m;
+  }
+  return nullptr;
+}
+
+// The fire-affecting values of a row (NaN: the base value), which select its fire histories.
+using FireKey = std::vector<double>;
+
+}  // namespace
+
+const std::vector<std::string>& StudyMetricNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const MetricEntry& m : Metrics()) out.emplace_back(m.name);
+    return out;
+  }();
+  return names;
+}
+
+bool StudyMetricNeedsPhysical(std::string_view name) {
+  const MetricEntry* m = FindMetric(name);
+  return m != nullptr && m->needs_physical;
+}
+
+double StudyMetric(const RunMetrics& metrics, std::string_view name) {
+  const MetricEntry* m = FindMetric(name);
+  if (m == nullptr) throw std::invalid_argument("unknown study metric '" + std::string(name) + "'");
+  return m->get(metrics);
+}
+
+bool IsGainsPath(std::string_view path) { return path.starts_with(kGainsPrefix); }
+
+int GainsPathGene(std::string_view path) {
+  if (!IsGainsPath(path)) return -1;
+  const std::string_view gene = path.substr(kGainsPrefix.size());
+  if (gene.size() < 2 || gene.size() > 3 || (gene[0] != 'c' && gene[0] != 'e')) return -1;
+  int n = 0;
+  for (char ch : gene.substr(1)) {
+    if (ch < '0' || ch > '9') return -1;
+    n = 10 * n + (ch - '0');
+  }
+  if (gene[1] == '0' || n < 1 || n > core::kGainPairs) return -1;
+  return (gene[0] == 'c' ? 0 : core::kGainPairs) + n - 1;
+}
+
+// One row split by what each value sets.
+struct StudyEvaluator::RowJobs {
+  core::Gains gains;
+  std::vector<Override> overrides;       // scenario keys the fire does not depend on, and airframe keys
+  std::vector<Override> fire_overrides;  // scenario keys it does
+  FireKey fire_key;                      // their values, one per parameter (NaN where none)
+};
+
+StudyEvaluator::StudyEvaluator(StudyBase base) : base_(std::move(base)) {
+  if (base_.scenarios.empty()) throw std::invalid_argument("study: no scenario");
+  if (base_.airframes.size() != base_.scenarios.size()) throw std::invalid_argument("study: one airframe per scenario");
+  if (base_.variants.empty()) throw std::invalid_argument("study: no dynamics");
+  if (base_.replicates < 1) throw std::invalid_argument("study: replicates must be >= 1");
+  for (const StudyVariant& v : base_.variants) {
+    if (v.energy == EnergyModel::kPhysical && v.dynamics != Dynamics::kRigidBody) {
+      throw std::invalid_argument("study: physical energy needs rigid-body dynamics");
+    }
+  }
+  for (const std::string& m : base_.metrics) {
+    if (FindMetric(m) == nullptr) throw std::invalid_argument("study: unknown metric '" + m + "'");
+  }
+  for (const std::string& p : base_.parameters) {
+    if (GainsPathGene(p) < 0 && !p.starts_with(kScenarioPrefix) && !IsAirframePath(p)) {
+      throw std::invalid_argument("study: parameter '" + p + "' is no gains., scenario. or airframe. path");
+    }
+  }
+  for (const Scenario& s : base_.scenarios) context_.AddScenario(s);
+  for (const Airframe& a : base_.airframes) context_.AddAirframe(a);
+}
+
+std::vector<std::string> StudyEvaluator::OutputNames() const {
+  std::vector<std::string> names;
+  for (const StudyVariant& v : base_.variants) {
+    for (const std::string& m : base_.metrics) names.push_back(base_.variants.size() > 1 ? m + "_" + v.label : m);
+  }
+  return names;
+}
+
+std::size_t StudyEvaluator::jobs_per_point() const {
+  return base_.variants.size() * base_.scenarios.size() * static_cast<std::size_t>(base_.replicates);
+}
+
+StudyEvaluator::RowJobs StudyEvaluator::PlanRow(const std::vector<double>& row) const {
+  if (row.size() != base_.parameters.size()) throw std::invalid_argument("study: a row of the wrong length");
+  RowJobs jobs;
+  jobs.gains = base_.gains;
+  jobs.fire_key.assign(row.size(), kNaN);
+  std::vector<double> genes = jobs.gains.ToGenes();
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    const std::string& path = base_.parameters[i];
+    if (std::isnan(row[i])) continue;  // the base value
+    if (const int gene = GainsPathGene(path); gene >= 0) {
+      genes[static_cast<std::size_t>(gene)] = row[i];
+    } else if (AffectsFireHistory(path)) {
+      jobs.fire_overrides.push_back({path, row[i]});
+      jobs.fire_key[i] = row[i];
+    } else {
+      jobs.overrides.push_back({path, row[i]});
+    }
+  }
+  jobs.gains = core::Gains::FromGenes(genes);
+  return jobs;
+}
+
+void StudyEvaluator::CheckRow(const std::vector<double>& row) const {
+  const RowJobs jobs = PlanRow(row);
+  for (std::size_t s = 0; s < base_.scenarios.size(); ++s) {
+    Scenario scenario = base_.scenarios[s];
+    for (const Override& o : jobs.fire_overrides) ApplyScenarioOverride(o, scenario);
+    Airframe airframe = base_.airframes[s];
+    for (const Override& o : jobs.overrides) {
+      if (IsAirframePath(o.path)) {
+        ApplyAirframeOverride(o, airframe);
+      } else {
+        ApplyScenarioOverride(o, scenario);
+      }
+    }
+    core::RequireValid("scenario " + scenario.name, ScenarioVerdict(scenario));
+    core::RequireValid("airframe " + airframe.name, AirframeVerdict(airframe));
+  }
+}
+
+std::vector<PointOutputs> StudyEvaluator::EvaluateRows(const std::vector<std::vector<double>>& rows,
+                                                       exec::Executor& executor,
+                                                       const exec::ProgressFunction& progress) const {
+  const std::size_t n_scenarios = base_.scenarios.size();
+  const std::size_t replicates = static_cast<std::size_t>(base_.replicates);
+  // Rows that change the fire fly fires built here, one set per distinct value set.
+  RunContext fires;
+  std::map<FireKey, std::size_t> fire_sets;  // key -> index of its first scenario in `fires`
+  for (const Airframe& a : base_.airframes) fires.AddAirframe(a);
+  std::vector<RowJobs> plans;
+  plans.reserve(rows.size());
+  for (const std::vector<double>& row : rows) {
+    plans.push_back(PlanRow(row));
+    const RowJobs& plan = plans.back();
+    if (plan.fire_overrides.empty() || fire_sets.contains(plan.fire_key)) continue;
+    fire_sets[plan.fire_key] = fires.scenario_count();
+    for (const Scenario& base : base_.scenarios) {
+      Scenario scenario = base;
+      for (const Override& o : plan.fire_overrides) ApplyScenarioOverride(o, scenario);
+      core::RequireValid("scenario " + scenario.name, ScenarioVerdict(scenario));
+      fires.AddScenario(std::move(scenario));
+    }
+  }
+  // The jobs: row-major, then variant, scenario, replicate; each to the context of its fire.
+  Batch on_base, on_fires;
+  struct Slot { bool on_fires; std::size_t index; };
+  std::vector<Slot> slots;
+  for (const RowJobs& plan : plans) {
+    const bool own_fire = !plan.fire_overrides.empty();
+    const std::size_t first = own_fire ? fire_sets.at(plan.fire_key) : 0;
+    for (const StudyVariant& v : base_.variants) {
+      for (std::size_t s = 0; s < n_scenarios; ++s) {
+        for (std::size_t r = 0; r < replicates; ++r) {
+          Job job;
+          job.scenario = first + s;
+          job.gains = plan.gains;
+          job.overrides = plan.overrides;
+          job.dynamics = v.dynamics;
+          job.energy = v.energy;
+          job.airframe = v.dynamics == Dynamics::kRigidBody ? static_cast<int>(s) : -1;
+          job.replicate = static_cast<int>(r);
+          job.record.summary_only = true;
+          Batch& batch = own_fire ? on_fires : on_base;
+          slots.push_back({own_fire, batch.size()});
+          batch.push_back(std::move(job));
+        }
+      }
+    }
+  }
+  const std::size_t total = on_base.size() + on_fires.size();
+  const auto part = [&](std::size_t offset) -> exec::ProgressFunction {
+    if (!progress) return {};
+    return [&progress, offset, total](std::size_t done, std::size_t, std::size_t index) {
+      progress(offset + done, total, index);
+    };
+  };
+  const std::vector<RunResult> base_results = RunBatch(context_, on_base, executor, part(0));
+  const std::vector<RunResult> fire_results = RunBatch(fires, on_fires, executor, part(on_base.size()));
+  // Means over scenarios per replicate, then over replicates, in a fixed order.
+  const std::size_t n_outputs = base_.variants.size() * base_.metrics.size();
+  std::vector<PointOutputs> out(rows.size());
+  std::size_t slot = 0;
+  for (PointOutputs& point : out) {
+    point.mean.assign(n_outputs, 0.0);
+    point.std.assign(n_outputs, kNaN);
+    for (std::size_t v = 0; v < base_.variants.size(); ++v) {
+      // per_replicate[m][r]: mean over scenarios of metric m in replicate r.
+      std::vector<std::vector<double>> per_replicate(base_.metrics.size(), std::vector<double>(replicates, 0.0));
+      for (std::size_t s = 0; s < n_scenarios; ++s) {
+        for (std::size_t r = 0; r < replicates; ++r, ++slot) {
+          const RunResult& result = slots[slot].on_fires ? fire_results[slots[slot].index] : base_results[slots[slot].index];
+          if (!result.failure.empty()) ++point.failed_runs;
+          for (std::size_t m = 0; m < base_.metrics.size(); ++m) {
+            const double value = result.failure.empty() ? StudyMetric(result.metrics, base_.metrics[m]) : kNaN;
+            per_replicate[m][r] += value / static_cast<double>(n_scenarios);
+          }
+        }
+      }
+      for (std::size_t m = 0; m < base_.metrics.size(); ++m) {
+        const std::vector<double>& y = per_replicate[m];
+        double sum = 0.0;
+        for (double x : y) sum += x;
+        const double mean = sum / static_cast<double>(replicates);
+        const std::size_t o = v * base_.metrics.size() + m;
+        point.mean[o] = mean;
+        if (replicates > 1) {
+          double ss = 0.0;
+          for (double x : y) ss += (x - mean) * (x - mean);
+          point.std[o] = std::sqrt(ss / static_cast<double>(replicates - 1));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace firetrack::sim

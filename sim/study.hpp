@@ -1,0 +1,103 @@
+#pragma once
+// The simulation side of a sensitivity study (DESIGN section 17): every point (a row of
+// parameter values) becomes one job per dynamics variant, scenario and replicate on the
+// batch seam; its outputs are the metrics averaged over scenarios and replicates, with the
+// replicate standard deviation. The samplers and estimators (sensitivity/) see the
+// simulation only through EvaluateRows.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/gains.hpp"
+#include "exec/executor.hpp"
+#include "sim/airframe.hpp"
+#include "sim/job.hpp"
+#include "sim/metrics.hpp"
+#include "sim/model_kinds.hpp"
+#include "sim/run_context.hpp"
+#include "sim/scenario.hpp"
+
+namespace firetrack::sim {
+
+/// The metrics a study can ask for: the scalar numbers of metrics.json that do not depend
+/// on the machine (not wall_time_s), in metrics.json's names.
+const std::vector<std::string>& StudyMetricNames();
+
+/// Whether a metric needs physical energy (energy_remaining_physical, soc-based ones).
+bool StudyMetricNeedsPhysical(std::string_view name);
+
+/// The metric `name` of `metrics`; throws std::invalid_argument for a name StudyMetricNames
+/// does not list.
+double StudyMetric(const RunMetrics& metrics, std::string_view name);
+
+/// A parameter path a study varies: "gains.c5" / "gains.e2" (a gene), "scenario.KEY" or
+/// "airframe.KEY" (sim/parameter_paths.hpp, the part after the prefix).
+bool IsGainsPath(std::string_view path);
+/// The gene index (0..19 in c1..c10, e1..e10 order) of "gains.cN" / "gains.eN", N in 1..10;
+/// -1 for any other text.
+int GainsPathGene(std::string_view path);
+
+/// How a study flies one variant of its base point.
+struct StudyVariant {
+  Dynamics dynamics = Dynamics::kKinematic;
+  EnergyModel energy = EnergyModel::kIdealised;  // kPhysical needs kRigidBody
+  std::string label;                             // suffix of the output names when a study has several ("kinematic")
+};
+
+/// What a study runs at every point.
+struct StudyBase {
+  std::vector<Scenario> scenarios;     // with the study's fleet size and steps applied
+  std::vector<Airframe> airframes;     // one per scenario (rigid-body variants fly it)
+  core::Gains gains;
+  std::vector<StudyVariant> variants;  // >= 1
+  int replicates = 1;                  // runs per scenario and point; replicate r > 0 jitters the launch
+  std::vector<std::string> parameters; // the paths a row's values set, in column order
+  std::vector<std::string> metrics;    // StudyMetricNames entries
+};
+
+/// The numbers of one evaluated point: per output (variant-major: variant 0's metrics, then
+/// variant 1's) the mean over scenarios and replicates, and the replicate standard deviation
+/// (ddof 1, over the R per-replicate scenario means; NaN with one replicate). A run that
+/// stopped with a core::RunError makes its outputs NaN.
+struct PointOutputs {
+  std::vector<double> mean;
+  std::vector<double> std;
+  int failed_runs = 0;
+};
+
+/// Runs study rows on an executor. Fire histories of the base scenarios are built once;
+/// a row that sets a key the fire depends on (sim::AffectsFireHistory) flies fires built
+/// for it, once per distinct set of such values in a call.
+class StudyEvaluator {
+ public:
+  /// Checks the base (scenarios, an airframe per scenario, variants, paths, metrics) and
+  /// builds the base fire histories. Throws std::invalid_argument for a base it cannot run.
+  explicit StudyEvaluator(StudyBase base);
+
+  /// Output names: metric names, with "_" + variant label when there are several variants.
+  std::vector<std::string> OutputNames() const;
+  std::size_t jobs_per_point() const;
+
+  /// The jobs of `row` (one value per parameter; NaN keeps the base value) against the base
+  /// context; throws std::invalid_argument (naming the parameter) when the values make the
+  /// scenario or the airframe invalid (a check between keys), so a study can refuse a design
+  /// before any run.
+  void CheckRow(const std::vector<double>& row) const;
+
+  /// Every row's outputs, by index; `progress` sees the runs of this call.
+  std::vector<PointOutputs> EvaluateRows(const std::vector<std::vector<double>>& rows, exec::Executor& executor,
+                                         const exec::ProgressFunction& progress = {}) const;
+
+  const StudyBase& base() const { return base_; }
+
+ private:
+  struct RowJobs;
+  RowJobs PlanRow(const std::vector<double>& row) const;
+
+  StudyBase base_;
+  RunContext context_;  // the base scenarios and airframes
+};
+
+}  // namespace firetrack::sim
