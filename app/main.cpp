@@ -16,6 +16,7 @@
 #include "app/evaluate_command.hpp"
 #include "app/evolve_command.hpp"
 #include "app/reproduce_command.hpp"
+#include "app/sensitivity_command.hpp"
 #include "app/simulate_command.hpp"
 #include "core/error.hpp"
 
@@ -42,6 +43,8 @@ int main(int argc, char** argv) {
   CLI::App* reproduce_cmd = app::AddReproduceCommand(app, reproduce);
   app::CalibrateOptions calibrate;
   CLI::App* calibrate_cmd = app::AddCalibrateCommand(app, calibrate);
+  app::SensitivityOptions sensitivity;
+  CLI::App* sensitivity_cmd = app::AddSensitivityCommand(app, sensitivity);
 
   // Usage errors in firetrack's words: "firetrack: error: command line: --uavs: expected ...".
   const auto usage_error = [](const std::string& message) {
@@ -71,6 +74,7 @@ int main(int argc, char** argv) {
     if (*evolve_cmd) app::RunEvolve(evolve);
     if (*reproduce_cmd) app::RunReproduce(reproduce);
     if (*calibrate_cmd) app::RunCalibrate(calibrate);
+    if (*sensitivity_cmd) app::RunSensitivity(sensitivity);
   } catch (const core::InputError& e) {
     std::cerr << "firetrack: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -6,6 +6,7 @@
 // report.md and the figures (io/study_report.hpp). Every file is written atomically.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,21 @@
 #include "sensitivity/morris.hpp"
 #include "sensitivity/oat.hpp"
 #include "sensitivity/sobol.hpp"
+#include "sensitivity/study_session.hpp"
 
 namespace firetrack::io {
+
+/// A study's checkpoint file (written atomically; read as a regular file of at most 256 MiB).
+class FileStudyStore final : public sensitivity::StudyStore {
+ public:
+  explicit FileStudyStore(std::filesystem::path path) : path_(std::move(path)) {}
+  void Save(const std::string& text) override;
+  std::optional<std::string> Load() const override;
+  std::string label() const override { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
 
 /// The indices of one output.
 struct StudyOutputIndices {

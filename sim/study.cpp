@@ -93,14 +93,6 @@ int GainsPathGene(std::string_view path) {
   return (gene[0] == 'c' ? 0 : core::kGainPairs) + n - 1;
 }
 
-// One row split by what each value sets.
-struct StudyEvaluator::RowJobs {
-  core::Gains gains;
-  std::vector<Override> overrides;       // scenario keys the fire does not depend on, and airframe keys
-  std::vector<Override> fire_overrides;  // scenario keys it does
-  FireKey fire_key;                      // their values, one per parameter (NaN where none)
-};
-
 StudyEvaluator::StudyEvaluator(StudyBase base) : base_(std::move(base)) {
   if (base_.scenarios.empty()) throw std::invalid_argument("study: no scenario");
   if (base_.airframes.size() != base_.scenarios.size()) throw std::invalid_argument("study: one airframe per scenario");
@@ -123,26 +115,24 @@ StudyEvaluator::StudyEvaluator(StudyBase base) : base_(std::move(base)) {
   for (const Airframe& a : base_.airframes) context_.AddAirframe(a);
 }
 
-std::vector<std::string> StudyEvaluator::OutputNames() const {
-  std::vector<std::string> names;
-  for (const StudyVariant& v : base_.variants) {
-    for (const std::string& m : base_.metrics) names.push_back(base_.variants.size() > 1 ? m + "_" + v.label : m);
-  }
-  return names;
-}
+namespace {
 
-std::size_t StudyEvaluator::jobs_per_point() const {
-  return base_.variants.size() * base_.scenarios.size() * static_cast<std::size_t>(base_.replicates);
-}
+// One row split by what each value sets.
+struct RowJobs {
+  core::Gains gains;
+  std::vector<Override> overrides;       // scenario keys the fire does not depend on, and airframe keys
+  std::vector<Override> fire_overrides;  // scenario keys it does
+  FireKey fire_key;                      // their values, one per parameter (NaN where none)
+};
 
-StudyEvaluator::RowJobs StudyEvaluator::PlanRow(const std::vector<double>& row) const {
-  if (row.size() != base_.parameters.size()) throw std::invalid_argument("study: a row of the wrong length");
+RowJobs PlanRow(const StudyBase& base, const std::vector<double>& row) {
+  if (row.size() != base.parameters.size()) throw std::invalid_argument("study: a row of the wrong length");
   RowJobs jobs;
-  jobs.gains = base_.gains;
+  jobs.gains = base.gains;
   jobs.fire_key.assign(row.size(), kNaN);
   std::vector<double> genes = jobs.gains.ToGenes();
   for (std::size_t i = 0; i < row.size(); ++i) {
-    const std::string& path = base_.parameters[i];
+    const std::string& path = base.parameters[i];
     if (std::isnan(row[i])) continue;  // the base value
     if (const int gene = GainsPathGene(path); gene >= 0) {
       genes[static_cast<std::size_t>(gene)] = row[i];
@@ -157,12 +147,26 @@ StudyEvaluator::RowJobs StudyEvaluator::PlanRow(const std::vector<double>& row) 
   return jobs;
 }
 
-void StudyEvaluator::CheckRow(const std::vector<double>& row) const {
-  const RowJobs jobs = PlanRow(row);
-  for (std::size_t s = 0; s < base_.scenarios.size(); ++s) {
-    Scenario scenario = base_.scenarios[s];
+}  // namespace
+
+std::vector<std::string> StudyOutputNames(const StudyBase& base) {
+  std::vector<std::string> names;
+  for (const StudyVariant& v : base.variants) {
+    for (const std::string& m : base.metrics) names.push_back(base.variants.size() > 1 ? m + "_" + v.label : m);
+  }
+  return names;
+}
+
+std::size_t StudyEvaluator::jobs_per_point() const {
+  return base_.variants.size() * base_.scenarios.size() * static_cast<std::size_t>(base_.replicates);
+}
+
+void CheckStudyRow(const StudyBase& base, const std::vector<double>& row) {
+  const RowJobs jobs = PlanRow(base, row);
+  for (std::size_t s = 0; s < base.scenarios.size(); ++s) {
+    Scenario scenario = base.scenarios[s];
     for (const Override& o : jobs.fire_overrides) ApplyScenarioOverride(o, scenario);
-    Airframe airframe = base_.airframes[s];
+    Airframe airframe = base.airframes[s];
     for (const Override& o : jobs.overrides) {
       if (IsAirframePath(o.path)) {
         ApplyAirframeOverride(o, airframe);
@@ -187,12 +191,12 @@ std::vector<PointOutputs> StudyEvaluator::EvaluateRows(const std::vector<std::ve
   std::vector<RowJobs> plans;
   plans.reserve(rows.size());
   for (const std::vector<double>& row : rows) {
-    plans.push_back(PlanRow(row));
+    plans.push_back(PlanRow(base_, row));
     const RowJobs& plan = plans.back();
     if (plan.fire_overrides.empty() || fire_sets.contains(plan.fire_key)) continue;
     fire_sets[plan.fire_key] = fires.scenario_count();
-    for (const Scenario& base : base_.scenarios) {
-      Scenario scenario = base;
+    for (const Scenario& b : base_.scenarios) {
+      Scenario scenario = b;
       for (const Override& o : plan.fire_overrides) ApplyScenarioOverride(o, scenario);
       core::RequireValid("scenario " + scenario.name, ScenarioVerdict(scenario));
       fires.AddScenario(std::move(scenario));

@@ -67,6 +67,15 @@ struct PointOutputs {
   int failed_runs = 0;
 };
 
+/// Output names of `base`: metric names, with "_" + variant label when there are several
+/// variants.
+std::vector<std::string> StudyOutputNames(const StudyBase& base);
+
+/// Checks that `row` (one value per parameter; NaN keeps the base value) keeps every scenario
+/// and airframe of `base` valid (the checks between keys); throws std::invalid_argument
+/// naming the check otherwise, so a study can refuse a design before any run.
+void CheckStudyRow(const StudyBase& base, const std::vector<double>& row);
+
 /// Runs study rows on an executor. Fire histories of the base scenarios are built once;
 /// a row that sets a key the fire depends on (sim::AffectsFireHistory) flies fires built
 /// for it, once per distinct set of such values in a call.
@@ -76,15 +85,8 @@ class StudyEvaluator {
   /// builds the base fire histories. Throws std::invalid_argument for a base it cannot run.
   explicit StudyEvaluator(StudyBase base);
 
-  /// Output names: metric names, with "_" + variant label when there are several variants.
-  std::vector<std::string> OutputNames() const;
+  std::vector<std::string> OutputNames() const { return StudyOutputNames(base_); }
   std::size_t jobs_per_point() const;
-
-  /// The jobs of `row` (one value per parameter; NaN keeps the base value) against the base
-  /// context; throws std::invalid_argument (naming the parameter) when the values make the
-  /// scenario or the airframe invalid (a check between keys), so a study can refuse a design
-  /// before any run.
-  void CheckRow(const std::vector<double>& row) const;
 
   /// Every row's outputs, by index; `progress` sees the runs of this call.
   std::vector<PointOutputs> EvaluateRows(const std::vector<std::vector<double>>& rows, exec::Executor& executor,
@@ -93,9 +95,6 @@ class StudyEvaluator {
   const StudyBase& base() const { return base_; }
 
  private:
-  struct RowJobs;
-  RowJobs PlanRow(const std::vector<double>& row) const;
-
   StudyBase base_;
   RunContext context_;  // the base scenarios and airframes
 };
