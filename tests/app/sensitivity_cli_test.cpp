@@ -1,0 +1,265 @@
+// `firetrack sensitivity` end to end: the Ishigami check of Sobol indices against the
+// analytic values and against the estimators recomputed here from the study's own files,
+// Morris indices recomputed from samples.csv, results.csv and problem.json, a study killed
+// with SIGKILL and resumed on another thread count, and bad study files refused with exit 2.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/test_support.hpp"
+
+namespace firetrack {
+namespace {
+
+namespace fs = std::filesystem;
+using test::ReadAll;
+using test::RunFiretrack;
+using test::TempDir;
+using test::WriteFile;
+
+// A CSV file as a header and rows of numbers ("nan" reads as NaN).
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::size_t Column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return i;
+    }
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+};
+
+Table ReadCsv(const fs::path& path, std::size_t text_columns = 0) {
+  Table t;
+  std::istringstream in(ReadAll(path));
+  std::string line;
+  std::getline(in, line);
+  std::istringstream h(line);
+  for (std::string cell; std::getline(h, cell, ',');) t.header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::vector<double> row;
+    std::size_t column = 0;
+    for (std::string cell; std::getline(r, cell, ','); ++column) {
+      row.push_back(column < text_columns ? 0.0 : std::strtod(cell.c_str(), nullptr));
+    }
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+// indices.csv as (output, parameter) -> column -> value.
+std::map<std::pair<std::string, std::string>, std::map<std::string, double>> ReadIndices(const fs::path& path) {
+  std::map<std::pair<std::string, std::string>, std::map<std::string, double>> out;
+  std::istringstream in(ReadAll(path));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::istringstream h(line);
+  for (std::string cell; std::getline(h, cell, ',');) header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(r, cell, ',');) cells.push_back(cell);
+    for (std::size_t i = 2; i < cells.size(); ++i) out[{cells[0], cells[1]}][header[i]] = std::strtod(cells[i].c_str(), nullptr);
+  }
+  return out;
+}
+
+const std::string kPi = "3.141592653589793";
+
+std::string IshigamiStudy(int base_samples) {
+  return "name: ishigami-check\nmethod: sobol\nmodel: ishigami\noutputs: [y]\nseed: 3\nsobol: {base_samples: " +
+         std::to_string(base_samples) + "}\nparameters:\n  - {name: x1, bounds: [-" + kPi + ", " + kPi +
+         "]}\n  - {name: x2, bounds: [-" + kPi + ", " + kPi + "]}\n  - {name: x3, bounds: [-" + kPi + ", " + kPi + "]}\n";
+}
+
+TEST(SensitivityCliTest, IshigamiSobolIndicesMatchTheAnalyticValuesAndTheFiles) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "ishigami.yaml", IshigamiStudy(1024));
+  const fs::path out = dir.path() / "out";
+  const test::RunOutcome run = RunFiretrack("sensitivity --study " + study.string() + " --out " + out.string(), dir.path() / "log");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Table x = ReadCsv(out / "samples.csv");
+  const Table y = ReadCsv(out / "results.csv");
+  constexpr std::size_t kN = 1024, kK = 3;
+  ASSERT_EQ(x.rows.size(), kN * (kK + 2));
+  ASSERT_EQ(y.rows.size(), kN * (kK + 2));
+  // y recomputed from the samples: y = sin x1 + 7 sin^2 x2 + 0.1 x3^4 sin x1, to rounding.
+  for (std::size_t r = 0; r < x.rows.size(); ++r) {
+    const double x1 = x.rows[r][0], x2 = x.rows[r][1], x3 = x.rows[r][2];
+    const double expected = std::sin(x1) + 7.0 * std::sin(x2) * std::sin(x2) + 0.1 * std::pow(x3, 4) * std::sin(x1);
+    ASSERT_NEAR(y.rows[r][1], expected, 1e-12) << "row " << r;
+  }
+  // The estimators of DESIGN section 17 recomputed from results.csv alone.
+  std::vector<double> all;
+  for (const auto& row : y.rows) all.push_back(row[1]);
+  double mean = 0.0, var = 0.0;
+  for (double v : all) mean += v / static_cast<double>(all.size());
+  for (double v : all) var += (v - mean) * (v - mean) / static_cast<double>(all.size());
+  for (double& v : all) v = (v - mean) / std::sqrt(var);
+  const auto at = [&](std::size_t j, std::size_t offset) { return all[j * (kK + 2) + offset]; };
+  double v_ab = 0.0, m_ab = 0.0;
+  for (std::size_t j = 0; j < kN; ++j) m_ab += (at(j, 0) + at(j, kK + 1)) / (2.0 * kN);
+  for (std::size_t j = 0; j < kN; ++j) {
+    v_ab += (std::pow(at(j, 0) - m_ab, 2) + std::pow(at(j, kK + 1) - m_ab, 2)) / (2.0 * kN);
+  }
+  const auto indices = ReadIndices(out / "indices.csv");
+  const double s1_analytic[] = {0.3139, 0.4424, 0.0}, st_analytic[] = {0.5576, 0.4424, 0.2437};
+  for (std::size_t i = 0; i < kK; ++i) {
+    double s1 = 0.0, st = 0.0;
+    for (std::size_t j = 0; j < kN; ++j) {
+      s1 += at(j, kK + 1) * (at(j, 1 + i) - at(j, 0)) / kN;
+      st += std::pow(at(j, 0) - at(j, 1 + i), 2) / (2.0 * kN);
+    }
+    s1 /= v_ab;
+    st /= v_ab;
+    const auto& row = indices.at({"y", "x" + std::to_string(i + 1)});
+    EXPECT_NEAR(row.at("S1"), s1, 1e-9) << "x" << i + 1;
+    EXPECT_NEAR(row.at("ST"), st, 1e-9) << "x" << i + 1;
+    // Within 0.03 of the analytic indices at N = 1024 (the tolerance).
+    EXPECT_NEAR(row.at("S1"), s1_analytic[i], 0.03) << "x" << i + 1;
+    EXPECT_NEAR(row.at("ST"), st_analytic[i], 0.03) << "x" << i + 1;
+    EXPECT_GT(row.at("S1_conf"), 0.0);
+  }
+  const nlohmann::json problem = nlohmann::json::parse(ReadAll(out / "problem.json"));
+  EXPECT_EQ(problem["num_vars"], 3);
+  EXPECT_EQ(problem["names"][2], "x3");
+  EXPECT_TRUE(fs::exists(out / "report.md"));
+  EXPECT_TRUE(fs::exists(out / "done"));
+}
+
+// A small kinematic Morris study: three parameters, two replicates, short runs.
+std::string MorrisStudy(int steps) {
+  return "name: small-morris\nmethod: morris\nscenarios: [train-1]\ngains: paper-balanced\nuav_count: 6\nsteps: " +
+         std::to_string(steps) +
+         "\nreplicates: 2\nseed: 5\noutputs: [coverage_mean, energy_remaining]\nmorris: {trajectories: 6}\n"
+         "parameters:\n  - {name: gains.c5, bounds: [0.05, 5], scale: log}\n"
+         "  - {name: gains.e5, bounds: [0.5, 1.5]}\n  - {name: scenario.control.max_speed_mps, bounds: [2, 8]}\n";
+}
+
+TEST(SensitivityCliTest, MorrisIndicesAreTheElementaryEffectsOfTheFiles) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "m.yaml", MorrisStudy(200));
+  const fs::path out = dir.path() / "out";
+  const test::RunOutcome run = RunFiretrack("sensitivity --study " + study.string() + " --out " + out.string(), dir.path() / "log");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json problem = nlohmann::json::parse(ReadAll(out / "problem.json"));
+  const Table x = ReadCsv(out / "samples.csv"), y = ReadCsv(out / "results.csv");
+  const std::size_t k = problem["num_vars"], r = 6;
+  ASSERT_EQ(x.rows.size(), r * (k + 1));
+  // Unit coordinates from problem.json's bounds and scales.
+  const auto unit = [&](std::size_t row, std::size_t i) {
+    const double lo = problem["bounds"][i][0], hi = problem["bounds"][i][1], v = x.rows[row][i];
+    return problem["scales"][i] == "log" ? std::log(v / lo) / std::log(hi / lo) : (v - lo) / (hi - lo);
+  };
+  const auto indices = ReadIndices(out / "indices.csv");
+  for (const std::string output : {"coverage_mean", "energy_remaining"}) {
+    const std::size_t column = y.Column(output);
+    std::vector<std::vector<double>> effects(k);
+    for (std::size_t t = 0; t < r; ++t) {
+      for (std::size_t step = 0; step < k; ++step) {
+        const std::size_t a = t * (k + 1) + step, b = a + 1;
+        std::size_t moved = k;
+        for (std::size_t i = 0; i < k; ++i) {
+          if (std::abs(unit(b, i) - unit(a, i)) > 1e-9) moved = i;
+        }
+        ASSERT_LT(moved, k) << "rows " << a << ", " << b << " differ in no factor";
+        effects[moved].push_back((y.rows[b][column] - y.rows[a][column]) / (unit(b, moved) - unit(a, moved)));
+      }
+    }
+    for (std::size_t i = 0; i < k; ++i) {
+      ASSERT_EQ(effects[i].size(), r) << "each factor moves once per trajectory";
+      double mu = 0.0, mu_star = 0.0, ss = 0.0;
+      for (double e : effects[i]) mu += e / r, mu_star += std::abs(e) / r;
+      for (double e : effects[i]) ss += (e - mu) * (e - mu);
+      const auto& row = indices.at({output, problem["names"][i].get<std::string>()});
+      // Tolerance: the unit coordinates above are recomputed from 17-digit physical values.
+      const double tolerance = 1e-9 * (1.0 + mu_star);
+      EXPECT_NEAR(row.at("mu"), mu, tolerance) << output << " " << i;
+      EXPECT_NEAR(row.at("mu_star"), mu_star, tolerance) << output << " " << i;
+      EXPECT_NEAR(row.at("sigma"), std::sqrt(ss / (r - 1)), tolerance) << output << " " << i;
+    }
+  }
+  // Two replicates: every output has a finite replicate standard deviation.
+  for (const auto& row : y.rows) EXPECT_TRUE(std::isfinite(row[y.Column("coverage_mean_std")]));
+}
+
+// Starts firetrack in the background; returns its pid.
+pid_t Spawn(const std::string& args, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string cmd = "exec " + std::string(FIRETRACK_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+TEST(SensitivityCliTest, AStudyKilledWithSigkillResumesToTheSameBitsOnAnotherThreadCount) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "m.yaml", MorrisStudy(3000));
+  const fs::path straight = dir.path() / "straight", killed = dir.path() / "killed";
+  ASSERT_EQ(RunFiretrack("sensitivity --study " + study.string() + " --threads 2 --out " + straight.string(),
+                         dir.path() / "log1").exit_code, 0);
+  // Killed as soon as its first block of rows is checkpointed.
+  const pid_t pid = Spawn("sensitivity --study " + study.string() + " --threads 2 --out " + killed.string(), dir.path() / "log2");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(killed / "checkpoint.txt") && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the study ended before it was killed";
+  ASSERT_FALSE(fs::exists(killed / "done"));
+  const test::RunOutcome resumed =
+      RunFiretrack("sensitivity --study " + study.string() + " --threads 1 --resume --out " + killed.string(), dir.path() / "log3");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("resuming after point "), std::string::npos) << resumed.output;
+  EXPECT_EQ(resumed.output.find("resuming after point 0/"), std::string::npos) << resumed.output;
+  for (const char* file : {"results.csv", "indices.csv", "samples.csv", "problem.json"}) {
+    EXPECT_EQ(ReadAll(straight / file), ReadAll(killed / file)) << file;
+  }
+}
+
+TEST(SensitivityCliTest, BadStudiesAndOptionsExit2BeforeAnyRun) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "m.yaml", MorrisStudy(50));
+  struct Case {
+    std::string args, mentions;
+  };
+  const std::vector<Case> cases{
+      {"--study " + study.string() + " --base-samples 64", "--base-samples: applies to method sobol"},
+      {"--study " + study.string() + " --resume", "no checkpoint to resume from"},
+      {"--study " + study.string() + " --trajectories 1", "--trajectories"},
+      {"--study no-such-study", "known names"},
+      {"--study " + WriteFile(dir.path() / "heavy.yaml",
+                              "name: heavy\nmethod: morris\ndynamics: rigid-body\nsteps: 20\nuav_count: 2\n"
+                              "outputs: [mean_power_w]\nparameters:\n  - {name: airframe.body.mass_kg, bounds: [1, 900]}\n")
+                        .string(),
+       "cannot be flown"},
+  };
+  for (const Case& c : cases) {
+    const fs::path out = dir.path() / "out";
+    const test::RunOutcome run = RunFiretrack("sensitivity " + c.args + " --out " + out.string(), dir.path() / "log");
+    EXPECT_EQ(run.exit_code, 2) << c.args << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.mentions), std::string::npos) << c.args << "\n" << run.output;
+    EXPECT_FALSE(fs::exists(out / "results.csv")) << c.args;
+  }
+}
+
+}  // namespace
+}  // namespace firetrack
