@@ -45,6 +45,9 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # Double-precision Bullet: gives -DBT_USE_DOUBLE_PRECISION and the -float64 libraries.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(Pagmo REQUIRED)
+# Header-only Boost (boost::random::sobol for sensitivity/); pagmo's config finds Boost too,
+# but the need is named here, where it is ours.
+find_package(Boost 1.74 REQUIRED)
 find_package(TBB REQUIRED)
 # CVODE for the battery model; in 6.4 libsundials_cvode also holds the fixed-point
 # nonlinear solver (SUNNonlinSol_FixedPoint) and the SUNContext.
