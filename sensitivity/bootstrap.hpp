@@ -4,6 +4,7 @@
 // z(0.5 + confidence / 2) x its standard deviation (ddof 1) over the resamples.
 
 #include <cstdint>
+#include <span>
 
 namespace firetrack::sensitivity {
 
@@ -16,11 +17,19 @@ struct BootstrapSettings {
 void ValidateBootstrap(const BootstrapSettings& settings);
 
 /// The standard normal quantile Phi^-1(p) for p in (0, 1), to about 1e-15 relative
-/// (Acklam's rational approximation refined by one Halley step on erfc).
+/// (Acklam's rational approximation refined by one Halley step on erfc). It works on the
+/// lower half, so NormalQuantile(1 - p) == -NormalQuantile(p) whenever 1 - p is exact.
+/// Throws std::invalid_argument outside (0, 1).
 double NormalQuantile(double p);
 
-/// Uniform integer in [0, n) from a portable generator state (core::Rng draws).
-/// (Used by the estimators; exposed for the tests.)
+/// The index in [0, n) that one uniform draw u in [0, 1) (core::Rng::Uniform01) picks:
+/// floor(u n), clamped to n - 1 so that even u = 1 stays in range (for u < 1 and n <= 2^53
+/// the product rounds down, never up to n). Every resampled index, and Morris' base levels
+/// and Fisher-Yates swaps, are such draws. Throws std::invalid_argument for n = 0.
 std::uint64_t ResampleIndex(double uniform01, std::uint64_t n);
+
+/// NormalQuantile(0.5 + confidence / 2) x the standard deviation (ddof 1) of `statistics`,
+/// the statistic recomputed on each resample. Throws std::invalid_argument for fewer than 2.
+double BootstrapHalfWidth(std::span<const double> statistics, double confidence);
 
 }  // namespace firetrack::sensitivity

@@ -26,13 +26,14 @@ struct Factor {
 void ValidateFactor(const Factor& factor);
 
 /// Unit coordinate of the physical value x (not clamped: outside [lo, hi] gives u outside
-/// [0, 1]).
+/// [0, 1]). Throws std::invalid_argument for a factor ValidateFactor refuses.
 double ToUnit(const Factor& factor, double x);
 /// Physical value at unit coordinate u; FromUnit(f, 0) == lo and FromUnit(f, 1) == hi
-/// exactly.
+/// exactly. Throws std::invalid_argument for a factor ValidateFactor refuses.
 double FromUnit(const Factor& factor, double u);
 
-/// Every row of `u` (rows x factors.size()) in physical units, and back.
+/// Every row of `u` (rows x factors.size()) in physical units, and back. Throws
+/// std::invalid_argument for another column count or a factor ValidateFactor refuses.
 Eigen::MatrixXd ToPhysical(const std::vector<Factor>& factors, const Eigen::MatrixXd& u);
 Eigen::MatrixXd ToUnitMatrix(const std::vector<Factor>& factors, const Eigen::MatrixXd& x);
 

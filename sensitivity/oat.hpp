@@ -14,10 +14,12 @@ struct OatSettings {
   int points = 5;  // values per factor [-], [2, 10000]
 };
 
+/// Throws std::invalid_argument unless points in [2, 10000].
 void ValidateOat(const OatSettings& settings);
 
 /// The design: k x points rows (factor 0's sweep, then factor 1's, ...) x k columns in unit
-/// coordinates; `base_u` (k values, may lie outside [0, 1]) holds the other factors.
+/// coordinates; `base_u` (k values, may lie outside [0, 1]) holds the other factors. Throws
+/// std::invalid_argument for k = 0 or settings ValidateOat refuses.
 Eigen::MatrixXd OatSample(const Eigen::VectorXd& base_u, const OatSettings& settings);
 
 struct OatIndices {
@@ -27,7 +29,8 @@ struct OatIndices {
 };
 
 /// The summary of `y` (one value per row of the design above) for k = `factors`. Throws
-/// std::invalid_argument for a `y` of another length.
+/// std::invalid_argument for a `y` of another length, factors < 1 or points outside
+/// [2, 10000].
 OatIndices AnalyzeOat(int factors, int points, std::span<const double> y);
 
 }  // namespace firetrack::sensitivity
