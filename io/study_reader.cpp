@@ -19,7 +19,6 @@ constexpr std::size_t kMaxScenarios = 100;
 constexpr std::size_t kMaxOutputs = 50;
 constexpr std::size_t kMaxParameters = 100;
 constexpr std::size_t kBoundCount = 2;
-constexpr std::string_view kStudyDir = "models/studies";
 constexpr const char* kIshigamiOutput = "y";
 
 void ReadScenarios(const Value& list, StudyConfig& s) {
@@ -128,7 +127,7 @@ StudyConfig ParseStudy(const std::string& yaml_text, const std::string& file) {
 }
 
 StudyConfig ReadStudy(const std::string& name_or_path) {
-  const detail::ModelText model = detail::Resolve(name_or_path, kStudyDir, "study");
+  const detail::ModelText model = detail::Resolve(name_or_path, detail::kStudyDir, "study");
   return ParseStudy(model.text, model.label);
 }
 

@@ -161,7 +161,7 @@ const core::ParamTable<StudyConfig>& StudySchema() {
     t.Integer("replicates", &S::replicates, Closed(1, 1000),
               "runs per scenario and point; replicate r > 0 jitters the launch by a seeded 1 m normal draw");
     t.Unsigned("seed", &S::seed, "draws the Morris trajectories and the bootstrap resamples");
-    t.Custom("parameters", "-", "list of 1 to 100 maps {name, bounds: [lo, hi], scale: linear | log}",
+    t.Custom("parameters", "-", "list of 1 to 100 maps {name, bounds: [lo, hi], scale: linear or log}",
              "the factors: paths into the base point (docs/sensitivity.md)",
              [](const S& s) { return std::to_string(s.parameters.size()) + " factors"; })
         .Required();

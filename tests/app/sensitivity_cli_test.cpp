@@ -242,7 +242,7 @@ TEST(SensitivityCliTest, BadStudiesAndOptionsExit2BeforeAnyRun) {
     std::string args, mentions;
   };
   const std::vector<Case> cases{
-      {"--study " + study.string() + " --base-samples 64", "--base-samples: applies to method sobol"},
+      {"--study " + study.string() + " --base-samples 64", "'--base-samples': applies to method sobol"},
       {"--study " + study.string() + " --resume", "no checkpoint to resume from"},
       {"--study " + study.string() + " --trajectories 1", "--trajectories"},
       {"--study no-such-study", "known names"},

@@ -15,6 +15,7 @@
 #include "core/gains.hpp"
 #include "core/param_table.hpp"
 #include "io/experiment_schema.hpp"
+#include "io/study_schema.hpp"
 #include "sim/airframe.hpp"
 #include "sim/scenario.hpp"
 
@@ -53,6 +54,7 @@ TEST(ConfigurationDocTest, EveryKeyTableIsItsSchemasTable) {
       {"gains", core::GainsParamTable().Docs()},
       {"airframe", sim::AirframeSchema().Docs()},
       {"experiment", ExperimentSchema().Docs()},
+      {"study", StudySchema().Docs()},
   };
   for (const Schema& s : schemas) {
     const std::string expected = core::KeyTableMarkdown(s.rows);
@@ -67,7 +69,7 @@ TEST(ConfigurationDocTest, TheTablesListEveryKeyOnce) {
   // The schemas' rows, as the doc shows them: no key twice, and the keys the shipped files
   // use among them (a sample from each file kind).
   for (const auto& rows : {sim::ScenarioSchema().Docs(), sim::AirframeSchema().Docs(), ExperimentSchema().Docs(),
-                           core::GainsParamTable().Docs()}) {
+                           core::GainsParamTable().Docs(), StudySchema().Docs()}) {
     for (std::size_t i = 0; i < rows.size(); ++i) {
       for (std::size_t j = i + 1; j < rows.size(); ++j) EXPECT_NE(rows[i].key, rows[j].key);
     }

@@ -45,7 +45,7 @@ TEST(StudyReaderTest, AGoodStudyReadsEveryKey) {
   ASSERT_EQ(s.parameters.size(), 2u);
   EXPECT_EQ(s.parameters[0].factor.name, "gains.c5");
   EXPECT_EQ(s.parameters[0].factor.scale, sensitivity::Scale::kLog);
-  EXPECT_EQ(s.parameters[0].line, 12);
+  EXPECT_EQ(s.parameters[0].line, 13);
   EXPECT_EQ(s.parameters[1].factor.hi, 10.0);
   EXPECT_FALSE(s.parameters[1].integer);
 }
@@ -98,7 +98,7 @@ TEST(StudyReaderTest, AParameterListedTwiceIsRefused) {
 
 TEST(StudyReaderTest, ChecksBetweenKeysNameTheKeyGivenLast) {
   // An integer key only in OAT.
-  ExpectAt(StudyError(WithParameter("scenario.fleet.uav_count", "[4, 20]")), "st.yaml", 5, "parameters",
+  ExpectAt(StudyError(WithParameter("scenario.fleet.uav_count", "[4, 20]")), "st.yaml", 6, "parameters",
            "only method oat");
   // An odd level count; second-order indices.
   ExpectAt(StudyError(WithParameter("gains.c5", "[0, 1]") + "morris: {levels: 5}\n"), "st.yaml", 8, "morris.levels",
@@ -110,7 +110,7 @@ TEST(StudyReaderTest, ChecksBetweenKeysNameTheKeyGivenLast) {
            "needs rigid-body");
   const std::string physical_output =
       "name: t\nmethod: morris\noutputs: [energy_remaining_physical]\nparameters:\n  - {name: gains.c5, bounds: [0, 1]}\n";
-  ExpectAt(StudyError(physical_output), "st.yaml", 4, "parameters", "needs energy: physical");
+  ExpectAt(StudyError(physical_output), "st.yaml", 3, "outputs", "needs energy: physical");
 }
 
 TEST(StudyReaderTest, UnknownOutputsKeysAndMethodsAreRefused) {
@@ -119,7 +119,7 @@ TEST(StudyReaderTest, UnknownOutputsKeysAndMethodsAreRefused) {
   ExpectAt(StudyError("name: t\nmethod: fast\noutputs: [coverage_final]\n"), "st.yaml", 2, "method", "morris");
   ExpectAt(StudyError(WithParameter("gains.c5", "[0, 1]") + "trajectories: 4\n"), "st.yaml", 8, "trajectories",
            "unknown key");
-  ExpectAt(StudyError("name: t\nmethod: morris\nparameters: [{name: gains.c5, bounds: [0, 1]}]\n"), "st.yaml", 0,
+  ExpectAt(StudyError("name: t\nmethod: morris\nparameters: [{name: gains.c5, bounds: [0, 1]}]\n"), "st.yaml", 1,
            "outputs", "required");
 }
 
@@ -128,10 +128,10 @@ TEST(StudyReaderTest, TheIshigamiModelTakesX1ToX3AndTheOutputY) {
       "name: i\nmethod: sobol\nmodel: ishigami\noutputs: [y]\nparameters:\n"
       "  - {name: x1, bounds: [-3.141592653589793, 3.141592653589793]}\n"
       "  - {name: x2, bounds: [-3.141592653589793, 3.141592653589793]}\n";
-  ExpectAt(StudyError(ishigami), "st.yaml", 5, "parameters", "x1, x2, x3");
+  ExpectAt(StudyError(ishigami), "st.yaml", 6, "parameters", "x1, x2, x3");
   const StudyConfig ok = ParseStudy(ishigami + "  - {name: x3, bounds: [-3.141592653589793, 3.141592653589793]}\n", "st.yaml");
   EXPECT_EQ(ok.model, StudyModel::kIshigami);
-  ExpectAt(StudyError(WithParameter("x1", "[0, 1]")), "st.yaml", 5, "parameters", "factor of model ishigami");
+  ExpectAt(StudyError(WithParameter("x1", "[0, 1]")), "st.yaml", 6, "parameters", "factor of model ishigami");
 }
 
 TEST(StudyReaderTest, FilesTheStudyNamesAreReadUpFront) {
