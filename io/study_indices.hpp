@@ -1,0 +1,71 @@
+#pragma once
+// Reading a finished study's indices the way its report and figures tell them (DESIGN
+// section 17): the method, each parameter's importance (Morris mu_star, Sobol ST, OAT
+// range), the parameters ranked by it, which effects are below the replicate noise floor,
+// and numbers printed with a few significant digits.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "io/study_config.hpp"
+#include "io/study_output.hpp"
+
+namespace firetrack::io {
+
+/// The outcome's method: its config's, or (no config) the one whose indices are filled.
+StudyMethod OutcomeMethod(const StudyOutcome& outcome);
+
+/// Replicates per point: the config's, 1 without a config.
+int OutcomeReplicates(const StudyOutcome& outcome);
+
+/// OAT values per parameter: the config's, else the design's rows / parameters.
+int OatPoints(const StudyOutcome& outcome);
+
+/// The indices of output `output`. Throws std::out_of_range for an output not in both
+/// `outputs` and `indices`.
+const StudyOutputIndices& OutputIndices(const StudyOutcome& outcome, std::size_t output);
+
+/// The importance of parameter `factor` for output `output`: Morris mu_star, Sobol ST,
+/// OAT range; NaN when the indices lack it.
+double Importance(const StudyOutcome& outcome, std::size_t output, std::size_t factor);
+
+/// The parameters most important first (ties and NaN: in the file's order, NaN last).
+std::vector<std::size_t> ImportanceOrder(const StudyOutcome& outcome, std::size_t output);
+
+/// Whether the noise floor of `output` is known (finite).
+bool NoiseFloorKnown(const StudyOutcome& outcome, std::size_t output);
+
+/// Whether the effect of `factor` on `output` is below the noise floor: the indices'
+/// below_noise flag when they carry one per parameter, else importance < noise floor.
+/// False when the floor is unknown.
+bool BelowNoise(const StudyOutcome& outcome, std::size_t output, std::size_t factor);
+
+/// The root mean square standard error of the points' outputs (sensitivity/noise_floor.hpp),
+/// from the outcome's replicate standard deviations; NaN without replicates.
+double OutputStandardError(const StudyOutcome& outcome, std::size_t output);
+
+/// How a Morris effect's sign reads: |mu| >= kMorrisMonotoneShare x mu_star means the
+/// elementary effects have one sign nearly everywhere (the output rises with the parameter
+/// for mu > 0, falls for mu < 0); below that the sign changes across the space (mixed).
+inline constexpr double kMorrisMonotoneShare = 0.8;
+enum class EffectDirection { kRises, kFalls, kMixed, kNone };  // kNone: no effect or not finite
+EffectDirection MorrisDirection(double mu, double mu_star);
+
+/// Morris' step Delta = p / (2 (p - 1)) in unit coordinates (as sensitivity::MorrisDelta).
+double MorrisStep(int levels);
+
+/// The Sobol points skipped before the first base row: the smallest power of two >= N (as
+/// sensitivity::SobolSkip).
+unsigned long long SobolSkipped(int base_samples);
+
+/// `value` with `digits` significant digits, trailing zeros dropped, a short exponent for
+/// very small or large values ("0.3139", "1235", "1.2e-05" -> "1.2e-5"), "0" for zero and
+/// "n/a" when not finite.
+std::string FormatSignificant(double value, int digits = 4);
+
+/// A name safe in a file name: characters other than letters, digits, '_', '-' and '.'
+/// become '_'.
+std::string FileSafeName(const std::string& name);
+
+}  // namespace firetrack::io
