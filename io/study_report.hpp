@@ -1,0 +1,23 @@
+#pragma once
+// report.md of a finished sensitivity study (DESIGN section 17) and its figures
+// (io/study_figures.hpp). The report says what was run (method settings, base point,
+// replicates, runs, wall time), then per output a table of the parameters ranked by
+// importance (Morris mu_star, Sobol ST, OAT range) with the effects below the replicate
+// noise floor marked, a paragraph reading the numbers in plain words, and the figure. It
+// only formats: every number comes from the StudyOutcome.
+
+#include <filesystem>
+#include <string>
+
+#include "io/study_output.hpp"
+
+namespace firetrack::io {
+
+/// The whole report.md; figure links point at the files WriteStudyReport renders beside it.
+std::string StudyReportMarkdown(const StudyOutcome& outcome);
+
+/// Writes `out_dir`/report.md (atomically) and every figure of RenderStudyFigures into
+/// `out_dir`, created when missing. Throws core::RunError when a file cannot be written.
+void WriteStudyReport(const std::filesystem::path& out_dir, const StudyOutcome& outcome);
+
+}  // namespace firetrack::io
