@@ -119,14 +119,6 @@ EffectDirection MorrisDirection(double mu, double mu_star) {
   return mu > 0.0 ? EffectDirection::kRises : EffectDirection::kFalls;
 }
 
-double MorrisStep(int levels) { return levels > 1 ? levels / (2.0 * (levels - 1)) : kNaN; }
-
-unsigned long long SobolSkipped(int base_samples) {
-  unsigned long long skip = 1;
-  while (skip < static_cast<unsigned long long>(std::max(base_samples, 1))) skip *= 2;
-  return skip;
-}
-
 std::string FormatSignificant(double value, int digits) {
   if (!std::isfinite(value)) return "n/a";
   if (value == 0.0) return "0";

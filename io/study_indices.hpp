@@ -52,13 +52,6 @@ inline constexpr double kMorrisMonotoneShare = 0.8;
 enum class EffectDirection { kRises, kFalls, kMixed, kNone };  // kNone: no effect or not finite
 EffectDirection MorrisDirection(double mu, double mu_star);
 
-/// Morris' step Delta = p / (2 (p - 1)) in unit coordinates (as sensitivity::MorrisDelta).
-double MorrisStep(int levels);
-
-/// The Sobol points skipped before the first base row: the smallest power of two >= N (as
-/// sensitivity::SobolSkip).
-unsigned long long SobolSkipped(int base_samples);
-
 /// `value` with `digits` significant digits, trailing zeros dropped, a short exponent for
 /// very small or large values ("0.3139", "1235", "1.2e-05" -> "1.2e-5"), "0" for zero and
 /// "n/a" when not finite.

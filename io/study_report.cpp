@@ -1,5 +1,8 @@
 #include "io/study_report.hpp"
 
+#include "sensitivity/morris.hpp"
+#include "sensitivity/sobol.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -100,14 +103,14 @@ std::string MethodSettings(const Report& r) {
       s << "Morris elementary effects (Morris 1991, SALib's conventions)";
       if (c != nullptr) {
         s << ": r = " << c->morris.trajectories << " trajectories of k + 1 = " << k + 1 << " points, p = "
-          << c->morris.levels << " levels, step Δ = " << Num(MorrisStep(c->morris.levels)) << " in unit coordinates";
+          << c->morris.levels << " levels, step Δ = " << Num(sensitivity::MorrisDelta(c->morris.levels)) << " in unit coordinates";
       }
       break;
     case StudyMethod::kSobol:
       s << "Sobol indices (Saltelli 2010 sampling, Jansen's total-effect estimator, SALib's layout)";
       if (c != nullptr) {
         s << ": N = " << c->sobol.base_samples << " base samples, the first "
-          << SobolSkipped(c->sobol.base_samples) << " points of the Sobol sequence skipped, N (k + 2) rows"
+          << sensitivity::SobolSkip(c->sobol.base_samples) << " points of the Sobol sequence skipped, N (k + 2) rows"
           << "; no second-order indices";
       }
       break;

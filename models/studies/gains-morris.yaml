@@ -34,4 +34,4 @@ parameters:
   - {name: gains.c7, bounds: [0, 2]}                      # attraction by the points' intensity (balanced: 0)
   - {name: gains.c9, bounds: [1000, 100000], scale: log}  # climb term c9 h^e9 (balanced: 10000)
   - {name: gains.e9, bounds: [0.5, 1.5]}                  # its altitude exponent (balanced: 1)
-  - {name: gains.c10, bounds: [0, 2000000]}               # constant sink term (balanced: 0); c9 h is ~1e6 at 100 m
+  - {name: gains.c10, bounds: [0, 500000]}                # constant sink term (balanced: 0); c9 h is ~1e6 at 100 m

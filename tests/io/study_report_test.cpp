@@ -15,6 +15,7 @@
 #include "io/study_figures.hpp"
 #include "io/study_indices.hpp"
 #include "tests/io/png_probe.hpp"
+#include "sensitivity/factor.hpp"
 #include "tests/test_support.hpp"
 
 namespace firetrack::io {
@@ -27,12 +28,6 @@ using test::ReadAll;
 using test::TempDir;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// Physical value at unit coordinate u (as sensitivity::FromUnit, which another branch implements).
-double Physical(const sensitivity::Factor& f, double u) {
-  return f.scale == sensitivity::Scale::kLog ? std::exp(std::log(f.lo) + u * (std::log(f.hi) - std::log(f.lo)))
-                                             : f.lo + u * (f.hi - f.lo);
-}
 
 // A study's config and outcome together (the outcome points at the config).
 struct Study {
@@ -130,7 +125,7 @@ void MakeOat(Study& s) {
       const double u = j / (kPoints - 1.0);
       const Eigen::Index row = f * kPoints + j;
       for (int c = 0; c < 3; ++c) s.outcome.samples(row, c) = s.outcome.oat_base[static_cast<std::size_t>(c)];
-      s.outcome.samples(row, f) = Physical(factor, u);
+      s.outcome.samples(row, f) = sensitivity::FromUnit(factor, u);
       const double y = f == 0 ? 0.6 + 0.2 * u : f == 1 ? 0.7 + 0.1 * (1.0 - std::exp(-4.0 * u)) : 0.7 + 0.002 * (j % 2);
       s.outcome.mean[static_cast<std::size_t>(row)][0] = y;
       lo = std::min(lo, y);
