@@ -179,53 +179,101 @@ void CheckStudyRow(const StudyBase& base, const std::vector<double>& row) {
   }
 }
 
-std::vector<PointOutputs> StudyEvaluator::EvaluateRows(const std::vector<std::vector<double>>& rows,
-                                                       exec::Executor& executor,
-                                                       const exec::ProgressFunction& progress) const {
-  const std::size_t n_scenarios = base_.scenarios.size();
-  const std::size_t replicates = static_cast<std::size_t>(base_.replicates);
-  // Rows that change the fire fly fires built here, one set per distinct value set.
-  RunContext fires;
-  std::map<FireKey, std::size_t> fire_sets;  // key -> index of its first scenario in `fires`
-  for (const Airframe& a : base_.airframes) fires.AddAirframe(a);
-  std::vector<RowJobs> plans;
-  plans.reserve(rows.size());
-  for (const std::vector<double>& row : rows) {
-    plans.push_back(PlanRow(base_, row));
-    const RowJobs& plan = plans.back();
-    if (plan.fire_overrides.empty() || fire_sets.contains(plan.fire_key)) continue;
-    fire_sets[plan.fire_key] = fires.scenario_count();
-    for (const Scenario& b : base_.scenarios) {
+namespace {
+
+// The fires of a block's rows that change the fire: one set of scenarios per distinct value
+// set, and the airframes (a context holds both).
+struct BlockFires {
+  RunContext context;
+  std::map<FireKey, std::size_t> first;  // fire key -> index of its first scenario in `context`
+};
+
+BlockFires BuildFires(const StudyBase& base, const std::vector<RowJobs>& plans) {
+  BlockFires fires;
+  for (const Airframe& a : base.airframes) fires.context.AddAirframe(a);
+  for (const RowJobs& plan : plans) {
+    if (plan.fire_overrides.empty() || fires.first.contains(plan.fire_key)) continue;
+    fires.first[plan.fire_key] = fires.context.scenario_count();
+    for (const Scenario& b : base.scenarios) {
       Scenario scenario = b;
       for (const Override& o : plan.fire_overrides) ApplyScenarioOverride(o, scenario);
       core::RequireValid("scenario " + scenario.name, ScenarioVerdict(scenario));
-      fires.AddScenario(std::move(scenario));
+      fires.context.AddScenario(std::move(scenario));
     }
   }
-  // The jobs: row-major, then variant, scenario, replicate; each to the context of its fire.
-  Batch on_base, on_fires;
-  struct Slot { bool on_fires; std::size_t index; };
-  std::vector<Slot> slots;
-  for (const RowJobs& plan : plans) {
-    const bool own_fire = !plan.fire_overrides.empty();
-    const std::size_t first = own_fire ? fire_sets.at(plan.fire_key) : 0;
-    for (const StudyVariant& v : base_.variants) {
-      for (std::size_t s = 0; s < n_scenarios; ++s) {
-        for (std::size_t r = 0; r < replicates; ++r) {
-          Job job;
-          job.scenario = first + s;
-          job.gains = plan.gains;
-          job.overrides = plan.overrides;
-          job.dynamics = v.dynamics;
-          job.energy = v.energy;
-          job.airframe = v.dynamics == Dynamics::kRigidBody ? static_cast<int>(s) : -1;
-          job.replicate = static_cast<int>(r);
-          job.record.summary_only = true;
-          Batch& batch = own_fire ? on_fires : on_base;
-          slots.push_back({own_fire, batch.size()});
-          batch.push_back(std::move(job));
+  return fires;
+}
+
+// The jobs of one row, variant-major, then scenario, then replicate; `first` is the index of
+// its first scenario in the context it flies in.
+void AppendRowJobs(const StudyBase& base, const RowJobs& plan, std::size_t first, Batch& batch) {
+  for (const StudyVariant& v : base.variants) {
+    for (std::size_t s = 0; s < base.scenarios.size(); ++s) {
+      for (int r = 0; r < base.replicates; ++r) {
+        Job job;
+        job.scenario = first + s;
+        job.gains = plan.gains;
+        job.overrides = plan.overrides;
+        job.dynamics = v.dynamics;
+        job.energy = v.energy;
+        job.airframe = v.dynamics == Dynamics::kRigidBody ? static_cast<int>(s) : -1;
+        job.replicate = r;
+        job.record.summary_only = true;
+        batch.push_back(std::move(job));
+      }
+    }
+  }
+}
+
+// One point's outputs from its runs (in AppendRowJobs' order): per replicate the mean over
+// the scenarios, then the mean and standard deviation over the replicates, in a fixed order.
+PointOutputs Summarise(const StudyBase& base, const std::vector<const RunResult*>& runs) {
+  const std::size_t n_scenarios = base.scenarios.size(), replicates = static_cast<std::size_t>(base.replicates);
+  const std::size_t n_metrics = base.metrics.size();
+  PointOutputs point;
+  point.mean.assign(base.variants.size() * n_metrics, 0.0);
+  point.std.assign(base.variants.size() * n_metrics, kNaN);
+  std::size_t run = 0;
+  for (std::size_t v = 0; v < base.variants.size(); ++v) {
+    // per_replicate[m][r]: mean over scenarios of metric m in replicate r.
+    std::vector<std::vector<double>> per_replicate(n_metrics, std::vector<double>(replicates, 0.0));
+    for (std::size_t s = 0; s < n_scenarios; ++s) {
+      for (std::size_t r = 0; r < replicates; ++r, ++run) {
+        const RunResult& result = *runs[run];
+        if (!result.failure.empty()) ++point.failed_runs;
+        for (std::size_t m = 0; m < n_metrics; ++m) {
+          const double value = result.failure.empty() ? StudyMetric(result.metrics, base.metrics[m]) : kNaN;
+          per_replicate[m][r] += value / static_cast<double>(n_scenarios);
         }
       }
+    }
+    for (std::size_t m = 0; m < n_metrics; ++m) {
+      double sum = 0.0, ss = 0.0;
+      for (double y : per_replicate[m]) sum += y;
+      const double mean = sum / static_cast<double>(replicates);
+      for (double y : per_replicate[m]) ss += (y - mean) * (y - mean);
+      point.mean[v * n_metrics + m] = mean;
+      if (replicates > 1) point.std[v * n_metrics + m] = std::sqrt(ss / static_cast<double>(replicates - 1));
+    }
+  }
+  return point;
+}
+
+}  // namespace
+
+std::vector<PointOutputs> StudyEvaluator::EvaluateRows(const std::vector<std::vector<double>>& rows,
+                                                       exec::Executor& executor,
+                                                       const exec::ProgressFunction& progress) const {
+  std::vector<RowJobs> plans;
+  for (const std::vector<double>& row : rows) plans.push_back(PlanRow(base_, row));
+  // Rows that change the fire fly fires built for them; the others the base fires.
+  const BlockFires fires = BuildFires(base_, plans);
+  Batch on_base, on_fires;
+  for (const RowJobs& plan : plans) {
+    if (plan.fire_overrides.empty()) {
+      AppendRowJobs(base_, plan, 0, on_base);
+    } else {
+      AppendRowJobs(base_, plan, fires.first.at(plan.fire_key), on_fires);
     }
   }
   const std::size_t total = on_base.size() + on_fires.size();
@@ -236,41 +284,17 @@ std::vector<PointOutputs> StudyEvaluator::EvaluateRows(const std::vector<std::ve
     };
   };
   const std::vector<RunResult> base_results = RunBatch(context_, on_base, executor, part(0));
-  const std::vector<RunResult> fire_results = RunBatch(fires, on_fires, executor, part(on_base.size()));
-  // Means over scenarios per replicate, then over replicates, in a fixed order.
-  const std::size_t n_outputs = base_.variants.size() * base_.metrics.size();
-  std::vector<PointOutputs> out(rows.size());
-  std::size_t slot = 0;
-  for (PointOutputs& point : out) {
-    point.mean.assign(n_outputs, 0.0);
-    point.std.assign(n_outputs, kNaN);
-    for (std::size_t v = 0; v < base_.variants.size(); ++v) {
-      // per_replicate[m][r]: mean over scenarios of metric m in replicate r.
-      std::vector<std::vector<double>> per_replicate(base_.metrics.size(), std::vector<double>(replicates, 0.0));
-      for (std::size_t s = 0; s < n_scenarios; ++s) {
-        for (std::size_t r = 0; r < replicates; ++r, ++slot) {
-          const RunResult& result = slots[slot].on_fires ? fire_results[slots[slot].index] : base_results[slots[slot].index];
-          if (!result.failure.empty()) ++point.failed_runs;
-          for (std::size_t m = 0; m < base_.metrics.size(); ++m) {
-            const double value = result.failure.empty() ? StudyMetric(result.metrics, base_.metrics[m]) : kNaN;
-            per_replicate[m][r] += value / static_cast<double>(n_scenarios);
-          }
-        }
-      }
-      for (std::size_t m = 0; m < base_.metrics.size(); ++m) {
-        const std::vector<double>& y = per_replicate[m];
-        double sum = 0.0;
-        for (double x : y) sum += x;
-        const double mean = sum / static_cast<double>(replicates);
-        const std::size_t o = v * base_.metrics.size() + m;
-        point.mean[o] = mean;
-        if (replicates > 1) {
-          double ss = 0.0;
-          for (double x : y) ss += (x - mean) * (x - mean);
-          point.std[o] = std::sqrt(ss / static_cast<double>(replicates - 1));
-        }
-      }
-    }
+  const std::vector<RunResult> fire_results = RunBatch(fires.context, on_fires, executor, part(on_base.size()));
+  std::vector<PointOutputs> out;
+  std::size_t next_base = 0, next_fire = 0;
+  const std::size_t per_point = jobs_per_point();
+  for (const RowJobs& plan : plans) {
+    const bool own_fire = !plan.fire_overrides.empty();
+    std::size_t& next = own_fire ? next_fire : next_base;
+    const std::vector<RunResult>& results = own_fire ? fire_results : base_results;
+    std::vector<const RunResult*> runs;
+    for (std::size_t j = 0; j < per_point; ++j) runs.push_back(&results[next++]);
+    out.push_back(Summarise(base_, runs));
   }
   return out;
 }
