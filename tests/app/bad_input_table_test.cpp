@@ -217,6 +217,25 @@ std::vector<BadInput> Cases() {
                                                                 "hand-tuned, hand-tuned, hand-tuned, hand-tuned, hand-tuned, hand-tuned]\n"}},
                kEvolve, {"{d}/e.yaml:4", "optimizer.initial_gains"}});
   c.push_back({"aoi_not_whole_cells", {{"s.yaml", "name: t\naoi:\n  size_x_m: 1003\n"}}, kSim, {"{d}/s.yaml:3", "aoi.size_x_m", "multiple"}});
+  // 9. Study files (DESIGN section 17): refused before any fire is built or any run starts.
+  const std::string study_head = "name: t\nmethod: morris\noutputs: [coverage_final]\nsteps: 20\n";
+  const std::string kStudy = "sensitivity --study {d}/st.yaml";
+  c.push_back({"study_bounds_outside_the_key_range",
+               {{"st.yaml", study_head + "parameters:\n  - {name: scenario.fire.wind_speed_mps, bounds: [0, 40]}\n"}},
+               kStudy, {"{d}/st.yaml:6", "parameters[0].bounds", "[0, 30]"}});
+  c.push_back({"study_unknown_output", {{"st.yaml", "name: t\nmethod: oat\noutputs: [coverage]\n"}}, kStudy,
+               {"{d}/st.yaml:3", "outputs[0]", "unknown output"}});
+  c.push_back({"study_nan_bound", {{"st.yaml", study_head + "parameters:\n  - {name: gains.c5, bounds: [.nan, 1]}\n"}},
+               kStudy, {"{d}/st.yaml:6", "parameters[0].bounds[0]"}});
+  c.push_back({"study_sample_cannot_fly",
+               {{"st.yaml", study_head + "dynamics: rigid-body\nparameters:\n  - {name: airframe.body.mass_kg, bounds: [1, 900]}\n"}},
+               kStudy, {"{d}/st.yaml", "parameters", "cannot be flown"}});
+  c.push_back({"study_option_for_another_method",
+               {{"st.yaml", study_head + "parameters:\n  - {name: gains.c5, bounds: [0, 1]}\n"}},
+               kStudy + " --points 4", {"command line", "--points", "applies to method oat"}});
+  c.push_back({"study_resume_without_checkpoint",
+               {{"st.yaml", study_head + "parameters:\n  - {name: gains.c5, bounds: [0, 1]}\n"}},
+               kStudy + " --resume", {"{d}/out/checkpoint.txt", "no checkpoint"}});
   return c;
 }
 
