@@ -1,6 +1,8 @@
 #include "sim/study.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <map>
@@ -53,8 +55,10 @@ const MetricEntry* FindMetric(std::string_view name) {
   return nullptr;
 }
 
-// The fire-affecting values of a row (NaN: the base value), which select its fire histories.
-using FireKey = std::vector<double>;
+// The fire-affecting values of a row as the bits of each double (NaN: the base value), which
+// select its fire histories. Bits, not doubles: NaN compares unordered with everything, so a
+// map keyed by doubles would take every row with a NaN for one and the same fire.
+using FireKey = std::vector<std::uint64_t>;
 
 }  // namespace
 
@@ -122,14 +126,14 @@ struct RowJobs {
   core::Gains gains;
   std::vector<Override> overrides;       // scenario keys the fire does not depend on, and airframe keys
   std::vector<Override> fire_overrides;  // scenario keys it does
-  FireKey fire_key;                      // their values, one per parameter (NaN where none)
+  FireKey fire_key;                      // their values' bits, one per parameter (NaN's where none)
 };
 
 RowJobs PlanRow(const StudyBase& base, const std::vector<double>& row) {
   if (row.size() != base.parameters.size()) throw std::invalid_argument("study: a row of the wrong length");
   RowJobs jobs;
   jobs.gains = base.gains;
-  jobs.fire_key.assign(row.size(), kNaN);
+  jobs.fire_key.assign(row.size(), std::bit_cast<std::uint64_t>(kNaN));
   std::vector<double> genes = jobs.gains.ToGenes();
   for (std::size_t i = 0; i < row.size(); ++i) {
     const std::string& path = base.parameters[i];
@@ -138,7 +142,7 @@ RowJobs PlanRow(const StudyBase& base, const std::vector<double>& row) {
       genes[static_cast<std::size_t>(gene)] = row[i];
     } else if (AffectsFireHistory(path)) {
       jobs.fire_overrides.push_back({path, row[i]});
-      jobs.fire_key[i] = row[i];
+      jobs.fire_key[i] = std::bit_cast<std::uint64_t>(row[i]);
     } else {
       jobs.overrides.push_back({path, row[i]});
     }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/config_reader.hpp"
+#include "io/embedded_models.hpp"
 #include "tests/io/input_error_support.hpp"
 
 namespace firetrack::io {
@@ -142,6 +143,16 @@ TEST(StudyReaderTest, FilesTheStudyNamesAreReadUpFront) {
            "the gains file it names cannot be used");
   ExpectAt(StudyError(WithParameter("gains.c5", "[0, 1]") + "airframe: no-such-quad\n"), "st.yaml", 8, "airframe",
            "the airframe it names cannot be used");
+}
+
+TEST(StudyReaderTest, EveryShippedStudyReads) {
+  const std::vector<std::string> names = EmbeddedNames("models/studies");
+  EXPECT_GE(names.size(), 3u);
+  for (const std::string& name : names) {
+    const StudyConfig s = ReadStudy(name);
+    EXPECT_EQ(s.name, name) << "the study's name is its file's";
+    EXPECT_FALSE(s.parameters.empty()) << name;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,123 @@
+// The simulation side of a study (sim/study.hpp): a point's outputs are the means over its
+// scenarios and replicates of the runs a plain job gives, with the replicate standard
+// deviation; a value the fire depends on flies a fire built with it.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "exec/thread_executor.hpp"
+#include "io/config_reader.hpp"
+#include "sim/batch.hpp"
+#include "sim/parameter_paths.hpp"
+#include "sim/study.hpp"
+
+namespace firetrack::sim {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kSteps = 120;
+constexpr int kUavs = 4;
+
+Scenario Small(const char* name) {
+  Scenario s = io::ReadScenario(name);
+  s.steps = kSteps;
+  s.fleet.uav_count = kUavs;
+  return s;
+}
+
+StudyBase Base(int replicates) {
+  StudyBase base;
+  base.scenarios = {Small("train-1"), Small("train-2")};
+  base.airframes = {io::ReadAirframe("paper-quad"), io::ReadAirframe("paper-quad")};
+  base.gains = io::ReadGains("paper-balanced");
+  base.variants = {{Dynamics::kKinematic, EnergyModel::kIdealised, "kinematic"}};
+  base.replicates = replicates;
+  base.parameters = {"gains.c5", "scenario.fire.wind_speed_mps"};
+  base.metrics = {"coverage_mean", "distance_flown_m"};
+  return base;
+}
+
+// The metric of one plain run: `scenario` with its own fire, the gains with c5 set.
+double PlainRun(const Scenario& scenario, double c5, int replicate, const char* metric) {
+  RunContext context;
+  context.AddScenario(scenario);
+  Job job;
+  job.gains = io::ReadGains("paper-balanced");
+  job.gains.c[4] = c5;
+  job.replicate = replicate;
+  return StudyMetric(RunJob(context, job).metrics, metric);
+}
+
+TEST(StudyEvaluatorTest, APointIsTheMeanOverScenariosAndReplicatesOfPlainRuns) {
+  const StudyBase base = Base(3);
+  const StudyEvaluator evaluator(base);
+  exec::ThreadExecutor executor(2);
+  // Row 0 keeps the base wind (NaN); rows 1 and 2 set it, so they fly fires of their own.
+  const std::vector<std::vector<double>> rows{{0.8, kNaN}, {0.8, 0.0}, {2.0, 9.0}};
+  const std::vector<PointOutputs> points = evaluator.EvaluateRows(rows, executor);
+  ASSERT_EQ(points.size(), rows.size());
+  for (std::size_t p = 0; p < rows.size(); ++p) {
+    for (std::size_t m = 0; m < base.metrics.size(); ++m) {
+      std::vector<double> per_replicate;
+      for (int r = 0; r < base.replicates; ++r) {
+        double sum = 0.0;
+        for (const Scenario& b : base.scenarios) {
+          Scenario s = b;
+          if (!std::isnan(rows[p][1])) SetScenarioValue(s, "fire.wind_speed_mps", rows[p][1]);
+          sum += PlainRun(s, rows[p][0], r, base.metrics[m].c_str()) / 2.0;
+        }
+        per_replicate.push_back(sum);
+      }
+      const double mean = (per_replicate[0] + per_replicate[1] + per_replicate[2]) / 3.0;
+      double ss = 0.0;
+      for (double y : per_replicate) ss += (y - mean) * (y - mean);
+      // Bit for bit: the same runs, summed in the same order.
+      EXPECT_EQ(points[p].mean[m], mean) << "row " << p << " " << base.metrics[m];
+      EXPECT_EQ(points[p].std[m], std::sqrt(ss / 2.0)) << "row " << p << " " << base.metrics[m];
+    }
+    EXPECT_EQ(points[p].failed_runs, 0);
+  }
+  // The wind changes the fire, and with it where the fleet flies.
+  EXPECT_NE(points[1].mean[1], points[0].mean[1]);
+}
+
+TEST(StudyEvaluatorTest, RowsWithTheBaseValueOfOneFactorStillFlyTheirOwnFires) {
+  // Two rows that differ only in a fire value, with NaN in the other factor, must not share
+  // a fire (NaN compares unordered: a map keyed by doubles once merged them).
+  const StudyEvaluator evaluator(Base(1));
+  exec::ThreadExecutor executor(1);
+  const std::vector<PointOutputs> points = evaluator.EvaluateRows({{kNaN, 0.0}, {kNaN, 9.0}}, executor);
+  EXPECT_NE(points[0].mean[1], points[1].mean[1]);
+  EXPECT_TRUE(std::isnan(points[0].std[0])) << "one replicate: no standard deviation";
+}
+
+TEST(StudyEvaluatorTest, AnOutputPerModelWhenTheStudyFliesBoth) {
+  StudyBase base = Base(1);
+  base.variants.push_back({Dynamics::kRigidBody, EnergyModel::kPhysical, "rigid_body"});
+  base.metrics = {"coverage_final"};
+  EXPECT_EQ(StudyOutputNames(base), (std::vector<std::string>{"coverage_final_kinematic", "coverage_final_rigid_body"}));
+}
+
+TEST(StudyEvaluatorTest, GenePathsNameTheChromosomeOrder) {
+  EXPECT_EQ(GainsPathGene("gains.c1"), 0);
+  EXPECT_EQ(GainsPathGene("gains.c10"), 9);
+  EXPECT_EQ(GainsPathGene("gains.e1"), 10);
+  EXPECT_EQ(GainsPathGene("gains.e10"), 19);
+  for (const char* bad : {"gains.c0", "gains.c11", "gains.c01", "gains.x1", "gains.c", "c5", "gains.c1x"}) {
+    EXPECT_EQ(GainsPathGene(bad), -1) << bad;
+  }
+}
+
+TEST(StudyEvaluatorTest, ARowThatBreaksACheckBetweenKeysIsRefusedBeforeItRuns) {
+  StudyBase base = Base(1);
+  base.parameters = {"airframe.body.mass_kg"};
+  EXPECT_NO_THROW(CheckStudyRow(base, {2.0}));
+  // 900 kg: the rotors' 0.9 collective ceiling (37.8 N) cannot hold it.
+  EXPECT_THROW(CheckStudyRow(base, {900.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace firetrack::sim
