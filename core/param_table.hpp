@@ -12,6 +12,11 @@
 // Units: a table entry's range and a path's value are in the key's unit (degrees for
 // *_deg keys); the struct holds value x scale (radians), computed exactly as the readers
 // always did, so results keep every bit.
+//
+// Optional keys without a default (an airframe's body.dry_mass_kg) hold 0 while not given.
+// One may supersede another key (body.mass_kg), which a derivation of the table then
+// computes: the readers and Set run the derivations, so every way into a struct sees the
+// derived value before the checks between keys.
 
 #include <cstdint>
 #include <functional>
@@ -105,6 +110,8 @@ struct ParamFacts {
   std::string default_note;  // docs: replaces the default ("the ignition centre")
   bool doc_only = false;   // a docs row of a list element's table (fire.sources[i].x_m)
   KeyDoc doc;              // doc_only: the row
+  bool optional = false;   // kReal without a default: the struct holds 0 while the key is not given
+  std::string supersedes;  // optional: the key path a derivation computes while this key is given
 
   std::string Path() const { return section.empty() ? key : section + "." + key; }
   bool IsNumeric() const {
@@ -163,6 +170,13 @@ struct ParamEntry : ParamFacts {
   ParamEntry& RangeText(std::string text) { range_text = std::move(text); return *this; }
   ParamEntry& DefaultNote(std::string note) { default_note = std::move(note); return *this; }
   ParamEntry& Required() { required = true; return *this; }
+  /// A real key without a default: the struct holds 0 while it is not given (the docs say
+  /// "none"); a file or a path gives a value inside the range, never 0.
+  ParamEntry& Optional() { optional = true; return *this; }
+  /// This optional key, when given, replaces the key `path`, which a derivation of the table
+  /// (ParamTable::Derive) then computes: a file must not give both, and a path must not set
+  /// `path` while this key is given.
+  ParamEntry& Supersedes(std::string path) { supersedes = std::move(path); return *this; }
   /// Runs `after(s)` after every set of the field (giving fleet.launch_center_m stops the
   /// launch at the ignition centre).
   ParamEntry& AfterSet(std::function<void(S&)> after) {
@@ -176,6 +190,7 @@ class ParamTable {
  public:
   using Entry = ParamEntry<S>;
   using Check = std::function<Verdict(const S&)>;
+  using Derivation = std::function<void(S&)>;
 
   /// Entries are added in `section` until InSection names another.
   explicit ParamTable(std::string section = "") : section_(std::move(section)) {}
@@ -299,6 +314,9 @@ class ParamTable {
     for (const auto& check : sub.checks()) {
       checks_.push_back([check, proj](const S& s) { return check(std::invoke(proj, s)); });
     }
+    for (const auto& derive : sub.derivations()) {
+      derivations_.push_back([derive, proj](S& s) { derive(std::invoke(proj, s)); });
+    }
     return *this;
   }
 
@@ -329,11 +347,43 @@ class ParamTable {
     return *this;
   }
 
+  /// A value computed from others (an airframe's take-off mass from its dry mass and its
+  /// pack): Set runs the derivations after every value it sets, a reader after the file's
+  /// last key and before the checks between keys.
+  ParamTable& Derive(Derivation derive) {
+    derivations_.push_back(std::move(derive));
+    return *this;
+  }
+
   // ---- Reading.
 
   const std::vector<Entry>& entries() const { return entries_; }
   const std::vector<std::pair<std::string, std::string>>& renames() const { return renames_; }
   const std::vector<Check>& checks() const { return checks_; }
+  const std::vector<Derivation>& derivations() const { return derivations_; }
+
+  /// Runs every derivation on `s`, in the order they were added.
+  void ApplyDerivations(S& s) const {
+    for (const Derivation& derive : derivations_) derive(s);
+  }
+
+  /// Why a path may not set the key `path` of `s` now ("" when it may): an optional key
+  /// that supersedes it is given.
+  std::string Superseded(const S& s, std::string_view path) const {
+    for (const Entry& e : entries_) {
+      if (e.doc_only || e.supersedes != path || e.get(s, 0) == 0.0) continue;
+      // Appends, not operator+ chains: GCC 12 at -O3 warns falsely (-Wrestrict) on those.
+      std::string why = "'";
+      why += path;
+      why += "' cannot be set while ";
+      why += e.Path();
+      why += " is given, which makes it a derived value; set ";
+      why += e.Path();
+      why += " instead";
+      return why;
+    }
+    return "";
+  }
 
   /// The sections, in the order their first keys appear ("" for top-level keys).
   std::vector<std::string> Sections() const {
@@ -377,13 +427,16 @@ class ParamTable {
     return entry->ToYaml(entry->get(s, index < 0 ? 0 : index));
   }
   /// Throws std::invalid_argument, naming path, range and value, for a value the key does
-  /// not take; sets nothing then.
+  /// not take, or for a key another key supersedes (Superseded); sets nothing then. After
+  /// the value, the derivations run.
   void Set(S& s, std::string_view path, double value) const {
     const auto [entry, index] = Resolve(path);
     if (const std::string problem = detail::PathValueProblem(*entry, path, value); !problem.empty()) {
       throw std::invalid_argument(problem);
     }
+    if (const std::string why = Superseded(s, entry->Path()); !why.empty()) throw std::invalid_argument(why);
     entry->set(s, index < 0 ? 0 : index, entry->FromYaml(value));
+    ApplyDerivations(s);
   }
 
   // ---- Checks on a struct.
@@ -398,6 +451,7 @@ class ParamTable {
         case ParamKind::kVector:
           for (int i = 0; i < e.size; ++i) {
             const double v = e.get(s, i);
+            if (e.optional && v == 0.0) continue;  // not given
             if (!e.StructRange().Contains(v)) {
               return detail::OutOfRange(e.kind == ParamKind::kVector ? path + "[" + std::to_string(i) + "]" : path,
                                         e, e.ToYaml(v));
@@ -473,6 +527,8 @@ class ParamTable {
     KeyDoc row{e.Path(), e.unit, detail::DocRange(e), "", e.meaning};
     if (e.required) {
       row.default_value = "**required**";
+    } else if (e.optional && e.get(d, 0) == 0.0) {
+      row.default_value = "none";
     } else if (!e.default_note.empty()) {
       row.default_value = e.default_note;
     } else {
@@ -501,6 +557,7 @@ class ParamTable {
   std::vector<Entry> entries_;
   std::vector<std::pair<std::string, std::string>> renames_;
   std::vector<Check> checks_;
+  std::vector<Derivation> derivations_;
 };
 
 /// The markdown key table of `rows` (columns key | unit | range | default | meaning), one

@@ -224,8 +224,22 @@ void ReadEntries(MapReader& m, const core::ParamTable<S>& table, std::string_vie
   }
 }
 
+/// Throws, on the later of the two, for a file that gives an optional key and the key it
+/// supersedes (core::ParamEntry::Supersedes).
+template <class S>
+void CheckSupersededKeys(const core::ParamTable<S>& schema, const GivenKeys& given, const Value& root) {
+  for (const core::ParamEntry<S>& e : schema.entries()) {
+    if (e.supersedes.empty() || given.Find(e.Path()) == nullptr || given.Find(e.supersedes) == nullptr) continue;
+    given.Blame({{e.Path(), e.supersedes},
+                 "give " + e.supersedes + " or " + e.Path() + ", not both: with " + e.Path() + " given, " +
+                     e.supersedes + " is derived from it"},
+                root);
+  }
+}
+
 /// Fills `s` from the file's root map: the top-level keys, then each section of the schema
-/// (required when one of its keys is); unknown keys are errors; then the schema's checks
+/// (required when one of its keys is); unknown keys are errors; an optional key and the key
+/// it supersedes must not both be given; then the schema's derivations, then its checks
 /// between keys, each blamed on the last-given key involved.
 template <class S>
 void ReadSchema(const Value& root, const core::ParamTable<S>& schema, S& s,
@@ -244,6 +258,8 @@ void ReadSchema(const Value& root, const core::ParamTable<S>& schema, S& s,
     if (v) given.Add(section, *v);
   }
   top.Finish();
+  CheckSupersededKeys(schema, given, root);
+  schema.ApplyDerivations(s);
   if (const core::Verdict verdict = schema.CheckRules(s)) given.Blame(*verdict, root);
 }
 

@@ -140,5 +140,57 @@ TEST(ParamTableTest, DocsRowsTakeTheDefaultsFromADefaultStruct) {
   EXPECT_EQ(*ToyTable().RenamedKey("inner.k"), "gain");
 }
 
+
+// An optional key that supersedes another: a total given as itself, or as a part plus a
+// share that a derivation adds (the shape of an airframe's dry mass and pack).
+struct Sum {
+  double total = 5.0;
+  double part = 0.0;   // optional: 0 while not given
+  double share = 2.0;
+};
+
+const ParamTable<Sum>& SumTable() {
+  static const ParamTable<Sum> t = [] {
+    ParamTable<Sum> t("sum");
+    t.Real("total", &Sum::total, "kg", Closed(1, 100), "the total");
+    t.Real("part", &Sum::part, "kg", Closed(1, 50), "a part; given, the total is part + share")
+        .Optional()
+        .Supersedes("sum.total");
+    t.Real("share", &Sum::share, "kg", Closed(0, 50), "the share");
+    t.Derive([](Sum& s) {
+      if (s.part != 0.0) s.total = s.part + s.share;
+    });
+    return t;
+  }();
+  return t;
+}
+
+TEST(ParamTableTest, AnOptionalKeyIsZeroWhileNotGivenAndItsDerivationFollowsEverySet) {
+  Sum s;
+  EXPECT_FALSE(SumTable().CheckAll(s).has_value());  // 0: not given, not out of range
+  EXPECT_EQ(SumTable().Docs()[1].default_value, "none");
+  EXPECT_EQ(SumTable().Docs()[1].range, "[1, 50]");
+  SumTable().Set(s, "sum.total", 7.0);  // nothing supersedes it yet
+  EXPECT_EQ(s.total, 7.0);
+  EXPECT_THROW(SumTable().Set(s, "sum.part", 0.0), std::invalid_argument);  // a path gives a value in range
+  SumTable().Set(s, "sum.part", 3.0);
+  EXPECT_EQ(s.total, 5.0);  // 3 + 2
+  SumTable().Set(s, "sum.share", 4.0);
+  EXPECT_EQ(s.total, 7.0);  // the derivation follows the share too
+  EXPECT_EQ(SumTable().Superseded(s, "sum.total"), "'sum.total' cannot be set while sum.part is given, which makes "
+                                                    "it a derived value; set sum.part instead");
+  EXPECT_EQ(SumTable().Superseded(s, "sum.share"), "");
+  try {
+    SumTable().Set(s, "sum.total", 9.0);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("set sum.part instead"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.total, 7.0);  // refused: nothing set
+  s.part = 0.5;             // neither 0 nor in range
+  ASSERT_TRUE(SumTable().CheckRanges(s).has_value());
+  EXPECT_EQ(SumTable().CheckRanges(s)->message, "sum.part must be in [1, 50], got 0.5");
+}
+
 }  // namespace
 }  // namespace firetrack::core
