@@ -77,19 +77,19 @@ core::Verdict CascadeParamsVerdict(const CascadeParams& c, const core::AirframeP
   const double ceiling = c.thrust_max_fraction * full;
   if (!(ceiling > weight)) {
     return core::ParamVerdict{
-        {"body.mass_kg", "rotors.thrust_coefficient", "rotors.speed_max_rad_s", "controller.thrust_max_fraction"},
+        {a.MassKey(), "rotors.thrust_coefficient", "rotors.speed_max_rad_s", "controller.thrust_max_fraction"},
         "the airframe cannot hover: controller.thrust_max_fraction x 4 x rotors.thrust_coefficient x "
         "rotors.speed_max_rad_s^2 = " +
-            core::FormatNumber(ceiling) + " N must exceed the weight body.mass_kg x g = " +
+            core::FormatNumber(ceiling) + " N must exceed the weight " + a.MassText() + " x g = " +
             core::FormatNumber(weight) + " N"};
   }
   const double floor = c.thrust_min_fraction * full;
   if (!(floor < weight)) {
     return core::ParamVerdict{
-        {"body.mass_kg", "rotors.thrust_coefficient", "rotors.speed_max_rad_s", "controller.thrust_min_fraction"},
+        {a.MassKey(), "rotors.thrust_coefficient", "rotors.speed_max_rad_s", "controller.thrust_min_fraction"},
         "the controller cannot descend: controller.thrust_min_fraction x 4 x rotors.thrust_coefficient x "
         "rotors.speed_max_rad_s^2 = " +
-            core::FormatNumber(floor) + " N must be below the weight body.mass_kg x g = " +
+            core::FormatNumber(floor) + " N must be below the weight " + a.MassText() + " x g = " +
             core::FormatNumber(weight) + " N"};
   }
   return std::nullopt;

@@ -3,12 +3,25 @@
 #include "core/param_table.hpp"
 
 namespace firetrack::core {
+namespace {
+
+// The largest dry mass: a pack on top must keep the take-off mass within mass_kg's 1000 kg.
+constexpr double kMaxDryMass_kg = 999.0;
+
+}  // namespace
 
 const ParamTable<AirframeParams>& AirframeParamTable() {
   static const ParamTable<AirframeParams> table = [] {
     using A = AirframeParams;
     ParamTable<A> t("body");
-    t.Real("mass_kg", &A::mass_kg, "kg", Closed(0.01, 1000), "take-off mass, battery included; calibrated");
+    t.Real("mass_kg", &A::mass_kg, "kg", Closed(0.01, 1000),
+           "take-off mass, battery included; calibrated; derived, not given, with `dry_mass_kg`");
+    t.Real("dry_mass_kg", &A::dry_mass_kg, "kg", Closed(0.01, kMaxDryMass_kg),
+           "mass without the battery; given, the take-off mass is this plus the pack's, its stored energy over "
+           "`battery.specific_energy_wh_per_kg` (docs/model.md, \"Pack mass\")")
+        .Optional()
+        .Supersedes("body.mass_kg")
+        .Note("not with `mass_kg`");
     t.Vector("inertia_kg_m2", &A::inertia_kg_m2, "kg m^2", Closed(1e-7, 1e4),
              "principal moments about x_B (forward), y_B (left), z_B (up); must satisfy the triangle "
              "inequalities of a rigid body");
@@ -57,9 +70,9 @@ Verdict AirframeParamsVerdict(const AirframeParams& p) {
   const double weight = p.mass_kg * kGravity;
   const double floor = 4.0 * p.RotorThrust_n(p.rotor_speed_min_rad_s);
   if (!(floor < weight)) {
-    return ParamVerdict{{"body.mass_kg", "rotors.thrust_coefficient", "rotors.speed_min_rad_s"},
+    return ParamVerdict{{p.MassKey(), "rotors.thrust_coefficient", "rotors.speed_min_rad_s"},
                         "the airframe cannot descend: 4 x rotors.thrust_coefficient x rotors.speed_min_rad_s^2 = " +
-                            FormatNumber(floor) + " N must be below the weight body.mass_kg x g = " +
+                            FormatNumber(floor) + " N must be below the weight " + p.MassText() + " x g = " +
                             FormatNumber(weight) + " N"};
   }
   // Neighbouring rotors must not overlap: hubs sqrt(2) x arm apart.

@@ -24,6 +24,7 @@ namespace firetrack::core {
 
 struct AirframeParams {
   double mass_kg = 1.8218856335089657;        // take-off mass [kg], (0, 1000]; calibrated (hover power)
+  double dry_mass_kg = 0.0;                   // mass without the battery [kg], [0.01, 999]; 0: not given
   Vec3 inertia_kg_m2{0.025, 0.025, 0.045};    // principal moments about x_B, y_B, z_B [kg m^2], each (0, 1e4], a triangle
   double arm_length_m = 0.32;                 // hub distance from the centre of mass [m], (0, 10]
   double rotor_radius_m = 0.1854586024401385; // rotor radius R [m], (0, 5], 2 R < sqrt(2) arm; calibrated (level power)
@@ -52,6 +53,13 @@ struct AirframeParams {
   double RotorSpeedFor_rad_s(double thrust_n) const { return std::sqrt(thrust_n / thrust_coefficient); }
   /// Rotor speed at which the four rotors together carry the weight [rad/s].
   double HoverRotorSpeed_rad_s() const { return RotorSpeedFor_rad_s(mass_kg * kGravity / 4.0); }
+  /// True when the take-off mass is the dry mass plus the pack's (body.dry_mass_kg given;
+  /// sim::ResolvePackMass keeps mass_kg at that sum).
+  bool MassFromPack() const { return dry_mass_kg != 0.0; }
+  /// The key that sets the take-off mass, for messages: body.mass_kg or body.dry_mass_kg.
+  const char* MassKey() const { return MassFromPack() ? "body.dry_mass_kg" : "body.mass_kg"; }
+  /// The take-off mass as messages name it: "body.mass_kg" or "(body.dry_mass_kg + pack mass)".
+  const char* MassText() const { return MassFromPack() ? "(body.dry_mass_kg + pack mass)" : "body.mass_kg"; }
 };
 
 /// The airframe file's body, rotors and environment keys (core/airframe_params.cpp).

@@ -14,6 +14,12 @@ namespace {
 constexpr double kSecondsPerHour = 3600.0;  // [s/h]: 1 Ah = 3600 C
 constexpr double kMaxSeriesCells = 100;      // a sanity bound, far above any UAV pack [-]
 
+// Pack-level specific energy bounds [Wh/kg]: below lead-acid's ~35 (a value in kWh/kg,
+// 0.17, is refused) and above any rechargeable lithium pack's (~250 for Li-ion, ~500 for
+// lithium-sulphur cells).
+constexpr double kMinSpecificEnergy_wh_per_kg = 10.0;
+constexpr double kMaxSpecificEnergy_wh_per_kg = 1000.0;
+
 constexpr std::size_t kMinOcvPoints = 2;     // table rows
 constexpr std::size_t kMaxOcvPoints = 1000;  // table rows
 
@@ -69,6 +75,11 @@ const core::ParamTable<BatteryParams>& BatteryParamTable() {
     t.Real("soc_floor", &P::soc_floor, "-", ClosedOpen(0, 1), "the pack is empty below this state of charge")
         .Note("below `initial_soc`");
     t.Real("initial_soc", &P::initial_soc, "-", Closed(0.001, 1), "state of charge at the start");
+    t.Real("specific_energy_wh_per_kg", &P::specific_energy_wh_per_kg, "Wh/kg",
+           Closed(kMinSpecificEnergy_wh_per_kg, kMaxSpecificEnergy_wh_per_kg),
+           "pack-level specific energy: the pack weighs its stored energy over this; needed with "
+           "`body.dry_mass_kg` (docs/model.md, \"Pack mass\")")
+        .Optional();
     t.Custom("ocv_curve", "-, V",
              std::to_string(kMinOcvPoints) + " to " + std::to_string(kMaxOcvPoints) +
                  " pairs `[soc, cell_v]`, soc in [0, 1], cell_v in [0.1, 10]",
@@ -147,5 +158,9 @@ double StoredEnergy_j(const BatteryParams& params, double soc) {
 }
 
 double StoredEnergy_j(const BatteryParams& params) { return StoredEnergy_j(params, 1.0); }
+
+double PackMass_kg(const BatteryParams& params, double specific_energy_wh_per_kg) {
+  return StoredEnergy_j(params) / (kSecondsPerHour * specific_energy_wh_per_kg);
+}
 
 }  // namespace firetrack::energy

@@ -14,6 +14,10 @@
 //   integral of OCV_cell over SoC in [0, 1] = 3.85825 V (trapezoids of 0.05 SoC),
 //   E = 3600 s/h x Q x 6 x 3.85825 V = 1 MJ  =>  Q = 1e6 J / 83338.2 J/Ah = 11.99929924 Ah.
 //
+// Pack mass: `specific_energy_wh_per_kg` (optional) gives the pack's mass as its stored
+// energy over it (PackMass_kg); with an airframe's body.dry_mass_kg it sets the take-off
+// mass (sim::ResolvePackMass; docs/model.md, "Pack mass").
+//
 // R0, R1, C1 are chosen, not fitted to a particular pack: a few mOhm per cell of series
 // resistance (3 mOhm, 18 mOhm for the pack) is what chargers report for LiPo packs of this
 // size, and one RC pair of 2 mOhm per cell with a time constant of 45 s stands for the
@@ -47,6 +51,7 @@ struct BatteryParams {
   double soc_floor = 0.0;                  // empty below this SoC [-], [0, 1), below initial_soc; 0: the whole 1 MJ is usable
   double cutoff_cell_v = 3.0;              // empty when the loaded cell voltage falls to this [V], (0, 10]; LiPo minimum
   double initial_soc = 1.0;                // SoC at the start [-], (0, 1]; a full pack
+  double specific_energy_wh_per_kg = 0.0;  // pack-level stored energy per pack mass [Wh/kg], [10, 1000]; 0: not given
 };
 
 /// The airframe file's battery keys (energy/battery_params.cpp); its checks between keys
@@ -74,5 +79,9 @@ double StoredEnergy_j(const BatteryParams& params, double soc);
 
 /// Energy a full pack stores [J]: StoredEnergy_j(params, 1.0); 1e6 J by default.
 double StoredEnergy_j(const BatteryParams& params);
+
+/// Mass of the full pack at a pack-level specific energy > 0 [kg]:
+/// StoredEnergy_j(params) / (3600 s/h x specific_energy_wh_per_kg).
+double PackMass_kg(const BatteryParams& params, double specific_energy_wh_per_kg);
 
 }  // namespace firetrack::energy

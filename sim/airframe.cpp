@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/param_table.hpp"
+#include "sim/pack_mass.hpp"
 #include "sim/steady_flight.hpp"
 
 namespace firetrack::sim {
@@ -74,6 +75,10 @@ const core::ParamTable<Airframe>& AirframeSchema() {
     core::ParamTable<Airframe> t;
     t.Text("name", &Airframe::name, "label used in outputs (`airframe` in metrics.json)").Required();
     t.IgnoredText("description", "free text, not used by the program");
+    // The take-off mass of a dry mass and a pack is derived, and checked before the checks
+    // that weigh the airframe (sim/pack_mass.hpp).
+    t.Derive(ResolvePackMass);
+    t.AddCheck(PackMassVerdict);
     t.Embed(core::AirframeParamTable(), &Airframe::physics);
     t.Embed(control::CascadeParamTable(), &Airframe::controller);
     t.Embed(energy::RotorPowerParamTable(), &Airframe::power);

@@ -44,10 +44,12 @@ const core::ParamTable<CalibrationSettings>& CalibrationParamTable();
 
 /// The airframe schema: every key of an airframe file (name, description and the sections
 /// body, rotors, environment, controller, power, battery, calibration, each from its
-/// struct's table) and the checks between keys: the airframe's own
-/// (core::AirframeParamsVerdict), the controller's against it
-/// (control::CascadeParamsVerdict), the battery's (energy::BatteryParamsVerdict), the
-/// calibration climb rate at most the controller's ascent limit, and calibration.free.
+/// struct's table), its derivation (the take-off mass of a dry mass and a pack,
+/// sim::ResolvePackMass) and the checks between keys: the pack-mass coupling's
+/// (sim::PackMassVerdict), the airframe's own (core::AirframeParamsVerdict), the
+/// controller's against it (control::CascadeParamsVerdict), the battery's
+/// (energy::BatteryParamsVerdict), the calibration climb rate at most the controller's
+/// ascent limit, and calibration.free.
 const core::ParamTable<Airframe>& AirframeSchema();
 
 /// The first key out of range or broken check between keys of `airframe`; none if valid.

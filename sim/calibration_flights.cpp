@@ -39,7 +39,13 @@ SteadyFlightResult DecodeFlight(std::span<const double> values) {
 
 CalibrationFlights::CalibrationFlights(const Airframe& base, std::vector<std::string> free,
                                        const SteadyFlightSettings& settings, exec::Executor& executor)
-    : base_(base), free_(std::move(free)), settings_(settings), executor_(executor) {}
+    : base_(base), free_(std::move(free)), settings_(settings), executor_(executor) {
+  for (const std::string& path : free_) {
+    if (const std::string problem = AirframePathProblem(base_, path); !problem.empty()) {
+      throw std::invalid_argument("CalibrationFlights: " + problem);
+    }
+  }
+}
 
 Airframe CalibrationFlights::With(const std::vector<double>& x) const {
   if (x.size() != free_.size()) throw std::invalid_argument("CalibrationFlights: one value per free key");

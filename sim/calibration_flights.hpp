@@ -16,8 +16,9 @@ namespace firetrack::sim {
 
 class CalibrationFlights {
  public:
-  /// `free`: airframe key paths (sim/parameter_paths.hpp). `base` and `executor` must
-  /// outlive this object.
+  /// `free`: airframe key paths (sim/parameter_paths.hpp) that can be set on `base` (not
+  /// body.mass_kg when body.dry_mass_kg is given: std::invalid_argument). `base` and
+  /// `executor` must outlive this object.
   CalibrationFlights(const Airframe& base, std::vector<std::string> free, const SteadyFlightSettings& settings,
                      exec::Executor& executor);
 

@@ -53,4 +53,8 @@ void SetAirframeValue(Airframe& airframe, std::string_view path, double value) {
 
 core::ParamKeyInfo AirframeKeyInfo(std::string_view path) { return AirframeSchema().Info(path); }
 
+std::string AirframePathProblem(const Airframe& airframe, std::string_view path) {
+  return AirframeSchema().Superseded(airframe, path);
+}
+
 }  // namespace firetrack::sim

@@ -34,7 +34,14 @@ void SetScenarioChoice(Scenario& scenario, std::string_view path, std::string_vi
 double ScenarioChoiceIndex(std::string_view path, std::string_view name);
 
 double AirframeValue(const Airframe& airframe, std::string_view path);
+/// Sets one airframe value, then recomputes what derives from it: with body.dry_mass_kg
+/// given, the take-off mass body.mass_kg follows every change of the dry mass or the pack
+/// (battery.capacity_ah, battery.specific_energy_wh_per_kg, ...; sim::ResolvePackMass), and
+/// body.mass_kg itself is refused (AirframePathProblem).
 void SetAirframeValue(Airframe& airframe, std::string_view path, double value);
 core::ParamKeyInfo AirframeKeyInfo(std::string_view path);
+/// Why SetAirframeValue refuses `path` on this airframe whatever the value ("" when it does
+/// not): body.mass_kg while body.dry_mass_kg is given.
+std::string AirframePathProblem(const Airframe& airframe, std::string_view path);
 
 }  // namespace firetrack::sim

@@ -130,6 +130,45 @@ TEST(AirframeTest, PhysicallyImpossibleAirframesAreRejected) {
            "controller.thrust_min_fraction", "thrust_min_fraction < controller.thrust_max_fraction");
 }
 
+TEST(AirframeTest, ADryMassAndASpecificEnergyGiveTheTakeOffMass) {
+  // The default pack stores 1e6 J: at 160 Wh/kg it weighs 1e6 / (3600 x 160) = 1.736 kg.
+  const double pack_kg = 1e6 / (3600.0 * 160.0);
+  const sim::Airframe a =
+      ParseAirframe("name: x\nbody:\n  dry_mass_kg: 1.2\nbattery:\n  specific_energy_wh_per_kg: 160\n", "a.yaml");
+  EXPECT_EQ(a.physics.dry_mass_kg, 1.2);
+  EXPECT_EQ(a.battery.specific_energy_wh_per_kg, 160.0);
+  EXPECT_NEAR(a.physics.mass_kg, 1.2 + pack_kg, 1e-12);
+  // In any order of the sections, and with a bigger pack a heavier airframe.
+  const sim::Airframe b =
+      ParseAirframe("name: x\nbattery:\n  specific_energy_wh_per_kg: 160\n  capacity_ah: 15\nbody:\n  dry_mass_kg: 1.2\n",
+                    "a.yaml");
+  EXPECT_NEAR(b.physics.mass_kg, 1.2 + pack_kg * 15.0 / a.battery.capacity_ah, 1e-9);
+  // A specific energy alone, or no key at all, keeps body.mass_kg.
+  const double paper_kg = core::AirframeParams{}.mass_kg;
+  EXPECT_EQ(ParseAirframe("name: x\nbattery:\n  specific_energy_wh_per_kg: 160\n", "a.yaml").physics.mass_kg, paper_kg);
+  EXPECT_EQ(ParseAirframe("name: x\n", "a.yaml").physics.dry_mass_kg, 0.0);
+}
+
+TEST(AirframeTest, ACoupledMassRefusesMassKgAndNeedsASpecificEnergy) {
+  const std::string energy = "battery:\n  specific_energy_wh_per_kg: 175\n";
+  // Both masses: the later one is named.
+  ExpectAt(AirframeError("name: x\nbody:\n  mass_kg: 2\n  dry_mass_kg: 1.2\n" + energy), "a.yaml", 4,
+           "body.dry_mass_kg", "give body.mass_kg or body.dry_mass_kg, not both");
+  ExpectAt(AirframeError("name: x\nbody:\n  dry_mass_kg: 1.2\n  mass_kg: 2\n" + energy), "a.yaml", 4, "body.mass_kg",
+           "not both");
+  ExpectAt(AirframeError("name: x\nbody:\n  dry_mass_kg: 1.2\n"), "a.yaml", 3, "body.dry_mass_kg",
+           "body.dry_mass_kg needs battery.specific_energy_wh_per_kg");
+  ExpectAt(AirframeError("name: x\nbody:\n  dry_mass_kg: 0\n"), "a.yaml", 3, "body.dry_mass_kg", "[0.01, 999]");
+  ExpectAt(AirframeError("name: x\nbattery:\n  specific_energy_wh_per_kg: 0.17\n"), "a.yaml", 3,
+           "battery.specific_energy_wh_per_kg", "[10, 1000]");
+  // The checks that weigh the airframe see the coupled mass: 3 kg + 1.59 kg of pack is
+  // 45 N, more than the 37.8 N the controller's ceiling lifts.
+  ExpectAt(AirframeError("name: x\nbody:\n  dry_mass_kg: 3\n" + energy), "a.yaml", 3, "body.dry_mass_kg",
+           "the airframe cannot hover");
+  ExpectAt(AirframeError("name: x\nbody:\n  dry_mass_kg: 999\n" + energy), "a.yaml", 5,
+           "battery.specific_energy_wh_per_kg", "must be in body.mass_kg's range [0.01, 1000]");
+}
+
 TEST(AirframeTest, ScenarioRigidBodySectionIsReadAndChecked) {
   const sim::Scenario s = ParseScenario(
       "name: x\nrigid_body:\n  airframe: paper-quad\n  physics_hz: 1000\n  wind_on_uav_scale: 0.5\n", "s.yaml");

@@ -139,6 +139,12 @@ const std::map<std::pair<std::string, std::string>, std::vector<std::pair<std::s
     {{"controller.thrust_max_fraction", "lo"},
      {{"controller.thrust_min_fraction", "0"}, {"body.mass_kg", "0.02"}, {"rotors.speed_min_rad_s", "0"}}},
     {{"controller.max_ascent_rate_mps", "lo"}, {{"calibration.climb_rate_mps", "0.1"}}},
+    // A dry mass needs a specific energy; 999 kg plus a pack of 83 kJ at 1000 Wh/kg (23 g)
+    // stays inside body.mass_kg's 1000 kg and hovers on the 1000 kg companions' rotors.
+    {{"body.dry_mass_kg", "lo"}, {{"battery.specific_energy_wh_per_kg", "175"}}},
+    {{"body.dry_mass_kg", "hi"},
+     {{"battery.specific_energy_wh_per_kg", "1000"}, {"battery.capacity_ah", "1"}, {"rotors.thrust_coefficient", "1"},
+      {"rotors.speed_min_rad_s", "0"}, {"controller.thrust_min_fraction", "0"}}},
 };
 
 /// One file kind: the keys every file needs, how to read it, and the struct-side checks.
@@ -282,7 +288,8 @@ TEST(ParamBoundsTest, AirframeBoundsAreTheReadersAndTheConstructors) {
   const Kind<sim::Airframe> kind{"airframe", &sim::AirframeSchema(), {{"name", "x"}},
                                  [](const std::string& yaml) { return ParseAirframe(yaml, "b.yaml"); },
                                  ValidateAirframe};
-  EXPECT_EQ(CheckBounds(kind), 101);
+  // 101 and the two bounds each of body.dry_mass_kg and battery.specific_energy_wh_per_kg.
+  EXPECT_EQ(CheckBounds(kind), 105);
 }
 
 TEST(ParamBoundsTest, GainsBoundsAreTheReadersAndThePotentialFields) {

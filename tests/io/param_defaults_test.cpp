@@ -97,6 +97,7 @@ TEST(ParamDefaultsTest, AnAirframeFileWithOnlyItsNameIsTheDefaultAirframe) {
   EXPECT_SAME(r, d, name);
   EXPECT_EQ(r.source, "a.yaml");
   EXPECT_SAME(r, d, physics.mass_kg);
+  EXPECT_SAME(r, d, physics.dry_mass_kg);
   EXPECT_SAME(r, d, physics.inertia_kg_m2);
   EXPECT_SAME(r, d, physics.arm_length_m);
   EXPECT_SAME(r, d, physics.rotor_radius_m);
@@ -145,6 +146,7 @@ TEST(ParamDefaultsTest, AnAirframeFileWithOnlyItsNameIsTheDefaultAirframe) {
   EXPECT_SAME(r, d, battery.soc_floor);
   EXPECT_SAME(r, d, battery.cutoff_cell_v);
   EXPECT_SAME(r, d, battery.initial_soc);
+  EXPECT_SAME(r, d, battery.specific_energy_wh_per_kg);
   EXPECT_SAME(r, d, calibration.hover_target_w);
   EXPECT_SAME(r, d, calibration.climb_target_w);
   EXPECT_SAME(r, d, calibration.level_target_w);

@@ -14,6 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "sim/job.hpp"
+#include "sim/pack_mass.hpp"
+
 namespace firetrack::sim {
 namespace {
 
@@ -157,14 +160,20 @@ TEST(AirframePathsTest, EveryNumberOfTheDefaultAirframeSetToItselfLeavesItUnchan
       const std::string path = e.kind == core::ParamKind::kVector ? e.Path() + "[" + std::to_string(i) + "]" : e.Path();
       Airframe a;
       const double v = AirframeValue(a, path);
-      SetAirframeValue(a, path, v);
-      EXPECT_EQ(AirframeValue(a, path), v) << path;
+      if (e.optional && v == 0.0) {
+        // Not given (body.dry_mass_kg, battery.specific_energy_wh_per_kg): a path gives a
+        // value in range, never "not given".
+        EXPECT_THROW(SetAirframeValue(a, path, v), std::invalid_argument) << path;
+      } else {
+        SetAirframeValue(a, path, v);
+        EXPECT_EQ(AirframeValue(a, path), v) << path;
+      }
       ++keys;
     }
   }
-  // body, rotors, environment: 12 numbers and 3 moments of inertia; controller: 19 numbers
-  // and 3 x 3 rate gains; power 5; battery 8; calibration 5.
-  EXPECT_EQ(keys, (12 + 3) + (19 + 9) + 5 + 8 + 5);
+  // body, rotors, environment: 13 numbers (the dry mass among them) and 3 moments of
+  // inertia; controller: 19 numbers and 3 x 3 rate gains; power 5; battery 9; calibration 5.
+  EXPECT_EQ(keys, (13 + 3) + (19 + 9) + 5 + 9 + 5);
 }
 
 TEST(AirframePathsTest, OutOfRangeValuesAndUnknownPathsAreRejected) {
@@ -205,6 +214,56 @@ TEST(AirframePathsTest, ChecksBetweenKeysAreTheVerdictsNotTheSetters) {
   ASSERT_TRUE(ScenarioVerdict(s).has_value());
   ExpectMentions(ScenarioVerdict(s)->message, {"fleet.start_altitude_m", "[100, 150]"});
   EXPECT_FALSE(ScenarioVerdict(Scenario{}).has_value());
+}
+
+
+TEST(AirframePathsTest, ACoupledTakeOffMassFollowsTheDryMassAndThePack) {
+  Airframe a;
+  SetAirframeValue(a, "battery.specific_energy_wh_per_kg", 175.0);  // alone it changes no mass
+  EXPECT_EQ(a.physics.mass_kg, core::AirframeParams{}.mass_kg);
+  EXPECT_EQ(AirframePathProblem(a, "body.mass_kg"), "");
+  SetAirframeValue(a, "body.dry_mass_kg", 1.2);
+  const double pack_kg = 1e6 / (3600.0 * 175.0);  // the default pack stores 1e6 J
+  EXPECT_NEAR(a.physics.mass_kg, 1.2 + pack_kg, 1e-12);
+  EXPECT_EQ(a.physics.mass_kg, TakeOffMass_kg(a));
+  EXPECT_FALSE(AirframeVerdict(a).has_value());
+  // A study's override on a copy: twice the capacity, twice the pack's mass.
+  Airframe bigger = a;
+  ApplyAirframeOverride({"airframe.battery.capacity_ah", 2.0 * a.battery.capacity_ah}, bigger);
+  EXPECT_NEAR(bigger.physics.mass_kg, 1.2 + 2.0 * pack_kg, 1e-12);
+  ApplyAirframeOverride({"airframe.body.dry_mass_kg", 1.0}, bigger);
+  EXPECT_NEAR(bigger.physics.mass_kg, 1.0 + 2.0 * pack_kg, 1e-12);
+  ApplyAirframeOverride({"airframe.battery.series_cells", 3}, bigger);  // half the voltage, half the energy
+  EXPECT_NEAR(bigger.physics.mass_kg, 1.0 + pack_kg, 1e-12);
+  ApplyAirframeOverride({"airframe.battery.specific_energy_wh_per_kg", 350.0}, bigger);
+  EXPECT_NEAR(bigger.physics.mass_kg, 1.0 + 0.5 * pack_kg, 1e-12);
+  // A bigger pack costs lift, which the checks between keys see: 1.2 kg + 4 x 1.59 kg.
+  Airframe heavy = a;
+  SetAirframeValue(heavy, "battery.capacity_ah", 4.0 * a.battery.capacity_ah);
+  ASSERT_TRUE(AirframeVerdict(heavy).has_value());
+  ExpectMentions(AirframeVerdict(heavy)->message, {"cannot hover", "(body.dry_mass_kg + pack mass) x g"});
+  // The take-off mass is derived: a path cannot set it, and sets nothing.
+  ExpectMentions(AirframePathProblem(a, "body.mass_kg"), {"body.mass_kg", "body.dry_mass_kg"});
+  ExpectMentions(Rejection([&] { SetAirframeValue(a, "body.mass_kg", 2.0); }),
+                 {"'body.mass_kg' cannot be set while body.dry_mass_kg is given"});
+  ExpectMentions(Rejection([&] { ApplyAirframeOverride({"airframe.body.mass_kg", 2.0}, a); }), {"body.dry_mass_kg"});
+  EXPECT_NEAR(a.physics.mass_kg, 1.2 + pack_kg, 1e-12);
+  // A stale mass is caught: the struct's verdict recomputes it.
+  a.physics.mass_kg = 2.0;
+  ASSERT_TRUE(AirframeVerdict(a).has_value());
+  ExpectMentions(AirframeVerdict(a)->message, {"body.mass_kg must be body.dry_mass_kg + pack mass"});
+}
+
+TEST(AirframePathsTest, ADryMassNeedsASpecificEnergy) {
+  Airframe a;
+  SetAirframeValue(a, "body.dry_mass_kg", 1.2);
+  EXPECT_EQ(a.physics.mass_kg, core::AirframeParams{}.mass_kg);  // nothing to add yet
+  ASSERT_TRUE(AirframeVerdict(a).has_value());
+  EXPECT_EQ(AirframeVerdict(a)->keys,
+            (std::vector<std::string>{"body.dry_mass_kg", "battery.specific_energy_wh_per_kg"}));
+  ExpectMentions(Rejection([&] { SetAirframeValue(a, "body.dry_mass_kg", 0.0); }), {"[0.01, 999]", "got 0"});
+  ExpectMentions(Rejection([&] { SetAirframeValue(a, "battery.specific_energy_wh_per_kg", 0.17); }),
+                 {"battery.specific_energy_wh_per_kg", "[10, 1000]"});
 }
 
 }  // namespace
