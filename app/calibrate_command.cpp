@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "io/staged_output.hpp"
 #include "optimizer/calibration.hpp"
 #include "sim/calibration_flights.hpp"
+#include "sim/pack_mass.hpp"
 #include "sim/parameter_paths.hpp"
 
 namespace firetrack::app {
@@ -30,16 +32,22 @@ std::string Residuals(const std::vector<std::string>& regimes, const std::vector
   return out.str();
 }
 
-/// The fit's problem: the airframe's regimes and targets, its free keys from their values
-/// (exit 2 for one that starts at 0: the fit scales by it), the analytic model and the flights.
-optimizer::CalibrationProblem Problem(const sim::Airframe& airframe, const std::string& label,
-                                      const sim::CalibrationFlights& flights) {
+/// The airframe's regimes and their targets, without unknowns (what a check compares with).
+optimizer::CalibrationProblem Regimes(const sim::Airframe& airframe) {
   optimizer::CalibrationProblem problem;
   for (int i = 0; i < sim::kCalibrationRegimes; ++i) {
     const auto regime = static_cast<sim::CalibrationRegime>(i);
     problem.regimes.emplace_back(sim::RegimeName(regime));
     problem.targets_w.push_back(sim::RegimeTarget_w(airframe, regime));
   }
+  return problem;
+}
+
+/// The fit's problem: the airframe's regimes and targets, its free keys from their values
+/// (exit 2 for one that starts at 0: the fit scales by it), the analytic model and the flights.
+optimizer::CalibrationProblem Problem(const sim::Airframe& airframe, const std::string& label,
+                                      const sim::CalibrationFlights& flights) {
+  optimizer::CalibrationProblem problem = Regimes(airframe);
   for (const std::string& path : flights.free()) {
     const double start = sim::AirframeValue(airframe, path);
     if (start == 0.0) {
@@ -82,15 +90,69 @@ std::filesystem::path DirectoryOf(const std::filesystem::path& file) {
   return file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
 }
 
+// Each regime's flown and analytic power against its target, one line each, on stderr.
+void PrintRegimes(const sim::Airframe& airframe, const std::vector<sim::SteadyFlightResult>& flights,
+                  const std::vector<double>& model_w) {
+  constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+  for (int i = 0; i < sim::kCalibrationRegimes; ++i) {
+    const auto regime = static_cast<sim::CalibrationRegime>(i);
+    const sim::SteadyFlightResult& f = flights[static_cast<std::size_t>(i)];
+    const double target = sim::RegimeTarget_w(airframe, regime);
+    std::cerr << "  " << sim::RegimeName(regime) << ": " << std::setprecision(7) << f.mean_power_w << " W in Bullet, "
+              << model_w[static_cast<std::size_t>(i)] << " W analytic; target " << target << " W (residual "
+              << std::showpos << std::setprecision(3) << (f.mean_power_w - target) / target << std::noshowpos
+              << "); rotor speed " << std::setprecision(5) << f.mean_rotor_speed_rad_s << " rad/s, tilt "
+              << std::setprecision(3) << f.mean_tilt_rad * kDegPerRad << " deg\n";
+  }
+}
+
+// --check: the airframe's three regimes flown as it is, nothing fitted; calibration.json
+// only with --report.
+void RunCheck(const CalibrateOptions& o) {
+  const auto start = Clock::now();
+  const io::AirframeSource source = io::ReadAirframeSource(o.airframe);
+  const sim::Airframe airframe = io::ParseAirframe(source.text, source.label);
+  std::optional<io::StagedOutput> report_stage;
+  std::filesystem::path report;
+  if (!o.report.empty()) {
+    report = OutputFile(o.report, "--report");
+    report_stage.emplace(DirectoryOf(report).string(), "--report");
+  }
+  const optimizer::CalibrationProblem regimes = Regimes(airframe);
+  io::CalibrationOutcome outcome;
+  outcome.source = &source;
+  outcome.problem = &regimes;
+  outcome.settings.physics_hz = o.physics_hz;
+  outcome.pack = sim::ImpliedPackMass(airframe);
+  std::cerr << "firetrack calibrate --check: " << airframe.name << " (" << source.label << "), nothing fitted; "
+            << o.physics_hz << " Hz, settle " << outcome.settings.settle_s << " s, average "
+            << outcome.settings.window_s << " s\n  " << sim::PackMassLine(outcome.pack) << "\n";
+  exec::ThreadExecutor executor(o.threads);
+  NoteThreads(o.threads, executor);
+  const sim::CalibrationFlights flights(airframe, {}, outcome.settings, executor);
+  outcome.flights = flights.Fly({{}}).front();
+  outcome.model_w = sim::ModelCalibrationPowers_w(airframe);
+  PrintRegimes(airframe, outcome.flights, outcome.model_w);
+  outcome.wall_time_s = SecondsSince(start);
+  io::WriteCalibrationCheck(outcome, report_stage ? report_stage->dir() / report.filename() : std::filesystem::path());
+  if (report_stage) {
+    report_stage->Commit();
+    std::cerr << "  wrote " << report.string() << "\n";
+  }
+}
+
 }  // namespace
 
 CLI::App* AddCalibrateCommand(CLI::App& app, CalibrateOptions& o) {
   CLI::App* cmd = app.add_subcommand(
       "calibrate", "Fit an airframe's free parameters to the hover, climb and level-flight power targets");
   cmd->add_option("--airframe", o.airframe, "Airframe name (paper-quad) or YAML file")->capture_default_str();
+  CLI::Option* check = cmd->add_flag(
+      "--check", o.check, "Fly the three regimes of the airframe as it is and report them; fit and write nothing");
   cmd->add_option("--out", o.out, "Calibrated airframe YAML to write (its directory is created if missing)")
-      ->required();
-  cmd->add_option("--report", o.report, "calibration.json path (default: calibration.json beside --out)");
+      ->excludes(check);
+  cmd->add_option("--report", o.report,
+                  "calibration.json path (default: calibration.json beside --out; with --check: none unless given)");
   cmd->add_option("--physics-hz", o.physics_hz, "Physics rate of the flights [Hz]")
       ->check(NumberIn(50.0, 10000.0))
       ->capture_default_str();
@@ -99,12 +161,23 @@ CLI::App* AddCalibrateCommand(CLI::App& app, CalibrateOptions& o) {
 }
 
 void RunCalibrate(const CalibrateOptions& o) {
+  if (o.check) {
+    RunCheck(o);
+    return;
+  }
   const auto start = Clock::now();
+  if (o.out.empty()) throw core::InputError("", 0, "--out", "is required (or give --check to fit nothing)");
   // Read and check every input before anything is flown or written.
   const io::AirframeSource source = io::ReadAirframeSource(o.airframe);
   const sim::Airframe airframe = io::ParseAirframe(source.text, source.label);
   if (airframe.calibration.free.empty()) {
-    throw core::InputError(source.label, 0, "calibration.free", "lists no parameter to fit");
+    throw core::InputError(source.label, 0, "calibration.free",
+                           "lists no parameter to fit (`firetrack calibrate --check` flies the airframe as it is)");
+  }
+  for (const std::string& path : airframe.calibration.free) {
+    if (const std::string problem = sim::AirframePathProblem(airframe, path); !problem.empty()) {
+      throw core::InputError(source.label, 0, "calibration.free", problem);
+    }
   }
   const std::filesystem::path out = OutputFile(o.out, "--out");
   const std::filesystem::path report = OutputFile(o.report.empty() ? (out.parent_path() / kReportName).string() : o.report, "--report");
@@ -127,21 +200,25 @@ void RunCalibrate(const CalibrateOptions& o) {
   std::cerr << "firetrack calibrate: " << airframe.name << " (" << source.label << "), fitting "
             << core::FormatList(outcome.free) << " to hover " << problem.targets_w[0] << " W, climb "
             << problem.targets_w[1] << " W, level " << problem.targets_w[2] << " W; " << o.physics_hz
-            << " Hz, settle " << outcome.settings.settle_s << " s, average " << outcome.settings.window_s << " s\n";
+            << " Hz, settle " << outcome.settings.settle_s << " s, average " << outcome.settings.window_s << " s\n  "
+            << sim::PackMassLine(sim::ImpliedPackMass(airframe)) << "\n";
   const optimizer::CalibrationFit fit = optimizer::FitCalibration(problem, outcome.options);
   outcome.fit = &fit;
   // The calibrated airframe flown once more for the report's diagnostics (deterministic: the
   // same powers as the fit's last point).
+  const sim::Airframe calibrated = flights.With(fit.fitted);
   outcome.flights = flights.Fly({fit.fitted}).front();
-  outcome.model_w = sim::ModelCalibrationPowers_w(flights.With(fit.fitted));
+  outcome.model_w = sim::ModelCalibrationPowers_w(calibrated);
+  outcome.pack = sim::ImpliedPackMass(calibrated);
   outcome.wall_time_s = SecondsSince(start);
   const io::CalibrationRecord record =
       io::WriteCalibration(outcome, out, report, out_stage.dir() / out.filename(), report_dir / report.filename());
   out_stage.Commit();
   if (report_stage) report_stage->Commit();
   std::cerr << "  fitted in " << fit.iterations << " iterations, " << record.flights << " flights, "
-            << record.wall_time_s << " s; residuals " << Residuals(problem.regimes, fit.residuals) << "\n  wrote "
-            << out.string() << ", " << report.string() << "\n";
+            << record.wall_time_s << " s; residuals " << Residuals(problem.regimes, fit.residuals)
+            << "\n  calibrated: " << sim::PackMassLine(outcome.pack) << "\n  wrote " << out.string() << ", "
+            << report.string() << "\n";
 }
 
 }  // namespace firetrack::app

@@ -20,8 +20,10 @@ nlohmann::ordered_json Vec(const core::Vec3& v) { return nlohmann::ordered_json:
 
 std::string CalibrationJson(const CalibrationRecord& r) {
   nlohmann::ordered_json j;
+  j["mode"] = r.mode;
   j["airframe_in"] = core::EscapeInvalidUtf8(r.airframe_in);  // file names need not be UTF-8
-  j["airframe_out"] = core::EscapeInvalidUtf8(r.airframe_out);
+  j["airframe_out"] = r.airframe_out.empty() ? nlohmann::ordered_json()
+                                              : nlohmann::ordered_json(core::EscapeInvalidUtf8(r.airframe_out));
   j["physics_hz"] = r.physics_hz;
   j["settle_s"] = r.settle_s;
   j["window_s"] = r.window_s;
@@ -60,16 +62,25 @@ std::string CalibrationJson(const CalibrationRecord& r) {
   j["model_iterations"] = r.model_iterations;
   j["iterations"] = r.iterations;
   j["flights"] = r.flights;
+  j["pack"] = {{"stored_energy_j", r.pack.stored_energy_j},
+               {"specific_energy_wh_per_kg", r.pack.specific_energy_wh_per_kg},
+               {"specific_energy_assumed", r.pack.assumed},
+               {"coupled", r.pack.coupled},
+               {"pack_mass_kg", r.pack.pack_mass_kg},
+               {"take_off_mass_kg", r.pack.take_off_mass_kg},
+               {"pack_share", r.pack.share()}};
+  j["warnings"] = r.warnings;
   j["wall_time_s"] = r.wall_time_s;
   return j.dump(2) + "\n";
 }
 
 namespace {
 
+// The record of a fit, or of a check when c.fit is nullptr (then `out` is empty).
 CalibrationRecord Record(const CalibrationOutcome& c, const std::filesystem::path& out) {
   constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-  const optimizer::CalibrationFit& fit = *c.fit;
   CalibrationRecord record;
+  record.mode = c.fit != nullptr ? "fit" : "check";
   record.airframe_in = c.source->label;
   record.airframe_out = out.string();
   record.physics_hz = c.settings.physics_hz;
@@ -83,13 +94,18 @@ CalibrationRecord Record(const CalibrationOutcome& c, const std::filesystem::pat
                               (f.mean_power_w - target) / target, c.model_w[i], f.mean_v_WB,
                               f.mean_tilt_rad * kDegPerRad, f.mean_rotor_speed_rad_s});
   }
+  record.pack = c.pack;
+  if (const std::string warning = sim::PackMassWarning(c.pack); !warning.empty()) record.warnings.push_back(warning);
+  record.wall_time_s = c.wall_time_s;
+  record.flights = sim::kCalibrationRegimes;
+  if (c.fit == nullptr) return record;
+  const optimizer::CalibrationFit& fit = *c.fit;
   for (std::size_t j = 0; j < c.free.size(); ++j) {
     record.parameters.push_back({c.free[j], c.free[j], fit.start[j], fit.model_fit[j], fit.fitted[j]});
   }
   record.model_iterations = fit.model_iterations;
   record.iterations = fit.iterations;
   record.flights = sim::kCalibrationRegimes * (fit.measurements + 1);
-  record.wall_time_s = c.wall_time_s;
   return record;
 }
 
@@ -126,6 +142,14 @@ CalibrationRecord WriteCalibration(const CalibrationOutcome& c, const std::files
   if (!to_report.parent_path().empty()) EnsureDirectory(to_report.parent_path());
   WriteFileAtomic(to_out, text);
   WriteFileAtomic(to_report, CalibrationJson(record));
+  return record;
+}
+
+CalibrationRecord WriteCalibrationCheck(const CalibrationOutcome& c, const std::filesystem::path& write_report) {
+  const CalibrationRecord record = Record(c, {});
+  if (write_report.empty()) return record;
+  if (!write_report.parent_path().empty()) EnsureDirectory(write_report.parent_path());
+  WriteFileAtomic(write_report, CalibrationJson(record));
   return record;
 }
 

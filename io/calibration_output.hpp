@@ -9,6 +9,7 @@
 #include "core/types.hpp"
 #include "io/config_reader.hpp"
 #include "optimizer/calibration.hpp"
+#include "sim/pack_mass.hpp"
 #include "sim/steady_flight.hpp"
 
 namespace firetrack::io {
@@ -36,8 +37,9 @@ struct CalibrationParameterRecord {
 };
 
 struct CalibrationRecord {
+  std::string mode = "fit";  // "fit", or "check" (--check: the airframe flown as it is, nothing fitted or written)
   std::string airframe_in;   // the --airframe argument's file label
-  std::string airframe_out;  // path written
+  std::string airframe_out;  // path written; empty for a check
   double physics_hz = 0.0;   // [Hz]
   double settle_s = 0.0;     // [s]
   double window_s = 0.0;     // [s]
@@ -47,13 +49,17 @@ struct CalibrationRecord {
   int model_iterations = 0;  // Levenberg-Marquardt iterations on the analytic model
   int iterations = 0;        // Levenberg-Marquardt iterations on the flights
   int flights = 0;           // steady flights flown by the fit (each regime counts once)
+  sim::PackMass pack;        // the implied pack mass of the calibrated (or checked) airframe
+  std::vector<std::string> warnings;  // a heavy pack's (sim::PackMassWarning)
   double wall_time_s = 0.0;  // [s]
 };
 
-/// calibration.json text: airframe_in/out, physics_hz, settle_s, window_s, tolerance,
-/// targets / achieved / residuals / model_w (objects keyed by regime), regimes (details),
-/// parameters (name, key, before, model_fit, after), fitted (name -> value), iterations,
-/// model_iterations, flights, wall_time_s.
+/// calibration.json text: mode, airframe_in/out (null for a check), physics_hz, settle_s,
+/// window_s, tolerance, targets / achieved / residuals / model_w (objects keyed by regime),
+/// regimes (details), parameters (name, key, before, model_fit, after), fitted (name ->
+/// value), iterations, model_iterations, flights, pack (stored_energy_j,
+/// specific_energy_wh_per_kg, specific_energy_assumed, coupled, pack_mass_kg,
+/// take_off_mass_kg, pack_share), warnings (a list of strings), wall_time_s.
 std::string CalibrationJson(const CalibrationRecord& record);
 
 /// Everything a finished calibration leaves for its outputs.
@@ -63,9 +69,10 @@ struct CalibrationOutcome {
   sim::SteadyFlightSettings settings;                   // how the flights were flown
   const optimizer::CalibrationProblem* problem = nullptr;
   optimizer::CalibrationOptions options;
-  const optimizer::CalibrationFit* fit = nullptr;
+  const optimizer::CalibrationFit* fit = nullptr;       // nullptr for a check (nothing fitted)
   std::vector<sim::SteadyFlightResult> flights;         // the calibrated airframe's regimes, flown again
   std::vector<double> model_w;                          // its analytic steady-flight powers [W]
+  sim::PackMass pack;                                   // its implied pack mass
   double wall_time_s = 0.0;
 };
 
@@ -77,5 +84,10 @@ struct CalibrationOutcome {
 CalibrationRecord WriteCalibration(const CalibrationOutcome& outcome, const std::filesystem::path& out,
                                    const std::filesystem::path& report, const std::filesystem::path& write_out = {},
                                    const std::filesystem::path& write_report = {});
+
+/// The record of a check (`firetrack calibrate --check`: outcome.fit is nullptr, mode
+/// "check", no parameters; outcome.problem gives the regimes and targets), written as
+/// calibration.json to `write_report` unless it is empty; returns the record.
+CalibrationRecord WriteCalibrationCheck(const CalibrationOutcome& outcome, const std::filesystem::path& write_report);
 
 }  // namespace firetrack::io

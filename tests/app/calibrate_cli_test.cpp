@@ -30,6 +30,22 @@ std::string WithValue(std::string text, const std::string& key_prefix, const std
   return text.replace(start, end - start, " " + value);
 }
 
+/// `text` with `line` added after the line starting with `key_prefix` ("  initial_soc:").
+std::string WithLineAfter(std::string text, const std::string& key_prefix, const std::string& line) {
+  const std::size_t at = text.find("\n" + key_prefix);
+  EXPECT_NE(at, std::string::npos) << key_prefix;
+  return text.insert(text.find('\n', at + 1) + 1, line + "\n");
+}
+
+// The 1 MJ pack of both shipped airframes at 175 Wh/kg: 1e6 J / 3600 s/h / 175 Wh/kg.
+constexpr double kPackAt175_kg = 1e6 / 3600.0 / 175.0;
+
+nlohmann::json ReadJson(const fs::path& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << path;
+  return in ? nlohmann::json::parse(in) : nlohmann::json();
+}
+
 class CalibrateCliTest : public ::testing::Test {
  protected:
   RunOutcome Run(const std::string& args) { return firetrack::test::RunFiretrack(args, dir_ / "log.txt"); }
@@ -59,6 +75,12 @@ TEST_F(CalibrateCliTest, APerturbedAirframeIsCalibratedBackToTheTargets) {
   EXPECT_EQ(j["physics_hz"].get<double>(), 400.0);
   EXPECT_EQ(j["parameters"][0]["before"].get<double>(), 2.0);
   EXPECT_GT(j["flights"].get<int>(), 3);
+  EXPECT_EQ(j["mode"].get<std::string>(), "fit");
+  // The calibrated airframe's pack: 1e6 J at the assumed 175 Wh/kg, 87 % of 1.82 kg.
+  EXPECT_NEAR(j["pack"]["pack_mass_kg"].get<double>(), kPackAt175_kg, 1e-9);
+  EXPECT_EQ(j["pack"]["take_off_mass_kg"].get<double>(), j["fitted"]["body.mass_kg"].get<double>());
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_NE(o.output.find("warning: the pack alone is 87.1 % of the take-off mass"), std::string::npos) << o.output;
 
   // The written airframe holds the fitted values and the input's comments.
   const firetrack::sim::Airframe a = firetrack::io::ReadAirframe(out.string());
@@ -104,6 +126,71 @@ TEST_F(CalibrateCliTest, NothingToFitAndAMissingOutAreBadUsage) {
   EXPECT_EQ(Run("calibrate --airframe paper-quad").exit_code, 2);
   EXPECT_EQ(Run("calibrate --airframe no-such-quad --out " + (dir_ / "o.yaml").string()).exit_code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "o.yaml"));
+}
+
+TEST_F(CalibrateCliTest, ACheckOfThePaperQuadReportsItsHeavyPackAndWarns) {
+  const fs::path report = dir_ / "check" / "calibration.json";
+  const RunOutcome o = Run("calibrate --check --airframe paper-quad --report " + report.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const nlohmann::json j = ReadJson(report);
+  EXPECT_EQ(j["mode"].get<std::string>(), "check");
+  EXPECT_TRUE(j["airframe_out"].is_null());
+  EXPECT_TRUE(j["parameters"].empty());
+  EXPECT_EQ(j["flights"].get<int>(), 3);
+  // No specific energy in the file: the default 175 Wh/kg; 1.587 kg of 1.822 kg.
+  EXPECT_EQ(j["pack"]["specific_energy_wh_per_kg"].get<double>(), 175.0);
+  EXPECT_TRUE(j["pack"]["specific_energy_assumed"].get<bool>());
+  EXPECT_FALSE(j["pack"]["coupled"].get<bool>());
+  EXPECT_NEAR(j["pack"]["stored_energy_j"].get<double>(), 1e6, 1e-6);
+  EXPECT_NEAR(j["pack"]["pack_mass_kg"].get<double>(), kPackAt175_kg, 1e-9);
+  EXPECT_NEAR(j["pack"]["take_off_mass_kg"].get<double>(), 1.8218856335, 1e-9);
+  EXPECT_NEAR(j["pack"]["pack_share"].get<double>(), kPackAt175_kg / 1.8218856335, 1e-9);
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("more than 80 %"), std::string::npos) << j["warnings"];
+  EXPECT_NE(o.output.find("= 1.587 kg, 87.1 % of the 1.822 kg take-off mass"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("warning: the pack alone is 87.1 %"), std::string::npos) << o.output;
+  // The shipped airframe is calibrated: the check flies it at the targets.
+  for (const auto& [regime, target] : {std::pair<std::string, double>{"hover", 138.24}, {"climb", 164.16},
+                                       {"level", 109.44}}) {
+    EXPECT_LT(std::abs(j["residuals"][regime].get<double>()), 1e-5) << regime;
+    EXPECT_NE(o.output.find("  " + regime + ": "), std::string::npos) << o.output;
+  }
+}
+
+TEST_F(CalibrateCliTest, ACheckWithoutReportWritesNothingAndTheFilesSpecificEnergySetsThePack) {
+  // 200 Wh/kg in the file: 1e6 / 3600 / 200 = 1.389 kg, 76 % of 1.822 kg: no warning.
+  const std::string text = WithLineAfter(ShippedText(), "  initial_soc:", "  specific_energy_wh_per_kg: 200");
+  const fs::path in = firetrack::test::WriteFile(dir_ / "light.yaml", text);
+  const RunOutcome o = Run("calibrate --check --airframe " + in.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("at 200 Wh/kg = 1.389 kg, 76.2 % of the 1.822 kg take-off mass"), std::string::npos)
+      << o.output;
+  EXPECT_EQ(o.output.find("warning"), std::string::npos) << o.output;
+  EXPECT_EQ(o.output.find("assumed"), std::string::npos) << o.output;
+  std::size_t files = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir_)) files += e.path().filename() != "log.txt";
+  EXPECT_EQ(files, 1u);  // light.yaml only
+}
+
+TEST_F(CalibrateCliTest, ACheckOfTheConsistentQuadReportsItsCoupledPackWithoutAWarning) {
+  const fs::path report = dir_ / "calibration.json";
+  const RunOutcome o = Run("calibrate --check --airframe consistent-quad --report " + report.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const nlohmann::json j = ReadJson(report);
+  EXPECT_TRUE(j["pack"]["coupled"].get<bool>());
+  EXPECT_FALSE(j["pack"]["specific_energy_assumed"].get<bool>());
+  EXPECT_NEAR(j["pack"]["pack_mass_kg"].get<double>(), kPackAt175_kg, 1e-9);
+  EXPECT_NEAR(j["pack"]["take_off_mass_kg"].get<double>(), 1.227 + kPackAt175_kg, 1e-9);  // the parts plus the pack
+  EXPECT_TRUE(j["warnings"].empty());
+  EXPECT_EQ(o.output.find("warning"), std::string::npos) << o.output;
+  // Heavier than paper-quad, so every regime costs more than the paper's constants.
+  for (const std::string regime : {"hover", "climb", "level"}) {
+    EXPECT_GT(j["achieved_w"][regime].get<double>(), j["targets_w"][regime].get<double>()) << regime;
+  }
+  // It is not calibrated: nothing to fit.
+  const RunOutcome fit = Run("calibrate --airframe consistent-quad --out " + (dir_ / "o.yaml").string());
+  EXPECT_EQ(fit.exit_code, 2) << fit.output;
+  EXPECT_NE(fit.output.find("calibrate --check"), std::string::npos) << fit.output;
 }
 
 }  // namespace
