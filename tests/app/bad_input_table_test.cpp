@@ -52,8 +52,8 @@ std::pair<std::string, std::string> AirframeWith(const std::string& section, con
   return {"a.yaml", "name: quad\n" + section + ":\n  " + line + "\n"};
 }
 
-std::vector<BadInput> Cases() {
-  std::vector<BadInput> c;
+// Classes 1 to 3: inputs that are not regular files, text, files other files name.
+void AddFileCases(std::vector<BadInput>& c) {
   // 1. Inputs that are not regular files, or too big: refused at once, never read.
   c.push_back({"scenario_dev_zero", {}, "simulate --scenario /dev/zero --gains hand-tuned", {"/dev/zero", "character device"}});
   c.push_back({"gains_dev_null", {}, "simulate --scenario train-1 --gains /dev/null", {"/dev/null", "not a regular file"}});
@@ -110,7 +110,10 @@ std::vector<BadInput> Cases() {
   c.push_back({"reproduce_bad_test_scenario",
                {{"s.yaml", "name: tiny\nfleet:\n  uav_count: 0\n"}, {"e.yaml", "name: e\ntest_scenarios: [{d}/s.yaml]\n"}},
                "reproduce --experiment {d}/e.yaml", {"{d}/e.yaml:2", "test_scenarios[0]", "{d}/s.yaml:3", "fleet.uav_count"}});
+}
 
+// Class 4: numbers in files.
+void AddNumberCases(std::vector<BadInput>& c) {
   // 4. Numbers in files: NaN, infinities, out of range, below the physical floors.
   c.push_back({"dt_denormal", {ScenarioWith("", "dt_s: 1e-320")}, kSim, {"{d}/s.yaml:2", "dt_s", "[0.01, 60]"}});
   c.push_back({"dt_nan", {ScenarioWith("", "dt_s: .nan")}, kSim, {"{d}/s.yaml:2", "dt_s", "finite"}});
@@ -123,6 +126,11 @@ std::vector<BadInput> Cases() {
   c.push_back({"rotor_radius_nan", {AirframeWith("rotors", "radius_m: .NaN")}, kSimAirframe, {"{d}/a.yaml:3", "rotors.radius_m", "finite"}});
   c.push_back({"capacity_negative_inf", {AirframeWith("battery", "capacity_ah: -.inf")}, kSimAirframe,
                {"{d}/a.yaml:3", "battery.capacity_ah", "finite"}});
+  c.push_back({"dry_mass_zero", {AirframeWith("body", "dry_mass_kg: 0")}, kSimAirframe, {"{d}/a.yaml:3", "body.dry_mass_kg", "[0.01, 999]"}});
+  c.push_back({"dry_mass_above_range", {AirframeWith("body", "dry_mass_kg: 1000")}, kSimAirframe,
+               {"{d}/a.yaml:3", "body.dry_mass_kg", "[0.01, 999]"}});
+  c.push_back({"specific_energy_in_kwh_per_kg", {AirframeWith("battery", "specific_energy_wh_per_kg: 0.175")}, kSimAirframe,
+               {"{d}/a.yaml:3", "battery.specific_energy_wh_per_kg", "[10, 1000]"}});
   c.push_back({"experiment_dt_tiny", {{"e.yaml", "name: e\ndt_s: 0.001\n"}}, kEvolve, {"{d}/e.yaml:2", "dt_s", "[0.01, 60]"}});
   c.push_back({"uav_count_float", {ScenarioWith("fleet", "uav_count: 15.0")}, kSim, {"{d}/s.yaml:3", "fleet.uav_count", "integer"}});
   c.push_back({"uav_count_quoted", {ScenarioWith("fleet", "uav_count: \"15\"")}, kSim, {"{d}/s.yaml:3", "fleet.uav_count", "integer"}});
@@ -137,7 +145,10 @@ std::vector<BadInput> Cases() {
                {"{d}/e.yaml:3", "optimizer.population"}});
   c.push_back({"physics_hz_below_range", {ScenarioWith("rigid_body", "physics_hz: 10")}, kSim,
                {"{d}/s.yaml:3", "rigid_body.physics_hz", "[50, 10000]"}});
+}
 
+// Classes 5 and 6: command-line values and output directories.
+void AddCommandLineCases(std::vector<BadInput>& c) {
   // 5. Command-line values: in firetrack's words, naming the option.
   c.push_back({"cli_physics_hz_nan", {}, "simulate --scenario train-1 --gains hand-tuned --physics-hz nan",
                {"command line", "--physics-hz", "finite"}});
@@ -165,6 +176,7 @@ std::vector<BadInput> Cases() {
   c.push_back({"cli_no_command", {}, "", {"command line", "no command"}, ""});
   c.push_back({"cli_unknown_option", {}, "simulate --scenario train-1 --gains hand-tuned --bogus 1", {"command line", "--bogus"}});
   c.push_back({"cli_missing_required", {}, "simulate --scenario train-1", {"command line", "--gains"}});
+  c.push_back({"cli_calibrate_check_with_out", {}, "calibrate --check", {"command line", "--out", "--check"}, "{d}/out/q.yaml"});
   c.push_back({"cli_calibrate_physics_hz_nan", {}, "calibrate --physics-hz nan", {"command line", "--physics-hz"}, "{d}/out/q.yaml"});
   c.push_back({"cli_scenarios_and_experiment", {}, "evaluate --gains hand-tuned", {"command line", "--scenarios"}});
   c.push_back({"cli_resume_without_checkpoint", {}, "evolve --resume", {"{d}/out/checkpoint.txt", "--resume", "no checkpoint"}});
@@ -180,7 +192,10 @@ std::vector<BadInput> Cases() {
                {"/proc/firetrack-out", "--out"}, ""});
   c.push_back({"evolve_out_in_proc", {}, "evolve --out /proc/firetrack-out", {"/proc/firetrack-out", "--out"}, ""});
   c.push_back({"calibrate_out_is_a_directory", {{"d", "<dir>"}}, "calibrate", {"{d}/d", "--out", "give a file"}, "{d}/d"});
+}
 
+// Class 7: where errors are.
+void AddLocationCases(std::vector<BadInput>& c) {
   // 7. Where errors are: the entry, the tab, the YAML structure, unknown and missing keys.
   c.push_back({"tab_in_indentation", {{"s.yaml", "name: tiny\nfire:\n\twind_speed_mps: 3\n"}}, kSim, {"{d}/s.yaml:3", "tab"}});
   c.push_back({"tab_deeper", {{"s.yaml", "name: tiny\nfire:\n  wind_speed_mps: 3\n  \tcell_m: 5\n"}}, kSim, {"{d}/s.yaml:4", "tab"}});
@@ -207,6 +222,18 @@ std::vector<BadInput> Cases() {
   c.push_back({"top_level_list", {{"s.yaml", "- name: a\n"}}, kSim, {"{d}/s.yaml:1", "top level"}});
   c.push_back({"nested_too_deep", {{"s.yaml", "name: t\nx: " + std::string(40, '[') + std::string(40, ']') + "\n"}}, kSim,
                {"{d}/s.yaml:2", "nested deeper"}});
+  c.push_back({"dry_mass_and_mass_both_given",
+               {{"a.yaml", "name: quad\nbody:\n  mass_kg: 2\n  dry_mass_kg: 1.2\nbattery:\n  specific_energy_wh_per_kg: 175\n"}},
+               kSimAirframe, {"{d}/a.yaml:4", "body.dry_mass_kg", "body.mass_kg", "not both"}});
+  c.push_back({"dry_mass_without_specific_energy", {AirframeWith("body", "dry_mass_kg: 1.2")}, kSimAirframe,
+               {"{d}/a.yaml:3", "body.dry_mass_kg", "needs battery.specific_energy_wh_per_kg"}});
+  c.push_back({"dry_mass_and_pack_too_heavy_to_hover",
+               {{"a.yaml", "name: quad\nbody:\n  dry_mass_kg: 3\nbattery:\n  specific_energy_wh_per_kg: 175\n"}}, kSimAirframe,
+               {"{d}/a.yaml:3", "body.dry_mass_kg", "cannot hover", "(body.dry_mass_kg + pack mass) x g"}});
+  c.push_back({"calibration_free_mass_of_a_coupled_airframe",
+               {{"a.yaml", "name: q\nbody:\n  dry_mass_kg: 1.2\nbattery:\n  specific_energy_wh_per_kg: 175\n"}},
+               "calibrate --airframe {d}/a.yaml", {"{d}/a.yaml", "calibration.free", "'body.mass_kg' cannot be set", "body.dry_mass_kg"},
+               "{d}/out/q.yaml"});
   c.push_back({"calibration_free_unknown_path", {{"a.yaml", "name: q\ncalibration:\n  free: [body.mass_kg, body.colour]\n"}},
                "calibrate --airframe {d}/a.yaml", {"{d}/a.yaml:3", "calibration.free[1]", "body.colour"}, "{d}/out/q.yaml"});
   c.push_back({"calibration_free_empty", {{"a.yaml", "name: q\ncalibration:\n  free: []\n"}}, "calibrate --airframe {d}/a.yaml",
@@ -217,6 +244,14 @@ std::vector<BadInput> Cases() {
                                                                 "hand-tuned, hand-tuned, hand-tuned, hand-tuned, hand-tuned, hand-tuned]\n"}},
                kEvolve, {"{d}/e.yaml:4", "optimizer.initial_gains"}});
   c.push_back({"aoi_not_whole_cells", {{"s.yaml", "name: t\naoi:\n  size_x_m: 1003\n"}}, kSim, {"{d}/s.yaml:3", "aoi.size_x_m", "multiple"}});
+}
+
+std::vector<BadInput> Cases() {
+  std::vector<BadInput> c;
+  AddFileCases(c);
+  AddNumberCases(c);
+  AddCommandLineCases(c);
+  AddLocationCases(c);
   return c;
 }
 
