@@ -4,7 +4,7 @@
 # vehicles), the other at train-1's value (15 UAVs, 5 m/s), for the balanced gains,
 # kinematic and rigid-body (paper-quad, idealised energy so both pay alike), three
 # replicates per point (launch jittered by 1 m) for the bands. 3000 steps (50 minutes).
-# 2 parameters x 9 points x 2 models x 3 replicates = 108 runs: about 6 minutes on 2 cores.
+# 2 parameters x 9 points x 2 models x 3 replicates = 108 runs: about 8 minutes on 2 cores.
 # Findings: docs/sensitivity.md.
 name: fleet-oat
 description: coverage against UAV count and wind speed, kinematic and rigid-body
