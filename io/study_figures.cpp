@@ -63,7 +63,7 @@ std::vector<MorrisPoint> MorrisPoints(const StudyOutcome& outcome, std::size_t o
   const sensitivity::MorrisIndices& m = OutputIndices(outcome, output).morris;
   std::vector<MorrisPoint> points;
   for (const std::size_t i : ImportanceOrder(outcome, output)) {
-    MorrisPoint p{outcome.factors[i].name, At(m.mu_star, i), At(m.sigma, i), At(m.mu_star_conf, i), At(m.mu, i),
+    MorrisPoint p{FigureName(outcome, i), At(m.mu_star, i), At(m.sigma, i), At(m.mu_star_conf, i), At(m.mu, i),
                   BelowNoise(outcome, output, i)};
     if (!std::isfinite(p.mu_star) || !std::isfinite(p.sigma)) continue;
     if (!std::isfinite(p.conf)) p.conf = 0.0;
@@ -262,8 +262,10 @@ SobolLayout MakeSobolLayout(const StudyOutcome& outcome, std::size_t output) {
   layout.order = ImportanceOrder(outcome, output);
   const double k = std::max<double>(1.0, static_cast<double>(layout.order.size()));
   double widest = 0.0, first = 0.0;
-  for (const sensitivity::Factor& f : outcome.factors) widest = std::max(widest, TextWidthPx(f.name, kLabelFontPx));
-  if (!layout.order.empty()) first = TextWidthPx(outcome.factors[layout.order[0]].name, kLabelFontPx);
+  for (std::size_t i = 0; i < outcome.factors.size(); ++i) {
+    widest = std::max(widest, TextWidthPx(FigureName(outcome, i), kLabelFontPx));
+  }
+  if (!layout.order.empty()) first = TextWidthPx(FigureName(outcome, layout.order[0]), kLabelFontPx);
   const double room = kSobolMinWidthPx - kSobolLeftPx - kSobolRightPx;
   layout.group_px = std::max(room / k, kSobolGroupMinPx);
   layout.slanted = widest > layout.group_px - 6.0;
@@ -319,10 +321,10 @@ void DrawSobolNames(cairo_t* cr, const StudyOutcome& outcome, std::size_t output
     const double x = frame.left_px + (static_cast<double>(g) + 0.5) * layout.group_px;
     const Rgba colour = BelowNoise(outcome, output, i) ? kNote : kInk;
     if (layout.slanted) {
-      DrawText(cr, outcome.factors[i].name, x + 4.0, top + kLabelFontPx * 0.6, kLabelFontPx, colour, Align::kRight,
+      DrawText(cr, FigureName(outcome, i), x + 4.0, top + kLabelFontPx * 0.6, kLabelFontPx, colour, Align::kRight,
                false, kSobolSlant);
     } else {
-      DrawText(cr, outcome.factors[i].name, x, top + kLabelFontPx, kLabelFontPx, colour, Align::kCentre);
+      DrawText(cr, FigureName(outcome, i), x, top + kLabelFontPx, kLabelFontPx, colour, Align::kCentre);
     }
   }
   DrawText(cr, "parameter, most important (largest ST) first", frame.left_px + frame.width_px / 2.0,

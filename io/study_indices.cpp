@@ -134,6 +134,18 @@ std::string FormatSignificant(double value, int digits) {
   return text;
 }
 
+std::string FigureName(const StudyOutcome& outcome, std::size_t i) {
+  const auto last = [](const std::string& path) {
+    const std::size_t dot = path.rfind('.');
+    return dot == std::string::npos ? path : path.substr(dot + 1);
+  };
+  const std::string& name = outcome.factors.at(i).name;
+  for (std::size_t j = 0; j < outcome.factors.size(); ++j) {
+    if (j != i && last(outcome.factors[j].name) == last(name)) return name;
+  }
+  return last(name);
+}
+
 std::string FileSafeName(const std::string& name) {
   std::string safe = name;
   for (char& c : safe) {

@@ -61,4 +61,9 @@ std::string FormatSignificant(double value, int digits = 4);
 /// become '_'.
 std::string FileSafeName(const std::string& name);
 
+/// The name a figure labels parameter i with: the last part of its path
+/// ("airframe.body.dry_mass_kg" -> "dry_mass_kg", "gains.c5" -> "c5") when no other
+/// parameter's path ends the same way, else the whole path.
+std::string FigureName(const StudyOutcome& outcome, std::size_t i);
+
 }  // namespace firetrack::io

@@ -277,5 +277,15 @@ TEST(StudyIndicesTest, NumbersKeepFourSignificantDigits) {
   EXPECT_EQ(FileSafeName("coverage final/x"), "coverage_final_x");
 }
 
+TEST(StudyIndicesTest, FiguresLabelAParameterByTheLastPartOfItsPathUnlessTwoShareIt) {
+  StudyOutcome o;
+  o.factors = {{"airframe.body.dry_mass_kg", 1, 2}, {"gains.c5", 0, 1}, {"scenario.fire.seed_like", 0, 1},
+               {"airframe.body.seed_like", 0, 1}};
+  EXPECT_EQ(FigureName(o, 0), "dry_mass_kg");
+  EXPECT_EQ(FigureName(o, 1), "c5");
+  EXPECT_EQ(FigureName(o, 2), "scenario.fire.seed_like");
+  EXPECT_EQ(FigureName(o, 3), "airframe.body.seed_like");
+}
+
 }  // namespace
 }  // namespace firetrack::io
