@@ -37,6 +37,8 @@ constexpr std::size_t kJobsPerWorkerPerBlock = 4;  // a block keeps every worker
 constexpr std::size_t kMaxCheckpoints = 200;       // blocks are merged beyond this many
 constexpr double kProgressEvery_s = 2.0;           // progress lines at most this often
 constexpr std::uint64_t kBootstrapSeedOffset = 1;  // bootstrap draws: seed + 1 (the design uses seed)
+constexpr std::string_view kAirframePrefix = "airframe.";
+constexpr std::string_view kScenarioPrefix = "scenario.";
 
 /// The design: unit coordinates, physical values, the rows as run (OAT: NaN for the factors
 /// at the base point), and the rows of one group (a trajectory, base row or sweep).
@@ -99,9 +101,11 @@ std::vector<double> BaseValues(const StudyConfig& c, const sim::StudyBase* base)
     } else if (const int gene = sim::GainsPathGene(path); gene >= 0) {
       values.push_back(base->gains.ToGenes()[static_cast<std::size_t>(gene)]);
     } else if (sim::IsAirframePath(path)) {
-      values.push_back(sim::AirframeValue(base->airframes.front(), std::string_view(path).substr(9)));
+      const std::string_view key = std::string_view(path).substr(kAirframePrefix.size());
+      values.push_back(sim::AirframeValue(base->airframes.front(), key));
     } else {
-      values.push_back(sim::ScenarioValue(base->scenarios.front(), std::string_view(path).substr(9)));
+      const std::string_view key = std::string_view(path).substr(kScenarioPrefix.size());
+      values.push_back(sim::ScenarioValue(base->scenarios.front(), key));
     }
   }
   return values;
@@ -122,7 +126,10 @@ Design MakeDesign(const StudyConfig& c, const std::vector<double>& base_values) 
       break;
     case StudyMethod::kOat: {
       Eigen::VectorXd base_u(k);
-      for (int i = 0; i < k; ++i) base_u[i] = sensitivity::ToUnit(factors[static_cast<std::size_t>(i)], base_values[static_cast<std::size_t>(i)]);
+      for (int i = 0; i < k; ++i) {
+        const auto f = static_cast<std::size_t>(i);
+        base_u[i] = sensitivity::ToUnit(factors[f], base_values[f]);
+      }
       d.unit = sensitivity::OatSample(base_u, c.oat);
       d.group_rows = static_cast<std::size_t>(c.oat.points);
       d.oat_base = base_values;
@@ -177,7 +184,11 @@ void CheckDesign(const StudyConfig& c, const sim::StudyBase& base, const Design&
     } catch (const std::invalid_argument& e) {
       std::string values;
       for (std::size_t i = 0; i < c.parameters.size(); ++i) {
-        values += (i ? ", " : "") + c.parameters[i].factor.name + " = " + core::FormatNumber(d.physical(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(i)));
+        const double x = d.physical(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(i));
+        if (i > 0) values += ", ";
+        values += c.parameters[i].factor.name;
+        values += " = ";
+        values += core::FormatNumber(x);
       }
       throw core::InputError(c.source, c.parameters.front().line, "parameters",
                              "sample row " + std::to_string(r) + " (" + values + ") cannot be flown: " + e.what() +
