@@ -16,15 +16,13 @@ constexpr int kHeaderLine = 1;
 constexpr int kDigestDigits = 16;
 
 std::string Header(const SealKind& kind, int format, std::size_t body_bytes, std::uint64_t digest) {
-  std::string hex(kDigestDigits, '0');
-  for (int i = kDigestDigits - 1; i >= 0; --i, digest >>= 4) hex[static_cast<std::size_t>(i)] = "0123456789abcdef"[digest & 0xf];
   std::string line(kind.magic);
   line += " format=";
   line += std::to_string(format);
   line += " body_bytes=";
   line += std::to_string(body_bytes);
   line += " fnv1a64=";
-  line += hex;
+  line += Hex64(digest);
   line += '\n';
   return line;
 }
@@ -42,6 +40,12 @@ bool Field(std::string_view line, std::size_t& pos, std::string_view name, T& va
 }
 
 }  // namespace
+
+std::string Hex64(std::uint64_t value) {
+  std::string hex(kDigestDigits, '0');
+  for (int i = kDigestDigits - 1; i >= 0; --i, value >>= 4) hex[static_cast<std::size_t>(i)] = "0123456789abcdef"[value & 0xf];
+  return hex;
+}
 
 std::uint64_t Fnv1a64(std::string_view bytes) {
   std::uint64_t h = kFnvOffsetBasis;

@@ -17,6 +17,9 @@ namespace firetrack::core {
 /// 64-bit FNV-1a of `bytes` (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
 std::uint64_t Fnv1a64(std::string_view bytes);
 
+/// `value` as 16 lower-case hex digits, zero-padded ("00000000000000ff").
+std::string Hex64(std::uint64_t value);
+
 /// What an envelope is: the header's first word, the format version a reader reads, and
 /// the key its errors name ("--resume").
 struct SealKind {

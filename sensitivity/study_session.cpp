@@ -18,12 +18,7 @@ constexpr core::SealKind kKind{"firetrack-study-checkpoint", 1, "--resume", "fir
 constexpr int kHexDigits = 16;
 
 // A double as the 16 hex digits of its bits: every value (NaN included) comes back exactly.
-std::string Bits(double v) {
-  std::uint64_t b = std::bit_cast<std::uint64_t>(v);
-  std::string hex(kHexDigits, '0');
-  for (int i = kHexDigits - 1; i >= 0; --i, b >>= 4) hex[static_cast<std::size_t>(i)] = "0123456789abcdef"[b & 0xf];
-  return hex;
-}
+std::string Bits(double v) { return core::Hex64(std::bit_cast<std::uint64_t>(v)); }
 
 bool ParseBits(const std::string& word, double& v) {
   std::uint64_t b = 0;
@@ -43,7 +38,7 @@ StudySession::StudySession(std::string fingerprint, std::vector<std::vector<doub
 }
 
 std::string StudySession::Checkpoint() const {
-  std::string body = "fingerprint " + Bits(std::bit_cast<double>(core::Fnv1a64(fingerprint_))) + "\n";
+  std::string body = "fingerprint " + core::Hex64(core::Fnv1a64(fingerprint_)) + "\n";
   body += "rows " + std::to_string(rows_.size()) + " outputs " + std::to_string(output_count_) + " done " +
           std::to_string(done_) + "\n";
   for (const RowOutputs& row : outputs_) {
@@ -70,7 +65,7 @@ void StudySession::Resume(const StudyStore& store) {
       w_rows != "rows" || w_outputs != "outputs" || w_done != "done") {
     refuse(2, "the checkpoint's body is damaged");
   }
-  if (fingerprint != Bits(std::bit_cast<double>(core::Fnv1a64(fingerprint_))) || rows != rows_.size() ||
+  if (fingerprint != core::Hex64(core::Fnv1a64(fingerprint_)) || rows != rows_.size() ||
       outputs != output_count_) {
     refuse(2, "the checkpoint belongs to another study (another study file, design, base point or --steps, "
               "--trajectories, --base-samples, --replicates); resume with the same ones, or start again without "
