@@ -14,7 +14,7 @@
 #include "exec/thread_executor.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
-#include "io/experiment_config.hpp"
+#include "io/evolution_output.hpp"
 #include "io/staged_output.hpp"
 #include "io/study_output.hpp"
 #include "sensitivity/ishigami.hpp"
@@ -203,10 +203,10 @@ class StudyProgress {
   StudyProgress(std::string label, std::size_t rows, std::size_t jobs_per_point)
       : label_(std::move(label)), rows_(rows), jobs_per_point_(jobs_per_point) {}
   void StartBlock(std::size_t rows_done) { rows_done_ = rows_done; }
-  void Run(std::size_t done_in_block, std::size_t block_total, bool force = false) {
+  void Run(std::size_t done_in_block, std::size_t block_total) {
     ++runs_;
     const double elapsed = SecondsSince(start_);
-    if (!force && elapsed - last_ < kProgressEvery_s && done_in_block != block_total) return;
+    if (elapsed - last_ < kProgressEvery_s && done_in_block != block_total) return;
     last_ = elapsed;
     const std::size_t total = rows_ * jobs_per_point_, done = rows_done_ * jobs_per_point_ + done_in_block;
     const double eta = elapsed / static_cast<double>(runs_) * static_cast<double>(total - std::min(total, done));
@@ -262,6 +262,7 @@ io::StudyOutputIndices Analyze(const StudyConfig& c, const Design& d, const io::
   const double se = sensitivity::RmsStandardError(s, c.replicates);
   const std::uint64_t seed = c.seed + kBootstrapSeedOffset;
   x.below_noise.assign(o.factors.size(), false);
+  x.rms_standard_error = se;
   switch (c.method) {
     case StudyMethod::kMorris:
       x.morris = sensitivity::AnalyzeMorris(d.unit, y, c.bootstrap, seed);
@@ -273,6 +274,7 @@ io::StudyOutputIndices Analyze(const StudyConfig& c, const Design& d, const io::
       double mean = 0.0, var = 0.0;
       for (double v : y) mean += v / static_cast<double>(y.size());
       for (double v : y) var += (v - mean) * (v - mean) / static_cast<double>(y.size());
+      x.output_variance = var;
       x.noise_floor = sensitivity::SobolNoiseFloor(se, var);
       for (int i = 0; i < k; ++i) x.below_noise[static_cast<std::size_t>(i)] = x.sobol.st[static_cast<std::size_t>(i)] < x.noise_floor;
       break;
@@ -325,9 +327,8 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   const Design design = MakeDesign(c, BaseValues(c, base ? &*base : nullptr));
   if (base) CheckDesign(c, *base, design);  // every sample, before any work
   const std::vector<std::string> outputs = base ? sim::StudyOutputNames(*base) : c.outputs;
-  const std::size_t jobs_per_point =
-      base ? base->variants.size() * base->scenarios.size() * static_cast<std::size_t>(c.replicates) : 1;
-  io::FileStudyStore store(out / kCheckpointName);
+  const std::size_t jobs_per_point = base ? sim::StudyJobsPerPoint(*base) : 1;
+  io::FileCheckpoint store(out / kCheckpointName);
   exec::ThreadExecutor executor(threads);
   sensitivity::StudySession session(Fingerprint(c, design, outputs), design.run_rows, outputs.size(),
                                     BlockRows(design, jobs_per_point, executor.concurrency()));

@@ -12,6 +12,7 @@
 #include "core/gains.hpp"
 #include "io/experiment_config.hpp"
 #include "optimizer/evolution_session.hpp"
+#include "sensitivity/study_session.hpp"
 
 namespace firetrack::io {
 
@@ -23,8 +24,9 @@ void WriteIndividualsCsv(const std::filesystem::path& path, const std::vector<op
 
 void WriteGenerationsCsv(const std::filesystem::path& path, const std::vector<optimizer::GenerationRow>& rows);
 
-/// A checkpoint kept in one file, written atomically (WriteFileAtomic).
-class FileCheckpoint final : public optimizer::CheckpointStore {
+/// A checkpoint kept in one file, written atomically (WriteFileAtomic): evolve's and a
+/// sensitivity study's (both interfaces ask for the same three functions).
+class FileCheckpoint final : public optimizer::CheckpointStore, public sensitivity::StudyStore {
  public:
   /// The largest checkpoint Load reads: population 100000 (the experiment schema's most)
   /// takes about 60 MiB.

@@ -98,19 +98,7 @@ bool NoiseFloorKnown(const StudyOutcome& outcome, std::size_t output) {
 
 bool BelowNoise(const StudyOutcome& outcome, std::size_t output, std::size_t factor) {
   const StudyOutputIndices& ix = OutputIndices(outcome, output);
-  if (!std::isfinite(ix.noise_floor)) return false;
-  if (ix.below_noise.size() == outcome.factors.size() && factor < ix.below_noise.size()) {
-    return ix.below_noise[factor];
-  }
-  const double importance = Importance(outcome, output, factor);
-  return std::isfinite(importance) && importance < ix.noise_floor;
-}
-
-double OutputStandardError(const StudyOutcome& outcome, std::size_t output) {
-  std::vector<double> column;
-  column.reserve(outcome.std.size());
-  for (const std::vector<double>& row : outcome.std) column.push_back(At(row, output));
-  return sensitivity::RmsStandardError(column, OutcomeReplicates(outcome));
+  return std::isfinite(ix.noise_floor) && factor < ix.below_noise.size() && ix.below_noise[factor];
 }
 
 EffectDirection MorrisDirection(double mu, double mu_star) {

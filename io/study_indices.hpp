@@ -37,13 +37,10 @@ std::vector<std::size_t> ImportanceOrder(const StudyOutcome& outcome, std::size_
 bool NoiseFloorKnown(const StudyOutcome& outcome, std::size_t output);
 
 /// Whether the effect of `factor` on `output` is below the noise floor: the indices'
-/// below_noise flag when they carry one per parameter, else importance < noise floor.
-/// False when the floor is unknown.
+/// below_noise flag (set where the floor was computed, app/study.cpp). False when the
+/// floor is unknown or the indices carry no flag for `factor`.
 bool BelowNoise(const StudyOutcome& outcome, std::size_t output, std::size_t factor);
 
-/// The root mean square standard error of the points' outputs (sensitivity/noise_floor.hpp),
-/// from the outcome's replicate standard deviations; NaN without replicates.
-double OutputStandardError(const StudyOutcome& outcome, std::size_t output);
 
 /// How a Morris effect's sign reads: |mu| >= kMorrisMonotoneShare x mu_star means the
 /// elementary effects have one sign nearly everywhere (the output rises with the parameter

@@ -6,8 +6,6 @@
 
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
-#include "io/evolution_output.hpp"
-#include "io/input_file.hpp"
 #include "io/study_report.hpp"
 
 namespace firetrack::io {
@@ -40,14 +38,6 @@ Json MethodSettings(const StudyConfig& c, const StudyOutcome& o) {
 }
 
 }  // namespace
-
-void FileStudyStore::Save(const std::string& text) { WriteFileAtomic(path_, text); }
-
-std::optional<std::string> FileStudyStore::Load() const {
-  std::error_code error;
-  if (!std::filesystem::exists(path_, error)) return std::nullopt;
-  return ReadInputFile(path_.string(), "--resume", FileCheckpoint::kMaxCheckpointBytes);  // a regular file, capped
-}
 
 std::string ProblemJson(const StudyOutcome& o) {
   const StudyConfig& c = *o.config;

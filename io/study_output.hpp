@@ -6,7 +6,7 @@
 // report.md and the figures (io/study_report.hpp). Every file is written atomically.
 
 #include <filesystem>
-#include <optional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,21 +16,8 @@
 #include "sensitivity/morris.hpp"
 #include "sensitivity/oat.hpp"
 #include "sensitivity/sobol.hpp"
-#include "sensitivity/study_session.hpp"
 
 namespace firetrack::io {
-
-/// A study's checkpoint file (written atomically; read as a regular file of at most 256 MiB).
-class FileStudyStore final : public sensitivity::StudyStore {
- public:
-  explicit FileStudyStore(std::filesystem::path path) : path_(std::move(path)) {}
-  void Save(const std::string& text) override;
-  std::optional<std::string> Load() const override;
-  std::string label() const override { return path_.string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 /// The indices of one output.
 struct StudyOutputIndices {
@@ -39,6 +26,8 @@ struct StudyOutputIndices {
   sensitivity::SobolIndices sobol;    // method sobol
   sensitivity::OatIndices oat;        // method oat
   double noise_floor = 0.0;           // in the units of mu_star (Morris), ST (Sobol) or range (OAT); NaN: unknown
+  double rms_standard_error = std::numeric_limits<double>::quiet_NaN();  // SE_rms the floor came from
+  double output_variance = std::numeric_limits<double>::quiet_NaN();     // Sobol: the V it came from
   std::vector<bool> below_noise;      // per parameter: its effect is below noise_floor
 };
 

@@ -212,22 +212,6 @@ void ParameterTable(Report& r) {
 // An analytic model: its outputs carry no run-to-run noise.
 bool Deterministic(const StudyOutcome& o) { return o.config != nullptr && o.config->model == StudyModel::kIshigami; }
 
-// The variance (ddof 0) of output `output` over the design's finite means.
-double OutputVariance(const StudyOutcome& o, std::size_t output) {
-  double sum = 0.0, sum2 = 0.0;
-  int n = 0;
-  for (const std::vector<double>& row : o.mean) {
-    const double v = At(row, output);
-    if (!std::isfinite(v)) continue;
-    sum += v;
-    sum2 += v * v;
-    ++n;
-  }
-  if (n == 0) return kNaN;
-  const double mean = sum / n;
-  return std::max(0.0, sum2 / n - mean * mean);
-}
-
 // The table cell of the below-noise column, empty when the floor is unknown.
 std::string NoiseCell(const Report& r, std::size_t output, std::size_t factor) {
   if (!NoiseFloorKnown(r.outcome, output)) return "";
@@ -274,7 +258,7 @@ void NoiseFootnote(Report& r, std::size_t output) {
     }
     return;
   }
-  const double se = OutputStandardError(o, output);
+  const double se = OutputIndices(o, output).rms_standard_error;
   r.md << (BelowList(r, output).empty() ? "The noise floor: " : "† Below the noise floor: ")
        << ImportanceName(r.method) << " < " << Num(floor) << ". A point's output is a mean over R";
   if (replicates >= 2) r.md << " = " << replicates;
@@ -288,7 +272,7 @@ void NoiseFootnote(Report& r, std::size_t output) {
            << Num(floor) << " about 95 % of the time";
       break;
     case StudyMethod::kSobol:
-      r.md << "Independent noise of variance SE² adds SE² / V to every ST (V = " << Num(OutputVariance(o, output))
+      r.md << "Independent noise of variance SE² adds SE² / V to every ST (V = " << Num(OutputIndices(o, output).output_variance)
            << ", the variance of the outputs over the design), so the floor is 2 SE_rms² / V = " << Num(floor);
       break;
     case StudyMethod::kOat:

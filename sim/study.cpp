@@ -132,9 +132,8 @@ struct RowJobs {
 RowJobs PlanRow(const StudyBase& base, const std::vector<double>& row) {
   if (row.size() != base.parameters.size()) throw std::invalid_argument("study: a row of the wrong length");
   RowJobs jobs;
-  jobs.gains = base.gains;
   jobs.fire_key.assign(row.size(), std::bit_cast<std::uint64_t>(kNaN));
-  std::vector<double> genes = jobs.gains.ToGenes();
+  std::vector<double> genes = base.gains.ToGenes();
   for (std::size_t i = 0; i < row.size(); ++i) {
     const std::string& path = base.parameters[i];
     if (std::isnan(row[i])) continue;  // the base value
@@ -161,8 +160,8 @@ std::vector<std::string> StudyOutputNames(const StudyBase& base) {
   return names;
 }
 
-std::size_t StudyEvaluator::jobs_per_point() const {
-  return base_.variants.size() * base_.scenarios.size() * static_cast<std::size_t>(base_.replicates);
+std::size_t StudyJobsPerPoint(const StudyBase& base) {
+  return base.variants.size() * base.scenarios.size() * static_cast<std::size_t>(base.replicates);
 }
 
 void CheckStudyRow(const StudyBase& base, const std::vector<double>& row) {

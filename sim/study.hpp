@@ -71,6 +71,9 @@ struct PointOutputs {
 /// variants.
 std::vector<std::string> StudyOutputNames(const StudyBase& base);
 
+/// Runs per point: variants x scenarios x replicates.
+std::size_t StudyJobsPerPoint(const StudyBase& base);
+
 /// Checks that `row` (one value per parameter; NaN keeps the base value) keeps every scenario
 /// and airframe of `base` valid (the checks between keys); throws std::invalid_argument
 /// naming the check otherwise, so a study can refuse a design before any run.
@@ -86,7 +89,7 @@ class StudyEvaluator {
   explicit StudyEvaluator(StudyBase base);
 
   std::vector<std::string> OutputNames() const { return StudyOutputNames(base_); }
-  std::size_t jobs_per_point() const;
+  std::size_t jobs_per_point() const { return StudyJobsPerPoint(base_); }
 
   /// Every row's outputs, by index; `progress` sees the runs of this call.
   std::vector<PointOutputs> EvaluateRows(const std::vector<std::vector<double>>& rows, exec::Executor& executor,

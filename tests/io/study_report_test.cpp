@@ -135,7 +135,8 @@ void MakeOat(Study& s) {
     }
     ix.oat.range.push_back(hi - lo);
   }
-  ix.noise_floor = 2.0 * std::numbers::sqrt2 * 0.01 / std::sqrt(3.0);
+  ix.rms_standard_error = 0.01 / std::sqrt(3.0);
+  ix.noise_floor = 2.0 * std::numbers::sqrt2 * ix.rms_standard_error;
   ix.below_noise = {false, false, true};
   s.outcome.indices = {ix};
 }
