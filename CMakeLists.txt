@@ -52,6 +52,20 @@ find_package(TBB REQUIRED)
 # CVODE for the battery model; in 6.4 libsundials_cvode also holds the fixed-point
 # nonlinear solver (SUNNonlinSol_FixedPoint) and the SUNContext.
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial)
+find_package(Threads REQUIRED)
+# Open MPI (libopenmpi-dev) for the master-worker executor (DESIGN section 16): built whenever
+# it is found; without it `mpirun -np N firetrack` is refused and everything else works.
+option(FIRETRACK_MPI "Build the MPI executor when MPI is found" ON)
+set(FIRETRACK_HAVE_MPI OFF)
+if(FIRETRACK_MPI)
+  # The C API through the C++ component (no C language needed), without the old C++ bindings.
+  set(MPI_CXX_SKIP_MPICXX TRUE)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(FIRETRACK_HAVE_MPI ON)
+  endif()
+endif()
+message(STATUS "firetrack: MPI executor ${FIRETRACK_HAVE_MPI}")
 
 # One library per folder, dependencies only downward (docs/architecture.md).
 add_subdirectory(core)

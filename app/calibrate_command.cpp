@@ -11,7 +11,7 @@
 #include "app/cli_checks.hpp"
 #include "app/progress.hpp"
 #include "core/error.hpp"
-#include "exec/thread_executor.hpp"
+#include "app/parallel.hpp"
 #include "io/calibration_output.hpp"
 #include "io/config_reader.hpp"
 #include "io/staged_output.hpp"
@@ -127,8 +127,8 @@ void RunCheck(const CalibrateOptions& o) {
   std::cerr << "firetrack calibrate --check: " << airframe.name << " (" << source.label << "), nothing fitted; "
             << o.physics_hz << " Hz, settle " << outcome.settings.settle_s << " s, average "
             << outcome.settings.window_s << " s\n  " << sim::PackMassLine(outcome.pack) << "\n";
-  exec::ThreadExecutor executor(o.threads);
-  NoteThreads(o.threads, executor);
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads);
+  exec::Executor& executor = *executor_owner;
   const sim::CalibrationFlights flights(airframe, {}, outcome.settings, executor);
   outcome.flights = flights.Fly({{}}).front();
   outcome.model_w = sim::ModelCalibrationPowers_w(airframe);
@@ -190,8 +190,8 @@ void RunCalibrate(const CalibrateOptions& o) {
   outcome.source = &source;
   outcome.free = airframe.calibration.free;
   outcome.settings.physics_hz = o.physics_hz;
-  exec::ThreadExecutor executor(o.threads);
-  NoteThreads(o.threads, executor);
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads);
+  exec::Executor& executor = *executor_owner;
   const sim::CalibrationFlights flights(airframe, outcome.free, outcome.settings, executor);
   const optimizer::CalibrationProblem problem = Problem(airframe, source.label, flights);
   outcome.problem = &problem;

@@ -6,7 +6,7 @@
 #include "app/cli_checks.hpp"
 #include "app/progress.hpp"
 #include "core/error.hpp"
-#include "exec/thread_executor.hpp"
+#include "app/parallel.hpp"
 #include "io/staged_output.hpp"
 #include "io/config_reader.hpp"
 #include "io/evaluation_output.hpp"
@@ -84,8 +84,8 @@ void RunEvaluate(const EvaluateOptions& o) {
   const std::filesystem::path& out = staged.out();
 
   std::cerr << "evaluate: " << batch.size() << " runs\n";
-  exec::ThreadExecutor executor(o.threads);
-  NoteThreads(o.threads, executor);
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads);
+  exec::Executor& executor = *executor_owner;
   const std::vector<sim::RunResult> results = sim::RunBatch(
       context, batch, executor, BatchProgress("evaluate", [&](std::size_t i) {
         return context.scenario(batch[i].scenario).name + ", " + sim::DynamicsName(batch[i].dynamics);

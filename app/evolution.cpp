@@ -2,17 +2,36 @@
 
 #include <iostream>
 #include <optional>
+#include <string>
 #include <utility>
+#include <vector>
 
+#include "app/parallel.hpp"
 #include "app/progress.hpp"
 #include "core/error.hpp"
-#include "exec/thread_executor.hpp"
 #include "io/atomic_file.hpp"
+#include "io/config_reader.hpp"
 #include "io/evolution_output.hpp"
 #include "io/staged_output.hpp"
 #include "sim/batch.hpp"
 
 namespace firetrack::app {
+namespace {
+
+// The airframe a training scenario's rigid-body fitness runs fly: its rigid_body.airframe,
+// read once per name into `context`; -1 for kinematic experiments.
+int TrainingAirframe(const std::string& name, const io::ExperimentConfig& e, sim::RunContext& context,
+                     std::vector<std::pair<std::string, int>>& read) {
+  if (e.dynamics != sim::Dynamics::kRigidBody) return -1;
+  for (const auto& [known, index] : read) {
+    if (known == name) return index;
+  }
+  const int index = static_cast<int>(context.AddAirframe(io::ReadAirframe(name)));
+  read.emplace_back(name, index);
+  return index;
+}
+
+}  // namespace
 
 EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned threads, bool resume,
                                   const std::filesystem::path& out, const std::string& label) {
@@ -26,13 +45,21 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   // The training fires, built once and shared by every evaluation on every thread.
   const auto start = Clock::now();
   sim::RunContext train;
-  for (const std::string& name : e.train_scenarios) train.AddScenario(io::ReadExperimentScenario(name, e));
+  sim::Job flight;  // how every fitness run flies (DESIGN section 11)
+  flight.dynamics = e.dynamics;
+  flight.energy = e.energy;
+  std::vector<std::pair<std::string, int>> airframes;  // name or file -> index in `train`
+  for (const std::string& name : e.train_scenarios) {
+    sim::Scenario scenario = io::ReadExperimentScenario(name, e);
+    const int airframe = TrainingAirframe(scenario.rigid_body.airframe, e, train, airframes);
+    train.AddScenario(std::move(scenario), airframe);
+  }
   summary.fire_history_s = SecondsSince(start);
   io::EnsureDirectory(out);
-  std::filesystem::remove(out / kDoneMarker);  // the set is incomplete until the end
-  exec::ThreadExecutor executor(threads);
-  NoteThreads(threads, executor);
-  optimizer::BatchFitness fitness = sim::MeanObjectivesFitness(train, executor);
+  io::RemoveFile(out / kDoneMarker);  // the set is incomplete until the end
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(threads);
+  exec::Executor& executor = *executor_owner;
+  optimizer::BatchFitness fitness = sim::MeanObjectivesFitness(train, executor, flight);
   optimizer::EvolutionSession session =
       stored ? optimizer::EvolutionSession::Resume(settings, std::move(fitness), checkpoint, std::move(*stored))
              : optimizer::EvolutionSession::Start(settings, std::move(fitness), checkpoint);

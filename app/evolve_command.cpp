@@ -5,6 +5,7 @@
 #include "app/cli_checks.hpp"
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
+#include "core/error.hpp"
 #include "io/config_reader.hpp"
 
 namespace firetrack::app {
@@ -23,7 +24,14 @@ CLI::App* AddEvolveCommand(CLI::App& app, EvolveOptions& o) {
   cmd->add_option("--population", o.population, "Population size, a multiple of 4 and >= 8")
       ->check(CLI::Validator(CheckPopulation, "MULTIPLE OF 4, >= 8"));
   cmd->add_option("--seed", o.seed, "NSGA-II seed (default: the experiment's)")->check(IntegerIn(0, 4294967295LL));
-  cmd->add_option("--threads", o.threads, "Evaluation threads (default: one per core)")->check(ThreadCount());
+  cmd->add_option("--dynamics", o.dynamics, "Fitness runs' dynamics: kinematic or rigid-body (default: the experiment's)")
+      ->check(OneOf({"kinematic", "rigid-body"}));
+  cmd->add_option("--energy", o.energy,
+                  "Fitness runs' energy model: idealised or physical (rigid body only; default: the experiment's)")
+      ->check(OneOf({"idealised", "physical"}));
+  cmd->add_option("--steps", o.steps, "Steps per fitness run (default: the experiment's)")->check(IntegerIn(1, 1000000));
+  cmd->add_option("--threads", o.threads, "Evaluation threads (default: one per core; under mpirun: per worker rank, default 1)")
+      ->check(ThreadCount());
   cmd->add_flag("--resume", o.resume, "Continue from the checkpoint in --out");
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
   return cmd;
@@ -34,6 +42,12 @@ void RunEvolve(const EvolveOptions& o) {
   if (o.generations > 0) e.optimizer.generations = o.generations;
   if (o.population > 0) e.optimizer.population = o.population;
   if (o.seed >= 0) e.optimizer.seed = static_cast<std::uint32_t>(o.seed);
+  if (!o.dynamics.empty()) e.dynamics = *sim::ParseDynamics(o.dynamics);
+  if (!o.energy.empty()) e.energy = *sim::ParseEnergyModel(o.energy);
+  if (o.steps > 0) e.steps = o.steps;
+  if (const std::string problem = io::FlightProblem(e); !problem.empty()) {
+    throw core::InputError(o.experiment, 0, "--energy", problem + " (--dynamics, or the experiment's `dynamics`)");
+  }
   const std::filesystem::path out(o.out);  // checked by EvolveExperiment before any work
   const EvolutionSummary r = EvolveExperiment(e, o.threads, o.resume, out, "evolve");
   const optimizer::Individual& b = r.front.at(static_cast<std::size_t>(r.balanced));

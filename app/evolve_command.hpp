@@ -12,6 +12,9 @@ struct EvolveOptions {
   int generations = 0;               // 0: the experiment's
   int population = 0;                // 0: the experiment's
   long long seed = -1;               // < 0: the experiment's
+  std::string dynamics;              // "kinematic" | "rigid-body"; empty: the experiment's
+  std::string energy;                // "idealised" | "physical"; empty: the experiment's
+  int steps = 0;                     // steps per fitness run; 0: the experiment's
   unsigned threads = 0;              // 0: one per hardware thread
   bool resume = false;
   std::string out;

@@ -17,8 +17,11 @@
 #include "app/evolve_command.hpp"
 #include "app/reproduce_command.hpp"
 #include "app/sensitivity_command.hpp"
+#include "app/parallel.hpp"
 #include "app/simulate_command.hpp"
 #include "core/error.hpp"
+#include "exec/mpi_executor.hpp"
+#include "io/atomic_file.hpp"
 
 namespace {
 
@@ -26,9 +29,20 @@ constexpr int kExitOk = 0;
 constexpr int kExitRunFailure = 1;
 constexpr int kExitBadInput = 2;
 
-}  // namespace
+// How a command ended: the exit code and, for a failure, the one message printed for it.
+struct Outcome {
+  int code = kExitOk;
+  std::string message;
+};
 
-int main(int argc, char** argv) {
+Outcome Failure(int code, const std::string& message) {
+  std::cerr << message << "\n";
+  return {code, message};
+}
+
+// Parses the command line and runs one command; every failure becomes an exit code and one
+// message on stderr.
+Outcome RunCommandLine(int argc, char** argv, const firetrack::exec::MpiWorld& mpi) {
   using namespace firetrack;
   CLI::App app{"firetrack: potential-field UAV fleets tracking a spreading wildfire"};
   app.require_subcommand(1);
@@ -48,8 +62,7 @@ int main(int argc, char** argv) {
 
   // Usage errors in firetrack's words: "firetrack: error: command line: --uavs: expected ...".
   const auto usage_error = [](const std::string& message) {
-    std::cerr << "firetrack: error: command line: " << message << "\n";
-    return kExitBadInput;
+    return Failure(kExitBadInput, "firetrack: error: command line: " + message);
   };
   std::vector<std::string> commands;
   for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(c->get_name());
@@ -59,13 +72,17 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return {app.exit(e), ""};
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return {app.exit(e), ""};
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return {app.exit(e), ""};
   } catch (const CLI::ParseError& e) {
     return usage_error(std::string(e.what()) + " (firetrack COMMAND --help lists the options)");
+  }
+  if (mpi.parallel() && *simulate_cmd) {
+    return usage_error("simulate flies one run and does not use MPI ranks; under mpirun -np " +
+                       std::to_string(mpi.size()) + " run evaluate, evolve, sensitivity, reproduce or calibrate");
   }
 
   try {
@@ -76,20 +93,56 @@ int main(int argc, char** argv) {
     if (*calibrate_cmd) app::RunCalibrate(calibrate);
     if (*sensitivity_cmd) app::RunSensitivity(sensitivity);
   } catch (const core::InputError& e) {
-    std::cerr << "firetrack: error: " << e.what() << "\n";
-    return kExitBadInput;
+    return Failure(kExitBadInput, std::string("firetrack: error: ") + e.what());
+  } catch (const exec::WorkerFailure& e) {
+    return Failure(e.exit_code(), std::string("firetrack: run failed: ") + e.what());
   } catch (const core::RunError& e) {
-    std::cerr << "firetrack: run failed: " << e.what() << "\n";
-    return kExitRunFailure;
+    return Failure(kExitRunFailure, std::string("firetrack: run failed: ") + e.what());
   } catch (const std::bad_alloc&) {
-    std::cerr << "firetrack: run failed: out of memory\n";
-    return kExitRunFailure;
+    return Failure(kExitRunFailure, "firetrack: run failed: out of memory");
   } catch (const std::length_error&) {
-    std::cerr << "firetrack: run failed: out of memory (a table grew past its largest size)\n";
-    return kExitRunFailure;
+    return Failure(kExitRunFailure, "firetrack: run failed: out of memory (a table grew past its largest size)");
   } catch (const std::exception& e) {
-    std::cerr << "firetrack: run failed: " << e.what() << "\n";
-    return kExitRunFailure;
+    return Failure(kExitRunFailure, std::string("firetrack: run failed: ") + e.what());
   }
-  return kExitOk;
+  return {};
+}
+
+// Where a worker rank's stdout and stderr go: nowhere (rank 0 prints for the job).
+class NullBuffer : public std::streambuf {
+ protected:
+  int overflow(int c) override { return traits_type::not_eof(c); }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace firetrack;
+  if (exec::MpiWorld::Launched() && !exec::MpiWorld::Built()) {
+    std::cerr << "firetrack: error: started by mpirun or srun, but this firetrack was built without MPI "
+                 "(install libopenmpi-dev and rebuild: docs/cluster.md)\n";
+    return kExitBadInput;
+  }
+  exec::MpiWorld mpi(argc, argv);
+  // One job, one voice: rank 0 prints and owns every file; the workers run the same command
+  // in step with it (DESIGN section 16) and write nothing.
+  NullBuffer null_buffer;
+  std::streambuf* const out_buffer = std::cout.rdbuf();
+  std::streambuf* const err_buffer = std::cerr.rdbuf();
+  if (mpi.rank() != 0) {
+    std::cout.rdbuf(&null_buffer);
+    std::cerr.rdbuf(&null_buffer);
+    io::SetFileOutput(false);
+  }
+  Outcome outcome;
+  try {
+    app::SetMpiWorld(&mpi, exec::MpiExecutor::TimeoutFromEnvironment());
+  } catch (const std::invalid_argument& e) {
+    outcome = Failure(kExitBadInput, std::string("firetrack: error: environment: ") + e.what());
+  }
+  if (outcome.code == kExitOk) outcome = RunCommandLine(argc, argv, mpi);
+  const int code = mpi.Finish(outcome.code, outcome.message);
+  std::cout.rdbuf(out_buffer);  // null_buffer ends with main; the streams outlive it
+  std::cerr.rdbuf(err_buffer);
+  return code;
 }

@@ -7,7 +7,7 @@
 #include "app/cli_checks.hpp"
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
-#include "exec/thread_executor.hpp"
+#include "app/parallel.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
 #include "io/evaluation_output.hpp"
@@ -109,8 +109,8 @@ void RunReproduce(const ReproduceOptions& o) {
   for (const sim::Job& job : plan.batch) times.rigid_body_runs += job.dynamics == sim::Dynamics::kRigidBody ? 1 : 0;
   std::cerr << "reproduce: " << times.runs << " runs (" << times.rigid_body_runs << " rigid body) in one batch\n";
   const auto runs_start = Clock::now();
-  exec::ThreadExecutor executor(o.threads);
-  NoteThreads(o.threads, executor);
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads);
+  exec::Executor& executor = *executor_owner;
   const std::vector<sim::RunResult> results =
       sim::RunBatch(context, plan.batch, executor, BatchProgress("reproduce", [&](std::size_t j) {
         const sim::PlanKey& k = plan.keys[j];

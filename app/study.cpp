@@ -11,7 +11,7 @@
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
 #include "core/error.hpp"
-#include "exec/thread_executor.hpp"
+#include "app/parallel.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
 #include "io/evolution_output.hpp"
@@ -329,7 +329,8 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   const std::vector<std::string> outputs = base ? sim::StudyOutputNames(*base) : c.outputs;
   const std::size_t jobs_per_point = base ? sim::StudyJobsPerPoint(*base) : 1;
   io::FileCheckpoint store(out / kCheckpointName);
-  exec::ThreadExecutor executor(threads);
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(threads);
+  exec::Executor& executor = *executor_owner;
   sensitivity::StudySession session(Fingerprint(c, design, outputs), design.run_rows, outputs.size(),
                                     BlockRows(design, jobs_per_point, executor.concurrency()));
   if (resume) session.Resume(store);  // read and checked before anything is built or written
@@ -338,8 +339,7 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   std::unique_ptr<sim::StudyEvaluator> evaluator;
   if (base) evaluator = std::make_unique<sim::StudyEvaluator>(*base);
   io::EnsureDirectory(out);
-  fs::remove(out / kDoneMarker);
-  NoteThreads(threads, executor);
+  io::RemoveFile(out / kDoneMarker);
   StudySummary summary{design.run_rows.size(), session.rows_done(), 0, 0.0};
   if (resume) std::cerr << label << ": resuming after point " << session.rows_done() << "/" << summary.rows << "\n";
   StudyProgress progress(label, design.run_rows.size(), jobs_per_point);

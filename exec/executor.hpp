@@ -39,6 +39,10 @@ using JobFunction = std::function<std::vector<double>(std::span<const double> pa
 /// job that just finished); never concurrently with itself.
 using ProgressFunction = std::function<void(std::size_t done, std::size_t total, std::size_t index)>;
 
+/// Runs one job, turning its exception (if any) into the result's status: core::RunError is
+/// kRunFailure, any other exception kError. What every executor does with each job.
+JobResult RunJobCatching(const JobFunction& job, std::span<const double> payload);
+
 /// Maps batches of payloads to results by index.
 class Executor {
  public:

@@ -9,7 +9,6 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include "core/error.hpp"
 
 namespace firetrack::exec {
 
@@ -23,21 +22,6 @@ namespace {
 int ThreadCount(unsigned threads) {
   const int hardware = std::max(1, tbb::this_task_arena::max_concurrency());
   return threads > 0 ? std::min(static_cast<int>(std::min(threads, 1u << 20)), hardware) : hardware;
-}
-
-// Runs one job, turning its exception (if any) into the result's status.
-JobResult RunOne(const JobFunction& job, const Payload& payload) {
-  JobResult r;
-  try {
-    r.values = job(payload);
-  } catch (const core::RunError& e) {
-    r = {{}, JobStatus::kRunFailure, e.what()};
-  } catch (const std::exception& e) {
-    r = {{}, JobStatus::kError, e.what()};
-  } catch (...) {
-    r = {{}, JobStatus::kError, "unknown exception"};
-  }
-  return r;
 }
 
 }  // namespace
@@ -58,7 +42,7 @@ std::vector<JobResult> ThreadExecutor::Map(const std::vector<Payload>& payloads,
   // longest jobs first (reproduce's rigid-body runs) keeps every thread busy to the end.
   const auto work = [&] {
     for (std::size_t i = next++; i < payloads.size(); i = next++) {
-      results[i] = RunOne(job, payloads[i]);  // placed by index
+      results[i] = RunJobCatching(job, payloads[i]);  // placed by index
       if (!progress) continue;
       const std::lock_guard lock(progress_mutex);
       progress(++done, payloads.size(), i);

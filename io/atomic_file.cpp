@@ -13,6 +13,8 @@
 namespace firetrack::io {
 namespace {
 
+bool file_output = true;  // set once at start-up (SetFileOutput), read afterwards
+
 constexpr mode_t kFileMode = 0644;  // rw-r--r-- before the umask, as a plain fopen would
 
 // Builds "cannot write '<path>': <reason>".
@@ -44,6 +46,13 @@ int WriteAll(int fd, std::string_view content) {
 
 }  // namespace
 
+void SetFileOutput(bool on) { file_output = on; }
+bool FileOutput() { return file_output; }
+
+void RemoveFile(const std::filesystem::path& path) {
+  if (file_output) RemoveQuietly(path);
+}
+
 std::filesystem::path TempPathFor(const std::filesystem::path& path) {
   std::filesystem::path temp = path;
   temp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
@@ -51,6 +60,7 @@ std::filesystem::path TempPathFor(const std::filesystem::path& path) {
 }
 
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view content) {
+  if (!file_output) return;
   const std::filesystem::path temp = TempPathFor(path);
 
   // Write and flush the temporary file; a missing directory fails here, before creation.
@@ -74,6 +84,7 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
 }
 
 void EnsureDirectory(const std::filesystem::path& dir) {
+  if (!file_output) return;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {

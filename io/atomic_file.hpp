@@ -8,6 +8,18 @@
 
 namespace firetrack::io {
 
+/// Turns this process's file output on or off (on by default). In an MPI job (DESIGN section
+/// 16) rank 0 owns every file: the workers run the same command in step with it and turn
+/// their output off, so that WriteFileAtomic, EnsureDirectory, RemoveFile, StagedOutput and
+/// CheckWritableDirectory touch no file there (their read-only checks still run). Set once,
+/// before any work.
+void SetFileOutput(bool on);
+/// Whether this process writes files.
+bool FileOutput();
+
+/// Removes `path` if it exists (a stale marker); a failure is ignored, as a missing file is.
+void RemoveFile(const std::filesystem::path& path);
+
 /// The temporary name WriteFileAtomic uses for `path`: `<path>.tmp-<pid>`, same directory.
 std::filesystem::path TempPathFor(const std::filesystem::path& path);
 

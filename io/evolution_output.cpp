@@ -107,6 +107,10 @@ optimizer::EvolutionSettings EvolutionSettingsOf(const ExperimentConfig& e) {
   problem << "experiment=" << e.name << ";train=";
   for (const std::string& name : e.train_scenarios) problem << name << ",";
   problem << ";uavs=" << e.uav_count << ";steps=" << e.steps << ";dt=" << e.dt_s;
+  // Kinematic, idealised runs keep the fingerprint they always had; other flights are named.
+  if (e.dynamics != sim::Dynamics::kKinematic || e.energy != sim::EnergyModel::kIdealised) {
+    problem << ";dynamics=" << sim::DynamicsName(e.dynamics) << ";energy=" << sim::EnergyModelName(e.energy);
+  }
   s.problem = problem.str();
   return s;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/model_kinds.hpp"
 #include "sim/scenario.hpp"
 
 namespace firetrack::io {
@@ -37,8 +38,18 @@ struct ExperimentConfig {
   std::vector<std::string> train_scenarios{"train-1", "train-2", "train-3"};  // >= 1 entry
   std::vector<std::string> test_scenarios{"test-1", "test-2", "test-3"};      // may be empty
   int ablation_uav_count = 8;           // fleet size of the reduced-fleet run, [1, 200] (paper: 8)
+  // How every fitness run (and evolve's, reproduce's runs of the evolved gains) flies and pays
+  // (DESIGN section 11): the paper's kinematic fleet and Table I constants by default;
+  // rigid-body with physical energy makes the energy objective a real trade-off. Physical
+  // energy needs rigid-body dynamics; rigid bodies fly each scenario's rigid_body.airframe.
+  sim::Dynamics dynamics = sim::Dynamics::kKinematic;
+  sim::EnergyModel energy = sim::EnergyModel::kIdealised;
   OptimizerConfig optimizer;
 };
+
+/// "" if `e`'s dynamics and energy model go together, else why not (physical energy needs
+/// rigid-body dynamics).
+std::string FlightProblem(const ExperimentConfig& e);
 
 /// The scenario `name_or_path` (io::ReadScenario) as `experiment` runs it: its fleet size,
 /// steps and dt_s replaced by the experiment's (uav_count > 0 and steps > 0 override those too).

@@ -22,7 +22,21 @@ core::Verdict PopulationVerdict(const OptimizerConfig& o) {
   return std::nullopt;
 }
 
+core::Verdict FlightVerdict(const ExperimentConfig& e) {
+  if (const std::string problem = FlightProblem(e); !problem.empty()) {
+    return core::ParamVerdict{{"energy", "dynamics"}, problem};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::string FlightProblem(const ExperimentConfig& e) {
+  if (e.energy == sim::EnergyModel::kPhysical && e.dynamics != sim::Dynamics::kRigidBody) {
+    return "physical energy needs dynamics rigid-body (it integrates rotor power)";
+  }
+  return {};
+}
 
 const core::ParamTable<OptimizerConfig>& OptimizerParamTable() {
   static const core::ParamTable<OptimizerConfig> table = [] {
@@ -72,6 +86,12 @@ const core::ParamTable<ExperimentConfig>& ExperimentSchema() {
              [](const E& e) { return core::FormatList(e.test_scenarios); });
     t.Integer("ablation_uav_count", &E::ablation_uav_count, Closed(1, 200),
               "fleet size of the reduced-fleet comparison (paper: 8)");
+    t.Choice("dynamics", &E::dynamics, {"kinematic", "rigid-body"},
+             "how every run's fleet moves: the paper's instant velocity, or Bullet rigid bodies under the "
+             "cascade (each scenario's `rigid_body.airframe`)");
+    t.Choice("energy", &E::energy, {"idealised", "physical"},
+             "how every run pays: Table I's constants, or rotor power into the battery (rigid-body only)");
+    t.AddCheck(FlightVerdict);
     t.Embed(OptimizerParamTable(), &E::optimizer);
     return t;
   }();

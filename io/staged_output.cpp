@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "core/text.hpp"
+#include "io/atomic_file.hpp"
 
 namespace firetrack::io {
 namespace fs = std::filesystem;
@@ -91,6 +92,11 @@ StagedOutput::StagedOutput(const std::string& out, std::string key) : out_(Norma
   const fs::file_status status = fs::status(out_, ec);
   out_existed_ = fs::exists(status);
   if (out_existed_ && !fs::is_directory(status)) throw core::InputError(out, 0, key, "exists and is not a directory");
+  if (!FileOutput()) {  // a worker rank: rank 0 stages and commits; nothing is written here
+    stage_ = out_;
+    committed_ = true;
+    return;
+  }
   if (out_existed_) {
     stage_ = MakeTempDir(out_ / ".firetrack-staging-XXXXXX", out, key);
     return;
@@ -115,6 +121,7 @@ StagedOutput::~StagedOutput() {
 }
 
 void StagedOutput::Commit() {
+  if (!FileOutput()) return;
   std::error_code ec;
   if (!out_existed_ && !fs::exists(out_, ec)) {
     fs::rename(stage_, out_, ec);
@@ -133,6 +140,7 @@ void CheckWritableDirectory(const std::string& dir, const std::string& key) {
   if (fs::exists(path, ec) && !fs::is_directory(path, ec)) {
     throw core::InputError(dir, 0, key, "exists and is not a directory");
   }
+  if (!FileOutput()) return;
   CreateMissing(path, dir, key);
   const fs::path probe = MakeTempDir(path / ".firetrack-probe-XXXXXX", dir, key);
   fs::remove(probe, ec);

@@ -10,6 +10,7 @@ packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
           libcli11-dev nlohmann-json3-dev libcairo2-dev fonts-dejavu-core
           libbullet-dev libsundials-dev libpagmo-dev libboost-serialization-dev libtbb-dev
+          libopenmpi-dev openmpi-bin  # the MPI executor and `mpirun -np N firetrack` (docs/cluster.md)
           clang-14 libfuzzer-14-dev  # only scripts/fuzz.sh: libFuzzer targets (tests/fuzz)
           python3)  # python3: only scripts/check-rigid-body.sh reads metrics.json with it
 missing=()

@@ -36,11 +36,12 @@ RunResult RunJob(const RunContext& context, const Job& job, const std::function<
   FlightModel flight{job.dynamics, nullptr, job.energy};
   std::optional<Airframe> airframe;
   if (job.dynamics == Dynamics::kRigidBody) {
-    if (job.airframe < 0 || static_cast<std::size_t>(job.airframe) >= context.airframe_count()) {
-      throw std::invalid_argument("job: rigid-body dynamics need an airframe, got index " +
-                                  std::to_string(job.airframe));
+    // The job's airframe, else its scenario's.
+    const int index = context.airframe_for(job.airframe, job.scenario);
+    if (index < 0 || static_cast<std::size_t>(index) >= context.airframe_count()) {
+      throw std::invalid_argument("job: rigid-body dynamics need an airframe, got index " + std::to_string(index));
     }
-    airframe = context.airframe(static_cast<std::size_t>(job.airframe));
+    airframe = context.airframe(static_cast<std::size_t>(index));
     flight.airframe = &*airframe;
   }
   for (const Override& o : job.overrides) {

@@ -41,7 +41,8 @@ struct Job {
   std::vector<Override> overrides;           // applied in order to copies of the scenario and airframe
   Dynamics dynamics = Dynamics::kKinematic;
   EnergyModel energy = EnergyModel::kIdealised;  // kPhysical needs kRigidBody
-  int airframe = -1;                         // index into the RunContext's airframes; rigid body needs one
+  int airframe = -1;                         // index into the RunContext's airframes; -1: the scenario's
+                                             // (RunContext::scenario_airframe); rigid body needs one
   int steps = 0;                             // 0: the scenario's; else 1 .. its fire history's steps
   int replicate = 0;                         // > 0: launch positions jittered (sim::DeployFleet)
   JobRecording record;

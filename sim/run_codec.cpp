@@ -152,7 +152,9 @@ RunResult DecodeRunResult(std::span<const double> values, const Job& job, const 
   RunMetrics& m = result.metrics;
   ReadScalars(r, m);
   m.scenario = context.scenario(job.scenario).name;
-  if (job.dynamics == Dynamics::kRigidBody) m.airframe = context.airframe(static_cast<std::size_t>(job.airframe)).name;
+  if (job.dynamics == Dynamics::kRigidBody) {
+    m.airframe = context.airframe(static_cast<std::size_t>(context.airframe_for(job.airframe, job.scenario))).name;
+  }
   if (r.Flag()) return result;  // summary only
   m.per_uav.resize(static_cast<std::size_t>(r.Size()));
   for (UavSummary& s : m.per_uav) s = ReadSummary(r);
@@ -183,9 +185,9 @@ RunResult FailedRunResult(const Job& job, const RunContext& context, const std::
   r.metrics.dt_s = s.dt_s;
   r.metrics.dynamics = job.dynamics;
   r.metrics.energy_model = job.energy;
-  if (job.dynamics == Dynamics::kRigidBody && job.airframe >= 0 &&
-      static_cast<std::size_t>(job.airframe) < context.airframe_count()) {
-    r.metrics.airframe = context.airframe(static_cast<std::size_t>(job.airframe)).name;
+  const int airframe = job.scenario < context.scenario_count() ? context.airframe_for(job.airframe, job.scenario) : -1;
+  if (job.dynamics == Dynamics::kRigidBody && airframe >= 0 && static_cast<std::size_t>(airframe) < context.airframe_count()) {
+    r.metrics.airframe = context.airframe(static_cast<std::size_t>(airframe)).name;
   }
   return r;
 }

@@ -11,3 +11,7 @@ gtest_discover_tests(firetrack_tests DISCOVERY_TIMEOUT 60)
 # The CLI tests run the executable.
 add_dependencies(firetrack_tests firetrack)
 target_link_libraries(firetrack_tests PRIVATE nlohmann_json::nlohmann_json)
+# The MPI tests (tests/app/mpi_cli_test.cpp) launch the executable with mpirun.
+if(FIRETRACK_HAVE_MPI)
+  target_compile_definitions(firetrack_tests PRIVATE FIRETRACK_HAVE_MPI FIRETRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
