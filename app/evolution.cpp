@@ -55,6 +55,9 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
     train.AddScenario(std::move(scenario), airframe);
   }
   summary.fire_history_s = SecondsSince(start);
+  std::cerr << label << ": fitness runs: " << sim::DynamicsName(e.dynamics) << " with " << sim::EnergyModelName(e.energy)
+            << " energy, " << e.steps << " steps, " << e.uav_count << " UAVs, " << e.train_scenarios.size()
+            << " training fires\n";
   io::EnsureDirectory(out);
   io::RemoveFile(out / kDoneMarker);  // the set is incomplete until the end
   const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(threads);

@@ -74,21 +74,28 @@ enum Tag : int {
   kTagFailed = 7,     // worker -> 0: chars "CODE message"
 };
 
-constexpr auto kHeartbeatPeriod = std::chrono::seconds(5);
+// A busy worker's sign of life: every 5 s, or a quarter of rank 0's timeout if that is shorter.
+std::chrono::duration<double> HeartbeatPeriod(std::chrono::duration<double> timeout) {
+  return std::min(std::chrono::duration<double>(5.0), timeout / 4.0);
+}
 
 // Waiting: poll, and sleep a little between polls, so that a rank that waits gives its core
-// to the ranks that compute (Open MPI's blocking calls spin); the sleep grows to 2 ms while
-// nothing arrives and costs well under 1 % of even a short kinematic job.
+// to the ranks that compute (Open MPI's blocking calls spin). The sleep doubles from 20 us to
+// 250 us while nothing arrives: a few thousand cheap polls a second, and a message waits at
+// most a quarter of a millisecond for its reader.
 class Backoff {
  public:
-  void Reset() { us_ = 50; }
-  void Wait() {
-    std::this_thread::sleep_for(std::chrono::microseconds(us_));
-    us_ = std::min(us_ * 2, 2000);
+  void Reset() { us_ = kFirst; }
+  std::chrono::microseconds Next() {
+    const std::chrono::microseconds d(us_);
+    us_ = std::min(us_ * 2, kLast);
+    return d;
   }
+  void Wait() { std::this_thread::sleep_for(Next()); }
 
  private:
-  int us_ = 50;
+  static constexpr int kFirst = 20, kLast = 250;
+  int us_ = kFirst;
 };
 
 void Send(const std::vector<double>& v, int to, int tag) {
@@ -313,8 +320,11 @@ class JobThreads {
             todo_.pop_front();
           }
           JobResult r = RunJobCatching(job, payloads[i]);
-          const std::lock_guard lock(mutex_);
-          finished_.emplace_back(i, std::move(r));
+          {
+            const std::lock_guard lock(mutex_);
+            finished_.emplace_back(i, std::move(r));
+          }
+          done_.notify_one();
         }
       });
     }
@@ -341,10 +351,16 @@ class JobThreads {
     const std::lock_guard lock(mutex_);
     return std::exchange(finished_, {});
   }
+  /// Waits until a job has finished or `timeout` has passed.
+  void WaitFinished(std::chrono::microseconds timeout) {
+    std::unique_lock lock(mutex_);
+    done_.wait_for(lock, timeout, [this] { return !finished_.empty(); });
+  }
 
  private:
   std::mutex mutex_;
-  std::condition_variable wake_;
+  std::condition_variable wake_;  // a job to run, or stop
+  std::condition_variable done_;  // a job finished
   std::deque<std::size_t> todo_;
   std::deque<std::pair<std::size_t, JobResult>> finished_;
   bool stop_ = false;
@@ -359,6 +375,7 @@ std::vector<JobResult> MpiExecutor::Worker(const std::vector<Payload>& payloads,
         static_cast<double>(hash >> 32), static_cast<double>(hash & 0xffffffffu), static_cast<double>(threads_)},
        0, kTagReady);
   JobThreads threads(threads_, payloads, job);
+  const std::chrono::duration<double> heartbeat = HeartbeatPeriod(timeout_);
   int running = 0;
   auto last_sent = Clock::now();
   Backoff backoff;
@@ -392,12 +409,12 @@ std::vector<JobResult> MpiExecutor::Worker(const std::vector<Payload>& payloads,
         std::_Exit(v.empty() ? 1 : static_cast<int>(v[0]));
       }
     }
-    if (running > 0 && Clock::now() - last_sent > kHeartbeatPeriod) {
+    if (running > 0 && Clock::now() - last_sent > heartbeat) {
       Send({}, 0, kTagHeartbeat);
       last_sent = Clock::now();
     }
     if (busy) backoff.Reset();
-    else backoff.Wait();
+    else threads.WaitFinished(backoff.Next());  // wakes at once when a job finishes
   }
 }
 

@@ -5,8 +5,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${1:-}" = "--sanitize" ]; then
+  # Without MPI: the MPI tests (tests/app/mpi_cli_test.cpp) run in the Release tree; under
+  # LSan, Open MPI's own start-up allocations would be reported as leaks of ours.
   scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIRETRACK_SANITIZE=ON \
-    -DFIRETRACK_BUILD_BENCHMARKS=OFF
+    -DFIRETRACK_BUILD_BENCHMARKS=OFF -DFIRETRACK_MPI=OFF
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
   ctest --test-dir build-asan --output-on-failure -j 2

@@ -243,6 +243,12 @@ void AddLocationCases(std::vector<BadInput>& c) {
   c.push_back({"experiment_too_many_initial_gains", {{"e.yaml", "name: e\noptimizer:\n  population: 8\n  initial_gains: [hand-tuned, hand-tuned, "
                                                                 "hand-tuned, hand-tuned, hand-tuned, hand-tuned, hand-tuned, hand-tuned]\n"}},
                kEvolve, {"{d}/e.yaml:4", "optimizer.initial_gains"}});
+  c.push_back({"experiment_physical_energy_kinematic", {{"e.yaml", "name: e\nenergy: physical\n"}}, kEvolve,
+               {"{d}/e.yaml", "energy", "physical energy needs dynamics rigid-body"}});
+  c.push_back({"experiment_dynamics_unknown", {{"e.yaml", "name: e\ndynamics: rigid\n"}}, kEvolve,
+               {"{d}/e.yaml:2", "dynamics", "rigid-body"}});
+  c.push_back({"evolve_physical_energy_kinematic_flag", {}, "evolve --dynamics kinematic --energy physical",
+               {"paper", "--energy", "physical energy needs dynamics rigid-body"}});
   c.push_back({"aoi_not_whole_cells", {{"s.yaml", "name: t\naoi:\n  size_x_m: 1003\n"}}, kSim, {"{d}/s.yaml:3", "aoi.size_x_m", "multiple"}});
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "tests/optimizer/checkpoint_reseal.hpp"
 #include "tests/test_support.hpp"
@@ -204,3 +205,44 @@ TEST_F(EvolveCliTest, ReproduceKinematicOnlySkipsThePhysics) {
 }
 
 }  // namespace
+
+namespace {
+
+// The energy each individual of population.csv spent (1 - RE), in file order.
+std::vector<double> EnergySpent(const std::string& population_csv) {
+  std::istringstream in(population_csv);
+  std::string line;
+  std::getline(in, line);  // header: coverage,energy_remaining,c1,...
+  std::vector<double> spent;
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1);
+    spent.push_back(1.0 - std::stod(line.substr(a + 1, b - a - 1)));
+  }
+  return spent;
+}
+
+// (largest - smallest) / smallest.
+double RelativeSpread(const std::vector<double>& v) {
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return (*hi - *lo) / *lo;
+}
+
+}  // namespace
+
+// DESIGN section 11, issue 13: physical.yaml shortened to 60 s. Its fitness runs are Bullet
+// flights paid for by the batteries: the same bits on 1 and 2 threads, and individuals whose
+// energies spent differ by more than 3 % (issue 13's check; under Table I the paper's front
+// spans 0.0014 in RE). Measured here: 0.0065 to 0.0079 of the packs, 22 % apart.
+TEST_F(EvolveCliTest, ThePhysicalExperimentShortenedIsDeterministicAndItsEnergyObjectiveSeparatesIndividuals) {
+  const std::string common = "evolve --experiment physical --steps 60 --population 8 --generations 1";
+  std::string output;
+  ASSERT_EQ(Run(common + " --threads 1 --out " + (dir_ / "t1").string(), &output), 0) << output;
+  ASSERT_EQ(Run(common + " --threads 2 --out " + (dir_ / "t2").string(), &output), 0) << output;
+  const std::string population = Read(dir_ / "t1" / "population.csv");
+  EXPECT_EQ(population, Read(dir_ / "t2" / "population.csv"));
+  EXPECT_EQ(Read(dir_ / "t1" / "front.csv"), Read(dir_ / "t2" / "front.csv"));
+  const std::vector<double> spent = EnergySpent(population);
+  ASSERT_EQ(spent.size(), 8u);
+  EXPECT_GT(RelativeSpread(spent), 0.03);
+  EXPECT_NE(output.find("fitness runs: rigid-body with physical energy, 60 steps"), std::string::npos) << output;
+}

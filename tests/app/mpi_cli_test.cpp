@@ -144,7 +144,7 @@ TEST_F(MpiCliTest, EvolveOnThreeRanksGivesTheFrontOfOneThread) {
   for (const char* file : {"front.csv", "population.csv", "balanced.yaml", "front.svg"}) {
     const std::string expected = ReadAll(dir_ / "t1" / file);
     ASSERT_FALSE(expected.empty()) << file;
-    EXPECT_EQ(ReadAll(dir_ / "r3" / file), expected) << file;
+    EXPECT_EQ(ReadAll(dir_ / "r3" / file), expected) << file << "\n" << three.output;
   }
   // Every column but the wall time.
   EXPECT_EQ(WithoutLastColumn(ReadAll(dir_ / "r3" / "generations.csv")),
