@@ -66,12 +66,50 @@ void CascadeController::Reset(const core::RigidBodyState& state) {
                                           core::Vec3::UnitZ()));
   w_sp_B_.setZero();
   tau_sp_B_.setZero();
+  thrust_n_ = thrust_sp_W_.z();
   allocation_ = Allocation{};
+  // Every loop runs on the first Update.
+  velocity_countdown_ = 0;
+  attitude_countdown_ = 0;
+  velocity_elapsed_s_ = 0.0;
+  velocity_updates_ = 0;
+  attitude_updates_ = 0;
+}
+
+int CascadeController::StepsPerUpdate(double rate_hz, double h_s) {
+  if (!(rate_hz > 0.0)) return 1;  // not given: every physics step
+  return static_cast<int>(std::max(1L, std::lround(1.0 / (rate_hz * h_s))));
 }
 
 core::Vec4 CascadeController::Update(const core::RigidBodyState& state, const core::Vec3& v_sp_W,
                                      double h_s) {
   if (!(h_s > 0.0)) throw std::invalid_argument("CascadeController::Update: h_s must be > 0");
+  if (h_s != loop_h_s_) {  // the loop periods in physics steps of this h
+    loop_h_s_ = h_s;
+    velocity_every_ = StepsPerUpdate(params_.velocity_loop_hz, h_s);
+    attitude_every_ = StepsPerUpdate(params_.attitude_loop_hz, h_s);
+    velocity_countdown_ = std::min(velocity_countdown_, velocity_every_);  // a shorter h: no longer wait
+    attitude_countdown_ = std::min(attitude_countdown_, attitude_every_);
+  }
+  // Each outer loop runs where its period has elapsed (the first step after Reset too) and
+  // holds its output in between; the rate loop and the mixer run every step.
+  velocity_elapsed_s_ += h_s;
+  if (--velocity_countdown_ <= 0) {
+    UpdateVelocity(state, v_sp_W, velocity_elapsed_s_);
+    velocity_elapsed_s_ = 0.0;
+    velocity_countdown_ = velocity_every_;
+    ++velocity_updates_;
+  }
+  if (--attitude_countdown_ <= 0) {
+    UpdateAttitude(state);
+    attitude_countdown_ = attitude_every_;
+    ++attitude_updates_;
+  }
+  return UpdateRate(state, h_s);
+}
+
+void CascadeController::UpdateVelocity(const core::RigidBodyState& state, const core::Vec3& v_sp_W,
+                                       double h_s) {
   const double inv_h = 1.0 / h_s;
   const core::Vec3 g_W(0.0, 0.0, core::kGravity);
 
@@ -126,13 +164,19 @@ core::Vec4 CascadeController::Update(const core::RigidBodyState& state, const co
                                   : core::Vec3(heading_W_.x(), heading_W_.y(), 0.0);
   R_sp.col(1) = R_sp.col(2).cross(R_sp.col(0));
   q_sp_WB_ = core::Quat(R_sp);
+  thrust_n_ = thrust_n;
+}
 
+void CascadeController::UpdateAttitude(const core::RigidBodyState& state) {
   // Quaternion attitude P on the shorter of the two equivalent error rotations.
   core::Quat q_e = state.q_WB.conjugate() * q_sp_WB_;
   if (q_e.w() < 0.0) q_e.coeffs() = -q_e.coeffs();
   w_sp_B_ = (2.0 * att_p_.cwiseProduct(q_e.vec())).cwiseMax(-rate_max_).cwiseMin(rate_max_);
+}
 
+core::Vec4 CascadeController::UpdateRate(const core::RigidBodyState& state, double h_s) {
   // Body-rate PID: angular acceleration, then torque with the gyroscopic term.
+  const double inv_h = 1.0 / h_s;
   const core::Vec3& w_B = state.w_WB_B;
   const core::Vec3 e_w = w_sp_B_ - w_B;
   const core::Vec3 dw_dt = (w_B - w_prev_WB_B_) * inv_h;
@@ -147,7 +191,7 @@ core::Vec4 CascadeController::Update(const core::RigidBodyState& state, const co
   tau_sp_B_ = inertia_kg_m2_.cwiseProduct(alpha_B) + w_B.cross(Jw);
 
   // Allocation with thrust priority.
-  allocation_ = mixer_.Allocate(thrust_n, tau_sp_B_);
+  allocation_ = mixer_.Allocate(thrust_n_, tau_sp_B_);
   return allocation_.w_rad_s;
 }
 

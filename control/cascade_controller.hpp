@@ -18,6 +18,14 @@
 // - rate PID: alpha = K_p (w_sp - w) + I - K_d dw/dt; tau = J alpha + w x J w; the rate
 //   integrator holds while the mixer saturated at the previous Update;
 // - MotorMixer: thrust-priority allocation, rotor speeds in [w_min, w_max].
+//
+// Loop rates (CascadeParams::velocity_loop_hz, attitude_loop_hz): the velocity loop (up to
+// and including the attitude setpoint and the collective) and the attitude P run on the
+// first Update after Reset and then every max(1, round(1 / (rate h))) Updates of step h,
+// holding their outputs in between; the velocity loop's integrator and D term use the time
+// since its last run. The rate PID and the mixer run on every Update. Without the keys (or
+// at rates at or above 1 / h) every loop runs every Update: the single-rate cascade, bit
+// for bit.
 
 #include "control/cascade_params.hpp"
 #include "control/motor_mixer.hpp"
@@ -40,8 +48,13 @@ class CascadeController {
   /// Rotor speed commands [rad/s], order FR, RL, FL, RR, within the airframe's speed
   /// limits, flying `state` towards the world-frame velocity setpoint v_sp_W [m/s] (its z
   /// clamped to [-max_descent, +max_ascent]); h_s > 0 is the time since the last Update
-  /// (or Reset) [s]. Inputs must be finite; the output then is.
+  /// (or Reset) [s]. Inputs must be finite; the output then is. The outer loops run only on
+  /// the Updates their rates select (see above).
   core::Vec4 Update(const core::RigidBodyState& state, const core::Vec3& v_sp_W, double h_s);
+
+  /// Physics steps of h_s per run of a loop at rate_hz: max(1, round(1 / (rate_hz h_s)));
+  /// 1 for rate_hz = 0 (not given: every step).
+  static int StepsPerUpdate(double rate_hz, double h_s);
 
   // Diagnostics of the last Update (cheap).
   const core::Vec3& thrust_sp_W() const { return thrust_sp_W_; }    // limited thrust vector, world axes [N]
@@ -54,11 +67,19 @@ class CascadeController {
   const core::Vec3& velocity_integral() const { return vel_int_; }  // velocity integrator, world axes [m/s^2]
   const core::Vec3& rate_integral() const { return rate_int_; }     // rate integrator, body axes [rad/s^2]
   const core::Vec2& heading_W() const { return heading_W_; }        // held yaw: unit x_B direction in the xy plane
+  double collective_sp_n() const { return thrust_n_; }              // |thrust vector| the mixer is given [N]
+  long velocity_updates() const { return velocity_updates_; }       // velocity-loop runs since Reset
+  long attitude_updates() const { return attitude_updates_; }       // attitude-loop runs since Reset
 
   const CascadeParams& params() const { return params_; }
   const MotorMixer& mixer() const { return mixer_; }
 
  private:
+  // The three loops of one Update. UpdateVelocity's h_s is the time since its last run.
+  void UpdateVelocity(const core::RigidBodyState& state, const core::Vec3& v_sp_W, double h_s);
+  void UpdateAttitude(const core::RigidBodyState& state);
+  core::Vec4 UpdateRate(const core::RigidBodyState& state, double h_s);
+
   CascadeParams params_;
   MotorMixer mixer_;
   // Constants precomputed from params and airframe.
@@ -80,6 +101,16 @@ class CascadeController {
   core::Vec3 rate_int_ = core::Vec3::Zero();
   core::Vec3 v_prev_WB_ = core::Vec3::Zero();   // last measured velocity (for D) [m/s]
   core::Vec3 w_prev_WB_B_ = core::Vec3::Zero(); // last measured body rate (for D) [rad/s]
+  double thrust_n_ = 0.0;        // collective of the last velocity-loop run, held for the mixer [N]
+  // Loop scheduling.
+  double loop_h_s_ = 0.0;        // the step the periods below were computed for [s]
+  int velocity_every_ = 1;       // physics steps per velocity-loop run
+  int attitude_every_ = 1;       // physics steps per attitude-loop run
+  int velocity_countdown_ = 0;   // Updates until the next velocity-loop run (<= 0 at the first after Reset)
+  int attitude_countdown_ = 0;
+  double velocity_elapsed_s_ = 0.0;  // time since the last velocity-loop run [s]
+  long velocity_updates_ = 0;
+  long attitude_updates_ = 0;
   // Diagnostics.
   core::Vec3 thrust_sp_W_ = core::Vec3::Zero();
   core::Vec3 accel_sp_W_ = core::Vec3::Zero();

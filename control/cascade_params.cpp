@@ -57,6 +57,15 @@ const core::ParamTable<CascadeParams>& CascadeParamTable() {
     t.Vector("rate_d", &P::rate_d, "-", Closed(0, 2), "body-rate D per axis (on the measured angular acceleration)");
     t.Real("rate_integrator_max_rad_s2", &P::rate_integrator_max_rad_s2, "rad/s^2", Closed(0, 1000),
            "per-axis clamp of the rate integrators");
+    t.Real("velocity_loop_hz", &P::velocity_loop_hz, "Hz", Closed(1, 10000),
+           "velocity loop rate (with the thrust vector and attitude setpoint): it runs every round(physics_hz / "
+           "this) physics steps (at least every step) and holds its output in between; absent: every physics step, "
+           "the single-rate cascade (docs/model.md, \"Loop rates\")")
+        .Optional();
+    t.Real("attitude_loop_hz", &P::attitude_loop_hz, "Hz", Closed(1, 10000),
+           "attitude loop rate: every round(physics_hz / this) physics steps, held in between; absent: every "
+           "physics step. The rate loop and the mixer always run every physics step")
+        .Optional();
     t.Renamed("controller.tilt_max_deg", "max_tilt_deg");
     t.AddCheck([](const P& p) -> core::Verdict {
       if (p.thrust_min_fraction < p.thrust_max_fraction) return std::nullopt;

@@ -45,6 +45,14 @@ struct CascadeParams {
   core::Vec3 rate_i{10.0, 10.0, 5.0};   // I [1/s^2], each [0, 1000]
   core::Vec3 rate_d{0.0, 0.0, 0.0};     // D on the measured angular acceleration [-], each [0, 2]
   double rate_integrator_max_rad_s2 = 20.0;  // per-axis rate integrator clamp [rad/s^2], [0, 1000]
+
+  // Loop rates (DESIGN section 8): the velocity loop (with the thrust vector and attitude
+  // setpoint) and the attitude loop run every max(1, round(1 / (rate x h))) physics steps of
+  // h, the first after Reset included, and hold their outputs in between; the rate loop and
+  // the mixer run every step. 0 (the key absent): every physics step, the single-rate
+  // cascade; a rate at or above the physics rate gives the same bits.
+  double velocity_loop_hz = 0.0;  // [Hz], [1, 10000] or 0; the shipped airframes give theirs
+  double attitude_loop_hz = 0.0;  // [Hz], [1, 10000] or 0
 };
 
 /// The airframe file's controller keys (control/cascade_params.cpp).
