@@ -21,6 +21,12 @@ constexpr int kGroundIndex = -1;            // user index of the ground body; UA
 constexpr int kMaxBulletPoolSize = 4096;    // Bullet's default pool size; beyond it Bullet allocates
 constexpr double kMinPhysicsHz = 50.0;      // [Hz]
 constexpr double kMaxPhysicsHz = 10000.0;   // [Hz]
+// Broadphase velocity prediction [-]: a UAV's tree leaf reaches this many half-extents
+// (0.54 m for a 0.5 m sphere) ahead along its motion, so a UAV at 5 m/s and 400 Hz is
+// reinserted into the tree (and its pairs searched) every ~90 physics steps instead of every
+// ~4 (Bullet's default 0: only its 5 cm margin). The tree only proposes pairs; contacts come
+// from the exact sphere tests, so a fleet without contacts flies the same bits.
+constexpr double kBroadphasePrediction = 2.0;
 
 core::Vec3 ToEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 btVector3 ToBullet(const core::Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -63,6 +69,7 @@ struct World {
     // velocity: Bullet's default does so only below 4 cm and otherwise adds a separating
     // velocity of erp depth / h, a bounce of 0.2 m/s per mm at 400 Hz despite restitution 0.
     world.getSolverInfo().m_splitImpulsePenetrationThreshold = 0.0;
+    broadphase.setVelocityPrediction(kBroadphasePrediction);
     ground.setUserIndex(kGroundIndex);
     world.addRigidBody(&ground);
     bodies.reserve(n);
