@@ -126,6 +126,10 @@ void AddNumberCases(std::vector<BadInput>& c) {
   c.push_back({"rotor_radius_nan", {AirframeWith("rotors", "radius_m: .NaN")}, kSimAirframe, {"{d}/a.yaml:3", "rotors.radius_m", "finite"}});
   c.push_back({"capacity_negative_inf", {AirframeWith("battery", "capacity_ah: -.inf")}, kSimAirframe,
                {"{d}/a.yaml:3", "battery.capacity_ah", "finite"}});
+  c.push_back({"velocity_loop_rate_zero", {AirframeWith("controller", "velocity_loop_hz: 0")}, kSimAirframe,
+               {"{d}/a.yaml:3", "controller.velocity_loop_hz", "[1, 10000]", "got 0"}});
+  c.push_back({"attitude_loop_rate_above_range", {AirframeWith("controller", "attitude_loop_hz: 20000")}, kSimAirframe,
+               {"{d}/a.yaml:3", "controller.attitude_loop_hz", "[1, 10000]"}});
   c.push_back({"dry_mass_zero", {AirframeWith("body", "dry_mass_kg: 0")}, kSimAirframe, {"{d}/a.yaml:3", "body.dry_mass_kg", "[0.01, 999]"}});
   c.push_back({"dry_mass_above_range", {AirframeWith("body", "dry_mass_kg: 1000")}, kSimAirframe,
                {"{d}/a.yaml:3", "body.dry_mass_kg", "[0.01, 999]"}});

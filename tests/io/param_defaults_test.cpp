@@ -132,6 +132,8 @@ TEST(ParamDefaultsTest, AnAirframeFileWithOnlyItsNameIsTheDefaultAirframe) {
   EXPECT_SAME(r, d, controller.rate_i);
   EXPECT_SAME(r, d, controller.rate_d);
   EXPECT_SAME(r, d, controller.rate_integrator_max_rad_s2);
+  EXPECT_SAME(r, d, controller.velocity_loop_hz);
+  EXPECT_SAME(r, d, controller.attitude_loop_hz);
   EXPECT_SAME(r, d, power.induced_power_factor);
   EXPECT_SAME(r, d, power.profile_drag_coefficient);
   EXPECT_SAME(r, d, power.solidity);
