@@ -48,8 +48,9 @@ controller:                         # PX4-style cascade (DESIGN section 8), phys
   rate_i: [10.0, 10.0, 5.0]         # body-rate I per axis [1/s^2]: trims a constant torque in ~2.5 s
   rate_d: [0.0, 0.0, 0.0]           # body-rate D per axis [-]: on the measurement it only slowed the loop
   rate_integrator_max_rad_s2: 20.0  # per-axis clamp of the rate integrators
-  velocity_loop_hz: 100             # velocity loop, thrust vector and attitude setpoint: every 4th physics step at 400 Hz (PX4's EKF2 rate)
-  attitude_loop_hz: 200             # attitude P every 2nd step; the rate loop and mixer run every step (docs/model.md, "Loop rates")
+  velocity_loop_hz: 100             # velocity loop, thrust vector and attitude setpoint every 4th physics step at 400 Hz (PX4: EKF2's 100 Hz)
+  attitude_loop_hz: 200             # attitude P every 2nd step; rate loop and mixer every step. Absent keys: every step (docs/model.md, "Loop rates")
+                                    # against every step, train-1 (hand-tuned, 15 UAVs, 6000 s): tracking error +0.45 %, coverage_mean -0.0003, mean power +0.46 % (physical RE 0.212 -> 0.209); the 5 m/s step unchanged within 10 ms
 power:                              # rotor power model (DESIGN section 9; energy/rotor_power_params.hpp)
   induced_power_factor: 0.15        # k in (1 + k) T v_i [-]: tip loss and uneven inflow, Leishman's hover kappa 1.15
   profile_drag_coefficient: 0.012   # delta, mean blade drag coefficient [-]: 0.01 on helicopters, more at Re ~1e5
