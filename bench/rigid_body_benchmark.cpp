@@ -1,24 +1,33 @@
-// Cost of the rigid-body fleet against bare Bullet (issue target: the co-simulation step
-// <= 1.5x the bare Bullet step for the same 15 bodies; DESIGN section 7 measured about
-// 0.3 us per body-step in bare Bullet at 400 Hz):
+// Cost of the rigid-body fleet against bare Bullet (DESIGN section 7 measured about 0.3 us
+// per body-step in bare Bullet at 400 Hz; issue 2's target: the co-simulation step <= 1.5x
+// the bare Bullet step for the same 15 bodies; issue 13's: <= 1.45x the still world and
+// <= 1.25x the spinning one in BM_RigidBodyRun):
 //  - BM_BareBulletStep: 15 spheres with the airframe's mass and inertia at 100 m, 30 m
 //    apart, over a ground plane, never sleeping, carried by a constant central force equal
-//    to their weight, stepped at 400 Hz with Bullet directly;
+//    to their weight, stepped at 400 Hz with Bullet directly (the world RigidBodyFleet
+//    builds, its broadphase velocity prediction included, which still bodies never use);
 //  - BM_RigidBodyFleetHover: RigidBodyFleet with the same bodies and a controller that
 //    always commands hover speeds, Advance(1 s) per iteration;
 //  - BM_RigidBodyFleetVsBareBullet: both, alternating A B B A within each iteration so that
 //    clock and cache drift hit both alike; reports both figures and their ratio;
-//  - BM_RigidBodyRun: the issue's figure: the whole 15-UAV, 6000 s co-simulation of train-1
+//  - BM_RigidBodyRun: the issues' figure: the whole 15-UAV, 6000 s co-simulation of train-1
 //    with the hand-tuned gains under rigid-body dynamics (fire history prebuilt; potential
-//    field, cascade controller, rotor forces, drag, contacts, physical energy (rotor power
-//    every physics step, CVODE batteries every step), coverage),
-//    timed between halves of bare Bullet runs of as many body-steps (B/2 C/2 A C/2 B/2),
-//    B with still bodies (the issue's baseline: constant forces), C with the same bodies
-//    spinning at about 0.1 rad/s: Bullet integrates a rotating body with sin and cos (a
-//    non-rotating one with a Taylor series), so C is Bullet's own floor for a fleet that
-//    rotates as real quadrotors do.
+//    field, the shipped paper-quad's cascade (velocity loop 100 Hz, attitude loop 200 Hz,
+//    rate loop and mixer every physics step), rotor forces, drag, contacts, physical energy
+//    (the rotor power model at rigid_body.power_sample_hz, 200 Hz: every 2nd physics step;
+//    the CVODE batteries every 1 s step), coverage), timed between halves of bare Bullet
+//    runs of as many body-steps (B/2 C/2 A C/2 B/2), B with still bodies (the issue's
+//    baseline: constant forces), C with the same bodies spinning at about 0.1 rad/s: Bullet
+//    integrates a rotating body with sin and cos (a non-rotating one with a Taylor series),
+//    so C is Bullet's own floor for a fleet that rotates as real quadrotors do. Neither
+//    floor translates, so neither pays the broadphase updates of moving bodies.
+//    The ratios move with the load of this shared 2-core VM (a build beside the run pushes
+//    the bare worlds up more than the co-simulation): compare builds side by side, in
+//    alternating processes (docs/model.md, "Leaner physics step").
 // Counters: ns_per_body_step and body_steps_per_s; for the A B B A run
-// bare_ns_per_body_step, fleet_ns_per_body_step and ratio (fleet / bare).
+// bare_ns_per_body_step, fleet_ns_per_body_step and ratio (fleet / bare); for
+// BM_RigidBodyRun cosim_ns_per_body_step, bare_ns_per_body_step,
+// bare_spinning_ns_per_body_step, ratio (cosim / still) and ratio_to_spinning.
 
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
@@ -46,6 +55,7 @@ constexpr double kAltitude_m = 100.0;   // [m]
 constexpr double kSpacing_m = 30.0;     // [m]
 constexpr double kAdvance_s = 1.0;      // simulated time per iteration [s]
 constexpr int kStepsPerAdvance = static_cast<int>(kAdvance_s * kPhysicsHz);
+constexpr double kBroadphasePrediction = 2.0;  // as dynamics/rigid_body_fleet.cpp sets it [-]
 
 core::Vec3 StartPosition(int i) { return {kSpacing_m * i, 0.0, kAltitude_m}; }
 
@@ -61,6 +71,7 @@ class BareWorld {
         ground_(0.0, nullptr, &ground_shape_),
         weight_(0.0, 0.0, a.mass_kg * core::kGravity) {
     world_.setGravity(btVector3(0.0, 0.0, -core::kGravity));
+    broadphase_.setVelocityPrediction(kBroadphasePrediction);
     world_.addRigidBody(&ground_);
     const btVector3 inertia(a.inertia_kg_m2.x(), a.inertia_kg_m2.y(), a.inertia_kg_m2.z());
     for (int i = 0; i < kBodies; ++i) {
