@@ -288,8 +288,9 @@ TEST(ParamBoundsTest, AirframeBoundsAreTheReadersAndTheConstructors) {
   const Kind<sim::Airframe> kind{"airframe", &sim::AirframeSchema(), {{"name", "x"}},
                                  [](const std::string& yaml) { return ParseAirframe(yaml, "b.yaml"); },
                                  ValidateAirframe};
-  // 101 and the two bounds each of body.dry_mass_kg and battery.specific_energy_wh_per_kg.
-  EXPECT_EQ(CheckBounds(kind), 105);
+  // 101 and the two bounds each of the optional keys body.dry_mass_kg,
+  // battery.specific_energy_wh_per_kg, controller.velocity_loop_hz and attitude_loop_hz.
+  EXPECT_EQ(CheckBounds(kind), 109);
 }
 
 TEST(ParamBoundsTest, GainsBoundsAreTheReadersAndThePotentialFields) {

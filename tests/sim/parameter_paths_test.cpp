@@ -161,8 +161,8 @@ TEST(AirframePathsTest, EveryNumberOfTheDefaultAirframeSetToItselfLeavesItUnchan
       Airframe a;
       const double v = AirframeValue(a, path);
       if (e.optional && v == 0.0) {
-        // Not given (body.dry_mass_kg, battery.specific_energy_wh_per_kg): a path gives a
-        // value in range, never "not given".
+        // Not given (body.dry_mass_kg, battery.specific_energy_wh_per_kg, the loop rates): a
+        // path gives a value in range, never "not given".
         EXPECT_THROW(SetAirframeValue(a, path, v), std::invalid_argument) << path;
       } else {
         SetAirframeValue(a, path, v);
@@ -172,8 +172,9 @@ TEST(AirframePathsTest, EveryNumberOfTheDefaultAirframeSetToItselfLeavesItUnchan
     }
   }
   // body, rotors, environment: 13 numbers (the dry mass among them) and 3 moments of
-  // inertia; controller: 19 numbers and 3 x 3 rate gains; power 5; battery 9; calibration 5.
-  EXPECT_EQ(keys, (13 + 3) + (19 + 9) + 5 + 9 + 5);
+  // inertia; controller: 21 numbers (the two loop rates among them) and 3 x 3 rate gains;
+  // power 5; battery 9; calibration 5.
+  EXPECT_EQ(keys, (13 + 3) + (21 + 9) + 5 + 9 + 5);
 }
 
 TEST(AirframePathsTest, OutOfRangeValuesAndUnknownPathsAreRejected) {
