@@ -34,13 +34,14 @@ double MotorMixer::MaxScale(const core::Vec4& f, const core::Vec4& d) const {
   double s = 1.0;
   for (int i = 0; i < 4; ++i) {
     // Room left towards the limit that d_i pushes against; room >= 0 since f is inside.
-    // Divides only for a rotor whose delta does not fit (in the common case, none). The
-    // sign of d_i is as likely one way as the other, so it selects without branching; a
-    // d_i of 0 pushes against neither limit.
-    const bool up = d[i] > 0.0, down = d[i] < 0.0;
-    const double room = (up ? f_max_n_ : f_min_n_) - f[i];
-    const double need = s * d[i];
-    if ((up & (need > room)) | (down & (need < room))) s = room / d[i];
+    // Divides only for a rotor whose delta does not fit (in the common case, none).
+    if (d[i] > 0.0) {
+      const double room = f_max_n_ - f[i];
+      if (s * d[i] > room) s = room / d[i];
+    } else if (d[i] < 0.0) {
+      const double room = f_min_n_ - f[i];
+      if (s * d[i] < room) s = room / d[i];
+    }
   }
   return std::max(s, 0.0);
 }
