@@ -123,7 +123,9 @@ TEST(LoopRatesTest, EachOuterLoopRunsOncePerPeriodAndHoldsItsOutputInBetween) {
       EXPECT_EQ(c.thrust_sp_W(), thrust_sp) << "step " << k;  // held, exactly
       EXPECT_EQ(c.q_sp_WB().coeffs(), q_sp.coeffs()) << "step " << k;
     }
-    if (!attitude_ran) EXPECT_EQ(c.w_sp_B(), w_sp) << "step " << k;
+    if (!attitude_ran) {
+      EXPECT_EQ(c.w_sp_B(), w_sp) << "step " << k;
+    }
     EXPECT_EQ(c.collective_sp_n(), c.thrust_sp_W().norm());
     thrust_sp = c.thrust_sp_W();
     q_sp = c.q_sp_WB();
