@@ -15,15 +15,17 @@
 //    field, the shipped paper-quad's cascade (velocity loop 100 Hz, attitude loop 200 Hz,
 //    rate loop and mixer every physics step), rotor forces, drag, contacts, physical energy
 //    (the rotor power model at rigid_body.power_sample_hz, 200 Hz: every 2nd physics step;
-//    the CVODE batteries every 1 s step), coverage), timed between halves of bare Bullet
-//    runs of as many body-steps (B/2 C/2 A C/2 B/2), B with still bodies (the issue's
+//    the CVODE batteries every 1 s step), coverage), in slices of 50 steps, each timed
+//    between halves of bare Bullet runs of as many body-steps (B/2 C/2 A C/2 B/2, so that
+//    the VM's load, which drifts over seconds, hits all three alike), B with still bodies (the issue's
 //    baseline: constant forces), C with the same bodies spinning at about 0.1 rad/s: Bullet
 //    integrates a rotating body with sin and cos (a non-rotating one with a Taylor series),
 //    so C is Bullet's own floor for a fleet that rotates as real quadrotors do. Neither
 //    floor translates, so neither pays the broadphase updates of moving bodies.
-//    The ratios move with the load of this shared 2-core VM (a build beside the run pushes
-//    the bare worlds up more than the co-simulation): compare builds side by side, in
-//    alternating processes (docs/model.md, "Leaner physics step").
+// All times are thread CPU times (a descheduled thread does not count; the real-time factor
+// is simulated time per CPU second). The ratios still move with the load of this shared
+// 2-core VM (a neighbour's build competes for caches and memory): compare builds side by
+// side, in alternating processes (docs/model.md, "Leaner physics step").
 // Counters: ns_per_body_step and body_steps_per_s; for the A B B A run
 // bare_ns_per_body_step, fleet_ns_per_body_step and ratio (fleet / bare); for
 // BM_RigidBodyRun cosim_ns_per_body_step, bare_ns_per_body_step,
@@ -32,7 +34,10 @@
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <ctime>
 #include <memory>
 #include <vector>
 
@@ -147,12 +152,23 @@ struct HoverFleet {
   std::vector<core::Vec3> v_sp;
 };
 
-using Clock = std::chrono::steady_clock;
+// Thread CPU time, not wall time (as bench/energy_benchmark.cpp): this VM is shared, and a
+// descheduled thread should not count (what the thread runs still competes for caches and
+// memory).
+struct Clock {
+  using duration = std::chrono::nanoseconds;
+  using time_point = std::chrono::time_point<Clock, duration>;
+  static time_point now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return time_point(duration(static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec));
+  }
+};
 
 double BodySteps(double advances) { return advances * kStepsPerAdvance * kBodies; }
 
-// ns_per_body_step from the time measured around the work alone; body_steps_per_s from
-// benchmark's own clock.
+// ns_per_body_step from the thread CPU time measured around the work alone;
+// body_steps_per_s from benchmark's own clock.
 void SetCounters(benchmark::State& state, Clock::duration elapsed) {
   const double body_steps = BodySteps(static_cast<double>(state.iterations()));
   state.counters["ns_per_body_step"] = std::chrono::duration<double, std::nano>(elapsed).count() / body_steps;
@@ -225,31 +241,43 @@ void BM_RigidBodyRun(benchmark::State& state) {
   const sim::FlightModel model{sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kPhysical};
   BareWorld world(airframe.physics);  // kBodies = 15 = the scenario's fleet
   BareWorld spinning(airframe.physics, btVector3(0.08, -0.06, 0.03));
-  const long world_steps = static_cast<long>(s.steps * s.dt_s * s.rigid_body.physics_hz);
-  const int half = static_cast<int>(world_steps / 2), rest = static_cast<int>(world_steps - world_steps / 2);
+  // The run in slices of kSliceSteps high-level steps, each between halves of the bare
+  // worlds' as many physics steps (B/2 C/2 A C/2 B/2): the load of this VM drifts over
+  // seconds, and each slice takes a few tenths of a second.
+  constexpr int kSliceSteps = 50;
+  const long slice_world_steps = std::lround(kSliceSteps * s.dt_s * s.rigid_body.physics_hz);
+  const int half = static_cast<int>(slice_world_steps / 2), rest = static_cast<int>(slice_world_steps - half);
   Clock::duration bare{}, bare_spinning{}, cosim{};
+  long world_steps = 0;
   sim::RunMetrics m;
   for (auto _ : state) {
-    auto t0 = Clock::now();
-    world.Step(half);
-    auto t1 = Clock::now();
-    spinning.Step(half);
-    auto t2 = Clock::now();
-    m = sim::Fly(s, gains, history, model).metrics;
-    auto t3 = Clock::now();
-    spinning.Step(rest);
-    auto t4 = Clock::now();
-    world.Step(rest);
-    auto t5 = Clock::now();
-    bare += (t1 - t0) + (t5 - t4);
-    bare_spinning += (t2 - t1) + (t4 - t3);
-    cosim += t3 - t2;
+    const sim::RunModel run_model(s, gains, history, model);
+    sim::RunState run(run_model);
+    while (run.step < s.steps) {
+      const int slice_end = std::min(run.step + kSliceSteps, s.steps);
+      auto t0 = Clock::now();
+      world.Step(half);
+      auto t1 = Clock::now();
+      spinning.Step(half);
+      auto t2 = Clock::now();
+      while (run.step < slice_end) sim::Step(run_model, run);
+      auto t3 = Clock::now();
+      spinning.Step(rest);
+      auto t4 = Clock::now();
+      world.Step(rest);
+      auto t5 = Clock::now();
+      bare += (t1 - t0) + (t5 - t4);
+      bare_spinning += (t2 - t1) + (t4 - t3);
+      cosim += t3 - t2;
+      world_steps += slice_world_steps;
+    }
+    m = sim::Finish(run_model, run).metrics;
     benchmark::DoNotOptimize(&world.body(0));
     benchmark::DoNotOptimize(&spinning.body(0));
     benchmark::ClobberMemory();
   }
   const double runs = static_cast<double>(state.iterations());
-  const double body_steps = runs * static_cast<double>(world_steps) * s.fleet.uav_count;
+  const double body_steps = static_cast<double>(world_steps) * s.fleet.uav_count;
   const double cosim_s = std::chrono::duration<double>(cosim).count();
   const double bare_ns = std::chrono::duration<double, std::nano>(bare).count() / body_steps;
   const double cosim_ns = 1e9 * cosim_s / body_steps;
