@@ -137,7 +137,8 @@ void WriteEvolutionOutputs(const std::filesystem::path& dir, const optimizer::Ev
   fig.title = "NSGA-II front, " + e.name + " experiment, generation " + std::to_string(session.generation());
   fig.subtitle = "population " + std::to_string(e.optimizer.population) + ", seed " +
                  std::to_string(e.optimizer.seed) + ", mean over " + std::to_string(e.train_scenarios.size()) +
-                 " training scenarios, " + std::to_string(e.uav_count) + " UAVs";
+                 " training scenarios, " + std::to_string(e.uav_count) + " UAVs, " + std::to_string(e.steps) + " steps, " +
+                 sim::DynamicsName(e.dynamics) + ", " + sim::EnergyModelName(e.energy) + " energy";
   RenderFrontFigure(fig, dir / "front.png", dir / "front.svg");
 }
 
