@@ -88,7 +88,7 @@ void BM_MpiMasterOverheadPerJob(benchmark::State& state) {
   const int ranks = static_cast<int>(state.range(0));
   double us = 0.0, cpu_us = 0.0;
   for (auto _ : state) {
-    std::map<std::string, std::string> v = RunProbe(Probe(ranks, 1, "--trivial 20000"));
+    std::map<std::string, std::string> v = RunProbe(Probe(ranks, 1, "--trivial 5000"));
     if (v.count("us_per_trivial_job") == 0) {
       state.SkipWithError("the probe failed");
       return;
