@@ -9,27 +9,25 @@ namespace firetrack::sim {
 
 namespace {
 
-constexpr int kMaskBits = 64;              // UAVs per coverage bit mask
-constexpr std::size_t kSelectBlock = 16;   // points per block in the m-nearest selection
+constexpr int kMaskBits = 64;  // UAVs per coverage bit mask
 
-// One UAV (ux, uy, coverage radius^2 r2, live index j) against all points: writes the
-// squared distances d2[i], updates each point's nearest squared distance nd2 and nearest
-// index nj (strictly nearer wins, so the lowest index keeps ties) and sets bit `bit` of
-// mask[i] when the point lies in the coverage circle. Selections are arithmetic on 0/1 so
-// that the loop has no branch and vectorises (exact: indices are small integers).
+// One UAV (ux, uy, coverage radius^2 r2, live index j) against all points: updates each
+// point's nearest squared distance nd2 and nearest index nj (strictly nearer wins, so the
+// lowest index keeps ties) and sets bit `bit` of mask[i] when the point lies in the coverage
+// circle. Selections are arithmetic on 0/1 so that the loop has no branch and vectorises
+// (exact: indices are small integers). The distance is SquaredDistance's expression.
 // The AVX2 clone (chosen at load time) only widens the vectors: no FMA is enabled, so
 // every clone computes the same bits.
 __attribute__((target_clones("avx2", "default")))
 void DistancePass(const double* __restrict x, const double* __restrict y, std::size_t np,
-                  double ux, double uy, double r2, int j, int bit, double* __restrict d2,
-                  double* __restrict nd2, double* __restrict nj, std::uint64_t* __restrict mask) {
+                  double ux, double uy, double r2, int j, int bit, double* __restrict nd2,
+                  double* __restrict nj, std::uint64_t* __restrict mask) {
   const double jd = j;
   for (std::size_t i = 0; i < np; ++i) {
     const double dx = x[i] - ux, dy = y[i] - uy;
     const double d = dx * dx + dy * dy;
     const double best = nd2[i];
     const double nearer = d < best ? 1.0 : 0.0;
-    d2[i] = d;
     nd2[i] = d < best ? d : best;
     nj[i] += (jd - nj[i]) * nearer;
     mask[i] |= static_cast<std::uint64_t>(d <= r2) << bit;
@@ -37,18 +35,6 @@ void DistancePass(const double* __restrict x, const double* __restrict y, std::s
 }
 
 }  // namespace
-
-void Association::Offer(std::vector<Candidate>& best, std::size_t begin, int& count, int m,
-                        Candidate c) {
-  if (count == m && !(c.d2 < best[begin + m - 1].d2)) return;
-  int i = count < m ? count++ : m - 1;
-  // Shift larger entries right; equal distances keep the earlier (lower) boundary index first.
-  while (i > 0 && c.d2 < best[begin + i - 1].d2) {
-    best[begin + i] = best[begin + i - 1];
-    --i;
-  }
-  best[begin + i] = c;
-}
 
 void Association::Compute(core::BoundaryView b, std::span<const core::UavState> uavs,
                           const control::PotentialFieldParams& params) {
@@ -77,7 +63,7 @@ void Association::Reset(std::span<const core::UavState> uavs, int m) {
     uy_.push_back(uavs[k].p_WB.y());
     ur2_.push_back(uavs[k].p_WB.z() * uavs[k].p_WB.z());
   }
-  best_.assign(static_cast<std::size_t>(n) * m, Candidate{0.0, 0});
+  best_.assign(static_cast<std::size_t>(n) * m, PointCandidate{0.0, 0});
   best_count_.assign(n, 0);
   cx_.assign(n, 0.0);
   cy_.assign(n, 0.0);
@@ -88,13 +74,12 @@ void Association::Reset(std::span<const core::UavState> uavs, int m) {
 
 void Association::MeasureDistances(core::BoundaryView b) {
   // Distances, UAV by UAV over all points (structure of arrays, so the inner loop has no
-  // branch and vectorises): every UAV-point distance, each point's nearest live UAV and,
-  // 64 UAVs at a time, which coverage circles hold each point.
+  // branch and vectorises): each point's nearest live UAV and, 64 UAVs at a time, which
+  // coverage circles hold each point.
   const int live = static_cast<int>(live_.size());
   const std::size_t np = b.size();
   px_.resize(np);
   py_.resize(np);
-  d2_.resize(static_cast<std::size_t>(live) * np);
   mask_.resize(np);
   nearest_d2_.assign(np, std::numeric_limits<double>::infinity());
   nearest_j_.assign(np, 0.0);
@@ -107,8 +92,7 @@ void Association::MeasureDistances(core::BoundaryView b) {
     std::fill(mask_.begin(), mask_.end(), 0);
     for (int j = first; j < last; ++j) {
       DistancePass(px_.data(), py_.data(), np, ux_[j], uy_[j], ur2_[j], j, j - first,
-                   d2_.data() + static_cast<std::size_t>(j) * np, nearest_d2_.data(),
-                   nearest_j_.data(), mask_.data());
+                   nearest_d2_.data(), nearest_j_.data(), mask_.data());
     }
     // nI: each UAV sums the points in its circle in boundary order.
     for (std::size_t i = 0; i < np; ++i) {
@@ -125,8 +109,9 @@ void Association::Associate(core::BoundaryView b, int m) {
   for (std::size_t i = 0; i < np && !live_.empty(); ++i) {
     const int k = live_[static_cast<int>(nearest_j_[i])];
     ++associated_count_[k];
-    Offer(best_, static_cast<std::size_t>(k) * m, best_count_[k], m,
-          Candidate{nearest_d2_[i], static_cast<int>(i)});
+    // Offered in boundary order: OfferCandidate keeps strictly nearer points.
+    OfferCandidate(best_.data() + static_cast<std::size_t>(k) * m, best_count_[k], m,
+                   PointCandidate{nearest_d2_[i], static_cast<int>(i)});
     cx_[k] += px_[i];
     cy_[k] += py_[i];
     cv_[k] += b[i].fim_value;
@@ -134,38 +119,20 @@ void Association::Associate(core::BoundaryView b, int m) {
 }
 
 void Association::AssignUnassociated(core::BoundaryView b, int m, bool centroid) {
-  // UAVs that got no point use the m nearest overall.
+  // UAVs that got no point use the m nearest overall, from the grid over the points (built
+  // once per step, when the first such UAV asks): exactly what a scan of all points in
+  // boundary order would select, at the cost of the cells near the UAV.
   const int live = static_cast<int>(live_.size());
-  const std::size_t np = b.size();
-  for (int j = 0; j < live && np > 0; ++j) {
+  bool grid_built = false;
+  for (int j = 0; j < live && !b.empty(); ++j) {
     const int k = live_[j];
     if (associated_count_[k] > 0) continue;
+    if (!grid_built) {
+      grid_.Build(px_, py_);
+      grid_built = true;
+    }
     const std::size_t begin = static_cast<std::size_t>(k) * m;
-    const double* d2 = d2_.data() + static_cast<std::size_t>(j) * np;
-    // The m nearest lie in blocks whose minimum is at most T, the m-th smallest block
-    // minimum (each block minimum is a distance, so the m-th smallest distance <= T). Every
-    // other block holds only distances > T that Offer would reject, so skipping them and
-    // offering the rest in boundary order gives exactly the m nearest, ties to the lowest
-    // index, at about m blocks of work instead of all points.
-    const std::size_t blocks = (np + kSelectBlock - 1) / kSelectBlock;
-    block_min_.resize(blocks);
-    for (std::size_t blk = 0; blk < blocks; ++blk) {
-      const std::size_t lo = blk * kSelectBlock, hi = std::min(np, lo + kSelectBlock);
-      block_min_[blk] = *std::min_element(d2 + lo, d2 + hi);
-    }
-    double threshold = std::numeric_limits<double>::infinity();
-    if (blocks > static_cast<std::size_t>(m)) {
-      block_rank_.assign(block_min_.begin(), block_min_.end());
-      std::nth_element(block_rank_.begin(), block_rank_.begin() + (m - 1), block_rank_.end());
-      threshold = block_rank_[m - 1];
-    }
-    for (std::size_t blk = 0; blk < blocks; ++blk) {
-      if (block_min_[blk] > threshold) continue;
-      const std::size_t lo = blk * kSelectBlock, hi = std::min(np, lo + kSelectBlock);
-      for (std::size_t i = lo; i < hi; ++i) {
-        Offer(best_, begin, best_count_[k], m, Candidate{d2[i], static_cast<int>(i)});
-      }
-    }
+    best_count_[k] = grid_.Nearest(ux_[j], uy_[j], m, best_.data() + begin);
     if (centroid) {
       for (int t = 0; t < best_count_[k]; ++t) {
         const core::BoundaryPoint& p = b[best_[begin + t].index];

@@ -10,6 +10,7 @@
 #include "control/potential_field_params.hpp"
 #include "core/boundary_point.hpp"
 #include "core/uav_state.hpp"
+#include "sim/boundary_grid.hpp"
 
 namespace firetrack::sim {
 
@@ -38,12 +39,6 @@ class Association {
   }
 
  private:
-  struct Candidate {
-    double d2;  // squared horizontal distance [m^2]
-    int index;  // boundary index
-  };
-  // Inserts into the sorted list of the m best (strictly nearer wins, so the earlier index keeps ties).
-  static void Offer(std::vector<Candidate>& best, std::size_t begin, int& count, int m, Candidate c);
   // The phases of Compute, in order.
   void Reset(std::span<const core::UavState> uavs, int m);            // live UAVs, cleared sums
   void MeasureDistances(core::BoundaryView b);                         // distances, nearest UAV, nI
@@ -55,13 +50,12 @@ class Association {
   std::vector<double> ux_, uy_, ur2_;           // live UAVs: x, y, coverage radius^2
   std::vector<int> live_;                       // live UAV indices
   std::vector<double> px_, py_;                 // boundary points: x, y
-  std::vector<double> d2_;                      // live x points squared distances, UAV-major
   std::vector<std::uint64_t> mask_;             // per point: coverage circles holding it (64 UAVs)
-  std::vector<double> block_min_, block_rank_;  // m-nearest selection scratch
+  BoundaryGrid grid_;                           // over the points, for UAVs with none associated
   std::vector<double> nearest_d2_;              // per point: squared distance to its nearest UAV
   std::vector<double> nearest_j_;               // per point: that UAV's live index (as double,
                                                 // so the selection vectorises with the distance)
-  std::vector<Candidate> best_;                 // n * m nearest candidates
+  std::vector<PointCandidate> best_;            // n * m nearest candidates, UAV-major
   std::vector<int> best_count_;
   std::vector<double> cx_, cy_, cv_;            // centroid sums per UAV
   std::vector<double> covered_intensity_;

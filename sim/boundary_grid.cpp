@@ -1,0 +1,124 @@
+#include "sim/boundary_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace firetrack::sim {
+
+namespace {
+
+// Grid cells per point over the bounding box. A boundary is a curve, so it occupies few of
+// the cells: with one cell per 4 points, train-1's boundary (379 points a step on average)
+// fills 38 cells, 10 points to a cell. A query costs about the occupied cells (their boxes)
+// plus the points it offers; in the fleet scaling benchmark one cell per point (78 occupied)
+// was 3 % slower with 120 UAVs, one per 2 points the same within the noise.
+constexpr double kCellsPerPoint = 0.25;
+
+}  // namespace
+
+void OfferCandidate(PointCandidate* best, int& count, int m, PointCandidate c) {
+  if (count == m && !Precedes(c, best[m - 1])) return;
+  int i = count < m ? count++ : m - 1;
+  // Shift the entries c precedes one place right.
+  while (i > 0 && Precedes(c, best[i - 1])) {
+    best[i] = best[i - 1];
+    --i;
+  }
+  best[i] = c;
+}
+
+void BoundaryGrid::Build(std::span<const double> x, std::span<const double> y) {
+  const std::size_t np = x.size();
+  begin_.clear();
+  box_x0_.clear();
+  box_x1_.clear();
+  box_y0_.clear();
+  box_y1_.clear();
+  x_.resize(np);
+  y_.resize(np);
+  index_.resize(np);
+  if (np == 0) {
+    begin_.push_back(0);
+    return;
+  }
+  // Square cells over the bounding box; a box of zero extent is one cell.
+  const auto [x_lo, x_hi] = std::minmax_element(x.begin(), x.end());
+  const auto [y_lo, y_hi] = std::minmax_element(y.begin(), y.end());
+  const double x0 = *x_lo, y0 = *y_lo;
+  const double extent = std::max(*x_hi - x0, *y_hi - y0);
+  const int per_axis = static_cast<int>(std::ceil(std::sqrt(kCellsPerPoint * static_cast<double>(np))));
+  const double inv_side = extent > 0.0 ? per_axis / extent : 0.0;  // [1/m]
+  // The largest coordinate maps to per_axis (or just below): per_axis + 1 cells per axis.
+  const int nx = std::min(per_axis, static_cast<int>((*x_hi - x0) * inv_side)) + 1;
+  const int ny = std::min(per_axis, static_cast<int>((*y_hi - y0) * inv_side)) + 1;
+  // Counting sort by cell, stable, so each cell keeps boundary order.
+  cell_of_.resize(np);
+  count_.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
+  for (std::size_t i = 0; i < np; ++i) {
+    const int cx = std::min(nx - 1, static_cast<int>((x[i] - x0) * inv_side));
+    const int cy = std::min(ny - 1, static_cast<int>((y[i] - y0) * inv_side));
+    cell_of_[i] = cy * nx + cx;
+    ++count_[cell_of_[i] + 1];
+  }
+  for (std::size_t c = 1; c < count_.size(); ++c) count_[c] += count_[c - 1];
+  for (std::size_t i = 0; i < np; ++i) {
+    const std::size_t slot = count_[cell_of_[i]]++;
+    x_[slot] = x[i];
+    y_[slot] = y[i];
+    index_[slot] = static_cast<int>(i);
+  }
+  // count_[c] is now the end of cell c: the occupied cells and the boxes of their points.
+  std::size_t begin = 0;
+  for (std::size_t c = 0; c + 1 < count_.size(); ++c) {
+    const std::size_t end = count_[c];
+    if (end == begin) continue;
+    begin_.push_back(begin);
+    box_x0_.push_back(*std::min_element(x_.begin() + begin, x_.begin() + end));
+    box_x1_.push_back(*std::max_element(x_.begin() + begin, x_.begin() + end));
+    box_y0_.push_back(*std::min_element(y_.begin() + begin, y_.begin() + end));
+    box_y1_.push_back(*std::max_element(y_.begin() + begin, y_.begin() + end));
+    begin = end;
+  }
+  begin_.push_back(np);
+}
+
+void BoundaryGrid::BoxDistances(double ux, double uy) const {
+  // For x in [x0, x1], fl(x0 - ux) <= |fl(x - ux)| when ux < x0 and fl(ux - x1) <= |fl(x - ux)|
+  // when ux > x1 (rounding is monotonic and symmetric); inside, 0. Squares and the sum are
+  // monotonic too, so the box's figure is at most SquaredDistance of any of its points.
+  const std::size_t cells = box_x0_.size();
+  bound_.resize(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const double dx = std::max(std::max(box_x0_[c] - ux, ux - box_x1_[c]), 0.0);
+    const double dy = std::max(std::max(box_y0_[c] - uy, uy - box_y1_[c]), 0.0);
+    bound_[c] = dx * dx + dy * dy;
+  }
+}
+
+int BoundaryGrid::Nearest(double ux, double uy, int m, PointCandidate* best) const {
+  const std::size_t cells = box_x0_.size();
+  if (cells == 0 || m <= 0) return 0;
+  BoxDistances(ux, uy);
+  constexpr double kTaken = std::numeric_limits<double>::infinity();
+  int count = 0;
+  const auto offer_cell = [&](std::size_t c) {
+    for (std::size_t i = begin_[c]; i < begin_[c + 1]; ++i) {
+      OfferCandidate(best, count, m, {SquaredDistance(x_[i], y_[i], ux, uy), index_[i]});
+    }
+    bound_[c] = kTaken;
+  };
+  // The nearest boxes first, until m candidates are held (or every cell is taken).
+  for (std::size_t taken = 0; count < m && taken < cells; ++taken) {
+    offer_cell(static_cast<std::size_t>(std::min_element(bound_.begin(), bound_.end()) - bound_.begin()));
+  }
+  if (count < m) return count;  // fewer points than m: all of them
+  // A point nearer than (or as near as) the m-th held lies in a box no farther than it: the
+  // other boxes hold only points that the selection would reject.
+  for (std::size_t c = 0; c < cells; ++c) {
+    if (bound_[c] <= best[m - 1].d2) offer_cell(c);
+  }
+  return count;
+}
+
+}  // namespace firetrack::sim
