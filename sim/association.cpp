@@ -34,6 +34,23 @@ void DistancePass(const double* __restrict x, const double* __restrict y, std::s
   }
 }
 
+// Bit j % 64 of words[j / 64] says whether live UAV j lies within horizontal range of
+// (ax, ay): dx^2 + dy^2 <= range2 with dx = x[j] - ax. Branch-free so that it vectorises; the
+// AVX2 clone enables no FMA either.
+__attribute__((target_clones("avx2", "default")))
+void RangeBits(const double* __restrict x, const double* __restrict y, int live, double ax, double ay,
+               double range2, std::uint64_t* __restrict words) {
+  for (int w = 0; w * kMaskBits < live; ++w) {
+    const int first = w * kMaskBits, last = std::min(live, first + kMaskBits);
+    std::uint64_t bits = 0;
+    for (int j = first; j < last; ++j) {
+      const double dx = x[j] - ax, dy = y[j] - ay;
+      bits |= static_cast<std::uint64_t>(dx * dx + dy * dy <= range2) << (j - first);
+    }
+    words[w] = bits;
+  }
+}
+
 }  // namespace
 
 void Association::Compute(core::BoundaryView b, std::span<const core::UavState> uavs,
@@ -163,20 +180,23 @@ void Association::CollectTargets(core::BoundaryView b, int n, int m, bool centro
 }
 
 void Association::FindNeighbours(std::span<const core::UavState> uavs, double range_m) {
-  // Neighbours within range, horizontal distance, inclusive.
+  // Neighbours within range, horizontal distance, inclusive, in index order: a bit per live
+  // UAV from one vectorised pass, then the set bits.
   const int n = static_cast<int>(uavs.size());
   const int live = static_cast<int>(live_.size());
   const double range2 = range_m * range_m;
+  range_bits_.resize(static_cast<std::size_t>((live + kMaskBits - 1) / kMaskBits));
   neighbours_.clear();
   neighbour_offset_.assign(n + 1, 0);
   for (int a = 0; a < n; ++a) {
     neighbour_offset_[a] = neighbours_.size();
     if (uavs[a].crashed) continue;
-    for (int j = 0; j < live; ++j) {
-      const int c = live_[j];
-      if (c == a) continue;
-      const double dx = ux_[j] - uavs[a].p_WB.x(), dy = uy_[j] - uavs[a].p_WB.y();
-      if (dx * dx + dy * dy <= range2) neighbours_.push_back(c);
+    RangeBits(ux_.data(), uy_.data(), live, uavs[a].p_WB.x(), uavs[a].p_WB.y(), range2, range_bits_.data());
+    for (std::size_t w = 0; w < range_bits_.size(); ++w) {
+      for (std::uint64_t bits = range_bits_[w]; bits != 0; bits &= bits - 1) {
+        const int c = live_[static_cast<int>(w) * kMaskBits + std::countr_zero(bits)];
+        if (c != a) neighbours_.push_back(c);
+      }
     }
   }
   neighbour_offset_[n] = neighbours_.size();

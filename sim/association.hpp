@@ -62,6 +62,7 @@ class Association {
   std::vector<int> associated_count_;
   std::vector<core::BoundaryPoint> targets_;
   std::vector<std::size_t> target_offset_;
+  std::vector<std::uint64_t> range_bits_;       // one UAV's neighbour test: a bit per live UAV
   std::vector<int> neighbours_;
   std::vector<std::size_t> neighbour_offset_;
   double target_weight_ = 1.0;
