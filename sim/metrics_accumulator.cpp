@@ -2,8 +2,32 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace firetrack::sim {
+
+namespace {
+
+// Lowers col_min[j] to the squared distance from point i to point j, for every pair i < j of
+// the n points (x, y, z): the smallest entry is then the smallest squared separation. The
+// distance is Eigen's (p_i - p_j).squaredNorm() for a 3-vector, (dx^2 + dy^2) + dz^2 (two
+// lanes, then the third: pinned by a test). Per-column minima keep the loop free of a
+// reduction, so it vectorises; the AVX2 clone enables no FMA, so every clone computes the
+// same bits.
+__attribute__((target_clones("avx2", "default")))
+void LowerSeparations(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                      std::size_t n, double* __restrict col_min) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xi = x[i], yi = y[i], zi = z[i];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+      const double d2 = (dx * dx + dy * dy) + dz * dz;
+      col_min[j] = d2 < col_min[j] ? d2 : col_min[j];
+    }
+  }
+}
+
+}  // namespace
 
 void MetricsAccumulator::AddMotion(std::span<const char> was_live, std::span<const core::Vec3> dp_W,
                                    std::span<const core::UavState> uavs, std::span<const core::Vec3> v_sp_W) {
@@ -31,14 +55,26 @@ void MetricsAccumulator::AddStepEnd(int k, std::span<const char> was_live, std::
   }
   last_ = MeasureCoverage(b, uavs);
   coverage_sum_ += last_.weighted();
-  // Contacts (as the fleet model detects them) and separation between live UAVs.
+  // Contacts (as the fleet model detects them) and separation between live UAVs: all pairs
+  // of the live positions, as structure of arrays (the minimum is exact in any order).
   collisions_ += new_contacts;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (uavs[i].crashed || uavs[j].crashed) continue;
-      min_sep2_ = std::min(min_sep2_, (uavs[i].p_WB - uavs[j].p_WB).squaredNorm());
-    }
+  std::size_t live = 0;
+  for (const core::UavState& u : uavs) live += u.crashed ? 0 : 1;
+  separation_scratch_.assign(4 * live, std::numeric_limits<double>::infinity());
+  double* x = separation_scratch_.data();
+  double* y = x + live;
+  double* z = y + live;
+  double* col_min = z + live;
+  std::size_t j = 0;
+  for (const core::UavState& u : uavs) {
+    if (u.crashed) continue;
+    x[j] = u.p_WB.x();
+    y[j] = u.p_WB.y();
+    z[j] = u.p_WB.z();
+    ++j;
   }
+  LowerSeparations(x, y, z, live, col_min);
+  for (j = 0; j < live; ++j) min_sep2_ = std::min(min_sep2_, col_min[j]);
 }
 
 void MetricsAccumulator::AddTimeOutside(std::span<const core::UavState> uavs, const core::Aoi& aoi, double dt_s) {

@@ -44,6 +44,7 @@ class MetricsAccumulator {
   long tracking_samples_ = 0;
   double min_sep2_ = std::numeric_limits<double>::infinity();  // smallest squared separation [m^2]
   int collisions_ = 0;
+  std::vector<double> separation_scratch_;  // live positions x, y, z, then per-column minima
 };
 
 }  // namespace firetrack::sim

@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
+#include "core/rng.hpp"
 #include "sim/metrics_accumulator.hpp"
 
 namespace firetrack::sim {
@@ -80,6 +84,43 @@ TEST(MetricsTest, TimeOutsideTheAoiCountsLiveStepsBeyondTheCoverageRadius) {
   EXPECT_EQ(m.per_uav[1].time_outside_aoi_s, 3.0);
   EXPECT_EQ(m.per_uav[2].time_outside_aoi_s, 1.0);
   EXPECT_EQ(m.time_outside_aoi_s, 5.0);
+}
+
+TEST(MetricsTest, MinimumSeparationIsTheSmallestEigenDistanceBetweenLiveUavs) {
+  // Fleets of 2..130 with some crashed, at positions drawn at random and, for some UAVs, on a
+  // 5 m lattice (many equal separations), one step each: the accumulator's minimum must be
+  // exactly the smallest (p_i - p_j).norm() over live pairs as Eigen computes it. About one
+  // pair in five rounds differently when the three squares are summed in another order, so
+  // the many small fleets tell the orders apart.
+  core::Rng rng(42);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = trial % 100 == 99 ? 130 : 2 + trial % 6;
+    std::vector<core::UavState> uavs(n);
+    for (int i = 0; i < n; ++i) {
+      const bool lattice = (i + trial) % 4 == 0;
+      uavs[i].p_WB = lattice ? core::Vec3(5.0 * static_cast<int>(rng.Uniform(0, 40)),
+                                          5.0 * static_cast<int>(rng.Uniform(0, 40)), 100.0)
+                             : core::Vec3(rng.Uniform(0, 2000), rng.Uniform(0, 2000), rng.Uniform(100, 150));
+      uavs[i].crashed = n > 2 && (i * 5 + trial) % 9 == 0;
+    }
+    double want2 = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        if (!uavs[i].crashed && !uavs[j].crashed) want2 = std::min(want2, (uavs[i].p_WB - uavs[j].p_WB).squaredNorm());
+      }
+    }
+    MetricsAccumulator acc(n);
+    acc.AddStepEnd(0, std::vector<char>(n, 1), uavs, {}, 0);
+    ASSERT_EQ(acc.Finish(1, uavs).min_separation_m, std::sqrt(want2)) << n << " UAVs, trial " << trial;
+  }
+}
+
+TEST(MetricsTest, MinimumSeparationIsInfiniteWithFewerThanTwoLiveUavs) {
+  MetricsAccumulator acc(3);
+  std::vector<core::UavState> uavs = {Uav(0, 0, 100), Uav(10, 0, 100), Uav(20, 0, 100)};
+  uavs[0].crashed = uavs[2].crashed = true;
+  acc.AddStepEnd(0, std::vector<char>(3, 1), uavs, {}, 0);
+  EXPECT_EQ(acc.Finish(1, uavs).min_separation_m, std::numeric_limits<double>::infinity());
 }
 
 }  // namespace
