@@ -162,6 +162,7 @@ void BM_KinematicStepPhases(benchmark::State& state) {
         unassociated += association.associated_count(i) == 0 ? 1.0 : 0.0;
       }
       Timed(field, [&] {
+        if (!b.empty()) association.ComputeNeighbourMagnitudes(model.field(), d.uavs);
         for (int i = 0; i < s.fleet.uav_count && !b.empty(); ++i) {
           neighbour_p_W.clear();
           neighbour_nI.clear();
@@ -169,8 +170,15 @@ void BM_KinematicStepPhases(benchmark::State& state) {
             neighbour_p_W.push_back(d.uavs[j].p_WB);
             neighbour_nI.push_back(association.covered_intensity(j));
           }
-          const core::Vec3 f = model.field().Resultant(
-              {d.uavs[i].p_WB, neighbour_p_W, neighbour_nI, association.targets(i), association.target_weight()});
+          control::PotentialFieldInput in;
+          in.p_WB = d.uavs[i].p_WB;
+          in.neighbour_p_WB = neighbour_p_W;
+          in.neighbour_nI = neighbour_nI;
+          in.targets = association.targets(i);
+          in.target_weight = association.target_weight();
+          in.neighbour_nd_magnitude = association.neighbour_nd_magnitude(i);
+          in.neighbour_nI_magnitude = association.neighbour_nI_magnitude(i);
+          const core::Vec3 f = model.field().Resultant(in);
           d.v_sp_W[i] = model.field().Setpoint(f, d.uavs[i].p_WB, s.aoi, s.dt_s);  // Step overwrites it
         }
       });

@@ -47,20 +47,45 @@ void PotentialField::AddDistanceTerm(int pair, const core::Vec2& from, const cor
   sum += (weight * magnitude / d) * r;
 }
 
+double PotentialField::NeighbourDistanceMagnitude(const core::Vec3& p_WB, const core::Vec3& q_WB) const {
+  if (!Active(kNeighbourDistance)) return 0.0;
+  const double d = (q_WB.head<2>() - p_WB.head<2>()).norm();
+  return d < kNoDirection_m ? 0.0 : PairMagnitude(kNeighbourDistance, std::max(d, params_.min_distance_m));
+}
+
+double PotentialField::NeighbourIntensityMagnitude(double nI) const {
+  if (!Active(kNeighbourIntensity)) return 0.0;
+  return PairMagnitude(kNeighbourIntensity, std::max(nI, params_.min_intensity));
+}
+
 core::Vec3 PotentialField::Resultant(const PotentialFieldInput& in) const {
+  const std::size_t neighbours = in.neighbour_p_WB.size();
+  for (const std::span<const double> given : {in.neighbour_nd_magnitude, in.neighbour_nI_magnitude}) {
+    if (!given.empty() && given.size() != neighbours) {
+      throw std::invalid_argument("PotentialField::Resultant: " + std::to_string(given.size()) +
+                                  " neighbour magnitudes for " + std::to_string(neighbours) + " neighbours");
+    }
+  }
+  const bool nd = Active(kNeighbourDistance), nI = Active(kNeighbourIntensity);
   const core::Vec2 p = in.p_WB.head<2>();
   core::Vec2 horizontal = core::Vec2::Zero();
-  for (std::size_t j = 0; j < in.neighbour_p_WB.size(); ++j) {
-    const core::Vec2 q = in.neighbour_p_WB[j].head<2>();
-    // PF_nd: distance to neighbour j.
-    AddDistanceTerm(kNeighbourDistance, p, q, 1.0, horizontal);
-    // PF_nI: neighbour j's covered intensity, along the direction to j.
-    if (!Active(kNeighbourIntensity)) continue;
-    const core::Vec2 r = q - p;
+  for (std::size_t j = 0; j < neighbours && (nd || nI); ++j) {
+    const core::Vec2 r = in.neighbour_p_WB[j].head<2>() - p;
     const double d = r.norm();
-    if (d >= kNoDirection_m) {
-      const double nI = std::max(in.neighbour_nI[j], params_.min_intensity);
-      horizontal += (PairMagnitude(kNeighbourIntensity, nI) / d) * r;
+    if (d < kNoDirection_m) continue;  // no direction: neither term contributes
+    // PF_nd: distance to neighbour j (a given magnitude is the same number).
+    if (nd) {
+      const double magnitude = in.neighbour_nd_magnitude.empty()
+                                   ? PairMagnitude(kNeighbourDistance, std::max(d, params_.min_distance_m))
+                                   : in.neighbour_nd_magnitude[j];
+      horizontal += (magnitude / d) * r;
+    }
+    // PF_nI: neighbour j's covered intensity, along the direction to j.
+    if (nI) {
+      const double magnitude = in.neighbour_nI_magnitude.empty()
+                                   ? NeighbourIntensityMagnitude(in.neighbour_nI[j])
+                                   : in.neighbour_nI_magnitude[j];
+      horizontal += (magnitude / d) * r;
     }
   }
   for (const core::BoundaryPoint& b : in.targets) {

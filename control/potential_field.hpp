@@ -19,6 +19,12 @@ struct PotentialFieldInput {
   std::span<const core::BoundaryPoint> targets;  // boundary points used by k (m nearest, or
                                                  // one centroid point with its mean value)
   double target_weight = 1.0;                  // multiplicity of each target (m for centroid)
+  // Optional, one per neighbour (or empty): PF_nd's magnitude of the pair and PF_nI's of the
+  // neighbour, as NeighbourDistanceMagnitude and NeighbourIntensityMagnitude give them, for
+  // a caller that computes each once for the fleet instead of once per UAV that uses it.
+  // Resultant gives the same bits with them as without.
+  std::span<const double> neighbour_nd_magnitude;
+  std::span<const double> neighbour_nI_magnitude;
 };
 
 /// Evaluates the five terms for given gains. Immutable; cheap to copy.
@@ -32,7 +38,16 @@ class PotentialField {
   /// The unsaturated resultant F = PF_nd + PF_nI + PF_fb + PF_fI + PF_alt [m/s].
   /// Each term is (c_a x^e_a - c_b x^e_b) times the unit vector from k towards the other
   /// object; positive attracts. May be non-finite for extreme inputs: the caller checks.
+  /// Throws std::invalid_argument if a magnitude span is neither empty nor one per neighbour.
   core::Vec3 Resultant(const PotentialFieldInput& in) const;
+
+  /// PF_nd's signed magnitude between UAVs at p_WB and q_WB, as Resultant computes it: of the
+  /// horizontal distance clamped below at min_distance_m; 0 for an unused pair or closer than
+  /// 1e-9 m. Symmetric: swapping p and q gives the same bits.
+  double NeighbourDistanceMagnitude(const core::Vec3& p_WB, const core::Vec3& q_WB) const;
+  /// PF_nI's signed magnitude for a neighbour covering nI (clamped below at min_intensity),
+  /// as Resultant computes it; 0 for an unused pair.
+  double NeighbourIntensityMagnitude(double nI) const;
 
   /// The velocity setpoint from a resultant: horizontal part saturated to max_speed_mps,
   /// vertical to max_climb_rate_mps, then clamped so that one step of dt_s keeps the UAV

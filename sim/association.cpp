@@ -202,4 +202,33 @@ void Association::FindNeighbours(std::span<const core::UavState> uavs, double ra
   neighbour_offset_[n] = neighbours_.size();
 }
 
+void Association::ComputeNeighbourMagnitudes(const control::PotentialField& field,
+                                             std::span<const core::UavState> uavs) {
+  const int n = static_cast<int>(uavs.size());
+  nd_magnitude_.resize(neighbours_.size());
+  nI_magnitude_.resize(neighbours_.size());
+  uav_nI_magnitude_.resize(n);
+  for (int k = 0; k < n; ++k) uav_nI_magnitude_[k] = field.NeighbourIntensityMagnitude(covered_intensity_[k]);
+  // Lists ascend, so the entries of c above c are the UAVs a > c that list c, in the order
+  // a is reached: a pair's magnitude is computed in the lower UAV's list and read back, via
+  // the cursor, in the higher one's.
+  pair_cursor_.assign(n, 0);
+  for (int a = 0; a < n; ++a) {
+    const std::size_t begin = neighbour_offset_[a], end = neighbour_offset_[a + 1];
+    pair_cursor_[a] = end;
+    for (std::size_t t = begin; t < end; ++t) {
+      const int c = neighbours_[t];
+      nI_magnitude_[t] = uav_nI_magnitude_[c];
+      if (c > a) {
+        pair_cursor_[a] = std::min(pair_cursor_[a], t);
+        nd_magnitude_[t] = field.NeighbourDistanceMagnitude(uavs[a].p_WB, uavs[c].p_WB);
+        continue;
+      }
+      std::size_t& mirror = pair_cursor_[c];
+      const bool found = mirror < neighbour_offset_[c + 1] && neighbours_[mirror] == a;
+      nd_magnitude_[t] = found ? nd_magnitude_[mirror++] : field.NeighbourDistanceMagnitude(uavs[a].p_WB, uavs[c].p_WB);
+    }
+  }
+}
+
 }  // namespace firetrack::sim

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "control/potential_field.hpp"
 #include "control/potential_field_params.hpp"
 #include "core/boundary_point.hpp"
 #include "core/uav_state.hpp"
@@ -38,6 +39,19 @@ class Association {
     return {neighbours_.data() + neighbour_offset_[k], neighbour_offset_[k + 1] - neighbour_offset_[k]};
   }
 
+  /// After Compute: PF_nd's and PF_nI's magnitude for every neighbour of every UAV (for
+  /// PotentialFieldInput), each computed once: a pair's distance magnitude serves both UAVs
+  /// (the relation and the distance are symmetric), a UAV's intensity magnitude every UAV
+  /// that has it as a neighbour. `uavs` are the positions Compute was given.
+  void ComputeNeighbourMagnitudes(const control::PotentialField& field, std::span<const core::UavState> uavs);
+  /// Per neighbour of k, in neighbours(k) order, from ComputeNeighbourMagnitudes.
+  std::span<const double> neighbour_nd_magnitude(int k) const {
+    return {nd_magnitude_.data() + neighbour_offset_[k], neighbour_offset_[k + 1] - neighbour_offset_[k]};
+  }
+  std::span<const double> neighbour_nI_magnitude(int k) const {
+    return {nI_magnitude_.data() + neighbour_offset_[k], neighbour_offset_[k + 1] - neighbour_offset_[k]};
+  }
+
  private:
   // The phases of Compute, in order.
   void Reset(std::span<const core::UavState> uavs, int m);            // live UAVs, cleared sums
@@ -65,6 +79,9 @@ class Association {
   std::vector<std::uint64_t> range_bits_;       // one UAV's neighbour test: a bit per live UAV
   std::vector<int> neighbours_;
   std::vector<std::size_t> neighbour_offset_;
+  std::vector<double> nd_magnitude_, nI_magnitude_;  // per neighbour entry: PF_nd's, PF_nI's
+  std::vector<double> uav_nI_magnitude_;             // per UAV: PF_nI's of its nI
+  std::vector<std::size_t> pair_cursor_;             // per UAV: its next entry above it
   double target_weight_ = 1.0;
 };
 

@@ -18,6 +18,8 @@ constexpr std::uint64_t kReplicateSeedStride = 0x9E3779B97F4A7C15ull;  // 2^64 /
 // 4: the potential field of every live UAV, turned into its velocity setpoint.
 void ComputeSetpoints(const RunModel& m, core::BoundaryView b, RunState& d) {
   const int n = m.uav_count();
+  // The neighbour terms' magnitudes, each pair's and each UAV's once (the same bits).
+  if (!b.empty()) d.association.ComputeNeighbourMagnitudes(m.field(), d.uavs);
   for (int i = 0; i < n; ++i) {
     d.p_start_W[i] = d.uavs[i].p_WB;
     d.was_live[i] = d.uavs[i].crashed ? 0 : 1;
@@ -35,6 +37,8 @@ void ComputeSetpoints(const RunModel& m, core::BoundaryView b, RunState& d) {
     in.p_WB = d.uavs[i].p_WB;
     in.neighbour_p_WB = d.neighbour_p_W;
     in.neighbour_nI = d.neighbour_nI;
+    in.neighbour_nd_magnitude = d.association.neighbour_nd_magnitude(i);
+    in.neighbour_nI_magnitude = d.association.neighbour_nI_magnitude(i);
     in.targets = d.association.targets(i);
     in.target_weight = d.association.target_weight();
     const core::Vec3 f = m.field().Resultant(in);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -291,6 +292,76 @@ TEST(PotentialFieldTest, NoNanOrInfForAnyGainsInsideTheBounds) {
     EXPECT_LE(v.head<2>().norm(), 5.0 + 1e-9);
     EXPECT_LE(std::abs(v.z()), 2.0 + 1e-9);
   }
+}
+
+// Random gains inside the bounds (every pair active), a UAV and 0..12 neighbours, some at
+// the same horizontal position (no direction) or closer than min_distance_m: the resultant
+// from magnitudes computed once per pair and per neighbour, as a fleet shares them, equals
+// the one computed from the positions and nI, bit for bit.
+TEST(PotentialFieldTest, GivenNeighbourMagnitudesGiveTheSameBitsAsComputedOnes) {
+  core::Rng rng(77);
+  for (int trial = 0; trial < 500; ++trial) {
+    core::Gains g;
+    for (int i = 0; i < core::kGainPairs; ++i) {
+      g.c[i] = rng.Uniform(-5e5, 5e5);
+      g.e[i] = rng.Uniform(-2.0, 2.0);
+    }
+    if (trial % 5 == 0) g.c[2] = g.c[3] = 0.0;  // PF_nI unused
+    if (trial % 7 == 0) g.c[0] = g.c[1] = 0.0;  // PF_nd unused
+    PotentialField pf({}, g);
+    const Vec3 p(rng.Uniform(0, 2000), rng.Uniform(0, 2000), rng.Uniform(100, 150));
+    std::vector<Vec3> nbr;
+    std::vector<double> nI, nd_magnitude, nI_magnitude;
+    for (int j = 0; j < trial % 13; ++j) {
+      const double r = j % 4 == 0 ? 0.0 : j % 4 == 1 ? rng.Uniform(0.0, 1.0) : rng.Uniform(0.0, 300.0);
+      const double a = rng.Uniform(0.0, 6.283185307179586);
+      nbr.push_back(p + Vec3(r * std::cos(a), r * std::sin(a), rng.Uniform(-50, 50)));
+      nI.push_back(j % 3 == 0 ? 0.0 : rng.Uniform(0.0, 1e6));
+      // As the other UAV computes them: from its side of the pair.
+      nd_magnitude.push_back(pf.NeighbourDistanceMagnitude(nbr.back(), p));
+      nI_magnitude.push_back(pf.NeighbourIntensityMagnitude(nI.back()));
+      ASSERT_EQ(nd_magnitude.back(), pf.NeighbourDistanceMagnitude(p, nbr.back())) << "symmetric, trial " << trial;
+    }
+    PotentialFieldInput in;
+    in.p_WB = p;
+    in.neighbour_p_WB = nbr;
+    in.neighbour_nI = nI;
+    const Vec3 computed = pf.Resultant(in);
+    in.neighbour_nd_magnitude = nd_magnitude;
+    in.neighbour_nI_magnitude = nI_magnitude;
+    const Vec3 given = pf.Resultant(in);
+    ASSERT_EQ(given.x(), computed.x()) << "trial " << trial;
+    ASSERT_EQ(given.y(), computed.y()) << "trial " << trial;
+    ASSERT_EQ(given.z(), computed.z()) << "trial " << trial;
+  }
+}
+
+TEST(PotentialFieldTest, NeighbourMagnitudesAreTheTermsMagnitudesAndAMiscountedSpanIsRefused) {
+  // c1 d^e1 - c2 d^e2 at d = 100: 2 * 100^0.5 - 3 * 100^-1 = 19.97; below 1 m clamped to 1:
+  // 2 - 3 = -1; c3 nI^e3 - c4 nI^e4 at nI = 25: 4 * 5 - 25 = -5, below 1e-3 clamped.
+  core::Gains g = OnlyPair(0, 2.0, 0.5, 3.0, -1.0);
+  g.c[2] = 4.0;
+  g.e[2] = 0.5;
+  g.c[3] = 1.0;
+  g.e[3] = 1.0;
+  PotentialField pf({}, g);
+  EXPECT_NEAR(pf.NeighbourDistanceMagnitude(Vec3(100, 200, 120), Vec3(160, 280, 100)), 19.97, 1e-12);
+  EXPECT_NEAR(pf.NeighbourDistanceMagnitude(Vec3(100, 200, 120), Vec3(100.3, 200.4, 100)), -1.0, 1e-12);
+  EXPECT_EQ(pf.NeighbourDistanceMagnitude(Vec3(100, 200, 120), Vec3(100, 200, 150)), 0.0);  // no direction
+  EXPECT_NEAR(pf.NeighbourIntensityMagnitude(25.0), -5.0, 1e-12);
+  EXPECT_NEAR(pf.NeighbourIntensityMagnitude(0.0), 4.0 * std::sqrt(1e-3) - 1e-3, 1e-15);
+  EXPECT_EQ(PotentialField({}, OnlyPair(4, 1.0, 1.0, 0.0, 0.0)).NeighbourIntensityMagnitude(25.0), 0.0);
+  const std::vector<Vec3> nbr = {Vec3(160, 280, 120), Vec3(0, 0, 100)};
+  const std::vector<double> nI = {1.0, 2.0}, one = {19.97};
+  PotentialFieldInput in;
+  in.p_WB = Vec3(100, 200, 120);
+  in.neighbour_p_WB = nbr;
+  in.neighbour_nI = nI;
+  in.neighbour_nd_magnitude = one;
+  EXPECT_THROW(pf.Resultant(in), std::invalid_argument);
+  in.neighbour_nd_magnitude = {};
+  in.neighbour_nI_magnitude = one;
+  EXPECT_THROW(pf.Resultant(in), std::invalid_argument);
 }
 
 }  // namespace

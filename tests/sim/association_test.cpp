@@ -166,6 +166,40 @@ TEST(AssociationTest, MatchesTheAllPairsAssociationWithOnePointAndWithAStackedFl
   ExpectSameAsAllPairs(one, stacked, params, "one point, stacked, centroid");
 }
 
+TEST(AssociationTest, NeighbourMagnitudesAreEachPairsAndEachNeighboursOwn) {
+  // Every gain pair active; fleets with crashed UAVs, some stacked on one position: the
+  // shared magnitudes equal, bit for bit, those computed for each entry from its own UAV.
+  core::Rng rng(31);
+  core::Gains g;
+  for (int i = 0; i < core::kGainPairs; ++i) {
+    g.c[i] = rng.Uniform(-5e5, 5e5);
+    g.e[i] = rng.Uniform(-2.0, 2.0);
+  }
+  const control::PotentialField field({}, g);
+  const std::vector<core::BoundaryPoint> b = BlobBoundary(rng, 200, 40);
+  for (const int n : {1, 2, 15, 70, 120}) {
+    std::vector<core::UavState> uavs;
+    for (int k = 0; k < n; ++k) {
+      uavs.push_back(k % 10 == 3 ? Uav(1000, 1000, 120) : Uav(rng.Uniform(700, 1300), rng.Uniform(700, 1300), 130));
+      uavs.back().crashed = k % 9 == 4;
+    }
+    Association a;
+    a.Compute(b, uavs, control::PotentialFieldParams{});
+    a.ComputeNeighbourMagnitudes(field, uavs);
+    for (int k = 0; k < n; ++k) {
+      const std::span<const int> nbr = a.neighbours(k);
+      ASSERT_EQ(a.neighbour_nd_magnitude(k).size(), nbr.size());
+      ASSERT_EQ(a.neighbour_nI_magnitude(k).size(), nbr.size());
+      for (std::size_t t = 0; t < nbr.size(); ++t) {
+        ASSERT_EQ(a.neighbour_nd_magnitude(k)[t], field.NeighbourDistanceMagnitude(uavs[k].p_WB, uavs[nbr[t]].p_WB))
+            << n << " UAVs, UAV " << k << ", neighbour " << nbr[t];
+        ASSERT_EQ(a.neighbour_nI_magnitude(k)[t], field.NeighbourIntensityMagnitude(a.covered_intensity(nbr[t])))
+            << n << " UAVs, UAV " << k << ", neighbour " << nbr[t];
+      }
+    }
+  }
+}
+
 TEST(AssociationTest, EachPointGoesToItsNearestUavAndTiesToTheLowestIndex) {
   const std::vector<core::UavState> uavs = {Uav(0, 0, 100), Uav(200, 0, 100)};
   // The point at x = 100 is equidistant: it goes to UAV 0.
