@@ -30,37 +30,42 @@ void OfferCandidate(PointCandidate* best, int& count, int m, PointCandidate c) {
 
 void BoundaryGrid::Build(std::span<const double> x, std::span<const double> y) {
   const std::size_t np = x.size();
+  x_.resize(np);
+  y_.resize(np);
+  index_.resize(np);
   begin_.clear();
   box_x0_.clear();
   box_x1_.clear();
   box_y0_.clear();
   box_y1_.clear();
-  x_.resize(np);
-  y_.resize(np);
-  index_.resize(np);
   if (np == 0) {
     begin_.push_back(0);
     return;
   }
-  // Square cells over the bounding box; a box of zero extent is one cell.
-  const auto [x_lo, x_hi] = std::minmax_element(x.begin(), x.end());
-  const auto [y_lo, y_hi] = std::minmax_element(y.begin(), y.end());
-  const double x0 = *x_lo, y0 = *y_lo;
-  const double extent = std::max(*x_hi - x0, *y_hi - y0);
+  // Square cells over the points' box (four running extremes, one pass); a box of zero
+  // extent is one cell.
+  double x0 = x[0], x1 = x[0], y0 = y[0], y1 = y[0];
+  for (std::size_t i = 1; i < np; ++i) {
+    x0 = std::min(x0, x[i]);
+    x1 = std::max(x1, x[i]);
+    y0 = std::min(y0, y[i]);
+    y1 = std::max(y1, y[i]);
+  }
+  const double extent = std::max(x1 - x0, y1 - y0);
   const int per_axis = static_cast<int>(std::ceil(std::sqrt(kCellsPerPoint * static_cast<double>(np))));
   const double inv_side = extent > 0.0 ? per_axis / extent : 0.0;  // [1/m]
   // The largest coordinate maps to per_axis (or just below): per_axis + 1 cells per axis.
-  const int nx = std::min(per_axis, static_cast<int>((*x_hi - x0) * inv_side)) + 1;
-  const int ny = std::min(per_axis, static_cast<int>((*y_hi - y0) * inv_side)) + 1;
-  // Counting sort by cell, stable, so each cell keeps boundary order.
+  const int nx = std::min(per_axis, static_cast<int>((x1 - x0) * inv_side)) + 1;
+  const int ny = std::min(per_axis, static_cast<int>((y1 - y0) * inv_side)) + 1;
   cell_of_.resize(np);
-  count_.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
   for (std::size_t i = 0; i < np; ++i) {
     const int cx = std::min(nx - 1, static_cast<int>((x[i] - x0) * inv_side));
     const int cy = std::min(ny - 1, static_cast<int>((y[i] - y0) * inv_side));
     cell_of_[i] = cy * nx + cx;
-    ++count_[cell_of_[i] + 1];
   }
+  // Counting sort by cell, stable, so each cell keeps boundary order.
+  count_.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
+  for (std::size_t i = 0; i < np; ++i) ++count_[cell_of_[i] + 1];
   for (std::size_t c = 1; c < count_.size(); ++c) count_[c] += count_[c - 1];
   for (std::size_t i = 0; i < np; ++i) {
     const std::size_t slot = count_[cell_of_[i]]++;
@@ -73,11 +78,18 @@ void BoundaryGrid::Build(std::span<const double> x, std::span<const double> y) {
   for (std::size_t c = 0; c + 1 < count_.size(); ++c) {
     const std::size_t end = count_[c];
     if (end == begin) continue;
+    double bx0 = x_[begin], bx1 = x_[begin], by0 = y_[begin], by1 = y_[begin];
+    for (std::size_t i = begin + 1; i < end; ++i) {
+      bx0 = std::min(bx0, x_[i]);
+      bx1 = std::max(bx1, x_[i]);
+      by0 = std::min(by0, y_[i]);
+      by1 = std::max(by1, y_[i]);
+    }
     begin_.push_back(begin);
-    box_x0_.push_back(*std::min_element(x_.begin() + begin, x_.begin() + end));
-    box_x1_.push_back(*std::max_element(x_.begin() + begin, x_.begin() + end));
-    box_y0_.push_back(*std::min_element(y_.begin() + begin, y_.begin() + end));
-    box_y1_.push_back(*std::max_element(y_.begin() + begin, y_.begin() + end));
+    box_x0_.push_back(bx0);
+    box_x1_.push_back(bx1);
+    box_y0_.push_back(by0);
+    box_y1_.push_back(by1);
     begin = end;
   }
   begin_.push_back(np);
