@@ -7,9 +7,11 @@
 #include <span>
 #include <vector>
 
+#include "control/potential_field.hpp"
 #include "control/potential_field_params.hpp"
 #include "core/boundary_point.hpp"
 #include "core/uav_state.hpp"
+#include "sim/boundary_grid.hpp"
 
 namespace firetrack::sim {
 
@@ -37,13 +39,20 @@ class Association {
     return {neighbours_.data() + neighbour_offset_[k], neighbour_offset_[k + 1] - neighbour_offset_[k]};
   }
 
+  /// After Compute: PF_nd's and PF_nI's magnitude for every neighbour of every UAV (for
+  /// PotentialFieldInput), each computed once: a pair's distance magnitude serves both UAVs
+  /// (the relation and the distance are symmetric), a UAV's intensity magnitude every UAV
+  /// that has it as a neighbour. `uavs` are the positions Compute was given.
+  void ComputeNeighbourMagnitudes(const control::PotentialField& field, std::span<const core::UavState> uavs);
+  /// Per neighbour of k, in neighbours(k) order, from ComputeNeighbourMagnitudes.
+  std::span<const double> neighbour_nd_magnitude(int k) const {
+    return {nd_magnitude_.data() + neighbour_offset_[k], neighbour_offset_[k + 1] - neighbour_offset_[k]};
+  }
+  std::span<const double> neighbour_nI_magnitude(int k) const {
+    return {nI_magnitude_.data() + neighbour_offset_[k], neighbour_offset_[k + 1] - neighbour_offset_[k]};
+  }
+
  private:
-  struct Candidate {
-    double d2;  // squared horizontal distance [m^2]
-    int index;  // boundary index
-  };
-  // Inserts into the sorted list of the m best (strictly nearer wins, so the earlier index keeps ties).
-  static void Offer(std::vector<Candidate>& best, std::size_t begin, int& count, int m, Candidate c);
   // The phases of Compute, in order.
   void Reset(std::span<const core::UavState> uavs, int m);            // live UAVs, cleared sums
   void MeasureDistances(core::BoundaryView b);                         // distances, nearest UAV, nI
@@ -55,21 +64,24 @@ class Association {
   std::vector<double> ux_, uy_, ur2_;           // live UAVs: x, y, coverage radius^2
   std::vector<int> live_;                       // live UAV indices
   std::vector<double> px_, py_;                 // boundary points: x, y
-  std::vector<double> d2_;                      // live x points squared distances, UAV-major
   std::vector<std::uint64_t> mask_;             // per point: coverage circles holding it (64 UAVs)
-  std::vector<double> block_min_, block_rank_;  // m-nearest selection scratch
+  BoundaryGrid grid_;                           // over the points, for UAVs with none associated
   std::vector<double> nearest_d2_;              // per point: squared distance to its nearest UAV
   std::vector<double> nearest_j_;               // per point: that UAV's live index (as double,
                                                 // so the selection vectorises with the distance)
-  std::vector<Candidate> best_;                 // n * m nearest candidates
+  std::vector<PointCandidate> best_;            // n * m nearest candidates, UAV-major
   std::vector<int> best_count_;
   std::vector<double> cx_, cy_, cv_;            // centroid sums per UAV
   std::vector<double> covered_intensity_;
   std::vector<int> associated_count_;
   std::vector<core::BoundaryPoint> targets_;
   std::vector<std::size_t> target_offset_;
+  std::vector<std::uint64_t> range_bits_;       // one UAV's neighbour test: a bit per live UAV
   std::vector<int> neighbours_;
   std::vector<std::size_t> neighbour_offset_;
+  std::vector<double> nd_magnitude_, nI_magnitude_;  // per neighbour entry: PF_nd's, PF_nI's
+  std::vector<double> uav_nI_magnitude_;             // per UAV: PF_nI's of its nI
+  std::vector<std::size_t> pair_cursor_;             // per UAV: its next entry above it
   double target_weight_ = 1.0;
 };
 
