@@ -10,6 +10,9 @@ namespace firetrack::sim {
 namespace {
 
 constexpr int kMaskBits = 64;  // UAVs per coverage bit mask
+// UAVs without a point from which on the grid serves them: on a 380-point boundary its build
+// cost 1.4-2 us against 0.66 us for a scan, a query 0.3 us (measured one by one).
+constexpr int kGridQueries = 4;
 
 // One UAV (ux, uy, coverage radius^2 r2, live index j) against all points: updates each
 // point's nearest squared distance nd2 and nearest index nj (strictly nearer wins, so the
@@ -136,20 +139,22 @@ void Association::Associate(core::BoundaryView b, int m) {
 }
 
 void Association::AssignUnassociated(core::BoundaryView b, int m, bool centroid) {
-  // UAVs that got no point use the m nearest overall, from the grid over the points (built
-  // once per step, when the first such UAV asks): exactly what a scan of all points in
-  // boundary order would select, at the cost of the cells near the UAV.
+  // UAVs that got no point use the m nearest overall: from the grid over the points when
+  // enough of them ask, else by a scan of all points each. Both give exactly the all-pairs
+  // selection; the grid costs the cells near the UAV.
   const int live = static_cast<int>(live_.size());
-  bool grid_built = false;
-  for (int j = 0; j < live && !b.empty(); ++j) {
+  int queries = 0;
+  for (int j = 0; j < live; ++j) queries += associated_count_[live_[j]] == 0 ? 1 : 0;
+  if (queries == 0 || b.empty()) return;
+  const bool use_grid = queries >= kGridQueries;
+  if (use_grid) grid_.Build(px_, py_);
+  for (int j = 0; j < live; ++j) {
     const int k = live_[j];
     if (associated_count_[k] > 0) continue;
-    if (!grid_built) {
-      grid_.Build(px_, py_);
-      grid_built = true;
-    }
     const std::size_t begin = static_cast<std::size_t>(k) * m;
-    best_count_[k] = grid_.Nearest(ux_[j], uy_[j], m, best_.data() + begin);
+    PointCandidate* best = best_.data() + begin;
+    best_count_[k] = use_grid ? grid_.Nearest(ux_[j], uy_[j], m, best)
+                              : NearestByScan(px_, py_, ux_[j], uy_[j], m, best);
     if (centroid) {
       for (int t = 0; t < best_count_[k]; ++t) {
         const core::BoundaryPoint& p = b[best_[begin + t].index];

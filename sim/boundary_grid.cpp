@@ -15,17 +15,44 @@ namespace {
 // was 3 % slower with 120 UAVs, one per 2 points the same within the noise.
 constexpr double kCellsPerPoint = 0.25;
 
+// The squared distance from (ux, uy) to each of n boxes [x0, x1] x [y0, y1], into bound.
+// For x in [x0, x1], fl(x0 - ux) <= |fl(x - ux)| when ux < x0 and fl(ux - x1) <= |fl(x - ux)|
+// when ux > x1 (rounding is monotonic and symmetric); inside, 0. Squares and the sum are
+// monotonic too, so a box's figure is at most SquaredDistance of any point in it. Branch-free
+// so that it vectorises; the AVX2 clone enables no FMA, so every clone computes the same bits.
+__attribute__((target_clones("avx2", "default")))
+void SquaredBoxDistances(const double* __restrict x0, const double* __restrict x1, const double* __restrict y0,
+                         const double* __restrict y1, std::size_t n, double ux, double uy, double* __restrict bound) {
+  for (std::size_t c = 0; c < n; ++c) {
+    const double dx = std::max(std::max(x0[c] - ux, ux - x1[c]), 0.0);
+    const double dy = std::max(std::max(y0[c] - uy, uy - y1[c]), 0.0);
+    bound[c] = dx * dx + dy * dy;
+  }
+}
+
+// The cell cy * nx + cx of each point, cx = floor((x - x0) * inv_side) capped at nx - 1 (likewise
+// cy): a pass of its own so that it vectorises (AVX2 clone; integer results, exact in any clone).
+__attribute__((target_clones("avx2", "default")))
+void CellIndices(const double* __restrict x, const double* __restrict y, std::size_t np, double x0, double y0,
+                 double inv_side, int nx, int ny, int* __restrict cell) {
+  for (std::size_t i = 0; i < np; ++i) {
+    const int cx = std::min(nx - 1, static_cast<int>((x[i] - x0) * inv_side));
+    const int cy = std::min(ny - 1, static_cast<int>((y[i] - y0) * inv_side));
+    cell[i] = cy * nx + cx;
+  }
+}
+
 }  // namespace
 
-void OfferCandidate(PointCandidate* best, int& count, int m, PointCandidate c) {
-  if (count == m && !Precedes(c, best[m - 1])) return;
-  int i = count < m ? count++ : m - 1;
-  // Shift the entries c precedes one place right.
-  while (i > 0 && Precedes(c, best[i - 1])) {
-    best[i] = best[i - 1];
-    --i;
+int NearestByScan(std::span<const double> x, std::span<const double> y, double ux, double uy, int m,
+                  PointCandidate* best) {
+  int count = 0;
+  for (std::size_t i = 0; i < x.size() && m > 0; ++i) {
+    const double d2 = SquaredDistance(x[i], y[i], ux, uy);
+    if (count == m && !(d2 < best[m - 1].d2)) continue;  // what OfferCandidate would reject
+    OfferCandidate(best, count, m, {d2, static_cast<int>(i)});
   }
-  best[i] = c;
+  return count;
 }
 
 void BoundaryGrid::Build(std::span<const double> x, std::span<const double> y) {
@@ -57,13 +84,9 @@ void BoundaryGrid::Build(std::span<const double> x, std::span<const double> y) {
   // The largest coordinate maps to per_axis (or just below): per_axis + 1 cells per axis.
   const int nx = std::min(per_axis, static_cast<int>((x1 - x0) * inv_side)) + 1;
   const int ny = std::min(per_axis, static_cast<int>((y1 - y0) * inv_side)) + 1;
-  cell_of_.resize(np);
-  for (std::size_t i = 0; i < np; ++i) {
-    const int cx = std::min(nx - 1, static_cast<int>((x[i] - x0) * inv_side));
-    const int cy = std::min(ny - 1, static_cast<int>((y[i] - y0) * inv_side));
-    cell_of_[i] = cy * nx + cx;
-  }
   // Counting sort by cell, stable, so each cell keeps boundary order.
+  cell_of_.resize(np);
+  CellIndices(x.data(), y.data(), np, x0, y0, inv_side, nx, ny, cell_of_.data());
   count_.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
   for (std::size_t i = 0; i < np; ++i) ++count_[cell_of_[i] + 1];
   for (std::size_t c = 1; c < count_.size(); ++c) count_[c] += count_[c - 1];
@@ -96,16 +119,9 @@ void BoundaryGrid::Build(std::span<const double> x, std::span<const double> y) {
 }
 
 void BoundaryGrid::BoxDistances(double ux, double uy) const {
-  // For x in [x0, x1], fl(x0 - ux) <= |fl(x - ux)| when ux < x0 and fl(ux - x1) <= |fl(x - ux)|
-  // when ux > x1 (rounding is monotonic and symmetric); inside, 0. Squares and the sum are
-  // monotonic too, so the box's figure is at most SquaredDistance of any of its points.
-  const std::size_t cells = box_x0_.size();
-  bound_.resize(cells);
-  for (std::size_t c = 0; c < cells; ++c) {
-    const double dx = std::max(std::max(box_x0_[c] - ux, ux - box_x1_[c]), 0.0);
-    const double dy = std::max(std::max(box_y0_[c] - uy, uy - box_y1_[c]), 0.0);
-    bound_[c] = dx * dx + dy * dy;
-  }
+  bound_.resize(box_x0_.size());
+  SquaredBoxDistances(box_x0_.data(), box_x1_.data(), box_y0_.data(), box_y1_.data(), box_x0_.size(), ux, uy,
+                      bound_.data());
 }
 
 int BoundaryGrid::Nearest(double ux, double uy, int m, PointCandidate* best) const {

@@ -32,8 +32,23 @@ inline double SquaredDistance(double x, double y, double ux, double uy) {
 }
 
 /// Inserts `c` into best[0, count), kept sorted by Precedes and at most m long: the m
-/// best of all candidates ever offered, in any order.
-void OfferCandidate(PointCandidate* best, int& count, int m, PointCandidate c);
+/// best of all candidates ever offered, in any order. (Inline: it is called per point.)
+inline void OfferCandidate(PointCandidate* best, int& count, int m, PointCandidate c) {
+  if (count == m && !Precedes(c, best[m - 1])) return;
+  int i = count < m ? count++ : m - 1;
+  // Shift the entries c precedes one place right.
+  while (i > 0 && Precedes(c, best[i - 1])) {
+    best[i] = best[i - 1];
+    --i;
+  }
+  best[i] = c;
+}
+
+/// The min(m, points) points nearest (ux, uy) in Precedes order, into best[0, count); returns
+/// count: every point offered in boundary order. `best` must hold m candidates. Cheaper than
+/// building a BoundaryGrid for a few queries.
+int NearestByScan(std::span<const double> x, std::span<const double> y, double ux, double uy, int m,
+                  PointCandidate* best);
 
 /// Points bucketed into a uniform grid of square cells over their bounding box, one cell per
 /// 4 points. Each occupied cell keeps its points in boundary order and the bounding box of

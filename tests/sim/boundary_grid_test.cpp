@@ -28,17 +28,20 @@ std::vector<PointCandidate> AllPairsNearest(const std::vector<double>& x, const 
   return all;
 }
 
-// Asserts that the grid over (x, y) answers the query exactly as the reference does: the
-// same points, in the same order, with the same distance bits.
+// Asserts that the grid over (x, y), and the scan, answer the query exactly as the reference
+// does: the same points, in the same order, with the same distance bits.
 void ExpectSameAsAllPairs(const BoundaryGrid& grid, const std::vector<double>& x, const std::vector<double>& y,
                           double ux, double uy, int m, const std::string& what) {
-  std::vector<PointCandidate> best(static_cast<std::size_t>(m), PointCandidate{-1.0, -1});
-  const int count = grid.Nearest(ux, uy, m, best.data());
   const std::vector<PointCandidate> want = AllPairsNearest(x, y, ux, uy, m);
-  ASSERT_EQ(count, static_cast<int>(want.size())) << what << " at (" << ux << ", " << uy << ") m " << m;
-  for (int t = 0; t < count; ++t) {
-    ASSERT_EQ(best[t].index, want[t].index) << what << " at (" << ux << ", " << uy << ") m " << m << " rank " << t;
-    ASSERT_EQ(best[t].d2, want[t].d2) << what << " rank " << t;
+  for (const bool by_grid : {true, false}) {
+    std::vector<PointCandidate> best(static_cast<std::size_t>(m), PointCandidate{-1.0, -1});
+    const int count = by_grid ? grid.Nearest(ux, uy, m, best.data()) : NearestByScan(x, y, ux, uy, m, best.data());
+    const std::string how = what + (by_grid ? ", grid" : ", scan");
+    ASSERT_EQ(count, static_cast<int>(want.size())) << how << " at (" << ux << ", " << uy << ") m " << m;
+    for (int t = 0; t < count; ++t) {
+      ASSERT_EQ(best[t].index, want[t].index) << how << " at (" << ux << ", " << uy << ") m " << m << " rank " << t;
+      ASSERT_EQ(best[t].d2, want[t].d2) << how << " rank " << t;
+    }
   }
 }
 
