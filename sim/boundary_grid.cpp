@@ -12,7 +12,7 @@ namespace {
 // the cells: with one cell per 4 points, train-1's boundary (379 points a step on average)
 // fills 38 cells, 10 points to a cell. A query costs about the occupied cells (their boxes)
 // plus the points it offers; in the fleet scaling benchmark one cell per point (78 occupied)
-// was 3 % slower with 120 UAVs, one per 2 points the same within the noise.
+// gave a 3 % higher ratio in one measurement, one per 2 points the same within the noise.
 constexpr double kCellsPerPoint = 0.25;
 
 // The squared distance from (ux, uy) to each of n boxes [x0, x1] x [y0, y1], into bound.
