@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/flight_options.hpp"
 #include "app/parallel.hpp"
 #include "app/progress.hpp"
 #include "core/error.hpp"
@@ -16,23 +17,6 @@
 #include "sim/batch.hpp"
 
 namespace firetrack::app {
-namespace {
-
-// The airframe a training scenario's rigid-body fitness runs fly: its rigid_body.airframe,
-// read once per name into `context`; -1 for kinematic experiments.
-int TrainingAirframe(const std::string& name, const io::ExperimentConfig& e, sim::RunContext& context,
-                     std::vector<std::pair<std::string, int>>& read) {
-  if (e.dynamics != sim::Dynamics::kRigidBody) return -1;
-  for (const auto& [known, index] : read) {
-    if (known == name) return index;
-  }
-  const int index = static_cast<int>(context.AddAirframe(io::ReadAirframe(name)));
-  read.emplace_back(name, index);
-  return index;
-}
-
-}  // namespace
-
 EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned threads, bool resume,
                                   const std::filesystem::path& out, const std::string& label) {
   EvolutionSummary summary;
@@ -48,11 +32,14 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   sim::Job flight;  // how every fitness run flies (DESIGN section 11)
   flight.dynamics = e.dynamics;
   flight.energy = e.energy;
-  std::vector<std::pair<std::string, int>> airframes;  // name or file -> index in `train`
+  // Rigid-body runs fly each scenario's rigid_body.airframe, read once per name.
+  FlightResolver flights({.dynamics = sim::DynamicsName(e.dynamics), .airframe = "", .physics_hz = 0.0,
+                          .energy = sim::EnergyModelName(e.energy)});
   for (const std::string& name : e.train_scenarios) {
     sim::Scenario scenario = io::ReadExperimentScenario(name, e);
-    const int airframe = TrainingAirframe(scenario.rigid_body.airframe, e, train, airframes);
-    train.AddScenario(std::move(scenario), airframe);
+    sim::Job job;
+    flights.Resolve(scenario, job, train);
+    train.AddScenario(std::move(scenario), job.airframe);
   }
   summary.fire_history_s = SecondsSince(start);
   std::cerr << label << ": fitness runs: " << sim::DynamicsName(e.dynamics) << " with " << sim::EnergyModelName(e.energy)

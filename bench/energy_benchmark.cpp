@@ -31,6 +31,7 @@
 #include <cmath>
 #include <vector>
 
+#include "bench/thread_cpu_clock.hpp"
 #include "core/physics_observer.hpp"
 #include "energy/battery_model.hpp"
 #include "dynamics/rigid_body_fleet.hpp"
@@ -43,17 +44,7 @@
 namespace {
 
 using namespace firetrack;
-// Thread CPU time, not wall time: these machines are shared, and a descheduled thread
-// should not count (what the thread runs still competes for caches and memory).
-struct Clock {
-  using duration = std::chrono::nanoseconds;
-  using time_point = std::chrono::time_point<Clock, duration>;
-  static time_point now() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return time_point(duration(static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec));
-  }
-};
+using Clock = bench::ThreadCpuClock;  // thread CPU time (bench/thread_cpu_clock.hpp)
 
 constexpr int kRunSteps = 500;  // high-level steps of the shortened train-1 [1 s each]
 constexpr int kRounds = 3;       // A B B A rounds per measurement (this VM is noisy: report the median too)

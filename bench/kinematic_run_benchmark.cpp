@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/thread_cpu_clock.hpp"
 #include "dynamics/kinematic_fleet.hpp"
 #include "fire/fire_history.hpp"
 #include "io/config_reader.hpp"
@@ -36,17 +37,7 @@ namespace {
 
 using namespace firetrack;
 
-// Thread CPU time, not wall time: these machines are shared, and a descheduled thread
-// should not count (what the thread runs still competes for caches and memory).
-struct Clock {
-  using duration = std::chrono::nanoseconds;
-  using time_point = std::chrono::time_point<Clock, duration>;
-  static time_point now() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return time_point(duration(static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec));
-  }
-};
+using Clock = bench::ThreadCpuClock;  // thread CPU time (bench/thread_cpu_clock.hpp)
 
 constexpr int kSmallFleet = 15;    // the paper's fleet [UAVs]
 constexpr int kLargeFleet = 120;   // the scaling target's fleet [UAVs]

@@ -41,6 +41,7 @@
 #include <memory>
 #include <vector>
 
+#include "bench/thread_cpu_clock.hpp"
 #include "core/airframe_params.hpp"
 #include "core/flight_controller.hpp"
 #include "core/uav_state.hpp"
@@ -152,18 +153,7 @@ struct HoverFleet {
   std::vector<core::Vec3> v_sp;
 };
 
-// Thread CPU time, not wall time (as bench/energy_benchmark.cpp): this VM is shared, and a
-// descheduled thread should not count (what the thread runs still competes for caches and
-// memory).
-struct Clock {
-  using duration = std::chrono::nanoseconds;
-  using time_point = std::chrono::time_point<Clock, duration>;
-  static time_point now() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return time_point(duration(static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec));
-  }
-};
+using Clock = bench::ThreadCpuClock;  // thread CPU time (bench/thread_cpu_clock.hpp)
 
 double BodySteps(double advances) { return advances * kStepsPerAdvance * kBodies; }
 
