@@ -24,13 +24,20 @@ FireHistory::FireHistory(const FireParams& params, const core::Aoi& aoi, int ste
                       core::Vec2(std::cos(params.wind_direction_rad), std::sin(params.wind_direction_rad));
 
   BoundaryTracker tracker(map_.nx(), map_.ny());
-  auto on_ignite = [&tracker](Cell cell) { tracker.OnIgnite(cell); };
+  first_burn_step_.assign(static_cast<std::size_t>(map_.nx()) * static_cast<std::size_t>(map_.ny()), kNeverBurnt);
+  int step = 0;
+  auto on_ignite = [this, &tracker, &step](Cell cell) {
+    tracker.OnIgnite(cell);
+    first_burn_step_[static_cast<std::size_t>(cell.iy) * static_cast<std::size_t>(map_.nx()) +
+                     static_cast<std::size_t>(cell.ix)] = step;
+  };
   std::vector<core::Vec2> p_W;
   for (const HeatSource& s : ignition_) p_W.push_back(s.p_W);
 
   boundaries_.reserve(static_cast<std::size_t>(steps));
   std::vector<core::BoundaryPoint> scratch;
   for (int k = 0; k < steps; ++k) {
+    step = k;
     for (std::size_t i = 0; i < p_W.size(); ++i) {
       const core::Vec2 next = p_W[i] + drift_per_step_m_;
       map_.AddSegment(p_W[i], next, ignition_[i].intensity_kw_per_m, on_ignite);

@@ -3,6 +3,7 @@
 // depend on the UAVs, so one history is shared read-only by every run of the scenario.
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/boundary_point.hpp"
@@ -30,6 +31,11 @@ class FireHistory {
   const core::Vec2& drift_per_step_m() const { return drift_per_step_m_; }
   /// Boundary points stored over all steps.
   std::size_t stored_points() const { return stored_points_; }
+  /// Per cell (index iy * nx + ix, as FireInfluenceMap::values()): the step k in [0, steps)
+  /// whose source paths first reached it, or kNeverBurnt. Cell c is burnt after step k (its
+  /// value is > 0 in the map) exactly when first_burn_step()[c] <= k (the replay's raster).
+  const std::vector<std::int32_t>& first_burn_step() const { return first_burn_step_; }
+  static constexpr std::int32_t kNeverBurnt = -1;
 
  private:
   std::vector<HeatSource> ignition_;
@@ -40,6 +46,7 @@ class FireHistory {
   std::vector<std::vector<core::BoundaryPoint>> blocks_;
   std::vector<core::BoundaryView> boundaries_;  // per step, into blocks_
   std::size_t stored_points_ = 0;
+  std::vector<std::int32_t> first_burn_step_;
 };
 
 }  // namespace firetrack::fire

@@ -123,5 +123,26 @@ TEST(FireHistoryTest, AFireLeavingTheAoiIsClippedToIt) {
   EXPECT_GT(history.final_map().value(399, 200), 0.0);
 }
 
+// The replay's raster of first-burn steps against a second construction: the map of a
+// history cut short after k + 1 steps holds exactly the cells whose first-burn step is <= k.
+TEST(FireHistoryTest, FirstBurnStepsMatchTheMapsOfShorterHistories) {
+  FireParams params;
+  params.seed = 5;
+  const FireHistory full(params, core::Aoi{}, 400, 1.0);
+  const std::vector<std::int32_t>& first = full.first_burn_step();
+  ASSERT_EQ(first.size(), full.final_map().values().size());
+  std::size_t burnt_late = 0;
+  for (int k : {0, 57, 199, 399}) {
+    const FireHistory cut(params, core::Aoi{}, k + 1, 1.0);
+    const std::vector<double>& values = cut.final_map().values();
+    for (std::size_t c = 0; c < values.size(); ++c) {
+      const bool burnt = first[c] != FireHistory::kNeverBurnt && first[c] <= k;
+      ASSERT_EQ(burnt, values[c] > 0.0) << "cell " << c << " after step " << k;
+      if (first[c] > k) ++burnt_late;
+    }
+  }
+  EXPECT_GT(burnt_late, 0u);  // the fire grew between the cuts, so the raster is not trivial
+}
+
 }  // namespace
 }  // namespace firetrack::fire
