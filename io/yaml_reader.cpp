@@ -349,17 +349,18 @@ ModelText Resolve(const std::string& name_or_path, std::string_view dir, const s
   namespace fs = std::filesystem;
   if (name_or_path.empty()) throw InputError("", 0, "", "no " + kind + " name or path given");
   std::error_code error;
+  const std::string path = EmbeddedPath(dir, name_or_path);
+  const EmbeddedModel* model = IsPlainName(name_or_path) ? FindEmbeddedModel(path) : nullptr;
   if (fs::exists(name_or_path, error)) {
+    // A directory named like a model (a run's --out train-1) does not hide the model.
     if (fs::is_directory(name_or_path, error)) {
+      if (model) return {std::string(model->text), path + " (embedded)"};
       throw InputError(name_or_path, 0, "", "cannot open file: it is a directory");
     }
     return {ReadInputFile(name_or_path), name_or_path};
   }
   if (!IsPlainName(name_or_path)) throw InputError(name_or_path, 0, "", "cannot open file");
-  const std::string path = EmbeddedPath(dir, name_or_path);
-  if (const EmbeddedModel* model = FindEmbeddedModel(path)) {
-    return {std::string(model->text), path + " (embedded)"};
-  }
+  if (model) return {std::string(model->text), path + " (embedded)"};
   throw InputError(name_or_path, 0, "",
                    "no such file, and no embedded " + kind +
                        " of that name; known names: " + Join(EmbeddedNames(std::string(dir))));
