@@ -146,6 +146,36 @@
     return run;
   }
 
+  // The data JSON: the text of #replay-data, followed by that of any further JSON script
+  // blocks with the attribute data-replay-part, in document order (a writer
+  // may split the JSON into ~1 MB blocks: Chromium parses many small blocks much faster
+  // than one 20 MB one).
+  function dataText() {
+    const parts = document.querySelectorAll('script[type="application/json"][data-replay-part]');
+    const first = el('replay-data').textContent;
+    return parts.length ? first + Array.from(parts, (p) => p.textContent).join('') : first;
+  }
+
+  // JSON.parse of the data block, without copying boundary.xy (most of the text, one
+  // base64 string): its value is cut out, the rest parsed, and the slice put back. Any
+  // surprise (no such key, an escape inside it) falls back to a plain JSON.parse.
+  function parseData(text) {
+    const key = '"xy":"';
+    const i = text.indexOf(key);
+    if (i >= 0) {
+      const s = i + key.length, e = text.indexOf('"', s);
+      const slash = text.indexOf('\\', s);
+      if (e > s && (slash < 0 || slash > e)) {
+        const raw = JSON.parse(text.slice(0, s) + text.slice(e));
+        if (raw && raw.boundary && raw.boundary.xy === '') {
+          raw.boundary.xy = text.slice(s, e);
+          return raw;
+        }
+      }
+    }
+    return JSON.parse(text);
+  }
+
   // ---------------------------------------------------------------- run queries
   function isDown(run, u, K) {
     const c = run.crashed[u];
@@ -268,14 +298,15 @@
         lut[j] = kLittleEndian ? ((255 << 24) | (c[2] << 16) | (c[1] << 8) | c[0]) >>> 0
                                : ((c[0] << 24) | (c[1] << 16) | (c[2] << 8) | 255) >>> 0;
       }
+      const first = this.first, colour = this.colour;
+      const scale = span > 0 ? 255 / span : 0;
       for (let iy = 0; iy < ny; ++iy) {
         const row = (ny - 1 - iy) * nx;
-        for (let ix = 0; ix < nx; ++ix) {
-          const src = iy * nx + ix, dst = row + ix;
+        for (let ix = 0, src = iy * nx; ix < nx; ++ix, ++src) {
           const v = fim[src];
-          const t = !(v > 0) ? 0 : !Number.isFinite(v) ? 1 : span > 0 ? (Math.log(v) - lo) / span : 0.5;
-          this.first[dst] = firstBurn[src];
-          this.colour[dst] = lut[Math.round(t * 255)];
+          const j = !(v > 0) ? 0 : v === Infinity ? 255 : span > 0 ? Math.round((Math.log(v) - lo) * scale) : 128;
+          first[row + ix] = firstBurn[src];
+          colour[row + ix] = lut[j];
         }
       }
     }
@@ -394,17 +425,18 @@
       if (L.uavs) this.drawUavs(K);
       ctx.restore();
 
-      // AOI frame, ticks and labels.
-      ctx.strokeStyle = kColour.frame;
+      // Frames: the plot's edge light, the AOI's dark; then ticks and labels.
       ctx.lineWidth = 1 * dpr;
-      const fx0 = Math.max(a0.x, plot.x0), fx1 = Math.min(a1.x, plot.x1);
-      const fy0 = Math.max(a0.y, plot.y0), fy1 = Math.min(a1.y, plot.y1);
+      ctx.strokeStyle = '#cccccc';
       ctx.strokeRect(plot.x0 + 0.5, plot.y0 + 0.5, plot.x1 - plot.x0 - 1, plot.y1 - plot.y0 - 1);
-      if (fx1 > fx0 && fy1 > fy0) {
-        ctx.strokeStyle = '#999';
-        ctx.strokeRect(a0.x, a0.y, a1.x - a0.x, a1.y - a0.y);
-      }
-      this.drawAxes(tick);
+      ctx.save();
+      ctx.beginPath();
+      ctx.rect(plot.x0, plot.y0, plot.x1 - plot.x0, plot.y1 - plot.y0);
+      ctx.clip();
+      ctx.strokeStyle = kColour.frame;
+      ctx.strokeRect(Math.round(a0.x) + 0.5, Math.round(a0.y) + 0.5, Math.round(a1.x - a0.x) - 1, Math.round(a1.y - a0.y) - 1);
+      ctx.restore();
+      this.drawAxes(tick, a0, a1);
     }
 
     tickStep() {
@@ -431,8 +463,12 @@
       ctx.stroke();
     }
 
-    drawAxes(tick) {
+    // Tick numbers [m] along the AOI's left and bottom edges (the plot's, when those are
+    // out of view).
+    drawAxes(tick, a0, a1) {
       const {ctx, run, dpr, plot} = this;
+      const left = Math.min(plot.x1, Math.max(plot.x0, a0.x));
+      const bottom = Math.max(plot.y0, Math.min(plot.y1, a1.y));
       ctx.fillStyle = kColour.axisText;
       ctx.strokeStyle = kColour.frame;
       ctx.font = (11 * dpr) + 'px system-ui, sans-serif';
@@ -442,21 +478,23 @@
       ctx.textAlign = 'center'; ctx.textBaseline = 'top';
       ctx.beginPath();
       for (let x = Math.max(0, Math.ceil(w0.x / tick) * tick); x <= Math.min(run.width, w1.x) + 1e-9; x += tick) {
-        const px = this.ox + x * this.ppm;
-        ctx.moveTo(px, plot.y1); ctx.lineTo(px, plot.y1 + 4 * dpr);
-        ctx.fillText(label(x), px, plot.y1 + 6 * dpr);
+        const px = Math.round(this.ox + x * this.ppm) + 0.5;
+        ctx.moveTo(px, bottom); ctx.lineTo(px, bottom + 4 * dpr);
+        ctx.fillText(label(x), px, bottom + 6 * dpr);
       }
       ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
       for (let y = Math.max(0, Math.ceil(w0.y / tick) * tick); y <= Math.min(run.height, w1.y) + 1e-9; y += tick) {
-        const py = this.oy - y * this.ppm;
-        ctx.moveTo(plot.x0, py); ctx.lineTo(plot.x0 - 4 * dpr, py);
-        ctx.fillText(label(y), plot.x0 - 6 * dpr, py);
+        const py = Math.round(this.oy - y * this.ppm) + 0.5;
+        ctx.moveTo(left, py); ctx.lineTo(left - 4 * dpr, py);
+        ctx.fillText(label(y), left - 6 * dpr, py);
       }
       ctx.stroke();
-      ctx.textAlign = 'center'; ctx.textBaseline = 'bottom';
-      ctx.fillText('x [m]', (plot.x0 + plot.x1) / 2, this.canvas.height - 2 * dpr);
+      const midX = (Math.max(plot.x0, a0.x) + Math.min(plot.x1, a1.x)) / 2;
+      const midY = (Math.max(plot.y0, a0.y) + Math.min(plot.y1, a1.y)) / 2;
+      ctx.textAlign = 'center'; ctx.textBaseline = 'top';
+      ctx.fillText('x [m]', midX, Math.min(this.canvas.height - 14 * dpr, bottom + 21 * dpr));
       ctx.save();
-      ctx.translate(12 * dpr, (plot.y0 + plot.y1) / 2);
+      ctx.translate(Math.max(10 * dpr, left - 46 * dpr), midY);
       ctx.rotate(-Math.PI / 2);
       ctx.textBaseline = 'middle';
       ctx.fillText('y [m]', 0, 0);
@@ -568,20 +606,25 @@
       const title = document.createElement('span');
       title.className = 'title';
       title.textContent = opts.title;
-      for (const s of opts.series) {
-        if (!s.label) continue;
-        const key = document.createElement('i');
-        key.className = 'key' + (s.dash ? ' dashed' : '');
-        key.style[s.dash ? 'borderTopColor' : 'background'] = s.colour;
-        title.appendChild(key);
-        title.appendChild(document.createTextNode(s.label));
-      }
       this.value = document.createElement('span');
       this.value.className = 'value mono';
       head.appendChild(title);
       head.appendChild(this.value);
-      this.canvas = document.createElement('canvas');
       this.el.appendChild(head);
+      if (opts.series.some((s) => s.label)) {
+        const keys = document.createElement('div');
+        keys.className = 'chart-keys';
+        for (const s of opts.series) {
+          if (!s.label) continue;
+          const key = document.createElement('i');
+          key.className = 'key' + (s.dash ? ' dashed' : '');
+          key.style[s.dash ? 'borderTopColor' : 'background'] = s.colour;
+          keys.appendChild(key);
+          keys.appendChild(document.createTextNode(s.label));
+        }
+        this.el.appendChild(keys);
+      }
+      this.canvas = document.createElement('canvas');
       this.el.appendChild(this.canvas);
       parent.appendChild(this.el);
       this.ctx = this.canvas.getContext('2d');
@@ -716,7 +759,7 @@
 
   function start() {
     const tStart = performance.now();
-    const raw = JSON.parse(el('replay-data').textContent);
+    const raw = parseData(dataText());
     const tParsed = performance.now();
     const run = decodeRun(raw);
     const tDecoded = performance.now();
@@ -786,13 +829,13 @@
     }
     if (run.energy) {
       const physical = run.energyModel === 'physical';
-      const series = [{values: energy, colour: '#1f66c8', label: physical ? 'physical' : (run.energyModel || 'energy')}];
-      if (energyIdeal) series.push({values: energyIdeal, colour: '#888888', dash: true, label: 'idealised'});
+      const series = [{values: energy, colour: '#1f66c8', label: physical ? 'physical (battery)' : (run.energyModel || 'energy') + ' (Table I rule)'}];
+      if (energyIdeal) series.push({values: energyIdeal, colour: '#888888', dash: true, label: 'idealised (Table I rule, same flight)'});
       const pct = (v) => (run.energyInitial > 0 && Number.isFinite(v) ? ' (' + (100 * v / run.energyInitial).toFixed(1) + ' %)' : '');
-      charts.push(new Chart(fleet, {key: 'energy', title: 'fleet energy left [MJ]', steps: run.steps, dt: run.dt, tall: true,
+      charts.push(new Chart(fleet, {key: 'energy', title: 'fleet energy [MJ]', steps: run.steps, dt: run.dt, tall: true,
         yMin: 0, yMax: niceCeil(Math.max(run.energyInitial || 0, seriesMax(energy), energyIdeal ? seriesMax(energyIdeal) : 0)),
         yLabel: (v) => compact(v / 1e6), series: series,
-        valueText: (K) => energyIdeal ? fmtMJ(energy[K]) + ' / ' + fmtMJ(energyIdeal[K]) : fmtMJ(energy[K]) + pct(energy[K])}));
+        valueText: (K) => energyIdeal ? fmtNum(energy[K] / 1e6, 2) + ' / ' + fmtMJ(energyIdeal[K]) : fmtMJ(energy[K]) + pct(energy[K])}));
     }
 
     // UAV picker and its charts.
@@ -800,7 +843,7 @@
     for (let u = 0; u < run.n; ++u) {
       const o = document.createElement('option');
       o.value = String(u);
-      o.textContent = 'UAV ' + u + (run.crashed[u] >= 0 ? ' (down at step ' + run.crashed[u] + ')' : '');
+      o.textContent = 'UAV ' + u + (run.crashed[u] >= 0 ? ' \u2715' : '');
       picker.appendChild(o);
     }
     const uavBox = el('uav-charts');
@@ -866,17 +909,22 @@
       for (const c of charts) c.draw(K);
       for (const c of uavCharts) c.draw(K);
       stepLabel.textContent = 'step ' + K + '/' + run.steps;
-      const rows = [
-        ['step', K + ' / ' + run.steps], ['time', fmtTime(K * run.dt)],
-        ['FC', run.fc ? fmtNum(fc[K], 3) : '\u2013'], ['energy', run.energy ? fmtMJ(energy[K]) : '\u2013'],
+      const pairs = [
+        ['step', K + '/' + run.steps], ['t', fmtTime(K * run.dt)],
+        ['FC', run.fc ? fmtNum(fc[K], 3) : '\u2013'],
       ];
-      if (energyIdeal) rows.push(['idealised', fmtMJ(energyIdeal[K])]);
-      if (run.energyInitial > 0 && run.energy) rows.push(['left', (100 * energy[K] / run.energyInitial).toFixed(1) + ' %']);
+      if (run.energy) {
+        const left = run.energyInitial > 0 ? ' (' + (100 * energy[K] / run.energyInitial).toFixed(1) + ' %)' : '';
+        pairs.push([energyIdeal ? 'energy (physical)' : 'energy', fmtMJ(energy[K]) + left]);
+      }
+      if (energyIdeal) pairs.push(['idealised', fmtMJ(energyIdeal[K])]);
       readout.textContent = '';
-      for (const [k, v] of rows) {
-        const a = document.createElement('span'); a.className = 'k'; a.textContent = k;
-        const b = document.createElement('span'); b.textContent = v;
-        readout.appendChild(a); readout.appendChild(b);
+      for (const [k, v] of pairs) {
+        const item = document.createElement('span');
+        const a = document.createElement('span'); a.className = 'k'; a.textContent = k + ' ';
+        const b = document.createElement('b'); b.textContent = v;
+        item.appendChild(a); item.appendChild(b);
+        readout.appendChild(item);
       }
       const u = state.picked;
       if (u >= 0) {

@@ -34,6 +34,7 @@ SIZE_LIMIT_BYTES = 25 * 1024 * 1024
 VIEWPORT = (1600, 900)
 NEVER = 4294967295
 DATA_OPEN = '<script type="application/json" id="replay-data">'
+PART_OPEN = '<script type="application/json" data-replay-part>'
 
 
 class CheckFailed(Exception):
@@ -68,8 +69,19 @@ class Replay:
             raise SystemExit("replay_browser_test: %s has no %s block" % (p, DATA_OPEN))
         start += len(DATA_OPEN)
         end = self.text.find("</script>", start)
-        self.data_span = (start, end)
-        self.data = json.loads(self.text[start:end])
+        self.data_spans = [(start, end)]
+        # Optional continuation blocks right after it (viewer/README.md), in order.
+        at = end + len("</script>")
+        while True:
+            while at < len(self.text) and self.text[at] in " \t\r\n":
+                at += 1
+            if not self.text.startswith(PART_OPEN, at):
+                break
+            s = at + len(PART_OPEN)
+            e = self.text.find("</script>", s)
+            self.data_spans.append((s, e))
+            at = e + len("</script>")
+        self.data = json.loads("".join(self.text[a:b] for a, b in self.data_spans))
         self.scenario = self.data["scenario"]
         self.steps = int(self.data["steps"])
         g = self.data["grid"]
@@ -245,7 +257,7 @@ class Run:
         require(step == k, "#t=%d opened at step %s" % (k, step))
         require(hook(self.page, "steps") == self.r.steps, "firetrackReplay.steps != %d" % self.r.steps)
         want = "firetrack replay - %s - step %d/%d" % (self.r.scenario, k, self.r.steps)
-        title = self.page.evaluate("document.title")
+        title = opened = self.page.evaluate("document.title")
         require(title == want, "document.title is %r, want %r" % (title, want))
         # The title follows the step.
         set_step(self.page, k + 1)
@@ -253,7 +265,7 @@ class Run:
         title = self.page.evaluate("document.title")
         require(title == want, "after setStep(%d) document.title is %r, want %r" % (k + 1, title, want))
         set_step(self.page, k)
-        return "step %d, title %r" % (k, title)
+        return "step %d, title %r, follows setStep" % (k, opened)
 
     def check_play_pause(self):
         page = self.page
@@ -332,6 +344,9 @@ class Run:
 
     def check_uav_panel(self, rigid):
         page, r = self.page, self.r
+        want = "rigid-body" if rigid else "kinematic"
+        require(r.data.get("dynamics") == want, "the file given as the %s run has dynamics %r"
+                % (want, r.data.get("dynamics")))
         k = r.steps // 2
         set_step(page, k)
         page.evaluate("(() => { const s = document.getElementById('uav-picker'); s.value = '0'; "
@@ -391,7 +406,11 @@ class Run:
     def check_self_contained(self):
         r = self.r
         require(r.size < SIZE_LIMIT_BYTES, "%d bytes, limit %d (25 MiB)" % (r.size, SIZE_LIMIT_BYTES))
-        outside = r.text[: r.data_span[0]] + r.text[r.data_span[1]:]
+        outside, at = [], 0
+        for a, b in r.data_spans:
+            outside.append(r.text[at:a])
+            at = b
+        outside = "".join(outside) + r.text[at:]
         for bad in ("http://", "https://", "@import", "url("):
             where = r.text.find(bad)  # base64 cannot contain any of these
             require(where < 0, "the file contains %r at offset %d: %r" % (bad, where, r.text[max(0, where - 40): where + 40]))
@@ -515,7 +534,9 @@ def main(argv=None):
                     print("FAIL %-10s 2-7 skipped: the page did not open" % label, flush=True)
             finally:
                 if any(not ok for lab, _, ok, _ in results if lab == label):
-                    tail = browser.log_tail(1500).strip()
+                    # Chromium's stderr without its D-Bus complaints (no bus in a container).
+                    tail = "\n".join(l for l in browser.log_tail(6000).splitlines()
+                                     if "dbus" not in l and l.strip() not in ("", "error type:"))[-1500:]
                     if tail:
                         print("   chromium stderr (tail):\n   " + tail.replace("\n", "\n   "), flush=True)
                 browser.close()
