@@ -41,6 +41,8 @@ class EnergyLedger {
   void PayStep(double dt_s, std::span<const char> was_live, std::span<const core::Vec3> dp_W,
                std::span<core::UavState> uavs);
 
+  /// UAV i's energy left under the paper's per-step rule [J] (the run's own under idealised energy).
+  double idealised_energy_j(int i) const { return ideal_j_[i]; }
   /// UAV i's mean power over the last step [W] (0 once it has stopped).
   double step_power_w(int i) const { return step_power_w_[i]; }
   /// UAV i's state of charge: the battery's, or under the rule energy left / initial [-].

@@ -107,6 +107,7 @@ void WriteTrajectory(exec::PayloadWriter& w, const std::vector<TrajectorySample>
     w.Integer(t.step).Integer(t.uav);
     for (const core::Vec3* v : {&t.p_WB, &t.v_WB, &t.v_sp_W}) w.Number(v->x()).Number(v->y()).Number(v->z());
     w.Number(t.energy_j).Number(t.power_w).Number(t.soc).Number(t.voltage_v);
+    w.Number(t.tilt_rad).Number(t.energy_idealised_j);
   }
 }
 
@@ -122,6 +123,8 @@ std::vector<TrajectorySample> ReadTrajectory(exec::PayloadReader& r) {
     t.power_w = r.Number();
     t.soc = r.Number();
     t.voltage_v = r.Number();
+    t.tilt_rad = r.Number();
+    t.energy_idealised_j = r.Number();
   }
   return rows;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -50,6 +51,12 @@ void ComputeSetpoints(const RunModel& m, core::BoundaryView b, RunState& d) {
   }
 }
 
+// Angle between z_B and +z_W: cos = 1 - 2 (x^2 + y^2) for a unit quaternion, taken through
+// atan2 so that small tilts keep their digits.
+double TiltOf(const core::Quat& q) {
+  return 2.0 * std::atan2(std::hypot(q.x(), q.y()), std::hypot(q.w(), q.z()));
+}
+
 // The step's trajectory rows and track points, when the options ask for them.
 void Record(const RunModel& m, RunState& d) {
   const int n = m.uav_count();
@@ -57,7 +64,8 @@ void Record(const RunModel& m, RunState& d) {
     for (int i = 0; i < n; ++i) {
       const core::UavState& u = d.uavs[i];
       d.trajectory.push_back({d.step, i, u.p_WB, u.v_WB, d.v_sp_W[i], u.energy_j, d.energy.step_power_w(i),
-                              d.energy.soc(i), d.energy.voltage_v(i)});
+                              d.energy.soc(i), d.energy.voltage_v(i), TiltOf(u.q_WB),
+                              d.energy.idealised_energy_j(i)});
     }
   }
   if (m.options().record_tracks) {

@@ -41,6 +41,8 @@ struct TrajectorySample {
   double power_w;     // mean power drawn over the step [W]: idealised, the step's energy / dt
   double soc;         // physical: the battery's SoC; idealised: energy_j / initial energy [-]
   double voltage_v;   // physical: the battery's terminal voltage [V]; idealised: NaN
+  double tilt_rad;    // angle of z_B from +z_W at the end of the step [rad] (kinematic: 0)
+  double energy_idealised_j;  // energy left under the paper's per-step rule on the same path [J]
 };
 
 /// What a run gives back.

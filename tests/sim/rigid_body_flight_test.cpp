@@ -244,5 +244,35 @@ TEST(RigidBodyFlightTest, InAGaleEverySetpointStaysWithinTheLimitsAndTheTimeOuts
   EXPECT_EQ(r.metrics.time_outside_aoi_s, sum_s);
 }
 
+// The replay's per-step tilt and Table I energy (trajectory.csv tilt_deg, energy_idealised_j)
+// against the run's own summaries: a step-end tilt never exceeds the largest tilt of any
+// physics step, the largest of them is a sizeable part of it, and the last rows' Table I
+// energy is the run's idealised RE.
+TEST(RigidBodyFlightTest, TrajectoryTiltAndTableOneEnergyAgreeWithTheSummaries) {
+  const Scenario s = test::ShortScenario("train-1", 3, 120);
+  const core::Gains gains = io::ReadGains("hand-tuned");
+  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
+  const RunResult r = Fly(s, gains, history, FlightModel{Dynamics::kRigidBody, &airframe},
+                          RunOptions{.record_trajectory = true});
+  std::vector<double> largest(3, 0.0);
+  double ideal_left_j = 0.0, initial_j = 0.0;
+  for (const TrajectorySample& t : r.trajectory) {
+    const std::size_t i = static_cast<std::size_t>(t.uav);
+    EXPECT_LE(t.tilt_rad, r.metrics.per_uav[i].max_tilt_rad + 1e-12) << "step " << t.step << " uav " << t.uav;
+    EXPECT_GE(t.tilt_rad, 0.0);
+    largest[i] = std::max(largest[i], t.tilt_rad);
+    if (t.step == s.steps - 1) ideal_left_j += t.energy_idealised_j;
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    // Sampled once a second out of 400 physics steps, the step ends still see most of it.
+    EXPECT_GT(largest[i], 0.3 * r.metrics.per_uav[i].max_tilt_rad) << "uav " << i;
+    initial_j += r.metrics.per_uav[i].energy_initial_j;
+  }
+  ASSERT_GT(initial_j, 0.0);
+  // energy_initial_j is the battery's; Table I's rule starts from initial_energy_j.
+  EXPECT_NEAR(ideal_left_j / (3.0 * s.energy.initial_energy_j), r.metrics.energy_remaining_idealised, 1e-12);
+}
+
 }  // namespace
 }  // namespace firetrack::sim
