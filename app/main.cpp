@@ -15,6 +15,7 @@
 #include "app/cli_checks.hpp"
 #include "app/evaluate_command.hpp"
 #include "app/evolve_command.hpp"
+#include "app/replay_command.hpp"
 #include "app/reproduce_command.hpp"
 #include "app/sensitivity_command.hpp"
 #include "app/parallel.hpp"
@@ -59,6 +60,8 @@ Outcome RunCommandLine(int argc, char** argv, const firetrack::exec::MpiWorld& m
   CLI::App* calibrate_cmd = app::AddCalibrateCommand(app, calibrate);
   app::SensitivityOptions sensitivity;
   CLI::App* sensitivity_cmd = app::AddSensitivityCommand(app, sensitivity);
+  app::ReplayOptions replay;
+  CLI::App* replay_cmd = app::AddReplayCommand(app, replay);
 
   // Usage errors in firetrack's words: "firetrack: error: command line: --uavs: expected ...".
   const auto usage_error = [](const std::string& message) {
@@ -80,8 +83,9 @@ Outcome RunCommandLine(int argc, char** argv, const firetrack::exec::MpiWorld& m
   } catch (const CLI::ParseError& e) {
     return usage_error(std::string(e.what()) + " (firetrack COMMAND --help lists the options)");
   }
-  if (mpi.parallel() && *simulate_cmd) {
-    return usage_error("simulate flies one run and does not use MPI ranks; under mpirun -np " +
+  if (mpi.parallel() && (*simulate_cmd || *replay_cmd)) {
+    return usage_error(std::string(*simulate_cmd ? "simulate flies one run" : "replay writes one file") +
+                       " and does not use MPI ranks; under mpirun -np " +
                        std::to_string(mpi.size()) + " run evaluate, evolve, sensitivity, reproduce or calibrate");
   }
 
@@ -92,6 +96,7 @@ Outcome RunCommandLine(int argc, char** argv, const firetrack::exec::MpiWorld& m
     if (*reproduce_cmd) app::RunReproduce(reproduce);
     if (*calibrate_cmd) app::RunCalibrate(calibrate);
     if (*sensitivity_cmd) app::RunSensitivity(sensitivity);
+    if (*replay_cmd) app::RunReplay(replay);
   } catch (const core::InputError& e) {
     return Failure(kExitBadInput, std::string("firetrack: error: ") + e.what());
   } catch (const exec::WorkerFailure& e) {

@@ -5,6 +5,7 @@
 
 #include "app/cli_checks.hpp"
 #include "app/progress.hpp"
+#include "app/replay_command.hpp"
 #include "io/staged_output.hpp"
 #include "io/config_reader.hpp"
 #include "io/simulation_output.hpp"
@@ -25,6 +26,7 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateOptions& o) {
   cmd->add_option("--uavs", o.uavs, "Number of UAVs (default: the scenario's)")->check(IntegerIn(1, 200));
   cmd->add_option("--steps", o.steps, "Number of steps (default: the scenario's)")->check(IntegerIn(1, 1000000));
   AddFlightOptions(*cmd, o.flight);
+  AddReplayOptions(*cmd, o.no_replay, o.replay_stride);
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
   return cmd;
 }
@@ -72,11 +74,12 @@ void RunSimulate(const SimulateOptions& o) {
   std::cerr << "\n";
 
   io::WriteSimulationOutputs(staged.dir(), context.scenario(job.scenario), job.gains, context.history(job.scenario), result,
-                             provenance);
+                             provenance, {.write = !o.no_replay, .stride = o.replay_stride});
   staged.Commit();
   std::cerr << "  wrote " << (out / "metrics.json").string() << ", trajectory.csv, final.png, final.svg"
             << (m.dynamics == sim::Dynamics::kRigidBody ? ", tracking.png, tracking.svg" : "")
-            << (m.energy_model == sim::EnergyModel::kPhysical ? ", energy.png, energy.svg" : "") << "\n";
+            << (m.energy_model == sim::EnergyModel::kPhysical ? ", energy.png, energy.svg" : "")
+            << (o.no_replay ? "" : ", replay.html (open it in a browser)") << "\n";
 }
 
 }  // namespace firetrack::app

@@ -15,6 +15,8 @@ struct SimulateOptions {
   int uavs = 0;                      // 0: the scenario's own count
   int steps = 0;                     // 0: the scenario's own count
   FlightOptions flight;               // --dynamics, --airframe, --physics-hz, --energy
+  bool no_replay = false;            // --no-replay: write no replay.html
+  int replay_stride = 0;             // --replay-stride: boundary points every N steps; 0: automatic
   std::string out;
 };
 

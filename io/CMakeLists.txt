@@ -6,3 +6,6 @@ target_link_libraries(io PUBLIC optimizer sensitivity sim core PRIVATE yaml-cpp 
 # Embed models/**/*.yaml so names such as "train-1" resolve from any directory.
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedModels.cmake)
 firetrack_embed_models(io ${PROJECT_SOURCE_DIR}/models)
+# Embed viewer/ (the replay page: HTML, CSS, JS) so replay.html is written from any directory.
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedViewer.cmake)
+firetrack_embed_viewer(io ${PROJECT_SOURCE_DIR}/viewer)

@@ -11,6 +11,7 @@
 #include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/fire_figure.hpp"
+#include "io/replay.hpp"
 #include "io/time_series_figure.hpp"
 
 namespace firetrack::io {
@@ -205,20 +206,21 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
 
 void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenario& scenario,
                             const core::Gains& gains, const fire::FireHistory& history,
-                            const sim::RunResult& result, const RunProvenance& provenance) {
+                            const sim::RunResult& result, const RunProvenance& provenance, const ReplayOptions& replay) {
   const sim::RunMetrics& m = result.metrics;
   WriteFileAtomic(dir / "metrics.json", MetricsJson(m, gains, provenance));
 
   if (!result.trajectory.empty()) {
     CsvWriter csv({"step", "t_s", "uav", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "energy_j",
-                   "vx_sp_mps", "vy_sp_mps", "vz_sp_mps", "power_w", "soc", "voltage_v"});
+                   "vx_sp_mps", "vy_sp_mps", "vz_sp_mps", "power_w", "soc", "voltage_v", "tilt_deg",
+                   "energy_idealised_j"});
     csv.Reserve(result.trajectory.size());
     for (const sim::TrajectorySample& t : result.trajectory) {
       csv.Add(t.step).Add((t.step + 1) * scenario.dt_s).Add(t.uav);
       csv.Add(t.p_WB.x()).Add(t.p_WB.y()).Add(t.p_WB.z());
       csv.Add(t.v_WB.x()).Add(t.v_WB.y()).Add(t.v_WB.z()).Add(t.energy_j);
       csv.Add(t.v_sp_W.x()).Add(t.v_sp_W.y()).Add(t.v_sp_W.z());
-      csv.Add(t.power_w).Add(t.soc).Add(t.voltage_v).EndRow();
+      csv.Add(t.power_w).Add(t.soc).Add(t.voltage_v).Add(t.tilt_rad * kDegPerRad).Add(t.energy_idealised_j).EndRow();
     }
     csv.Save(dir / "trajectory.csv");
   }
@@ -228,6 +230,9 @@ void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenari
     RenderTrackingFigure(dir / "tracking.png", dir / "tracking.svg", result);
   }
   if (m.energy_model == sim::EnergyModel::kPhysical) RenderEnergyFigure(dir / "energy.png", dir / "energy.svg", m, result.fleet_energy);
+  if (replay.write && !result.trajectory.empty()) {
+    WriteReplay(dir / "replay.html", {scenario, history, m, result.trajectory}, replay.stride);
+  }
 }
 
 }  // namespace firetrack::io

@@ -1,6 +1,6 @@
 #pragma once
 // The files `firetrack simulate` writes (DESIGN section 14): metrics.json, trajectory.csv,
-// final.png and final.svg.
+// final.png and final.svg, the tracking and energy figures, and replay.html (section 18).
 
 #include <filesystem>
 #include <string>
@@ -39,11 +39,19 @@ void RenderTrackingFigure(const std::filesystem::path& png_path, const std::file
 void RenderEnergyFigure(const std::filesystem::path& png_path, const std::filesystem::path& svg_path,
                         const sim::RunMetrics& m, const sim::FleetEnergySeries& fleet);
 
+/// Whether and how `simulate` writes replay.html (DESIGN section 18, io/replay.hpp).
+struct ReplayOptions {
+  bool write = true;  // --no-replay: false
+  int stride = 0;     // boundary points every `stride` steps; 0: the size rule's
+};
+
 /// Writes metrics.json, trajectory.csv (when recorded), final.png and final.svg into `dir`
 /// (which must exist), each atomically; rigid-body runs with a trajectory also get
-/// tracking.png and tracking.svg, and runs under physical energy energy.png and energy.svg.
+/// tracking.png and tracking.svg, runs under physical energy energy.png and energy.svg, and
+/// runs with a trajectory replay.html unless `replay` says not to.
 void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenario& scenario,
                             const core::Gains& gains, const fire::FireHistory& history,
-                            const sim::RunResult& result, const RunProvenance& provenance);
+                            const sim::RunResult& result, const RunProvenance& provenance,
+                            const ReplayOptions& replay = {});
 
 }  // namespace firetrack::io

@@ -1,5 +1,5 @@
 // firetrack replay viewer (DESIGN section 18). A classic script, inlined into replay.html
-// after the data block <script type="application/json" id="replay-data">: it decodes the
+// after the data block (the JSON script element #replay-data): it decodes the
 // run (format 1, base64 little-endian typed arrays), draws the map on a canvas and the
 // time series in the side panel, and redraws only when the step, the view or a layer
 // changes (a requestAnimationFrame loop while playing). Nothing is fetched.
@@ -101,15 +101,19 @@
     const uav = need(raw, 'uav');
     const series = need(raw, 'series');
     const frames = typedArray(need(boundary, 'frame_steps', 'boundary'), Uint32Array, null, 'boundary.frame_steps');
-    const offsets = typedArray(need(boundary, 'offsets', 'boundary'), Uint32Array, frames.length + 1, 'boundary.offsets');
-    // boundary.xy is most of the file: it is decoded after the first frame (frames drawn
-    // before that decode their own slice), so only its length is checked here.
-    const xyText = need(boundary, 'xy', 'boundary');
-    if (typeof xyText !== 'string') throw new DataError('boundary.xy: expected a base64 string');
-    const xyBytes = xyText.length / 4 * 3 - (xyText.endsWith('==') ? 2 : xyText.endsWith('=') ? 1 : 0);
-    if (xyText.length % 4 !== 0 || xyBytes !== offsets[frames.length] * 4) {
-      throw new DataError('boundary.xy: ' + xyBytes + ' bytes, offsets end at point ' + offsets[frames.length] +
-                          ' (' + offsets[frames.length] * 4 + ' bytes)');
+    // Kept frames as cell indices (iy * nx + ix): every keyframe_every-th whole, the others
+    // as the cells they lost, then those they gained, against the frame before.
+    const counts = typedArray(need(boundary, 'counts', 'boundary'), Uint32Array, 2 * frames.length, 'boundary.counts');
+    const cells = typedArray(need(boundary, 'cells', 'boundary'), Uint32Array, null, 'boundary.cells');
+    const keyEvery = positiveInt(need(boundary, 'keyframe_every', 'boundary'), 'boundary.keyframe_every');
+    if (keyEvery < 1) throw new DataError('boundary.keyframe_every: must be at least 1');
+    const offsets = new Uint32Array(frames.length + 1);
+    for (let f = 0; f < frames.length; ++f) offsets[f + 1] = offsets[f] + counts[2 * f] + counts[2 * f + 1];
+    if (offsets[frames.length] !== cells.length) {
+      throw new DataError('boundary.cells: ' + cells.length + ' cells, the counts add up to ' + offsets[frames.length]);
+    }
+    for (let j = 0; j < cells.length; ++j) {
+      if (cells[j] >= nx * ny) throw new DataError('boundary.cells: cell ' + cells[j] + ' is outside the ' + nx + ' x ' + ny + ' grid');
     }
     const crashedList = need(uav, 'crashed_step', 'uav');
     if (!Array.isArray(crashedList) || crashedList.length !== n) throw new DataError('uav.crashed_step: expected ' + n + ' entries');
@@ -126,7 +130,8 @@
       nx: nx, ny: ny, cell: Number(need(grid, 'cell_m', 'grid')),
       firstBurn: typedArray(need(grid, 'first_burn', 'grid'), Uint32Array, nx * ny, 'grid.first_burn'),
       fim: typedArray(need(grid, 'fim_final', 'grid'), Float32Array, nx * ny, 'grid.fim_final'),
-      frames: frames, offsets: offsets, xy: null, xyText: xyText,
+      frames: frames, counts: counts, cells: cells, offsets: offsets, keyEvery: keyEvery,
+      boundaryCache: {f: -1, set: null},
       start: typedArray(need(uav, 'start', 'uav'), Float32Array, n * 3, 'uav.start'),
       p: typedArray(need(uav, 'p', 'uav'), Float32Array, perStep * 3, 'uav.p'),
       speed: typedArray(uav.speed_mps, Float32Array, perStep, 'uav.speed_mps', true),
@@ -156,26 +161,6 @@
     return parts.length ? first + Array.from(parts, (p) => p.textContent).join('') : first;
   }
 
-  // JSON.parse of the data block, without copying boundary.xy (most of the text, one
-  // base64 string): its value is cut out, the rest parsed, and the slice put back. Any
-  // surprise (no such key, an escape inside it) falls back to a plain JSON.parse.
-  function parseData(text) {
-    const key = '"xy":"';
-    const i = text.indexOf(key);
-    if (i >= 0) {
-      const s = i + key.length, e = text.indexOf('"', s);
-      const slash = text.indexOf('\\', s);
-      if (e > s && (slash < 0 || slash > e)) {
-        const raw = JSON.parse(text.slice(0, s) + text.slice(e));
-        if (raw && raw.boundary && raw.boundary.xy === '') {
-          raw.boundary.xy = text.slice(s, e);
-          return raw;
-        }
-      }
-    }
-    return JSON.parse(text);
-  }
-
   // ---------------------------------------------------------------- run queries
   function isDown(run, u, K) {
     const c = run.crashed[u];
@@ -200,25 +185,26 @@
     return lo - 1;
   }
 
-  // Boundary points of frame f as [Uint16Array, index of the frame's first point in it].
-  function boundaryPoints(run, f) {
-    const i0 = run.offsets[f], i1 = run.offsets[f + 1];
-    if (run.xy) return [run.xy, i0];
-    // Decode only the base64 quads that hold bytes [4 i0, 4 i1).
-    const c0 = Math.floor(4 * i0 / 3) * 4, c1 = Math.min(run.xyText.length, Math.ceil(4 * i1 / 3) * 4);
-    const bytes = base64Bytes(run.xyText.slice(c0, c1), 'boundary.xy');
-    const skip = 4 * i0 - c0 / 4 * 3;
-    const out = new Uint16Array(2 * (i1 - i0));
-    const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-    for (let j = 0; j < out.length; ++j) out[j] = view.getUint16(skip + 2 * j, true);
-    return [out, 0];
-  }
-
-  // Decodes all boundary points (once).
-  function decodeBoundary(run) {
-    if (run.xy) return;
-    run.xy = typedArray(run.xyText, Uint16Array, run.offsets[run.frames.length] * 2, 'boundary.xy');
-    run.xyText = null;
+  // The cells of boundary frame f, as a Set: rebuilt from its keyframe, or carried on from
+  // the frame last asked for when that lies between them (playback asks in order).
+  function boundaryCells(run, f) {
+    const cache = run.boundaryCache;
+    if (cache.f === f) return cache.set;
+    let g = f - f % run.keyEvery;
+    let set = new Set();
+    if (cache.f >= g && cache.f < f) {
+      g = cache.f + 1;
+      set = cache.set;
+    }
+    for (; g <= f; ++g) {
+      const o = run.offsets[g], removed = run.counts[2 * g], added = run.counts[2 * g + 1];
+      if (g % run.keyEvery === 0) set.clear();
+      for (let j = o; j < o + removed; ++j) set.delete(run.cells[j]);
+      for (let j = o + removed; j < o + removed + added; ++j) set.add(run.cells[j]);
+    }
+    cache.f = f;
+    cache.set = set;
+    return set;
   }
 
   // A per-step series (length steps + 1, NaN where unknown) from an array laid out
@@ -540,13 +526,13 @@
       const {ctx, run, dpr} = this;
       const f = frameAt(run, K);
       if (f < 0) return;
-      const [xy, i0] = boundaryPoints(run, f);
-      const i1 = i0 + (run.offsets[f + 1] - run.offsets[f]);
-      const sx = run.width / 65535 * this.ppm, sy = run.height / 65535 * this.ppm;
+      const cells = boundaryCells(run, f);
+      const scale = run.cell * this.ppm;
       const dot = (radius) => {
         ctx.beginPath();
-        for (let j = i0; j < i1; ++j) {
-          const x = this.ox + xy[2 * j] * sx, y = this.oy - xy[2 * j + 1] * sy;
+        for (const c of cells) {
+          const ix = c % run.nx, iy = (c - ix) / run.nx;
+          const x = this.ox + (ix + 0.5) * scale, y = this.oy - (iy + 0.5) * scale;
           ctx.moveTo(x + radius, y);
           ctx.arc(x, y, radius, 0, 2 * Math.PI);
         }
@@ -759,7 +745,7 @@
 
   function start() {
     const tStart = performance.now();
-    const raw = parseData(dataText());
+    const raw = JSON.parse(dataText());
     const tParsed = performance.now();
     const run = decodeRun(raw);
     const tDecoded = performance.now();
@@ -1117,9 +1103,6 @@
     const tBuilt = performance.now();
     drawAll();
     hooks.firstFrameMs = performance.now();
-    setTimeout(() => {
-      try { decodeBoundary(run); } catch (e) { showError(e.message); }
-    }, 0);
     // Where the first frame's time went [ms since navigation start].
     hooks.timings = {scriptStart: tStart, jsonParsed: tParsed, decoded: tDecoded, mapBuilt: tMap, panelBuilt: tBuilt, mapDrawn: tMapDrawn, firstFrame: hooks.firstFrameMs};
     hooks.ready = true;

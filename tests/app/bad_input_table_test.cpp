@@ -278,6 +278,41 @@ void AddStudyCases(std::vector<BadInput>& c) {
                kStudy + " --resume", {"{d}/out/checkpoint.txt", "no checkpoint"}});
 }
 
+// 10. Run directories for `firetrack replay` (the case's directory is the run directory).
+void AddReplayCases(std::vector<BadInput>& c) {
+  const std::string metrics_head = "{\"scenario\": \"train-1\", \"uav_count\": 1, ";
+  const std::string metrics_tail =
+      "\"dt_s\": 1, \"dynamics\": \"kinematic\", \"energy_model\": \"idealised\", \"coverage_final\": 1, "
+      "\"coverage_mean\": 1, \"energy_remaining\": 1, \"collisions\": 0, \"crashed\": 0, "
+      "\"per_uav\": [{\"energy_initial_j\": 1e5, \"crashed_step\": -1}]}";
+  const std::string metrics = metrics_head + "\"steps\": 2, " + metrics_tail;
+  const std::string header = "step,t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,energy_j,vx_sp_mps,vy_sp_mps,vz_sp_mps\n";
+  const std::string row0 = "0,1,0,1000,1000,100,0,0,0,9e4,0,0,0\n";
+  const std::string kReplay = "replay {d}";
+  const std::string out = "{d}/out/replay.html";
+  c.push_back({"replay_no_metrics", {}, kReplay, {"{d}/metrics.json", "cannot open"}, out});
+  c.push_back({"replay_metrics_not_json", {{"metrics.json", "{\"scenario\": "}}, kReplay, {"{d}/metrics.json", "not valid JSON"}, out});
+  c.push_back({"replay_metrics_missing_steps", {{"metrics.json", metrics_head + metrics_tail}}, kReplay,
+               {"{d}/metrics.json", "key 'steps'", "missing"}, out});
+  c.push_back({"replay_metrics_nan_like_steps", {{"metrics.json", metrics_head + "\"steps\": \"two\", " + metrics_tail}}, kReplay,
+               {"{d}/metrics.json", "key 'steps'", "expected a number"}, out});
+  c.push_back({"replay_no_trajectory", {{"metrics.json", metrics}}, kReplay, {"{d}/trajectory.csv", "cannot open"}, out});
+  c.push_back({"replay_trajectory_column_missing", {{"metrics.json", metrics}, {"trajectory.csv", "step,uav,x_m\n"}}, kReplay,
+               {"{d}/trajectory.csv:1", "key 'y_m'", "column missing"}, out});
+  c.push_back({"replay_trajectory_bad_number",
+               {{"metrics.json", metrics}, {"trajectory.csv", header + row0 + "1,2,0,10x0,1000,100,0,0,0,9e4,0,0,0\n"}}, kReplay,
+               {"{d}/trajectory.csv:3", "key 'x_m'", "10x0"}, out});
+  c.push_back({"replay_trajectory_nan_position",
+               {{"metrics.json", metrics}, {"trajectory.csv", header + row0 + "1,2,0,nan,1000,100,0,0,0,9e4,0,0,0\n"}}, kReplay,
+               {"{d}/trajectory.csv:3", "key 'x_m'", "finite"}, out});
+  c.push_back({"replay_trajectory_too_few_rows", {{"metrics.json", metrics}, {"trajectory.csv", header + row0}}, kReplay,
+               {"{d}/trajectory.csv", "1 rows", "need 2"}, out});
+  c.push_back({"replay_trajectory_rows_out_of_order",
+               {{"metrics.json", metrics}, {"trajectory.csv", header + row0 + row0}}, kReplay,
+               {"{d}/trajectory.csv:3", "step-major"}, out});
+  c.push_back({"replay_stride_zero", {{"metrics.json", metrics}}, kReplay + " --replay-stride 0", {"command line", "--replay-stride"}, out});
+}
+
 std::vector<BadInput> Cases() {
   std::vector<BadInput> c;
   AddFileCases(c);
@@ -285,6 +320,7 @@ std::vector<BadInput> Cases() {
   AddCommandLineCases(c);
   AddLocationCases(c);
   AddStudyCases(c);
+  AddReplayCases(c);
   return c;
 }
 

@@ -140,7 +140,7 @@ TEST_F(CliTest, SimulateWritesEveryOutputAndTheHandTunedGainsCoverTrainOne) {
   const fs::path out = dir_ / "train-1";
   const RunOutcome o = Run("simulate --scenario train-1 --gains hand-tuned --out " + out.string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  for (const char* f : {"metrics.json", "trajectory.csv", "final.png", "final.svg"}) {
+  for (const char* f : {"metrics.json", "trajectory.csv", "final.png", "final.svg", "replay.html"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   std::ifstream in(out / "metrics.json");
@@ -158,7 +158,7 @@ TEST_F(CliTest, SimulateWritesEveryOutputAndTheHandTunedGainsCoverTrainOne) {
   std::getline(csv, line);
   EXPECT_EQ(line,
             "step,t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,energy_j,vx_sp_mps,vy_sp_mps,vz_sp_mps,power_w,soc,"
-            "voltage_v");
+            "voltage_v,tilt_deg,energy_idealised_j");
   std::size_t rows = 0;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 15u * 6000u);

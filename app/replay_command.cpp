@@ -1,0 +1,101 @@
+#include "app/replay_command.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli_checks.hpp"
+#include "app/progress.hpp"
+#include "core/error.hpp"
+#include "core/param_table.hpp"
+#include "core/text.hpp"
+#include "io/atomic_file.hpp"
+#include "io/config_reader.hpp"
+#include "io/replay.hpp"
+#include "io/replay_input.hpp"
+#include "io/staged_output.hpp"
+#include "sim/run_context.hpp"
+
+namespace firetrack::app {
+
+namespace {
+
+// The recorded FC and the one recomputed from the trajectory over the rebuilt fire agree to
+// rounding when the scenario is the run's (both are sums of the same doubles in one order).
+constexpr double kCoverageTolerance = 1e-9;
+
+sim::Scenario RunScenario(const ReplayOptions& o, const sim::RunMetrics& m, const std::string& metrics_file) {
+  sim::Scenario scenario;
+  if (o.scenario.empty()) {
+    try {
+      scenario = io::ReadScenario(m.scenario);
+    } catch (const core::InputError& e) {
+      throw core::InputError(metrics_file, 0, "scenario", "names scenario '" + core::Printable(m.scenario) +
+                                                              "', which is not a shipped one (" + e.what() +
+                                                              "); pass the run's scenario file with --scenario");
+    }
+  } else {
+    scenario = io::ReadScenario(o.scenario);
+  }
+  if (scenario.dt_s != m.dt_s) {
+    throw core::InputError(metrics_file, 0, "dt_s", "is " + core::FormatNumber(m.dt_s) + " s, the scenario's dt_s " +
+                                                        core::FormatNumber(scenario.dt_s) + " s: not the run's scenario");
+  }
+  scenario.fleet.uav_count = m.uav_count;
+  scenario.steps = m.steps;
+  return scenario;
+}
+
+}  // namespace
+
+void AddReplayStrideOption(CLI::App& cmd, int& stride) {
+  cmd.add_option("--replay-stride", stride,
+                 "replay.html keeps the fire boundary every N steps (default: the smallest N that keeps the file "
+                 "under 25 MiB; docs/replay.md)")
+      ->check(IntegerIn(1, 1000000));
+}
+
+void AddReplayOptions(CLI::App& cmd, bool& no_replay, int& stride) {
+  cmd.add_flag("--no-replay", no_replay, "Write no replay.html");
+  AddReplayStrideOption(cmd, stride);
+}
+
+CLI::App* AddReplayCommand(CLI::App& app, ReplayOptions& o) {
+  CLI::App* cmd = app.add_subcommand("replay", "Rebuild replay.html from a run directory (metrics.json, trajectory.csv)");
+  cmd->add_option("RUN_DIR", o.run_dir, "Directory written by firetrack simulate")->required();
+  cmd->add_option("--scenario", o.scenario, "The run's scenario, name or YAML file (default: the one metrics.json names)");
+  AddReplayStrideOption(*cmd, o.stride);
+  cmd->add_option("--out", o.out, "Output file (default: RUN_DIR/replay.html)");
+  return cmd;
+}
+
+void RunReplay(const ReplayOptions& o) {
+  const std::filesystem::path dir(o.run_dir);
+  const std::string metrics_file = (dir / "metrics.json").string();
+  const auto start = Clock::now();
+  io::RecordedRun run = io::ReadRecordedRun(dir);
+  const sim::RunMetrics& m = run.metrics;
+  sim::RunContext context;
+  const std::size_t index = context.AddScenario(RunScenario(o, m, metrics_file));
+  const std::filesystem::path out = o.out.empty() ? dir / "replay.html" : std::filesystem::path(o.out);
+  io::CheckWritableDirectory((out.has_parent_path() ? out.parent_path() : std::filesystem::path(".")).string(), "--out");
+
+  const io::ReplaySource source{context.scenario(index), context.history(index), m, run.trajectory,
+                                run.tilt_recorded, run.idealised_recorded};
+  const double fc = io::ReplayCoverage(source).back();
+  if (!(std::abs(fc - m.coverage_final) <= kCoverageTolerance)) {
+    throw core::InputError(metrics_file, 0, "coverage_final",
+                           "is " + core::FormatNumber(m.coverage_final) + ", but the trajectory over scenario '" +
+                               core::Printable(context.scenario(index).name) + "' covers " + core::FormatNumber(fc) +
+                               " at the last step: not the run's scenario (pass it with --scenario)");
+  }
+  std::cerr << "firetrack replay: " << m.scenario << ", " << m.uav_count << " UAVs, " << m.steps << " steps, "
+            << sim::DynamicsName(m.dynamics) << ", " << sim::EnergyModelName(m.energy_model) << " energy"
+            << (run.tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)") << "\n";
+  const int stride = o.stride > 0 ? o.stride : io::AutomaticReplayStride(source);
+  io::WriteReplay(out, source, stride);
+  std::cerr << "  wrote " << out.string() << " (" << std::filesystem::file_size(out) / 1024 << " KiB, boundary every "
+            << stride << " steps) in " << SecondsSince(start) << " s\n";
+}
+
+}  // namespace firetrack::app

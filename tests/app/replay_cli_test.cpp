@@ -1,0 +1,120 @@
+// End-to-end checks of replay.html (DESIGN section 18) through the executable: simulate
+// writes it, `firetrack replay RUN_DIR` rebuilds the same bytes from the run's files, older
+// run directories still replay, and a run directory that is not what it claims is refused.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/io/replay_page.hpp"
+
+#include "tests/test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using firetrack::test::ReadAll;
+using firetrack::test::RunOutcome;
+
+constexpr std::size_t kReplayLimitBytes = std::size_t{25} << 20;  // DESIGN section 18
+
+nlohmann::json PageData(const std::string& page) { return firetrack::test::ReplayPageData(page); }
+
+class ReplayCliTest : public ::testing::Test {
+ protected:
+  RunOutcome Run(const std::string& args) { return firetrack::test::RunFiretrack(args, dir_ / "log.txt"); }
+
+  // simulate into dir_/NAME; returns the run directory.
+  fs::path Simulate(const std::string& name, const std::string& args) {
+    const fs::path out = dir_ / name;
+    const RunOutcome o = Run("simulate --scenario train-1 --gains hand-tuned " + args + " --out " + out.string());
+    EXPECT_EQ(o.exit_code, 0) << o.output;
+    return out;
+  }
+
+  const firetrack::test::TempDir temp_;
+  const fs::path dir_ = temp_.path();
+};
+
+TEST_F(ReplayCliTest, TheReplayCommandRebuildsSimulatesPageByteForByte) {
+  for (const std::string args : {"--steps 300 --uavs 5", "--steps 20 --uavs 3 --dynamics rigid-body"}) {
+    const fs::path run = Simulate("run", args);
+    const std::string page = ReadAll(run / "replay.html");
+    ASSERT_FALSE(page.empty()) << args;
+    EXPECT_LT(page.size(), kReplayLimitBytes);
+    const RunOutcome o = Run("replay " + run.string() + " --out " + (dir_ / "again.html").string());
+    ASSERT_EQ(o.exit_code, 0) << o.output;
+    EXPECT_TRUE(page == ReadAll(dir_ / "again.html")) << args << ": the rebuilt page differs";
+    fs::remove_all(run);
+  }
+}
+
+TEST_F(ReplayCliTest, ARigidBodyPageCarriesTiltPowerSocAndBothEnergies) {
+  const fs::path run = Simulate("rigid", "--steps 20 --uavs 3 --dynamics rigid-body");
+  const nlohmann::json d = PageData(ReadAll(run / "replay.html"));
+  EXPECT_EQ(d["dynamics"], "rigid-body");
+  EXPECT_EQ(d["energy_model"], "physical");
+  EXPECT_TRUE(d["uav"]["tilt_deg"].is_string());
+  EXPECT_TRUE(d["uav"]["power_w"].is_string());
+  EXPECT_TRUE(d["uav"]["soc"].is_string());
+  EXPECT_TRUE(d["series"]["energy_idealised_j"].is_string());
+  EXPECT_FALSE(d["airframe"].get<std::string>().empty());
+}
+
+TEST_F(ReplayCliTest, NoReplayWritesNoneAndTheReplayCommandAddsItToTheRunDirectory) {
+  const fs::path run = Simulate("run", "--steps 50 --uavs 4 --no-replay");
+  EXPECT_FALSE(fs::exists(run / "replay.html"));
+  const RunOutcome o = Run("replay " + run.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_TRUE(fs::exists(run / "replay.html"));
+  EXPECT_EQ(PageData(ReadAll(run / "replay.html"))["steps"], 50);
+}
+
+// A trajectory.csv of a version before the replay (no tilt_deg, no energy_idealised_j
+// columns) still replays: the same fire coverage, no tilt and no second energy.
+TEST_F(ReplayCliTest, AnOlderRunDirectoryWithoutTheNewColumnsStillReplays) {
+  const fs::path run = Simulate("rigid", "--steps 20 --uavs 3 --dynamics rigid-body");
+  const nlohmann::json full = PageData(ReadAll(run / "replay.html"));
+  std::istringstream in(ReadAll(run / "trajectory.csv"));
+  std::string line, older;
+  while (std::getline(in, line)) {
+    for (int drop = 0; drop < 2; ++drop) line.erase(line.rfind(','));
+    older += line + "\n";
+  }
+  ASSERT_EQ(older.find("tilt_deg"), std::string::npos);
+  firetrack::test::WriteFile(run / "trajectory.csv", older);
+  fs::remove(run / "replay.html");
+  const RunOutcome o = Run("replay " + run.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("tilt not shown"), std::string::npos) << o.output;
+  const nlohmann::json d = PageData(ReadAll(run / "replay.html"));
+  EXPECT_TRUE(d["uav"]["tilt_deg"].is_null());
+  EXPECT_TRUE(d["series"]["energy_idealised_j"].is_null());
+  EXPECT_EQ(d["series"]["fc"], full["series"]["fc"]);
+  EXPECT_EQ(d["uav"]["p"], full["uav"]["p"]);
+}
+
+TEST_F(ReplayCliTest, AnotherScenarioThanTheRunsIsRefusedAndNothingIsWritten) {
+  const fs::path run = Simulate("run", "--steps 200 --uavs 4 --no-replay");
+  const RunOutcome o = Run("replay " + run.string() + " --scenario test-2");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_EQ(o.output.find("firetrack: error: " + (run / "metrics.json").string() + ": key 'coverage_final'"), 0u) << o.output;
+  EXPECT_FALSE(fs::exists(run / "replay.html"));
+}
+
+// A run directory named like the scenario (simulate --out train-1) replays from where it was
+// made: the directory does not hide the shipped scenario metrics.json names.
+TEST_F(ReplayCliTest, ARunDirectoryNamedLikeItsScenarioReplays) {
+  const std::string in_dir = "cd " + dir_.string() + " && " + FIRETRACK_BINARY;
+  const std::string log = " > " + (dir_ / "log.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system((in_dir + " simulate --scenario train-1 --gains hand-tuned --steps 30 --no-replay --out train-1" + log).c_str()), 0)
+      << ReadAll(dir_ / "log.txt");
+  ASSERT_EQ(std::system((in_dir + " replay train-1" + log).c_str()), 0) << ReadAll(dir_ / "log.txt");
+  EXPECT_TRUE(fs::exists(dir_ / "train-1" / "replay.html"));
+}
+
+}  // namespace
