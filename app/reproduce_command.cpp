@@ -74,6 +74,7 @@ CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& o) {
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->capture_default_str();
   cmd->add_flag("--kinematic-only", o.kinematic_only,
                 "Skip the rigid-body flights that compare idealised and physical energy");
+  cmd->add_flag("--no-replay", o.no_replay, "Write no replay.html of the main fleet's runs (figures/replay-*.html)");
   return cmd;
 }
 
@@ -100,7 +101,7 @@ void RunReproduce(const ReproduceOptions& o) {
   const auto fire_start = Clock::now();
   sim::RunContext context;
   sim::ReproductionSettings settings{e.uav_count, e.ablation_uav_count, e.train_scenarios.size(), balanced.gains,
-                                     in.hand_tuned, !o.kinematic_only, {}};
+                                     in.hand_tuned, !o.kinematic_only, {}, !o.no_replay};
   for (sim::Scenario& s : in.scenarios) context.AddScenario(std::move(s));
   for (sim::Airframe& a : in.airframes) settings.airframes.push_back(static_cast<int>(context.AddAirframe(std::move(a))));
   times.all_fires_s = SecondsSince(fire_start);

@@ -13,6 +13,7 @@ struct ReproduceOptions {
   unsigned threads = 0;              // 0: one per hardware thread
   std::string out = "out/reproduce";
   bool kinematic_only = false;       // skip the rigid-body comparison of idealised and physical energy
+  bool no_replay = false;            // write no figures/replay-*.html
 };
 
 CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& options);

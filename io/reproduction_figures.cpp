@@ -1,4 +1,5 @@
 #include "io/reproduction_report.hpp"
+#include "io/replay.hpp"
 #include "io/simulation_output.hpp"
 #include "sim/batch.hpp"
 
@@ -15,8 +16,11 @@ void RenderReproductionFigures(const std::filesystem::path& dir, const sim::RunC
     }
     const std::string stem = FigureStem(context.scenario(key.scenario).name, key.uav_count);
     if (key.dynamics == sim::Dynamics::kKinematic) {
-      RenderRunFigure(dir / (stem + ".png"), dir / (stem + ".svg"), sim::JobScenario(context, plan.batch[j]),
-                      context.history(key.scenario), r);
+      const sim::Scenario scenario = sim::JobScenario(context, plan.batch[j]);
+      RenderRunFigure(dir / (stem + ".png"), dir / (stem + ".svg"), scenario, context.history(key.scenario), r);
+      if (!r.trajectory.empty()) {
+        WriteReplay(dir / ("replay-" + stem + ".html"), {scenario, context.history(key.scenario), r.metrics, r.trajectory});
+      }
     } else if (key.uav_count == settings.uav_count) {
       RenderEnergyFigure(dir / ("energy-" + stem + ".png"), dir / ("energy-" + stem + ".svg"), r.metrics,
                          r.fleet_energy);

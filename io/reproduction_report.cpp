@@ -234,6 +234,11 @@ void FiguresSection(Report& r) {
       const std::string stem = "energy-" + FigureStem(name, s.main.uav_count);
       r.md << "![" << stem << "](figures/" << stem << ".png)\n";
     }
+    if (s.replays) {
+      const std::string stem = "replay-" + FigureStem(name, s.main.uav_count);
+      r.md << "\nWatch the " << s.main.uav_count << "-UAV run: [" << stem << ".html](figures/" << stem
+           << ".html) (open it in a browser; docs/replay.md)\n";
+    }
     r.md << "\n";
   }
   r.md << "All runs: `evaluation.csv`; the evolution: `evolve/generations.csv`, `evolve/front.csv`, "

@@ -35,10 +35,13 @@ void Add(ReproductionPlan& plan, const PlanKey& key, const ReproductionSettings&
   job.energy = key.energy;
   const bool rigid = key.dynamics == Dynamics::kRigidBody;
   if (rigid) job.airframe = s.airframes.at(key.scenario);
-  // The figures need the tracks of the kinematic nearest-point runs and the energy series of
-  // the rigid-body ones; the other runs give only their metrics.
+  // The figures need the tracks of the kinematic nearest-point runs (and the main fleet's
+  // trajectories, for the replays) and the energy series of the rigid-body ones; the other
+  // runs give only their metrics.
   const bool figure = !rigid && key.target == BoundaryTarget::kNearest && key.gains == PlanGains::kBalanced;
-  job.record = {.tracks = figure, .summary_only = !figure && !rigid};
+  job.record = {.trajectory = figure && s.replays && key.uav_count == s.uav_count,
+                .tracks = figure,
+                .summary_only = !figure && !rigid};
   plan.keys.push_back(key);
   plan.batch.push_back(job);
 }
@@ -179,6 +182,7 @@ ReproductionSummary SummariseReproduction(const RunContext& context, const Repro
   r.re_bound = 1.0 - first.steps * r.cheapest_step_j / r.initial_energy_j;
   r.boundary_points = first.control.boundary_points;
   r.rigid_body = settings.rigid_body;
+  r.replays = settings.replays;
   if (!settings.rigid_body) return r;
   const Airframe& a = context.airframe(static_cast<std::size_t>(settings.airframes.at(0)));
   r.airframe = a.name;

@@ -26,6 +26,8 @@ struct ReproductionSettings {
   core::Gains hand_tuned;             // the reference gains
   bool rigid_body = true;             // also fly the balanced gains as rigid bodies on batteries
   std::vector<int> airframes;         // rigid body: per scenario, its airframe's index in the context
+  bool replays = true;                // record the trajectories of the kinematic figure runs of the
+                                      // main fleet, for their replay.html (DESIGN section 18)
 };
 
 /// Which gains a job flies.
@@ -108,6 +110,7 @@ struct ReproductionSummary {
   int boundary_points = 0;  // m of the nearest-point rule
   // Rigid-body flights: the first scenario's airframe and rates, its steady-flight powers.
   bool rigid_body = false;
+  bool replays = false;  // figures/replay-<scenario>-<uavs>uav.html of the main fleet were written
   std::string airframe;
   double physics_hz = 0.0, power_sample_hz = 0.0;
   CalibrationSettings calibration;

@@ -180,6 +180,12 @@ TEST_F(EvolveCliTest, ReproduceWritesTheReportWithBothColumns) {
   EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "train-1-6uav.png"));
   EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "test-1-3uav.png"));
   EXPECT_TRUE(fs::exists(dir_ / "rep" / "evolve" / "front.png"));
+  // The main fleet's kinematic run of each scenario has its replay, linked from the report;
+  // the reduced fleet has none.
+  EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "replay-train-1-6uav.html"));
+  EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "replay-test-1-6uav.html"));
+  EXPECT_FALSE(fs::exists(dir_ / "rep" / "figures" / "replay-test-1-3uav.html"));
+  EXPECT_NE(report.find("(figures/replay-test-1-6uav.html)"), std::string::npos);
   EXPECT_NE(output.find("total"), std::string::npos);  // where the time goes
   // The rigid-body comparison: both energy models on the same flights, both fleet sizes.
   EXPECT_NE(report.find("## Rigid-body flight: idealised against physical energy"), std::string::npos);
@@ -202,6 +208,19 @@ TEST_F(EvolveCliTest, ReproduceKinematicOnlySkipsThePhysics) {
   EXPECT_NE(report.find("| scenario | paper FC | paper RE | our FC | our RE"), std::string::npos);
   EXPECT_EQ(report.find("Rigid-body flight"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "rep" / "evaluation-rigid-body.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "replay-train-1-6uav.html"));
+}
+
+TEST_F(EvolveCliTest, ReproduceNoReplayWritesNoReplayAndNoLink) {
+  std::string output;
+  ASSERT_EQ(Run("reproduce --kinematic-only --no-replay --experiment " + experiment_.string() + " --out " +
+                    (dir_ / "rep").string(),
+                &output),
+            0)
+      << output;
+  EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "train-1-6uav.png"));
+  EXPECT_FALSE(fs::exists(dir_ / "rep" / "figures" / "replay-train-1-6uav.html"));
+  EXPECT_EQ(Read(dir_ / "rep" / "report.md").find("replay-"), std::string::npos);
 }
 
 }  // namespace
