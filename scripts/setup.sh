@@ -12,6 +12,7 @@ packages=(build-essential cmake ninja-build pkg-config git
           libbullet-dev libsundials-dev libpagmo-dev libboost-serialization-dev libtbb-dev
           libopenmpi-dev openmpi-bin  # the MPI executor and `mpirun -np N firetrack` (docs/cluster.md)
           clang-14 libfuzzer-14-dev  # only scripts/fuzz.sh: libFuzzer targets (tests/fuzz)
+          chromium  # only the replay's browser tests (tests/browser, headless)
           python3)  # python3: only scripts/check-rigid-body.sh reads metrics.json with it
 missing=()
 for p in "${packages[@]}"; do

@@ -15,3 +15,15 @@ target_link_libraries(firetrack_tests PRIVATE nlohmann_json::nlohmann_json)
 if(FIRETRACK_HAVE_MPI)
   target_compile_definitions(firetrack_tests PRIVATE FIRETRACK_HAVE_MPI FIRETRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+# The replay page in a real browser (tests/browser): headless Chromium (scripts/setup.sh
+# installs it). Without it the test fails and says so, rather than vanishing. Not in the
+# sanitizer tree: it tests the page, not C++.
+if(NOT FIRETRACK_SANITIZE)
+  find_program(FIRETRACK_CHROMIUM chromium)
+  if(FIRETRACK_CHROMIUM)
+    add_test(NAME replay_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:firetrack>)
+  else()
+    add_test(NAME replay_browser COMMAND sh -c "echo 'chromium is not installed (scripts/setup.sh installs it)'; exit 1")
+  endif()
+  set_tests_properties(replay_browser PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The replay's browser tests (DESIGN section 18), run by CTest: flies a whole 6000-step
+# kinematic run of train-1 (the size of a real replay) and a short rigid-body one with
+# physical energy, then opens both replay.html files in headless Chromium
+# (tests/browser/replay_browser_test.py). Usage: run.sh FIRETRACK_BINARY [SCREENSHOT_DIR]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+binary=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$binary" simulate --scenario train-1 --gains hand-tuned --out "$work/kinematic" 2>"$work/kinematic.log" ||
+  { cat "$work/kinematic.log"; exit 1; }
+"$binary" simulate --scenario train-1 --gains hand-tuned --dynamics rigid-body --steps 600 \
+  --out "$work/rigid" 2>"$work/rigid.log" || { cat "$work/rigid.log"; exit 1; }
+args=(--kinematic "$work/kinematic/replay.html" --rigid "$work/rigid/replay.html")
+[ -n "${2:-}" ] && args+=(--screenshot-dir "$2")
+exec python3 "$here/replay_browser_test.py" "${args[@]}"
