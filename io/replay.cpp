@@ -25,7 +25,9 @@ namespace {
 static_assert(std::endian::native == std::endian::little, "the page reads little-endian typed arrays");
 
 constexpr std::uint32_t kNeverBurnt = std::numeric_limits<std::uint32_t>::max();
-constexpr std::size_t kKeyframeEvery = 64;  // boundary frames kept whole; the others as changes
+constexpr std::size_t kKeyframeEvery = 64;
+// The page's script, in the order it is inlined into one function (viewer/README.md).
+constexpr std::array<std::string_view, 4> kScriptParts = {"data.js", "map.js", "charts.js", "page.js"};  // boundary frames kept whole; the others as changes
 
 // Bytes of the base64 text of `raw` bytes.
 constexpr std::size_t Base64Bytes(std::size_t raw) { return 4 * ((raw + 2) / 3); }
@@ -343,6 +345,8 @@ int AutomaticReplayStride(const ReplaySource& s) {
   return std::max(1, s.metrics.steps);
 }
 
+std::span<const std::string_view> ReplayScriptParts() { return kScriptParts; }
+
 std::string ReplayHtml(const ReplaySource& source, int stride) {
   CheckSource(source);
   if (stride < 0) throw std::invalid_argument("replay: the boundary stride must be >= 0 (0: automatic)");
@@ -350,7 +354,9 @@ std::string ReplayHtml(const ReplaySource& source, int stride) {
   std::string page(Viewer("replay.html"));
   ReplaceMarkerLine(page, "<!--@FIRETRACK_STYLE@-->", "<style>\n" + std::string(Viewer("replay.css")) + "</style>");
   ReplaceMarkerLine(page, "<!--@FIRETRACK_DATA@-->", DataElements(ScriptSafe(ReplayJson(source, stride).dump())));
-  ReplaceMarkerLine(page, "<!--@FIRETRACK_SCRIPT@-->", "<script>\n" + std::string(Viewer("replay.js")) + "</script>");
+  std::string script = "<script>\n(function () {\n'use strict';\n";
+  for (const std::string_view part : kScriptParts) script += Viewer(part);
+  ReplaceMarkerLine(page, "<!--@FIRETRACK_SCRIPT@-->", script + "})();\n</script>");
   return page;
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "fire/fire_history.hpp"
 #include "sim/metrics.hpp"
@@ -44,6 +45,9 @@ std::size_t ReplayBoundaryBytes(const ReplaySource& source, int stride);
 /// The smallest stride (boundary points kept every `stride` steps, and at the last step)
 /// whose data fit kReplayDataBudgetBytes, or whose boundary fits kReplayBoundaryFloorBytes.
 int AutomaticReplayStride(const ReplaySource& source);
+
+/// viewer/'s script files in the order the page inlines them.
+std::span<const std::string_view> ReplayScriptParts();
 
 /// The page. `stride` 0: AutomaticReplayStride. Throws std::invalid_argument when the
 /// trajectory does not match the metrics (row count, order) or stride < 0.

@@ -176,7 +176,8 @@ TEST_F(ReplayTest, PageIsSelfContainedAndItsSizeIsTheEstimatePlusThePageCode) {
   // The data are the estimate to within the JSON keys and numbers around them (< 4 KiB);
   // the rest is viewer/ as built in.
   std::size_t code = 0;
-  for (const char* name : {"replay.html", "replay.css", "replay.js"}) code += ViewerFile(name)->size();
+  for (const char* name : {"replay.html", "replay.css"}) code += ViewerFile(name)->size();
+  for (const std::string_view name : ReplayScriptParts()) code += ViewerFile(name)->size();
   const double data = static_cast<double>(page.size()) - static_cast<double>(code);
   EXPECT_NEAR(data, static_cast<double>(ReplayDataBytes(source, 1)), 4096.0);
   // A coarser stride keeps fewer boundary points: the file shrinks by what the estimate says.
