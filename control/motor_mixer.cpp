@@ -30,7 +30,17 @@ MotorMixer::MotorMixer(const core::AirframeParams& airframe) {
   inv_k_f_ = 1.0 / airframe.thrust_coefficient;
 }
 
-double MotorMixer::MaxScale(const core::Vec4& f, const core::Vec4& d) const {
+inline double MotorMixer::MaxScale(const core::Vec4& f, const core::Vec4& d) const {
+  // The common case, the whole delta fits, in one predictable branch: with f inside, this
+  // is exactly the loop's condition for leaving s at 1 (the same subtractions and
+  // comparisons), whereas the loop's branch on the sign of each d_i (roll and pitch torques
+  // are noise around zero in steady flight) is mispredicted about every other time.
+  bool fits = true;
+  for (int i = 0; i < 4; ++i) fits = fits & (d[i] <= f_max_n_ - f[i]) & (d[i] >= f_min_n_ - f[i]);
+  return fits ? 1.0 : CutScale(f, d);
+}
+
+double MotorMixer::CutScale(const core::Vec4& f, const core::Vec4& d) const {
   double s = 1.0;
   for (int i = 0; i < 4; ++i) {
     // Room left towards the limit that d_i pushes against; room >= 0 since f is inside.

@@ -46,6 +46,8 @@ class MotorMixer {
  private:
   // Largest s in [0, 1] with f + s d inside [f_min, f_max] for every rotor (f inside already).
   double MaxScale(const core::Vec4& f, const core::Vec4& d) const;
+  // MaxScale where some rotor's delta does not fit whole (s < 1, or a NaN delta).
+  double CutScale(const core::Vec4& f, const core::Vec4& d) const;
 
   Eigen::Matrix4d allocation_;  // rows T, tau_x, tau_y, tau_z; columns rotors FR, RL, FL, RR
   core::Vec4 per_tau_x_;        // rotor thrust per unit roll torque (column 1 of the inverse) [1/m]

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -103,6 +104,37 @@ TEST(MotorMixerTest, YawGetsOnlyTheRoomRollAndPitchLeave) {
   EXPECT_NEAR(wrench[2], tau.y(), 1e-9);
   EXPECT_NEAR(wrench[3], a.yaw_scale * tau.z(), 1e-9);
   ExpectWithinSpeedLimits(a);
+}
+
+TEST(MotorMixerTest, TheScaleIsOneUpToTheLimitAndContinuousBeyondIt) {
+  // Roll torque tau: the mixer adds +-tau / (4 |y|) to two rotors each, so at the hover
+  // collective f = W / 4 the rotors reach f_min at tau* = 4 |y| (f - f_min) (f_min is nearer
+  // than f_max: 4.1 N against 6.1 N). Up to tau* the scale is 1 and the torque delivered
+  // whole; beyond it the scale is tau* / tau (the rotors pinned at f_min), continuous at
+  // tau*. Checked on a grid through tau* to 1e-9 relative, and at tau* (1 +- 1e-12).
+  const MotorMixer mixer(kAirframe);
+  const double f = 0.25 * kWeight;
+  const double arm_y = std::abs(kAirframe.RotorPosition_B(0).y());
+  const double tau_star = 4.0 * arm_y * (f - kFMin);
+  ASSERT_LT(f - kFMin, kFMax - f);
+  for (double ratio : {0.5, 0.9, 0.999, 1.0 - 1e-12, 1.0 + 1e-12, 1.001, 1.1, 2.0, 10.0}) {
+    const double tau = ratio * tau_star;
+    const Allocation a = mixer.Allocate(kWeight, Vec3(tau, 0.0, 0.0));
+    const double expected = std::min(1.0, tau_star / tau);
+    EXPECT_NEAR(a.roll_pitch_scale, expected, 1e-9) << ratio;
+    EXPECT_EQ(a.yaw_scale, 1.0) << ratio;
+    EXPECT_GE(a.thrust_n.minCoeff(), kFMin) << ratio;
+    EXPECT_LE(a.thrust_n.maxCoeff(), kFMax) << ratio;
+    EXPECT_NEAR(RotorWrench(kAirframe, a.w_rad_s)[1], expected * tau, 1e-9 * tau_star) << ratio;
+    if (ratio < 1.0 - 1e-9) {
+      EXPECT_EQ(a.roll_pitch_scale, 1.0) << ratio;
+      EXPECT_FALSE(a.saturated()) << ratio;
+    }
+    if (ratio > 1.0 + 1e-9) {
+      EXPECT_TRUE(a.saturated()) << ratio;
+      EXPECT_NEAR(a.thrust_n.minCoeff(), kFMin, 1e-12 * kFMax) << ratio;
+    }
+  }
 }
 
 TEST(MotorMixerTest, CollectiveBeyondTheRotorRangeIsClampedBeforeAnyTorque) {
