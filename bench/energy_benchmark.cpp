@@ -8,7 +8,7 @@
 //    UAV-physics-step of each, energy_share = (B - A) / B from the summed times with the
 //    median, minimum and maximum of the rounds' shares, and the real-time factor with energy
 //    on. /0: the rotor
-//    power model at the default rigid_body.power_sample_hz (200 Hz, every 2nd physics
+//    power model at the default rigid_body.power_sample_hz (100 Hz, every 4th physics
 //    step); /1: at every physics step;
 //  - BM_EnergyShareInOneRun: the same share measured inside one physical run: the observer
 //    (rotor power model) timed on a sample of its calls, the batteries replayed with the
@@ -21,7 +21,7 @@
 //    integration, as a run has them, per UAV;
 //  the component counters give the share a second way: (power per physics step + battery per
 //  step / physics steps per step) / the /0 run's ns per UAV-physics-step (for the power
-//  model at every physics step; halve its share at the default 200 Hz).
+//  model at every physics step; quarter its share at the default 100 Hz).
 
 #include <benchmark/benchmark.h>
 

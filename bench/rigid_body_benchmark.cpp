@@ -14,7 +14,7 @@
 //    with the hand-tuned gains under rigid-body dynamics (fire history prebuilt; potential
 //    field, the shipped paper-quad's cascade (velocity loop 100 Hz, attitude loop 200 Hz,
 //    rate loop and mixer every physics step), rotor forces, drag, contacts, physical energy
-//    (the rotor power model at rigid_body.power_sample_hz, 200 Hz: every 2nd physics step;
+//    (the rotor power model at rigid_body.power_sample_hz, 100 Hz: every 4th physics step;
 //    the CVODE batteries every 1 s step), coverage), in slices of 50 steps, each timed
 //    between halves of bare Bullet runs of as many body-steps (B/2 C/2 A C/2 B/2, so that
 //    the VM's load, which drifts over seconds, hits all three alike), B with still bodies (the issue's

@@ -66,8 +66,8 @@ const core::ParamTable<RigidBodySettings>& RigidBodyParamTable() {
            "0 flies in still air");
     t.Real("power_sample_hz", &R::power_sample_hz, "Hz", Closed(1, 10000),
            "physical energy: the rotor power model is evaluated every round(physics_hz / this) physics steps (at "
-           "least every step) and held in between; 200 at 400 Hz physics changes a run's mean power by about 1e-5 "
-           "and halves the model's cost (docs/model.md)");
+           "least every step) and held in between; 100 at 400 Hz physics changes a run's mean power by about 1e-5 "
+           "and quarters the model's cost (docs/model.md)");
     return t;
   }();
   return table;

@@ -27,7 +27,7 @@ struct RigidBodySettings {
   std::string airframe = "paper-quad";  // airframe name (models/airframes/) or YAML file, non-empty
   double physics_hz = 400.0;            // fixed physics rate [Hz], [50, 10000]
   double wind_on_uav_scale = 1.0;       // the UAVs feel the fire's wind times this [-], [0, 10]
-  double power_sample_hz = 200.0;       // physical energy: rotor power evaluated at this rate [Hz], [1, 10000]
+  double power_sample_hz = 100.0;       // physical energy: rotor power evaluated at this rate [Hz], [1, 10000]
 };
 
 struct Scenario {

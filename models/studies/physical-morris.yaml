@@ -38,4 +38,4 @@ parameters:
   - {name: airframe.rotors.motor_time_constant_s, bounds: [0.015, 0.06], scale: log}  # half to twice the shipped 0.03 s
   - {name: airframe.controller.velocity_xy_p, bounds: [2, 5]}               # around the shipped 3.5 1/s
   - {name: scenario.rigid_body.wind_on_uav_scale, bounds: [0, 2]}           # no wind on the vehicles to twice the fire's
-  - {name: scenario.rigid_body.power_sample_hz, bounds: [50, 400], scale: log}  # the rotor model's sample rate (shipped 200)
+  - {name: scenario.rigid_body.power_sample_hz, bounds: [50, 400], scale: log}  # the rotor model's sample rate (shipped 100)

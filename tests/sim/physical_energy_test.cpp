@@ -134,21 +134,29 @@ TEST(PhysicalEnergyTest, AUavWhoseBatteryEmptiesLandsAndCountsAsCrashed) {
   EXPECT_EQ(r.metrics.coverage_final, MeasureCoverage(history.Boundary(s.steps - 1), FinalStates(r)).weighted());
 }
 
-TEST(PhysicalEnergyTest, SamplingRotorPowerAt200HzChangesTheMeanPowerByLessThan1e4) {
+TEST(PhysicalEnergyTest, SamplingRotorPowerAt100Or200HzChangesTheMeanPowerByLessThan3e4Or1e4) {
+  // Holding each sample over N physics steps biases a step's energy by about
+  // -(N - 1) / 2 steps times dP/dt: 0.5 steps at 200 Hz (N = 2 at 400 Hz physics), 1.5 at
+  // the shipped 100 Hz (N = 4). The 200 Hz bound (1e-4 relative, launch climb and first
+  // manoeuvres included) therefore scales to 3e-4 at 100 Hz; the flight itself is the same.
   Scenario s = ShortTrain1(3, 200);
   const core::Gains gains = io::ReadGains("hand-tuned");
   const Airframe airframe = io::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const FlightModel model{Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical};
-  ASSERT_EQ(s.rigid_body.power_sample_hz, 200.0);  // the default: every 2nd physics step at 400 Hz
-  const RunMetrics sampled = Fly(s, gains, history, model).metrics;
+  ASSERT_EQ(s.rigid_body.power_sample_hz, 100.0);  // the default: every 4th physics step at 400 Hz
+  ASSERT_EQ(s.rigid_body.physics_hz, 400.0);
+  const RunMetrics at_100 = Fly(s, gains, history, model).metrics;
+  s.rigid_body.power_sample_hz = 200.0;  // every 2nd physics step
+  const RunMetrics at_200 = Fly(s, gains, history, model).metrics;
   s.rigid_body.power_sample_hz = s.rigid_body.physics_hz;  // every physics step
   const RunMetrics full = Fly(s, gains, history, model).metrics;
-  // The launch climb and the first manoeuvres included: the held samples change the mean
-  // power by < 1e-4 relative, and not the flight at all.
-  EXPECT_NEAR(sampled.mean_power_w, full.mean_power_w, 1e-4 * full.mean_power_w);
-  EXPECT_NE(sampled.mean_power_w, full.mean_power_w);  // it is a different estimate
-  EXPECT_EQ(sampled.distance_flown_m, full.distance_flown_m);
+  EXPECT_NEAR(at_100.mean_power_w, full.mean_power_w, 3e-4 * full.mean_power_w);
+  EXPECT_NEAR(at_200.mean_power_w, full.mean_power_w, 1e-4 * full.mean_power_w);
+  EXPECT_NE(at_100.mean_power_w, full.mean_power_w);  // they are different estimates
+  EXPECT_NE(at_100.mean_power_w, at_200.mean_power_w);
+  EXPECT_EQ(at_100.distance_flown_m, full.distance_flown_m);
+  EXPECT_EQ(at_200.distance_flown_m, full.distance_flown_m);
 }
 
 TEST(PhysicalEnergyTest, PhysicalEnergyNeedsRigidBodyDynamics) {
