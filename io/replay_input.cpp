@@ -29,7 +29,7 @@ class MetricsJson {
   MetricsJson(std::string file, const std::string& text) : file_(std::move(file)) {
     try {
       j_ = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e400
       throw core::InputError(file_, 0, "", std::string("not valid JSON: ") + e.what());
     }
     if (!j_.is_object()) throw core::InputError(file_, 0, "", "expected a JSON object");
@@ -205,14 +205,23 @@ class TrajectoryCsv {
 
 }  // namespace
 
+RecordedRun ParseRecordedRun(const std::string& metrics_text, const std::string& metrics_file,
+                             std::string trajectory_text, const std::string& trajectory_file) {
+  RecordedRun run;
+  run.metrics = MetricsJson(metrics_file, metrics_text).Read();
+  TrajectoryCsv csv(trajectory_file, std::move(trajectory_text));
+  run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded);
+  return run;
+}
+
 RecordedRun ReadRecordedRun(const std::filesystem::path& dir) {
   const std::string metrics_file = (dir / "metrics.json").string();
   const std::string trajectory_file = (dir / "trajectory.csv").string();
-  RecordedRun run;
-  run.metrics = MetricsJson(metrics_file, ReadInputFile(metrics_file)).Read();
-  TrajectoryCsv csv(trajectory_file, ReadInputFile(trajectory_file, "", kMaxTrajectoryBytes));
-  run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded);
-  return run;
+  // metrics.json is checked before trajectory.csv is read: its faults are named first.
+  const std::string metrics_text = ReadInputFile(metrics_file);
+  MetricsJson(metrics_file, metrics_text).Read();
+  return ParseRecordedRun(metrics_text, metrics_file, ReadInputFile(trajectory_file, "", kMaxTrajectoryBytes),
+                          trajectory_file);
 }
 
 }  // namespace firetrack::io

@@ -4,6 +4,7 @@
 // version or an older one (docs/replay.md says which columns are needed).
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "sim/metrics.hpp"
@@ -26,5 +27,10 @@ struct RecordedRun {
 /// line and key for a missing file, malformed JSON or CSV, a missing key or column, a value
 /// out of range, or rows that do not make steps x uav_count step-major rows.
 RecordedRun ReadRecordedRun(const std::filesystem::path& dir);
+
+/// The same from the two files' texts; the names label the messages (the fuzz target's
+/// entry, tests/fuzz/run_fuzz.cpp).
+RecordedRun ParseRecordedRun(const std::string& metrics_text, const std::string& metrics_file,
+                             std::string trajectory_text, const std::string& trajectory_file);
 
 }  // namespace firetrack::io
