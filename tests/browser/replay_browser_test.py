@@ -29,7 +29,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import cdp  # noqa: E402
 
 CHECK_TIMEOUT_S = 60          # per check
-FIRST_FRAME_LIMIT_MS = 2000   # first complete draw, from navigation start
+FIRST_FRAME_LIMIT_MS = 2000   # first complete draw, from navigation start (--first-frame-limit-ms)
 SIZE_LIMIT_BYTES = 25 * 1024 * 1024
 VIEWPORT = (1600, 900)
 NEVER = 4294967295
@@ -490,12 +490,17 @@ def run_check(results, label, name, fn):
 
 
 def main(argv=None):
+    global FIRST_FRAME_LIMIT_MS
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--kinematic", required=True, help="replay.html of a kinematic run, or its directory")
     ap.add_argument("--rigid", required=True, help="replay.html of a rigid-body run, or its directory")
     ap.add_argument("--screenshot-dir", help="save kinematic.png and rigid-body.png here")
     ap.add_argument("--chromium", default=None, help="browser binary (default: $CHROMIUM or /usr/bin/chromium)")
+    ap.add_argument("--first-frame-limit-ms", type=float, default=FIRST_FRAME_LIMIT_MS,
+                    help="check 7's limit (default 2000, the issue's target; CTest passes a looser guard, "
+                         "bench/replay_first_frame.sh measures the target)")
     args = ap.parse_args(argv)
+    FIRST_FRAME_LIMIT_MS = args.first_frame_limit_ms
     files = [("kinematic", Replay(args.kinematic), False), ("rigid-body", Replay(args.rigid), True)]
     if args.screenshot_dir:
         os.makedirs(args.screenshot_dir, exist_ok=True)

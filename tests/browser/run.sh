@@ -3,6 +3,8 @@
 # kinematic run of train-1 (the size of a real replay) and a short rigid-body one with
 # physical energy, then opens both replay.html files in headless Chromium
 # (tests/browser/replay_browser_test.py). Usage: run.sh FIRETRACK_BINARY [SCREENSHOT_DIR]
+# The first frame is held to 10 s here, a guard against a page that stalls: a test on a
+# loaded CI machine is no place for the 2 s target, which bench/replay_first_frame.sh measures.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 binary=$1
@@ -12,6 +14,6 @@ trap 'rm -rf "$work"' EXIT
   { cat "$work/kinematic.log"; exit 1; }
 "$binary" simulate --scenario train-1 --gains hand-tuned --dynamics rigid-body --steps 600 \
   --out "$work/rigid" 2>"$work/rigid.log" || { cat "$work/rigid.log"; exit 1; }
-args=(--kinematic "$work/kinematic/replay.html" --rigid "$work/rigid/replay.html")
+args=(--kinematic "$work/kinematic/replay.html" --rigid "$work/rigid/replay.html" --first-frame-limit-ms "${FIRETRACK_FIRST_FRAME_LIMIT_MS:-10000}")
 [ -n "${2:-}" ] && args+=(--screenshot-dir "$2")
 exec python3 "$here/replay_browser_test.py" "${args[@]}"
