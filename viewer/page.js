@@ -352,11 +352,13 @@ function start() {
   canvas.addEventListener('pointercancel', endDrag);
 
   // Resizes: canvases follow their boxes (their CSS size is fixed, so this never
-  // changes the layout it observes).
+  // changes the layout it observes). A resized canvas is blank, so it is redrawn here, before
+  // the next paint: waiting for an animation frame showed blank canvases in between, and a
+  // headless screenshot taken at load (chromium --screenshot) caught them so.
   const observer = new ResizeObserver(() => {
     let changed = map.resize();
     for (const c of charts.concat(uavCharts)) { c.resize(); changed = changed || c.dirty; }
-    if (changed) requestDraw();
+    if (changed) drawAll();
   });
   observer.observe(el('map-wrap'));
   observer.observe(el('panel'));

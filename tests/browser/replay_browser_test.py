@@ -19,10 +19,12 @@ import json
 import os
 import re
 import signal
+import subprocess
 import sys
 import tempfile
 import time
 import urllib.parse
+import zlib
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -197,6 +199,63 @@ CHART_JS = """
   return {present: true, visible: visible, coloured: coloured, height: cv ? cv.height : 0, text: e.textContent};
 })(%s)
 """
+
+
+def png_pixels(path):
+    """(width, height, rows of RGB tuples) of an 8-bit RGB or RGBA PNG, read with zlib only."""
+    data = Path(path).read_bytes()
+    require(data[:8] == b"\x89PNG\r\n\x1a\n", "%s is not a PNG" % path)
+    at, idat, width, height, channels = 8, b"", 0, 0, 0
+    while at < len(data):
+        length = int.from_bytes(data[at:at + 4], "big")
+        kind, body = data[at + 4:at + 8], data[at + 8:at + 8 + length]
+        if kind == b"IHDR":
+            width, height = int.from_bytes(body[0:4], "big"), int.from_bytes(body[4:8], "big")
+            require(body[8] == 8 and body[9] in (2, 6) and body[12] == 0, "PNG: only 8-bit RGB/RGBA, not interlaced")
+            channels = 3 if body[9] == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        at += 12 + length
+    raw, stride, rows, prev = zlib.decompress(idat), width * channels, [], bytearray(width * channels)
+    for y in range(height):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - channels] if i >= channels else 0
+            b, c = prev[i], (prev[i - channels] if i >= channels else 0)
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append([tuple(line[x * channels:x * channels + 3]) for x in range(width)])
+        prev = line
+    return width, height, rows
+
+
+def check_plain_screenshot(chromium, replay, k):
+    """Chromium's own --screenshot of URL#t=K, as a user or a checker would take it: the map
+    shows the fire (boundary red and burnt orange pixels) and coverage circles (green)."""
+    with tempfile.TemporaryDirectory(prefix="firetrack-shot-") as tmp:
+        shot = Path(tmp) / "shot.png"
+        cmd = [chromium or os.environ.get("CHROMIUM", cdp.DEFAULT_CHROMIUM), "--headless=new", "--no-sandbox",
+               "--no-first-run", "--user-data-dir=" + str(Path(tmp) / "profile"), "--window-size=%d,%d" % VIEWPORT,
+               "--screenshot=" + str(shot), replay.url + "#t=%d" % k]
+        subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=60, check=False)
+        require(shot.is_file(), "chromium --screenshot wrote nothing")
+        width, height, rows = png_pixels(shot)
+    red = burnt = green = 0
+    for row in rows[:int(height * 0.9)]:                # above the controls
+        for r, g, b in row[:int(width * 0.7)]:          # the map, left of the panel
+            red += r > 200 and g < 60 and b < 60
+            burnt += 150 < r < 230 and 60 < g < 140 and b < 90
+            green += g > 100 and r < 60 and b < 60
+    require(red > 200 and burnt > 200 and green > 200,
+            "screenshot of #t=%d looks blank: %d red, %d burnt, %d green pixels" % (k, red, burnt, green))
+    return "#t=%d: %d boundary-red, %d burnt, %d green pixels on the map" % (k, red, burnt, green)
 
 
 def chart(page, key):
@@ -531,6 +590,8 @@ def main(argv=None):
                     run_check(results, label, "5 UAV panel", lambda: run.check_uav_panel(rigid))
                     run_check(results, label, "6 self-contained", run.check_self_contained)
                     run_check(results, label, "7 first frame", run.check_first_frame)
+                    run_check(results, label, "8 plain screenshot",
+                              lambda: check_plain_screenshot(args.chromium, replay, replay.steps // 2))
                     if args.screenshot_dir:
                         run_check(results, label, "screenshot", run.screenshot)
                     run_check(results, label, "1b console stays clean", run.check_still_clean)
