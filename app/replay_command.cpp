@@ -82,7 +82,7 @@ void RunReplay(const ReplayOptions& o) {
 
   const io::ReplaySource source{context.scenario(index), context.history(index), m, run.trajectory,
                                 run.tilt_recorded, run.idealised_recorded};
-  const double fc = io::ReplayCoverage(source).back();
+  const double fc = io::ReplayFinalCoverage(source);
   if (!(std::abs(fc - m.coverage_final) <= kCoverageTolerance)) {
     throw core::InputError(metrics_file, 0, "coverage_final",
                            "is " + core::FormatNumber(m.coverage_final) + ", but the trajectory over scenario '" +

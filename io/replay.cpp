@@ -1,13 +1,13 @@
 #include "io/replay.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
+#include <iterator>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
@@ -24,10 +24,10 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "the page reads little-endian typed arrays");
 
-constexpr std::uint32_t kNeverBurnt = std::numeric_limits<std::uint32_t>::max();
-constexpr std::size_t kKeyframeEvery = 64;
+constexpr std::uint32_t kPageNeverBurnt = std::numeric_limits<std::uint32_t>::max();  // grid.first_burn
+constexpr std::size_t kKeyframeEvery = 64;  // boundary frames kept whole; the others as changes
 // The page's script, in the order it is inlined into one function (viewer/README.md).
-constexpr std::array<std::string_view, 4> kScriptParts = {"data.js", "map.js", "charts.js", "page.js"};  // boundary frames kept whole; the others as changes
+constexpr std::array<std::string_view, 4> kScriptParts = {"data.js", "map.js", "charts.js", "page.js"};
 
 // Bytes of the base64 text of `raw` bytes.
 constexpr std::size_t Base64Bytes(std::size_t raw) { return 4 * ((raw + 2) / 3); }
@@ -91,6 +91,29 @@ bool Tilted(const ReplaySource& s) { return s.tilt_recorded && s.metrics.dynamic
 
 bool Crashed(const sim::UavSummary& u, int k) { return u.crashed_step >= 0 && k >= u.crashed_step; }
 
+// FC of step k: B(k) covered by the UAVs live at its end, at their recorded positions;
+// `uavs` is scratch of uav_count states.
+double CoverageAt(const ReplaySource& s, int k, std::vector<core::UavState>& uavs) {
+  const std::size_t n = uavs.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    uavs[i].p_WB = s.trajectory[static_cast<std::size_t>(k) * n + i].p_WB;
+    uavs[i].crashed = Crashed(s.metrics.per_uav[i], k);
+  }
+  return sim::MeasureCoverage(s.history.Boundary(k), uavs).weighted();
+}
+
+// Every array's base64 bytes but the boundary's.
+std::size_t FixedDataBytes(const ReplaySource& s) {
+  const sim::RunMetrics& m = s.metrics;
+  const std::size_t cells = s.history.first_burn_step().size();
+  const std::size_t rows = static_cast<std::size_t>(m.steps) * static_cast<std::size_t>(m.uav_count);
+  const std::size_t steps = static_cast<std::size_t>(m.steps);
+  const std::size_t per_row_floats = 3 + 2 + (Tilted(s) ? 1 : 0) + 2;  // p, speeds, tilt, power, soc
+  return 2 * Base64Bytes(4 * cells)                                    // first burn, final value
+         + Base64Bytes(12 * static_cast<std::size_t>(m.uav_count)) + per_row_floats * Base64Bytes(4 * rows) +
+         3 * Base64Bytes(4 * steps);
+}
+
 // One Float32 value per trajectory row.
 template <class F>
 std::vector<float> PerRow(std::span<const sim::TrajectorySample> rows, F&& f) {
@@ -107,7 +130,7 @@ nlohmann::ordered_json GridJson(const ReplaySource& s) {
   for (std::size_t c = 0; c < first.size(); ++c) {
     // A cell first reached in step k (0-based) is burnt from K = k + 1 on; beyond the run: never.
     const bool burns = first[c] != fire::FireHistory::kNeverBurnt && first[c] < s.metrics.steps;
-    first_burn[c] = burns ? static_cast<std::uint32_t>(first[c] + 1) : kNeverBurnt;
+    first_burn[c] = burns ? static_cast<std::uint32_t>(first[c] + 1) : kPageNeverBurnt;
     fim[c] = burns ? static_cast<float>(map.values()[c]) : 0.0f;
   }
   nlohmann::ordered_json g;
@@ -178,7 +201,7 @@ nlohmann::ordered_json UavJson(const ReplaySource& s) {
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (int a = 0; a < 3; ++a) p[3 * r + a] = static_cast<float>(rows[r].p_WB[a]);
   }
-  constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+  constexpr double kDegPerRad = 180.0 / std::numbers::pi;
   nlohmann::ordered_json u;
   u["start"] = Base64(start);
   u["p"] = Base64(p);
@@ -296,7 +319,8 @@ std::string_view Viewer(std::string_view name) {
 void ReplaceMarkerLine(std::string& page, std::string_view marker, const std::string& replacement) {
   const std::size_t at = page.find(marker);
   if (at == std::string::npos) throw std::logic_error("replay: viewer/replay.html has no " + std::string(marker));
-  const std::size_t begin = page.rfind('\n', at) == std::string::npos ? 0 : page.rfind('\n', at) + 1;
+  const std::size_t newline = page.rfind('\n', at);
+  const std::size_t begin = newline == std::string::npos ? 0 : newline + 1;
   const std::size_t end = std::min(page.find('\n', at), page.size());
   page.replace(begin, end - begin, replacement);
 }
@@ -305,18 +329,16 @@ void ReplaceMarkerLine(std::string& page, std::string_view marker, const std::st
 
 std::vector<double> ReplayCoverage(const ReplaySource& s) {
   CheckSource(s);
-  const sim::RunMetrics& m = s.metrics;
-  const std::size_t n = static_cast<std::size_t>(m.uav_count);
-  std::vector<core::UavState> uavs(n);
-  std::vector<double> fc(static_cast<std::size_t>(m.steps));
-  for (int k = 0; k < m.steps; ++k) {
-    for (std::size_t i = 0; i < n; ++i) {
-      uavs[i].p_WB = s.trajectory[static_cast<std::size_t>(k) * n + i].p_WB;
-      uavs[i].crashed = Crashed(m.per_uav[i], k);
-    }
-    fc[static_cast<std::size_t>(k)] = sim::MeasureCoverage(s.history.Boundary(k), uavs).weighted();
-  }
+  std::vector<core::UavState> uavs(static_cast<std::size_t>(s.metrics.uav_count));
+  std::vector<double> fc(static_cast<std::size_t>(s.metrics.steps));
+  for (int k = 0; k < s.metrics.steps; ++k) fc[static_cast<std::size_t>(k)] = CoverageAt(s, k, uavs);
   return fc;
+}
+
+double ReplayFinalCoverage(const ReplaySource& s) {
+  CheckSource(s);
+  std::vector<core::UavState> uavs(static_cast<std::size_t>(s.metrics.uav_count));
+  return CoverageAt(s, s.metrics.steps - 1, uavs);
 }
 
 std::size_t ReplayBoundaryBytes(const ReplaySource& s, int stride) {
@@ -325,22 +347,13 @@ std::size_t ReplayBoundaryBytes(const ReplaySource& s, int stride) {
   return Base64Bytes(4 * frames.size()) + Base64Bytes(4 * encoded.counts.size()) + Base64Bytes(4 * encoded.cells.size());
 }
 
-std::size_t ReplayDataBytes(const ReplaySource& s, int stride) {
-  const sim::RunMetrics& m = s.metrics;
-  const std::size_t cells = s.history.first_burn_step().size();
-  const std::size_t rows = static_cast<std::size_t>(m.steps) * static_cast<std::size_t>(m.uav_count);
-  const std::size_t steps = static_cast<std::size_t>(m.steps);
-  const std::size_t per_row_floats = 3 + 2 + (Tilted(s) ? 1 : 0) + 2;  // p, speeds, tilt, power, soc
-  return 2 * Base64Bytes(4 * cells)                                    // first burn, final value
-         + ReplayBoundaryBytes(s, stride) + Base64Bytes(12 * static_cast<std::size_t>(m.uav_count)) +
-         per_row_floats * Base64Bytes(4 * rows) + 3 * Base64Bytes(4 * steps);
-}
+std::size_t ReplayDataBytes(const ReplaySource& s, int stride) { return FixedDataBytes(s) + ReplayBoundaryBytes(s, stride); }
 
 int AutomaticReplayStride(const ReplaySource& s) {
+  const std::size_t fixed = FixedDataBytes(s);
   for (int stride = 1; stride < s.metrics.steps; ++stride) {
-    if (ReplayDataBytes(s, stride) <= kReplayDataBudgetBytes || ReplayBoundaryBytes(s, stride) <= kReplayBoundaryFloorBytes) {
-      return stride;
-    }
+    const std::size_t boundary = ReplayBoundaryBytes(s, stride);  // encodes the boundary: once per stride
+    if (fixed + boundary <= kReplayDataBudgetBytes || boundary <= kReplayBoundaryFloorBytes) return stride;
   }
   return std::max(1, s.metrics.steps);
 }

@@ -57,6 +57,10 @@ std::string ReplayHtml(const ReplaySource& source, int stride = 0);
 /// the end of step k, at their recorded positions (sim::MeasureCoverage).
 std::vector<double> ReplayCoverage(const ReplaySource& source);
 
+/// The last step's FC alone, as ReplayCoverage(source).back() (replay RUN_DIR's check that
+/// the scenario is the run's).
+double ReplayFinalCoverage(const ReplaySource& source);
+
 /// Writes ReplayHtml atomically to `path`.
 void WriteReplay(const std::filesystem::path& path, const ReplaySource& source, int stride = 0);
 

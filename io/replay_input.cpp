@@ -217,11 +217,12 @@ RecordedRun ParseRecordedRun(const std::string& metrics_text, const std::string&
 RecordedRun ReadRecordedRun(const std::filesystem::path& dir) {
   const std::string metrics_file = (dir / "metrics.json").string();
   const std::string trajectory_file = (dir / "trajectory.csv").string();
-  // metrics.json is checked before trajectory.csv is read: its faults are named first.
-  const std::string metrics_text = ReadInputFile(metrics_file);
-  MetricsJson(metrics_file, metrics_text).Read();
-  return ParseRecordedRun(metrics_text, metrics_file, ReadInputFile(trajectory_file, "", kMaxTrajectoryBytes),
-                          trajectory_file);
+  // metrics.json is read and checked before trajectory.csv is read: its faults are named first.
+  RecordedRun run;
+  run.metrics = MetricsJson(metrics_file, ReadInputFile(metrics_file)).Read();
+  TrajectoryCsv csv(trajectory_file, ReadInputFile(trajectory_file, "", kMaxTrajectoryBytes));
+  run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded);
+  return run;
 }
 
 }  // namespace firetrack::io

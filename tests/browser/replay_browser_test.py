@@ -302,7 +302,7 @@ class Run:
         self.load["wall_ms"] = (time.monotonic() - t0) * 1000
         self.load["first_frame_ms"] = hook(self.page, "firstFrameMs")
         self.load["timings"] = hook(self.page, "timings")
-        self.browser.drain(1.0)  # let anything late (timers, the deferred boundary decode) report
+        self.browser.drain(1.0)  # let anything late (timers, resize redraws) report
         require(ready, "the page never became ready")
         err = self.page.evaluate("(() => { const e = document.getElementById('error'); return e && !e.hidden ? e.textContent : ''; })()")
         require(not err, "the page shows an error: %s" % err)

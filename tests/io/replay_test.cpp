@@ -105,6 +105,7 @@ TEST_F(ReplayTest, CoverageRecomputedFromTheTrajectoryIsTheRunsOwn) {
   for (const float v : fc) sum += v;
   // Float32 keeps 24 bits: 6e-8 relative.
   EXPECT_NEAR(fc.back(), result_.metrics.coverage_final, 1e-7);
+  EXPECT_EQ(ReplayFinalCoverage(Source()), ReplayCoverage(Source()).back());
   EXPECT_NEAR(sum / 400.0, result_.metrics.coverage_mean, 1e-6);
   EXPECT_EQ(d["title"], "train-1");
   EXPECT_EQ(d["steps"], 400);
