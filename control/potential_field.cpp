@@ -78,33 +78,134 @@ core::Vec3 PotentialField::Resultant(const PotentialFieldInput& in) const {
       const double magnitude = in.neighbour_nd_magnitude.empty()
                                    ? PairMagnitude(kNeighbourDistance, std::max(d, params_.min_distance_m))
                                    : in.neighbour_nd_magnitude[j];
-      horizontal += (magnitude / d) * r;
+      horizontal += ((smooth() ? NeighbourTaper(d) * magnitude : magnitude) / d) * r;
     }
     // PF_nI: neighbour j's covered intensity, along the direction to j.
     if (nI) {
       const double magnitude = in.neighbour_nI_magnitude.empty()
                                    ? NeighbourIntensityMagnitude(in.neighbour_nI[j])
                                    : in.neighbour_nI_magnitude[j];
-      horizontal += (magnitude / d) * r;
+      horizontal += ((smooth() ? NeighbourTaper(d) * magnitude : magnitude) / d) * r;
     }
   }
-  for (const core::BoundaryPoint& b : in.targets) {
+  if (!in.target_weights.empty() && in.target_weights.size() != in.targets.size()) {
+    throw std::invalid_argument("PotentialField::Resultant: " + std::to_string(in.target_weights.size()) +
+                                " target weights for " + std::to_string(in.targets.size()) + " targets");
+  }
+  for (std::size_t t = 0; t < in.targets.size(); ++t) {
+    const core::BoundaryPoint& b = in.targets[t];
     const core::Vec2 q(b.x_m, b.y_m);
+    const double weight = TargetWeight(in, t);
     // PF_fb: distance to the boundary point.
-    AddDistanceTerm(kBoundaryDistance, p, q, in.target_weight, horizontal);
+    AddDistanceTerm(kBoundaryDistance, p, q, weight, horizontal);
     // PF_fI: the point's value, along the direction to it.
     if (!Active(kBoundaryIntensity)) continue;
     const core::Vec2 r = q - p;
     const double d = r.norm();
     if (d >= kNoDirection_m) {
       const double fI = std::max(b.fim_value, params_.min_intensity);
-      horizontal += (in.target_weight * PairMagnitude(kBoundaryIntensity, fI) / d) * r;
+      horizontal += (weight * PairMagnitude(kBoundaryIntensity, fI) / d) * r;
     }
   }
   // PF_alt: along +z, from the altitude above flat ground.
   const double h = std::max(in.p_WB.z(), params_.min_distance_m);
   const double vertical = PairMagnitude(kAltitude, h);
   return {horizontal.x(), horizontal.y(), vertical};
+}
+
+double PotentialField::PairSlope(int pair, double x) const {
+  const double ca = gains_.c[pair], cb = gains_.c[pair + 1];
+  const double ea = gains_.e[pair], eb = gains_.e[pair + 1];
+  double s = 0.0;
+  if (ca != 0.0) s += ca * ea * std::pow(x, ea - 1.0);
+  if (cb != 0.0) s -= cb * eb * std::pow(x, eb - 1.0);
+  return s;
+}
+
+double PotentialField::NeighbourTaper(double d_m, double* slope) const {
+  if (slope != nullptr) *slope = 0.0;
+  if (!smooth()) return 1.0;
+  const double band_m = kNeighbourTaperBand * params_.neighbour_range_m;
+  const double t = (d_m - (params_.neighbour_range_m - 0.5 * band_m)) / band_m;
+  if (!(t > 0.0)) return 1.0;  // also a zero range (band 0): nothing to fade
+  if (t >= 1.0) return 0.0;
+  if (slope != nullptr) *slope = -6.0 * t * (1.0 - t) / band_m;
+  return 1.0 - t * t * (3.0 - 2.0 * t);
+}
+
+void PotentialField::AddCentralJacobian(double magnitude, double slope, const core::Vec2& from,
+                                        const core::Vec2& to, Eigen::Matrix2d& j) {
+  const core::Vec2 r = to - from;
+  const double d = r.norm();
+  if (d < kNoDirection_m) return;
+  const core::Vec2 u = r / d;
+  // F = G(d) u with d = |to - from|: dF/dfrom = -(G' u u^T + (G / d)(I - u u^T)).
+  const Eigen::Matrix2d uu = u * u.transpose();
+  j -= slope * uu + (magnitude / d) * (Eigen::Matrix2d::Identity() - uu);
+}
+
+void PotentialField::AddTargetJacobian(const core::Vec2& p, const core::BoundaryPoint& b, double weight,
+                                       Eigen::Matrix2d& j) const {
+  const core::Vec2 q(b.x_m, b.y_m);
+  const double d = (q - p).norm();
+  if (d < kNoDirection_m) return;
+  // The point's two magnitudes (PF_fb of the distance, PF_fI of the value) and their slopes.
+  double g = 0.0, g_slope = 0.0;
+  if (Active(kBoundaryDistance)) {
+    const double x = std::max(d, params_.min_distance_m);
+    g += PairMagnitude(kBoundaryDistance, x);
+    g_slope += d > params_.min_distance_m ? PairSlope(kBoundaryDistance, x) : 0.0;  // clamped: constant
+  }
+  if (Active(kBoundaryIntensity)) g += PairMagnitude(kBoundaryIntensity, std::max(b.fim_value, params_.min_intensity));
+  AddCentralJacobian(weight * g, weight * g_slope, p, q, j);
+}
+
+FieldJacobian PotentialField::Jacobian(const PotentialFieldInput& in) const {
+  FieldJacobian jac;
+  const core::Vec2 p = in.p_WB.head<2>();
+  for (std::size_t k = 0; k < in.neighbour_p_WB.size(); ++k) {
+    const core::Vec2 q = in.neighbour_p_WB[k].head<2>();
+    const double d = (q - p).norm();
+    if (d < kNoDirection_m) continue;
+    double g = 0.0, g_slope = 0.0;  // PF_nd + PF_nI's magnitudes and slopes along d
+    if (Active(kNeighbourDistance)) {
+      const double x = std::max(d, params_.min_distance_m);
+      g += PairMagnitude(kNeighbourDistance, x);
+      g_slope += d > params_.min_distance_m ? PairSlope(kNeighbourDistance, x) : 0.0;
+    }
+    if (Active(kNeighbourIntensity)) g += NeighbourIntensityMagnitude(in.neighbour_nI[k]);
+    double taper_slope = 0.0;
+    const double taper = NeighbourTaper(d, &taper_slope);
+    AddCentralJacobian(taper * g, taper * g_slope + taper_slope * g, p, q, jac.xy_neighbours);
+  }
+  jac.xy = jac.xy_neighbours;
+  for (std::size_t t = 0; t < in.targets.size(); ++t) AddTargetJacobian(p, in.targets[t], TargetWeight(in, t), jac.xy);
+  // PF_alt along +z of h = max(z, min_distance): dF_z/dz = g'(h), 0 where h is clamped.
+  if (Active(kAltitude) && in.p_WB.z() > params_.min_distance_m) jac.z = PairSlope(kAltitude, in.p_WB.z());
+  return jac;
+}
+
+core::Vec3 PotentialField::ImplicitStep(const core::Vec3& resultant, const FieldJacobian& stiffness,
+                                        double dt_s) {
+  // The attracting part of the horizontal derivative: the symmetric part's negative
+  // eigenvalues (a 2x2 symmetric eigenproblem in closed form).
+  const Eigen::Matrix2d s = 0.5 * (stiffness.xy + stiffness.xy.transpose());
+  const double mean = 0.5 * (s(0, 0) + s(1, 1));
+  const double half_gap = std::hypot(0.5 * (s(0, 0) - s(1, 1)), s(0, 1));
+  const double l1 = mean + half_gap, l2 = mean - half_gap;  // l1 >= l2
+  // Eigenvector of l1: (s01, l1 - s00), or (l1 - s11, s10); the better conditioned one.
+  core::Vec2 e1(s(0, 1), l1 - s(0, 0));
+  const core::Vec2 e1b(l1 - s(1, 1), s(1, 0));
+  if (e1b.squaredNorm() > e1.squaredNorm()) e1 = e1b;
+  if (e1.squaredNorm() == 0.0) e1 = core::Vec2::UnitX();  // s is a multiple of I: any basis
+  e1.normalize();
+  const core::Vec2 e2(-e1.y(), e1.x());
+  // v = (I - dt J_-)^-1 F: along each eigenvector, F's component over 1 + dt max(-l, 0).
+  const core::Vec2 f = resultant.head<2>();
+  const core::Vec2 v = (e1.dot(f) / (1.0 + dt_s * std::max(-l1, 0.0))) * e1 +
+                       (e2.dot(f) / (1.0 + dt_s * std::max(-l2, 0.0))) * e2;
+  const double vz = resultant.z() / (1.0 + dt_s * std::max(-stiffness.z, 0.0));
+  return {v.x(), v.y(), vz};
 }
 
 core::Vec3 PotentialField::Setpoint(const core::Vec3& resultant, const core::Vec3& p_WB,

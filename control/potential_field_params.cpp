@@ -13,6 +13,9 @@ const core::ParamTable<PotentialFieldParams>& PotentialFieldParamTable() {
     t.Choice("boundary_target", &P::boundary_target, {"nearest", "centroid"},
              "`nearest`: one term per point (the paper); `centroid`: one term of weight m towards the centroid of "
              "the UAV's points");
+    t.Choice("field_mode", &P::field_mode, {"paper", "smooth"},
+             "`paper`: the saturated resultant is the setpoint (the paper; a relay at equilibrium); `smooth`: a "
+             "linearly implicit step of the field along its attracting directions (docs/model.md, \"Field modes\")");
     t.Real("neighbour_range_m", &P::neighbour_range_m, "m", Closed(0, 1e5),
            "air-to-air range for neighbours, horizontal, inclusive (Table I)");
     t.Real("max_speed_mps", &P::max_speed_mps, "m/s", Closed(0.01, 50),

@@ -14,9 +14,17 @@ enum class BoundaryTarget {
   kCentroid,  // one term, weight m, towards the centroid of all associated points
 };
 
+/// How the resultant becomes a velocity setpoint (DESIGN section 19, docs/model.md "Field
+/// modes").
+enum class FieldMode {
+  kPaper,   // the paper: the resultant itself, saturated (an explicit Euler step of the field)
+  kSmooth,  // a linearly implicit Euler step on the field's attracting directions, then saturated
+};
+
 struct PotentialFieldParams {
   int boundary_points = 5;              // m: boundary points used per UAV [-], [1, 100]
   BoundaryTarget boundary_target = BoundaryTarget::kNearest;  // nearest (the paper) or centroid
+  FieldMode field_mode = FieldMode::kPaper;  // paper (bit for bit) or smooth (no relay at equilibrium)
   double neighbour_range_m = 300.0;     // air-to-air range, horizontal, inclusive [m], [0, 1e5] (Table I)
   double max_speed_mps = 5.0;           // horizontal saturation [m/s], (0, 50] (Table I)
   double max_climb_rate_mps = 2.0;      // vertical saturation, both ways [m/s], (0, 20]

@@ -67,7 +67,9 @@ void Association::Compute(core::BoundaryView b, std::span<const core::UavState> 
   Associate(b, m);
   AssignUnassociated(b, m, centroid);
   CollectTargets(b, n, m, centroid);
-  FindNeighbours(uavs, params.neighbour_range_m);
+  // The smooth field's neighbour terms fade out beyond the range (PotentialField::NeighbourTaper).
+  const double taper = params.field_mode == control::FieldMode::kSmooth ? control::PotentialField::kNeighbourTaperBand : 0.0;
+  FindNeighbours(uavs, params.neighbour_range_m * (1.0 + 0.5 * taper));
 }
 
 void Association::Reset(std::span<const core::UavState> uavs, int m) {

@@ -16,11 +16,25 @@ namespace {
 
 constexpr std::uint64_t kReplicateSeedStride = 0x9E3779B97F4A7C15ull;  // 2^64 / golden ratio
 
+// field_mode smooth: UAV k's step before saturation (docs/model.md, "Field modes"): over the
+// soft association's targets, or with centroid targets over the paper's one point.
+core::Vec3 SmoothStep(const RunModel& m, RunState& d, int k, const control::PotentialFieldInput& in) {
+  const double dt_s = m.scenario().dt_s;
+  if (m.scenario().control.boundary_target == control::BoundaryTarget::kCentroid) {
+    control::FieldJacobian stiffness = m.field().Jacobian(in);
+    stiffness.xy += stiffness.xy_neighbours;  // a neighbour moves too: counted twice
+    return control::PotentialField::ImplicitStep(m.field().Resultant(in), stiffness, dt_s);
+  }
+  return SmoothFieldStep(m.field(), d.soft_association, k, in, dt_s, d.soft_targets, d.soft_weights);
+}
+
 // 4: the potential field of every live UAV, turned into its velocity setpoint.
 void ComputeSetpoints(const RunModel& m, core::BoundaryView b, RunState& d) {
   const int n = m.uav_count();
   // The neighbour terms' magnitudes, each pair's and each UAV's once (the same bits).
   if (!b.empty()) d.association.ComputeNeighbourMagnitudes(m.field(), d.uavs);
+  const bool smooth = m.scenario().control.field_mode == control::FieldMode::kSmooth;
+  if (smooth && !b.empty()) d.soft_association.Compute(b, d.uavs, m.scenario().control);
   for (int i = 0; i < n; ++i) {
     d.p_start_W[i] = d.uavs[i].p_WB;
     d.was_live[i] = d.uavs[i].crashed ? 0 : 1;
@@ -42,12 +56,19 @@ void ComputeSetpoints(const RunModel& m, core::BoundaryView b, RunState& d) {
     in.neighbour_nI_magnitude = d.association.neighbour_nI_magnitude(i);
     in.targets = d.association.targets(i);
     in.target_weight = d.association.target_weight();
-    const core::Vec3 f = m.field().Resultant(in);
-    if (!f.allFinite()) {
+    const double dt_s = m.scenario().dt_s;
+    const core::Vec3 step = smooth ? SmoothStep(m, d, i, in) : m.field().Resultant(in);
+    if (!step.allFinite()) {
       throw core::RunError("step " + std::to_string(d.step) + ", UAV " + std::to_string(i) +
                            ": the potential field is not finite (gains too extreme for this state)");
     }
-    d.v_sp_W[i] = m.field().Setpoint(f, d.uavs[i].p_WB, m.scenario().aoi, m.scenario().dt_s);
+    const core::Vec3 v_sp_W = m.field().Setpoint(step, d.uavs[i].p_WB, m.scenario().aoi, dt_s);
+    // field_mode smooth: a first-order filter of the setpoint, clamped again (a convex
+    // combination of two saturated setpoints is saturated; the altitude and AOI clamps of
+    // this step hold for it).
+    d.v_sp_W[i] = smooth ? m.field().Setpoint(d.v_sp_W[i] + kSmoothSetpointFilter * (v_sp_W - d.v_sp_W[i]),
+                                              d.uavs[i].p_WB, m.scenario().aoi, dt_s)
+                         : v_sp_W;
   }
 }
 

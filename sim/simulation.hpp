@@ -20,6 +20,7 @@
 #include "sim/metrics.hpp"
 #include "sim/metrics_accumulator.hpp"
 #include "sim/scenario.hpp"
+#include "sim/soft_association.hpp"
 
 namespace firetrack::sim {
 
@@ -102,6 +103,9 @@ struct RunState {
   std::vector<core::Vec3> dp_W;       // per UAV: displacement over the last step [m]
   std::vector<char> was_live;         // per UAV: live at the last step's start (0 or 1)
   Association association;            // of the last step's boundary
+  SoftAssociation soft_association;   // field_mode smooth: the same, continuous
+  std::vector<core::BoundaryPoint> soft_targets;  // scratch: one UAV's soft targets
+  std::vector<double> soft_weights;               // and their weights
   EnergyLedger energy;
   MetricsAccumulator metrics;
   std::vector<TrajectorySample> trajectory;     // when recorded

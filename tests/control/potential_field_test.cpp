@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -362,6 +363,108 @@ TEST(PotentialFieldTest, NeighbourMagnitudesAreTheTermsMagnitudesAndAMiscountedS
   in.neighbour_nd_magnitude = {};
   in.neighbour_nI_magnitude = one;
   EXPECT_THROW(pf.Resultant(in), std::invalid_argument);
+}
+
+// Every term active, with the exponents of shipped and evolved gains, around a UAV with
+// three neighbours and five boundary points.
+core::Gains AllTerms() {
+  core::Gains g;
+  g.c = {3.0, 28169.7, 0.7, 0.4, 0.5, 2.0, 0.3, 0.9, 1e4, 5.0};
+  g.e = {0.5, -1.07, 0.6, 1.2, 1.0, -0.4, 0.8, 1.1, 1.0, 1.5};
+  return g;
+}
+
+TEST(PotentialFieldTest, JacobianMatchesCentralDifferencesOfTheResultant) {
+  // The analytic derivative against a second method: central differences of Resultant with
+  // the neighbours and targets held, h = 1e-4 m (truncation ~h^2 times the third
+  // derivative, rounding ~1e-16 |F| / h: both below 1e-6 of the entries' scale here).
+  PotentialField pf({}, AllTerms());
+  const std::vector<Vec3> nbr = {Vec3(820, 640, 140), Vec3(610, 900, 150), Vec3(760, 720, 130)};
+  const std::vector<double> nI = {12.0, 0.0, 3.5};
+  const std::vector<core::BoundaryPoint> targets = {
+      {700.0f, 610.0f, 4.0}, {705.0f, 640.0f, 9.0}, {690.0f, 660.0f, 0.5}, {720.0f, 590.0f, 2.0}, {680.0f, 700.0f, 7.0}};
+  PotentialFieldInput in;
+  in.p_WB = Vec3(742.3, 655.1, 131.0);
+  in.neighbour_p_WB = nbr;
+  in.neighbour_nI = nI;
+  in.targets = targets;
+  const FieldJacobian j = pf.Jacobian(in);
+  const double h = 1e-4;
+  for (int axis = 0; axis < 3; ++axis) {
+    PotentialFieldInput plus = in, minus = in;
+    plus.p_WB[axis] += h;
+    minus.p_WB[axis] -= h;
+    const Vec3 fd = (pf.Resultant(plus) - pf.Resultant(minus)) / (2 * h);
+    if (axis < 2) {
+      for (int row = 0; row < 2; ++row) {
+        EXPECT_NEAR(j.xy(row, axis), fd[row], 1e-6 * (1.0 + std::abs(fd[row]))) << "row " << row << " axis " << axis;
+      }
+      EXPECT_NEAR(fd.z(), 0.0, 1e-9);  // F_z depends on the altitude only
+    } else {
+      EXPECT_NEAR(j.z, fd.z(), 1e-6 * (1.0 + std::abs(fd.z())));
+      EXPECT_NEAR(fd.x(), 0.0, 1e-9);  // distances are horizontal
+    }
+  }
+  EXPECT_NEAR(j.xy(0, 1), j.xy(1, 0), 1e-9 * j.xy.norm());  // central terms: a gradient field
+}
+
+TEST(PotentialFieldTest, JacobianKeepsOnlyTheBearingsTurnWhereTheDistanceIsClamped) {
+  // Closer than min_distance_m (1 m) the magnitude is g(1), constant: only the bearing's
+  // turn remains, -(g(1) / d)(I - u u^T); at d = 0.5 along +x that is diag(0, -2 g(1)).
+  PotentialField pf({}, OnlyPair(4, 0.5, 2.0, 0.0, 0.0));  // g(d) = 0.5 d^2, g(1) = 0.5
+  const std::vector<core::BoundaryPoint> targets = {{100.5f, 100.0f, 1.0}};
+  PotentialFieldInput in;
+  in.p_WB = Vec3(100, 100, 120);
+  in.targets = targets;
+  const FieldJacobian j = pf.Jacobian(in);
+  EXPECT_NEAR(j.xy(0, 0), 0.0, 1e-12);
+  EXPECT_NEAR(j.xy(1, 1), -2.0 * 0.5 / 1.0, 1e-12);
+  EXPECT_NEAR(j.xy(0, 1), 0.0, 1e-12);
+}
+
+TEST(PotentialFieldTest, ImplicitStepOfALinearAttractionIsTheBackwardEulerStep) {
+  // F = -K (p - p_eq) with K = 2.5 (five points pulling with 0.5 d): backward Euler over
+  // dt = 1 s moves to p_eq + (p - p_eq) / (1 + K dt), a step of F / 3.5; explicit Euler's
+  // F overshoots p_eq by 1.5 (p - p_eq) (the paper's relay once saturated).
+  PotentialField pf({}, OnlyPair(4, 0.5, 1.0, 0.0, 0.0));
+  const std::vector<core::BoundaryPoint> targets(5, core::BoundaryPoint{300.0f, 400.0f, 1.0});
+  PotentialFieldInput in;
+  in.p_WB = Vec3(303, 396, 120);
+  in.targets = targets;
+  const Vec3 f = pf.Resultant(in);
+  EXPECT_NEAR(f.x(), -7.5, 1e-12);
+  EXPECT_NEAR(f.y(), 10.0, 1e-12);
+  const Vec3 v = pf.ImplicitStep(f, pf.Jacobian(in), 1.0);
+  EXPECT_NEAR(v.x(), -7.5 / 3.5, 1e-12);
+  EXPECT_NEAR(v.y(), 10.0 / 3.5, 1e-12);
+  EXPECT_EQ(v.z(), 0.0);
+}
+
+TEST(PotentialFieldTest, ImplicitStepLeavesRepellingDirectionsAsThePaperHasThem) {
+  // Anisotropic: J = diag(-4, +3) (an attracting x, a repelling y): the step divides F_x by
+  // 1 + 4 dt and keeps F_y; rotated by 30 degrees the same holds in the eigenbasis. The
+  // altitude term's positive slope leaves F_z alone, a negative one divides it.
+  PotentialField pf({}, core::Gains{});
+  FieldJacobian j;
+  const double c = std::cos(std::numbers::pi / 6), s = std::sin(std::numbers::pi / 6);
+  Eigen::Matrix2d r;
+  r << c, -s, s, c;
+  j.xy = r * Eigen::Vector2d(-4.0, 3.0).asDiagonal() * r.transpose();
+  j.z = 2.0;
+  const Vec3 f(2.0, -1.0, 1.5);
+  const Vec3 v = pf.ImplicitStep(f, j, 0.5);
+  const Eigen::Vector2d f_eig = r.transpose() * f.head<2>();
+  const Eigen::Vector2d v_eig = r.transpose() * v.head<2>();
+  EXPECT_NEAR(v_eig.x(), f_eig.x() / 3.0, 1e-12);
+  EXPECT_NEAR(v_eig.y(), f_eig.y(), 1e-12);
+  EXPECT_EQ(v.z(), 1.5);
+  j.z = -6.0;
+  EXPECT_NEAR(pf.ImplicitStep(f, j, 0.5).z(), 1.5 / 4.0, 1e-15);
+  // A multiple of the identity (any basis is an eigenbasis).
+  j.xy = -2.0 * Eigen::Matrix2d::Identity();
+  const Vec3 w = pf.ImplicitStep(f, j, 1.0);
+  EXPECT_NEAR(w.x(), 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(w.y(), -1.0 / 3.0, 1e-15);
 }
 
 }  // namespace
