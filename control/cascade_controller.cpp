@@ -23,11 +23,18 @@ const CascadeParams& Validated(const CascadeParams& p, const core::AirframeParam
   return p;
 }
 
+SmoothingLimits LimitsOf(const CascadeParams& p) {
+  return SmoothingLimits{p.max_accel_hor_mps2, p.max_jerk_mps3, p.max_accel_up_mps2, p.max_accel_down_mps2};
+}
+
 }  // namespace
 
 CascadeController::CascadeController(const CascadeParams& params,
                                      const core::AirframeParams& airframe)
-    : params_(Validated(params, airframe)), mixer_(airframe) {
+    : params_(Validated(params, airframe)),
+      mixer_(airframe),
+      smoothing_(LimitsOf(params_)),
+      shaping_(params_.setpoint_shaping == SetpointShaping::kJerkLimited) {
   mass_kg_ = airframe.mass_kg;
   inv_mass_kg_ = 1.0 / airframe.mass_kg;
   inertia_kg_m2_ = airframe.inertia_kg_m2;
@@ -59,6 +66,9 @@ void CascadeController::Reset(const core::RigidBodyState& state) {
   rate_int_.setZero();
   v_prev_WB_ = state.v_WB;
   w_prev_WB_B_ = state.w_WB_B;
+  smoothing_.Reset(state.v_WB);  // shaping starts where the vehicle is, without acceleration
+  v_loop_sp_W_ = state.v_WB;
+  a_ff_W_.setZero();
   // Hover-like diagnostics until the first Update.
   thrust_sp_W_ = core::Vec3(0.0, 0.0, mass_kg_ * core::kGravity);
   accel_sp_W_.setZero();
@@ -116,10 +126,18 @@ void CascadeController::UpdateVelocity(const core::RigidBodyState& state, const 
   // Velocity PI(D): acceleration command from the (vertically clamped) velocity error.
   core::Vec3 v_sp = v_sp_W;
   v_sp.z() = std::clamp(v_sp.z(), -params_.max_descent_rate_mps, params_.max_ascent_rate_mps);
+  if (shaping_) {  // track the jerk-limited profile towards the raw setpoint instead
+    smoothing_.Advance(v_sp, h_s);
+    v_sp = smoothing_.velocity_W();
+    a_ff_W_ = smoothing_.acceleration_W();
+  }
+  v_loop_sp_W_ = v_sp;
   const core::Vec3 e_v = v_sp - state.v_WB;
   const core::Vec3 dv_dt = (state.v_WB - v_prev_WB_) * inv_h;  // D on measurement: no setpoint kick
   v_prev_WB_ = state.v_WB;
-  const core::Vec3 a_pd = vel_p_.cwiseProduct(e_v) - vel_d_.cwiseProduct(dv_dt);
+  // The shaped acceleration joins the P(+D) part: neither is the integrator's doing.
+  const core::Vec3 a_pd = shaping_ ? core::Vec3(vel_p_.cwiseProduct(e_v) - vel_d_.cwiseProduct(dv_dt) + a_ff_W_)
+                                   : core::Vec3(vel_p_.cwiseProduct(e_v) - vel_d_.cwiseProduct(dv_dt));
   const core::Vec3 a_unsat = a_pd + vel_int_;
 
   // Thrust vector, vertical priority: clamp the vertical part to the collective limits, then

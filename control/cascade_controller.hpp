@@ -26,9 +26,17 @@
 // since its last run. The rate PID and the mixer run on every Update. Without the keys (or
 // at rates at or above 1 / h) every loop runs every Update: the single-rate cascade, bit
 // for bit.
+//
+// Setpoint shaping (CascadeParams::setpoint_shaping, DESIGN section 19): with `jerk-limited`
+// each velocity-loop run first advances a VelocitySmoothing towards the (vertically clamped)
+// raw setpoint over the time since the loop's last run; the loop then tracks the shaped
+// velocity and adds the shaped acceleration: a = K_p e + I - K_d dv/dt + a_ff. Reset starts
+// the shaped profile at the state's velocity with zero acceleration. With `none` the raw
+// setpoint goes straight in, bit for bit as without the key.
 
 #include "control/cascade_params.hpp"
 #include "control/motor_mixer.hpp"
+#include "control/velocity_smoothing.hpp"
 #include "core/airframe_params.hpp"
 #include "core/rigid_body_state.hpp"
 #include "core/types.hpp"
@@ -42,7 +50,8 @@ class CascadeController {
   /// limits. Starts as if Reset with a level, resting state at yaw 0.
   CascadeController(const CascadeParams& params, const core::AirframeParams& airframe);
 
-  /// Clears the integrators and derivative memories and holds the yaw of `state`.
+  /// Clears the integrators and derivative memories, holds the yaw of `state` and starts
+  /// the setpoint shaping at its velocity with zero acceleration.
   void Reset(const core::RigidBodyState& state);
 
   /// Rotor speed commands [rad/s], order FR, RL, FL, RR, within the airframe's speed
@@ -70,6 +79,9 @@ class CascadeController {
   double collective_sp_n() const { return thrust_n_; }              // |thrust vector| the mixer is given [N]
   long velocity_updates() const { return velocity_updates_; }       // velocity-loop runs since Reset
   long attitude_updates() const { return attitude_updates_; }       // attitude-loop runs since Reset
+  const core::Vec3& velocity_loop_sp_W() const { return v_loop_sp_W_; }  // setpoint the velocity loop tracked: shaped, or raw after the z clamp [m/s]
+  const core::Vec3& accel_ff_W() const { return a_ff_W_; }          // shaped acceleration fed forward; zero without shaping [m/s^2]
+  const VelocitySmoothing& smoothing() const { return smoothing_; }  // the shaping state (advanced only with jerk-limited)
 
   const CascadeParams& params() const { return params_; }
   const MotorMixer& mixer() const { return mixer_; }
@@ -82,6 +94,8 @@ class CascadeController {
 
   CascadeParams params_;
   MotorMixer mixer_;
+  VelocitySmoothing smoothing_;  // the jerk-limited setpoint profile (used with jerk-limited shaping)
+  bool shaping_ = false;         // setpoint_shaping == kJerkLimited
   // Constants precomputed from params and airframe.
   double mass_kg_;
   double inv_mass_kg_;           // 1 / mass [1/kg]
@@ -112,6 +126,8 @@ class CascadeController {
   long velocity_updates_ = 0;
   long attitude_updates_ = 0;
   // Diagnostics.
+  core::Vec3 v_loop_sp_W_ = core::Vec3::Zero();
+  core::Vec3 a_ff_W_ = core::Vec3::Zero();
   core::Vec3 thrust_sp_W_ = core::Vec3::Zero();
   core::Vec3 accel_sp_W_ = core::Vec3::Zero();
   core::Quat q_sp_WB_ = core::Quat::Identity();

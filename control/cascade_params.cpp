@@ -66,6 +66,18 @@ const core::ParamTable<CascadeParams>& CascadeParamTable() {
            "attitude loop rate: every round(physics_hz / this) physics steps, held in between; absent: every "
            "physics step. The rate loop and the mixer always run every physics step")
         .Optional();
+    t.Choice("setpoint_shaping", &P::setpoint_shaping, {"none", "jerk-limited"},
+             "how the velocity loop takes its setpoint: `none` passes it through raw (PX4's OFFBOARD); "
+             "`jerk-limited` tracks a jerk-limited S-curve towards it, x and y time-synchronised, and feeds its "
+             "acceleration forward (PX4's auto modes; docs/model.md, \"Setpoint shaping\")");
+    t.Real("max_accel_hor_mps2", &P::max_accel_hor_mps2, "m/s^2", Closed(0.1, 20),
+           "jerk-limited shaping: acceleration limit of each horizontal axis (PX4's MPC_ACC_HOR)");
+    t.Real("max_jerk_mps3", &P::max_jerk_mps3, "m/s^3", Closed(0.1, 100),
+           "jerk-limited shaping: jerk limit of every axis, vertical included (PX4's MPC_JERK_AUTO)");
+    t.Real("max_accel_up_mps2", &P::max_accel_up_mps2, "m/s^2", Closed(0.1, 20),
+           "jerk-limited shaping: upward acceleration limit (PX4's MPC_ACC_UP_MAX)");
+    t.Real("max_accel_down_mps2", &P::max_accel_down_mps2, "m/s^2", Closed(0.1, 20),
+           "jerk-limited shaping: downward acceleration limit (PX4's MPC_ACC_DOWN_MAX)");
     t.Renamed("controller.tilt_max_deg", "max_tilt_deg");
     t.AddCheck([](const P& p) -> core::Verdict {
       if (p.thrust_min_fraction < p.thrust_max_fraction) return std::nullopt;

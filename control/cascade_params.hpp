@@ -15,6 +15,11 @@
 
 namespace firetrack::control {
 
+/// How the velocity loop treats its setpoint (DESIGN section 19): `kNone` passes the raw
+/// setpoint through, as PX4's OFFBOARD mode does; `kJerkLimited` shapes it as PX4's auto
+/// modes do (control::VelocitySmoothing) and feeds the shaped acceleration forward.
+enum class SetpointShaping { kNone = 0, kJerkLimited = 1 };
+
 struct CascadeParams {
   // Velocity loop, world frame: acceleration command [m/s^2] per velocity error.
   double velocity_xy_p = 3.5;   // horizontal P [1/s], (0, 50]
@@ -53,6 +58,16 @@ struct CascadeParams {
   // cascade; a rate at or above the physics rate gives the same bits.
   double velocity_loop_hz = 0.0;  // [Hz], [1, 10000] or 0; the shipped airframes give theirs
   double attitude_loop_hz = 0.0;  // [Hz], [1, 10000] or 0
+
+  // Setpoint shaping (DESIGN section 19; docs/model.md, "Setpoint shaping"): with
+  // kJerkLimited the velocity loop tracks a jerk-limited S-curve towards the raw setpoint
+  // (x and y time-synchronised, z apart) and adds its acceleration as a feed-forward. The
+  // limits are PX4's auto-mode defaults; kNone (the key absent) ignores them.
+  SetpointShaping setpoint_shaping = SetpointShaping::kNone;  // none | jerk-limited; none: old files keep their bits
+  double max_accel_hor_mps2 = 3.0;    // per horizontal axis [m/s^2], [0.1, 20]; PX4's MPC_ACC_HOR default
+  double max_jerk_mps3 = 4.0;         // every axis [m/s^3], [0.1, 100]; PX4's MPC_JERK_AUTO default (z too, as in PX4's auto modes)
+  double max_accel_up_mps2 = 4.0;     // upward [m/s^2], [0.1, 20]; PX4's MPC_ACC_UP_MAX default
+  double max_accel_down_mps2 = 3.0;   // downward [m/s^2], [0.1, 20]; PX4's MPC_ACC_DOWN_MAX default
 };
 
 /// The airframe file's controller keys (control/cascade_params.cpp).
