@@ -9,8 +9,10 @@ namespace firetrack::control {
 
 namespace {
 
-constexpr int kBisectionSteps = 48;   // halves the scale's bracket to 2^-48 of its width
-constexpr int kMaxBracketHalvings = 60;  // a scale of 2^-60 outlasts any useful profile
+constexpr double kRelativeTimeTolerance = 1e-12;  // a stretched profile lasts at most this much longer than asked [-]
+constexpr double kMinBracket = 1e-15;  // the root search stops at a bracket this narrow, relative [-]
+constexpr int kMaxBracketDoublings = 60;  // limits scaled by 2^-60 outlast any useful profile
+constexpr int kMaxRootSteps = 100;     // regula falsi steps (a handful are the rule)
 
 double Sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
@@ -98,34 +100,54 @@ void VelocitySmoothing::AdvanceAlong(const JerkProfile& p, double dt_s, double* 
 }
 
 JerkProfile VelocitySmoothing::StretchedProfile(double a0, double v0, double v_target, double jerk_max,
-                                                double accel_pos, double accel_neg, double total_s, double* scale) {
-  const auto profile = [&](double k) {
+                                                double accel_pos, double accel_neg, double total_s, double* scale,
+                                                double scale_guess) {
+  // Limits scaled by k = 1 / u. The duration is nearly linear in u (exactly, from rest,
+  // while the plateau exists; as sqrt(u) without it), so regula falsi in u with the
+  // Illinois correction converges in a few evaluations.
+  const auto profile = [&](double u) {
+    const double k = 1.0 / u;
     return MinimumTimeProfile(a0, v0, v_target, k * jerk_max, k * accel_pos, k * accel_neg);
   };
   *scale = 1.0;
   const JerkProfile full = profile(1.0);
-  const double own_s = full.total_s();
-  if (own_s >= total_s || own_s <= 0.0) return full;
-  // Bracket: T(lo) >= total_s > T(hi); smaller limits give longer profiles.
-  double hi = 1.0, lo = 0.5;
-  JerkProfile at_lo = profile(lo);
-  for (int i = 0; at_lo.total_s() < total_s && i < kMaxBracketHalvings; ++i) {
-    hi = lo;
-    lo *= 0.5;
-    at_lo = profile(lo);
+  if (full.total_s() >= total_s || full.total_s() <= 0.0) return full;
+  const double tol_s = kRelativeTimeTolerance * total_s;
+  // Bracket: duration(u_lo) < total_s <= duration(u_hi), starting from the guess.
+  double u_lo = 1.0, f_lo = full.total_s() - total_s;
+  double u_hi = scale_guess > 0.0 && scale_guess < 1.0 ? 1.0 / scale_guess : 2.0;
+  JerkProfile at_hi = profile(u_hi);
+  double f_hi = at_hi.total_s() - total_s;
+  for (int i = 0; f_hi < 0.0 && i < kMaxBracketDoublings; ++i) {
+    u_lo = u_hi;
+    f_lo = f_hi;
+    u_hi *= 2.0;
+    at_hi = profile(u_hi);
+    f_hi = at_hi.total_s() - total_s;
   }
-  for (int i = 0; i < kBisectionSteps; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    const JerkProfile at_mid = profile(mid);
-    if (at_mid.total_s() >= total_s) {
-      lo = mid;
-      at_lo = at_mid;
+  // Shrink the bracket until the upper end lasts at most tol_s longer than asked.
+  double w_lo = f_lo, w_hi = f_hi;  // the ends' weights (Illinois halves a stale one)
+  int stale = 0;                    // +1: the upper end moved last, -1: the lower
+  for (int i = 0; i < kMaxRootSteps && f_hi > tol_s && u_hi - u_lo > kMinBracket * u_hi; ++i) {
+    double u = u_hi - w_hi * (u_hi - u_lo) / (w_hi - w_lo);
+    if (!(u > u_lo && u < u_hi)) u = 0.5 * (u_lo + u_hi);
+    const JerkProfile at_u = profile(u);
+    const double f = at_u.total_s() - total_s;
+    if (f >= 0.0) {
+      u_hi = u;
+      f_hi = w_hi = f;
+      at_hi = at_u;
+      if (stale == 1) w_lo *= 0.5;
+      stale = 1;
     } else {
-      hi = mid;
+      u_lo = u;
+      f_lo = w_lo = f;
+      if (stale == -1) w_hi *= 0.5;
+      stale = -1;
     }
   }
-  *scale = lo;
-  return at_lo;
+  *scale = 1.0 / u_hi;
+  return at_hi;
 }
 
 void VelocitySmoothing::Advance(const core::Vec3& v_target_W, double dt_s) {
@@ -136,14 +158,16 @@ void VelocitySmoothing::Advance(const core::Vec3& v_target_W, double dt_s) {
                                      l.accel_hor_mps2);
   JerkProfile y = MinimumTimeProfile(a_W_.y(), v_W_.y(), v_target_W.y(), l.jerk_mps3, l.accel_hor_mps2,
                                      l.accel_hor_mps2);
-  sync_scale_.setOnes();
+  // The last cycle's scale is the first guess: unchanged while the target is.
+  core::Vec2 scale = core::Vec2::Ones();
   if (x.total_s() < y.total_s()) {
     x = StretchedProfile(a_W_.x(), v_W_.x(), v_target_W.x(), l.jerk_mps3, l.accel_hor_mps2, l.accel_hor_mps2,
-                         y.total_s(), &sync_scale_.x());
+                         y.total_s(), &scale.x(), sync_scale_.x());
   } else if (y.total_s() < x.total_s()) {
     y = StretchedProfile(a_W_.y(), v_W_.y(), v_target_W.y(), l.jerk_mps3, l.accel_hor_mps2, l.accel_hor_mps2,
-                         x.total_s(), &sync_scale_.y());
+                         x.total_s(), &scale.y(), sync_scale_.y());
   }
+  sync_scale_ = scale;
   // Vertical: on its own, up and down limits apart.
   const JerkProfile z =
       MinimumTimeProfile(a_W_.z(), v_W_.z(), v_target_W.z(), l.jerk_mps3, l.accel_up_mps2, l.accel_down_mps2);

@@ -73,12 +73,13 @@ class VelocitySmoothing {
   /// profile's end the state is exactly (0, v_target).
   static void AdvanceAlong(const JerkProfile& profile, double dt_s, double* a, double* v);
 
-  /// The profile of MinimumTimeProfile with all three limits scaled by the largest factor
-  /// in (0, 1] whose profile lasts at least total_s (found by bisection); `scale` receives
-  /// it. The unscaled profile if it already lasts total_s or more, or if there is nothing
-  /// to do.
+  /// The profile of MinimumTimeProfile with all three limits scaled by one factor in
+  /// (0, 1], the largest whose profile lasts total_s, found by regula falsi to 1e-12 of
+  /// total_s (the profile lasts that long or up to that much longer); `scale` receives the
+  /// factor. scale_guess in (0, 1) is tried first (the last cycle's factor). The unscaled
+  /// profile if it already lasts total_s or more, or if there is nothing to do.
   static JerkProfile StretchedProfile(double a0, double v0, double v_target, double jerk_max, double accel_pos,
-                                      double accel_neg, double total_s, double* scale);
+                                      double accel_neg, double total_s, double* scale, double scale_guess = 0.0);
 
  private:
   SmoothingLimits limits_;
