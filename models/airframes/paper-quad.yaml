@@ -51,6 +51,11 @@ controller:                         # PX4-style cascade (DESIGN section 8), phys
   velocity_loop_hz: 100             # velocity loop, thrust vector and attitude setpoint every 4th physics step at 400 Hz (PX4: EKF2's 100 Hz)
   attitude_loop_hz: 200             # attitude P every 2nd step; rate loop and mixer every step. Absent keys: every step (docs/model.md, "Loop rates")
                                     # against every step, train-1 (hand-tuned, 15 UAVs, 6000 s): tracking error +0.45 %, coverage_mean -0.0003, mean power +0.46 % (physical RE 0.212 -> 0.209); the 5 m/s step unchanged within 10 ms
+  setpoint_shaping: jerk-limited    # PX4's auto-mode S-curves on the field's setpoint, acceleration fed forward (DESIGN section 19; docs/model.md, "Setpoint shaping")
+  max_accel_hor_mps2: 3.0           # per horizontal axis; PX4's MPC_ACC_HOR default: the 0 -> 5 m/s step peaks at 20 deg of tilt, not 35
+  max_jerk_mps3: 4.0                # every axis; PX4's MPC_JERK_AUTO default: the 0 -> 5 m/s profile takes 5/3 + 3/4 = 2.42 s
+  max_accel_up_mps2: 4.0            # PX4's MPC_ACC_UP_MAX default
+  max_accel_down_mps2: 3.0          # PX4's MPC_ACC_DOWN_MAX default
 power:                              # rotor power model (DESIGN section 9; energy/rotor_power_params.hpp)
   induced_power_factor: 0.15        # k in (1 + k) T v_i [-]: tip loss and uneven inflow, Leishman's hover kappa 1.15
   profile_drag_coefficient: 0.012   # delta, mean blade drag coefficient [-]: 0.01 on helicopters, more at Re ~1e5

@@ -56,6 +56,12 @@ TEST(AirframeTest, TheShippedAirframeIsTheDocumentedDefault) {
   EXPECT_EQ(a.controller.rate_p, c.rate_p);
   EXPECT_EQ(a.controller.rate_i, c.rate_i);
   EXPECT_EQ(a.controller.rate_d, c.rate_d);
+  // Shaped as PX4's auto modes, with PX4's limits (the struct's default is `none`).
+  EXPECT_EQ(a.controller.setpoint_shaping, control::SetpointShaping::kJerkLimited);
+  EXPECT_EQ(a.controller.max_accel_hor_mps2, c.max_accel_hor_mps2);
+  EXPECT_EQ(a.controller.max_jerk_mps3, c.max_jerk_mps3);
+  EXPECT_EQ(a.controller.max_accel_up_mps2, c.max_accel_up_mps2);
+  EXPECT_EQ(a.controller.max_accel_down_mps2, c.max_accel_down_mps2);
   const energy::RotorPowerParams pw;
   EXPECT_EQ(a.power.induced_power_factor, pw.induced_power_factor);
   EXPECT_EQ(a.power.profile_drag_coefficient, pw.profile_drag_coefficient);

@@ -20,6 +20,7 @@ bool Same(std::uint32_t a, std::uint32_t b) { return a == b; }
 bool Same(std::uint64_t a, std::uint64_t b) { return a == b; }
 bool Same(const std::string& a, const std::string& b) { return a == b; }
 bool Same(control::BoundaryTarget a, control::BoundaryTarget b) { return a == b; }
+bool Same(control::SetpointShaping a, control::SetpointShaping b) { return a == b; }
 bool Same(const core::Vec2& a, const core::Vec2& b) { return Same(a.x(), b.x()) && Same(a.y(), b.y()); }
 bool Same(const core::Vec3& a, const core::Vec3& b) {
   return Same(a.x(), b.x()) && Same(a.y(), b.y()) && Same(a.z(), b.z());
@@ -134,6 +135,11 @@ TEST(ParamDefaultsTest, AnAirframeFileWithOnlyItsNameIsTheDefaultAirframe) {
   EXPECT_SAME(r, d, controller.rate_integrator_max_rad_s2);
   EXPECT_SAME(r, d, controller.velocity_loop_hz);
   EXPECT_SAME(r, d, controller.attitude_loop_hz);
+  EXPECT_SAME(r, d, controller.setpoint_shaping);
+  EXPECT_SAME(r, d, controller.max_accel_hor_mps2);
+  EXPECT_SAME(r, d, controller.max_jerk_mps3);
+  EXPECT_SAME(r, d, controller.max_accel_up_mps2);
+  EXPECT_SAME(r, d, controller.max_accel_down_mps2);
   EXPECT_SAME(r, d, power.induced_power_factor);
   EXPECT_SAME(r, d, power.profile_drag_coefficient);
   EXPECT_SAME(r, d, power.solidity);
