@@ -289,8 +289,9 @@ TEST(ParamBoundsTest, AirframeBoundsAreTheReadersAndTheConstructors) {
                                  [](const std::string& yaml) { return ParseAirframe(yaml, "b.yaml"); },
                                  ValidateAirframe};
   // 101 and the two bounds each of the optional keys body.dry_mass_kg,
-  // battery.specific_energy_wh_per_kg, controller.velocity_loop_hz and attitude_loop_hz.
-  EXPECT_EQ(CheckBounds(kind), 109);
+  // battery.specific_energy_wh_per_kg, controller.velocity_loop_hz and attitude_loop_hz,
+  // and of the four setpoint-shaping limits (controller.max_accel_hor_mps2, ...).
+  EXPECT_EQ(CheckBounds(kind), 117);
 }
 
 TEST(ParamBoundsTest, GainsBoundsAreTheReadersAndThePotentialFields) {

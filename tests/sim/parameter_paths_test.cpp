@@ -172,9 +172,9 @@ TEST(AirframePathsTest, EveryNumberOfTheDefaultAirframeSetToItselfLeavesItUnchan
     }
   }
   // body, rotors, environment: 13 numbers (the dry mass among them) and 3 moments of
-  // inertia; controller: 21 numbers (the two loop rates among them) and 3 x 3 rate gains;
-  // power 5; battery 9; calibration 5.
-  EXPECT_EQ(keys, (13 + 3) + (21 + 9) + 5 + 9 + 5);
+  // inertia; controller: 26 numbers (the two loop rates, the setpoint shaping and its four
+  // limits among them) and 3 x 3 rate gains; power 5; battery 9; calibration 5.
+  EXPECT_EQ(keys, (13 + 3) + (26 + 9) + 5 + 9 + 5);
 }
 
 TEST(AirframePathsTest, OutOfRangeValuesAndUnknownPathsAreRejected) {
