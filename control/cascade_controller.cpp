@@ -48,6 +48,12 @@ CascadeController::CascadeController(const CascadeParams& params,
   const double tan_tilt = std::tan(params.max_tilt_rad);
   tan_max_tilt_sq_ = tan_tilt * tan_tilt;
   att_p_ = core::Vec3(params.attitude_roll_pitch_p, params.attitude_roll_pitch_p, params.attitude_yaw_p);
+  // Setpoint shaping's largest lead: the velocity error whose P term alone asks the
+  // acceleration the limits allow (tilt at hover thrust; the collective ceiling and floor).
+  const double a_xy_max = core::kGravity * tan_tilt;
+  shaping_lead_ = core::Vec3(a_xy_max / vel_p_.x(), a_xy_max / vel_p_.y(), 0.0);
+  shaping_lead_up_z_ = (thrust_max_n_ * inv_mass_kg_ - core::kGravity) / vel_p_.z();
+  shaping_lead_down_z_ = (core::kGravity - thrust_min_n_ * inv_mass_kg_) / vel_p_.z();
   rate_max_ = core::Vec3(params.rate_roll_pitch_max_rad_s, params.rate_roll_pitch_max_rad_s,
                          params.rate_yaw_max_rad_s);
   Reset(core::RigidBodyState{});
@@ -128,6 +134,11 @@ void CascadeController::UpdateVelocity(const core::RigidBodyState& state, const 
   v_sp.z() = std::clamp(v_sp.z(), -params_.max_descent_rate_mps, params_.max_ascent_rate_mps);
   if (shaping_) {  // track the jerk-limited profile towards the raw setpoint instead
     smoothing_.Advance(v_sp, h_s);
+    // A profile further ahead of the vehicle than the error at which the P term alone meets
+    // the thrust limits is one the vehicle cannot follow: held there, it waits for the
+    // vehicle instead of running on and winding up the way back.
+    shaping_lead_.z() = smoothing_.acceleration_W().z() > 0.0 ? shaping_lead_up_z_ : shaping_lead_down_z_;
+    smoothing_.HoldLead(state.v_WB, shaping_lead_);
     v_sp = smoothing_.velocity_W();
     a_ff_W_ = smoothing_.acceleration_W();
   }

@@ -31,8 +31,12 @@
 // each velocity-loop run first advances a VelocitySmoothing towards the (vertically clamped)
 // raw setpoint over the time since the loop's last run; the loop then tracks the shaped
 // velocity and adds the shaped acceleration: a = K_p e + I - K_d dv/dt + a_ff. Reset starts
-// the shaped profile at the state's velocity with zero acceleration. With `none` the raw
-// setpoint goes straight in, bit for bit as without the key.
+// the shaped profile at the state's velocity with zero acceleration. A profile that runs
+// ahead of the vehicle, in the direction of its acceleration, by more than the velocity
+// error whose P term alone meets the thrust limits (g tan(tilt_max) / K_p horizontally,
+// (T_max / m - g) / K_p,z up, (g - T_min / m) / K_p,z down) is held at that lead with zero
+// acceleration: the vehicle cannot follow it, and it waits. With `none` the raw setpoint
+// goes straight in, bit for bit as without the key.
 
 #include "control/cascade_params.hpp"
 #include "control/motor_mixer.hpp"
@@ -108,6 +112,9 @@ class CascadeController {
   double tan_max_tilt_sq_;       // tan^2(tilt_max) [-]
   core::Vec3 att_p_;             // attitude P per body axis [1/s]
   core::Vec3 rate_max_;          // body-rate setpoint limits per body axis [rad/s]
+  core::Vec3 shaping_lead_;      // largest lead of the shaped velocity over the measured one per world axis (z: set per run) [m/s]
+  double shaping_lead_up_z_;     // ... upwards: (T_max / m - g) / K_p,z [m/s]
+  double shaping_lead_down_z_;   // ... downwards: (g - T_min / m) / K_p,z [m/s]
   // State.
   core::Vec2 heading_W_ = core::Vec2::UnitX();  // held yaw direction (cos psi, sin psi)
   core::Vec3 y_heading_W_ = core::Vec3::UnitY();  // (-sin psi, cos psi, 0): y axis of the held heading

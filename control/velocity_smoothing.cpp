@@ -176,4 +176,16 @@ void VelocitySmoothing::Advance(const core::Vec3& v_target_W, double dt_s) {
   AdvanceAlong(z, dt_s, &a_W_.z(), &v_W_.z());
 }
 
+bool VelocitySmoothing::HoldLead(const core::Vec3& v_W, const core::Vec3& max_lead) {
+  bool held = false;
+  for (int i = 0; i < 3; ++i) {
+    const double d = Sign(a_W_[i]);
+    if (d == 0.0 || d * (v_W_[i] - v_W[i]) <= max_lead[i]) continue;  // following, or at rest in acceleration
+    v_W_[i] = v_W[i] + d * max_lead[i];
+    a_W_[i] = 0.0;
+    held = true;
+  }
+  return held;
+}
+
 }  // namespace firetrack::control

@@ -54,6 +54,12 @@ class VelocitySmoothing {
   /// them by dt_s > 0 [s]. Inputs must be finite.
   void Advance(const core::Vec3& v_target_W, double dt_s);
 
+  /// Keeps the profile from running away from a vehicle that cannot follow it: on each
+  /// axis where the shaped velocity leads the measured v_W [m/s] by more than max_lead
+  /// [m/s] (> 0) in the direction of the shaped acceleration, the shaped velocity is set to
+  /// v_W + that lead and its acceleration to zero. Returns true if any axis was held.
+  bool HoldLead(const core::Vec3& v_W, const core::Vec3& max_lead);
+
   const core::Vec3& velocity_W() const { return v_W_; }      // shaped velocity, world axes [m/s]
   const core::Vec3& acceleration_W() const { return a_W_; }  // shaped acceleration, world axes [m/s^2]
   const SmoothingLimits& limits() const { return limits_; }

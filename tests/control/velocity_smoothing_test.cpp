@@ -209,6 +209,22 @@ TEST(VelocitySmoothingTest, TheVerticalAxisIsShapedOnItsOwn) {
   EXPECT_NEAR(arrival_z, ClosedFormTime(2.0, kLimits.accel_up_mps2, kLimits.jerk_mps3), kCycleS);
 }
 
+TEST(VelocitySmoothingTest, AProfileTheVehicleCannotFollowIsHeldAtTheLeadWithoutAcceleration) {
+  VelocitySmoothing s(kLimits);
+  s.Reset(Vec3(3.0, -3.0, 2.0), Vec3(2.0, -2.0, 1.0));
+  const Vec3 lead(1.0, 1.0, 0.5);
+  // x leads a vehicle at 1.5 by 1.5 along its acceleration: held at 1.5 + 1. y is ahead of
+  // a vehicle at -2.5 by only 0.5 (within the lead); z is behind a vehicle at 4 (it cannot
+  // lead towards a vehicle in front of it).
+  EXPECT_TRUE(s.HoldLead(Vec3(1.5, -2.5, 4.0), lead));
+  EXPECT_EQ(s.velocity_W(), Vec3(2.5, -3.0, 2.0));
+  EXPECT_EQ(s.acceleration_W(), Vec3(0.0, -2.0, 1.0));
+  // At rest in acceleration nothing leads, however far the vehicle is.
+  s.Reset(Vec3(5.0, 0.0, 0.0));
+  EXPECT_FALSE(s.HoldLead(Vec3(-5.0, 0.0, 0.0), lead));
+  EXPECT_EQ(s.velocity_W(), Vec3(5.0, 0.0, 0.0));
+}
+
 TEST(VelocitySmoothingTest, ConstructorRejectsNonPositiveLimits) {
   SmoothingLimits l;
   l.jerk_mps3 = 0.0;

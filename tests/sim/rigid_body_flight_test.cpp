@@ -124,9 +124,13 @@ TEST(RigidBodyFlightTest, AnImpossibleClimbSaturatesWithoutNanFlipOrIntegratorRu
   }
   EXPECT_LT(worst_tilt, 1.0);
   EXPECT_NEAR(f.uav(0).v_WB.z(), terminal, 0.01 * terminal);  // as hard as the ceiling allows
-  // Back to hover: the integrators must not have wound up and carry it on climbing.
+  // Back to hover: the integrators must not have wound up and carry it on climbing. A
+  // shaped setpoint (the shipped airframe's) first comes down from the terminal climb at
+  // a_down, which takes terminal / a_down + a_down / j (7.5 s) more.
   f.SetSetpoint(0, core::Vec3::Zero());
-  f.Advance(8.0);
+  const control::CascadeParams& c = airframe.controller;
+  const bool shaped = c.setpoint_shaping == control::SetpointShaping::kJerkLimited;
+  f.Advance(8.0 + (shaped ? std::ceil(terminal / c.max_accel_down_mps2 + c.max_accel_down_mps2 / c.max_jerk_mps3) : 0.0));
   EXPECT_LT(f.uav(0).v_WB.norm(), 0.1);
   EXPECT_FALSE(f.uav(0).crashed);
 }
@@ -166,10 +170,12 @@ TEST(RigidBodyFlightTest, TheRigidBodyFleetCoversTheFireLikeTheKinematicOne) {
   EXPECT_EQ(rb.collisions, 0);
   EXPECT_NEAR(rb.coverage_final, kin.coverage_final, 0.05);
   // The saturated potential field reverses its 5 m/s setpoint whenever a UAV passes its
-  // boundary points, so the flown velocity lags by about a second's worth of a reversal;
-  // it must still follow (an error of 5 m/s or more would mean it does not).
+  // boundary points, so the flown velocity lags by about a second's worth of a reversal
+  // (1.25 m/s of error with the raw setpoint); the shipped airframe shapes the setpoint,
+  // and a shaped 10 m/s reversal takes 10 / 3 + 3 / 4 = 4.1 s, so the lag more than doubles
+  // (3.02 m/s). It must still follow (an error of 5 m/s or more would mean it does not).
   EXPECT_GT(rb.tracking_error_mps, 0.0);
-  EXPECT_LT(rb.tracking_error_mps, 2.0);
+  EXPECT_LT(rb.tracking_error_mps, 3.5);
   EXPECT_LT(rb.max_tilt_rad, 45.0 * std::numbers::pi / 180.0);  // the 35 deg limit plus attitude transients
 }
 
