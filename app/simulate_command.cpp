@@ -1,7 +1,9 @@
 #include "app/simulate_command.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <numbers>
 
 #include "app/cli_checks.hpp"
 #include "app/progress.hpp"
@@ -67,7 +69,16 @@ void RunSimulate(const SimulateOptions& o) {
   const sim::RunMetrics& m = result.metrics;
   std::cerr << "  simulation: " << m.wall_time_s << " s; coverage_final " << m.coverage_final
             << ", coverage_mean " << m.coverage_mean << ", energy_remaining " << m.energy_remaining
-            << ", collisions " << m.collisions << ", crashed " << m.crashed;
+            << ", collisions " << m.collisions << ", crashed " << m.crashed << "; setpoint reversals "
+            << m.setpoint_reversal_fraction << ", saturated " << m.setpoint_saturation_fraction;
+  if (m.dynamics == sim::Dynamics::kRigidBody) {
+    std::cerr << ", tilt p50/p90 " << m.tilt_p50_rad * 180.0 / std::numbers::pi << "/"
+              << m.tilt_p90_rad * 180.0 / std::numbers::pi << " deg";
+  }
+  if (std::isfinite(m.steady_power_w)) {
+    std::cerr << ", power " << m.mean_power_w << " W (steady " << m.steady_power_w << ", unsteady "
+              << m.unsteady_power_w << ")";
+  }
   if (m.time_outside_aoi_s > 0.0) {
     std::cerr << ", time_outside_aoi_s " << m.time_outside_aoi_s << " (beyond the AOI by more than the coverage radius)";
   }

@@ -172,6 +172,12 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
   j["tracking_error_mps"] = m.tracking_error_mps;
   j["max_tilt_deg"] = m.max_tilt_rad * kDegPerRad;
   j["time_outside_aoi_s"] = m.time_outside_aoi_s;
+  j["setpoint_reversal_fraction"] = m.setpoint_reversal_fraction;
+  j["setpoint_saturation_fraction"] = m.setpoint_saturation_fraction;
+  j["tilt_p50_deg"] = m.tilt_p50_rad * kDegPerRad;
+  j["tilt_p90_deg"] = m.tilt_p90_rad * kDegPerRad;
+  j["steady_power_w"] = Number(m.steady_power_w);
+  j["unsteady_power_w"] = Number(m.unsteady_power_w);
   if (m.dynamics == sim::Dynamics::kRigidBody) {
     j["physics_hz"] = m.physics_hz;
     j["airframe"] = core::EscapeInvalidUtf8(m.airframe);
@@ -195,6 +201,10 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
                        {"tracking_error_mps", u.tracking_error_mps},
                        {"max_tilt_deg", u.max_tilt_rad * kDegPerRad},
                        {"mean_power_w", u.mean_power_w},
+                       {"steady_power_w", Number(u.steady_power_w)},
+                       {"unsteady_power_w", Number(u.unsteady_power_w)},
+                       {"setpoint_reversal_fraction", u.setpoint_reversal_fraction},
+                       {"setpoint_saturation_fraction", u.setpoint_saturation_fraction},
                        {"soc_final", Number(u.soc_final)},
                        {"battery_losses_j", u.battery_losses_j},
                        {"battery_empty_cause", energy::BatteryEmptyCauseName(u.battery_empty_cause)},

@@ -35,9 +35,10 @@ RunResult RunJob(const RunContext& context, const Job& job, const std::function<
   const Scenario scenario = JobScenario(context, job);
   FlightModel flight{job.dynamics, nullptr, job.energy};
   std::optional<Airframe> airframe;
+  int index = -1;
   if (job.dynamics == Dynamics::kRigidBody) {
     // The job's airframe, else its scenario's.
-    const int index = context.airframe_for(job.airframe, job.scenario);
+    index = context.airframe_for(job.airframe, job.scenario);
     if (index < 0 || static_cast<std::size_t>(index) >= context.airframe_count()) {
       throw std::invalid_argument("job: rigid-body dynamics need an airframe, got index " + std::to_string(index));
     }
@@ -50,6 +51,16 @@ RunResult RunJob(const RunContext& context, const Job& job, const std::function<
     ApplyAirframeOverride(o, *airframe);
   }
   if (airframe && !job.overrides.empty()) core::RequireValid("job", AirframeVerdict(*airframe));
+  if (airframe && job.energy == EnergyModel::kPhysical) {
+    // The reference of the unsteady power: the context's curve for this airframe, rate and
+    // airspeed range, flown by the first job that needs it.
+    std::vector<Override> airframe_overrides;
+    for (const Override& o : job.overrides) {
+      if (IsAirframePath(o.path)) airframe_overrides.push_back(o);
+    }
+    flight.steady_power = &context.SteadyPower(*airframe, index, airframe_overrides, scenario.rigid_body.physics_hz,
+                                               SteadyPowerTop_mps(scenario));
+  }
   RunOptions options{.record_trajectory = job.record.trajectory, .record_tracks = job.record.tracks,
                      .replicate = job.replicate, .progress = progress};
   return Fly(scenario, job.gains, context.history(job.scenario), flight, options);

@@ -90,6 +90,7 @@ void EnergyLedger::Finish(std::span<const core::UavState> uavs, RunMetrics& m) c
     UavSummary& s = m.per_uav[i];
     ideal_remaining += ideal_j_[i];
     s.mean_power_w = paid_steps_[i] > 0 ? power_sum_w_[i] / paid_steps_[i] : 0.0;
+    s.unsteady_power_w = s.mean_power_w - s.steady_power_w;  // NaN when steady power was not measured
     power_sum += power_sum_w_[i];
     power_samples += paid_steps_[i];
     if (physical_ != nullptr) {
@@ -108,6 +109,7 @@ void EnergyLedger::Finish(std::span<const core::UavState> uavs, RunMetrics& m) c
   m.energy_remaining_physical =
       physical_ != nullptr ? m.energy_remaining : std::numeric_limits<double>::quiet_NaN();
   m.mean_power_w = power_samples > 0 ? power_sum / static_cast<double>(power_samples) : 0.0;
+  m.unsteady_power_w = m.mean_power_w - m.steady_power_w;  // the same UAV-steps; NaN without a curve
 }
 
 }  // namespace firetrack::sim

@@ -50,7 +50,8 @@ class EnergyLedger {
   /// UAV i's battery terminal voltage [V]; NaN under idealised energy.
   double voltage_v(int i) const;
 
-  /// Writes the energy fields of `m` (RE under both models, mean power) and of its per-UAV
+  /// Writes the energy fields of `m` (RE under both models, mean power, and the unsteady
+  /// power from the steady_power_w MetricsAccumulator::Finish left) and of its per-UAV
   /// summaries, which must exist, from the finished run's `uavs`.
   void Finish(std::span<const core::UavState> uavs, RunMetrics& m) const;
 

@@ -9,6 +9,7 @@
 #include "sim/model_kinds.hpp"
 #include "sim/physical_energy.hpp"
 #include "sim/scenario.hpp"
+#include "sim/steady_power_curve.hpp"
 
 namespace firetrack::sim {
 
@@ -16,6 +17,10 @@ struct FlightModel {
   Dynamics dynamics = Dynamics::kKinematic;
   const Airframe* airframe = nullptr;  // rigid body only, required there; must outlive the run
   EnergyModel energy = EnergyModel::kIdealised;  // kPhysical needs kRigidBody
+  const SteadyPowerCurve* steady_power = nullptr;  // rigid body under physical energy: the airframe's
+                                                   // steady-flight power by airspeed, for the run's
+                                                   // unsteady power (null: not measured, metrics NaN);
+                                                   // must outlive the run
 };
 
 /// A fleet model for `scenario` under `model` with everything it owns (for the rigid body:

@@ -23,6 +23,13 @@ void MarkCovered(const double* __restrict x, const double* __restrict y, std::si
 
 }  // namespace
 
+double SortedQuantile(std::span<const double> sorted, double p) {
+  const double h = static_cast<double>(sorted.size() - 1) * p;
+  const std::size_t lo = static_cast<std::size_t>(std::floor(h));
+  if (lo + 1 >= sorted.size()) return sorted.back();
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[lo + 1] - sorted[lo]);
+}
+
 double DistanceOutsideAoi_m(const core::Vec2& p_W, const core::Aoi& aoi) {
   const double dx = std::max({0.0, -p_W.x(), p_W.x() - aoi.size_x_m});
   const double dy = std::max({0.0, -p_W.y(), p_W.y() - aoi.size_y_m});

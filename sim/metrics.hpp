@@ -1,6 +1,7 @@
 #pragma once
 // Fire coverage (eq. 11, DESIGN section 10) and the run summary.
 
+#include <cmath>
 #include <limits>
 #include <span>
 #include <string>
@@ -43,6 +44,17 @@ inline bool IsBeyondAoi(const core::Vec3& p_WB, const core::Aoi& aoi) {
   return DistanceOutsideAoi_m(p_WB.head<2>(), aoi) > p_WB.z();
 }
 
+/// Angle between z_B and +z_W of the attitude q_WB [rad]: cos = 1 - 2 (x^2 + y^2) for a unit
+/// quaternion, taken through atan2 so that small tilts keep their digits (trajectory.csv's
+/// tilt_deg, the tilt percentiles).
+inline double TiltOf_rad(const core::Quat& q_WB) {
+  return 2.0 * std::atan2(std::hypot(q_WB.x(), q_WB.y()), std::hypot(q_WB.w(), q_WB.z()));
+}
+
+/// The p-quantile (p in [0, 1]) of `sorted` (ascending, non-empty): linear between the order
+/// statistics at rank h = (n - 1) p (Hyndman and Fan's type 7, numpy's default).
+double SortedQuantile(std::span<const double> sorted, double p);
+
 /// Per-UAV summary of a run.
 struct UavSummary {
   double energy_initial_j = 0.0;
@@ -60,6 +72,10 @@ struct UavSummary {
   double soc_final = std::numeric_limits<double>::quiet_NaN();  // physical: battery SoC at the end [-]
   double battery_losses_j = 0.0;    // physical: heat in the battery's resistances [J]
   energy::BatteryEmptyCause battery_empty_cause = energy::BatteryEmptyCause::kNone;  // physical: why it emptied
+  double setpoint_reversal_fraction = 0.0;    // as RunMetrics', over this UAV's steps [-]
+  double setpoint_saturation_fraction = 0.0;  // as RunMetrics', over this UAV's steps [-]
+  double steady_power_w = std::numeric_limits<double>::quiet_NaN();    // as RunMetrics', this UAV's [W]
+  double unsteady_power_w = std::numeric_limits<double>::quiet_NaN();  // mean_power_w - steady_power_w [W]
   core::UavState final_state;
 };
 
@@ -88,6 +104,20 @@ struct RunMetrics {
   double max_tilt_rad = 0.0;          // largest tilt from level of any UAV, any physics step [rad]
   double time_outside_aoi_s = 0.0;    // sum of the per-UAV time_outside_aoi_s, in UAV order [s];
                                       // 0 under kinematic dynamics (the setpoint keeps UAVs inside)
+  // Field chatter (DESIGN section 19). A UAV's step k is "flown" when the UAV was live at its
+  // start (its setpoint came from the field; the steps mean_power_w averages).
+  double setpoint_reversal_fraction = 0.0;    // of the flown steps k >= 1 of each UAV whose horizontal
+                                              // setpoint and step k - 1's are both non-zero, the share
+                                              // with dot(v_sp_xy(k-1), v_sp_xy(k)) < 0; 0 without such [-]
+  double setpoint_saturation_fraction = 0.0;  // of the flown UAV-steps, the share whose horizontal setpoint
+                                              // speed is within 1e-9 relative of max_speed_mps; 0 without [-]
+  double tilt_p50_rad = 0.0;                  // rigid body: median of the step-end tilt (TiltOf_rad) over
+                                              // the UAV-steps that end live; 0 for kinematic runs [rad]
+  double tilt_p90_rad = 0.0;                  // ... its 0.9 quantile (SortedQuantile) [rad]
+  double steady_power_w = std::numeric_limits<double>::quiet_NaN();  // rigid body, physical energy: mean over
+                                              // the flown UAV-steps of the steady-flight power at the step's
+                                              // horizontal airspeed |dp_W.xy / dt - wind_W.xy|; NaN otherwise [W]
+  double unsteady_power_w = std::numeric_limits<double>::quiet_NaN();  // mean_power_w - steady_power_w [W]
   double physics_hz = 0.0;            // rigid body: physics rate [Hz]; 0 for kinematic runs
   std::string airframe;               // rigid body: the airframe's name; empty for kinematic runs
   double wall_time_s = 0.0;           // simulation loop only (the fire history excluded)

@@ -27,12 +27,34 @@ void LowerSeparations(const double* __restrict x, const double* __restrict y, co
   }
 }
 
+// A setpoint is "at" the saturation within this relative tolerance: rescaling to max_speed_mps
+// leaves the norm a few ulps (~1e-16 relative) off, anything unsaturated is far below.
+constexpr double kSaturationRelTol = 1e-9;
+
 }  // namespace
 
 void MetricsAccumulator::AddMotion(std::span<const char> was_live, std::span<const core::Vec3> dp_W,
                                    std::span<const core::UavState> uavs, std::span<const core::Vec3> v_sp_W) {
   for (std::size_t i = 0; i < uavs.size(); ++i) {
+    const core::Vec2 v_sp_xy = v_sp_W[i].head<2>();
+    const core::Vec2 v_prev_xy = v_sp_prev_W_[i];
+    v_sp_prev_W_[i] = v_sp_xy;
     if (!was_live[i]) continue;
+    // The field's chatter: saturation, and a turn of more than 90 degrees from the last
+    // step's setpoint when both are non-zero (at step 0 the last one is zero: no pair).
+    Chatter& c = chatter_[i];
+    ++c.flown_steps;
+    const double speed = v_sp_xy.norm();
+    if (std::abs(speed - params_.max_speed_mps) <= kSaturationRelTol * params_.max_speed_mps) ++c.saturated_steps;
+    if (!v_sp_xy.isZero(0.0) && !v_prev_xy.isZero(0.0)) {
+      ++c.reversal_pairs;
+      if (v_sp_xy.dot(v_prev_xy) < 0.0) ++c.reversals;
+    }
+    // Steady-flight power at the step's mean horizontal airspeed (vertical motion ignored).
+    if (params_.steady_power != nullptr) {
+      const core::Vec2 v_air = dp_W[i].head<2>() / params_.dt_s - params_.wind_W.head<2>();
+      c.steady_sum_w += params_.steady_power->Power_w(v_air.norm());
+    }
     UavSummary& s = per_uav_[i];
     s.distance_m += dp_W[i].norm();
     if (uavs[i].crashed) continue;  // crashed during the step: no tracking sample
@@ -52,6 +74,11 @@ void MetricsAccumulator::AddStepEnd(int k, std::span<const char> was_live, std::
     per_uav_[i].crashed = true;
     per_uav_[i].crashed_step = k;
     per_uav_[i].crash_cause = uavs[i].crash_cause;
+  }
+  if (params_.sample_tilts) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (was_live[i] && !uavs[i].crashed) tilts_rad_.push_back(TiltOf_rad(uavs[i].q_WB));
+    }
   }
   last_ = MeasureCoverage(b, uavs);
   coverage_sum_ += last_.weighted();
@@ -103,6 +130,34 @@ RunMetrics MetricsAccumulator::Finish(int steps, std::span<const core::UavState>
     m.time_outside_aoi_s += s.time_outside_aoi_s;
   }
   m.tracking_error_mps = tracking_samples_ > 0 ? tracking_sum_ / tracking_samples_ : 0.0;
+  // Chatter and steady power: per UAV, and over the fleet from counts and sums in UAV order.
+  const auto share = [](long part, long whole) {
+    return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+  };
+  Chatter fleet;
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    const Chatter& c = chatter_[i];
+    UavSummary& s = m.per_uav[i];
+    s.setpoint_reversal_fraction = share(c.reversals, c.reversal_pairs);
+    s.setpoint_saturation_fraction = share(c.saturated_steps, c.flown_steps);
+    if (params_.steady_power != nullptr && c.flown_steps > 0) s.steady_power_w = c.steady_sum_w / c.flown_steps;
+    fleet.flown_steps += c.flown_steps;
+    fleet.saturated_steps += c.saturated_steps;
+    fleet.reversal_pairs += c.reversal_pairs;
+    fleet.reversals += c.reversals;
+    fleet.steady_sum_w += c.steady_sum_w;
+  }
+  m.setpoint_reversal_fraction = share(fleet.reversals, fleet.reversal_pairs);
+  m.setpoint_saturation_fraction = share(fleet.saturated_steps, fleet.flown_steps);
+  if (params_.steady_power != nullptr && fleet.flown_steps > 0) {
+    m.steady_power_w = fleet.steady_sum_w / static_cast<double>(fleet.flown_steps);
+  }
+  if (!tilts_rad_.empty()) {
+    std::vector<double> sorted = tilts_rad_;
+    std::sort(sorted.begin(), sorted.end());
+    m.tilt_p50_rad = SortedQuantile(sorted, 0.5);
+    m.tilt_p90_rad = SortedQuantile(sorted, 0.9);
+  }
   m.min_separation_m = std::sqrt(min_sep2_);  // infinite with fewer than two live UAVs
   return m;
 }

@@ -43,6 +43,8 @@ void WriteSummary(exec::PayloadWriter& w, const UavSummary& s) {
   w.Integer(s.crashed_step).Integer(static_cast<int>(s.crash_cause)).Number(s.tracking_error_mps);
   w.Number(s.max_tilt_rad).Integer(s.live_steps).Number(s.mean_power_w).Number(s.soc_final);
   w.Number(s.battery_losses_j).Integer(static_cast<int>(s.battery_empty_cause)).Number(s.time_outside_aoi_s);
+  w.Number(s.setpoint_reversal_fraction).Number(s.setpoint_saturation_fraction);
+  w.Number(s.steady_power_w).Number(s.unsteady_power_w);
   WriteState(w, s.final_state);
 }
 
@@ -66,6 +68,10 @@ UavSummary ReadSummary(exec::PayloadReader& r) {
   }
   s.battery_empty_cause = static_cast<energy::BatteryEmptyCause>(cause);
   s.time_outside_aoi_s = r.Number();
+  for (double* v : {&s.setpoint_reversal_fraction, &s.setpoint_saturation_fraction, &s.steady_power_w,
+                    &s.unsteady_power_w}) {
+    *v = r.Number();
+  }
   s.final_state = ReadState(r);
   return s;
 }
@@ -78,6 +84,8 @@ void WriteScalars(exec::PayloadWriter& w, const RunMetrics& m) {
   w.Number(m.energy_remaining).Number(m.energy_remaining_idealised).Number(m.energy_remaining_physical);
   w.Number(m.mean_power_w).Integer(m.collisions).Integer(m.crashed).Number(m.min_separation_m);
   w.Number(m.distance_flown_m).Number(m.tracking_error_mps).Number(m.max_tilt_rad).Number(m.time_outside_aoi_s);
+  w.Number(m.setpoint_reversal_fraction).Number(m.setpoint_saturation_fraction);
+  w.Number(m.tilt_p50_rad).Number(m.tilt_p90_rad).Number(m.steady_power_w).Number(m.unsteady_power_w);
   w.Number(m.physics_hz).Number(m.wall_time_s);
 }
 
@@ -96,7 +104,9 @@ void ReadScalars(exec::PayloadReader& r, RunMetrics& m) {
   m.collisions = static_cast<int>(r.Integer());
   m.crashed = static_cast<int>(r.Integer());
   for (double* v : {&m.min_separation_m, &m.distance_flown_m, &m.tracking_error_mps, &m.max_tilt_rad,
-                    &m.time_outside_aoi_s, &m.physics_hz, &m.wall_time_s}) {
+                    &m.time_outside_aoi_s, &m.setpoint_reversal_fraction, &m.setpoint_saturation_fraction,
+                    &m.tilt_p50_rad, &m.tilt_p90_rad, &m.steady_power_w, &m.unsteady_power_w, &m.physics_hz,
+                    &m.wall_time_s}) {
     *v = r.Number();
   }
 }

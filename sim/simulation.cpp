@@ -51,12 +51,6 @@ void ComputeSetpoints(const RunModel& m, core::BoundaryView b, RunState& d) {
   }
 }
 
-// Angle between z_B and +z_W: cos = 1 - 2 (x^2 + y^2) for a unit quaternion, taken through
-// atan2 so that small tilts keep their digits.
-double TiltOf(const core::Quat& q) {
-  return 2.0 * std::atan2(std::hypot(q.x(), q.y()), std::hypot(q.w(), q.z()));
-}
-
 // The step's trajectory rows and track points, when the options ask for them.
 void Record(const RunModel& m, RunState& d) {
   const int n = m.uav_count();
@@ -64,13 +58,24 @@ void Record(const RunModel& m, RunState& d) {
     for (int i = 0; i < n; ++i) {
       const core::UavState& u = d.uavs[i];
       d.trajectory.push_back({d.step, i, u.p_WB, u.v_WB, d.v_sp_W[i], u.energy_j, d.energy.step_power_w(i),
-                              d.energy.soc(i), d.energy.voltage_v(i), TiltOf(u.q_WB),
+                              d.energy.soc(i), d.energy.voltage_v(i), TiltOf_rad(u.q_WB),
                               d.energy.idealised_energy_j(i)});
     }
   }
   if (m.options().record_tracks) {
     for (int i = 0; i < n; ++i) d.tracks[i].push_back(d.uavs[i].p_WB.head<2>());
   }
+}
+
+// What the metrics need of the run: the field's saturation, the step, the wind on the UAVs
+// and, rigid body, the tilts and the steady-flight power curve.
+MetricsAccumulatorParams MetricsParamsOf(const RunModel& m) {
+  const bool rigid = m.flight().dynamics == Dynamics::kRigidBody;
+  return {.max_speed_mps = m.scenario().control.max_speed_mps,
+          .sample_tilts = rigid,
+          .steady_power = rigid && m.flight().energy == EnergyModel::kPhysical ? m.flight().steady_power : nullptr,
+          .wind_W = rigid ? WindOnUavs_W(m.scenario()) : core::Vec3::Zero(),
+          .dt_s = m.scenario().dt_s};
 }
 
 }  // namespace
@@ -115,7 +120,7 @@ RunState::RunState(const RunModel& model)
       dp_W(uavs.size(), core::Vec3::Zero()),
       was_live(uavs.size(), 1),
       energy(model.scenario().energy, model.uav_count(), fleet.physical_energy(), model.scenario().steps),
-      metrics(model.uav_count()) {
+      metrics(model.uav_count(), MetricsParamsOf(model)) {
   for (core::UavState& u : uavs) u.energy_j = energy.initial_energy_j();
   if (model.options().record_tracks) {
     tracks.resize(uavs.size());

@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <utility>
 
@@ -18,6 +19,7 @@ namespace firetrack::sim {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;  // tilt outputs in degrees, as metrics.json
 constexpr std::string_view kGainsPrefix = "gains.";
 constexpr std::string_view kScenarioPrefix = "scenario.";
 
@@ -44,6 +46,12 @@ const std::vector<MetricEntry>& Metrics() {
       {"tracking_error_mps", [](const RunMetrics& m) { return m.tracking_error_mps; }, false},
       {"max_tilt_rad", [](const RunMetrics& m) { return m.max_tilt_rad; }, false},
       {"time_outside_aoi_s", [](const RunMetrics& m) { return m.time_outside_aoi_s; }, false},
+      {"setpoint_reversal_fraction", [](const RunMetrics& m) { return m.setpoint_reversal_fraction; }, false},
+      {"setpoint_saturation_fraction", [](const RunMetrics& m) { return m.setpoint_saturation_fraction; }, false},
+      {"tilt_p50_deg", [](const RunMetrics& m) { return m.tilt_p50_rad * kDegPerRad; }, false},
+      {"tilt_p90_deg", [](const RunMetrics& m) { return m.tilt_p90_rad * kDegPerRad; }, false},
+      {"steady_power_w", [](const RunMetrics& m) { return m.steady_power_w; }, true},
+      {"unsteady_power_w", [](const RunMetrics& m) { return m.unsteady_power_w; }, true},
   };
   return metrics;
 }
