@@ -5,11 +5,17 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/error.hpp"
 #include "core/param_table.hpp"
 #include "sim/flight_model.hpp"
 #include "sim/steady_flight.hpp"
 
 namespace firetrack::sim {
+
+namespace {
+// A steady flight whose mean speed misses its setpoint by more than this did not fly it [m/s].
+constexpr double kSteadySpeedTolMps = 0.01;
+}  // namespace
 
 SteadyPowerCurve::SteadyPowerCurve(std::vector<double> speeds_mps, std::vector<double> powers_w)
     : speeds_mps_(std::move(speeds_mps)), powers_w_(std::move(powers_w)) {
@@ -36,8 +42,17 @@ SteadyPowerCurve SteadyPowerCurve::Fly(const Airframe& airframe, double physics_
   for (int i = 0; i < points; ++i) {
     // Integer multiples of the step: the grid has the same bits on every rank.
     const double v = i * kSteadyPowerGridStepMps;
+    SteadyFlightResult f;
+    try {
+      f = FlySteady(airframe, core::Vec3(v, 0.0, 0.0), settings);
+    } catch (const core::RunError&) {
+      if (i < 2) throw;  // not even a curve: the run cannot be measured
+      break;             // beyond what the airframe can fly: the curve ends here
+    }
+    // An airspeed the airframe cannot hold (its tilt limit against its drag) ends the curve.
+    if (i >= 2 && std::abs(f.mean_v_WB.x() - v) > kSteadySpeedTolMps) break;
     speeds.push_back(v);
-    powers.push_back(FlySteady(airframe, core::Vec3(v, 0.0, 0.0), settings).mean_power_w);
+    powers.push_back(f.mean_power_w);
   }
   return SteadyPowerCurve(std::move(speeds), std::move(powers));
 }

@@ -4,8 +4,10 @@
 // regimes: settle 40 s, average 10 s, still air, 500 m up) in level flight along +x at each
 // airspeed of a uniform grid 0, h, 2h, ..., top, at the run's physics rate; between grid
 // points the power is interpolated linearly. The grid step h = 0.5 m/s holds the linear
-// interpolation within 0.06 W of extra FlySteady flights at mid-grid on paper-quad
-// (tests/sim/steady_power_curve_test.cpp; 1 m/s would leave 0.23 W).
+// interpolation within 0.15 W of extra FlySteady flights at mid-grid on paper-quad at 400 Hz
+// (0.096 W measured, 0 to 13 m/s; a step of 1 m/s leaves 0.38 W;
+// tests/sim/steady_power_curve_test.cpp). 27 flights to 13 m/s cost about 0.7 s of one core,
+// once per run context and key (sim::RunContext::SteadyPower).
 
 #include <vector>
 
@@ -27,7 +29,9 @@ class SteadyPowerCurve {
   SteadyPowerCurve(std::vector<double> speeds_mps, std::vector<double> powers_w);
 
   /// Flies `airframe` at kSteadyPowerGridStepMps steps from 0 up to the first grid point at
-  /// or above top_mps, at physics_hz. Throws like FlySteady.
+  /// or above top_mps, at physics_hz. The grid ends early, before the first airspeed from
+  /// 2 h on that the airframe cannot hold (a crash, or a mean speed 0.01 m/s off). Throws
+  /// like FlySteady when it cannot fly 0 or h.
   static SteadyPowerCurve Fly(const Airframe& airframe, double physics_hz, double top_mps);
 
   /// Steady-flight power at horizontal airspeed v_mps >= 0 [W]: linear between the grid

@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -159,9 +162,33 @@ TEST_F(CliTest, SimulateWritesEveryOutputAndTheHandTunedGainsCoverTrainOne) {
   EXPECT_EQ(line,
             "step,t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,energy_j,vx_sp_mps,vy_sp_mps,vz_sp_mps,power_w,soc,"
             "voltage_v,tilt_deg,energy_idealised_j");
+  // The chatter metrics from the file's setpoint columns (vx_sp_mps, vy_sp_mps; nobody
+  // crashes): a reversal is a pair of non-zero horizontal setpoints of one UAV in successive
+  // steps with a negative dot product, saturation a horizontal speed within 1e-9 of 5 m/s.
   std::size_t rows = 0;
-  while (std::getline(csv, line)) ++rows;
+  std::vector<std::pair<double, double>> last(15, {0.0, 0.0});
+  long pairs = 0, reversals = 0, saturated = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+    const int uav = static_cast<int>(v[2]);
+    const double x = v[10], y = v[11];
+    const auto [px, py] = last[uav];
+    if ((x != 0 || y != 0) && (px != 0 || py != 0)) {
+      ++pairs;
+      if (x * px + y * py < 0) ++reversals;
+    }
+    if (std::abs(std::hypot(x, y) - 5.0) <= 1e-9 * 5.0) ++saturated;
+    last[uav] = {x, y};
+    ++rows;
+  }
   EXPECT_EQ(rows, 15u * 6000u);
+  EXPECT_EQ(m["setpoint_reversal_fraction"].get<double>(), static_cast<double>(reversals) / pairs);
+  EXPECT_EQ(m["setpoint_saturation_fraction"].get<double>(), static_cast<double>(saturated) / rows);
+  EXPECT_EQ(m["tilt_p50_deg"].get<double>(), 0.0);  // a kinematic UAV never tilts
+  EXPECT_TRUE(m["steady_power_w"].is_null());       // nor has rotor power
+  EXPECT_TRUE(m["unsteady_power_w"].is_null());
   EXPECT_EQ(m["energy_model"], "idealised");
   EXPECT_FALSE(fs::exists(out / "energy.png"));  // only runs under physical energy draw it
 }
@@ -181,6 +208,15 @@ TEST_F(CliTest, RigidBodyRunsPayPhysicallyByDefaultAndDrawEnergyPng) {
   // 40 s at 100-300 W out of 1 MJ per UAV: between 98.8 % and 99.6 % left.
   EXPECT_GT(m["energy_remaining"].get<double>(), 0.988);
   EXPECT_LT(m["energy_remaining"].get<double>(), 0.996);
+  // The chatter's cost: the steady-flight power at the flown airspeeds, and the rest.
+  EXPECT_GT(m["tilt_p90_deg"].get<double>(), m["tilt_p50_deg"].get<double>());
+  EXPECT_LE(m["tilt_p90_deg"].get<double>(), m["max_tilt_deg"].get<double>());
+  // Within paper-quad's curve from 0 to 13 m/s: 138.24 W hovering at most, 91.0 W at the
+  // bottom of the bucket (10 m/s) at least.
+  EXPECT_GT(m["steady_power_w"].get<double>(), 91.0);
+  EXPECT_LT(m["steady_power_w"].get<double>(), 138.25);
+  EXPECT_EQ(m["unsteady_power_w"].get<double>(), m["mean_power_w"].get<double>() - m["steady_power_w"].get<double>());
+  EXPECT_TRUE(m["per_uav"][0]["unsteady_power_w"].is_number());
   std::ifstream csv(out / "trajectory.csv");
   std::string header, row;
   std::getline(csv, header);
