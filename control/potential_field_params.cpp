@@ -14,8 +14,9 @@ const core::ParamTable<PotentialFieldParams>& PotentialFieldParamTable() {
              "`nearest`: one term per point (the paper); `centroid`: one term of weight m towards the centroid of "
              "the UAV's points");
     t.Choice("field_mode", &P::field_mode, {"paper", "smooth"},
-             "`paper`: the saturated resultant is the setpoint (the paper; a relay at equilibrium); `smooth`: a "
-             "linearly implicit step of the field along its attracting directions (docs/model.md, \"Field modes\")");
+             "`paper`: the saturated resultant is the setpoint (the paper; a relay at equilibrium); `smooth`: the "
+             "same terms over a continuous association, stepped implicitly and filtered, without the relay "
+             "(docs/model.md, \"Field modes\")");
     t.Real("neighbour_range_m", &P::neighbour_range_m, "m", Closed(0, 1e5),
            "air-to-air range for neighbours, horizontal, inclusive (Table I)");
     t.Real("max_speed_mps", &P::max_speed_mps, "m/s", Closed(0.01, 50),
