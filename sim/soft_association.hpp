@@ -79,7 +79,7 @@ class SoftAssociation {
 inline constexpr double kFiniteStep_m = 0.25;
 
 /// field_mode smooth: each step's setpoint moves this share of the way from the last one to
-/// the field's (a first-order filter with time constant -dt / ln(1 - share), 1.44 s at 1 s
+/// the field's (a first-order filter with time constant -dt / ln(1 - share), 1.96 s at 1 s
 /// steps): it damps what the continuous field still passes on from the other UAVs' motion
 /// and the boundary's growth (docs/model.md, "Field modes").
 inline constexpr double kSmoothSetpointFilter = 0.4;
