@@ -134,6 +134,36 @@ TEST(ChatterMetricsTest, AKinematicRunsFractionsAreThoseOfItsRecordedSetpoints) 
   EXPECT_TRUE(std::isnan(r.metrics.unsteady_power_w));
 }
 
+TEST(ChatterMetricsTest, TheSmoothFieldDoesNotChatterAndCoversAsThePapersDoes) {
+  // docs/model.md "Field modes": train-1 with paper-balanced gains and 15 UAVs reverses its
+  // setpoint on ~0.94 of UAV-steps and saturates ~0.96 under `paper`; `smooth` is designed
+  // for a reversal fraction of at most 0.10 at the coverage of `paper` (within 0.01 on the
+  // full run). Over the first 2000 steps, recomputed from the recorded trajectory: paper
+  // above 0.8 (a relay), smooth below 0.2 and never a saturated majority, FC mean within 0.02.
+  RunContext context;
+  Scenario paper = test::ShortScenario("train-1", 15, 2000);
+  Scenario smooth = paper;
+  smooth.control.field_mode = control::FieldMode::kSmooth;
+  Recomputed got[2];
+  double fc[2];
+  int i = 0;
+  for (const Scenario& s : {paper, smooth}) {
+    Job job;
+    job.scenario = context.AddScenario(s);
+    job.gains = io::ReadGains("paper-balanced");
+    job.record.trajectory = true;
+    const RunResult r = RunJob(context, job);
+    got[i] = FromTrajectory(r, s.control.max_speed_mps);
+    EXPECT_EQ(r.metrics.setpoint_reversal_fraction, got[i].reversal);
+    fc[i++] = r.metrics.coverage_mean;
+  }
+  EXPECT_GT(got[0].reversal, 0.8);
+  EXPECT_GT(got[0].saturation, 0.8);
+  EXPECT_LT(got[1].reversal, 0.2);
+  EXPECT_LT(got[1].saturation, 0.1);
+  EXPECT_NEAR(fc[1], fc[0], 0.02);
+}
+
 class RigidBodyChatterTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
