@@ -111,6 +111,12 @@ optimizer::EvolutionSettings EvolutionSettingsOf(const ExperimentConfig& e) {
   if (e.dynamics != sim::Dynamics::kKinematic || e.energy != sim::EnergyModel::kIdealised) {
     problem << ";dynamics=" << sim::DynamicsName(e.dynamics) << ";energy=" << sim::EnergyModelName(e.energy);
   }
+  // Likewise the field mode, when the experiment sets one; rigid-body runs now score a
+  // crashed UAV's unspent energy as spent, which an older checkpoint did not.
+  if (e.field_mode != ExperimentConfig::FieldMode::kScenario) {
+    problem << ";field_mode=" << (e.field_mode == ExperimentConfig::FieldMode::kSmooth ? "smooth" : "paper");
+  }
+  if (e.dynamics == sim::Dynamics::kRigidBody) problem << ";crashed_energy=spent";
   s.problem = problem.str();
   return s;
 }

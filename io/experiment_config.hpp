@@ -44,6 +44,10 @@ struct ExperimentConfig {
   // energy needs rigid-body dynamics; rigid bodies fly each scenario's rigid_body.airframe.
   sim::Dynamics dynamics = sim::Dynamics::kKinematic;
   sim::EnergyModel energy = sim::EnergyModel::kIdealised;
+  // The potential field's mode in every run (control.field_mode, docs/model.md "Field
+  // modes"): each scenario's own (`scenario`, the default), or `paper` / `smooth` for all.
+  enum class FieldMode { kScenario, kPaper, kSmooth };
+  FieldMode field_mode = FieldMode::kScenario;
   OptimizerConfig optimizer;
 };
 

@@ -91,6 +91,9 @@ const core::ParamTable<ExperimentConfig>& ExperimentSchema() {
              "cascade (each scenario's `rigid_body.airframe`)");
     t.Choice("energy", &E::energy, {"idealised", "physical"},
              "how every run pays: Table I's constants, or rotor power into the battery (rigid-body only)");
+    t.Choice("field_mode", &E::field_mode, {"scenario", "paper", "smooth"},
+             "the potential field's mode in every run: each scenario's `control.field_mode`, or `paper` / "
+             "`smooth` for all (docs/model.md, \"Field modes\")");
     t.AddCheck(FlightVerdict);
     t.Embed(OptimizerParamTable(), &E::optimizer);
     return t;

@@ -164,6 +164,7 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
   j["energy_remaining"] = m.energy_remaining;
   j["energy_remaining_idealised"] = m.energy_remaining_idealised;
   j["energy_remaining_physical"] = Number(m.energy_remaining_physical);
+  j["energy_remaining_uncrashed"] = m.energy_remaining_uncrashed;
   j["mean_power_w"] = m.mean_power_w;
   j["collisions"] = m.collisions;
   j["crashed"] = m.crashed;

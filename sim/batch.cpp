@@ -118,7 +118,9 @@ std::vector<MeanObjectives> EvaluateMeans(const RunContext& context, const std::
         continue;
       }
       mean.coverage += r.metrics.coverage_final;
-      mean.energy_remaining += r.metrics.energy_remaining;
+      mean.energy_remaining += base.dynamics == Dynamics::kRigidBody ? r.metrics.energy_remaining_uncrashed
+                                                                     : r.metrics.energy_remaining;
+      mean.crashed += r.metrics.crashed;
     }
     mean.coverage /= static_cast<double>(n);
     mean.energy_remaining /= static_cast<double>(n);

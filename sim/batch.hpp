@@ -33,13 +33,18 @@ std::vector<RunResult> RunBatch(const RunContext& context, const Batch& batch, e
 /// FC and RE averaged over a set of scenarios (paper Algorithm 2, lines 12-16).
 struct MeanObjectives {
   double coverage = 0.0;          // mean coverage_final
-  double energy_remaining = 0.0;  // mean energy_remaining
+  double energy_remaining = 0.0;  // mean energy_remaining; rigid body: mean energy_remaining_uncrashed
   int failed_runs = 0;            // runs that stopped with a RunError: counted as FC = RE = 0
+  int crashed = 0;                // crashed UAVs, summed over the runs
 };
 
 /// The mean objectives of each gains set over every scenario of `context`, flown as `base`
 /// says (its scenario and gains are replaced; kinematic and idealised by default): one batch
-/// of gains x scenarios jobs, summed in scenario order.
+/// of gains x scenarios jobs, summed in scenario order. Under rigid-body dynamics the energy
+/// objective counts a crashed UAV's unspent energy as spent (energy_remaining_uncrashed):
+/// a rigid body that crashes draws nothing more, and without this a crash saves energy
+/// (docs/optimizer.md, "Crashes in the energy objective"). Kinematic UAVs crash only when
+/// their energy runs out, so there the two are the same bits in every shipped experiment.
 std::vector<MeanObjectives> EvaluateMeans(const RunContext& context, const std::vector<core::Gains>& gains,
                                           exec::Executor& executor, const Job& base = {});
 

@@ -84,7 +84,7 @@ double EnergyLedger::voltage_v(int i) const {
 
 void EnergyLedger::Finish(std::span<const core::UavState> uavs, RunMetrics& m) const {
   const int n = static_cast<int>(uavs.size());
-  double remaining = 0.0, initial = 0.0, ideal_remaining = 0.0, power_sum = 0.0;
+  double remaining = 0.0, uncrashed = 0.0, initial = 0.0, ideal_remaining = 0.0, power_sum = 0.0;
   long power_samples = 0;
   for (int i = 0; i < n; ++i) {
     UavSummary& s = m.per_uav[i];
@@ -101,9 +101,11 @@ void EnergyLedger::Finish(std::span<const core::UavState> uavs, RunMetrics& m) c
     s.energy_initial_j = initial_j_;
     s.energy_remaining_j = uavs[i].energy_j;
     remaining += uavs[i].energy_j;
+    uncrashed += uavs[i].crashed ? 0.0 : uavs[i].energy_j;
     initial += initial_j_;
   }
   m.energy_remaining = initial > 0.0 ? remaining / initial : 0.0;
+  m.energy_remaining_uncrashed = initial > 0.0 ? uncrashed / initial : 0.0;
   m.energy_remaining_idealised =
       params_.initial_energy_j > 0.0 && n > 0 ? ideal_remaining / (params_.initial_energy_j * n) : 0.0;
   m.energy_remaining_physical =

@@ -93,6 +93,8 @@ struct RunMetrics {
   double energy_remaining = 0.0;      // RE (eq. 12) as the run's energy model counts it, [0, 1]
   double energy_remaining_idealised = 0.0;  // RE of the paper's per-step rule on the flown path, [0, 1]
   double energy_remaining_physical = std::numeric_limits<double>::quiet_NaN();  // RE from the batteries; NaN (JSON null) under idealised energy
+  double energy_remaining_uncrashed = 0.0;  // RE with a crashed UAV's unspent energy counted as spent, [0, 1]
+                                            // (evolve's energy objective under rigid-body dynamics)
   double mean_power_w = 0.0;          // mean power per UAV over the steps paid for [W]
   int collisions = 0;                 // UAV pairs coming closer than the collision distance
   int crashed = 0;                    // UAVs crashed

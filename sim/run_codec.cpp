@@ -82,6 +82,7 @@ void WriteScalars(exec::PayloadWriter& w, const RunMetrics& m) {
   w.Integer(static_cast<int>(m.dynamics)).Integer(static_cast<int>(m.energy_model));
   w.Number(m.coverage_final).Number(m.coverage_mean).Number(m.coverage_points_final);
   w.Number(m.energy_remaining).Number(m.energy_remaining_idealised).Number(m.energy_remaining_physical);
+  w.Number(m.energy_remaining_uncrashed);
   w.Number(m.mean_power_w).Integer(m.collisions).Integer(m.crashed).Number(m.min_separation_m);
   w.Number(m.distance_flown_m).Number(m.tracking_error_mps).Number(m.max_tilt_rad).Number(m.time_outside_aoi_s);
   w.Number(m.setpoint_reversal_fraction).Number(m.setpoint_saturation_fraction);
@@ -98,7 +99,8 @@ void ReadScalars(exec::PayloadReader& r, RunMetrics& m) {
   m.dynamics = static_cast<Dynamics>(dynamics);
   m.energy_model = static_cast<EnergyModel>(energy);
   for (double* v : {&m.coverage_final, &m.coverage_mean, &m.coverage_points_final, &m.energy_remaining,
-                    &m.energy_remaining_idealised, &m.energy_remaining_physical, &m.mean_power_w}) {
+                    &m.energy_remaining_idealised, &m.energy_remaining_physical, &m.energy_remaining_uncrashed,
+                    &m.mean_power_w}) {
     *v = r.Number();
   }
   m.collisions = static_cast<int>(r.Integer());

@@ -38,6 +38,7 @@ const std::vector<MetricEntry>& Metrics() {
       {"energy_remaining", [](const RunMetrics& m) { return m.energy_remaining; }, false},
       {"energy_remaining_idealised", [](const RunMetrics& m) { return m.energy_remaining_idealised; }, false},
       {"energy_remaining_physical", [](const RunMetrics& m) { return m.energy_remaining_physical; }, true},
+      {"energy_remaining_uncrashed", [](const RunMetrics& m) { return m.energy_remaining_uncrashed; }, false},
       {"mean_power_w", [](const RunMetrics& m) { return m.mean_power_w; }, false},
       {"collisions", [](const RunMetrics& m) { return static_cast<double>(m.collisions); }, false},
       {"crashed", [](const RunMetrics& m) { return static_cast<double>(m.crashed); }, false},

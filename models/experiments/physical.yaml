@@ -15,6 +15,9 @@ test_scenarios: [test-1, test-2, test-3]
 ablation_uav_count: 8
 dynamics: rigid-body          # Bullet, each scenario's rigid_body.airframe (paper-quad)
 energy: physical              # rotor power into the batteries: RE is the energy left in the packs
+                              # (a crashed UAV's unspent energy counts as spent: docs/optimizer.md)
+field_mode: smooth            # the field without the paper's relay (docs/model.md "Field modes"): the
+                              # energy objective then measures flight, not the dither (docs/optimizer.md)
 optimizer:
   population: 12              # Table I: 20; 12 keeps the run near an hour on 2 cores
   generations: 10             # Table I: 20

@@ -169,6 +169,19 @@ TEST(ExperimentTest, DefaultsAreThePaperExperiment) {
   EXPECT_EQ(parsed.optimizer.eta_m, paper.optimizer.eta_m);
 }
 
+TEST(ExperimentTest, FieldModeAppliesToEveryScenarioOrLeavesEachItsOwn) {
+  // `scenario` (the default) keeps each scenario's control.field_mode; `paper` and `smooth`
+  // replace it in every run. The physical experiment flies the smooth field
+  // (docs/optimizer.md): its energy objective measures flight, not the paper's dither.
+  const ExperimentConfig keep = ParseExperiment("name: x\n", "e.yaml");
+  EXPECT_EQ(keep.field_mode, ExperimentConfig::FieldMode::kScenario);
+  EXPECT_EQ(ReadExperimentScenario("train-1", keep).control.field_mode, control::FieldMode::kPaper);
+  const ExperimentConfig smooth = ParseExperiment("name: x\nfield_mode: smooth\n", "e.yaml");
+  EXPECT_EQ(ReadExperimentScenario("test-2", smooth).control.field_mode, control::FieldMode::kSmooth);
+  EXPECT_EQ(ReadExperiment("physical").field_mode, ExperimentConfig::FieldMode::kSmooth);
+  EXPECT_EQ(ReadExperiment("paper").field_mode, ExperimentConfig::FieldMode::kScenario);
+}
+
 // ---------------------------------------------------------------------------------------
 // Every key of the scenario schema
 

@@ -95,6 +95,7 @@ TEST_F(BatchTest, AResultCrossesAsNumbersBitForBit) {
   // A summary carries the scalars only.
   const RunResult summary = DecodeRunResult(EncodeRunResult(r, true), job, context_);
   EXPECT_EQ(summary.metrics.coverage_mean, r.metrics.coverage_mean);
+  EXPECT_EQ(summary.metrics.energy_remaining_uncrashed, r.metrics.energy_remaining_uncrashed);  // evolve's fitness reads it
   EXPECT_TRUE(summary.metrics.per_uav.empty());
 }
 

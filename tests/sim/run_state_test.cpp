@@ -56,6 +56,32 @@ TEST(EnergyLedgerTest, TableIChargesEachStepByItsKindAndLandsAUavThatRunsOut) {
   EXPECT_TRUE(std::isnan(m.energy_remaining_physical));
 }
 
+TEST(EnergyLedgerTest, ACrashedUavsUnspentEnergyCountsAsSpentInTheUncrashedRe) {
+  // A rigid body that hits the ground keeps its battery's energy and draws nothing more:
+  // energy_remaining counts that energy, energy_remaining_uncrashed (evolve's energy objective
+  // under rigid-body dynamics) does not. After one step of 300 J packs: hover 161.76 J left,
+  // level flight 190.56 J (then the crash), climb 135.84 J.
+  energy::IdealisedEnergyParams p;
+  p.initial_energy_j = 300.0;
+  EnergyLedger ledger(p, 3, nullptr, 1);
+  std::vector<core::UavState> uavs{At(0, 0, 100), At(50, 0, 100), At(90, 0, 100)};
+  const std::vector<core::Vec3> dp{core::Vec3::Zero(), core::Vec3(5, 0, 0), core::Vec3(0, 0, 2)};
+  ledger.PayStep(1.0, std::vector<char>{1, 1, 1}, dp, uavs);
+  uavs[1].crashed = true;
+  uavs[1].crash_cause = core::CrashCause::kGround;
+  RunMetrics m;
+  m.per_uav.resize(3);
+  ledger.Finish(uavs, m);
+  EXPECT_DOUBLE_EQ(m.energy_remaining, (161.76 + 190.56 + 135.84) / 900.0);
+  EXPECT_DOUBLE_EQ(m.energy_remaining_uncrashed, (161.76 + 135.84) / 900.0);
+  // Without a crash the two are the same number.
+  uavs[1].crashed = false;
+  RunMetrics again;
+  again.per_uav.resize(3);
+  ledger.Finish(uavs, again);
+  EXPECT_EQ(again.energy_remaining_uncrashed, again.energy_remaining);
+}
+
 TEST(MetricsAccumulatorTest, PathTrackingSeparationAndCoverageAddUpAsWorkedOutByHand) {
   MetricsAccumulator acc(2);
   std::vector<core::UavState> uavs{At(0, 0, 100), At(30, 40, 100)};  // 50 m apart
