@@ -34,7 +34,7 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   flight.energy = e.energy;
   // Rigid-body runs fly each scenario's rigid_body.airframe, read once per name.
   FlightResolver flights({.dynamics = sim::DynamicsName(e.dynamics), .airframe = "", .physics_hz = 0.0,
-                          .energy = sim::EnergyModelName(e.energy)});
+                          .energy = sim::EnergyModelName(e.energy), .field_mode = ""});
   for (const std::string& name : e.train_scenarios) {
     sim::Scenario scenario = io::ReadExperimentScenario(name, e);
     sim::Job job;

@@ -19,6 +19,10 @@ void AddFlightOptions(CLI::App& cmd, FlightOptions& o) {
                  "Energy model: idealised (the paper's per-step constants) or physical (rotor power into a "
                  "battery; rigid body only). Default: physical for rigid-body runs, else idealised")
       ->check(OneOf({"idealised", "physical"}));
+  cmd.add_option("--field-mode", o.field_mode,
+                 "Potential field: paper (the paper's, which dithers at its equilibrium) or smooth (docs/model.md, "
+                 "\"Field modes\"). Default: the scenario's control.field_mode")
+      ->check(OneOf({"paper", "smooth"}));
 }
 
 FlightResolver::FlightResolver(const FlightOptions& o)
@@ -32,6 +36,9 @@ FlightResolver::FlightResolver(const FlightOptions& o)
 
 void FlightResolver::Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunContext& context) {
   if (options_.physics_hz > 0.0) scenario.rigid_body.physics_hz = options_.physics_hz;
+  if (!options_.field_mode.empty()) {
+    scenario.control.field_mode = options_.field_mode == "smooth" ? control::FieldMode::kSmooth : control::FieldMode::kPaper;
+  }
   // The scenario as the options changed it (--uavs, --steps, --physics-hz, ...) must still
   // hold together: checked here, before any run.
   if (const core::Verdict verdict = sim::ScenarioVerdict(scenario)) {

@@ -19,9 +19,10 @@ struct FlightOptions {
   std::string airframe;                // empty: each scenario's rigid_body.airframe
   double physics_hz = 0.0;             // 0: each scenario's rigid_body.physics_hz
   std::string energy;                  // "idealised" | "physical"; empty: physical for rigid body, else idealised
+  std::string field_mode;              // "paper" | "smooth"; empty: each scenario's control.field_mode
 };
 
-/// Registers --dynamics, --airframe, --physics-hz and --energy on `cmd`.
+/// Registers --dynamics, --airframe, --physics-hz, --energy and --field-mode on `cmd`.
 void AddFlightOptions(CLI::App& cmd, FlightOptions& options);
 
 /// Turns the options into each scenario's flight: reads every airframe once (into the run
@@ -31,7 +32,7 @@ class FlightResolver {
   /// Throws core::InputError for --energy physical without --dynamics rigid-body.
   explicit FlightResolver(const FlightOptions& options);
 
-  /// Applies --physics-hz to `scenario`, checks the scenario so changed (core::InputError
+  /// Applies --physics-hz and --field-mode to `scenario`, checks the scenario so changed (core::InputError
   /// naming the scenario file and the key), and sets `job`'s dynamics, energy model and (rigid
   /// body) airframe: --airframe, else the scenario's, read on first use into `context`
   /// (core::InputError if bad). Call before anything is written.

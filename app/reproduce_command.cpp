@@ -74,6 +74,15 @@ CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& o) {
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->capture_default_str();
   cmd->add_flag("--kinematic-only", o.kinematic_only,
                 "Skip the rigid-body flights that compare idealised and physical energy");
+  cmd->add_option("--replicates", o.replicates,
+                  "Launch-jitter replicates of every kinematic run: the report gives each FC and RE as their mean "
+                  "and standard deviation")
+      ->check(IntegerIn(1, 100))
+      ->capture_default_str();
+  cmd->add_option("--rigid-body-replicates", o.rigid_body_replicates,
+                  "Launch-jitter replicates of every rigid-body run (each is a long one)")
+      ->check(IntegerIn(1, 100))
+      ->capture_default_str();
   cmd->add_flag("--no-replay", o.no_replay, "Write no replay.html of the main fleet's runs (figures/replay-*.html)");
   return cmd;
 }
@@ -102,6 +111,9 @@ void RunReproduce(const ReproduceOptions& o) {
   sim::RunContext context;
   sim::ReproductionSettings settings{e.uav_count, e.ablation_uav_count, e.train_scenarios.size(), balanced.gains,
                                      in.hand_tuned, !o.kinematic_only, {}, !o.no_replay};
+  settings.replicates = o.replicates;
+  settings.rigid_replicates = o.rigid_body_replicates;
+  settings.smooth_rigid_body = true;  // the main fleet's rigid-body runs in both field modes
   for (sim::Scenario& s : in.scenarios) context.AddScenario(std::move(s));
   for (sim::Airframe& a : in.airframes) settings.airframes.push_back(static_cast<int>(context.AddAirframe(std::move(a))));
   times.all_fires_s = SecondsSince(fire_start);

@@ -14,6 +14,8 @@ struct ReproduceOptions {
   std::string out = "out/reproduce";
   bool kinematic_only = false;       // skip the rigid-body comparison of idealised and physical energy
   bool no_replay = false;            // write no figures/replay-*.html
+  int replicates = 5;                // launch-jitter replicates of each kinematic run, [1, 100]
+  int rigid_body_replicates = 1;     // and of each rigid-body run, [1, 100]
 };
 
 CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& options);

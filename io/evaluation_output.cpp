@@ -17,7 +17,8 @@ void WriteEvaluationCsv(const std::filesystem::path& path, const std::vector<Eva
                  "boundary_target", "set", "gains", "failure", "tracking_error_mps", "max_tilt_deg", "physics_hz",
                  "airframe", "energy_remaining_idealised", "energy_remaining_physical", "mean_power_w",
                  "time_outside_aoi_s", "setpoint_reversal_fraction", "setpoint_saturation_fraction",
-                 "tilt_p50_deg", "tilt_p90_deg", "steady_power_w", "unsteady_power_w"});
+                 "tilt_p50_deg", "tilt_p90_deg", "steady_power_w", "unsteady_power_w", "field_mode", "replicate",
+                 "energy_remaining_uncrashed"});
   for (const EvaluationRow& row : rows) {
     const sim::RunMetrics& m = row.result->metrics;
     csv.Add(m.scenario).Add(m.uav_count).Add(sim::DynamicsName(m.dynamics)).Add(sim::EnergyModelName(m.energy_model));
@@ -28,6 +29,8 @@ void WriteEvaluationCsv(const std::filesystem::path& path, const std::vector<Eva
     csv.Add(m.energy_remaining_idealised).Add(m.energy_remaining_physical).Add(m.mean_power_w);
     csv.Add(m.time_outside_aoi_s).Add(m.setpoint_reversal_fraction).Add(m.setpoint_saturation_fraction);
     csv.Add(m.tilt_p50_rad * kDegPerRad).Add(m.tilt_p90_rad * kDegPerRad).Add(m.steady_power_w).Add(m.unsteady_power_w);
+    csv.Add(m.field_mode == control::FieldMode::kSmooth ? "smooth" : "paper").Add(m.replicate);
+    csv.Add(m.energy_remaining_uncrashed);
     csv.EndRow();
   }
   csv.Save(path);

@@ -21,7 +21,9 @@ struct EvaluationRow {
 /// coverage_mean, energy_remaining, collisions, crashed, then coverage_points_final,
 /// min_separation_m, boundary_target, set, gains, failure, tracking_error_mps, max_tilt_deg,
 /// physics_hz, airframe, energy_remaining_idealised, energy_remaining_physical, mean_power_w,
-/// time_outside_aoi_s.
+/// time_outside_aoi_s, setpoint_reversal_fraction, setpoint_saturation_fraction, tilt_p50_deg,
+/// tilt_p90_deg, steady_power_w, unsteady_power_w, field_mode, replicate,
+/// energy_remaining_uncrashed.
 void WriteEvaluationCsv(const std::filesystem::path& path, const std::vector<EvaluationRow>& rows);
 
 }  // namespace firetrack::io

@@ -11,7 +11,10 @@ void RenderReproductionFigures(const std::filesystem::path& dir, const sim::RunC
   for (std::size_t j = 0; j < plan.batch.size(); ++j) {
     const sim::PlanKey& key = plan.keys[j];
     const sim::RunResult& r = results[j];
-    if (!r.failure.empty() || key.gains != sim::PlanGains::kBalanced || key.target != control::BoundaryTarget::kNearest) {
+    // The figures show replicate 0 of the paper field's runs (the smooth rigid-body runs are
+    // in the report's chatter table).
+    if (!r.failure.empty() || key.gains != sim::PlanGains::kBalanced || key.target != control::BoundaryTarget::kNearest ||
+        key.replicate != 0 || key.field_mode != control::FieldMode::kPaper) {
       continue;
     }
     const std::string stem = FigureStem(context.scenario(key.scenario).name, key.uav_count);

@@ -15,6 +15,12 @@ std::string Fmt(const char* format, double v) {
   return buf;
 }
 std::string Pct(double fraction) { return Fmt("%.1f %%", 100.0 * fraction); }
+// A percentage with its spread over replicates (sample standard deviation, in points) when
+// there is more than one.
+std::string PctSd(double fraction, double sd, int replicates) {
+  if (replicates < 2) return Pct(fraction);
+  return Fmt("%.1f", 100.0 * fraction) + " ± " + Fmt("%.2f %%", 100.0 * sd);
+}
 std::string Frac(double v) { return Fmt("%.4f", v); }
 
 struct Report {
@@ -43,6 +49,19 @@ void Header(Report& r) {
        << Fmt("%.1f", r.t.evolution_s) << " s, all fires " << Fmt("%.1f", r.t.all_fires_s) << " s, " << r.t.runs
        << " runs (" << r.t.rigid_body_runs << " of them rigid body) in one batch " << Fmt("%.1f", r.t.runs_s)
        << " s, figures " << Fmt("%.1f", r.t.figures_s) << " s; total " << Fmt("%.1f", r.t.total_s) << " s.\n\n";
+  if (r.s.replicates > 1) {
+    r.md << "Every kinematic FC and RE below is the mean over " << r.s.replicates
+         << " launch-jitter replicates (replicate 0 the unjittered launch, the others each launch position moved "
+            "by a Normal(0, 1 m) draw per axis; `--replicates`) with its sample standard deviation in points; the "
+            "figures show replicate 0"
+         << (r.s.rigid_body ? (r.s.rigid_replicates > 1 ? std::string("; so are the rigid-body ones (") +
+                                                             std::to_string(r.s.rigid_replicates) +
+                                                             " replicates, `--rigid-body-replicates`)"
+                                                       : std::string("; the rigid-body runs fly replicate 0 only "
+                                                                     "(`--rigid-body-replicates`)"))
+                            : std::string(""))
+         << ".\n\n";
+  }
   r.md << "## Balanced solution\n\n"
        << "The front of the last generation has " << r.evo.front_size << " members; the balanced one (FC >= 0.99 "
        << "with the highest RE, else the highest FC) has mean training FC " << Frac(r.evo.balanced_coverage)
@@ -61,8 +80,10 @@ void ScenarioTable(Report& r, const std::string& title, std::size_t from, std::s
     const sim::RunFigures& f = r.s.main.nearest[i];
     r.md << "| " << r.s.scenarios[i] << " | " << (paper ? Pct(paper[i - from].coverage) : "-") << " | "
          << (paper ? Pct(paper[i - from].energy_remaining) : "-") << " | "
-         << (f.failure.empty() ? Pct(f.coverage_final) : "failed") << " | " << Pct(f.energy_remaining) << " | "
-         << Pct(f.coverage_mean) << " | " << Pct(f.coverage_points_final) << " |\n";
+         << (f.failure.empty() ? PctSd(f.coverage_final, f.coverage_final_sd, f.replicates) : "failed") << " | "
+         << PctSd(f.energy_remaining, f.energy_remaining_sd, f.replicates) << " | "
+         << PctSd(f.coverage_mean, f.coverage_mean_sd, f.replicates) << " | "
+         << PctSd(f.coverage_points_final, f.coverage_points_final_sd, f.replicates) << " |\n";
   }
   r.md << "\n";
 }
@@ -79,22 +100,28 @@ void FleetTables(Report& r) {
        << "| scenario | our FC | our RE | our mean FC |\n|---|---|---|---|\n";
   for (std::size_t i = 0; i < n; ++i) {
     const sim::RunFigures& f = s.ablation.nearest[i];
-    r.md << "| " << s.scenarios[i] << " | " << Pct(f.coverage_final) << " | " << Pct(f.energy_remaining) << " | "
-         << Pct(f.coverage_mean) << " |\n";
+    r.md << "| " << s.scenarios[i] << " | " << PctSd(f.coverage_final, f.coverage_final_sd, f.replicates) << " | "
+         << PctSd(f.energy_remaining, f.energy_remaining_sd, f.replicates) << " | "
+         << PctSd(f.coverage_mean, f.coverage_mean_sd, f.replicates) << " |\n";
   }
-  r.md << "| **mean** | **" << Pct(s.ablation.fc_nearest) << "** (paper: about " << Pct(kPaper.ablation_coverage)
-       << ") | **" << Pct(s.ablation.re_nearest) << "** (paper: " << Pct(kPaper.ablation_energy) << ") | |\n\n";
+  r.md << "| **mean** | **" << PctSd(s.ablation.fc_nearest, s.ablation.fc_nearest_sd, s.replicates)
+       << "** (paper: about " << Pct(kPaper.ablation_coverage) << ") | **"
+       << PctSd(s.ablation.re_nearest, s.ablation.re_nearest_sd, s.replicates) << "** (paper: "
+       << Pct(kPaper.ablation_energy) << ") | |\n\n";
   r.md << "## Boundary target: nearest points (paper) against the centroid of the associated points\n\n"
        << "| scenario | FC nearest, " << s.main.uav_count << " | FC centroid, " << s.main.uav_count << " | FC nearest, "
        << s.ablation.uav_count << " | FC centroid, " << s.ablation.uav_count << " | FC hand-tuned, " << s.main.uav_count
        << " |\n|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < n; ++i) {
-    r.md << "| " << s.scenarios[i] << " | " << Pct(s.main.nearest[i].coverage_final) << " | "
-         << Pct(s.main.centroid[i].coverage_final) << " | " << Pct(s.ablation.nearest[i].coverage_final) << " | "
-         << Pct(s.ablation.centroid[i].coverage_final) << " | " << Pct(s.main.hand_tuned[i].coverage_final) << " |\n";
+    const auto fc = [](const sim::RunFigures& f) { return PctSd(f.coverage_final, f.coverage_final_sd, f.replicates); };
+    r.md << "| " << s.scenarios[i] << " | " << fc(s.main.nearest[i]) << " | " << fc(s.main.centroid[i]) << " | "
+         << fc(s.ablation.nearest[i]) << " | " << fc(s.ablation.centroid[i]) << " | " << fc(s.main.hand_tuned[i])
+         << " |\n";
   }
-  r.md << "| **mean** | **" << Pct(s.main.fc_nearest) << "** | **" << Pct(s.main.fc_centroid) << "** | **"
-       << Pct(s.ablation.fc_nearest) << "** | **" << Pct(s.ablation.fc_centroid) << "** | |\n\n";
+  r.md << "| **mean** | **" << PctSd(s.main.fc_nearest, s.main.fc_nearest_sd, s.replicates) << "** | **"
+       << PctSd(s.main.fc_centroid, s.main.fc_centroid_sd, s.replicates) << "** | **"
+       << PctSd(s.ablation.fc_nearest, s.ablation.fc_nearest_sd, s.replicates) << "** | **"
+       << PctSd(s.ablation.fc_centroid, s.ablation.fc_centroid_sd, s.replicates) << "** | |\n\n";
 }
 
 void Discussion(Report& r) {
@@ -214,11 +241,59 @@ void PhysicsFindings(Report& r) {
        << ", where a thin fleet makes the last step's coverage sensitive to where each UAV happens to be.\n\n";
 }
 
+// The balanced gains' chatter, and the main fleet's rigid-body runs in both field modes.
+void ChatterSection(Report& r) {
+  const sim::FleetSummary& f = r.s.main;
+  const sim::RigidMeans& p = f.rigid_means;
+  r.md << "## The field's chatter: `paper` against `smooth`\n\n"
+       << "The paper's potential field is a relay at its equilibrium (docs/model.md, \"Field modes\"). With the "
+          "balanced gains and " << f.uav_count << " UAVs the kinematic runs' horizontal setpoint turns by more than "
+          "90 degrees from one step to the next on "
+       << Pct(f.reversal_nearest) << " of UAV-steps and is saturated at the speed limit on "
+       << Pct(f.saturation_nearest) << ".";
+  if (p.runs > 0) {
+    r.md << " Flown as rigid bodies the fleet tilts " << Fmt("%.1f", p.tilt_p50_deg) << " / "
+         << Fmt("%.1f", p.tilt_p90_deg) << " degrees (p50 / p90 of the step-end tilt) and draws "
+         << Fmt("%.1f", p.power_w) << " W per UAV, " << Fmt("%.1f", p.unsteady_power_w)
+         << " W of it unsteady: above the airframe's steady-flight power at the flown airspeed ("
+         << Fmt("%.1f", p.steady_power_w) << " W).";
+  }
+  r.md << "\n\n";
+  if (f.rigid_smooth.empty()) return;
+  const sim::RigidMeans& m = f.rigid_smooth_means;
+  r.md << "The same gains with `control.field_mode: smooth` (a continuous association, an implicit step and a "
+          "filter; the same terms): reversals " << Pct(m.reversal) << ", saturation " << Pct(m.saturation)
+       << ", tilt " << Fmt("%.1f", m.tilt_p50_deg) << " / " << Fmt("%.1f", m.tilt_p90_deg) << " degrees, "
+       << Fmt("%.1f", m.power_w) << " W per UAV of which " << Fmt("%.1f", m.unsteady_power_w)
+       << " W unsteady, FC " << Pct(m.coverage) << " against " << Pct(p.coverage) << ", physical RE "
+       << Pct(m.energy_physical) << " against " << Pct(p.energy_physical) << ", " << m.crashed << " against "
+       << p.crashed << " crashed UAVs (means over the scenarios):\n\n"
+       << "| scenario | field | reversals | saturated | tilt p50 / p90 [deg] | power / steady / unsteady [W] | FC "
+          "rigid body | RE physical | crashed |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < f.rigid.size(); ++i) {
+    for (const auto& [row, name] : {std::pair{&f.rigid[i], "paper"}, std::pair{&f.rigid_smooth[i], "smooth"}}) {
+      r.md << "| " << r.s.scenarios[i] << " | " << name << " | ";
+      if (!row->failure.empty()) {
+        r.md << "failed: " << row->failure << " |||||||\n";
+        continue;
+      }
+      r.md << Pct(row->reversal) << " | " << Pct(row->saturation) << " | " << Fmt("%.1f", row->tilt_p50_deg) << " / "
+           << Fmt("%.1f", row->tilt_p90_deg) << " | " << Fmt("%.1f", row->power_physical_w) << " / "
+           << Fmt("%.1f", row->steady_power_w) << " / " << Fmt("%.1f", row->unsteady_power_w) << " | "
+           << PctSd(row->coverage_rigid, row->coverage_rigid_sd, row->replicates) << " | "
+           << PctSd(row->energy_rigid_physical, row->energy_rigid_physical_sd, row->replicates) << " | "
+           << row->crashed << " |\n";
+    }
+  }
+  r.md << "\n";
+}
+
 void PhysicsSection(Report& r) {
   PhysicsIntro(r);
   RigidTable(r, r.s.main);
   if (r.s.ablation.uav_count != r.s.main.uav_count) RigidTable(r, r.s.ablation);
   if (r.s.findings.runs > 0) PhysicsFindings(r);
+  ChatterSection(r);
 }
 
 void FiguresSection(Report& r) {
@@ -258,7 +333,8 @@ std::string ReproductionMarkdown(const ExperimentConfig& experiment, const Evolu
   Header(r);
   FleetTables(r);
   Discussion(r);
-  if (summary.rigid_body) PhysicsSection(r);
+  if (summary.rigid_body) PhysicsSection(r);  // ends with the chatter section
+  if (!summary.rigid_body) ChatterSection(r);
   FiguresSection(r);
   return r.md.str();
 }

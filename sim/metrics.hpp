@@ -9,6 +9,7 @@
 
 #include "core/boundary_point.hpp"
 #include "core/types.hpp"
+#include "control/potential_field_params.hpp"
 #include "core/uav_state.hpp"
 #include "energy/battery_model.hpp"
 #include "sim/model_kinds.hpp"
@@ -87,6 +88,8 @@ struct RunMetrics {
   double dt_s = 0.0;
   Dynamics dynamics = Dynamics::kKinematic;
   EnergyModel energy_model = EnergyModel::kIdealised;
+  control::FieldMode field_mode = control::FieldMode::kPaper;  // the scenario's control.field_mode
+  int replicate = 0;                  // launch-jitter replicate (RunOptions::replicate); 0: unjittered
   double coverage_final = 0.0;        // FC at the last step, [0, 1]
   double coverage_mean = 0.0;         // FC averaged over all steps, [0, 1]
   double coverage_points_final = 0.0; // unweighted share at the last step, [0, 1]

@@ -28,6 +28,10 @@ struct ReproductionSettings {
   std::vector<int> airframes;         // rigid body: per scenario, its airframe's index in the context
   bool replays = true;                // record the trajectories of the kinematic figure runs of the
                                       // main fleet, for their replay.html (DESIGN section 18)
+  int replicates = 1;                 // kinematic runs: launch-jitter replicates 0..n-1 of each (>= 1;
+                                      // replicate 0 is the unjittered launch, the figures' run)
+  int rigid_replicates = 1;           // rigid-body runs: likewise (>= 1)
+  bool smooth_rigid_body = false;     // also fly the main fleet's rigid-body runs with field_mode smooth
 };
 
 /// Which gains a job flies.
@@ -41,6 +45,8 @@ struct PlanKey {
   EnergyModel energy = EnergyModel::kIdealised;
   control::BoundaryTarget target = control::BoundaryTarget::kNearest;
   PlanGains gains = PlanGains::kBalanced;
+  control::FieldMode field_mode = control::FieldMode::kPaper;
+  int replicate = 0;  // launch jitter (RunOptions::replicate); 0: the unjittered launch
   bool operator==(const PlanKey&) const = default;
 };
 
@@ -54,13 +60,20 @@ struct ReproductionPlan {
 
 /// Every scenario of `context` with the balanced gains, kinematic, both fleet sizes and both
 /// boundary targets; with the hand-tuned gains, the main fleet, nearest points; and, with
-/// settings.rigid_body, the balanced gains as rigid bodies on physical energy, both fleets.
+/// settings.rigid_body, the balanced gains as rigid bodies on physical energy, both fleets
+/// (the main fleet also with field_mode smooth when settings.smooth_rigid_body). Each run
+/// settings.replicates (kinematic) or settings.rigid_replicates (rigid body) times, replicates
+/// 0, 1, ... of the launch jitter; the field mode of the others is the scenario's.
 ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionSettings& settings);
 
-/// The numbers of one run that the report's kinematic tables show.
+/// The numbers of one run that the report's kinematic tables show: means over its replicates
+/// (replicate 0 alone when there is one), and their sample standard deviations.
 struct RunFigures {
-  std::string failure;  // non-empty: the run stopped (its numbers are 0)
+  std::string failure;  // non-empty: a replicate stopped (the numbers are those of the others, or 0)
   double coverage_final = 0.0, coverage_mean = 0.0, coverage_points_final = 0.0, energy_remaining = 0.0;
+  double coverage_final_sd = 0.0, coverage_mean_sd = 0.0, coverage_points_final_sd = 0.0, energy_remaining_sd = 0.0;
+  double reversal = 0.0, saturation = 0.0;  // setpoint_reversal/saturation_fraction, means
+  int replicates = 0;                       // completed replicates
 };
 
 /// One scenario's rigid-body flight beside its kinematic one.
@@ -77,7 +90,22 @@ struct RigidBodyRow {
   double power_first_minute_w = 0.0;      // the batteries over the first 60 s, per UAV [W]
   double mean_speed_mps = 0.0;            // path length / (UAVs x run time)
   double tracking_error_mps = 0.0;
-  int crashed = 0;
+  int crashed = 0;                        // crashed UAVs, summed over the replicates
+  // The field's chatter and what it costs (means over the replicates).
+  double reversal = 0.0, saturation = 0.0;        // setpoint_reversal/saturation_fraction
+  double tilt_p50_deg = 0.0, tilt_p90_deg = 0.0;  // step-end tilt percentiles [deg]
+  double steady_power_w = 0.0, unsteady_power_w = 0.0;  // NaN without a steady curve [W]
+  double coverage_rigid_sd = 0.0, energy_rigid_physical_sd = 0.0;  // over the replicates (0 with one)
+  int replicates = 0;                     // completed replicates
+};
+
+/// Means over the completed rigid-body rows of one field mode (the report's chatter lines).
+struct RigidMeans {
+  int runs = 0;
+  double reversal = 0.0, saturation = 0.0, tilt_p50_deg = 0.0, tilt_p90_deg = 0.0;
+  double power_w = 0.0, steady_power_w = 0.0, unsteady_power_w = 0.0;
+  double coverage = 0.0, energy_physical = 0.0;
+  int crashed = 0;  // summed
 };
 
 /// One fleet size's runs, per scenario in context order, and their means over the scenarios.
@@ -86,9 +114,15 @@ struct FleetSummary {
   std::vector<RunFigures> nearest, centroid;  // balanced gains, kinematic
   std::vector<RunFigures> hand_tuned;         // main fleet only, else empty
   std::vector<RigidBodyRow> rigid;            // when flown, else empty
+  std::vector<RigidBodyRow> rigid_smooth;     // the same with field_mode smooth, when flown, else empty
   double fc_nearest = 0.0, fc_centroid = 0.0;                // mean coverage_final
   double coverage_mean_nearest = 0.0, coverage_mean_centroid = 0.0;
   double re_nearest = 0.0;                                    // mean energy_remaining
+  // Spreads of those means over the replicates: the sample standard deviation of the
+  // per-replicate means over the scenarios (0 with one replicate).
+  double fc_nearest_sd = 0.0, fc_centroid_sd = 0.0, re_nearest_sd = 0.0;
+  double reversal_nearest = 0.0, saturation_nearest = 0.0;   // the kinematic field's chatter, means
+  RigidMeans rigid_means, rigid_smooth_means;                 // of rigid and rigid_smooth
   double max_fc_gap = 0.0;  // largest |FC rigid body - FC kinematic| over the flown scenarios
 };
 
@@ -111,6 +145,7 @@ struct ReproductionSummary {
   // Rigid-body flights: the first scenario's airframe and rates, its steady-flight powers.
   bool rigid_body = false;
   bool replays = false;  // figures/replay-<scenario>-<uavs>uav.html of the main fleet were written
+  int replicates = 1, rigid_replicates = 1;  // launch-jitter replicates of each run
   std::string airframe;
   double physics_hz = 0.0, power_sample_hz = 0.0;
   CalibrationSettings calibration;

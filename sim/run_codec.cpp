@@ -80,6 +80,7 @@ UavSummary ReadSummary(exec::PayloadReader& r) {
 void WriteScalars(exec::PayloadWriter& w, const RunMetrics& m) {
   w.Integer(m.uav_count).Integer(m.steps).Number(m.dt_s);
   w.Integer(static_cast<int>(m.dynamics)).Integer(static_cast<int>(m.energy_model));
+  w.Integer(static_cast<int>(m.field_mode)).Integer(m.replicate);
   w.Number(m.coverage_final).Number(m.coverage_mean).Number(m.coverage_points_final);
   w.Number(m.energy_remaining).Number(m.energy_remaining_idealised).Number(m.energy_remaining_physical);
   w.Number(m.energy_remaining_uncrashed);
@@ -98,6 +99,12 @@ void ReadScalars(exec::PayloadReader& r, RunMetrics& m) {
   if (dynamics < 0 || dynamics > 1 || energy < 0 || energy > 1) throw std::invalid_argument("result: bad model");
   m.dynamics = static_cast<Dynamics>(dynamics);
   m.energy_model = static_cast<EnergyModel>(energy);
+  const long long field_mode = r.Integer(), replicate = r.Integer();
+  if (field_mode < 0 || field_mode > 1 || replicate < 0 || replicate > 1000000) {
+    throw std::invalid_argument("result: bad field mode or replicate");
+  }
+  m.field_mode = static_cast<control::FieldMode>(field_mode);
+  m.replicate = static_cast<int>(replicate);
   for (double* v : {&m.coverage_final, &m.coverage_mean, &m.coverage_points_final, &m.energy_remaining,
                     &m.energy_remaining_idealised, &m.energy_remaining_physical, &m.energy_remaining_uncrashed,
                     &m.mean_power_w}) {

@@ -179,6 +179,8 @@ RunResult Finish(const RunModel& m, RunState& d) {
   metrics.dt_s = m.scenario().dt_s;
   metrics.dynamics = m.flight().dynamics;
   metrics.energy_model = m.flight().energy;
+  metrics.field_mode = m.scenario().control.field_mode;
+  metrics.replicate = m.options().replicate;
   if (m.flight().dynamics == Dynamics::kRigidBody) {
     metrics.physics_hz = m.scenario().rigid_body.physics_hz;
     metrics.airframe = m.flight().airframe->name;

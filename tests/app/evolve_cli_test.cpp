@@ -162,7 +162,8 @@ TEST_F(EvolveCliTest, EvaluateWritesOneRowPerScenario) {
   EXPECT_EQ(header.rfind("scenario,uav_count,dynamics,energy_model,coverage_final,coverage_mean,"
                          "energy_remaining,collisions,crashed", 0), 0u) << header;
   const std::string chatter = ",time_outside_aoi_s,setpoint_reversal_fraction,setpoint_saturation_fraction,"
-                              "tilt_p50_deg,tilt_p90_deg,steady_power_w,unsteady_power_w";
+                              "tilt_p50_deg,tilt_p90_deg,steady_power_w,unsteady_power_w,field_mode,replicate,"
+                              "energy_remaining_uncrashed";
   EXPECT_TRUE(header.ends_with(chatter)) << header;
   int rows = 0;
   while (std::getline(csv, line)) {

@@ -97,5 +97,68 @@ TEST(ReproductionSummaryTest, MeansAndTheFirstMinuteComeFromTheRuns) {
   EXPECT_NEAR(r.steady_hover_w, r.calibration.hover_target_w, 0.5);  // the airframe is calibrated to it
 }
 
+TEST(ReproductionSummaryTest, ReplicatesGiveMeansAndSpreadsAndTheSmoothFieldFliesBesideThePapers) {
+  // Three kinematic replicates of every run, one rigid-body replicate in both field modes:
+  // each figure is the mean of its replicates' metrics with their sample standard deviation,
+  // recomputed here from the runs; replicate 0 is the unjittered launch of the plan without
+  // replicates, bit for bit; the smooth rigid-body row is the smooth run's.
+  RunContext context;
+  context.AddScenario(test::ShortScenario("train-1", 4, 60));
+  context.AddScenario(test::ShortScenario("test-2", 4, 60));
+  ReproductionSettings s = Settings(4, 2, true);
+  s.airframes.assign(2, static_cast<int>(context.AddAirframe(io::ReadAirframe("paper-quad"))));
+  s.replicates = 3;
+  s.smooth_rigid_body = true;
+  const ReproductionPlan plan = PlanReproduction(context, s);
+  // Per scenario: three rigid-body runs (two fleets, the main one twice), then per replicate
+  // nearest and centroid for both fleets and hand-tuned.
+  ASSERT_EQ(plan.batch.size(), 2u * 3u + 3u * 2u * 5u);
+  exec::ThreadExecutor two(2);
+  const std::vector<RunResult> results = RunBatch(context, plan.batch, two);
+  const ReproductionSummary r = SummariseReproduction(context, s, plan, results);
+  using control::BoundaryTarget;
+  const auto kinematic = [&](std::size_t scenario, int replicate) -> const RunMetrics& {
+    return results[plan.Index({scenario, 4, Dynamics::kKinematic, EnergyModel::kIdealised, BoundaryTarget::kNearest,
+                               PlanGains::kBalanced, control::FieldMode::kPaper, replicate})]
+        .metrics;
+  };
+  double sum = 0.0, sq = 0.0;
+  for (int k = 0; k < 3; ++k) sum += kinematic(1, k).coverage_final;
+  const double mean = sum / 3.0;
+  for (int k = 0; k < 3; ++k) sq += (kinematic(1, k).coverage_final - mean) * (kinematic(1, k).coverage_final - mean);
+  EXPECT_NEAR(r.main.nearest[1].coverage_final, mean, 1e-15);
+  EXPECT_NEAR(r.main.nearest[1].coverage_final_sd, std::sqrt(sq / 2.0), 1e-15);
+  EXPECT_EQ(r.main.nearest[1].replicates, 3);
+  EXPECT_EQ(r.replicates, 3);
+  // Replicate 0 flies as the plan without replicates does.
+  ReproductionSettings one = s;
+  one.replicates = 1;
+  one.rigid_body = false;
+  const ReproductionPlan single = PlanReproduction(context, one);
+  const std::vector<RunResult> single_results = RunBatch(context, single.batch, two);
+  const RunMetrics& first = single_results[single.Index({1, 4, Dynamics::kKinematic, EnergyModel::kIdealised,
+                                                        BoundaryTarget::kNearest, PlanGains::kBalanced})]
+                                .metrics;
+  EXPECT_EQ(kinematic(1, 0).coverage_final, first.coverage_final);
+  EXPECT_EQ(kinematic(1, 0).coverage_mean, first.coverage_mean);
+  // Jittered launches are other flights.
+  EXPECT_NE(kinematic(1, 1).coverage_mean, first.coverage_mean);
+  // The smooth rigid-body rows beside the paper's, the main fleet only.
+  ASSERT_EQ(r.main.rigid_smooth.size(), 2u);
+  EXPECT_TRUE(r.ablation.rigid_smooth.empty());
+  const RunMetrics& smooth = results[plan.Index({0, 4, Dynamics::kRigidBody, EnergyModel::kPhysical,
+                                                 BoundaryTarget::kNearest, PlanGains::kBalanced,
+                                                 control::FieldMode::kSmooth, 0})]
+                                 .metrics;
+  EXPECT_EQ(smooth.field_mode, control::FieldMode::kSmooth);
+  EXPECT_EQ(r.main.rigid_smooth[0].coverage_rigid, smooth.coverage_final);
+  EXPECT_EQ(r.main.rigid_smooth[0].reversal, smooth.setpoint_reversal_fraction);
+  EXPECT_EQ(r.main.rigid_smooth[0].unsteady_power_w, smooth.unsteady_power_w);
+  EXPECT_EQ(r.main.rigid[0].reversal, results[plan.Index({0, 4, Dynamics::kRigidBody, EnergyModel::kPhysical,
+                                                           BoundaryTarget::kNearest, PlanGains::kBalanced})]
+                                          .metrics.setpoint_reversal_fraction);
+  EXPECT_EQ(r.main.rigid_smooth_means.runs, 2);
+}
+
 }  // namespace
 }  // namespace firetrack::sim
