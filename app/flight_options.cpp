@@ -36,9 +36,7 @@ FlightResolver::FlightResolver(const FlightOptions& o)
 
 void FlightResolver::Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunContext& context) {
   if (options_.physics_hz > 0.0) scenario.rigid_body.physics_hz = options_.physics_hz;
-  if (!options_.field_mode.empty()) {
-    scenario.control.field_mode = options_.field_mode == "smooth" ? control::FieldMode::kSmooth : control::FieldMode::kPaper;
-  }
+  if (const auto field_mode = sim::ParseFieldMode(options_.field_mode)) scenario.control.field_mode = *field_mode;
   // The scenario as the options changed it (--uavs, --steps, --physics-hz, ...) must still
   // hold together: checked here, before any run.
   if (const core::Verdict verdict = sim::ScenarioVerdict(scenario)) {

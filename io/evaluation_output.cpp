@@ -29,7 +29,7 @@ void WriteEvaluationCsv(const std::filesystem::path& path, const std::vector<Eva
     csv.Add(m.energy_remaining_idealised).Add(m.energy_remaining_physical).Add(m.mean_power_w);
     csv.Add(m.time_outside_aoi_s).Add(m.setpoint_reversal_fraction).Add(m.setpoint_saturation_fraction);
     csv.Add(m.tilt_p50_rad * kDegPerRad).Add(m.tilt_p90_rad * kDegPerRad).Add(m.steady_power_w).Add(m.unsteady_power_w);
-    csv.Add(m.field_mode == control::FieldMode::kSmooth ? "smooth" : "paper").Add(m.replicate);
+    csv.Add(sim::FieldModeName(m.field_mode)).Add(m.replicate);
     csv.Add(m.energy_remaining_uncrashed);
     csv.EndRow();
   }

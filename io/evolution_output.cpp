@@ -113,9 +113,7 @@ optimizer::EvolutionSettings EvolutionSettingsOf(const ExperimentConfig& e) {
   }
   // Likewise the field mode, when the experiment sets one; rigid-body runs now score a
   // crashed UAV's unspent energy as spent, which an older checkpoint did not.
-  if (e.field_mode != ExperimentConfig::FieldMode::kScenario) {
-    problem << ";field_mode=" << (e.field_mode == ExperimentConfig::FieldMode::kSmooth ? "smooth" : "paper");
-  }
+  if (const auto field_mode = ExperimentFieldMode(e)) problem << ";field_mode=" << sim::FieldModeName(*field_mode);
   if (e.dynamics == sim::Dynamics::kRigidBody) problem << ";crashed_energy=spent";
   s.problem = problem.str();
   return s;

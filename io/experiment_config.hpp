@@ -4,6 +4,7 @@
 // Plain data. Keys, units and ranges: io/experiment_schema.hpp (docs/configuration.md).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,9 @@ struct ExperimentConfig {
   FieldMode field_mode = FieldMode::kScenario;
   OptimizerConfig optimizer;
 };
+
+/// The field mode every run of `e` flies, or nullopt for each scenario's own.
+std::optional<control::FieldMode> ExperimentFieldMode(const ExperimentConfig& e);
 
 /// "" if `e`'s dynamics and energy model go together, else why not (physical energy needs
 /// rigid-body dynamics).

@@ -9,9 +9,17 @@ sim::Scenario ReadExperimentScenario(const std::string& name_or_path, const Expe
   s.fleet.uav_count = uav_count > 0 ? uav_count : e.uav_count;
   s.steps = steps > 0 ? steps : e.steps;
   s.dt_s = e.dt_s;
-  if (e.field_mode == ExperimentConfig::FieldMode::kPaper) s.control.field_mode = control::FieldMode::kPaper;
-  if (e.field_mode == ExperimentConfig::FieldMode::kSmooth) s.control.field_mode = control::FieldMode::kSmooth;
+  if (const auto field_mode = ExperimentFieldMode(e)) s.control.field_mode = *field_mode;
   return s;
+}
+
+std::optional<control::FieldMode> ExperimentFieldMode(const ExperimentConfig& e) {
+  switch (e.field_mode) {
+    case ExperimentConfig::FieldMode::kPaper: return control::FieldMode::kPaper;
+    case ExperimentConfig::FieldMode::kSmooth: return control::FieldMode::kSmooth;
+    case ExperimentConfig::FieldMode::kScenario: break;
+  }
+  return std::nullopt;
 }
 
 }  // namespace firetrack::io

@@ -165,7 +165,7 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
   j["energy_remaining_idealised"] = m.energy_remaining_idealised;
   j["energy_remaining_physical"] = Number(m.energy_remaining_physical);
   j["energy_remaining_uncrashed"] = m.energy_remaining_uncrashed;
-  j["field_mode"] = m.field_mode == control::FieldMode::kSmooth ? "smooth" : "paper";
+  j["field_mode"] = sim::FieldModeName(m.field_mode);
   j["replicate"] = m.replicate;
   j["mean_power_w"] = m.mean_power_w;
   j["collisions"] = m.collisions;

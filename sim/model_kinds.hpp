@@ -5,6 +5,8 @@
 #include <optional>
 #include <string_view>
 
+#include "control/potential_field_params.hpp"
+
 namespace firetrack::sim {
 
 /// How the fleet moves: the paper's instant velocity, or Bullet rigid bodies under the cascade.
@@ -31,6 +33,17 @@ constexpr std::optional<Dynamics> ParseDynamics(std::string_view name) {
 constexpr std::optional<EnergyModel> ParseEnergyModel(std::string_view name) {
   if (name == EnergyModelName(EnergyModel::kIdealised)) return EnergyModel::kIdealised;
   if (name == EnergyModelName(EnergyModel::kPhysical)) return EnergyModel::kPhysical;
+  return std::nullopt;
+}
+
+/// "paper" | "smooth": control.field_mode's names, the CLI's --field-mode values and
+/// metrics.json's `field_mode`.
+constexpr const char* FieldModeName(control::FieldMode f) {
+  return f == control::FieldMode::kSmooth ? "smooth" : "paper";
+}
+constexpr std::optional<control::FieldMode> ParseFieldMode(std::string_view name) {
+  if (name == FieldModeName(control::FieldMode::kPaper)) return control::FieldMode::kPaper;
+  if (name == FieldModeName(control::FieldMode::kSmooth)) return control::FieldMode::kSmooth;
   return std::nullopt;
 }
 

@@ -31,20 +31,27 @@ void SoftAssociation::Compute(core::BoundaryView b, std::span<const core::UavSta
     uy_.push_back(uavs[k].p_WB.y());
   }
   const int live = static_cast<int>(live_.size());
-  // Per point: the nearest and second nearest live UAV (distances), for d_other.
+  // Every UAV-point distance once (UAV-major, squared and not), then per point the nearest
+  // and second nearest live UAV, for d_other.
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<double> d1(np, kInf), d2(np, kInf);
-  std::vector<int> j1(np, -1);
+  pair_d2_.resize(static_cast<std::size_t>(live) * np);
+  pair_d_.resize(pair_d2_.size());
+  d1_.assign(np, kInf);
+  d2_.assign(np, kInf);
+  j1_.assign(np, -1);
   for (std::size_t i = 0; i < np; ++i) {
     for (int j = 0; j < live; ++j) {
       const double dx = b[i].x_m - ux_[j], dy = b[i].y_m - uy_[j];
-      const double d = std::sqrt(dx * dx + dy * dy);
-      if (d < d1[i]) {
-        d2[i] = d1[i];
-        d1[i] = d;
-        j1[i] = j;
-      } else if (d < d2[i]) {
-        d2[i] = d;
+      const std::size_t at = static_cast<std::size_t>(j) * np + i;
+      pair_d2_[at] = dx * dx + dy * dy;
+      pair_d_[at] = std::sqrt(pair_d2_[at]);
+      const double d = pair_d_[at];
+      if (d < d1_[i]) {
+        d2_[i] = d1_[i];
+        d1_[i] = d;
+        j1_[i] = j;
+      } else if (d < d2_[i]) {
+        d2_[i] = d;
       }
     }
   }
@@ -54,22 +61,22 @@ void SoftAssociation::Compute(core::BoundaryView b, std::span<const core::UavSta
   offset_.assign(n + 1, 0);
   nearest_.assign(static_cast<std::size_t>(n) * spare, 0);
   nearest_count_.assign(n, 0);
-  std::vector<PointCandidate> best(spare);
+  best_.resize(spare);
   int j = 0;
   for (int k = 0; k < n; ++k) {
     offset_[k] = candidates_.size();
     if (j >= live || live_[j] != k) continue;  // crashed: nothing
     int count = 0;
+    const double* d_j = pair_d_.data() + static_cast<std::size_t>(j) * np;
+    const double* d2_j = pair_d2_.data() + static_cast<std::size_t>(j) * np;
     for (std::size_t i = 0; i < np; ++i) {
-      const double dx = b[i].x_m - ux_[j], dy = b[i].y_m - uy_[j];
-      const double d = std::sqrt(dx * dx + dy * dy);
-      const double d_other = j1[i] == j ? d2[i] : d1[i];
-      if (d - kReach_m < d_other + 0.5 * kOwnershipBand_m + kReach_m) {
+      const double d_other = j1_[i] == j ? d2_[i] : d1_[i];
+      if (d_j[i] - kReach_m < d_other + 0.5 * kOwnershipBand_m + kReach_m) {
         candidates_.push_back({static_cast<int>(i), d_other});
       }
-      OfferCandidate(best.data(), count, spare, PointCandidate{dx * dx + dy * dy, static_cast<int>(i)});
+      OfferCandidate(best_.data(), count, spare, PointCandidate{d2_j[i], static_cast<int>(i)});
     }
-    for (int t = 0; t < count; ++t) nearest_[static_cast<std::size_t>(k) * spare + t] = best[t].index;
+    for (int t = 0; t < count; ++t) nearest_[static_cast<std::size_t>(k) * spare + t] = best_[t].index;
     nearest_count_[k] = count;
     ++j;
   }

@@ -29,6 +29,7 @@
 #include "core/types.hpp"
 #include "core/uav_state.hpp"
 #include "sim/association.hpp"
+#include "sim/boundary_grid.hpp"
 
 namespace firetrack::sim {
 
@@ -64,6 +65,10 @@ class SoftAssociation {
   std::vector<int> nearest_count_;
   std::vector<double> ux_, uy_;           // live UAVs' positions
   std::vector<int> live_;
+  std::vector<double> pair_d2_, pair_d_;  // scratch of Compute: live UAV x point distances, UAV-major [m^2], [m]
+  std::vector<double> d1_, d2_;           // per point: distance to its nearest and second nearest live UAV [m]
+  std::vector<int> j1_;                   // per point: the nearest one's live index
+  std::vector<PointCandidate> best_;      // one UAV's nearest-overall candidates
   mutable std::vector<double> d_, a_;     // scratch of TargetsAt
   mutable std::vector<std::pair<double, double>> breaks_;  // scratch of SoftNearest
 };
