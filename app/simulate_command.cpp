@@ -27,6 +27,10 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateOptions& o) {
   cmd->add_option("--gains", o.gains, "Gains name (hand-tuned) or YAML file")->required();
   cmd->add_option("--uavs", o.uavs, "Number of UAVs (default: the scenario's)")->check(IntegerIn(1, 200));
   cmd->add_option("--steps", o.steps, "Number of steps (default: the scenario's)")->check(IntegerIn(1, 1000000));
+  cmd->add_option("--replicate", o.replicate,
+                  "Launch-jitter replicate: 0 (default) the scenario's launch, R > 0 each launch position moved by a "
+                  "seeded Normal(0, 1 m) draw per axis, as reproduce's and the studies' replicate R")
+      ->check(IntegerIn(0, 1000000));
   AddFlightOptions(*cmd, o.flight);
   AddReplayOptions(*cmd, o.no_replay, o.replay_stride);
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
@@ -39,6 +43,7 @@ void RunSimulate(const SimulateOptions& o) {
   sim::Job job;
   job.gains = io::ReadGains(o.gains);
   job.record = {.trajectory = true, .tracks = true};
+  job.replicate = o.replicate;
   if (o.uavs > 0) scenario.fleet.uav_count = o.uavs;
   if (o.steps > 0) scenario.steps = o.steps;
   sim::RunContext context;

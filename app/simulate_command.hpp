@@ -14,6 +14,7 @@ struct SimulateOptions {
   std::string gains;                 // name of an embedded gains file or a path
   int uavs = 0;                      // 0: the scenario's own count
   int steps = 0;                     // 0: the scenario's own count
+  int replicate = 0;                 // --replicate: > 0 jitters the launch, as reproduce's replicates
   FlightOptions flight;               // --dynamics, --airframe, --physics-hz, --energy
   bool no_replay = false;            // --no-replay: write no replay.html
   int replay_stride = 0;             // --replay-stride: boundary points every N steps; 0: automatic

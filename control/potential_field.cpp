@@ -208,6 +208,23 @@ core::Vec3 PotentialField::ImplicitStep(const core::Vec3& resultant, const Field
   return {v.x(), v.y(), vz};
 }
 
+core::Vec3 PotentialField::ImplicitStep(const core::Vec3& resultant, const FieldJacobian& stiffness, double dt_s,
+                                        const core::Vec3& p_WB, const core::Aoi& aoi) {
+  core::Vec3 v = ImplicitStep(resultant, stiffness, dt_s);
+  const double size[2] = {aoi.size_x_m, aoi.size_y_m};
+  bool blocked[2];
+  for (int a = 0; a < 2; ++a) {
+    const double end = p_WB[a] + dt_s * v[a];
+    blocked[a] = end < 0.0 || end > size[a];
+  }
+  if (blocked[0] == blocked[1]) return v;  // free, or in a corner: Setpoint clamps both
+  const int b = blocked[0] ? 0 : 1, f = 1 - b;
+  const Eigen::Matrix2d s = 0.5 * (stiffness.xy + stiffness.xy.transpose());
+  v[b] = std::clamp(v[b], -p_WB[b] / dt_s, (size[b] - p_WB[b]) / dt_s);
+  v[f] = (resultant[f] + dt_s * s(f, b) * v[b]) / (1.0 + dt_s * std::max(-s(f, f), 0.0));
+  return v;
+}
+
 core::Vec3 PotentialField::Setpoint(const core::Vec3& resultant, const core::Vec3& p_WB,
                                     const core::Aoi& aoi, double dt_s) const {
   core::Vec2 v = resultant.head<2>();

@@ -80,6 +80,14 @@ class PotentialField {
   /// step is F / (1 + K dt_s): it approaches the equilibrium without passing it, whatever
   /// K; elsewhere it is the paper's F. Not saturated: Setpoint does that.
   static core::Vec3 ImplicitStep(const core::Vec3& resultant, const FieldJacobian& stiffness, double dt_s);
+  /// As ImplicitStep, for a UAV at p_WB that the AOI's walls stop: where the step would
+  /// carry it over one wall (along x or y alone), that axis moves only to the wall, as
+  /// Setpoint's clamp will have it, and the other axis is solved with it held there,
+  /// v_f = (F_f + dt_s S_fb v_b) / (1 + dt_s max(-S_ff, 0)), S the symmetric part of
+  /// stiffness.xy. The unconstrained 2x2 step would assume the blocked axis moves and let the
+  /// free axis overshoot: a UAV pressed against a wall then cycles along it.
+  static core::Vec3 ImplicitStep(const core::Vec3& resultant, const FieldJacobian& stiffness, double dt_s,
+                                 const core::Vec3& p_WB, const core::Aoi& aoi);
 
   /// The velocity setpoint from a resultant: horizontal part saturated to max_speed_mps,
   /// vertical to max_climb_rate_mps, then clamped so that one step of dt_s keeps the UAV

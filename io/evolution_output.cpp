@@ -6,9 +6,11 @@
 #include <system_error>
 
 #include "core/error.hpp"
+#include "core/param_table.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
 #include "io/csv_writer.hpp"
+#include "io/experiment_schema.hpp"
 #include "io/front_figure.hpp"
 #include "io/input_file.hpp"
 
@@ -102,6 +104,13 @@ optimizer::EvolutionSettings EvolutionSettingsOf(const ExperimentConfig& e) {
   s.generations = o.generations;
   for (const std::string& g : o.initial_gains) s.initial.push_back(ReadGains(g));
   s.initial_names = o.initial_gains;
+  // The field-scaled warm starts follow, named NAME*SCALE in the fingerprint (docs/optimizer.md).
+  for (std::size_t i = 0; i < o.initial_gains.size(); ++i) {
+    for (const double scale : o.initial_field_scales) {
+      s.initial.push_back(ScaleField(s.initial[i], scale));
+      s.initial_names.push_back(o.initial_gains[i] + "*" + core::FormatNumber(scale));
+    }
+  }
   std::ostringstream problem;
   problem.precision(17);
   problem << "experiment=" << e.name << ";train=";

@@ -27,6 +27,13 @@ struct OptimizerConfig {
   // random individuals; at most population - 1. The paper says nothing of its initial
   // population. Default none: all random.
   std::vector<std::string> initial_gains;
+  // Each initial gains set enters again once per scale, with its horizontal field
+  // coefficients c1..c8 multiplied by the scale (the altitude pair c9, c10 and every exponent
+  // kept): the same horizontal equilibria, a softer (< 1) or stiffer field. Random gains in
+  // the +-5e5 box and NSGA-II's mutations almost never move along that direction, which is
+  // the one the physical energy objective rewards (docs/optimizer.md). Each scale in
+  // (0, 100]; default none.
+  std::vector<double> initial_field_scales;
 };
 
 /// One experiment: train on some scenarios, test on others (paper section V).

@@ -19,6 +19,12 @@ core::Verdict PopulationVerdict(const OptimizerConfig& o) {
                                   std::to_string(o.population - 1) + " entries, got " +
                                   std::to_string(o.initial_gains.size())};
   }
+  if (InitialCount(o) >= static_cast<std::size_t>(o.population)) {
+    return core::ParamVerdict{{"optimizer.initial_field_scales", "optimizer.initial_gains", "optimizer.population"},
+                              "optimizer.initial_gains x (1 + initial_field_scales) = " +
+                                  std::to_string(InitialCount(o)) + " warm-start individuals, at most population - 1 = " +
+                                  std::to_string(o.population - 1)};
+  }
   return std::nullopt;
 }
 
@@ -30,6 +36,16 @@ core::Verdict FlightVerdict(const ExperimentConfig& e) {
 }
 
 }  // namespace
+
+std::size_t InitialCount(const OptimizerConfig& o) {
+  return o.initial_gains.size() * (1 + o.initial_field_scales.size());
+}
+
+core::Gains ScaleField(const core::Gains& gains, double scale) {
+  core::Gains scaled = gains;
+  for (int i = 0; i < kScaledFieldCoefficients; ++i) scaled.c[static_cast<std::size_t>(i)] *= scale;
+  return scaled;
+}
 
 std::string FlightProblem(const ExperimentConfig& e) {
   if (e.energy == sim::EnergyModel::kPhysical && e.dynamics != sim::Dynamics::kRigidBody) {
@@ -60,6 +76,16 @@ const core::ParamTable<OptimizerConfig>& OptimizerParamTable() {
                std::string text = "`";
                text += core::FormatList(o.initial_gains);
                text += "`";
+               return text;
+             });
+    t.Custom("initial_field_scales", "-", "list of numbers in (0, 100]",
+             "each initial gains set enters again per scale, c1..c8 times the scale (see below)",
+             [](const O& o) {
+               std::string text = "`[";
+               for (std::size_t i = 0; i < o.initial_field_scales.size(); ++i) {
+                 text += (i ? ", " : "") + core::FormatNumber(o.initial_field_scales[i]);
+               }
+               text += "]`";
                return text;
              });
     t.AddCheck(PopulationVerdict);

@@ -1,6 +1,7 @@
 // Gains files (models/gains/) and experiment files (models/experiments/): core::GainsParamTable
 // and io::ExperimentSchema (io/experiment_schema.hpp) read key by key.
 
+#include "core/param_table.hpp"
 #include "io/config_reader.hpp"
 #include "io/experiment_schema.hpp"
 #include "io/yaml_reader.hpp"
@@ -21,6 +22,9 @@ void ReadModelList(const Value& list, std::vector<std::string>& out, std::size_t
     out.push_back(std::move(name));
   }
 }
+
+constexpr std::size_t kMaxFieldScales = 16;  // optimizer.initial_field_scales entries
+constexpr double kMaxFieldScale = 100.0;       // and the largest scale
 
 void ReadScenarioFile(const std::string& name) { ReadScenario(name); }
 void ReadGainsFile(const std::string& name) { ReadGains(name); }
@@ -54,6 +58,13 @@ ExperimentConfig ParseExperiment(const std::string& yaml_text, const std::string
          [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.test_scenarios, 0, "scenario", ReadScenarioFile); }},
         {"optimizer.initial_gains",
          [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.optimizer.initial_gains, 0, "gains file", ReadGainsFile); }},
+        {"optimizer.initial_field_scales",
+         [](const Value& v, ExperimentConfig& x) {
+           x.optimizer.initial_field_scales.clear();
+           for (const Value& item : v.AsList(0, kMaxFieldScales)) {
+             x.optimizer.initial_field_scales.push_back(item.AsNumber(core::OpenClosed(0.0, kMaxFieldScale)));
+           }
+         }},
     };
     detail::ReadSchema(root, ExperimentSchema(), e, lists);
     return e;

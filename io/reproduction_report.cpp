@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/param_table.hpp"
+#include "io/experiment_schema.hpp"
 #include "io/paper_results.hpp"
 
 namespace firetrack::io {
@@ -40,9 +42,13 @@ void Header(Report& r) {
        << " UAVs, " << e.steps << " steps of " << e.dt_s << " s; kinematic dynamics, Table I energy).\n\n";
   if (!e.optimizer.initial_gains.empty()) {
     r.md << "Initial population: "
-         << static_cast<std::size_t>(e.optimizer.population) - e.optimizer.initial_gains.size()
+         << static_cast<std::size_t>(e.optimizer.population) - InitialCount(e.optimizer)
          << " random individuals drawn from the seed, plus the gains";
     for (const std::string& g : e.optimizer.initial_gains) r.md << " `" << g << "`";
+    if (!e.optimizer.initial_field_scales.empty()) {
+      r.md << ", each also with c1..c8 scaled by";
+      for (const double scale : e.optimizer.initial_field_scales) r.md << " " << core::FormatNumber(scale);
+    }
     r.md << " (a warm start; the paper does not say how its population began, see docs/optimizer.md).\n\n";
   }
   r.md << "Time: training fires " << Fmt("%.1f", r.t.training_fires_s) << " s, evolution "

@@ -23,9 +23,9 @@ core::Vec3 SmoothStep(const RunModel& m, RunState& d, int k, const control::Pote
   if (m.scenario().control.boundary_target == control::BoundaryTarget::kCentroid) {
     control::FieldJacobian stiffness = m.field().Jacobian(in);
     stiffness.xy += stiffness.xy_neighbours;  // a neighbour moves too: counted twice
-    return control::PotentialField::ImplicitStep(m.field().Resultant(in), stiffness, dt_s);
+    return control::PotentialField::ImplicitStep(m.field().Resultant(in), stiffness, dt_s, in.p_WB, m.scenario().aoi);
   }
-  return SmoothFieldStep(m.field(), d.soft_association, k, in, dt_s, d.soft_targets, d.soft_weights);
+  return SmoothFieldStep(m.field(), d.soft_association, k, in, dt_s, m.scenario().aoi, d.soft_targets, d.soft_weights);
 }
 
 // 4: the potential field of every live UAV, turned into its velocity setpoint.

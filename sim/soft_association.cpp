@@ -134,8 +134,8 @@ void SoftAssociation::TargetsAt(int k, const core::Vec2& p_W, std::vector<core::
     targets.push_back(boundary_[candidates_[offset_[k] + c].index]);
     weights.push_back(a_[c]);
   }
-  // Less than one point owned: the nearest overall make up the rest.
-  if (owned >= 1.0) return;
+  // Fewer than m points owned: the nearest overall make up the rest (soft_association.hpp).
+  if (owned >= m) return;
   const int spare = m_ + kSpareNearest;
   const int* nearest = nearest_.data() + static_cast<std::size_t>(k) * spare;
   d_.clear();
@@ -143,9 +143,9 @@ void SoftAssociation::TargetsAt(int k, const core::Vec2& p_W, std::vector<core::
   for (int t = 0; t < nearest_count_[k]; ++t) {
     const core::BoundaryPoint& q = boundary_[nearest[t]];
     d_.push_back(Distance(q, p_W));
-    a_.push_back(1.0 - owned);
+    a_.push_back(1.0);
   }
-  SoftNearest(d_, a_, m * (1.0 - owned));
+  SoftNearest(d_, a_, m - owned);
   for (int t = 0; t < nearest_count_[k]; ++t) {
     if (a_[t] <= 0.0) continue;
     targets.push_back(boundary_[nearest[t]]);
@@ -154,7 +154,8 @@ void SoftAssociation::TargetsAt(int k, const core::Vec2& p_W, std::vector<core::
 }
 
 core::Vec3 SmoothFieldStep(const control::PotentialField& field, const SoftAssociation& soft, int k,
-                           control::PotentialFieldInput in, double dt_s, std::vector<core::BoundaryPoint>& targets,
+                           control::PotentialFieldInput in, double dt_s, const core::Aoi& aoi,
+                           std::vector<core::BoundaryPoint>& targets,
                            std::vector<double>& weights) {
   const core::Vec2 p = in.p_WB.head<2>();
   // The targets' terms alone at p +- h along x and y: their stiffness, weights' slopes included.
@@ -179,7 +180,7 @@ core::Vec3 SmoothFieldStep(const control::PotentialField& field, const SoftAssoc
   const control::FieldJacobian analytic = field.Jacobian(in);
   stiffness.xy += 2.0 * analytic.xy_neighbours;
   stiffness.z = analytic.z;
-  return control::PotentialField::ImplicitStep(field.Resultant(in), stiffness, dt_s);
+  return control::PotentialField::ImplicitStep(field.Resultant(in), stiffness, dt_s, in.p_WB, aoi);
 }
 
 }  // namespace firetrack::sim

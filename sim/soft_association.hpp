@@ -14,11 +14,16 @@
 // - the m nearest, softly: weight a sigma_j with sigma_j = clamp((tau - d_j) / kRankBand_m
 //   + 1/2, 0, 1) and tau such that the weights sum to m (all sigma = 1 when the ownership
 //   sums to at most m);
-// - a UAV owning less than one point in all, A < 1, adds (1 - A) times the soft m nearest
-//   overall (ownership 1).
+// - a UAV owning fewer than m points in all, A < m, makes up the rest with the soft m - A
+//   nearest overall (ownership disregarded), so its weights always sum to m. Here smooth
+//   departs from the paper, which takes the m nearest overall only for a UAV owning none: one
+//   owning a single point is pulled by that point alone, a fifth of the pull, and such UAVs
+//   settled 150-200 m off the fire, held there by their neighbours' repulsion (6 of 15 in
+//   train-1's launch-jitter replicates covered nothing; FC 0.987 against the paper's 0.999,
+//   docs/model.md "Field modes").
 // Every weight is then a continuous function of the positions; where the paper's association
-// is unambiguous (points owned outright, ranks more than a band apart) the weights are the
-// paper's 1 and 0. Cost: two passes over points x live UAVs per step, and five evaluations
+// is unambiguous (m or more points owned outright, ranks more than a band apart) the weights
+// are the paper's 1 and 0. Cost: two passes over points x live UAVs per step, and five evaluations
 // of a UAV's target terms.
 
 #include <span>
@@ -75,7 +80,7 @@ class SoftAssociation {
 
 /// field_mode smooth's velocity step of UAV k (before Setpoint's saturation and clamps): the
 /// resultant over `soft`'s weighted targets and the neighbours of `in`, divided along its
-/// attracting directions as PotentialField::ImplicitStep does, with the stiffness of the
+/// attracting directions as PotentialField::ImplicitStep does (the AOI's walls held), with the stiffness of the
 /// targets' terms from central differences of TargetsAt (+-kFiniteStep_m: the weights'
 /// own slopes included) and the neighbours' analytic, counted twice (a neighbour moves too:
 /// a symmetric pair's separation changes at twice the rate of either UAV). `in` is k's
@@ -89,7 +94,7 @@ inline constexpr double kFiniteStep_m = 0.25;
 /// and the boundary's growth (docs/model.md, "Field modes").
 inline constexpr double kSmoothSetpointFilter = 0.4;
 core::Vec3 SmoothFieldStep(const control::PotentialField& field, const SoftAssociation& soft, int k,
-                           control::PotentialFieldInput in, double dt_s, std::vector<core::BoundaryPoint>& targets,
-                           std::vector<double>& weights);
+                           control::PotentialFieldInput in, double dt_s, const core::Aoi& aoi,
+                           std::vector<core::BoundaryPoint>& targets, std::vector<double>& weights);
 
 }  // namespace firetrack::sim

@@ -26,4 +26,7 @@ optimizer:
   eta_c: 10
   eta_m: 50
   seed: 9                     # as paper.yaml
-  initial_gains: [hand-tuned] # as paper.yaml: the rest of generation 0 is random
+  initial_gains: [hand-tuned, paper-balanced]  # the hand set and the paper experiment's balanced one
+  initial_field_scales: [0.3, 0.1]  # each also softened: c1..c8 x 0.3 and x 0.1, the same equilibria with
+                                    # less stiffness, which a softer-flying fleet pays for in unsteady power
+                                    # (docs/optimizer.md); 6 warm starts, the other 6 random

@@ -467,5 +467,32 @@ TEST(PotentialFieldTest, ImplicitStepLeavesRepellingDirectionsAsThePaperHasThem)
   EXPECT_NEAR(w.y(), -1.0 / 3.0, 1e-15);
 }
 
+TEST(PotentialFieldTest, ImplicitStepAtAWallHoldsTheBlockedAxisAndSolvesTheOther) {
+  // A UAV on the AOI's x = 0 wall, pulled out of the box along -x and along +y, with
+  // S = [[-2, 0.5], [0.5, -1]]: x can move only to the wall (v_x = 0 at x = 0), so y is the
+  // 1-D backward Euler step of its own stiffness, v_y = F_y / (1 + 1 dt) = 1 at dt = 1 s
+  // (the 2x2 step, (I - S)^-1 F = (-5, 4.5) / 5.75, would assume x moves by -0.87 m and give
+  // y 0.78). Half a metre inside the wall the blocked axis goes to the wall, -0.5 m/s, and y
+  // takes the coupling: (2 + 0.5 (-0.5)) / 2 = 0.875. Far inside the box, and in a corner,
+  // the 2x2 step is kept.
+  FieldJacobian j;
+  j.xy << -2.0, 0.5, 0.5, -1.0;
+  const Vec3 f(-3.0, 2.0, 0.0);
+  const core::Aoi aoi;
+  const Vec3 at_wall = PotentialField::ImplicitStep(f, j, 1.0, Vec3(0.0, 500.0, 120.0), aoi);
+  EXPECT_EQ(at_wall.x(), 0.0);
+  EXPECT_NEAR(at_wall.y(), 1.0, 1e-15);
+  const Vec3 inside = PotentialField::ImplicitStep(f, j, 1.0, Vec3(0.5, 500.0, 120.0), aoi);
+  EXPECT_EQ(inside.x(), -0.5);
+  EXPECT_NEAR(inside.y(), 0.875, 1e-15);
+  const Vec3 free = PotentialField::ImplicitStep(f, j, 1.0);
+  EXPECT_NEAR(free.x(), -5.0 / 5.75, 1e-15);
+  EXPECT_NEAR(free.y(), 4.5 / 5.75, 1e-15);
+  const Vec3 far = PotentialField::ImplicitStep(f, j, 1.0, Vec3(500.0, 500.0, 120.0), aoi);
+  EXPECT_EQ(far, free);
+  const Vec3 corner = PotentialField::ImplicitStep(Vec3(-3.0, -2.0, 0.0), j, 1.0, Vec3(0.0, 0.0, 120.0), aoi);
+  EXPECT_EQ(corner, PotentialField::ImplicitStep(Vec3(-3.0, -2.0, 0.0), j, 1.0));
+}
+
 }  // namespace
 }  // namespace firetrack::control

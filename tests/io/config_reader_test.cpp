@@ -12,7 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "control/potential_field.hpp"
 #include "core/error.hpp"
+#include "io/evolution_output.hpp"
+#include "io/experiment_schema.hpp"
 #include "tests/io/input_error_support.hpp"
 #include "energy/battery_params.hpp"
 #include "energy/rotor_power_params.hpp"
@@ -642,6 +645,44 @@ TEST(ConfigErrorTest, ExperimentInitialGainsMustResolveAndLeaveRoom) {
   for (int i = 0; i < 8; ++i) eight += i ? ", hand-tuned" : "hand-tuned";
   ExpectAt(ExperimentError(eight + "]\n"), "e.yaml", 3, "optimizer.initial_gains",
            "at most population - 1 = 7 entries, got 8");
+}
+
+TEST(ConfigErrorTest, ExperimentFieldScalesSoftenEachWarmStart) {
+  const ExperimentConfig e = ParseExperiment(
+      "optimizer:\n  initial_gains: [hand-tuned, paper-balanced]\n  initial_field_scales: [0.5, 2]\n", "e.yaml");
+  ASSERT_EQ(e.optimizer.initial_field_scales, (std::vector<double>{0.5, 2.0}));
+  EXPECT_EQ(InitialCount(e.optimizer), 6u);
+  const optimizer::EvolutionSettings s = EvolutionSettingsOf(e);
+  EXPECT_EQ(s.initial_names, (std::vector<std::string>{"hand-tuned", "paper-balanced", "hand-tuned*0.5", "hand-tuned*2",
+                                                        "paper-balanced*0.5", "paper-balanced*2"}));
+  ASSERT_EQ(s.initial.size(), 6u);
+  // The horizontal resultant is linear in c1..c8 and PF_alt's is not touched: halving them
+  // halves F_xy exactly (a power of two), keeps F_z, so the horizontal equilibria stay put.
+  const control::PotentialField field({}, s.initial[1]);
+  const control::PotentialField half({}, s.initial[4]);
+  const std::vector<core::Vec3> neighbours{{40.0, -25.0, 100.0}, {-70.0, 10.0, 98.0}};
+  const std::vector<double> nI{3.0, 1.5};
+  const std::vector<core::BoundaryPoint> targets{{120.0F, 35.0F, 2.0}, {95.0F, -60.0F, 4.5}};
+  control::PotentialFieldInput in;
+  in.p_WB = {3.0, 4.0, 90.0};
+  in.neighbour_p_WB = neighbours;
+  in.neighbour_nI = nI;
+  in.targets = targets;
+  const core::Vec3 f = field.Resultant(in);
+  const core::Vec3 g = half.Resultant(in);
+  EXPECT_GT(f.head<2>().norm(), 1.0);
+  EXPECT_EQ(g.x(), 0.5 * f.x());
+  EXPECT_EQ(g.y(), 0.5 * f.y());
+  EXPECT_EQ(g.z(), f.z());
+  for (std::size_t i = 0; i < core::kGainPairs; ++i) {
+    EXPECT_EQ(s.initial[5].e[i], s.initial[1].e[i]) << i;
+    if (i >= static_cast<std::size_t>(kScaledFieldCoefficients)) EXPECT_EQ(s.initial[5].c[i], s.initial[1].c[i]) << i;
+  }
+  ExpectAt(ExperimentError("optimizer:\n  initial_field_scales: [1, 0]\n"), "e.yaml", 2,
+           "optimizer.initial_field_scales[1]", "must be in (0, 100], got 0");
+  ExpectAt(ExperimentError("optimizer:\n  population: 8\n  initial_gains: [hand-tuned, hand-tuned]\n"
+                           "  initial_field_scales: [1, 0.5, 0.25]\n"),
+           "e.yaml", 4, "optimizer.initial_field_scales", "= 8 warm-start individuals, at most population - 1 = 7");
 }
 
 }  // namespace

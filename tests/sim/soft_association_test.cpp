@@ -72,17 +72,44 @@ TEST(SoftAssociationTest, APointOnTheVoronoiEdgeIsHalfOwnedByEachUav) {
   std::vector<core::BoundaryPoint> targets;
   std::vector<double> weights;
   soft.TargetsAt(1, core::Vec2(100.0, 40.0), targets, weights);
-  // UAV 1 owns half a point: the other half of its one point's worth comes from the nearest
-  // overall, both points at (1 - 1/2) each, the m = 5 cut not reached (1 point < 5 / 2).
+  // UAV 1 owns half a point; it makes up the rest of m = 5 from the nearest overall, at
+  // most each point whole: both points once more (4.5 asked, only 2 there).
   double on_edge = 0.0, far = 0.0;
   for (std::size_t t = 0; t < targets.size(); ++t) (targets[t].x_m == 50.0f ? on_edge : far) += weights[t];
-  EXPECT_NEAR(on_edge, 0.5 + 0.5, 1e-12);
-  EXPECT_NEAR(far, 0.5, 1e-12);
+  EXPECT_NEAR(on_edge, 0.5 + 1.0, 1e-12);
+  EXPECT_NEAR(far, 1.0, 1e-12);
+  // UAV 0 owns 1.5 points (x = 0 whole, x = 50 half), and makes up 3.5 the same way.
   soft.TargetsAt(0, core::Vec2(0.0, 40.0), targets, weights);
   on_edge = far = 0.0;
   for (std::size_t t = 0; t < targets.size(); ++t) (targets[t].x_m == 50.0f ? on_edge : far) += weights[t];
-  EXPECT_NEAR(on_edge, 0.5, 1e-12);
-  EXPECT_NEAR(far, 1.0, 1e-12);
+  EXPECT_NEAR(on_edge, 0.5 + 1.0, 1e-12);
+  EXPECT_NEAR(far, 1.0 + 1.0, 1e-12);
+}
+
+TEST(SoftAssociationTest, AUavOwningFewerThanMPointsMakesUpTheRestFromTheNearestOverall) {
+  // UAV 1 at (0, 10) owns x = 0 and 5 outright (UAV 0 at (210, 10) is ~200 m from them):
+  // the paper pulls it with these two alone, a fifth less each than a UAV owning none gets
+  // (which takes the m nearest overall). Smooth makes up m - 2 = 3 from the nearest overall,
+  // 10, 11.2 and 200.2 m away (ranks far more than the 2 m band apart): weights 2, 2 and 1,
+  // sum m. Owning m or more it takes only its own m nearest (the first test).
+  std::vector<core::BoundaryPoint> b = {{0.0f, 0.0f, 1.0}, {5.0f, 0.0f, 1.0}};
+  for (int i = 0; i <= 8; ++i) b.push_back({static_cast<float>(200.0 + 5.0 * i), 0.0f, 1.0});
+  const std::vector<core::UavState> uavs = {Uav(210.0, 10.0), Uav(0.0, 10.0)};
+  control::PotentialFieldParams params;
+  SoftAssociation soft;
+  soft.Compute(b, uavs, params);
+  std::vector<core::BoundaryPoint> targets;
+  std::vector<double> weights;
+  soft.TargetsAt(1, core::Vec2(0.0, 10.0), targets, weights);
+  EXPECT_NEAR(Sum(weights), 5.0, 1e-12);
+  double at0 = 0.0, at5 = 0.0, at200 = 0.0, other = 0.0;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    (targets[t].x_m == 0.0f ? at0 : targets[t].x_m == 5.0f ? at5 : targets[t].x_m == 200.0f ? at200 : other) += weights[t];
+  }
+  EXPECT_NEAR(at0, 2.0, 1e-12);
+  EXPECT_NEAR(at5, 2.0, 1e-12);
+  EXPECT_NEAR(at200, 1.0, 1e-12);
+  EXPECT_EQ(other, 0.0);
 }
 
 TEST(SoftAssociationTest, AUavOwningNothingAttractsToTheMNearestOverall) {
@@ -174,7 +201,7 @@ TEST(SoftAssociationTest, SmoothFieldStepOfALinearPullIsTheBackwardEulerStep) {
   std::vector<double> weights;
   control::PotentialFieldInput in;
   in.p_WB = uavs[0].p_WB;
-  const core::Vec3 step = SmoothFieldStep(field, soft, 0, in, 1.0, targets, weights);
+  const core::Vec3 step = SmoothFieldStep(field, soft, 0, in, 1.0, core::Aoi{}, targets, weights);
   // The five nearest: x = 105, 100, 110, 95, 115 (centroid 105), all at y = 0.
   const core::Vec2 f(2.5 * (105.0 - 104.0), 2.5 * (0.0 - 5.0));
   EXPECT_NEAR(step.x(), f.x() / 3.5, 1e-9);
