@@ -14,6 +14,7 @@
 #include "app/parallel.hpp"
 #include "io/calibration_output.hpp"
 #include "io/config_reader.hpp"
+#include "io/output_paths.hpp"
 #include "io/staged_output.hpp"
 #include "optimizer/calibration.hpp"
 #include "sim/calibration_flights.hpp"
@@ -116,6 +117,10 @@ void RunCheck(const CalibrateOptions& o) {
   std::filesystem::path report;
   if (!o.report.empty()) {
     report = OutputFile(o.report, "--report");
+    io::PathPlan paths;
+    paths.Input(o.airframe, "--airframe");
+    paths.OutputFile(report, "--report");
+    paths.Check();
     report_stage.emplace(DirectoryOf(report).string(), "--report");
   }
   const optimizer::CalibrationProblem regimes = Regimes(airframe);
@@ -181,6 +186,11 @@ void RunCalibrate(const CalibrateOptions& o) {
   }
   const std::filesystem::path out = OutputFile(o.out, "--out");
   const std::filesystem::path report = OutputFile(o.report.empty() ? (out.parent_path() / kReportName).string() : o.report, "--report");
+  io::PathPlan paths;
+  paths.Input(o.airframe, "--airframe");
+  paths.OutputFile(out, "--out");
+  paths.OutputFile(report, "--report");
+  paths.Check();
   // Both files are staged and moved into place together at the end (io/staged_output.hpp).
   io::StagedOutput out_stage(DirectoryOf(out).string(), "--out");
   std::optional<io::StagedOutput> report_stage;

@@ -7,6 +7,7 @@
 #include "app/progress.hpp"
 #include "core/error.hpp"
 #include "app/parallel.hpp"
+#include "io/output_paths.hpp"
 #include "io/staged_output.hpp"
 #include "io/config_reader.hpp"
 #include "io/evaluation_output.hpp"
@@ -80,6 +81,13 @@ void RunEvaluate(const EvaluateOptions& o) {
     job.scenario = context.AddScenario(std::move(scenario));
     batch.push_back(job);
   }
+  io::PathPlan paths;
+  paths.Input(o.gains, "--gains");
+  paths.Input(o.experiment, "--experiment");
+  for (const std::string& n : o.scenarios) paths.Input(n, "--scenarios");
+  paths.Input(o.flight.airframe, "--airframe");
+  paths.OutputDirectory(o.out, "--out", io::written::kEvaluate);
+  paths.Check();
   io::StagedOutput staged(o.out);  // --out checked (and writable) before any run
   const std::filesystem::path& out = staged.out();
 

@@ -6,6 +6,7 @@
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
 #include "core/error.hpp"
+#include "io/output_paths.hpp"
 #include "io/config_reader.hpp"
 
 namespace firetrack::app {
@@ -48,6 +49,11 @@ void RunEvolve(const EvolveOptions& o) {
   if (const std::string problem = io::FlightProblem(e); !problem.empty()) {
     throw core::InputError(o.experiment, 0, "--energy", problem + " (--dynamics, or the experiment's `dynamics`)");
   }
+  io::PathPlan paths;
+  paths.Input(o.experiment, "--experiment");
+  for (const std::string& g : e.optimizer.initial_gains) paths.Input(g, "optimizer.initial_gains");
+  paths.OutputDirectory(o.out, "--out", io::written::kEvolve);
+  paths.Check();
   const std::filesystem::path out(o.out);  // checked by EvolveExperiment before any work
   const EvolutionSummary r = EvolveExperiment(e, o.threads, o.resume, out, "evolve");
   const optimizer::Individual& b = r.front.at(static_cast<std::size_t>(r.balanced));

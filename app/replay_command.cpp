@@ -11,6 +11,7 @@
 #include "core/text.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
+#include "io/output_paths.hpp"
 #include "io/replay.hpp"
 #include "io/replay_input.hpp"
 #include "io/staged_output.hpp"
@@ -73,12 +74,22 @@ void RunReplay(const ReplayOptions& o) {
   const std::filesystem::path dir(o.run_dir);
   const std::string metrics_file = (dir / "metrics.json").string();
   const auto start = Clock::now();
+  if (!o.out.empty() && !std::filesystem::path(o.out).has_filename()) {
+    throw core::InputError(core::Printable(o.out), 0, "--out", "ends in '/'; give a file");
+  }
+  const std::filesystem::path out = o.out.empty() ? dir / "replay.html" : std::filesystem::path(o.out);
+  io::PathPlan paths;
+  paths.Input(dir / "trajectory.csv", "RUN_DIR's");
+  paths.Input(dir / "metrics.json", "RUN_DIR's");
+  if (!o.scenario.empty()) paths.Input(o.scenario, "--scenario");
+  paths.OutputFile(out, "--out");
+  paths.Check();
   io::RecordedRun run = io::ReadRecordedRun(dir);
   const sim::RunMetrics& m = run.metrics;
   sim::RunContext context;
   const std::size_t index = context.AddScenario(RunScenario(o, m, metrics_file));
-  const std::filesystem::path out = o.out.empty() ? dir / "replay.html" : std::filesystem::path(o.out);
-  io::CheckWritableDirectory((out.has_parent_path() ? out.parent_path() : std::filesystem::path(".")).string(), "--out");
+  // Staged in out's directory: a refused or failed replay leaves no file and no directory.
+  io::StagedOutput staged(out.has_parent_path() ? out.parent_path().string() : std::string("."), "--out");
 
   const io::ReplaySource source{context.scenario(index), context.history(index), m, run.trajectory,
                                 run.tilt_recorded, run.idealised_recorded};
@@ -93,7 +104,8 @@ void RunReplay(const ReplayOptions& o) {
             << sim::DynamicsName(m.dynamics) << ", " << sim::EnergyModelName(m.energy_model) << " energy"
             << (run.tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)") << "\n";
   const int stride = o.stride > 0 ? o.stride : io::AutomaticReplayStride(source);
-  io::WriteReplay(out, source, stride);
+  io::WriteReplay(staged.dir() / out.filename(), source, stride);
+  staged.Commit();
   std::cerr << "  wrote " << out.string() << " (" << std::filesystem::file_size(out) / 1024 << " KiB, boundary every "
             << stride << " steps) in " << SecondsSince(start) << " s\n";
 }

@@ -8,6 +8,7 @@
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
 #include "app/parallel.hpp"
+#include "io/output_paths.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
 #include "io/evaluation_output.hpp"
@@ -91,6 +92,10 @@ void RunReproduce(const ReproduceOptions& o) {
   const auto start = Clock::now();
   ReproductionInputs in = ReadInputs(o);
   const io::ExperimentConfig& e = in.experiment;
+  io::PathPlan paths;
+  paths.Input(o.experiment, "--experiment");
+  paths.OutputDirectory(o.out, "--out", io::written::kReproduce, io::written::kReproduceSubdirectories);
+  paths.Check();
   io::StagedOutput staged(o.out);  // --out checked (and writable) before any run; filled at the end
   const std::filesystem::path& out = staged.dir();
   io::EnsureDirectory(out / "evolve");

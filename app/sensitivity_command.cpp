@@ -6,6 +6,7 @@
 #include "app/cli_checks.hpp"
 #include "app/study.hpp"
 #include "core/error.hpp"
+#include "io/output_paths.hpp"
 #include "io/config_reader.hpp"
 
 namespace firetrack::app {
@@ -42,6 +43,10 @@ CLI::App* AddSensitivityCommand(CLI::App& app, SensitivityOptions& o) {
 
 void RunSensitivity(const SensitivityOptions& o) {
   io::StudyConfig s = io::ReadStudy(o.study);
+  io::PathPlan paths;
+  paths.Input(o.study, "--study");
+  paths.OutputDirectory(o.out, "--out", io::written::kSensitivity);
+  paths.Check();
   if (o.trajectories > 0) {
     RequireMethod(s, io::StudyMethod::kMorris, "--trajectories");
     s.morris.trajectories = o.trajectories;

@@ -8,6 +8,7 @@
 #include "app/cli_checks.hpp"
 #include "app/progress.hpp"
 #include "app/replay_command.hpp"
+#include "io/output_paths.hpp"
 #include "io/staged_output.hpp"
 #include "io/config_reader.hpp"
 #include "io/simulation_output.hpp"
@@ -48,6 +49,12 @@ void RunSimulate(const SimulateOptions& o) {
   if (o.steps > 0) scenario.steps = o.steps;
   sim::RunContext context;
   FlightResolver(o.flight).Resolve(scenario, job, context);
+  io::PathPlan paths;
+  paths.Input(o.scenario, "--scenario");
+  paths.Input(o.gains, "--gains");
+  paths.Input(o.flight.airframe, "--airframe");
+  paths.OutputDirectory(o.out, "--out", io::written::kSimulate);
+  paths.Check();
   io::StagedOutput staged(o.out);  // --out checked (and writable) before the run
   const std::filesystem::path& out = staged.out();
 

@@ -89,4 +89,16 @@ std::string Printable(std::string_view text, std::size_t max_bytes) {
   return out;
 }
 
+std::string PrintablePath(std::string_view path, std::size_t max_bytes) {
+  if (path.size() <= max_bytes) return Printable(path, max_bytes);
+  std::size_t start = path.size() - max_bytes;
+  // Start on a character, not inside one (a continuation byte is 10xxxxxx).
+  while (start < path.size() && (static_cast<unsigned char>(path[start]) & 0xC0) == 0x80) ++start;
+  std::string out = "(";  // appends: GCC 12 warns falsely (-Wrestrict) on operator+ chains
+  out += std::to_string(path.size());
+  out += " bytes) ...";
+  out += Printable(path.substr(start), max_bytes);
+  return out;
+}
+
 }  // namespace firetrack::core

@@ -24,4 +24,8 @@ std::string EscapeInvalidUtf8(std::string_view text);
 /// `\t`), and at most `max_bytes` of it, then "... (N bytes)".
 std::string Printable(std::string_view text, std::size_t max_bytes = 80);
 
+/// A path as a message quotes it: as Printable, but a long one keeps its last `max_bytes`
+/// (where the file name is), "(N bytes) ..." before them.
+std::string PrintablePath(std::string_view path, std::size_t max_bytes = 80);
+
 }  // namespace firetrack::core

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "io/atomic_file.hpp"
+#include "io/output_paths.hpp"
 
 namespace firetrack::io {
 namespace fs = std::filesystem;
@@ -88,6 +89,7 @@ void MergeInto(const fs::path& from, const fs::path& to) {
 
 StagedOutput::StagedOutput(const std::string& out, std::string key) : out_(Normalised(out)) {
   if (out.empty()) throw core::InputError("", 0, key, "is empty; give a directory");
+  CheckPathLimits(out, key);
   std::error_code ec;
   const fs::file_status status = fs::status(out_, ec);
   out_existed_ = fs::exists(status);
@@ -135,6 +137,7 @@ void StagedOutput::Commit() {
 
 void CheckWritableDirectory(const std::string& dir, const std::string& key) {
   if (dir.empty()) throw core::InputError("", 0, key, "is empty; give a directory");
+  CheckPathLimits(dir, key);
   const fs::path path = Normalised(dir);
   std::error_code ec;
   if (fs::exists(path, ec) && !fs::is_directory(path, ec)) {

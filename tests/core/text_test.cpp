@@ -49,5 +49,16 @@ TEST(Utf8Test, PrintableEscapesControlCharactersAndTruncates) {
   EXPECT_EQ(Printable("\xce\xba\xce\xba"), "\xce\xba\xce\xba");
 }
 
+TEST(Utf8Test, PrintablePathKeepsTheFileNameOfALongPath) {
+  EXPECT_EQ(PrintablePath("run/trajectory.csv"), "run/trajectory.csv");
+  // 200 bytes of directories, then the name: the last 20 bytes kept, the size said first.
+  const std::string path = std::string(200, 'd') + "/trajectory.csv";
+  EXPECT_EQ(PrintablePath(path, 20), "(215 bytes) ...ddddd/trajectory.csv");
+  // The cut moves past a character's continuation bytes (2-byte kappas) rather than split it.
+  const std::string kappas = "\xce\xba\xce\xba\xce\xba";
+  EXPECT_EQ(PrintablePath(kappas, 3), "(6 bytes) ...\xce\xba");
+  EXPECT_EQ(PrintablePath("a\nb", 80), "a\\x0Ab");
+}
+
 }  // namespace
 }  // namespace firetrack::core
