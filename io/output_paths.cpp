@@ -46,17 +46,20 @@ std::string Concat(std::initializer_list<std::string_view> parts) {
   return out;
 }
 
-std::string Quoted(const fs::path& p) { return Concat({"'", core::PrintablePath(p.string()), "'"}); }
+// A path in a message: whole up to kQuotedPathBytes, else its end; as FILE, up to kFilePathBytes.
+constexpr std::size_t kQuotedPathBytes = 160, kFilePathBytes = 512;
+
+std::string Quoted(const fs::path& p) { return Concat({"'", core::PrintablePath(p.string(), kQuotedPathBytes), "'"}); }
 
 [[noreturn]] void Refuse(const fs::path& given, const std::string& key, const std::string& message) {
-  throw core::InputError(core::PrintablePath(given.string()), 0, key, message);
+  throw core::InputError(core::PrintablePath(given.string(), kFilePathBytes), 0, key, message);
 }
 
 }  // namespace
 
 void CheckPathLimits(const std::string& path, const std::string& key) {
   if (path.size() > kMaxPathBytes) {
-    throw core::InputError(core::PrintablePath(path), 0, key,
+    throw core::InputError(core::PrintablePath(path, kFilePathBytes), 0, key,
                            Concat({"is ", std::to_string(path.size()), " bytes long; a path may have at most ",
                                    std::to_string(kMaxPathBytes), " bytes"}));
   }
@@ -65,7 +68,7 @@ void CheckPathLimits(const std::string& path, const std::string& key) {
     std::size_t end = path.find('/', start);
     if (end == std::string::npos) end = path.size();
     if (end - start > kMaxNameBytes) {
-      throw core::InputError(core::PrintablePath(path), 0, key,
+      throw core::InputError(core::PrintablePath(path, kFilePathBytes), 0, key,
                              Concat({"has a name of ", std::to_string(end - start), " bytes ('",
                                      core::Printable(path.substr(start, end - start), 40),
                                      "'); a file name may have at most ", std::to_string(kMaxNameBytes), " bytes"}));

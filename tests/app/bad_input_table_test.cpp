@@ -316,6 +316,33 @@ void AddReplayCases(std::vector<BadInput>& c) {
   c.push_back({"replay_stride_zero", {{"metrics.json", metrics}}, kReplay + " --replay-stride 0", {"command line", "--replay-stride"}, out});
 }
 
+// Outputs that would replace an input or another output, or that the file system cannot hold
+// (io/output_paths.hpp): refused before any work.
+void AddOutputPathCases(std::vector<BadInput>& c) {
+  const std::vector<std::pair<std::string, std::string>> run{{"metrics.json", "{}"}, {"trajectory.csv", "step\n"}};
+  c.push_back({"replay_out_is_its_own_trajectory", run, "replay {d}", {"--out", "trajectory.csv", "which this command reads"},
+               "{d}/trajectory.csv"});
+  auto with_dir = run;
+  with_dir.push_back({"page", "<dir>"});
+  c.push_back({"replay_out_is_a_directory", with_dir, "replay {d}", {"--out", "is a directory"}, "{d}/page"});
+  c.push_back({"replay_out_name_too_long", run, "replay {d}", {"--out", "a file name may have at most 255 bytes"},
+               "{d}/new/" + std::string(300, 'r') + ".html"});
+  c.push_back({"calibrate_out_and_report_one_file", {}, "calibrate --airframe paper-quad --report {d}/c/q.yaml",
+               {"--out", "--report", "give two files"}, "{d}/c/q.yaml"});
+  c.push_back({"calibrate_report_is_outs_directory", {}, "calibrate --airframe paper-quad --report {d}/c",
+               {"--out", "lies inside --report's file"}, "{d}/c/q.yaml"});
+  c.push_back({"calibrate_out_is_its_airframe",
+               {{"a.yaml", firetrack::test::ReadAll(FIRETRACK_SOURCE_DIR "/models/airframes/paper-quad.yaml")}},
+               "calibrate --airframe {d}/a.yaml", {"--out", "would overwrite --airframe"}, "{d}/a.yaml"});
+  std::string deep = "{d}";
+  for (int i = 0; i < 3000; ++i) deep += "/a";
+  c.push_back({"simulate_out_path_too_long", {}, kSimGains.substr(0, kSimGains.find(" --gains")) + " --gains hand-tuned",
+               {"--out", "a path may have at most 4095 bytes"}, deep});
+  c.push_back({"evaluate_out_would_overwrite_the_gains", {{"out", "<dir>"}, {"out/evaluation.csv", kGains}},
+               "evaluate --gains {d}/out/evaluation.csv --scenarios train-1 --steps 5", {"--out", "would overwrite --gains"},
+               "{d}/out"});
+}
+
 std::vector<BadInput> Cases() {
   std::vector<BadInput> c;
   AddFileCases(c);
@@ -324,6 +351,7 @@ std::vector<BadInput> Cases() {
   AddLocationCases(c);
   AddStudyCases(c);
   AddReplayCases(c);
+  AddOutputPathCases(c);
   return c;
 }
 
@@ -362,7 +390,8 @@ TEST_P(BadInputTableTest, ExitsTwoNamingFileLineAndKeyAndLeavesNothingAtOut) {
   // Nothing at --out: no directory (unless it was there before), no staging directory.
   const bool existed = std::any_of(c.files.begin(), c.files.end(), [&](const auto& f) { return Expand("{d}/" + f.first, d) == out; });
   if (!out.empty() && !existed) {
-    EXPECT_FALSE(fs::exists(out)) << out;
+    std::error_code ec;  // a path past PATH_MAX is no file (ENAMETOOLONG), not an exception
+    EXPECT_FALSE(fs::exists(out, ec)) << out;
   }
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(temp.path())) {
     EXPECT_EQ(e.path().filename().string().find("staging"), std::string::npos) << e.path();
