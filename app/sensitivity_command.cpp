@@ -7,6 +7,7 @@
 #include "app/study.hpp"
 #include "core/error.hpp"
 #include "io/output_paths.hpp"
+#include "io/study_schema.hpp"
 #include "io/config_reader.hpp"
 
 namespace firetrack::app {
@@ -65,6 +66,11 @@ void RunSensitivity(const SensitivityOptions& o) {
   }
   if (o.steps > 0) s.steps = o.steps;
   if (o.replicates > 0) s.replicates = o.replicates;
+  // Sizes that drive allocation, checked before anything is built (the file's keys as
+  // --trajectories, --base-samples, --points and --replicates left them).
+  if (const io::StudySize size = io::StudySizeOf(s); !size.problem.empty()) {
+    throw core::InputError(s.source, 0, size.key, size.problem);
+  }
   const std::filesystem::path out(o.out);
   const StudySummary r = RunStudy(s, o.threads, o.resume, out, "sensitivity");
   std::cerr << "sensitivity: " << s.name << ", " << io::StudyMethodName(s.method) << ", " << r.rows << " points ("

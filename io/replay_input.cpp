@@ -1,5 +1,6 @@
 #include "io/replay_input.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -103,7 +104,14 @@ class TrajectoryCsv {
 
   std::vector<sim::TrajectorySample> Read(const sim::RunMetrics& m, bool& tilt, bool& idealised) {
     std::vector<std::string_view> header = SplitLine();
-    for (std::size_t c = 0; c < header.size(); ++c) columns_[std::string(header[c])] = c;
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      const auto [at, fresh] = columns_.emplace(std::string(header[c]), c);
+      if (!fresh) {
+        throw core::InputError(file_, 1, std::string(header[c]),
+                               "column named twice in the header (columns " + std::to_string(at->second + 1) + " and " +
+                                   std::to_string(c + 1) + ")");
+      }
+    }
     const std::array<const char*, 12> required = {"step", "uav", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps",
                                                   "energy_j", "vx_sp_mps", "vy_sp_mps", "vz_sp_mps"};
     for (const char* name : required) {
@@ -112,6 +120,15 @@ class TrajectoryCsv {
     tilt = columns_.count("tilt_deg") > 0;
     idealised = columns_.count("energy_idealised_j") > 0;
     const std::size_t rows = static_cast<std::size_t>(m.steps) * static_cast<std::size_t>(m.uav_count);
+    // The claim is checked against the text before anything is sized by it: each row is a line.
+    const auto lines = static_cast<std::size_t>(std::count(text_.begin() + static_cast<std::ptrdiff_t>(pos_), text_.end(), '\n')) +
+                       (text_.empty() || text_.back() == '\n' ? 0 : 1);
+    if (rows > lines) {
+      throw core::InputError(file_, 0, "", "has at most " + std::to_string(lines) + " rows; metrics.json's " +
+                                               std::to_string(m.steps) + " steps x " + std::to_string(m.uav_count) +
+                                               " UAVs need " + std::to_string(rows));
+    }
+    physical_ = m.energy_model == sim::EnergyModel::kPhysical;
     std::vector<sim::TrajectorySample> out;
     out.reserve(rows);
     while (pos_ < text_.size()) {
@@ -187,9 +204,11 @@ class TrajectoryCsv {
     t.v_WB = Vec("vx_mps", "vy_mps", "vz_mps");
     t.v_sp_W = Vec("vx_sp_mps", "vy_sp_mps", "vz_sp_mps");
     t.energy_j = Finite("energy_j");
-    t.power_w = Optional("power_w");
-    t.soc = Optional("soc");
-    t.voltage_v = Optional("voltage_v");
+    // Optional columns (older runs lack them); where present, finite, but an idealised run's
+    // voltage, which it writes as nan.
+    t.power_w = columns_.count("power_w") ? Finite("power_w") : Optional("power_w");
+    t.soc = columns_.count("soc") ? Finite("soc") : Optional("soc");
+    t.voltage_v = columns_.count("voltage_v") && physical_ ? Finite("voltage_v") : Optional("voltage_v");
     t.tilt_rad = tilt ? Finite("tilt_deg") * kRadPerDeg : 0.0;
     t.energy_idealised_j = idealised ? Finite("energy_idealised_j") : t.energy_j;
     return t;
@@ -198,6 +217,7 @@ class TrajectoryCsv {
   std::string file_;
   std::string text_;
   std::size_t pos_ = 0;
+  bool physical_ = false;  // the run's energy model is physical: its voltage is finite
   int line_ = 0;
   std::map<std::string, std::size_t> columns_;
   std::vector<std::string_view> fields_;

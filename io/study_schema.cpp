@@ -188,4 +188,38 @@ const core::ParamTable<StudyConfig>& StudySchema() {
   return table;
 }
 
+StudySize StudySizeOf(const StudyConfig& s) {
+  StudySize z;
+  const double k = static_cast<double>(s.parameters.size());
+  switch (s.method) {
+    case StudyMethod::kMorris:
+      z.points = static_cast<double>(s.morris.trajectories) * (k + 1.0);
+      z.key = "morris.trajectories";
+      break;
+    case StudyMethod::kSobol:
+      z.points = static_cast<double>(s.sobol.base_samples) * (k + 2.0);
+      z.key = "sobol.base_samples";
+      break;
+    case StudyMethod::kOat:
+      z.points = static_cast<double>(s.oat.points) * k;
+      z.key = "oat.points";
+      break;
+  }
+  z.runs = s.model == StudyModel::kIshigami
+               ? z.points
+               : z.points * static_cast<double>(s.scenarios.size()) * static_cast<double>(s.replicates) *
+                     static_cast<double>(s.dynamics.size());
+  const auto n = [](double v) { return core::FormatNumber(v); };
+  if (z.points > static_cast<double>(kMaxStudyPoints)) {
+    z.problem = "the design has " + n(z.points) + " points; a study may have at most " +
+                n(static_cast<double>(kMaxStudyPoints)) + " (docs/sensitivity.md, \"Limits\")";
+  } else if (z.runs > static_cast<double>(kMaxStudyRuns)) {
+    z.problem = n(z.points) + " points x " + n(z.runs / z.points) + " runs each (scenarios x replicates x dynamics) = " +
+                n(z.runs) + " runs; a study may have at most " + n(static_cast<double>(kMaxStudyRuns)) +
+                " (docs/sensitivity.md, \"Limits\")";
+    z.key = "replicates";
+  }
+  return z;
+}
+
 }  // namespace firetrack::io

@@ -273,6 +273,19 @@ void AddStudyCases(std::vector<BadInput>& c) {
   c.push_back({"study_option_for_another_method",
                {{"st.yaml", study_head + "parameters:\n  - {name: gains.c5, bounds: [0, 1]}\n"}},
                kStudy + " --points 4", {"command line", "--points", "applies to method oat"}});
+  // Sizes that drive allocation (docs/sensitivity.md, "Limits"), every key in range.
+  c.push_back({"study_too_many_points",
+               {{"st.yaml", "name: t\nmethod: sobol\noutputs: [coverage_final]\nsobol: {base_samples: 1000000}\n"
+                            "parameters:\n  - {name: gains.c5, bounds: [0, 1]}\n  - {name: gains.c2, bounds: [0, 1]}\n"
+                            "  - {name: gains.c9, bounds: [0, 1]}\n"}},
+               kStudy, {"{d}/st.yaml", "sobol.base_samples", "5000000 points", "at most 2000000"}});
+  c.push_back({"study_too_many_runs",
+               {{"st.yaml", "name: t\nmethod: oat\noutputs: [coverage_final]\nreplicates: 1000\noat: {points: 10000}\n"
+                            "parameters:\n  - {name: gains.c5, bounds: [0, 1]}\n  - {name: gains.c2, bounds: [0, 1]}\n"}},
+               kStudy, {"{d}/st.yaml", "key 'replicates'", "= 20000000 runs", "at most 10000000"}});
+  c.push_back({"study_too_many_runs_by_option",
+               {{"st.yaml", study_head + "parameters:\n  - {name: gains.c5, bounds: [0, 1]}\n"}},
+               kStudy + " --trajectories 100000 --replicates 1000", {"{d}/st.yaml", "= 200000000 runs"}});
   c.push_back({"study_resume_without_checkpoint",
                {{"st.yaml", study_head + "parameters:\n  - {name: gains.c5, bounds: [0, 1]}\n"}},
                kStudy + " --resume", {"{d}/out/checkpoint.txt", "no checkpoint"}});
@@ -314,6 +327,20 @@ void AddReplayCases(std::vector<BadInput>& c) {
                {{"metrics.json", metrics}, {"trajectory.csv", header + row0 + row0}}, kReplay,
                {"{d}/trajectory.csv:3", "step-major"}, out});
   c.push_back({"replay_stride_zero", {{"metrics.json", metrics}}, kReplay + " --replay-stride 0", {"command line", "--replay-stride"}, out});
+  // Sizes metrics.json claims are checked against the trajectory's lines before anything is
+  // sized by them; a column named twice and a NaN power are the trajectory's faults.
+  c.push_back({"replay_metrics_claims_a_million_steps",
+               {{"metrics.json", metrics_head + "\"steps\": 1000000, " + metrics_tail}, {"trajectory.csv", header + row0 + row0}},
+               kReplay, {"{d}/trajectory.csv", "at most 2 rows", "1000000 steps x 1 UAVs need 1000000"}, out});
+  c.push_back({"replay_trajectory_column_twice",
+               {{"metrics.json", metrics}, {"trajectory.csv", "step,uav,x_m,y_m,x_m\n"}}, kReplay,
+               {"{d}/trajectory.csv:1", "key 'x_m'", "named twice", "columns 3 and 5"}, out});
+  const std::string power_header = header.substr(0, header.size() - 1) + ",power_w\n";
+  c.push_back({"replay_trajectory_nan_power",
+               {{"metrics.json", metrics},
+                {"trajectory.csv", power_header + "0,1,0,1000,1000,100,0,0,0,9e4,0,0,0,nan\n" +
+                                       "1,2,0,1000,1000,100,0,0,0,9e4,0,0,0,100\n"}},
+               kReplay, {"{d}/trajectory.csv:2", "key 'power_w'", "finite"}, out});
 }
 
 // Outputs that would replace an input or another output, or that the file system cannot hold
