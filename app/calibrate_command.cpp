@@ -151,7 +151,7 @@ void RunCheck(const CalibrateOptions& o) {
 CLI::App* AddCalibrateCommand(CLI::App& app, CalibrateOptions& o) {
   CLI::App* cmd = app.add_subcommand(
       "calibrate", "Fit an airframe's free parameters to the hover, climb and level-flight power targets");
-  cmd->add_option("--airframe", o.airframe, "Airframe name (paper-quad) or YAML file")->capture_default_str();
+  cmd->add_option("--airframe", o.airframe, "Airframe name (paper-quad) or YAML file")->capture_default_str()->check(NonEmpty());
   CLI::Option* check = cmd->add_flag(
       "--check", o.check, "Fly the three regimes of the airframe as it is and report them; fit and write nothing");
   cmd->add_option("--out", o.out, "Calibrated airframe YAML to write (its directory is created if missing)")

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "core/error.hpp"
 #include "core/param_table.hpp"
 #include "core/text.hpp"
 
@@ -52,6 +53,31 @@ CLI::Validator NumberIn(double lo, double hi) {
         return {};
       },
       "NUMBER in " + range);
+}
+
+CLI::Validator NonEmpty() {
+  return CLI::Validator([](std::string& value) -> std::string { return value.empty() ? "must not be empty" : ""; },
+                        "TEXT");
+}
+
+std::vector<std::string> SplitList(const std::vector<std::string>& values, const std::string& key) {
+  std::vector<std::string> out;
+  for (const std::string& value : values) {
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t comma = value.find(',', start);
+      const std::string entry = value.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      if (entry.empty()) {
+        throw core::InputError("", 0, key,
+                               "entry " + std::to_string(out.size() + 1) + " of '" + core::Printable(value) +
+                                   "' is empty; give names or files separated by single commas");
+      }
+      out.push_back(entry);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return out;
 }
 
 CLI::Validator OneOf(std::vector<std::string> names) {

@@ -14,10 +14,16 @@ namespace firetrack::app {
 CLI::Validator IntegerIn(long long lo, long long hi);
 /// A finite number in [lo, hi] (NaN and infinities refused).
 CLI::Validator NumberIn(double lo, double hi);
+/// A name or a path: not empty (an empty one would be taken for none given).
+CLI::Validator NonEmpty();
 /// One of `names`.
 CLI::Validator OneOf(std::vector<std::string> names);
 /// --threads: an integer in [1, 1024]; more than the machine's cores runs on as many as it has.
 CLI::Validator ThreadCount();
+
+/// A comma-separated list option's values (each occurrence may hold several, "a,b"), split;
+/// throws core::InputError naming `key` for an empty entry ("a,,b", a trailing comma).
+std::vector<std::string> SplitList(const std::vector<std::string>& values, const std::string& key);
 
 /// The message for argv when its first argument is not a command ("unknown command 'fly';
 /// commands: ..."), or empty when it is one (or an option such as --help).

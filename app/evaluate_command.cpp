@@ -19,10 +19,10 @@ namespace firetrack::app {
 
 CLI::App* AddEvaluateCommand(CLI::App& app, EvaluateOptions& o) {
   CLI::App* cmd = app.add_subcommand("evaluate", "Fly one gains file on several scenarios");
-  cmd->add_option("--gains", o.gains, "Gains name (hand-tuned, paper-balanced) or YAML file")->required();
-  auto* scenarios = cmd->add_option("--scenarios", o.scenarios, "Scenario names or files, comma separated")
-                        ->delimiter(',');
-  auto* experiment = cmd->add_option("--experiment", o.experiment, "Experiment: its train and test scenarios");
+  cmd->add_option("--gains", o.gains, "Gains name (hand-tuned, paper-balanced) or YAML file")->required()->check(NonEmpty());
+  auto* scenarios = cmd->add_option("--scenarios", o.scenarios, "Scenario names or files, comma separated");
+  auto* experiment =
+      cmd->add_option("--experiment", o.experiment, "Experiment: its train and test scenarios")->check(NonEmpty());
   scenarios->excludes(experiment);
   cmd->add_option("--uavs", o.uavs, "Number of UAVs")->check(IntegerIn(1, 200));
   cmd->add_option("--steps", o.steps, "Number of steps")->check(IntegerIn(1, 1000000));
@@ -63,7 +63,9 @@ std::vector<std::pair<sim::Scenario, std::string>> ReadScenarios(const EvaluateO
 
 }  // namespace
 
-void RunEvaluate(const EvaluateOptions& o) {
+void RunEvaluate(const EvaluateOptions& options) {
+  EvaluateOptions o = options;
+  o.scenarios = SplitList(options.scenarios, "--scenarios");  // "a,,b" refused, not read as "a,b"
   if (o.scenarios.empty() == o.experiment.empty()) {
     throw core::InputError("", 0, "--scenarios", "give either --scenarios or --experiment");
   }

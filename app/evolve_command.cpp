@@ -19,7 +19,7 @@ std::string CheckPopulation(std::string& value) {
 
 CLI::App* AddEvolveCommand(CLI::App& app, EvolveOptions& o) {
   CLI::App* cmd = app.add_subcommand("evolve", "Tune the 20 potential-field gains with NSGA-II");
-  cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str();
+  cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str()->check(NonEmpty());
   cmd->add_option("--generations", o.generations, "Generations (default: the experiment's)")
       ->check(IntegerIn(1, 100000));
   cmd->add_option("--population", o.population, "Population size, a multiple of 4 and >= 8")

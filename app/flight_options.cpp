@@ -12,7 +12,8 @@ void AddFlightOptions(CLI::App& cmd, FlightOptions& o) {
       ->check(OneOf({"kinematic", "rigid-body"}))
       ->capture_default_str();
   cmd.add_option("--airframe", o.airframe,
-                 "Rigid body: airframe name (paper-quad) or YAML file (default: the scenario's)");
+                 "Rigid body: airframe name (paper-quad) or YAML file (default: the scenario's)")
+      ->check(NonEmpty());
   cmd.add_option("--physics-hz", o.physics_hz, "Rigid body: physics rate [Hz] (default: the scenario's)")
       ->check(NumberIn(50.0, 10000.0));
   cmd.add_option("--energy", o.energy,

@@ -22,6 +22,7 @@
 #include "app/simulate_command.hpp"
 #include "core/error.hpp"
 #include "exec/mpi_executor.hpp"
+#include "core/text.hpp"
 #include "io/atomic_file.hpp"
 
 namespace {
@@ -36,9 +37,14 @@ struct Outcome {
   std::string message;
 };
 
+// Every message leaves on one line and bounded: control characters (a newline inside a value
+// or a path) escaped, invalid UTF-8 as \xNN, at most kMaxMessageBytes (core::Printable).
+constexpr std::size_t kMaxMessageBytes = 4096;
+
 Outcome Failure(int code, const std::string& message) {
-  std::cerr << message << "\n";
-  return {code, message};
+  const std::string line = firetrack::core::Printable(message, kMaxMessageBytes);
+  std::cerr << line << "\n";
+  return {code, line};
 }
 
 // Parses the command line and runs one command; every failure becomes an exit code and one

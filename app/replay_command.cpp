@@ -63,10 +63,10 @@ void AddReplayOptions(CLI::App& cmd, bool& no_replay, int& stride) {
 
 CLI::App* AddReplayCommand(CLI::App& app, ReplayOptions& o) {
   CLI::App* cmd = app.add_subcommand("replay", "Rebuild replay.html from a run directory (metrics.json, trajectory.csv)");
-  cmd->add_option("RUN_DIR", o.run_dir, "Directory written by firetrack simulate")->required();
-  cmd->add_option("--scenario", o.scenario, "The run's scenario, name or YAML file (default: the one metrics.json names)");
+  cmd->add_option("RUN_DIR", o.run_dir, "Directory written by firetrack simulate")->required()->check(NonEmpty());
+  cmd->add_option("--scenario", o.scenario, "The run's scenario, name or YAML file (default: the one metrics.json names)")->check(NonEmpty());
   AddReplayStrideOption(*cmd, o.stride);
-  cmd->add_option("--out", o.out, "Output file (default: RUN_DIR/replay.html)");
+  cmd->add_option("--out", o.out, "Output file (default: RUN_DIR/replay.html)")->check(NonEmpty());
   return cmd;
 }
 

@@ -70,7 +70,7 @@ io::EvolutionFacts Facts(const EvolutionSummary& evo) {
 
 CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& o) {
   CLI::App* cmd = app.add_subcommand("reproduce", "Run the paper's whole experiment and write report.md");
-  cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str();
+  cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str()->check(NonEmpty());
   cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(ThreadCount());
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->capture_default_str();
   cmd->add_flag("--kinematic-only", o.kinematic_only,

@@ -27,7 +27,7 @@ void RequireMethod(const io::StudyConfig& s, io::StudyMethod method, const char*
 
 CLI::App* AddSensitivityCommand(CLI::App& app, SensitivityOptions& o) {
   CLI::App* cmd = app.add_subcommand("sensitivity", "Run a sensitivity study (Morris, Sobol or one-at-a-time)");
-  cmd->add_option("--study", o.study, "Study name (models/studies: gains-morris, ...) or YAML file")->required();
+  cmd->add_option("--study", o.study, "Study name (models/studies: gains-morris, ...) or YAML file")->required()->check(NonEmpty());
   cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
   cmd->add_option("--threads", o.threads, "Run threads (default: one per core)")->check(ThreadCount());
   cmd->add_flag("--resume", o.resume, "Continue from the checkpoint in --out");

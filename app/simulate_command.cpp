@@ -24,8 +24,8 @@ constexpr int kProgressEverySteps = 500;  // rigid-body runs report progress thi
 
 CLI::App* AddSimulateCommand(CLI::App& app, SimulateOptions& o) {
   CLI::App* cmd = app.add_subcommand("simulate", "Fly one scenario with one set of gains");
-  cmd->add_option("--scenario", o.scenario, "Scenario name (train-1 ... test-3) or YAML file")->required();
-  cmd->add_option("--gains", o.gains, "Gains name (hand-tuned) or YAML file")->required();
+  cmd->add_option("--scenario", o.scenario, "Scenario name (train-1 ... test-3) or YAML file")->required()->check(NonEmpty());
+  cmd->add_option("--gains", o.gains, "Gains name (hand-tuned) or YAML file")->required()->check(NonEmpty());
   cmd->add_option("--uavs", o.uavs, "Number of UAVs (default: the scenario's)")->check(IntegerIn(1, 200));
   cmd->add_option("--steps", o.steps, "Number of steps (default: the scenario's)")->check(IntegerIn(1, 1000000));
   cmd->add_option("--replicate", o.replicate,

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/text.hpp"
+
 namespace firetrack::core {
 
 /// Bad input: names the file, the 1-based line (0 when unknown) and the key at fault.
@@ -25,20 +27,27 @@ class InputError : public std::runtime_error {
                             const std::string& message) {
     // Appends, not operator+ chains: GCC 12 at -O3 warns falsely (-Wrestrict) on those.
     // A command-line option with no file of its own ("--out") is blamed on the command line.
-    std::string out = !file.empty() ? file : key.rfind("--", 0) == 0 ? std::string("command line") : std::string("input");
+    // The file and the key as a message may quote them (core/text.hpp): one line, bounded;
+    // a long path keeps its end (the file name).
+    std::string out = !file.empty() ? PrintablePath(file, kMaxFileBytes)
+                      : key.rfind("--", 0) == 0 ? std::string("command line")
+                                                : std::string("input");
     if (line > 0) {
       out += ':';
       out += std::to_string(line);
     }
     if (!key.empty()) {
       out += ": key '";
-      out += key;
+      out += Printable(key, kMaxKeyBytes);
       out += '\'';
     }
     out += ": ";
     out += message;
     return out;
   }
+
+  static constexpr std::size_t kMaxFileBytes = 512;  // in a message; the key's and a value's: 200, 80
+  static constexpr std::size_t kMaxKeyBytes = 200;
 
   std::string file_;
   int line_;

@@ -24,14 +24,34 @@ namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
+// nlohmann::json's what() without its "[json.exception.NAME.ID] " tag and a parse error's
+// "parse error at line L, column C: " (the message gives the line itself).
+std::string LibraryReason(std::string_view what) {
+  if (what.starts_with("[json.exception.")) {
+    const std::size_t close = what.find("] ");
+    if (close != std::string_view::npos) what.remove_prefix(close + 2);
+  }
+  if (what.starts_with("parse error")) {
+    const std::size_t colon = what.find(": ");
+    if (colon != std::string_view::npos) what.remove_prefix(colon + 2);
+  }
+  return std::string(what);
+}
+
 // metrics.json: the keys a replay needs, each checked for its type and range.
 class MetricsJson {
  public:
   MetricsJson(std::string file, const std::string& text) : file_(std::move(file)) {
     try {
       j_ = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e400
-      throw core::InputError(file_, 0, "", std::string("not valid JSON: ") + e.what());
+    } catch (const nlohmann::json::parse_error& e) {
+      // The line of the byte where parsing stopped, and the library's reason without its
+      // "[json.exception.parse_error.101] parse error at line L, column C: " prefix.
+      const std::size_t at = std::min<std::size_t>(e.byte, text.size());
+      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+      throw core::InputError(file_, line, "", "not valid JSON: " + LibraryReason(e.what()));
+    } catch (const nlohmann::json::exception& e) {  // out_of_range for 1e400
+      throw core::InputError(file_, 0, "", "not valid JSON: " + LibraryReason(e.what()));
     }
     if (!j_.is_object()) throw core::InputError(file_, 0, "", "expected a JSON object");
   }

@@ -332,6 +332,8 @@ void AddReplayCases(std::vector<BadInput>& c) {
   c.push_back({"replay_metrics_claims_a_million_steps",
                {{"metrics.json", metrics_head + "\"steps\": 1000000, " + metrics_tail}, {"trajectory.csv", header + row0 + row0}},
                kReplay, {"{d}/trajectory.csv", "at most 2 rows", "1000000 steps x 1 UAVs need 1000000"}, out});
+  c.push_back({"replay_metrics_parse_error_has_a_line", {{"metrics.json", "{\n  \"steps\": 2,\n  \"uav_count\": \n}\n"}},
+               kReplay, {"{d}/metrics.json:4", "not valid JSON", "syntax error"}, out});
   c.push_back({"replay_trajectory_column_twice",
                {{"metrics.json", metrics}, {"trajectory.csv", "step,uav,x_m,y_m,x_m\n"}}, kReplay,
                {"{d}/trajectory.csv:1", "key 'x_m'", "named twice", "columns 3 and 5"}, out});
@@ -370,6 +372,22 @@ void AddOutputPathCases(std::vector<BadInput>& c) {
                "{d}/out"});
 }
 
+// Messages: one line, bounded, an option named, no library text.
+void AddMessageCases(std::vector<BadInput>& c) {
+  c.push_back({"scenario_option_empty", {}, "simulate --scenario '' --gains hand-tuned", {"command line", "--scenario", "must not be empty"}});
+  c.push_back({"gains_option_empty", {}, "evaluate --gains '' --scenarios train-1", {"command line", "--gains", "must not be empty"}});
+  c.push_back({"scenario_path_with_a_newline", {}, "simulate --scenario '{d}/a\nb.yaml' --gains hand-tuned",
+               {"a\\x0Ab.yaml", "cannot open"}});
+  c.push_back({"scenarios_list_with_an_empty_entry", {}, "evaluate --gains hand-tuned --scenarios train-1,,train-2",
+               {"command line", "--scenarios", "entry 2", "is empty"}});
+  c.push_back({"scenarios_list_with_a_trailing_comma", {}, "evaluate --gains hand-tuned --scenarios train-1,",
+               {"--scenarios", "entry 2", "is empty"}});
+  c.push_back({"scenario_value_of_200_kb", {{"s.yaml", "name: t\nfire:\n  wind_speed_mps: " + std::string(200000, '9') + "x\n"}},
+               kSim, {"{d}/s.yaml:3", "fire.wind_speed_mps", "capped at 1024 bytes"}});
+  c.push_back({"scenario_name_of_100_kb", {}, "simulate --gains hand-tuned --scenario " + std::string(100000, 's'),
+               {"(100000 bytes) ...sss", "no such file"}});
+}
+
 std::vector<BadInput> Cases() {
   std::vector<BadInput> c;
   AddFileCases(c);
@@ -379,6 +397,7 @@ std::vector<BadInput> Cases() {
   AddStudyCases(c);
   AddReplayCases(c);
   AddOutputPathCases(c);
+  AddMessageCases(c);
   return c;
 }
 
@@ -411,6 +430,7 @@ TEST_P(BadInputTableTest, ExitsTwoNamingFileLineAndKeyAndLeavesNothingAtOut) {
   // One message, on one line, and no C++ internals.
   EXPECT_EQ(o.output.find("firetrack: error: "), 0u) << o.output;
   EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << o.output;
+  EXPECT_LE(o.output.size(), 4200u) << "a bounded message";
   for (const char* internal : {"std::", "vector::", "bad_alloc", "basic_string", "yaml-cpp", "TBB"}) {
     EXPECT_EQ(o.output.find(internal), std::string::npos) << internal << " in: " << o.output;
   }
