@@ -25,6 +25,13 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   // Read and checked once, before any work: a refused resume builds no fire, runs nothing.
   std::optional<optimizer::CheckedCheckpoint> stored;
   if (resume) stored = optimizer::EvolutionSession::ReadCheckpoint(settings, checkpoint);
+  if (stored && stored->driver->generation() > settings.generations) {
+    throw core::InputError(checkpoint.label(), 0, "--generations",
+                           "the checkpoint is at generation " + std::to_string(stored->driver->generation()) +
+                               ", past the " + std::to_string(settings.generations) +
+                               " asked for (--generations, or the experiment's optimizer.generations); give at least " +
+                               std::to_string(stored->driver->generation()));
+  }
   io::CheckWritableDirectory(out.string());  // --out must take files, before the fires are built
   // The training fires, built once and shared by every evaluation on every thread.
   const auto start = Clock::now();

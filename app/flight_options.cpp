@@ -33,6 +33,11 @@ FlightResolver::FlightResolver(const FlightOptions& o)
   if (!rigid && energy_ == sim::EnergyModel::kPhysical) {
     throw core::InputError("", 0, "--energy", "physical energy needs --dynamics rigid-body (it integrates rotor power)");
   }
+  // An option that would change nothing is refused, not ignored (the --airframe of a
+  // kinematic run is still read and checked: docs/configuration.md).
+  if (!rigid && o.physics_hz > 0.0) {
+    throw core::InputError("", 0, "--physics-hz", "sets the rigid-body physics rate; a kinematic run has none (add --dynamics rigid-body)");
+  }
 }
 
 void FlightResolver::Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunContext& context) {

@@ -49,16 +49,16 @@ sim::Scenario RunScenario(const ReplayOptions& o, const sim::RunMetrics& m, cons
 
 }  // namespace
 
-void AddReplayStrideOption(CLI::App& cmd, int& stride) {
-  cmd.add_option("--replay-stride", stride,
+CLI::Option* AddReplayStrideOption(CLI::App& cmd, int& stride) {
+  return cmd.add_option("--replay-stride", stride,
                  "replay.html keeps the fire boundary every N steps (default: the smallest N that keeps the file "
                  "under 25 MiB; docs/replay.md)")
       ->check(IntegerIn(1, 1000000));
 }
 
 void AddReplayOptions(CLI::App& cmd, bool& no_replay, int& stride) {
-  cmd.add_flag("--no-replay", no_replay, "Write no replay.html");
-  AddReplayStrideOption(cmd, stride);
+  CLI::Option* none = cmd.add_flag("--no-replay", no_replay, "Write no replay.html");
+  none->excludes(AddReplayStrideOption(cmd, stride));  // a stride for no page: refused, not ignored
 }
 
 CLI::App* AddReplayCommand(CLI::App& app, ReplayOptions& o) {

@@ -17,7 +17,7 @@ struct ReplayOptions {
 };
 
 /// --replay-stride (replay, simulate).
-void AddReplayStrideOption(CLI::App& cmd, int& stride);
+CLI::Option* AddReplayStrideOption(CLI::App& cmd, int& stride);
 /// --no-replay and --replay-stride (simulate).
 void AddReplayOptions(CLI::App& cmd, bool& no_replay, int& stride);
 

@@ -320,6 +320,9 @@ std::vector<std::string> BaseDescription(const StudyConfig& c, const sim::StudyB
 
 }  // namespace
 
+// Resumed points flown again to check the checkpoint against its run (first, middle, last).
+constexpr std::size_t kVerifiedRows = 3;
+
 StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const fs::path& out, const std::string& label) {
   const bool simulation = c.model == io::StudyModel::kSimulation;
   std::optional<sim::StudyBase> base;
@@ -333,11 +336,16 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   exec::Executor& executor = *executor_owner;
   sensitivity::StudySession session(Fingerprint(c, design, outputs), design.run_rows, outputs.size(),
                                     BlockRows(design, jobs_per_point, executor.concurrency()));
+  session.set_max_failed_runs(static_cast<int>(jobs_per_point));
   if (resume) session.Resume(store);  // read and checked before anything is built or written
   io::CheckWritableDirectory(out.string());
   // The fires, built once and shared by every run on every thread.
   std::unique_ptr<sim::StudyEvaluator> evaluator;
   if (base) evaluator = std::make_unique<sim::StudyEvaluator>(*base);
+  if (resume && session.rows_done() > 0) {  // the checkpoint against its run, before anything is written
+    StudyProgress check(label + " (checking the checkpoint)", kVerifiedRows, jobs_per_point);
+    session.VerifyResumed(MakeRowsFunction(evaluator.get(), executor, check), store.label(), kVerifiedRows);
+  }
   io::EnsureDirectory(out);
   io::RemoveFile(out / kDoneMarker);
   StudySummary summary{design.run_rows.size(), session.rows_done(), 0, 0.0};

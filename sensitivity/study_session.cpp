@@ -78,6 +78,10 @@ void StudySession::Resume(const StudyStore& store) {
     row.mean.resize(outputs);
     row.std.resize(outputs);
     if (!(in >> row.failed_runs) || row.failed_runs < 0) refuse(0, "the checkpoint's body is damaged");
+    if (max_failed_runs_ >= 0 && row.failed_runs > max_failed_runs_) {
+      refuse(0, "the checkpoint's row " + std::to_string(r) + " claims " + std::to_string(row.failed_runs) +
+                    " failed runs of " + std::to_string(max_failed_runs_) + "; start again without --resume");
+    }
     for (std::vector<double>* values : {&row.mean, &row.std}) {
       for (double& v : *values) {
         if (!(in >> word) || !ParseBits(word, v)) refuse(0, "the checkpoint's body is damaged");
@@ -87,6 +91,35 @@ void StudySession::Resume(const StudyStore& store) {
   if (in >> word) refuse(0, "the checkpoint's body is damaged");
   outputs_ = std::move(read);
   done_ = done;
+}
+
+void StudySession::VerifyResumed(const RowsFunction& evaluate, const std::string& label, std::size_t count) const {
+  if (done_ == 0 || count == 0) return;
+  std::vector<std::size_t> picked;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t r = count == 1 ? done_ - 1 : i * (done_ - 1) / (count - 1);
+    if (picked.empty() || picked.back() != r) picked.push_back(r);
+  }
+  std::vector<std::vector<double>> rows;
+  for (const std::size_t r : picked) rows.push_back(rows_[r]);
+  const std::vector<RowOutputs> again = evaluate(rows);
+  if (again.size() != rows.size()) throw std::logic_error("StudySession: the evaluator lost rows");
+  const auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+    }
+    return true;
+  };
+  for (std::size_t i = 0; i < picked.size(); ++i) {
+    const RowOutputs& stored = outputs_[picked[i]];
+    if (again[i].failed_runs != stored.failed_runs || !same(again[i].mean, stored.mean) || !same(again[i].std, stored.std)) {
+      throw core::InputError(label, 0, "--resume",
+                             "the checkpoint's point " + std::to_string(picked[i] + 1) +
+                                 " does not match its run (flown again, it gives other outputs): the checkpoint was "
+                                 "edited, or written by another build; start again without --resume");
+    }
+  }
 }
 
 void StudySession::Run(const RowsFunction& evaluate, StudyStore& store,

@@ -51,6 +51,16 @@ class StudySession {
   /// (another fingerprint, design size or output count).
   void Resume(const StudyStore& store);
 
+  /// The most runs a row can have failed (its jobs); a checkpoint row claiming more is
+  /// refused by Resume. Default: no bound.
+  void set_max_failed_runs(int runs) { max_failed_runs_ = runs; }
+
+  /// After Resume: evaluates again up to `count` of the resumed rows (the first, the last and
+  /// evenly between) and throws core::InputError(label, 0, "--resume", ...) unless each gives
+  /// the bits the checkpoint holds. The outputs are deterministic, so an edited checkpoint
+  /// whose seal was recomputed, or one of another build, shows; it costs `count` rows' runs.
+  void VerifyResumed(const RowsFunction& evaluate, const std::string& label, std::size_t count = 3) const;
+
   /// Runs the rows not yet done, block by block; after each block saves the checkpoint and
   /// calls `after_block`.
   void Run(const RowsFunction& evaluate, StudyStore& store, const std::function<void(const StudySession&)>& after_block = {});
@@ -68,6 +78,7 @@ class StudySession {
   std::size_t output_count_;
   std::size_t block_rows_;
   std::size_t done_ = 0;
+  int max_failed_runs_ = -1;  // < 0: no bound
   std::vector<RowOutputs> outputs_;
 };
 

@@ -374,6 +374,11 @@ void AddOutputPathCases(std::vector<BadInput>& c) {
 
 // Messages: one line, bounded, an option named, no library text.
 void AddMessageCases(std::vector<BadInput>& c) {
+  // Options that would do nothing in the run asked for: refused, not ignored.
+  c.push_back({"replay_stride_without_a_replay", {}, "simulate --scenario train-1 --gains hand-tuned --no-replay --replay-stride 3",
+               {"command line", "--no-replay excludes --replay-stride"}});
+  c.push_back({"physics_hz_on_a_kinematic_run", {}, "evaluate --gains hand-tuned --scenarios train-1 --physics-hz 800",
+               {"command line", "--physics-hz", "a kinematic run has none"}});
   c.push_back({"scenario_option_empty", {}, "simulate --scenario '' --gains hand-tuned", {"command line", "--scenario", "must not be empty"}});
   c.push_back({"gains_option_empty", {}, "evaluate --gains '' --scenarios train-1", {"command line", "--gains", "must not be empty"}});
   c.push_back({"scenario_path_with_a_newline", {}, "simulate --scenario '{d}/a\nb.yaml' --gains hand-tuned",

@@ -81,6 +81,10 @@ TEST_F(EvolveCliTest, ResumingAnotherRunOrNothingIsABadInput) {
   ASSERT_EQ(Run("evolve --experiment " + experiment_.string() + " --generations 1 --out " + (dir_ / "a").string()), 0);
   EXPECT_EQ(Run("evolve --experiment " + experiment_.string() + " --seed 8 --resume --out " + (dir_ / "a").string(), &output), 2);
   EXPECT_NE(output.find("another run"), std::string::npos) << output;
+  // Fewer generations than the checkpoint has done: refused, not "generation 2/1".
+  ASSERT_EQ(Run("evolve --experiment " + experiment_.string() + " --generations 2 --out " + (dir_ / "b").string()), 0);
+  EXPECT_EQ(Run("evolve --experiment " + experiment_.string() + " --generations 1 --resume --out " + (dir_ / "b").string(), &output), 2);
+  EXPECT_NE(output.find("key '--generations': the checkpoint is at generation 2, past the 1 asked for"), std::string::npos) << output;
 }
 
 // The first gene (c1) of population.csv's first individual.

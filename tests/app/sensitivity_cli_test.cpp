@@ -4,6 +4,8 @@
 // with SIGKILL and resumed on another thread count, and bad study files refused with exit 2.
 
 #include <gtest/gtest.h>
+
+#include <bit>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/sealed_text.hpp"
 #include "tests/test_support.hpp"
 
 namespace firetrack {
@@ -262,4 +265,36 @@ TEST(SensitivityCliTest, BadStudiesAndOptionsExit2BeforeAnyRun) {
 }
 
 }  // namespace
+// A forger who knows the checkpoint's format and recomputes its seal: a resumed study flies
+// three of its points again (first, middle, last) and refuses a checkpoint whose bits differ;
+// a failed-run count above a point's runs is refused as read.
+TEST(SensitivityCliTest, AForgedCheckpointWithARecomputedSealIsRefusedOnResume) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "ishigami.yaml", IshigamiStudy(64));
+  const fs::path out = dir.path() / "out";
+  ASSERT_EQ(RunFiretrack("sensitivity --study " + study.string() + " --out " + out.string(), dir.path() / "log").exit_code, 0);
+  constexpr core::SealKind kKind{"firetrack-study-checkpoint", 1, "--resume", "firetrack study checkpoint"};
+  const std::string sealed = test::ReadAll(out / "checkpoint.txt");
+  const std::string body = core::UnsealText(kKind, sealed, "checkpoint");
+  // The last row: "FAILED MEAN STD" (a bit pattern of 16 hex digits each).
+  const std::size_t last = body.rfind('\n', body.size() - 2) + 1;
+  const std::string huge = core::Hex64(std::bit_cast<std::uint64_t>(1.7e308));
+  const std::size_t mean_at = body.find(' ', last) + 1;
+  const std::string forged_mean = body.substr(0, mean_at) + huge + body.substr(mean_at + 16);
+  const std::string forged_failed = body.substr(0, last) + "2147483647" + body.substr(body.find(' ', last));
+  for (const auto& [forged, mention] : {std::pair{forged_mean, std::string("does not match its run")},
+                                        std::pair{forged_failed, std::string("claims 2147483647 failed runs of 1")}}) {
+    WriteFile(out / "checkpoint.txt", core::SealText(kKind, forged));
+    const test::RunOutcome run =
+        RunFiretrack("sensitivity --study " + study.string() + " --resume --out " + out.string(), dir.path() / "log2");
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_NE(run.output.find(mention), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("--resume"), std::string::npos) << run.output;
+  }
+  // The untouched checkpoint resumes (and finds every point done).
+  WriteFile(out / "checkpoint.txt", sealed);
+  const test::RunOutcome ok = RunFiretrack("sensitivity --study " + study.string() + " --resume --out " + out.string(), dir.path() / "log3");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+}
+
 }  // namespace firetrack
