@@ -82,11 +82,6 @@ std::vector<FrontPoint> SortedFinite(const std::vector<FrontPoint>& points) {
 
 // Data range of one axis: the values' spread plus a margin each side, a default span
 // around a single value, [0, 1] without values.
-struct AxisRange {
-  double lo = 0.0;
-  double hi = 1.0;
-};
-
 AxisRange MakeAxisRange(double lo, double hi) {
   if (!(lo <= hi)) return {};  // no finite values
   const double mid = 0.5 * (lo + hi);

@@ -21,6 +21,7 @@ constexpr const char* kFontFamily = "DejaVu Sans";  // fonts-dejavu-core, always
 constexpr double kTickEpsilon = 1e-9;    // relative slack so the end ticks are not lost
 constexpr double kTickDecimalSlack = 1e-6;  // log10 rounding slack in TickDecimals
 constexpr int kMaxTickDecimals = 15;        // about all the digits a double holds near 1
+constexpr double kFixedLimit = 1e15;        // FormatFixed prints magnitudes from here in %g
 constexpr double kTickLabelGapPx = 4.0;  // tick mark end to tick number
 constexpr double kAxisLabelGapPx = 10.0;  // tick numbers to axis label
 constexpr double kLegendSymbolPx = 14.0;  // legend symbol width and height
@@ -67,15 +68,18 @@ void Check(cairo_status_t status, const std::filesystem::path& path) {
   }
 }
 
-// The multiples of `step` inside [lo, hi] (inclusive up to a small relative slack).
-std::vector<double> TickValues(double lo, double hi, double step) {
-  std::vector<double> ticks;
-  if (!(step > 0.0) || !(hi > lo)) return ticks;
-  const double slack = kTickEpsilon * (hi - lo);
-  for (double k = std::ceil((lo - slack) / step); k * step <= hi + slack; k += 1.0) {
-    ticks.push_back(k * step == 0.0 ? 0.0 : k * step);  // no "-0"
+// The first of 1, 2, 5, 10 x its power of ten not below the raw step `raw` (> 0): the
+// largest double when that overflows, the smallest subnormal when `raw` underflowed to 0.
+double NiceStepOfRaw(double raw) {
+  if (!(raw > 0.0)) return std::numeric_limits<double>::denorm_min();
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double mantissa : {1.0, 2.0, 5.0, 10.0}) {
+    const double step = mantissa * decade;
+    if (step >= raw * (1.0 - kTickEpsilon)) {
+      return std::isfinite(step) ? step : std::numeric_limits<double>::max();
+    }
   }
-  return ticks;
+  return std::numeric_limits<double>::max();  // not reached: 10 x decade > raw
 }
 
 // Centre of the pixel column/row containing coordinate v, for crisp 1-px lines.
@@ -97,15 +101,59 @@ std::string FormatTick(double value) {
   return buffer;
 }
 
+AxisRange PaddedAxisRange(double lo, double hi, double margin, double min_relative_span) {
+  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) return {};
+  constexpr double kMax = std::numeric_limits<double>::max();
+  // margin x (hi - lo), from the ends when hi - lo overflows; the ends clamped to the
+  // finite doubles.
+  const double span = hi - lo;
+  const double pad = std::isfinite(span) ? margin * span : margin * hi - margin * lo;
+  double a = std::max(lo - pad, -kMax);
+  double b = std::min(hi + pad, kMax);
+  // Widened about the centre to the least span (compared as halves: b - a may overflow).
+  const double centre = 0.5 * a + 0.5 * b;
+  const double least = std::max(min_relative_span * std::max(std::abs(a), std::abs(b)),
+                                std::numeric_limits<double>::min());
+  if (0.5 * b - 0.5 * a < 0.5 * least) {
+    a = std::max(centre - 0.5 * least, -kMax);
+    b = std::min(centre + 0.5 * least, kMax);
+  }
+  return {a, b};
+}
+
 double NiceTickStep(double span, int max_intervals) {
   if (!(span > 0.0) || !std::isfinite(span) || max_intervals < 1) return 1.0;
-  // The raw step, then the first of 1, 2, 5, 10 times its power of ten not below it.
-  const double raw = span / max_intervals;
-  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double mantissa : {1.0, 2.0, 5.0}) {
-    if (mantissa * decade >= raw * (1.0 - kTickEpsilon)) return mantissa * decade;
+  return NiceStepOfRaw(span / max_intervals);
+}
+
+double NiceTickStep(double lo, double hi, int max_intervals) {
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo) || max_intervals < 1) return 1.0;
+  const double span = hi - lo;
+  if (std::isfinite(span)) return NiceTickStep(span, max_intervals);
+  // The raw step span / max_intervals from the half span; only one interval overflows.
+  const double raw = 2.0 * ((0.5 * hi - 0.5 * lo) / max_intervals);
+  return std::isfinite(raw) ? NiceStepOfRaw(raw) : std::numeric_limits<double>::max();
+}
+
+std::vector<double> TickValues(double lo, double hi, double step) {
+  std::vector<double> ticks;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !std::isfinite(step) || !(step > 0.0) || !(hi > lo)) {
+    return ticks;
   }
-  return 10.0 * decade;
+  // The multiples k x step with k in [first, last]: counted before any is made, so that a
+  // step the range cannot resolve (or k beyond 2^53, where k + 1 == k) cannot loop.
+  constexpr double kMax = std::numeric_limits<double>::max();
+  const double slack = kTickEpsilon * hi - kTickEpsilon * lo;  // kTickEpsilon x (hi - lo)
+  const double first = std::ceil(std::max(lo - slack, -kMax) / step);
+  const double last = std::floor(std::min(hi + slack, kMax) / step);
+  if (!std::isfinite(first) || !std::isfinite(last) || !(last - first < kMaxAxisTicks)) return ticks;
+  const int count = static_cast<int>(last - first) + 1;
+  for (int i = 0; i < count; ++i) {
+    double v = std::clamp((first + i) * step, lo, hi);
+    if (v == 0.0) v = 0.0;  // no "-0"
+    if (ticks.empty() || v > ticks.back()) ticks.push_back(v);
+  }
+  return ticks;
 }
 
 int TickDecimals(double step) {
@@ -116,11 +164,15 @@ int TickDecimals(double step) {
 }
 
 std::string FormatFixed(double value, int decimals) {
+  char buffer[64];
+  if (std::abs(value) >= kFixedLimit) {
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+  }
   const int d = std::clamp(decimals, 0, kMaxTickDecimals);
   // Values that round to zero print unsigned ("0.00", not "-0.00").
   const double scale = std::pow(10.0, d);
   const double shown = std::round(value * scale) == 0.0 ? 0.0 : value;
-  char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", d, shown);
   return buffer;
 }

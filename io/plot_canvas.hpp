@@ -7,6 +7,7 @@
 
 #include <cairo.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -41,12 +42,38 @@ struct PlotFrame {
   double y_min = 0.0;      // data y at the bottom edge
   double y_max = 1.0;      // data y at the top edge, > y_min
 
-  /// Pixel position (cairo user space, x right, y down) of data point (x, y).
-  core::Vec2 ToPixel(double x, double y) const {
-    return {left_px + (x - x_min) / (x_max - x_min) * width_px,
-            top_px + (y_max - y) / (y_max - y_min) * height_px};
-  }
+  /// Pixel position (cairo user space, x right, y down) of data point (x, y). Finite for
+  /// finite data even when a range is wider than the largest double (AxisFraction).
+  core::Vec2 ToPixel(double x, double y) const;
 };
+
+/// Where `v` lies on the axis from `lo` to `hi` (finite, lo < hi): 0 at lo, 1 at hi. Computed
+/// from halves when hi - lo overflows, so [-1e308, 1e308] maps 0 to 0.5 and not to NaN.
+inline double AxisFraction(double v, double lo, double hi) {
+  const double span = hi - lo;
+  const double offset = v - lo;
+  if (std::isfinite(span) && std::isfinite(offset)) return offset / span;
+  return (0.5 * v - 0.5 * lo) / (0.5 * hi - 0.5 * lo);
+}
+
+inline core::Vec2 PlotFrame::ToPixel(double x, double y) const {
+  // y runs downwards: the fraction of -y on [-y_max, -y_min] is (y_max - y) / (y_max - y_min).
+  return {left_px + AxisFraction(x, x_min, x_max) * width_px, top_px + AxisFraction(-y, -y_max, -y_min) * height_px};
+}
+
+/// The ends of an axis.
+struct AxisRange {
+  double lo = 0.0;
+  double hi = 1.0;
+};
+
+/// The axis showing the data range [lo, hi] (finite, lo <= hi): `margin` x (hi - lo) added on
+/// each side, then widened about its centre to at least `min_relative_span` x the larger
+/// magnitude of its ends (and at least the smallest normal double), so that a range one ulp
+/// wide still gets ticks at distinct values. Nothing overflows: for any finite lo and hi the
+/// ends are finite (clamped to +-DBL_MAX) even when hi - lo is not. {0, 1} for lo > hi or a
+/// bound that is not finite.
+AxisRange PaddedAxisRange(double lo, double hi, double margin, double min_relative_span);
 
 /// The symbol drawn beside a legend label.
 enum class LegendSymbol {
@@ -134,12 +161,28 @@ void SetColour(cairo_t* cr, const Rgba& colour);
 std::string FormatTick(double value);
 /// The smallest tick step of the form {1, 2, 5} x 10^k that splits `span` into at most
 /// `max_intervals` intervals (0.2 for span 1.1 and 6; 1e-4 for span 5.6e-4 and 6). Returns
-/// 1 unless span is positive and finite and max_intervals >= 1.
+/// 1 unless span is positive and finite and max_intervals >= 1. Always positive and finite:
+/// the largest double when the step would overflow, the smallest subnormal when it would
+/// underflow.
 double NiceTickStep(double span, int max_intervals);
+/// NiceTickStep for the axis [lo, hi] (finite, lo < hi), also when hi - lo overflows.
+double NiceTickStep(double lo, double hi, int max_intervals);
+
+/// The most values TickValues returns. The figures ask NiceTickStep for at most 10
+/// intervals (11 ticks); a step much finer than its range is the caller's mistake and
+/// draws no ticks instead of millions.
+inline constexpr int kMaxAxisTicks = 100;
+/// The multiples of `step` inside [lo, hi], increasing and distinct, the end ticks kept up to
+/// a relative slack of 1e-9 of the range and then clamped into it; never "-0". Empty when
+/// lo, hi or step is not finite, step <= 0, hi <= lo, or when [lo, hi] holds more than
+/// kMaxAxisTicks multiples of step. Multiples that round to one double (a step below the
+/// ulp of the range) count once, so at most kMaxAxisTicks values in every case.
+std::vector<double> TickValues(double lo, double hi, double step);
 /// Decimals that print every multiple of `step` (a NiceTickStep) exactly and tell
 /// neighbouring ticks apart: 0 for steps >= 1, 1 for 0.2 or 0.5, 2 for 0.05, 4 for 1e-4.
 int TickDecimals(double step);
-/// `value` with exactly `decimals` decimals ("%.*f": 0.34167 -> "0.342" for 3), never "-0.00".
+/// `value` with exactly `decimals` decimals ("%.*f": 0.34167 -> "0.342" for 3), never "-0.00";
+/// a magnitude of 1e15 or more, which "%f" would print with hundreds of digits, in "%.6g".
 std::string FormatFixed(double value, int decimals);
 
 /// Draws `draw` twice, on a width x height ARGB image surface and on an SVG surface, and

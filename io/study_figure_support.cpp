@@ -163,6 +163,8 @@ double LabelPlacer::LeaderCost(const core::Vec2& anchor, const core::Vec2& end, 
   double cost = 0.0;
   const core::Vec2 along = end - anchor;
   const double length = along.norm();
+  // A mark off every finite pixel gets no leader (the loop below needs a finite length).
+  if (!std::isfinite(length)) return std::numeric_limits<double>::infinity();
   // Samples beyond the anchor's own mark, over marks or labels.
   for (double t = anchor_radius_px + kLeaderSamplePx; t < length; t += kLeaderSamplePx) {
     const core::Vec2 p = anchor + along * (t / length);

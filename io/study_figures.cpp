@@ -288,7 +288,7 @@ SobolLayout MakeSobolLayout(const StudyOutcome& outcome, std::size_t output) {
     }
   }
   lo = std::max(lo, kSobolNegativeFloor);
-  layout.step = NiceTickStep(hi - lo, kSobolIntervals);
+  layout.step = NiceTickStep(lo, hi, kSobolIntervals);
   const double half_step = 0.5 * layout.step;
   layout.y_min = lo < 0.0 ? std::floor(lo / half_step) * half_step : 0.0;
   layout.y_max = std::ceil(hi / layout.step - 1e-9) * layout.step;

@@ -22,6 +22,7 @@ using namespace study_plot;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMaxDouble = std::numeric_limits<double>::max();
 
 // Layout [px]: panels in a grid of cells, each a heading, the plot, ticks and x label.
 constexpr double kMinWidthPx = 900.0;
@@ -43,6 +44,7 @@ constexpr double kXMargin = 0.05;        // each side, of the parameter's range
 constexpr double kYMargin = 0.08;        // each side, of the values' spread
 constexpr double kFlatSpan = 0.02;       // a constant output: this share of |value| around it
 constexpr double kMinSpan = 1e-9;
+constexpr double kMinRelativeSpan = 1e-9;  // an axis spans at least this share of its ends' magnitude
 constexpr double kDotRadiusPx = 3.5;
 constexpr double kLineWidthPx = 2.0;
 constexpr double kBaseDashPx = 2.0;
@@ -107,25 +109,34 @@ std::pair<double, double> SharedYRange(const std::vector<OatPanel>& panels) {
     }
   }
   if (!(lo <= hi)) return {0.0, 1.0};
-  const double spread = hi - lo;
-  if (spread <= kMinSpan * std::max(1.0, std::abs(hi))) {
-    const double half = std::max(kFlatSpan * std::abs(hi), kMinSpan) + 0.5 * spread;
-    return {0.5 * (lo + hi) - half, 0.5 * (lo + hi) + half};
+  lo = std::max(lo, -kMaxDouble);  // a band beyond the doubles
+  hi = std::min(hi, kMaxDouble);
+  // Halves, so that values near +-DBL_MAX do not overflow the spread (PaddedAxisRange).
+  const double half_spread = 0.5 * hi - 0.5 * lo;
+  if (half_spread <= 0.5 * kMinSpan * std::max(1.0, std::abs(hi))) {
+    const double half = std::max(kFlatSpan * std::abs(hi), kMinSpan) + half_spread;
+    const double sum = lo + hi;
+    const double centre = std::isfinite(sum) ? 0.5 * sum : 0.5 * lo + 0.5 * hi;
+    return {std::max(centre - half, -kMaxDouble), std::min(centre + half, kMaxDouble)};
   }
-  return {lo - kYMargin * spread, hi + kYMargin * spread};
+  const AxisRange r = PaddedAxisRange(lo, hi, kYMargin, kMinRelativeSpan);
+  return {r.lo, r.hi};
 }
 
-// The panel's x range on its axis (log10 for a log scale), from the parameter's bounds.
+// The panel's x range on its axis (log10 for a log scale), from the parameter's bounds; a
+// range too narrow for distinct ticks (bounds one ulp apart) is widened about its centre.
 std::pair<double, double> PanelXRange(const OatPanel& p, const sensitivity::Factor& f) {
-  const double lo = AxisX(p, f.lo), hi = AxisX(p, f.hi);
-  const double margin = kXMargin * (hi - lo);
-  return {lo - margin, hi + margin};
+  const AxisRange r = PaddedAxisRange(AxisX(p, f.lo), AxisX(p, f.hi), kXMargin, kMinRelativeSpan);
+  return {r.lo, r.hi};
 }
 
 // The ticks of a log axis (log10 units) at 1, 2, 5 x 10^k, or decades only when those are
-// many, or every digit when they are few.
+// many, or every digit when they are few; over more than kMaxLogTicks decades, every
+// NiceTickStep-th decade. A log10 axis of doubles spans at most ~640 decades, so the loops
+// are bounded; a frame whose range is not finite gets no ticks.
 std::vector<double> LogTicks(const PlotFrame& frame) {
   std::vector<double> ticks;
+  if (!std::isfinite(frame.x_min) || !std::isfinite(frame.x_max) || !(frame.x_max > frame.x_min)) return ticks;
   const auto collect = [&](std::initializer_list<int> mantissas) {
     ticks.clear();
     for (double e = std::floor(frame.x_min) - 1.0; e <= std::ceil(frame.x_max); e += 1.0) {
@@ -137,6 +148,10 @@ std::vector<double> LogTicks(const PlotFrame& frame) {
   };
   collect({1, 2, 5});
   if (static_cast<int>(ticks.size()) > kMaxLogTicks) collect({1});
+  if (static_cast<int>(ticks.size()) > kMaxLogTicks) {
+    const double decades = std::ceil(NiceTickStep(frame.x_max - frame.x_min, kMaxLogTicks - 1));
+    return TickValues(frame.x_min, frame.x_max, decades);
+  }
   if (static_cast<int>(ticks.size()) < kMinLogTicks) collect({1, 2, 3, 4, 5, 6, 7, 8, 9});
   return ticks;
 }
@@ -251,8 +266,8 @@ void DrawPanel(cairo_t* cr, const StudyOutcome& outcome, std::size_t output, con
   const PlotFrame frame{cell_x + kCellLeftPx, cell_y + kCellHeadingPx, grid.cell_w - kCellLeftPx - kCellRightPx,
                         kCellHeightPx - kCellHeadingPx - kCellBottomPx, x_min, x_max, grid.y_min, grid.y_max};
   const PlotCanvas canvas(cr, frame);
-  const double x_step = NiceTickStep(x_max - x_min, kMaxIntervalsX);
-  const double y_step = NiceTickStep(grid.y_max - grid.y_min, kMaxIntervalsY);
+  const double x_step = NiceTickStep(x_min, x_max, kMaxIntervalsX);
+  const double y_step = NiceTickStep(grid.y_min, grid.y_max, kMaxIntervalsY);
   canvas.PushClip();
   if (p.log) {
     PlotCanvas(cr, WithoutXTicks(frame)).DrawGrid(1.0, y_step, kGrid);

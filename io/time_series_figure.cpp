@@ -28,6 +28,7 @@ constexpr int kMaxIntervalsX = 10;
 constexpr int kMaxIntervalsY = 5;
 constexpr double kMarginFraction = 0.05;   // y range margin, each side, of the spread
 constexpr double kDefaultSpan = 1.0;       // y span around a constant series
+constexpr double kFlatShare = 1e-12;       // a spread below this share of |value| is constant
 
 constexpr Rgba kBackground = Rgb8(255, 255, 255);
 constexpr Rgba kGrid = Rgb8(232, 232, 232);
@@ -52,14 +53,16 @@ struct Range {
   bool empty() const { return !(lo <= hi); }
 };
 
-// The y range of a panel, with a margin; a default span for constant or missing data.
+// The y range of a panel, with a margin; a default span for constant or missing data. Never
+// empty or wider than the doubles (PaddedAxisRange): values near 1e20 or 1e308 still get an
+// axis with ticks.
 Range PaddedRange(Range r) {
   if (r.empty()) return {0.0, 1.0};
-  const double spread = r.hi - r.lo;
-  if (spread <= 1e-12 * std::max(1.0, std::abs(r.lo))) {
-    return {r.lo - 0.5 * kDefaultSpan, r.hi + 0.5 * kDefaultSpan};
-  }
-  return {r.lo - kMarginFraction * spread, r.hi + kMarginFraction * spread};
+  const double half_spread = 0.5 * r.hi - 0.5 * r.lo;
+  const bool flat = half_spread <= 0.5 * kFlatShare * std::max(1.0, std::abs(r.lo));
+  const AxisRange a = flat ? PaddedAxisRange(r.lo - 0.5 * kDefaultSpan, r.hi + 0.5 * kDefaultSpan, 0.0, kFlatShare)
+                           : PaddedAxisRange(r.lo, r.hi, kMarginFraction, kFlatShare);
+  return {a.lo, a.hi};
 }
 
 void Validate(const TimeSeriesFigure& fig) {
@@ -120,7 +123,7 @@ void RenderTimeSeriesFigure(const TimeSeriesFigure& fig, const std::filesystem::
   const int height_px = static_cast<int>(kMarginTopPx + n * kPanelHeightPx - kPanelGapPx + kMarginBottomPx);
   const double plot_height = kPanelHeightPx - kPanelGapPx;
   const double plot_width = kWidthPx - kMarginLeftPx - kMarginRightPx;
-  const double t_step = NiceTickStep(t_range.hi - t_range.lo, kMaxIntervalsX);
+  const double t_step = NiceTickStep(t_range.lo, t_range.hi, kMaxIntervalsX);
 
   std::vector<LegendEntry> legend;
   for (const TimeSeriesPanel& p : fig.panels) {
@@ -146,7 +149,7 @@ void RenderTimeSeriesFigure(const TimeSeriesFigure& fig, const std::filesystem::
         canvas.DrawTitle(fig.title, fig.subtitle, kMarginLeftPx, kTitleBaselinePx);
         canvas.DrawLegend(legend, kMarginLeftPx, kLegendCentrePx);
       }
-      const double y_step = NiceTickStep(y.hi - y.lo, kMaxIntervalsY);
+      const double y_step = NiceTickStep(y.lo, y.hi, kMaxIntervalsY);
       canvas.PushClip();
       canvas.DrawGrid(t_step, y_step, kGrid);
       cairo_save(cr);

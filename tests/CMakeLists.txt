@@ -11,6 +11,8 @@ gtest_discover_tests(firetrack_tests DISCOVERY_TIMEOUT 60)
 # The CLI tests run the executable.
 add_dependencies(firetrack_tests firetrack)
 target_link_libraries(firetrack_tests PRIVATE nlohmann_json::nlohmann_json)
+# tests/io/plot_canvas_test.cpp includes io/plot_canvas.hpp, which includes <cairo.h>.
+target_link_libraries(firetrack_tests PRIVATE PkgConfig::CAIRO)
 # The MPI tests (tests/app/mpi_cli_test.cpp) launch the executable with mpirun.
 if(FIRETRACK_HAVE_MPI)
   target_compile_definitions(firetrack_tests PRIVATE FIRETRACK_HAVE_MPI FIRETRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
