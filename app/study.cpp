@@ -224,9 +224,10 @@ class StudyProgress {
   double last_ = -1e9;
 };
 
-/// The rows of one block through the batch seam: a sim::StudyEvaluator or the Ishigami function.
+/// The rows of one block through the batch seam: a sim::StudyEvaluator or the Ishigami function
+/// (whose NaN entries, an OAT row's factors at the base point, take `base_values`).
 sensitivity::RowsFunction MakeRowsFunction(const sim::StudyEvaluator* evaluator, exec::Executor& executor,
-                                           StudyProgress& progress) {
+                                           StudyProgress& progress, const std::vector<double>& base_values) {
   if (evaluator != nullptr) {
     return [evaluator, &executor, &progress](const std::vector<std::vector<double>>& rows) {
       const std::vector<sim::PointOutputs> points = evaluator->EvaluateRows(
@@ -236,9 +237,10 @@ sensitivity::RowsFunction MakeRowsFunction(const sim::StudyEvaluator* evaluator,
       return out;
     };
   }
-  return [&executor, &progress](const std::vector<std::vector<double>>& rows) {
-    const exec::JobFunction ishigami = [](std::span<const double> x) {
-      return std::vector<double>{sensitivity::Ishigami(x[0], x[1], x[2])};
+  return [&executor, &progress, base_values](const std::vector<std::vector<double>>& rows) {
+    const exec::JobFunction ishigami = [base_values](std::span<const double> x) {
+      const auto at = [&](std::size_t i) { return std::isnan(x[i]) && i < base_values.size() ? base_values[i] : x[i]; };
+      return std::vector<double>{sensitivity::Ishigami(at(0), at(1), at(2))};
     };
     const std::vector<exec::JobResult> done = executor.Map(
         std::vector<exec::Payload>(rows.begin(), rows.end()), ishigami,
@@ -344,7 +346,7 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   if (resume) std::cerr << label << ": resuming after point " << session.rows_done() << "/" << summary.rows << "\n";
   StudyProgress progress(label, design.run_rows.size(), jobs_per_point);
   progress.StartBlock(session.rows_done());
-  session.Run(MakeRowsFunction(evaluator.get(), executor, progress), store,
+  session.Run(MakeRowsFunction(evaluator.get(), executor, progress, design.oat_base), store,
               [&progress](const sensitivity::StudySession& s) { progress.StartBlock(s.rows_done()); });
   summary.runs = progress.runs();
   summary.wall_s = progress.elapsed_s();

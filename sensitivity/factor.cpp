@@ -32,7 +32,10 @@ double ToUnit(const Factor& factor, double x) {
     const double ln_lo = std::log(factor.lo);
     return (std::log(x) - ln_lo) / (std::log(factor.hi) - ln_lo);
   }
-  return (x - factor.lo) / (factor.hi - factor.lo);
+  const double span = factor.hi - factor.lo, offset = x - factor.lo;
+  if (std::isfinite(span) && std::isfinite(offset)) return offset / span;
+  // Bounds such as [-1e308, 1e308]: hi - lo overflows, the halves do not.
+  return (0.5 * x - 0.5 * factor.lo) / (0.5 * factor.hi - 0.5 * factor.lo);
 }
 
 double FromUnit(const Factor& factor, double u) {

@@ -26,10 +26,12 @@ struct Factor {
 void ValidateFactor(const Factor& factor);
 
 /// Unit coordinate of the physical value x (not clamped: outside [lo, hi] gives u outside
-/// [0, 1]). Throws std::invalid_argument for a factor ValidateFactor refuses.
+/// [0, 1]); finite for any finite x and bounds, also when hi - lo overflows ([-1e308, 1e308]:
+/// 0 -> 0.5). Throws std::invalid_argument for a factor ValidateFactor refuses.
 double ToUnit(const Factor& factor, double x);
 /// Physical value at unit coordinate u; FromUnit(f, 0) == lo and FromUnit(f, 1) == hi
-/// exactly. Throws std::invalid_argument for a factor ValidateFactor refuses.
+/// exactly, finite for u in [0, 1] whatever the finite bounds (std::lerp forms no hi - lo
+/// when the signs differ). Throws std::invalid_argument for a factor ValidateFactor refuses.
 double FromUnit(const Factor& factor, double u);
 
 /// Every row of `u` (rows x factors.size()) in physical units, and back. Throws

@@ -273,6 +273,16 @@ void AddStudyCases(std::vector<BadInput>& c) {
   c.push_back({"study_option_for_another_method",
                {{"st.yaml", study_head + "parameters:\n  - {name: gains.c5, bounds: [0, 1]}\n"}},
                kStudy + " --points 4", {"command line", "--points", "applies to method oat"}});
+  // Extreme bounds are taken on an "any finite" key (docs/sensitivity.md), not past a key's range.
+  c.push_back({"study_huge_bounds_on_a_ranged_key",
+               {{"st.yaml", study_head + "parameters:\n  - {name: scenario.fire.wind_speed_mps, bounds: [-1e308, 1e308]}\n"}},
+               kStudy, {"{d}/st.yaml:6", "parameters[0].bounds", "[0, 30]"}});
+  c.push_back({"study_bound_overflows_double",
+               {{"st.yaml", study_head + "parameters:\n  - {name: scenario.fire.wind_direction_deg, bounds: [-1e309, 1e308]}\n"}},
+               kStudy, {"{d}/st.yaml:6", "parameters[0].bounds[0]"}});
+  c.push_back({"study_log_scale_from_zero",
+               {{"st.yaml", study_head + "parameters:\n  - {name: scenario.fire.wind_direction_deg, bounds: [0, 1e308], scale: log}\n"}},
+               kStudy, {"{d}/st.yaml:6", "parameters[0].bounds", "log scale needs bounds above 0"}});
   c.push_back({"study_resume_without_checkpoint",
                {{"st.yaml", study_head + "parameters:\n  - {name: gains.c5, bounds: [0, 1]}\n"}},
                kStudy + " --resume", {"{d}/out/checkpoint.txt", "no checkpoint"}});

@@ -10,6 +10,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -139,6 +141,65 @@ TEST(SensitivityCliTest, IshigamiSobolIndicesMatchTheAnalyticValuesAndTheFiles) 
   EXPECT_EQ(problem["names"][2], "x3");
   EXPECT_TRUE(fs::exists(out / "report.md"));
   EXPECT_TRUE(fs::exists(out / "done"));
+}
+
+// An OAT study of the Ishigami function, x1 over `x1_bounds` on `scale`, x2 and x3 over
+// [-pi, pi].
+std::string IshigamiOat(const std::string& x1_bounds, const std::string& scale) {
+  return "name: extreme\nmethod: oat\nmodel: ishigami\noutputs: [y]\noat: {points: 5}\nparameters:\n"
+         "  - {name: x1, bounds: " + x1_bounds + ", scale: " + scale + "}\n  - {name: x2, bounds: [-" + kPi + ", " +
+         kPi + "]}\n  - {name: x3, bounds: [-" + kPi + ", " + kPi + "]}\n";
+}
+
+// Issue 22: bounds one ulp apart, or whose span overflows, on a key that takes any finite
+// value, made the OAT figure's tick loop run without end after the last run. The contract
+// (docs/sensitivity.md, "Extreme bounds"): accepted, and the study finishes with its report.
+TEST(SensitivityCliTest, ExtremeBoundsOnAnyFiniteKeyFinishWithTheirReportWithinSeconds) {
+  struct Case {
+    std::string bounds, scale;
+    double lo, hi;
+  };
+  const std::vector<Case> cases{
+      {"[1, 1.0000000000000002]", "linear", 1.0, std::nextafter(1.0, 2.0)},
+      {"[-1e308, 1e308]", "linear", -1e308, 1e308},
+      {"[-1.7976931348623157e308, 1.7976931348623157e308]", "linear", -std::numeric_limits<double>::max(),
+       std::numeric_limits<double>::max()},
+      {"[5e-324, 1.7976931348623157e308]", "log", 5e-324, std::numeric_limits<double>::max()},
+  };
+  for (const Case& c : cases) {
+    TempDir dir;
+    const fs::path study = WriteFile(dir.path() / "extreme.yaml", IshigamiOat(c.bounds, c.scale));
+    const fs::path out = dir.path() / "out";
+    // Killed after 60 s: a runaway loop must fail the test, not hang it.
+    const std::string cmd = "timeout -s KILL 60 " + std::string(FIRETRACK_BINARY) + " sensitivity --study " +
+                            study.string() + " --out " + out.string() + " > " + (dir.path() / "log").string() + " 2>&1";
+    const auto start = std::chrono::steady_clock::now();
+    const int status = std::system(cmd.c_str());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(WEXITSTATUS(status), 0) << c.bounds << "\n" << ReadAll(dir.path() / "log");
+    // 15 Ishigami points and one figure: about 0.2 s measured; 30 s is slack for a loaded
+    // machine, far below what an endless tick loop takes to be killed.
+    EXPECT_LT(seconds, 30.0) << c.bounds;
+    for (const char* file : {"report.md", "done", "oat_y.png", "oat_y.svg", "indices.csv"}) {
+      EXPECT_TRUE(fs::exists(out / file)) << c.bounds << ": " << file;
+    }
+    std::uintmax_t bytes = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(out)) bytes += e.file_size();
+    EXPECT_LT(bytes, std::uintmax_t{5} << 20) << c.bounds;  // about 200 KB; the runaway loop grew gigabytes
+    // x1's sweep, the others at the base point 0: its ends exactly, y = sin x1 (the
+    // Ishigami function with x2 = x3 = 0), finite everywhere.
+    const Table x = ReadCsv(out / "samples.csv"), y = ReadCsv(out / "results.csv");
+    ASSERT_EQ(x.rows.size(), 15u);
+    EXPECT_EQ(x.rows[0][0], c.lo) << c.bounds;
+    EXPECT_EQ(x.rows[4][0], c.hi) << c.bounds;
+    for (std::size_t r = 0; r < 5; ++r) {
+      EXPECT_TRUE(x.rows[r][0] >= c.lo && x.rows[r][0] <= c.hi) << c.bounds << " row " << r;
+      if (r > 0) {
+        EXPECT_GE(x.rows[r][0], x.rows[r - 1][0]) << c.bounds << " row " << r;
+      }
+      EXPECT_NEAR(y.rows[r][1], std::sin(x.rows[r][0]), 1e-12) << c.bounds << " row " << r;
+    }
+  }
 }
 
 // A small kinematic Morris study: three parameters, two replicates, short runs.

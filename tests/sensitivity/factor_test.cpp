@@ -54,6 +54,24 @@ TEST(UnitCoordinateTest, LogCoordinateOfTheGeometricMeanIsOneHalf) {
   EXPECT_NEAR(FromUnit(f, 0.5), 1.0, 1e-14);
 }
 
+TEST(UnitCoordinateTest, BoundsWhoseSpanOverflowsStayFinite) {
+  // [-1e308, 1e308]: hi - lo overflows to inf. Oracle by hand: 0 is the midpoint, +-5e307
+  // the quarter points (both exact in binary to ~1e-16 relative).
+  const Factor f{.name = "x1", .lo = -1e308, .hi = 1e308};
+  EXPECT_DOUBLE_EQ(ToUnit(f, 0.0), 0.5);
+  EXPECT_DOUBLE_EQ(ToUnit(f, 5e307), 0.75);
+  EXPECT_DOUBLE_EQ(ToUnit(f, -1e308), 0.0);
+  EXPECT_DOUBLE_EQ(ToUnit(f, 1e308), 1.0);
+  // Back: the same points, finite (lo + u (hi - lo) would give inf, and NaN at u = 0).
+  EXPECT_DOUBLE_EQ(FromUnit(f, 0.25), -5e307);
+  EXPECT_EQ(FromUnit(f, 0.5), 0.0);
+  EXPECT_DOUBLE_EQ(FromUnit(f, 0.75), 5e307);
+  const double max = std::numeric_limits<double>::max();
+  const Factor widest{.name = "x1", .lo = -max, .hi = max};
+  EXPECT_DOUBLE_EQ(ToUnit(widest, 0.0), 0.5);
+  EXPECT_EQ(FromUnit(widest, 0.5), 0.0);
+}
+
 TEST(UnitCoordinateTest, ValuesOutsideTheBoundsAreNotClamped) {
   const Factor f{.name = "x", .lo = 10.0, .hi = 20.0};
   EXPECT_DOUBLE_EQ(ToUnit(f, 25.0), 1.5);
