@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 #include "core/gains.hpp"
@@ -80,6 +81,32 @@ core::Verdict ModelVerdict(const StudyConfig& s) {
   return std::nullopt;
 }
 
+// Why `key` (the part of study path `path` after its prefix) resolves to no number, in the
+// study's words; "" when it resolves. A list names one element: "airframe.controller.rate_p[0]".
+std::string KeyProblem(const std::string& path, std::string_view key, bool scenario) {
+  const auto info_of = [scenario](std::string_view k) { return scenario ? sim::ScenarioKeyInfo(k) : sim::AirframeKeyInfo(k); };
+  const std::string_view base = key.substr(0, key.find('['));
+  std::optional<core::ParamKeyInfo> list;  // set when `base` names a list of numbers
+  try {
+    const core::ParamKeyInfo first = info_of(std::string(base) + "[0]");
+    if (first.kind == core::ParamKind::kVector) list = first;
+  } catch (const std::invalid_argument&) {
+    // No list: the lookup of `key` below says what it is.
+  }
+  try {
+    info_of(key);
+    return {};
+  } catch (const std::invalid_argument& e) {
+    if (!list) return std::string(scenario ? "no scenario key: " : "no airframe key: ") + e.what();
+  }
+  // A list without an element, or with one it does not have: name them all.
+  const std::string list_path = path.substr(0, path.size() - key.size()) + std::string(base);
+  const std::string count = std::to_string(list->size) + " numbers";
+  const std::string elements = list_path + "[0] .. " + list_path + "[" + std::to_string(list->size - 1) + "]";
+  if (base.size() == key.size()) return list_path + " is a list of " + count + ": name one element, " + elements;
+  return path + " names no element of " + list_path + " (" + count + "): " + elements;
+}
+
 std::string RangeProblem(const sensitivity::Factor& f, const core::ParamKeyInfo& info, std::string_view path) {
   if (!info.range.Contains(f.lo) || !info.range.Contains(f.hi)) {
     return "bounds [" + core::FormatNumber(f.lo) + ", " + core::FormatNumber(f.hi) + "] leave the range of " +
@@ -107,15 +134,12 @@ std::string StudyParameterProblem(const sensitivity::Factor& f, bool& integer) {
     return "'" + path + "' is no parameter path: gains.cN / gains.eN, scenario.KEY or airframe.KEY (docs/sensitivity.md)";
   }
   const std::string_view key = std::string_view(path).substr(scenario ? kScenarioPrefix.size() : kAirframePrefix.size());
-  core::ParamKeyInfo info;
-  try {
-    info = scenario ? sim::ScenarioKeyInfo(key) : sim::AirframeKeyInfo(key);
-  } catch (const std::invalid_argument& e) {
-    return std::string(scenario ? "no scenario key: " : "no airframe key: ") + e.what();
-  }
+  if (const std::string problem = KeyProblem(path, key, scenario); !problem.empty()) return problem;
+  const core::ParamKeyInfo info = scenario ? sim::ScenarioKeyInfo(key) : sim::AirframeKeyInfo(key);
   if (info.kind == core::ParamKind::kChoice) return path + " is a choice, not a number a study can vary";
-  if (info.kind == core::ParamKind::kVector) return path + " is a list: name one element, " + path + "[0]";
-  if (info.kind != core::ParamKind::kReal && info.kind != core::ParamKind::kInteger) {
+  // A list's element (KeyProblem let only "KEY[i]" through) is a real with the list's range.
+  if (info.kind != core::ParamKind::kReal && info.kind != core::ParamKind::kInteger &&
+      info.kind != core::ParamKind::kVector) {
     return path + " is not a number";
   }
   if (info.kind == core::ParamKind::kInteger) {

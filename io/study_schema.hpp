@@ -15,7 +15,8 @@ const core::ParamTable<StudyConfig>& StudySchema();
 
 /// Why `path` with `bounds` cannot be a parameter of a study ("" if it can): it must name
 /// a gene ("gains.c5"), or a real or integer scenario or airframe key ("scenario.fire.wind_speed_mps",
-/// "airframe.body.mass_kg") whose range holds both bounds; `integer` is set for an integer key.
+/// "airframe.body.mass_kg"), or one element of a list of numbers ("airframe.controller.rate_p[0]",
+/// index in [0, size - 1]), whose range holds both bounds; `integer` is set for an integer key.
 std::string StudyParameterProblem(const sensitivity::Factor& factor, bool& integer);
 
 }  // namespace firetrack::io

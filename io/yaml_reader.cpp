@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
+#include <string>
+#include <utility>
 
 #include "core/text.hpp"
 #include "io/embedded_models.hpp"
@@ -60,6 +63,22 @@ int TabIndentedLine(std::string_view text, int last_line) {
     }
   }
   return 0;
+}
+
+// The first line up to `last_line` with an indexed path ("rate_p[0]") unquoted inside a flow
+// map ("{name: airframe.controller.rate_p[0], ...}"), where '[' and ']' end a plain scalar,
+// and that path; {0, ""} if none.
+std::pair<int, std::string> IndexedPathInFlowMap(std::string_view text, int last_line) {
+  static const std::regex kUnquotedIndex(R"(\{[^"'}]*?([A-Za-z0-9_.]*[A-Za-z_]\[[0-9]+\]))");
+  int line = 1;
+  for (std::size_t start = 0; start < text.size() && line <= last_line; ++line) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string row(text.substr(start, end - start));
+    std::smatch match;
+    if (std::regex_search(row, match, kUnquotedIndex)) return {line, match[1].str()};
+    start = end + 1;
+  }
+  return {0, ""};
 }
 
 // Every scalar of the tree (keys and values) well-formed UTF-8 and at most kMaxTextBytes,
@@ -316,6 +335,10 @@ Value LoadRoot(const std::string& text, const std::string* file) {
     // yaml-cpp's message for a tab in the indentation does not say "tab".
     if (const int tab = TabIndentedLine(text, std::max(line, 1)); tab > 0) {
       throw InputError(*file, tab, "", "malformed YAML: a tab in the indentation; YAML indents with spaces only");
+    }
+    if (const auto [at, path] = IndexedPathInFlowMap(text, std::max(line, 1)); at > 0) {
+      throw InputError(*file, at, "", "malformed YAML: " + e.msg + "; inside { } the brackets of " + path +
+                                          " end the text: quote it (\"" + path + "\") or write the entry in block style");
     }
     throw InputError(*file, line, "", "malformed YAML: " + e.msg);
   }

@@ -273,6 +273,26 @@ void AddStudyCases(std::vector<BadInput>& c) {
   c.push_back({"study_option_for_another_method",
                {{"st.yaml", study_head + "parameters:\n  - {name: gains.c5, bounds: [0, 1]}\n"}},
                kStudy + " --points 4", {"command line", "--points", "applies to method oat"}});
+  // A list names one element; its index and bounds are checked like any key's (issue 22).
+  c.push_back({"study_whole_list", {{"st.yaml", study_head + "parameters:\n  - {name: airframe.controller.rate_p, bounds: [1, 2]}\n"}},
+               kStudy, {"{d}/st.yaml:6", "parameters[0].name", "is a list of 3 numbers",
+                        "airframe.controller.rate_p[0] .. airframe.controller.rate_p[2]"}});
+  c.push_back({"study_list_element_unquoted_in_flow_map",
+               {{"st.yaml", study_head + "parameters:\n  - {name: airframe.controller.rate_p[0], bounds: [10, 40]}\n"}},
+               kStudy, {"{d}/st.yaml:6", "malformed YAML", "quote it (\"airframe.controller.rate_p[0]\")"}});
+  c.push_back({"study_list_index_out_of_range",
+               {{"st.yaml", study_head + "parameters:\n  - {name: \"airframe.controller.rate_p[3]\", bounds: [1, 2]}\n"}},
+               kStudy, {"{d}/st.yaml:6", "parameters[0].name", "airframe.controller.rate_p[3] names no element",
+                        "airframe.controller.rate_p[2]"}});
+  c.push_back({"study_list_index_malformed",
+               {{"st.yaml", study_head + "parameters:\n  - {name: \"airframe.controller.rate_p[0][0]\", bounds: [1, 2]}\n"}},
+               kStudy, {"{d}/st.yaml:6", "parameters[0].name", "names no element"}});
+  c.push_back({"study_list_element_bounds_outside",
+               {{"st.yaml", study_head + "parameters:\n  - {name: \"airframe.controller.rate_p[1]\", bounds: [0, 10]}\n"}},
+               kStudy, {"{d}/st.yaml:6", "parameters[0].bounds", "airframe.controller.rate_p[1], [0.001, 200]"}});
+  c.push_back({"study_index_on_a_number",
+               {{"st.yaml", study_head + "parameters:\n  - {name: \"airframe.body.mass_kg[0]\", bounds: [1, 2]}\n"}},
+               kStudy, {"{d}/st.yaml:6", "parameters[0].name", "one number, not a list"}});
   // Extreme bounds are taken on an "any finite" key (docs/sensitivity.md), not past a key's range.
   c.push_back({"study_huge_bounds_on_a_ranged_key",
                {{"st.yaml", study_head + "parameters:\n  - {name: scenario.fire.wind_speed_mps, bounds: [-1e308, 1e308]}\n"}},

@@ -296,6 +296,36 @@ TEST(SensitivityCliTest, AStudyKilledWithSigkillResumesToTheSameBitsOnAnotherThr
   }
 }
 
+// Issue 22: the docs' own example, an element of a list, was refused. Two sweep points of
+// the roll-rate gain on a one-UAV rigid-body flight: samples.csv and problem.json name the
+// element, and the two values fly differently (the element reaches the flight).
+TEST(SensitivityCliTest, AListElementIsAParameterThatReachesTheFlight) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "rate.yaml",
+                                   "name: rate-p\nmethod: oat\nscenarios: [train-1]\ngains: hand-tuned\n"
+                                   "dynamics: rigid-body\nuav_count: 1\nsteps: 20\n"
+                                   "outputs: [tracking_error_mps, max_tilt_rad]\noat: {points: 2}\nparameters:\n"
+                                   "  - name: airframe.controller.rate_p[0]\n    bounds: [0.5, 150]\n");
+  const fs::path out = dir.path() / "out";
+  const test::RunOutcome run = RunFiretrack("sensitivity --study " + study.string() + " --out " + out.string(), dir.path() / "log");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Table x = ReadCsv(out / "samples.csv"), y = ReadCsv(out / "results.csv");
+  ASSERT_EQ(x.header, std::vector<std::string>{"airframe.controller.rate_p[0]"});
+  ASSERT_EQ(x.rows.size(), 2u);
+  EXPECT_EQ(x.rows[0][0], 0.5);
+  EXPECT_EQ(x.rows[1][0], 150.0);
+  const nlohmann::json problem = nlohmann::json::parse(ReadAll(out / "problem.json"));
+  EXPECT_EQ(problem["names"][0], "airframe.controller.rate_p[0]");
+  ASSERT_EQ(y.rows.size(), 2u);
+  // Same fire, gains, launch and steps: any difference comes from the gain. A roll gain 300
+  // times larger changes the attitude response, so both outputs move.
+  for (const char* output : {"tracking_error_mps", "max_tilt_rad"}) {
+    const std::size_t column = y.Column(output);
+    EXPECT_TRUE(std::isfinite(y.rows[0][column]) && std::isfinite(y.rows[1][column])) << output;
+    EXPECT_NE(y.rows[0][column], y.rows[1][column]) << output << ": rate_p[0] did not reach the flight";
+  }
+}
+
 TEST(SensitivityCliTest, BadStudiesAndOptionsExit2BeforeAnyRun) {
   TempDir dir;
   const fs::path study = WriteFile(dir.path() / "m.yaml", MorrisStudy(50));
