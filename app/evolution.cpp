@@ -13,6 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
 #include "io/evolution_output.hpp"
+#include "io/signal_cleanup.hpp"
 #include "io/staged_output.hpp"
 #include "sim/batch.hpp"
 
@@ -46,6 +47,7 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
             << " energy, " << e.steps << " steps, " << e.uav_count << " UAVs, " << e.train_scenarios.size()
             << " training fires\n";
   io::EnsureDirectory(out);
+  io::RemoveLeftovers(out);  // temporaries of a run killed before it could clean up
   io::RemoveFile(out / kDoneMarker);  // the set is incomplete until the end
   const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(threads);
   exec::Executor& executor = *executor_owner;

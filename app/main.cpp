@@ -1,6 +1,7 @@
 // firetrack: UAV fleets tracking a spreading wildfire boundary (DESIGN.md).
 // Entry point: parses the command line, runs one subcommand, maps failures to exit codes
-// (0 success, 1 run failure, 2 bad usage or bad input).
+// (0 success, 1 run failure, 2 bad usage or bad input; stopped by SIGINT, SIGTERM or SIGHUP:
+// the signal's own status, 128 + its number, after removing what the run staged).
 
 #include <exception>
 #include <iostream>
@@ -23,6 +24,7 @@
 #include "core/error.hpp"
 #include "exec/mpi_executor.hpp"
 #include "io/atomic_file.hpp"
+#include "io/signal_cleanup.hpp"
 
 namespace {
 
@@ -139,6 +141,10 @@ int main(int argc, char** argv) {
     std::cerr.rdbuf(&null_buffer);
     io::SetFileOutput(false);
   }
+  // SIGINT, SIGTERM, SIGHUP: remove what the run staged, say so, die of the signal; SIGXFSZ
+  // ignored (a write past `ulimit -f` fails as a full disk does). After MPI_Init, whose
+  // threads the handlers then serve too.
+  io::InstallSignalCleanup([](const std::string& line) { std::cerr << line << std::endl; });
   Outcome outcome;
   try {
     app::SetMpiWorld(&mpi, exec::MpiExecutor::TimeoutFromEnvironment());

@@ -15,6 +15,7 @@
 #include "io/atomic_file.hpp"
 #include "io/config_reader.hpp"
 #include "io/evolution_output.hpp"
+#include "io/signal_cleanup.hpp"
 #include "io/staged_output.hpp"
 #include "io/study_output.hpp"
 #include "sensitivity/ishigami.hpp"
@@ -341,6 +342,7 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   std::unique_ptr<sim::StudyEvaluator> evaluator;
   if (base) evaluator = std::make_unique<sim::StudyEvaluator>(*base);
   io::EnsureDirectory(out);
+  io::RemoveLeftovers(out);  // temporaries of a run killed before it could clean up
   io::RemoveFile(out / kDoneMarker);
   StudySummary summary{design.run_rows.size(), session.rows_done(), 0, 0.0};
   if (resume) std::cerr << label << ": resuming after point " << session.rows_done() << "/" << summary.rows << "\n";

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "core/error.hpp"
+#include "io/signal_cleanup.hpp"
 
 namespace firetrack::io {
 namespace {
@@ -62,6 +63,9 @@ std::filesystem::path TempPathFor(const std::filesystem::path& path) {
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view content) {
   if (!file_output) return;
   const std::filesystem::path temp = TempPathFor(path);
+  // A stop signal's cleanup waits for the rename below, or removes the temporary file.
+  const OutputOperation operation;
+  SignalCleanup cleanup(temp, SignalCleanup::Kind::kTree);
 
   // Write and flush the temporary file; a missing directory fails here, before creation.
   const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, kFileMode);
@@ -81,10 +85,12 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
     RemoveQuietly(temp);
     throw WriteError(path, ec.message());
   }
+  cleanup.Release();
 }
 
 void EnsureDirectory(const std::filesystem::path& dir) {
   if (!file_output) return;
+  const OutputOperation operation;  // not while a stop signal's cleanup removes the staging directory
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {

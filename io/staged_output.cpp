@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "io/atomic_file.hpp"
+#include "io/signal_cleanup.hpp"
 
 namespace firetrack::io {
 namespace fs = std::filesystem;
@@ -97,31 +98,38 @@ StagedOutput::StagedOutput(const std::string& out, std::string key) : out_(Norma
     committed_ = true;
     return;
   }
+  const OutputOperation operation;  // a stop signal's cleanup sees no half-made staging directory
+  RemoveLeftovers(out_);            // of runs killed before they could clean up
   if (out_existed_) {
-    stage_ = MakeTempDir(out_ / ".firetrack-staging-XXXXXX", out, key);
+    stage_ = MakeTempDir(out_ / StagingDirPattern(""), out, key);
+    cleanups_.emplace_back(stage_, SignalCleanup::Kind::kTree);
     return;
   }
   const fs::path parent = out_.parent_path();
   created_parents_ = CreateMissing(parent, out, key);
+  for (const fs::path& p : created_parents_) cleanups_.emplace_back(p, SignalCleanup::Kind::kEmptyDirectory);
   try {
-    stage_ = MakeTempDir((parent.empty() ? fs::path(".") : parent) /
-                             Concat({".", out_.filename().string(), ".firetrack-staging-XXXXXX"}),
-                         out, key);
+    stage_ = MakeTempDir((parent.empty() ? fs::path(".") : parent) / StagingDirPattern(out_.filename().string()), out,
+                         key);
   } catch (...) {
     for (auto it = created_parents_.rbegin(); it != created_parents_.rend(); ++it) fs::remove(*it, ec);
     throw;
   }
+  cleanups_.emplace_back(stage_, SignalCleanup::Kind::kTree);
 }
 
 StagedOutput::~StagedOutput() {
   if (committed_) return;
+  const OutputOperation operation;
   std::error_code ignored;
   fs::remove_all(stage_, ignored);
   for (auto it = created_parents_.rbegin(); it != created_parents_.rend(); ++it) fs::remove(*it, ignored);
+  cleanups_.clear();
 }
 
 void StagedOutput::Commit() {
   if (!FileOutput()) return;
+  const OutputOperation operation;  // a stop signal's cleanup waits for the files to be in place
   std::error_code ec;
   if (!out_existed_ && !fs::exists(out_, ec)) {
     fs::rename(stage_, out_, ec);
@@ -131,6 +139,7 @@ void StagedOutput::Commit() {
     fs::remove(stage_, ec);
   }
   committed_ = true;
+  cleanups_.clear();
 }
 
 void CheckWritableDirectory(const std::string& dir, const std::string& key) {
@@ -141,8 +150,10 @@ void CheckWritableDirectory(const std::string& dir, const std::string& key) {
     throw core::InputError(dir, 0, key, "exists and is not a directory");
   }
   if (!FileOutput()) return;
+  const OutputOperation operation;
   CreateMissing(path, dir, key);
-  const fs::path probe = MakeTempDir(path / ".firetrack-probe-XXXXXX", dir, key);
+  const fs::path probe = MakeTempDir(path / ProbeDirPattern(), dir, key);
+  const SignalCleanup cleanup(probe, SignalCleanup::Kind::kTree);
   fs::remove(probe, ec);
 }
 

@@ -15,15 +15,20 @@
 #include <string>
 #include <vector>
 
+#include "io/signal_cleanup.hpp"
+
 namespace firetrack::io {
 
 class StagedOutput {
  public:
   /// Checks `out` (`key` names the option in messages) and creates the staging directory:
-  /// `<out>/.firetrack-staging-XXXXXX` when `out` is an existing directory, else
-  /// `<parent>/.<name>.firetrack-staging-XXXXXX` (the missing parents are created, and
-  /// removed again if nothing is committed). Throws core::InputError(out, 0, key, ...)
-  /// when `out` is empty, exists and is not a directory, or cannot be created or written.
+  /// `<out>/.firetrack-staging-PID-XXXXXX` when `out` is an existing directory, else
+  /// `<parent>/.<name>.firetrack-staging-PID-XXXXXX` (the missing parents are created, and
+  /// removed again if nothing is committed). First it removes what killed runs left in and
+  /// beside `out` (RemoveLeftovers); the staging directory and the parents it creates are
+  /// registered for removal on a stop signal until Commit (io/signal_cleanup.hpp). Throws
+  /// core::InputError(out, 0, key, ...) when `out` is empty, exists and is not a
+  /// directory, or cannot be created or written.
   explicit StagedOutput(const std::string& out, std::string key = "--out");
   /// Removes the staging directory (and the parents it created) unless committed.
   ~StagedOutput();
@@ -45,6 +50,7 @@ class StagedOutput {
   std::filesystem::path out_;
   std::filesystem::path stage_;
   std::vector<std::filesystem::path> created_parents_;  // outermost first
+  std::vector<SignalCleanup> cleanups_;                  // the parents created, then the staging directory
   bool out_existed_ = false;
   bool committed_ = false;
 };
