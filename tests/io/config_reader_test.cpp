@@ -676,7 +676,9 @@ TEST(ConfigErrorTest, ExperimentFieldScalesSoftenEachWarmStart) {
   EXPECT_EQ(g.z(), f.z());
   for (std::size_t i = 0; i < core::kGainPairs; ++i) {
     EXPECT_EQ(s.initial[5].e[i], s.initial[1].e[i]) << i;
-    if (i >= static_cast<std::size_t>(kScaledFieldCoefficients)) EXPECT_EQ(s.initial[5].c[i], s.initial[1].c[i]) << i;
+    if (i >= static_cast<std::size_t>(kScaledFieldCoefficients)) {
+      EXPECT_EQ(s.initial[5].c[i], s.initial[1].c[i]) << i;
+    }
   }
   ExpectAt(ExperimentError("optimizer:\n  initial_field_scales: [1, 0]\n"), "e.yaml", 2,
            "optimizer.initial_field_scales[1]", "must be in (0, 100], got 0");
