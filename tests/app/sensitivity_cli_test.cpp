@@ -12,6 +12,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -144,6 +146,65 @@ TEST(SensitivityCliTest, IshigamiSobolIndicesMatchTheAnalyticValuesAndTheFiles) 
   EXPECT_TRUE(fs::exists(out / "done"));
 }
 
+// An OAT study of the Ishigami function, x1 over `x1_bounds` on `scale`, x2 and x3 over
+// [-pi, pi].
+std::string IshigamiOat(const std::string& x1_bounds, const std::string& scale) {
+  return "name: extreme\nmethod: oat\nmodel: ishigami\noutputs: [y]\noat: {points: 5}\nparameters:\n"
+         "  - {name: x1, bounds: " + x1_bounds + ", scale: " + scale + "}\n  - {name: x2, bounds: [-" + kPi + ", " +
+         kPi + "]}\n  - {name: x3, bounds: [-" + kPi + ", " + kPi + "]}\n";
+}
+
+// Issue 22: bounds one ulp apart, or whose span overflows, on a key that takes any finite
+// value, made the OAT figure's tick loop run without end after the last run. The contract
+// (docs/sensitivity.md, "Extreme bounds"): accepted, and the study finishes with its report.
+TEST(SensitivityCliTest, ExtremeBoundsOnAnyFiniteKeyFinishWithTheirReportWithinSeconds) {
+  struct Case {
+    std::string bounds, scale;
+    double lo, hi;
+  };
+  const std::vector<Case> cases{
+      {"[1, 1.0000000000000002]", "linear", 1.0, std::nextafter(1.0, 2.0)},
+      {"[-1e308, 1e308]", "linear", -1e308, 1e308},
+      {"[-1.7976931348623157e308, 1.7976931348623157e308]", "linear", -std::numeric_limits<double>::max(),
+       std::numeric_limits<double>::max()},
+      {"[5e-324, 1.7976931348623157e308]", "log", 5e-324, std::numeric_limits<double>::max()},
+  };
+  for (const Case& c : cases) {
+    TempDir dir;
+    const fs::path study = WriteFile(dir.path() / "extreme.yaml", IshigamiOat(c.bounds, c.scale));
+    const fs::path out = dir.path() / "out";
+    // Killed after 60 s: a runaway loop must fail the test, not hang it.
+    const std::string cmd = "timeout -s KILL 60 " + std::string(FIRETRACK_BINARY) + " sensitivity --study " +
+                            study.string() + " --out " + out.string() + " > " + (dir.path() / "log").string() + " 2>&1";
+    const auto start = std::chrono::steady_clock::now();
+    const int status = std::system(cmd.c_str());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(WEXITSTATUS(status), 0) << c.bounds << "\n" << ReadAll(dir.path() / "log");
+    // 15 Ishigami points and one figure: about 0.2 s measured; 30 s is slack for a loaded
+    // machine, far below what an endless tick loop takes to be killed.
+    EXPECT_LT(seconds, 30.0) << c.bounds;
+    for (const char* file : {"report.md", "done", "oat_y.png", "oat_y.svg", "indices.csv"}) {
+      EXPECT_TRUE(fs::exists(out / file)) << c.bounds << ": " << file;
+    }
+    std::uintmax_t bytes = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(out)) bytes += e.file_size();
+    EXPECT_LT(bytes, std::uintmax_t{5} << 20) << c.bounds;  // about 200 KB; the runaway loop grew gigabytes
+    // x1's sweep, the others at the base point 0: its ends exactly, y = sin x1 (the
+    // Ishigami function with x2 = x3 = 0), finite everywhere.
+    const Table x = ReadCsv(out / "samples.csv"), y = ReadCsv(out / "results.csv");
+    ASSERT_EQ(x.rows.size(), 15u);
+    EXPECT_EQ(x.rows[0][0], c.lo) << c.bounds;
+    EXPECT_EQ(x.rows[4][0], c.hi) << c.bounds;
+    for (std::size_t r = 0; r < 5; ++r) {
+      EXPECT_TRUE(x.rows[r][0] >= c.lo && x.rows[r][0] <= c.hi) << c.bounds << " row " << r;
+      if (r > 0) {
+        EXPECT_GE(x.rows[r][0], x.rows[r - 1][0]) << c.bounds << " row " << r;
+      }
+      EXPECT_NEAR(y.rows[r][1], std::sin(x.rows[r][0]), 1e-12) << c.bounds << " row " << r;
+    }
+  }
+}
+
 // A small kinematic Morris study: three parameters, two replicates, short runs.
 std::string MorrisStudy(int steps) {
   return "name: small-morris\nmethod: morris\nscenarios: [train-1]\ngains: paper-balanced\nuav_count: 6\nsteps: " +
@@ -235,6 +296,36 @@ TEST(SensitivityCliTest, AStudyKilledWithSigkillResumesToTheSameBitsOnAnotherThr
   EXPECT_EQ(resumed.output.find("resuming after point 0/"), std::string::npos) << resumed.output;
   for (const char* file : {"results.csv", "indices.csv", "samples.csv", "problem.json"}) {
     EXPECT_EQ(ReadAll(straight / file), ReadAll(killed / file)) << file;
+  }
+}
+
+// Issue 22: the docs' own example, an element of a list, was refused. Two sweep points of
+// the roll-rate gain on a one-UAV rigid-body flight: samples.csv and problem.json name the
+// element, and the two values fly differently (the element reaches the flight).
+TEST(SensitivityCliTest, AListElementIsAParameterThatReachesTheFlight) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "rate.yaml",
+                                   "name: rate-p\nmethod: oat\nscenarios: [train-1]\ngains: hand-tuned\n"
+                                   "dynamics: rigid-body\nuav_count: 1\nsteps: 20\n"
+                                   "outputs: [tracking_error_mps, max_tilt_rad]\noat: {points: 2}\nparameters:\n"
+                                   "  - name: airframe.controller.rate_p[0]\n    bounds: [0.5, 150]\n");
+  const fs::path out = dir.path() / "out";
+  const test::RunOutcome run = RunFiretrack("sensitivity --study " + study.string() + " --out " + out.string(), dir.path() / "log");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const Table x = ReadCsv(out / "samples.csv"), y = ReadCsv(out / "results.csv");
+  ASSERT_EQ(x.header, std::vector<std::string>{"airframe.controller.rate_p[0]"});
+  ASSERT_EQ(x.rows.size(), 2u);
+  EXPECT_EQ(x.rows[0][0], 0.5);
+  EXPECT_EQ(x.rows[1][0], 150.0);
+  const nlohmann::json problem = nlohmann::json::parse(ReadAll(out / "problem.json"));
+  EXPECT_EQ(problem["names"][0], "airframe.controller.rate_p[0]");
+  ASSERT_EQ(y.rows.size(), 2u);
+  // Same fire, gains, launch and steps: any difference comes from the gain. A roll gain 300
+  // times larger changes the attitude response, so both outputs move.
+  for (const char* output : {"tracking_error_mps", "max_tilt_rad"}) {
+    const std::size_t column = y.Column(output);
+    EXPECT_TRUE(std::isfinite(y.rows[0][column]) && std::isfinite(y.rows[1][column])) << output;
+    EXPECT_NE(y.rows[0][column], y.rows[1][column]) << output << ": rate_p[0] did not reach the flight";
   }
 }
 
