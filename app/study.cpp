@@ -347,7 +347,7 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   if (base) evaluator = std::make_unique<sim::StudyEvaluator>(*base);
   if (resume && session.rows_done() > 0) {  // the checkpoint against its run, before anything is written
     StudyProgress check(label + " (checking the checkpoint)", kVerifiedRows, jobs_per_point);
-    session.VerifyResumed(MakeRowsFunction(evaluator.get(), executor, check), store.label(), kVerifiedRows);
+    session.VerifyResumed(MakeRowsFunction(evaluator.get(), executor, check, design.oat_base), store.label(), kVerifiedRows);
   }
   io::EnsureDirectory(out);
   io::RemoveLeftovers(out);  // temporaries of a run killed before it could clean up
