@@ -141,8 +141,9 @@ class TrajectoryCsv {
     idealised = columns_.count("energy_idealised_j") > 0;
     const std::size_t rows = static_cast<std::size_t>(m.steps) * static_cast<std::size_t>(m.uav_count);
     // The claim is checked against the text before anything is sized by it: each row is a line.
-    const auto lines = static_cast<std::size_t>(std::count(text_.begin() + static_cast<std::ptrdiff_t>(pos_), text_.end(), '\n')) +
-                       (text_.empty() || text_.back() == '\n' ? 0 : 1);
+    const std::size_t from = std::min(pos_, text_.size());  // past the end when the header had no newline
+    const auto lines = static_cast<std::size_t>(std::count(text_.begin() + static_cast<std::ptrdiff_t>(from), text_.end(), '\n')) +
+                       (from == text_.size() || text_.back() == '\n' ? 0 : 1);
     if (rows > lines) {
       throw core::InputError(file_, 0, "", "has at most " + std::to_string(lines) + " rows; metrics.json's " +
                                                std::to_string(m.steps) + " steps x " + std::to_string(m.uav_count) +

@@ -1,10 +1,10 @@
 #include "io/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <utility>
 
@@ -69,14 +69,29 @@ int TabIndentedLine(std::string_view text, int last_line) {
 // map ("{name: airframe.controller.rate_p[0], ...}"), where '[' and ']' end a plain scalar,
 // and that path; {0, ""} if none.
 std::pair<int, std::string> IndexedPathInFlowMap(std::string_view text, int last_line) {
-  static const std::regex kUnquotedIndex(R"(\{[^"'}]*?([A-Za-z0-9_.]*[A-Za-z_]\[[0-9]+\]))");
+  // One pass, linear in the text (a std::regex with a lazy run backtracked for seconds on a
+  // 3 KB line of nested braces): a '[' counts when a '{' came before it on the line with no
+  // quote or '}' between, a letter or '_' precedes it and digits and ']' follow.
+  const auto is_path = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
   int line = 1;
-  for (std::size_t start = 0; start < text.size() && line <= last_line; ++line) {
-    const std::size_t end = std::min(text.find('\n', start), text.size());
-    const std::string row(text.substr(start, end - start));
-    std::smatch match;
-    if (std::regex_search(row, match, kUnquotedIndex)) return {line, match[1].str()};
-    start = end + 1;
+  bool open = false;
+  for (std::size_t i = 0; i < text.size() && line <= last_line; ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      open = false;
+    } else if (c == '{') {
+      open = true;
+    } else if (c == '"' || c == '\'' || c == '}') {
+      open = false;
+    } else if (c == '[' && open && i > 0 && (std::isalpha(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_')) {
+      std::size_t end = i + 1;
+      while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+      if (end == i + 1 || end >= text.size() || text[end] != ']') continue;
+      std::size_t begin = i;
+      while (begin > 0 && is_path(text[begin - 1])) --begin;
+      return {line, std::string(text.substr(begin, end + 1 - begin))};
+    }
   }
   return {0, ""};
 }

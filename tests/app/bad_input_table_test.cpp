@@ -364,6 +364,9 @@ void AddReplayCases(std::vector<BadInput>& c) {
                kReplay, {"{d}/trajectory.csv", "at most 2 rows", "1000000 steps x 1 UAVs need 1000000"}, out});
   c.push_back({"replay_metrics_parse_error_has_a_line", {{"metrics.json", "{\n  \"steps\": 2,\n  \"uav_count\": \n}\n"}},
                kReplay, {"{d}/metrics.json:4", "not valid JSON", "syntax error"}, out});
+  // Found by fuzz_run: a header with no newline and no rows (the row count read past the text).
+  c.push_back({"replay_trajectory_header_without_newline", {{"metrics.json", metrics}, {"trajectory.csv", header.substr(0, header.size() - 1)}},
+               kReplay, {"{d}/trajectory.csv", "at most 0 rows", "need 2"}, out});
   c.push_back({"replay_trajectory_column_twice",
                {{"metrics.json", metrics}, {"trajectory.csv", "step,uav,x_m,y_m,x_m\n"}}, kReplay,
                {"{d}/trajectory.csv:1", "key 'x_m'", "named twice", "columns 3 and 5"}, out});
