@@ -6,7 +6,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <signal.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +46,16 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// A PID that names no process: a child that has ended and been reaped.
+inline pid_t DeadPid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(::kill(pid, 0) == -1 && errno == ESRCH) << pid;
+  return pid;
+}
 
 // The whole content of `path`, byte for byte; empty if it cannot be read.
 inline std::string ReadAll(const std::filesystem::path& path) {

@@ -165,20 +165,10 @@ TEST(SignalCliTest, AnEvolutionStoppedBySigtermKeepsItsCheckpointAndLeavesNoTemp
   EXPECT_EQ(Temporaries(temp.path()), std::vector<fs::path>{});
 }
 
-// A PID that names no process: a child that has ended and been reaped.
-pid_t DeadPid() {
-  const pid_t pid = ::fork();
-  if (pid == 0) ::_exit(0);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  EXPECT_TRUE(::kill(pid, 0) == -1 && errno == ESRCH) << pid;
-  return pid;
-}
-
 TEST(SignalCliTest, LeftoversOfADeadRunAreRemovedByTheNextRunAndThoseOfALiveOneKept) {
   const firetrack::test::TempDir temp;
   const fs::path& d = temp.path();
-  const std::string dead = std::to_string(DeadPid()), live = std::to_string(::getpid());
+  const std::string dead = std::to_string(firetrack::test::DeadPid()), live = std::to_string(::getpid());
   const fs::path out = d / "out";
   const auto dir = [](const fs::path& p) {
     fs::create_directories(p);

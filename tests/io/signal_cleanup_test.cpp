@@ -29,16 +29,6 @@ bool Registered(const fs::path& p) {
   return std::find(all.begin(), all.end(), p) != all.end();
 }
 
-// A PID that names no process: a child that has ended and been reaped.
-pid_t DeadPid() {
-  const pid_t pid = ::fork();
-  if (pid == 0) ::_exit(0);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  EXPECT_TRUE(::kill(pid, 0) == -1 && errno == ESRCH) << pid;
-  return pid;
-}
-
 TEST(SignalCleanupTest, ARegistrationLastsUntilReleasedOrDestroyedAndMovesWithItsOwner) {
   const fs::path a = "/nowhere/a", b = "/nowhere/b";
   {
@@ -111,7 +101,7 @@ TEST(SignalCleanupTest, OnlyTheLeftoversOfDeadProcessesAreRemoved) {
   const test::TempDir temp;
   const fs::path out = temp.path() / "out";
   fs::create_directories(out);
-  const std::string dead = std::to_string(DeadPid()), live = std::to_string(::getpid());
+  const std::string dead = std::to_string(firetrack::test::DeadPid()), live = std::to_string(::getpid());
   const auto dir = [](const fs::path& p) {
     fs::create_directories(p / "sub");
     return p;
