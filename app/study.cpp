@@ -340,6 +340,7 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   sensitivity::StudySession session(Fingerprint(c, design, outputs), design.run_rows, outputs.size(),
                                     BlockRows(design, jobs_per_point, executor.concurrency()));
   session.set_max_failed_runs(static_cast<int>(jobs_per_point));
+  if (base) session.set_output_domains(sim::StudyOutputDomains(*base));
   if (resume) session.Resume(store);  // read and checked before anything is built or written
   io::CheckWritableDirectory(out.string());
   // The fires, built once and shared by every run on every thread.

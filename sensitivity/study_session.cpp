@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <charconv>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -29,7 +30,29 @@ bool ParseBits(const std::string& word, double& v) {
   return true;
 }
 
+// A double as its shortest round-trip text ("1.7e+308").
+std::string Shortest(double v) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, v);
+  return std::string(text, result.ptr);
+}
+
+// Whether `mean` and `std` of one output lie in `domain`, with a rounding allowance of 1e-9
+// of its width (a pack drained to its cut-off may end a hair below 0).
+bool InDomain(double mean, double std, const std::pair<double, double>& domain) {
+  const auto [lo, hi] = domain;
+  const double width = hi - lo;
+  const double slack = std::isfinite(width) ? 1e-9 * width : 0.0;
+  if (!std::isnan(mean) && !(mean >= lo - slack && mean <= hi + slack)) return false;
+  return std::isnan(std) || (std >= 0.0 && std <= width + slack);
+}
+
 }  // namespace
+
+void StudySession::set_output_domains(std::vector<std::pair<double, double>> domains) {
+  if (domains.size() != output_count_) throw std::invalid_argument("StudySession: one domain per output");
+  domains_ = std::move(domains);
+}
 
 StudySession::StudySession(std::string fingerprint, std::vector<std::vector<double>> rows, std::size_t outputs,
                            std::size_t block_rows)
@@ -79,12 +102,19 @@ void StudySession::Resume(const StudyStore& store) {
     row.std.resize(outputs);
     if (!(in >> row.failed_runs) || row.failed_runs < 0) refuse(0, "the checkpoint's body is damaged");
     if (max_failed_runs_ >= 0 && row.failed_runs > max_failed_runs_) {
-      refuse(0, "the checkpoint's row " + std::to_string(r) + " claims " + std::to_string(row.failed_runs) +
+      refuse(0, "the checkpoint's point " + std::to_string(r + 1) + " claims " + std::to_string(row.failed_runs) +
                     " failed runs of " + std::to_string(max_failed_runs_) + "; start again without --resume");
     }
     for (std::vector<double>* values : {&row.mean, &row.std}) {
       for (double& v : *values) {
         if (!(in >> word) || !ParseBits(word, v)) refuse(0, "the checkpoint's body is damaged");
+      }
+    }
+    for (std::size_t k = 0; k < domains_.size(); ++k) {
+      if (!InDomain(row.mean[k], row.std[k], domains_[k])) {
+        refuse(0, "the checkpoint's point " + std::to_string(r + 1) + " holds output " + std::to_string(k + 1) + " = " +
+                      Shortest(row.mean[k]) + " (sd " + Shortest(row.std[k]) +
+                      "), which no run can give; start again without --resume");
       }
     }
   }

@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace firetrack::sensitivity {
@@ -55,6 +56,11 @@ class StudySession {
   /// refused by Resume. Default: no bound.
   void set_max_failed_runs(int runs) { max_failed_runs_ = runs; }
 
+  /// The values each output can take, [lo, hi] (one pair per output); a checkpoint row with a
+  /// mean outside (NaN aside: a failed run), or a standard deviation negative or wider than
+  /// hi - lo, is refused by Resume. Default: no bound.
+  void set_output_domains(std::vector<std::pair<double, double>> domains);
+
   /// After Resume: evaluates again up to `count` of the resumed rows (the first, the last and
   /// evenly between) and throws core::InputError(label, 0, "--resume", ...) unless each gives
   /// the bits the checkpoint holds. The outputs are deterministic, so an edited checkpoint
@@ -79,6 +85,7 @@ class StudySession {
   std::size_t block_rows_;
   std::size_t done_ = 0;
   int max_failed_runs_ = -1;  // < 0: no bound
+  std::vector<std::pair<double, double>> domains_;  // empty: no bound
   std::vector<RowOutputs> outputs_;
 };
 

@@ -23,36 +23,43 @@ constexpr double kDegPerRad = 180.0 / std::numbers::pi;  // tilt outputs in degr
 constexpr std::string_view kGainsPrefix = "gains.";
 constexpr std::string_view kScenarioPrefix = "scenario.";
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 struct MetricEntry {
   const char* name;
   double (*get)(const RunMetrics&);
   bool needs_physical;
+  StudyOutputDomain domain;  // every value a run can give (NaN aside: a failed run)
 };
+
+constexpr StudyOutputDomain kShare{0.0, 1.0};           // fractions and coverages
+constexpr StudyOutputDomain kNonNegative{0.0, kInf};  // sizes, counts, powers drawn
+constexpr StudyOutputDomain kAny{-kInf, kInf};
 
 // metrics.json's scalar numbers, in its order (wall_time_s left out: it is the machine's).
 const std::vector<MetricEntry>& Metrics() {
   static const std::vector<MetricEntry> metrics = {
-      {"coverage_final", [](const RunMetrics& m) { return m.coverage_final; }, false},
-      {"coverage_mean", [](const RunMetrics& m) { return m.coverage_mean; }, false},
-      {"coverage_points_final", [](const RunMetrics& m) { return m.coverage_points_final; }, false},
-      {"energy_remaining", [](const RunMetrics& m) { return m.energy_remaining; }, false},
-      {"energy_remaining_idealised", [](const RunMetrics& m) { return m.energy_remaining_idealised; }, false},
-      {"energy_remaining_physical", [](const RunMetrics& m) { return m.energy_remaining_physical; }, true},
-      {"energy_remaining_uncrashed", [](const RunMetrics& m) { return m.energy_remaining_uncrashed; }, false},
-      {"mean_power_w", [](const RunMetrics& m) { return m.mean_power_w; }, false},
-      {"collisions", [](const RunMetrics& m) { return static_cast<double>(m.collisions); }, false},
-      {"crashed", [](const RunMetrics& m) { return static_cast<double>(m.crashed); }, false},
-      {"min_separation_m", [](const RunMetrics& m) { return m.min_separation_m; }, false},
-      {"distance_flown_m", [](const RunMetrics& m) { return m.distance_flown_m; }, false},
-      {"tracking_error_mps", [](const RunMetrics& m) { return m.tracking_error_mps; }, false},
-      {"max_tilt_rad", [](const RunMetrics& m) { return m.max_tilt_rad; }, false},
-      {"time_outside_aoi_s", [](const RunMetrics& m) { return m.time_outside_aoi_s; }, false},
-      {"setpoint_reversal_fraction", [](const RunMetrics& m) { return m.setpoint_reversal_fraction; }, false},
-      {"setpoint_saturation_fraction", [](const RunMetrics& m) { return m.setpoint_saturation_fraction; }, false},
-      {"tilt_p50_deg", [](const RunMetrics& m) { return m.tilt_p50_rad * kDegPerRad; }, false},
-      {"tilt_p90_deg", [](const RunMetrics& m) { return m.tilt_p90_rad * kDegPerRad; }, false},
-      {"steady_power_w", [](const RunMetrics& m) { return m.steady_power_w; }, true},
-      {"unsteady_power_w", [](const RunMetrics& m) { return m.unsteady_power_w; }, true},
+      {"coverage_final", [](const RunMetrics& m) { return m.coverage_final; }, false, kShare},
+      {"coverage_mean", [](const RunMetrics& m) { return m.coverage_mean; }, false, kShare},
+      {"coverage_points_final", [](const RunMetrics& m) { return m.coverage_points_final; }, false, kShare},
+      {"energy_remaining", [](const RunMetrics& m) { return m.energy_remaining; }, false, kShare},
+      {"energy_remaining_idealised", [](const RunMetrics& m) { return m.energy_remaining_idealised; }, false, kShare},
+      {"energy_remaining_physical", [](const RunMetrics& m) { return m.energy_remaining_physical; }, true, kShare},
+      {"energy_remaining_uncrashed", [](const RunMetrics& m) { return m.energy_remaining_uncrashed; }, false, kShare},
+      {"mean_power_w", [](const RunMetrics& m) { return m.mean_power_w; }, false, kNonNegative},
+      {"collisions", [](const RunMetrics& m) { return static_cast<double>(m.collisions); }, false, kNonNegative},
+      {"crashed", [](const RunMetrics& m) { return static_cast<double>(m.crashed); }, false, kNonNegative},
+      {"min_separation_m", [](const RunMetrics& m) { return m.min_separation_m; }, false, kNonNegative},
+      {"distance_flown_m", [](const RunMetrics& m) { return m.distance_flown_m; }, false, kNonNegative},
+      {"tracking_error_mps", [](const RunMetrics& m) { return m.tracking_error_mps; }, false, kNonNegative},
+      {"max_tilt_rad", [](const RunMetrics& m) { return m.max_tilt_rad; }, false, kNonNegative},
+      {"time_outside_aoi_s", [](const RunMetrics& m) { return m.time_outside_aoi_s; }, false, kNonNegative},
+      {"setpoint_reversal_fraction", [](const RunMetrics& m) { return m.setpoint_reversal_fraction; }, false, kShare},
+      {"setpoint_saturation_fraction", [](const RunMetrics& m) { return m.setpoint_saturation_fraction; }, false, kShare},
+      {"tilt_p50_deg", [](const RunMetrics& m) { return m.tilt_p50_rad * kDegPerRad; }, false, kNonNegative},
+      {"tilt_p90_deg", [](const RunMetrics& m) { return m.tilt_p90_rad * kDegPerRad; }, false, kNonNegative},
+      {"steady_power_w", [](const RunMetrics& m) { return m.steady_power_w; }, true, kNonNegative},
+      {"unsteady_power_w", [](const RunMetrics& m) { return m.unsteady_power_w; }, true, kAny},
   };
   return metrics;
 }
@@ -78,6 +85,17 @@ const std::vector<std::string>& StudyMetricNames() {
     return out;
   }();
   return names;
+}
+
+std::vector<StudyOutputDomain> StudyOutputDomains(const StudyBase& base) {
+  std::vector<StudyOutputDomain> domains;
+  for (std::size_t v = 0; v < base.variants.size(); ++v) {
+    for (const std::string& m : base.metrics) {
+      const MetricEntry* entry = FindMetric(m);
+      domains.push_back(entry != nullptr ? entry->domain : kAny);
+    }
+  }
+  return domains;
 }
 
 bool StudyMetricNeedsPhysical(std::string_view name) {

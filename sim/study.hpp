@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/gains.hpp"
@@ -24,6 +25,10 @@ namespace firetrack::sim {
 /// The metrics a study can ask for: the scalar numbers of metrics.json that do not depend
 /// on the machine (not wall_time_s), in metrics.json's names.
 const std::vector<std::string>& StudyMetricNames();
+
+/// The values an output can take, [lo, hi] (infinite ends: no bound); NaN aside, which a
+/// failed run gives.
+using StudyOutputDomain = std::pair<double, double>;
 
 /// Whether a metric needs physical energy (energy_remaining_physical, soc-based ones).
 bool StudyMetricNeedsPhysical(std::string_view name);
@@ -70,6 +75,11 @@ struct PointOutputs {
 /// Output names of `base`: metric names, with "_" + variant label when there are several
 /// variants.
 std::vector<std::string> StudyOutputNames(const StudyBase& base);
+
+/// The domain of each output of `base`, in StudyOutputNames' order: [0, 1] for coverages,
+/// energies remaining and fractions, [0, inf] for sizes, counts, tilts and powers drawn, any
+/// value for unsteady_power_w (a difference).
+std::vector<StudyOutputDomain> StudyOutputDomains(const StudyBase& base);
 
 /// Runs per point: variants x scenarios x replicates.
 std::size_t StudyJobsPerPoint(const StudyBase& base);

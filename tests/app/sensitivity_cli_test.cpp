@@ -388,4 +388,25 @@ TEST(SensitivityCliTest, AForgedCheckpointWithARecomputedSealIsRefusedOnResume) 
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 
+// A forged value in a point VerifyResumed does not fly again (point 6 of 24: it flies 1, 12
+// and 24) is refused when no run can give it: coverage_mean is a share, [0, 1].
+TEST(SensitivityCliTest, AForgedValueOutsideItsOutputsDomainIsRefusedInAnyPoint) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "m.yaml", MorrisStudy(20));
+  const fs::path out = dir.path() / "out";
+  ASSERT_EQ(RunFiretrack("sensitivity --study " + study.string() + " --out " + out.string(), dir.path() / "log").exit_code, 0);
+  constexpr core::SealKind kKind{"firetrack-study-checkpoint", 1, "--resume", "firetrack study checkpoint"};
+  std::string body = core::UnsealText(kKind, test::ReadAll(out / "checkpoint.txt"), "checkpoint");
+  std::size_t at = 0;
+  for (int line = 0; line < 2 + 5; ++line) at = body.find('\n', at) + 1;  // fingerprint, sizes, points 1-5
+  at = body.find(' ', at) + 1;                                            // past the failed runs: coverage_mean
+  body.replace(at, 16, core::Hex64(std::bit_cast<std::uint64_t>(1.7e308)));
+  WriteFile(out / "checkpoint.txt", core::SealText(kKind, body));
+  const test::RunOutcome run =
+      RunFiretrack("sensitivity --study " + study.string() + " --resume --out " + out.string(), dir.path() / "log2");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("point 6 holds output 1 = 1.7e+308"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("no run can give"), std::string::npos) << run.output;
+}
+
 }  // namespace firetrack

@@ -101,6 +101,39 @@ TEST(StudyEvaluatorTest, AnOutputPerModelWhenTheStudyFliesBoth) {
   EXPECT_EQ(StudyOutputNames(base), (std::vector<std::string>{"coverage_final_kinematic", "coverage_final_rigid_body"}));
 }
 
+// The domains a resumed checkpoint is held to (StudyOutputDomains) must hold every output a
+// run gives, or a true checkpoint would be refused: every metric of rigid-body physical runs
+// on two fires, a fleet of 4 and of 1 (no pair: min_separation_m has no finite value), lies in
+// its domain. Coverages and energies remaining are shares of a whole by definition (eq. 11,
+// 12), and sizes, counts, tilts and drawn powers cannot be negative.
+TEST(StudyEvaluatorTest, EveryOutputOfARealRunLiesInItsDomain) {
+  for (const int uavs : {kUavs, 1}) {
+    StudyBase base = Base(1);
+    base.variants = {{Dynamics::kRigidBody, EnergyModel::kPhysical, "rigid_body"}};
+    base.metrics = StudyMetricNames();
+    for (Scenario& s : base.scenarios) s.fleet.uav_count = uavs;
+    const StudyEvaluator evaluator(base);
+    const std::vector<StudyOutputDomain> domains = StudyOutputDomains(base);
+    ASSERT_EQ(domains.size(), base.metrics.size());
+    exec::ThreadExecutor executor(2);
+    const std::vector<PointOutputs> points = evaluator.EvaluateRows({{kNaN, kNaN}, {6.0, 12.0}}, executor);
+    for (const PointOutputs& p : points) {
+      ASSERT_EQ(p.failed_runs, 0);
+      for (std::size_t m = 0; m < domains.size(); ++m) {
+        if (std::isnan(p.mean[m])) continue;
+        EXPECT_GE(p.mean[m], domains[m].first) << base.metrics[m] << ", " << uavs << " UAVs";
+        EXPECT_LE(p.mean[m], domains[m].second) << base.metrics[m] << ", " << uavs << " UAVs";
+      }
+    }
+  }
+  StudyBase base = Base(1);
+  base.metrics = {"coverage_final", "unsteady_power_w", "distance_flown_m"};
+  const std::vector<StudyOutputDomain> domains = StudyOutputDomains(base);
+  EXPECT_EQ(domains[0], (StudyOutputDomain{0.0, 1.0}));
+  EXPECT_EQ(domains[1].first, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(domains[2], (StudyOutputDomain{0.0, std::numeric_limits<double>::infinity()}));
+}
+
 TEST(StudyEvaluatorTest, GenePathsNameTheChromosomeOrder) {
   EXPECT_EQ(GainsPathGene("gains.c1"), 0);
   EXPECT_EQ(GainsPathGene("gains.c10"), 9);
