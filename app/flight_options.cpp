@@ -38,6 +38,7 @@ FlightResolver::FlightResolver(const FlightOptions& o)
   if (!rigid && o.physics_hz > 0.0) {
     throw core::InputError("", 0, "--physics-hz", "sets the rigid-body physics rate; a kinematic run has none (add --dynamics rigid-body)");
   }
+  if (!rigid && !o.airframe.empty()) static_cast<void>(io::ReadAirframe(o.airframe));  // read and checked, not flown
 }
 
 void FlightResolver::Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunContext& context) {

@@ -49,6 +49,22 @@ Outcome Failure(int code, const std::string& message) {
   return {code, line};
 }
 
+// An error about a file that names no key, blamed on the option that named the file
+// ("x.yaml: key '--scenario': cannot open file"), or the positional argument whose directory
+// holds it (replay's run directory); unchanged when no option of `command` gave it.
+firetrack::core::InputError WithItsOption(const firetrack::core::InputError& e, const CLI::App& command) {
+  if (!e.key().empty() || e.file().empty()) return e;
+  for (const CLI::Option* option : command.get_options()) {
+    for (const std::string& value : option->results()) {
+      const bool named = e.file() == value || (option->get_positional() && e.file().rfind(value + "/", 0) == 0);
+      if (value.empty() || !named) continue;
+      const std::string name = option->get_positional() ? option->get_name() : "--" + option->get_lnames().front();
+      return firetrack::core::InputError(e.file(), e.line(), name, e.message());
+    }
+  }
+  return e;
+}
+
 // Parses the command line and runs one command; every failure becomes an exit code and one
 // message on stderr.
 Outcome RunCommandLine(int argc, char** argv, const firetrack::exec::MpiWorld& mpi) {
@@ -106,7 +122,11 @@ Outcome RunCommandLine(int argc, char** argv, const firetrack::exec::MpiWorld& m
     if (*sensitivity_cmd) app::RunSensitivity(sensitivity);
     if (*replay_cmd) app::RunReplay(replay);
   } catch (const core::InputError& e) {
-    return Failure(kExitBadInput, std::string("firetrack: error: ") + e.what());
+    const CLI::App* command = nullptr;
+    for (const CLI::App* c : {simulate_cmd, evaluate_cmd, evolve_cmd, reproduce_cmd, calibrate_cmd, sensitivity_cmd, replay_cmd}) {
+      if (*c) command = c;
+    }
+    return Failure(kExitBadInput, std::string("firetrack: error: ") + WithItsOption(e, *command).what());
   } catch (const exec::WorkerFailure& e) {
     return Failure(e.exit_code(), std::string("firetrack: run failed: ") + e.what());
   } catch (const core::RunError& e) {

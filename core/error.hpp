@@ -16,11 +16,13 @@ class InputError : public std::runtime_error {
       : std::runtime_error(Format(file, line, key, message)),
         file_(std::move(file)),
         line_(line),
-        key_(std::move(key)) {}
+        key_(std::move(key)),
+        message_(message) {}
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }  // what() without file, line and key
 
  private:
   static std::string Format(const std::string& file, int line, const std::string& key,
@@ -52,6 +54,7 @@ class InputError : public std::runtime_error {
   std::string file_;
   int line_;
   std::string key_;
+  std::string message_;
 };
 
 /// A run that could not complete (for instance a non-finite potential field).

@@ -18,9 +18,10 @@ bool file_output = true;  // set once at start-up (SetFileOutput), read afterwar
 
 constexpr mode_t kFileMode = 0644;  // rw-r--r-- before the umask, as a plain fopen would
 
-// Builds "cannot write '<path>': <reason>".
+// Builds "cannot write '<path>': <reason>", naming the file the run was to leave, not its
+// staging directory (ShownPath).
 core::RunError WriteError(const std::filesystem::path& path, const std::string& reason) {
-  return core::RunError("cannot write '" + path.string() + "': " + reason);
+  return core::RunError("cannot write '" + ShownPath(path).string() + "': " + reason);
 }
 
 // Removes the temporary file, ignoring errors (it may not exist).

@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/signal_cleanup.hpp"
 
 namespace firetrack::io {
 namespace {
@@ -63,7 +64,7 @@ cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned
 // Throws RunError naming `path` when `status` is not success.
 void Check(cairo_status_t status, const std::filesystem::path& path) {
   if (status != CAIRO_STATUS_SUCCESS) {
-    throw core::RunError("cannot render '" + path.string() +
+    throw core::RunError("cannot render '" + ShownPath(path).string() +
                          "': cairo: " + cairo_status_to_string(status));
   }
 }

@@ -306,4 +306,22 @@ std::vector<fs::path> RemoveLeftovers(const fs::path& out) {
   return removed;
 }
 
+fs::path ShownPath(const fs::path& path) {
+  fs::path shown;
+  bool changed = false;
+  for (const fs::path& part : path) {
+    const std::string name = part.string();
+    const std::size_t tag = name.find(kStagingTag);
+    if (tag == 0) {  // inside the output directory: the files land beside it
+      changed = true;
+    } else if (tag != std::string::npos && tag > 1 && name[0] == '.') {  // ".NAME" + tag: stands for NAME
+      shown /= name.substr(1, tag - 1);
+      changed = true;
+    } else {
+      shown /= part;
+    }
+  }
+  return changed ? shown : path;
+}
+
 }  // namespace firetrack::io

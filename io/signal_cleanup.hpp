@@ -87,6 +87,13 @@ std::string StagingDirPattern(std::string_view beside_name);
 /// The mkdtemp pattern of this process's writability probe: `.firetrack-probe-PID-XXXXXX`.
 std::string ProbeDirPattern();
 
+/// The path a user knows for `path`: a component that is a staging directory's name is
+/// taken out (`OUT/.firetrack-staging-PID-XXXXXX/f.csv` -> `OUT/f.csv`) or replaced by the
+/// output it stands beside (`/tmp/.fz.firetrack-staging-PID-XXXXXX/f.csv` ->
+/// `/tmp/fz/f.csv`), so that a message names the file the run was to leave. Other paths
+/// come back as they are.
+std::filesystem::path ShownPath(const std::filesystem::path& path);
+
 /// The PID in `name` if it is the name of a temporary. Inside an output directory
 /// (`beside_name` empty): `.firetrack-staging-PID-XXXXXX`, `.firetrack-probe-PID-XXXXXX`
 /// (XXXXXX: 6 letters or digits, as mkdtemp makes them) and `FILE.tmp-PID` (FILE not

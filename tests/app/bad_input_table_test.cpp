@@ -60,6 +60,13 @@ void AddFileCases(std::vector<BadInput>& c) {
   c.push_back({"gains_fifo", {{"g.yaml", "<fifo>"}}, kSimGains, {"{d}/g.yaml", "FIFO"}});
   c.push_back({"scenario_fifo", {{"s.yaml", "<fifo>"}}, kSim, {"{d}/s.yaml", "FIFO"}});
   c.push_back({"scenario_directory", {{"s.yaml", "<dir>"}}, kSim, {"{d}/s.yaml", "directory"}});
+  // A file that is not there is blamed on the option that named it.
+  c.push_back({"scenario_missing_names_its_option", {}, kSim, {"{d}/s.yaml", "key '--scenario'", "cannot open file"}});
+  c.push_back({"gains_missing_names_its_option", {}, kSimGains, {"{d}/g.yaml", "key '--gains'", "cannot open file"}});
+  c.push_back({"replay_run_dir_missing_names_it", {}, "replay {d}/gone", {"{d}/gone/metrics.json", "key 'RUN_DIR'"}});
+  // An --airframe given to a kinematic run is read and checked though not flown.
+  c.push_back({"airframe_missing_on_a_kinematic_run", {},
+               "simulate --scenario train-1 --gains hand-tuned --airframe {d}/a.yaml", {"{d}/a.yaml", "key '--airframe'"}});
   c.push_back({"experiment_fifo", {{"e.yaml", "<fifo>"}}, kEvolve, {"{d}/e.yaml", "FIFO"}});
   c.push_back({"airframe_dev_zero", {}, "simulate --scenario train-1 --gains hand-tuned --dynamics rigid-body --airframe /dev/zero",
                {"/dev/zero", "character device"}});

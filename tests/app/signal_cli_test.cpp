@@ -232,9 +232,11 @@ TEST(SignalCliTest, AFileSizeLimitFailsTheRunWithOneMessageNamingTheFileAndLeave
     ++messages;
   }
   EXPECT_EQ(messages, 1u) << output;
-  EXPECT_NE(output.find("firetrack: run failed: cannot write '" + temp.path().string() + "/"), std::string::npos)
+  // The file named is the one the run was to leave in --out, not its staging copy.
+  EXPECT_NE(output.find("firetrack: run failed: cannot write '" + out.string() + "/trajectory.csv': File too large"),
+            std::string::npos)
       << output;
-  EXPECT_NE(output.find("': File too large"), std::string::npos) << output;
+  EXPECT_EQ(output.find("firetrack-staging"), std::string::npos) << output;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(Temporaries(temp.path()), std::vector<fs::path>{});
 }

@@ -71,6 +71,14 @@ TEST(SignalCleanupTest, AStagedOutputRegistersItsStagingDirectoryAndParentsUntil
   EXPECT_FALSE(Registered(stage));
 }
 
+TEST(SignalCleanupTest, AMessageNamesTheFileTheRunWasToLeaveNotItsStagingCopy) {
+  EXPECT_EQ(ShownPath("/tmp/.fz.firetrack-staging-10994-abrsup/trajectory.csv"), fs::path("/tmp/fz/trajectory.csv"));
+  EXPECT_EQ(ShownPath("out/.firetrack-staging-7-Ab12cd/figs/final.png"), fs::path("out/figs/final.png"));
+  for (const char* plain : {"out/trajectory.csv", "/a/.hidden/b", "/a/firetrack-staging-1-abcdef/x"}) {
+    EXPECT_EQ(ShownPath(plain), fs::path(plain)) << plain;
+  }
+}
+
 TEST(SignalCleanupTest, LeftoverNamesAreOurPatternsExactly) {
   EXPECT_EQ(LeftoverPid(".firetrack-staging-123-aB3dE9"), 123);
   EXPECT_EQ(LeftoverPid(".firetrack-probe-7-000000"), 7);
