@@ -12,10 +12,10 @@
 #include "app/progress.hpp"
 #include "core/error.hpp"
 #include "app/parallel.hpp"
-#include "io/calibration_output.hpp"
-#include "io/config_reader.hpp"
-#include "io/output_paths.hpp"
-#include "io/staged_output.hpp"
+#include "output/calibration_output.hpp"
+#include "config/config_reader.hpp"
+#include "output/output_paths.hpp"
+#include "output/staged_output.hpp"
 #include "optimizer/calibration.hpp"
 #include "sim/calibration_flights.hpp"
 #include "sim/pack_mass.hpp"
@@ -111,20 +111,20 @@ void PrintRegimes(const sim::Airframe& airframe, const std::vector<sim::SteadyFl
 // only with --report.
 void RunCheck(const CalibrateOptions& o) {
   const auto start = Clock::now();
-  const io::AirframeSource source = io::ReadAirframeSource(o.airframe);
-  const sim::Airframe airframe = io::ParseAirframe(source.text, source.label);
-  std::optional<io::StagedOutput> report_stage;
+  const config::AirframeSource source = config::ReadAirframeSource(o.airframe);
+  const sim::Airframe airframe = config::ParseAirframe(source.text, source.label);
+  std::optional<output::StagedOutput> report_stage;
   std::filesystem::path report;
   if (!o.report.empty()) {
     report = OutputFile(o.report, "--report");
-    io::PathPlan paths;
+    output::PathPlan paths;
     paths.Input(o.airframe, "--airframe");
     paths.OutputFile(report, "--report");
     paths.Check();
     report_stage.emplace(DirectoryOf(report).string(), "--report");
   }
   const optimizer::CalibrationProblem regimes = Regimes(airframe);
-  io::CalibrationOutcome outcome;
+  output::CalibrationOutcome outcome;
   outcome.source = &source;
   outcome.problem = &regimes;
   outcome.settings.physics_hz = o.physics_hz;
@@ -139,7 +139,7 @@ void RunCheck(const CalibrateOptions& o) {
   outcome.model_w = sim::ModelCalibrationPowers_w(airframe);
   PrintRegimes(airframe, outcome.flights, outcome.model_w);
   outcome.wall_time_s = SecondsSince(start);
-  io::WriteCalibrationCheck(outcome, report_stage ? report_stage->dir() / report.filename() : std::filesystem::path());
+  output::WriteCalibrationCheck(outcome, report_stage ? report_stage->dir() / report.filename() : std::filesystem::path());
   if (report_stage) {
     report_stage->Commit();
     std::cerr << "  wrote " << report.string() << "\n";
@@ -173,8 +173,8 @@ void RunCalibrate(const CalibrateOptions& o) {
   const auto start = Clock::now();
   if (o.out.empty()) throw core::InputError("", 0, "--out", "is required (or give --check to fit nothing)");
   // Read and check every input before anything is flown or written.
-  const io::AirframeSource source = io::ReadAirframeSource(o.airframe);
-  const sim::Airframe airframe = io::ParseAirframe(source.text, source.label);
+  const config::AirframeSource source = config::ReadAirframeSource(o.airframe);
+  const sim::Airframe airframe = config::ParseAirframe(source.text, source.label);
   if (airframe.calibration.free.empty()) {
     throw core::InputError(source.label, 0, "calibration.free",
                            "lists no parameter to fit (`firetrack calibrate --check` flies the airframe as it is)");
@@ -186,17 +186,17 @@ void RunCalibrate(const CalibrateOptions& o) {
   }
   const std::filesystem::path out = OutputFile(o.out, "--out");
   const std::filesystem::path report = OutputFile(o.report.empty() ? (out.parent_path() / kReportName).string() : o.report, "--report");
-  io::PathPlan paths;
+  output::PathPlan paths;
   paths.Input(o.airframe, "--airframe");
   paths.OutputFile(out, "--out");
   paths.OutputFile(report, "--report");
   paths.Check();
   // Both files are staged and moved into place together at the end (io/staged_output.hpp).
-  io::StagedOutput out_stage(DirectoryOf(out).string(), "--out");
-  std::optional<io::StagedOutput> report_stage;
+  output::StagedOutput out_stage(DirectoryOf(out).string(), "--out");
+  std::optional<output::StagedOutput> report_stage;
   if (DirectoryOf(report) != DirectoryOf(out)) report_stage.emplace(DirectoryOf(report).string(), "--report");
   const std::filesystem::path& report_dir = report_stage ? report_stage->dir() : out_stage.dir();
-  io::CalibrationOutcome outcome;
+  output::CalibrationOutcome outcome;
   outcome.source = &source;
   outcome.free = airframe.calibration.free;
   outcome.settings.physics_hz = o.physics_hz;
@@ -221,8 +221,8 @@ void RunCalibrate(const CalibrateOptions& o) {
   outcome.model_w = sim::ModelCalibrationPowers_w(calibrated);
   outcome.pack = sim::ImpliedPackMass(calibrated);
   outcome.wall_time_s = SecondsSince(start);
-  const io::CalibrationRecord record =
-      io::WriteCalibration(outcome, out, report, out_stage.dir() / out.filename(), report_dir / report.filename());
+  const output::CalibrationRecord record =
+      output::WriteCalibration(outcome, out, report, out_stage.dir() / out.filename(), report_dir / report.filename());
   out_stage.Commit();
   if (report_stage) report_stage->Commit();
   std::cerr << "  fitted in " << fit.iterations << " iterations, " << record.flights << " flights, "

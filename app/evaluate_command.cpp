@@ -7,11 +7,11 @@
 #include "app/progress.hpp"
 #include "core/error.hpp"
 #include "app/parallel.hpp"
-#include "io/output_paths.hpp"
-#include "io/staged_output.hpp"
-#include "io/config_reader.hpp"
-#include "io/evaluation_output.hpp"
-#include "io/experiment_config.hpp"
+#include "output/output_paths.hpp"
+#include "output/staged_output.hpp"
+#include "config/config_reader.hpp"
+#include "output/evaluation_output.hpp"
+#include "config/experiment_config.hpp"
 #include "sim/batch.hpp"
 #include "sim/parameter_paths.hpp"
 
@@ -43,13 +43,13 @@ constexpr const char* kBoundaryTarget = "control.boundary_target";
 std::vector<std::pair<sim::Scenario, std::string>> ReadScenarios(const EvaluateOptions& o) {
   std::vector<std::pair<sim::Scenario, std::string>> out;
   if (!o.experiment.empty()) {
-    const io::ExperimentConfig e = io::ReadExperiment(o.experiment);
+    const config::ExperimentConfig e = config::ReadExperiment(o.experiment);
     for (const auto& [names, set] : {std::pair{&e.train_scenarios, "train"}, std::pair{&e.test_scenarios, "test"}}) {
-      for (const std::string& n : *names) out.emplace_back(io::ReadExperimentScenario(n, e, o.uavs, o.steps), set);
+      for (const std::string& n : *names) out.emplace_back(config::ReadExperimentScenario(n, e, o.uavs, o.steps), set);
     }
   } else {
     for (const std::string& n : o.scenarios) {
-      sim::Scenario s = io::ReadScenario(n);
+      sim::Scenario s = config::ReadScenario(n);
       if (o.uavs > 0) s.fleet.uav_count = o.uavs;
       if (o.steps > 0) s.steps = o.steps;
       out.emplace_back(std::move(s), "");
@@ -70,11 +70,11 @@ void RunEvaluate(const EvaluateOptions& options) {
     throw core::InputError("", 0, "--scenarios", "give either --scenarios or --experiment");
   }
   // Read and check every input before anything is written.
-  const core::Gains gains = io::ReadGains(o.gains);
+  const core::Gains gains = config::ReadGains(o.gains);
   FlightResolver flight(o.flight);
   sim::RunContext context;
   sim::Batch batch;
-  std::vector<io::EvaluationRow> rows;
+  std::vector<output::EvaluationRow> rows;
   for (auto& [scenario, set] : ReadScenarios(o)) {
     sim::Job job;
     job.gains = gains;
@@ -83,14 +83,14 @@ void RunEvaluate(const EvaluateOptions& options) {
     job.scenario = context.AddScenario(std::move(scenario));
     batch.push_back(job);
   }
-  io::PathPlan paths;
+  output::PathPlan paths;
   paths.Input(o.gains, "--gains");
   paths.Input(o.experiment, "--experiment");
   for (const std::string& n : o.scenarios) paths.Input(n, "--scenarios");
   paths.Input(o.flight.airframe, "--airframe");
-  paths.OutputDirectory(o.out, "--out", io::written::kEvaluate);
+  paths.OutputDirectory(o.out, "--out", output::written::kEvaluate);
   paths.Check();
-  io::StagedOutput staged(o.out);  // --out checked (and writable) before any run
+  output::StagedOutput staged(o.out);  // --out checked (and writable) before any run
   const std::filesystem::path& out = staged.out();
 
   std::cerr << "evaluate: " << batch.size() << " runs\n";
@@ -101,7 +101,7 @@ void RunEvaluate(const EvaluateOptions& options) {
         return context.scenario(batch[i].scenario).name + ", " + sim::DynamicsName(batch[i].dynamics);
       }));
   for (std::size_t i = 0; i < results.size(); ++i) rows[i].result = &results[i];
-  io::WriteEvaluationCsv(staged.dir() / "evaluation.csv", rows);
+  output::WriteEvaluationCsv(staged.dir() / "evaluation.csv", rows);
   staged.Commit();
   for (const sim::RunResult& r : results) {
     std::cerr << "  " << r.metrics.scenario << ": ";

@@ -10,19 +10,21 @@
 #include "app/parallel.hpp"
 #include "app/progress.hpp"
 #include "core/error.hpp"
-#include "io/atomic_file.hpp"
-#include "io/config_reader.hpp"
-#include "io/evolution_output.hpp"
-#include "io/signal_cleanup.hpp"
-#include "io/staged_output.hpp"
+#include "output/atomic_file.hpp"
+#include "config/config_reader.hpp"
+#include "output/evolution_output.hpp"
+#include "output/signal_cleanup.hpp"
+#include "output/staged_output.hpp"
 #include "sim/batch.hpp"
+#include "config/evolution_settings.hpp"
+#include "workflow/evolution_files.hpp"
 
 namespace firetrack::app {
-EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned threads, bool resume,
+EvolutionSummary EvolveExperiment(const config::ExperimentConfig& e, unsigned threads, bool resume,
                                   const std::filesystem::path& out, const std::string& label) {
   EvolutionSummary summary;
-  const optimizer::EvolutionSettings settings = io::EvolutionSettingsOf(e);
-  io::FileCheckpoint checkpoint(out / "checkpoint.txt");
+  const optimizer::EvolutionSettings settings = config::EvolutionSettingsOf(e);
+  output::FileCheckpoint checkpoint(out / "checkpoint.txt");
   // Read and checked once, before any work: a refused resume builds no fire, runs nothing.
   std::optional<optimizer::CheckedCheckpoint> stored;
   if (resume) stored = optimizer::EvolutionSession::ReadCheckpoint(settings, checkpoint);
@@ -33,7 +35,7 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
                                " asked for (--generations, or the experiment's optimizer.generations); give at least " +
                                std::to_string(stored->driver->generation()));
   }
-  io::CheckWritableDirectory(out.string());  // --out must take files, before the fires are built
+  output::CheckWritableDirectory(out.string());  // --out must take files, before the fires are built
   // The training fires, built once and shared by every evaluation on every thread.
   const auto start = Clock::now();
   sim::RunContext train;
@@ -44,7 +46,7 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   FlightResolver flights({.dynamics = sim::DynamicsName(e.dynamics), .airframe = "", .physics_hz = 0.0,
                           .energy = sim::EnergyModelName(e.energy), .field_mode = ""});
   for (const std::string& name : e.train_scenarios) {
-    sim::Scenario scenario = io::ReadExperimentScenario(name, e);
+    sim::Scenario scenario = config::ReadExperimentScenario(name, e);
     sim::Job job;
     flights.Resolve(scenario, job, train);
     train.AddScenario(std::move(scenario), job.airframe);
@@ -53,9 +55,9 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
   std::cerr << label << ": fitness runs: " << sim::DynamicsName(e.dynamics) << " with " << sim::EnergyModelName(e.energy)
             << " energy, " << e.steps << " steps, " << e.uav_count << " UAVs, " << e.train_scenarios.size()
             << " training fires\n";
-  io::EnsureDirectory(out);
-  io::RemoveLeftovers(out);  // temporaries of a run killed before it could clean up
-  io::RemoveFile(out / kDoneMarker);  // the set is incomplete until the end
+  output::EnsureDirectory(out);
+  output::RemoveLeftovers(out);  // temporaries of a run killed before it could clean up
+  output::RemoveFile(out / kDoneMarker);  // the set is incomplete until the end
   const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(threads);
   exec::Executor& executor = *executor_owner;
   optimizer::BatchFitness fitness = sim::MeanObjectivesFitness(train, executor, flight);
@@ -64,11 +66,11 @@ EvolutionSummary EvolveExperiment(const io::ExperimentConfig& e, unsigned thread
              : optimizer::EvolutionSession::Start(settings, std::move(fitness), checkpoint);
   if (resume) std::cerr << label << ": resuming after generation " << session.generation() << "\n";
   session.Run([&](const optimizer::EvolutionSession& s) {
-    io::WriteGenerationsCsv(out / "generations.csv", s.generations());
+    output::WriteGenerationsCsv(out / "generations.csv", s.generations());
     PrintGeneration(label, s);
   });
-  io::WriteEvolutionOutputs(out, session, e);
-  io::WriteFileAtomic(out / kDoneMarker, "firetrack evolve: complete after generation " +
+  workflow::WriteEvolutionOutputs(out, session, e);
+  output::WriteFileAtomic(out / kDoneMarker, "firetrack evolve: complete after generation " +
                                              std::to_string(session.generation()) + "\n");
   summary.front = session.Front();
   summary.balanced = session.BalancedIndex();

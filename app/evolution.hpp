@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/experiment_config.hpp"
+#include "config/experiment_config.hpp"
 #include "optimizer/evolution_session.hpp"
 
 namespace firetrack::app {
@@ -28,7 +28,7 @@ struct EvolutionSummary {
 /// into `out` (created if missing, and checked writable before any work; with `resume` the
 /// checkpoint must be there, and is read and checked first). Progress lines
 /// start with `label`. Each artifact is written atomically, then kDoneMarker.
-EvolutionSummary EvolveExperiment(const io::ExperimentConfig& experiment, unsigned threads, bool resume,
+EvolutionSummary EvolveExperiment(const config::ExperimentConfig& experiment, unsigned threads, bool resume,
                                   const std::filesystem::path& out, const std::string& label);
 
 }  // namespace firetrack::app

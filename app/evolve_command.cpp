@@ -6,8 +6,8 @@
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
 #include "core/error.hpp"
-#include "io/output_paths.hpp"
-#include "io/config_reader.hpp"
+#include "output/output_paths.hpp"
+#include "config/config_reader.hpp"
 
 namespace firetrack::app {
 
@@ -39,20 +39,20 @@ CLI::App* AddEvolveCommand(CLI::App& app, EvolveOptions& o) {
 }
 
 void RunEvolve(const EvolveOptions& o) {
-  io::ExperimentConfig e = io::ReadExperiment(o.experiment);
+  config::ExperimentConfig e = config::ReadExperiment(o.experiment);
   if (o.generations > 0) e.optimizer.generations = o.generations;
   if (o.population > 0) e.optimizer.population = o.population;
   if (o.seed >= 0) e.optimizer.seed = static_cast<std::uint32_t>(o.seed);
   if (!o.dynamics.empty()) e.dynamics = *sim::ParseDynamics(o.dynamics);
   if (!o.energy.empty()) e.energy = *sim::ParseEnergyModel(o.energy);
   if (o.steps > 0) e.steps = o.steps;
-  if (const std::string problem = io::FlightProblem(e); !problem.empty()) {
+  if (const std::string problem = config::FlightProblem(e); !problem.empty()) {
     throw core::InputError(o.experiment, 0, "--energy", problem + " (--dynamics, or the experiment's `dynamics`)");
   }
-  io::PathPlan paths;
+  output::PathPlan paths;
   paths.Input(o.experiment, "--experiment");
   for (const std::string& g : e.optimizer.initial_gains) paths.Input(g, "optimizer.initial_gains");
-  paths.OutputDirectory(o.out, "--out", io::written::kEvolve);
+  paths.OutputDirectory(o.out, "--out", output::written::kEvolve);
   paths.Check();
   const std::filesystem::path out(o.out);  // checked by EvolveExperiment before any work
   const EvolutionSummary r = EvolveExperiment(e, o.threads, o.resume, out, "evolve");

@@ -2,7 +2,7 @@
 
 #include "app/cli_checks.hpp"
 #include "core/error.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 
 namespace firetrack::app {
 
@@ -38,7 +38,7 @@ FlightResolver::FlightResolver(const FlightOptions& o)
   if (!rigid && o.physics_hz > 0.0) {
     throw core::InputError("", 0, "--physics-hz", "sets the rigid-body physics rate; a kinematic run has none (add --dynamics rigid-body)");
   }
-  if (!rigid && !o.airframe.empty()) static_cast<void>(io::ReadAirframe(o.airframe));  // read and checked, not flown
+  if (!rigid && !o.airframe.empty()) static_cast<void>(config::ReadAirframe(o.airframe));  // read and checked, not flown
 }
 
 void FlightResolver::Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunContext& context) {
@@ -60,7 +60,7 @@ void FlightResolver::Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunCon
       return;
     }
   }
-  job.airframe = static_cast<int>(context.AddAirframe(io::ReadAirframe(name)));
+  job.airframe = static_cast<int>(context.AddAirframe(config::ReadAirframe(name)));
   airframes_.emplace_back(name, job.airframe);
 }
 

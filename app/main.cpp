@@ -24,8 +24,8 @@
 #include "core/error.hpp"
 #include "exec/mpi_executor.hpp"
 #include "core/text.hpp"
-#include "io/atomic_file.hpp"
-#include "io/signal_cleanup.hpp"
+#include "output/atomic_file.hpp"
+#include "output/signal_cleanup.hpp"
 
 namespace {
 
@@ -165,12 +165,12 @@ int main(int argc, char** argv) {
   if (mpi.rank() != 0) {
     std::cout.rdbuf(&null_buffer);
     std::cerr.rdbuf(&null_buffer);
-    io::SetFileOutput(false);
+    output::SetFileOutput(false);
   }
   // SIGINT, SIGTERM, SIGHUP: remove what the run staged, say so, die of the signal; SIGXFSZ
   // ignored (a write past `ulimit -f` fails as a full disk does). After MPI_Init, whose
   // threads the handlers then serve too.
-  io::InstallSignalCleanup([](const std::string& line) { std::cerr << line << std::endl; });
+  output::InstallSignalCleanup([](const std::string& line) { std::cerr << line << std::endl; });
   Outcome outcome;
   try {
     app::SetMpiWorld(&mpi, exec::MpiExecutor::TimeoutFromEnvironment());

@@ -9,12 +9,12 @@
 #include "core/error.hpp"
 #include "core/param_table.hpp"
 #include "core/text.hpp"
-#include "io/atomic_file.hpp"
-#include "io/config_reader.hpp"
-#include "io/output_paths.hpp"
-#include "io/replay.hpp"
-#include "io/replay_input.hpp"
-#include "io/staged_output.hpp"
+#include "output/atomic_file.hpp"
+#include "config/config_reader.hpp"
+#include "output/output_paths.hpp"
+#include "replay/replay.hpp"
+#include "replay/replay_input.hpp"
+#include "output/staged_output.hpp"
 #include "sim/run_context.hpp"
 
 namespace firetrack::app {
@@ -29,14 +29,14 @@ sim::Scenario RunScenario(const ReplayOptions& o, const sim::RunMetrics& m, cons
   sim::Scenario scenario;
   if (o.scenario.empty()) {
     try {
-      scenario = io::ReadScenario(m.scenario);
+      scenario = config::ReadScenario(m.scenario);
     } catch (const core::InputError& e) {
       throw core::InputError(metrics_file, 0, "scenario", "names scenario '" + core::Printable(m.scenario) +
                                                               "', which is not a shipped one (" + e.what() +
                                                               "); pass the run's scenario file with --scenario");
     }
   } else {
-    scenario = io::ReadScenario(o.scenario);
+    scenario = config::ReadScenario(o.scenario);
   }
   if (scenario.dt_s != m.dt_s) {
     throw core::InputError(metrics_file, 0, "dt_s", "is " + core::FormatNumber(m.dt_s) + " s, the scenario's dt_s " +
@@ -78,22 +78,22 @@ void RunReplay(const ReplayOptions& o) {
     throw core::InputError(core::Printable(o.out), 0, "--out", "ends in '/'; give a file");
   }
   const std::filesystem::path out = o.out.empty() ? dir / "replay.html" : std::filesystem::path(o.out);
-  io::PathPlan paths;
+  output::PathPlan paths;
   paths.Input(dir / "trajectory.csv", "RUN_DIR's");
   paths.Input(dir / "metrics.json", "RUN_DIR's");
   if (!o.scenario.empty()) paths.Input(o.scenario, "--scenario");
   paths.OutputFile(out, "--out");
   paths.Check();
-  io::RecordedRun run = io::ReadRecordedRun(dir);
+  replay::RecordedRun run = replay::ReadRecordedRun(dir);
   const sim::RunMetrics& m = run.metrics;
   sim::RunContext context;
   const std::size_t index = context.AddScenario(RunScenario(o, m, metrics_file));
   // Staged in out's directory: a refused or failed replay leaves no file and no directory.
-  io::StagedOutput staged(out.has_parent_path() ? out.parent_path().string() : std::string("."), "--out");
+  output::StagedOutput staged(out.has_parent_path() ? out.parent_path().string() : std::string("."), "--out");
 
-  const io::ReplaySource source{context.scenario(index), context.history(index), m, run.trajectory,
+  const replay::ReplaySource source{context.scenario(index), context.history(index), m, run.trajectory,
                                 run.tilt_recorded, run.idealised_recorded};
-  const double fc = io::ReplayFinalCoverage(source);
+  const double fc = replay::ReplayFinalCoverage(source);
   if (!(std::abs(fc - m.coverage_final) <= kCoverageTolerance)) {
     throw core::InputError(metrics_file, 0, "coverage_final",
                            "is " + core::FormatNumber(m.coverage_final) + ", but the trajectory over scenario '" +
@@ -103,8 +103,8 @@ void RunReplay(const ReplayOptions& o) {
   std::cerr << "firetrack replay: " << m.scenario << ", " << m.uav_count << " UAVs, " << m.steps << " steps, "
             << sim::DynamicsName(m.dynamics) << ", " << sim::EnergyModelName(m.energy_model) << " energy"
             << (run.tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)") << "\n";
-  const int stride = o.stride > 0 ? o.stride : io::AutomaticReplayStride(source);
-  io::WriteReplay(staged.dir() / out.filename(), source, stride);
+  const int stride = o.stride > 0 ? o.stride : replay::AutomaticReplayStride(source);
+  replay::WriteReplay(staged.dir() / out.filename(), source, stride);
   staged.Commit();
   std::cerr << "  wrote " << out.string() << " (" << std::filesystem::file_size(out) / 1024 << " KiB, boundary every "
             << stride << " steps) in " << SecondsSince(start) << " s\n";

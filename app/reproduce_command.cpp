@@ -8,16 +8,18 @@
 #include "app/evolution.hpp"
 #include "app/progress.hpp"
 #include "app/parallel.hpp"
-#include "io/output_paths.hpp"
-#include "io/atomic_file.hpp"
-#include "io/config_reader.hpp"
-#include "io/evaluation_output.hpp"
-#include "io/evolution_output.hpp"
-#include "io/reproduction_report.hpp"
-#include "io/staged_output.hpp"
+#include "output/output_paths.hpp"
+#include "output/atomic_file.hpp"
+#include "config/config_reader.hpp"
+#include "output/evaluation_output.hpp"
+#include "output/evolution_output.hpp"
+#include "report/reproduction_report.hpp"
+#include "output/staged_output.hpp"
 #include "sim/batch.hpp"
 #include "sim/parameter_paths.hpp"
 #include "sim/reproduction.hpp"
+#include "config/gains_writer.hpp"
+#include "workflow/reproduction_files.hpp"
 
 namespace firetrack::app {
 
@@ -25,7 +27,7 @@ namespace {
 
 /// Every input of the experiment, read and checked before anything is written.
 struct ReproductionInputs {
-  io::ExperimentConfig experiment;
+  config::ExperimentConfig experiment;
   std::vector<sim::Scenario> scenarios;  // training, then testing
   std::vector<sim::Airframe> airframes;  // rigid body: each scenario's, else empty
   core::Gains hand_tuned;
@@ -33,22 +35,22 @@ struct ReproductionInputs {
 
 ReproductionInputs ReadInputs(const ReproduceOptions& o) {
   ReproductionInputs in;
-  in.experiment = io::ReadExperiment(o.experiment);
-  const io::ExperimentConfig& e = in.experiment;
+  in.experiment = config::ReadExperiment(o.experiment);
+  const config::ExperimentConfig& e = in.experiment;
   for (const auto* names : {&e.train_scenarios, &e.test_scenarios}) {
-    for (const std::string& n : *names) in.scenarios.push_back(io::ReadExperimentScenario(n, e));
+    for (const std::string& n : *names) in.scenarios.push_back(config::ReadExperimentScenario(n, e));
   }
   if (!o.kinematic_only) {
-    for (const sim::Scenario& s : in.scenarios) in.airframes.push_back(io::ReadAirframe(s.rigid_body.airframe));
+    for (const sim::Scenario& s : in.scenarios) in.airframes.push_back(config::ReadAirframe(s.rigid_body.airframe));
   }
-  in.hand_tuned = io::ReadGains("hand-tuned");
+  in.hand_tuned = config::ReadGains("hand-tuned");
   return in;
 }
 
 /// evaluation.csv (kinematic runs) or evaluation-rigid-body.csv (rigid-body runs).
 void WriteRuns(const std::filesystem::path& path, const sim::RunContext& context, const sim::ReproductionPlan& plan,
                const std::vector<sim::RunResult>& results, std::size_t train_count, bool rigid) {
-  std::vector<io::EvaluationRow> rows;
+  std::vector<output::EvaluationRow> rows;
   for (std::size_t j = 0; j < plan.keys.size(); ++j) {
     const sim::PlanKey& k = plan.keys[j];
     if ((k.dynamics == sim::Dynamics::kRigidBody) != rigid) continue;
@@ -56,10 +58,10 @@ void WriteRuns(const std::filesystem::path& path, const sim::RunContext& context
                     k.scenario < train_count ? "train" : "test",
                     k.gains == sim::PlanGains::kBalanced ? "balanced" : "hand-tuned"});
   }
-  if (!rows.empty()) io::WriteEvaluationCsv(path, rows);
+  if (!rows.empty()) output::WriteEvaluationCsv(path, rows);
 }
 
-io::EvolutionFacts Facts(const EvolutionSummary& evo) {
+report::EvolutionFacts Facts(const EvolutionSummary& evo) {
   const optimizer::Individual& b = evo.front.at(static_cast<std::size_t>(evo.balanced));
   return {evo.front.size(), b.coverage, b.energy_remaining,
           evo.front.empty() ? 0.0 : evo.front.front().energy_remaining - evo.front.back().energy_remaining,
@@ -91,23 +93,23 @@ CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& o) {
 void RunReproduce(const ReproduceOptions& o) {
   const auto start = Clock::now();
   ReproductionInputs in = ReadInputs(o);
-  const io::ExperimentConfig& e = in.experiment;
-  io::PathPlan paths;
+  const config::ExperimentConfig& e = in.experiment;
+  output::PathPlan paths;
   paths.Input(o.experiment, "--experiment");
-  paths.OutputDirectory(o.out, "--out", io::written::kReproduce, io::written::kReproduceSubdirectories);
+  paths.OutputDirectory(o.out, "--out", output::written::kReproduce, output::written::kReproduceSubdirectories);
   paths.Check();
-  io::StagedOutput staged(o.out);  // --out checked (and writable) before any run; filled at the end
+  output::StagedOutput staged(o.out);  // --out checked (and writable) before any run; filled at the end
   const std::filesystem::path& out = staged.dir();
-  io::EnsureDirectory(out / "evolve");
-  io::EnsureDirectory(out / "figures");
-  io::ReproductionTimes times;
+  output::EnsureDirectory(out / "evolve");
+  output::EnsureDirectory(out / "figures");
+  report::ReproductionTimes times;
 
   // 1. Evolve on the training scenarios.
   const EvolutionSummary evo = EvolveExperiment(e, o.threads, false, out / "evolve", "reproduce: evolve");
   times.training_fires_s = evo.fire_history_s;
   times.evolution_s = evo.evolution_s;
   const optimizer::Individual& balanced = evo.front.at(static_cast<std::size_t>(evo.balanced));
-  io::WriteFileAtomic(out / "balanced.yaml", io::GainsYaml(balanced.gains, e.name + "-balanced",
+  output::WriteFileAtomic(out / "balanced.yaml", config::GainsYaml(balanced.gains, e.name + "-balanced",
                                                            "balanced solution of firetrack reproduce, experiment " +
                                                                e.name + ", seed " + std::to_string(e.optimizer.seed)));
 
@@ -141,11 +143,11 @@ void RunReproduce(const ReproduceOptions& o) {
 
   // 3. Figures, 4. the report.
   const auto figures_start = Clock::now();
-  io::RenderReproductionFigures(out / "figures", context, settings, plan, results);
+  workflow::RenderReproductionFigures(out / "figures", context, settings, plan, results);
   times.figures_s = SecondsSince(figures_start);
   times.total_s = SecondsSince(start);
   const sim::ReproductionSummary summary = sim::SummariseReproduction(context, settings, plan, results);
-  io::WriteFileAtomic(out / "report.md", io::ReproductionMarkdown(e, Facts(evo), summary, times));
+  output::WriteFileAtomic(out / "report.md", report::ReproductionMarkdown(e, Facts(evo), summary, times));
   staged.Commit();
   std::fprintf(stderr,
                "reproduce: time: training fires %.1f s, evolution %.1f s, all fires %.1f s, %zu runs %.1f s, figures "

@@ -6,20 +6,20 @@
 #include "app/cli_checks.hpp"
 #include "app/study.hpp"
 #include "core/error.hpp"
-#include "io/output_paths.hpp"
-#include "io/study_schema.hpp"
-#include "io/config_reader.hpp"
+#include "output/output_paths.hpp"
+#include "config/study_schema.hpp"
+#include "config/config_reader.hpp"
 
 namespace firetrack::app {
 
 namespace {
 
 // An override for a method the study does not use is refused: it would change nothing.
-void RequireMethod(const io::StudyConfig& s, io::StudyMethod method, const char* option) {
+void RequireMethod(const config::StudyConfig& s, config::StudyMethod method, const char* option) {
   if (s.method != method) {
     throw core::InputError("", 0, option,
-                           std::string("applies to method ") + io::StudyMethodName(method) + "; study " + s.name +
-                               " (" + s.source + ") uses method " + io::StudyMethodName(s.method));
+                           std::string("applies to method ") + config::StudyMethodName(method) + "; study " + s.name +
+                               " (" + s.source + ") uses method " + config::StudyMethodName(s.method));
   }
 }
 
@@ -43,24 +43,24 @@ CLI::App* AddSensitivityCommand(CLI::App& app, SensitivityOptions& o) {
 }
 
 void RunSensitivity(const SensitivityOptions& o) {
-  io::StudyConfig s = io::ReadStudy(o.study);
-  io::PathPlan paths;
+  config::StudyConfig s = config::ReadStudy(o.study);
+  output::PathPlan paths;
   paths.Input(o.study, "--study");
-  paths.OutputDirectory(o.out, "--out", io::written::kSensitivity);
+  paths.OutputDirectory(o.out, "--out", output::written::kSensitivity);
   paths.Check();
   if (o.trajectories > 0) {
-    RequireMethod(s, io::StudyMethod::kMorris, "--trajectories");
+    RequireMethod(s, config::StudyMethod::kMorris, "--trajectories");
     s.morris.trajectories = o.trajectories;
   }
   if (o.base_samples > 0) {
-    RequireMethod(s, io::StudyMethod::kSobol, "--base-samples");
+    RequireMethod(s, config::StudyMethod::kSobol, "--base-samples");
     s.sobol.base_samples = o.base_samples;
   }
   if (o.points > 0) {
-    RequireMethod(s, io::StudyMethod::kOat, "--points");
+    RequireMethod(s, config::StudyMethod::kOat, "--points");
     s.oat.points = o.points;
   }
-  if (s.model == io::StudyModel::kIshigami && (o.steps > 0 || o.replicates > 0)) {
+  if (s.model == config::StudyModel::kIshigami && (o.steps > 0 || o.replicates > 0)) {
     throw core::InputError("", 0, o.steps > 0 ? "--steps" : "--replicates",
                            "model ishigami runs no simulation, so it has no steps or replicates");
   }
@@ -68,12 +68,12 @@ void RunSensitivity(const SensitivityOptions& o) {
   if (o.replicates > 0) s.replicates = o.replicates;
   // Sizes that drive allocation, checked before anything is built (the file's keys as
   // --trajectories, --base-samples, --points and --replicates left them).
-  if (const io::StudySize size = io::StudySizeOf(s); !size.problem.empty()) {
+  if (const config::StudySize size = config::StudySizeOf(s); !size.problem.empty()) {
     throw core::InputError(s.source, 0, size.key, size.problem);
   }
   const std::filesystem::path out(o.out);
   const StudySummary r = RunStudy(s, o.threads, o.resume, out, "sensitivity");
-  std::cerr << "sensitivity: " << s.name << ", " << io::StudyMethodName(s.method) << ", " << r.rows << " points ("
+  std::cerr << "sensitivity: " << s.name << ", " << config::StudyMethodName(s.method) << ", " << r.rows << " points ("
             << r.rows_resumed << " from the checkpoint), " << r.runs << " runs in " << r.wall_s << " s; wrote "
             << out.string() << "\n";
 }

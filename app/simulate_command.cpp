@@ -8,11 +8,12 @@
 #include "app/cli_checks.hpp"
 #include "app/progress.hpp"
 #include "app/replay_command.hpp"
-#include "io/output_paths.hpp"
-#include "io/staged_output.hpp"
-#include "io/config_reader.hpp"
-#include "io/simulation_output.hpp"
+#include "output/output_paths.hpp"
+#include "output/staged_output.hpp"
+#include "config/config_reader.hpp"
+#include "output/simulation_output.hpp"
 #include "sim/batch.hpp"
+#include "workflow/simulation_files.hpp"
 
 namespace firetrack::app {
 
@@ -40,22 +41,22 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateOptions& o) {
 
 void RunSimulate(const SimulateOptions& o) {
   // Read and check every input before anything is written.
-  sim::Scenario scenario = io::ReadScenario(o.scenario);
+  sim::Scenario scenario = config::ReadScenario(o.scenario);
   sim::Job job;
-  job.gains = io::ReadGains(o.gains);
+  job.gains = config::ReadGains(o.gains);
   job.record = {.trajectory = true, .tracks = true};
   job.replicate = o.replicate;
   if (o.uavs > 0) scenario.fleet.uav_count = o.uavs;
   if (o.steps > 0) scenario.steps = o.steps;
   sim::RunContext context;
   FlightResolver(o.flight).Resolve(scenario, job, context);
-  io::PathPlan paths;
+  output::PathPlan paths;
   paths.Input(o.scenario, "--scenario");
   paths.Input(o.gains, "--gains");
   paths.Input(o.flight.airframe, "--airframe");
-  paths.OutputDirectory(o.out, "--out", io::written::kSimulate);
+  paths.OutputDirectory(o.out, "--out", output::written::kSimulate);
   paths.Check();
-  io::StagedOutput staged(o.out);  // --out checked (and writable) before the run
+  output::StagedOutput staged(o.out);  // --out checked (and writable) before the run
   const std::filesystem::path& out = staged.out();
 
   std::cerr << "firetrack simulate: " << scenario.name << ", " << scenario.fleet.uav_count << " UAVs, "
@@ -67,7 +68,7 @@ void RunSimulate(const SimulateOptions& o) {
   std::cerr << "\n";
   const auto fire_start = Clock::now();
   job.scenario = context.AddScenario(scenario);
-  const io::RunProvenance provenance{o.gains, SecondsSince(fire_start)};
+  const output::RunProvenance provenance{o.gains, SecondsSince(fire_start)};
   std::cerr << "  fire history: " << provenance.fire_history_s << " s\n";
 
   const auto run_start = Clock::now();
@@ -96,7 +97,7 @@ void RunSimulate(const SimulateOptions& o) {
   }
   std::cerr << "\n";
 
-  io::WriteSimulationOutputs(staged.dir(), context.scenario(job.scenario), job.gains, context.history(job.scenario), result,
+  workflow::WriteSimulationOutputs(staged.dir(), context.scenario(job.scenario), job.gains, context.history(job.scenario), result,
                              provenance, {.write = !o.no_replay, .stride = o.replay_stride});
   staged.Commit();
   std::cerr << "  wrote " << (out / "metrics.json").string() << ", trajectory.csv, final.png, final.svg"

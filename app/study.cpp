@@ -12,25 +12,26 @@
 #include "app/progress.hpp"
 #include "core/error.hpp"
 #include "app/parallel.hpp"
-#include "io/atomic_file.hpp"
-#include "io/config_reader.hpp"
-#include "io/evolution_output.hpp"
-#include "io/signal_cleanup.hpp"
-#include "io/staged_output.hpp"
-#include "io/study_output.hpp"
+#include "output/atomic_file.hpp"
+#include "config/config_reader.hpp"
+#include "output/evolution_output.hpp"
+#include "output/signal_cleanup.hpp"
+#include "output/staged_output.hpp"
+#include "output/study_output.hpp"
 #include "sensitivity/ishigami.hpp"
 #include "sensitivity/noise_floor.hpp"
 #include "sensitivity/study_session.hpp"
 #include "sim/parameter_paths.hpp"
 #include "sim/study.hpp"
+#include "workflow/study_files.hpp"
 
 namespace firetrack::app {
 
 namespace {
 
 namespace fs = std::filesystem;
-using io::StudyConfig;
-using io::StudyMethod;
+using config::StudyConfig;
+using config::StudyMethod;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kCheckpointName = "checkpoint.txt";
@@ -53,7 +54,7 @@ struct Design {
 
 std::vector<sensitivity::Factor> Factors(const StudyConfig& c) {
   std::vector<sensitivity::Factor> factors;
-  for (const io::StudyParameter& p : c.parameters) factors.push_back(p.factor);
+  for (const config::StudyParameter& p : c.parameters) factors.push_back(p.factor);
   return factors;
 }
 
@@ -61,7 +62,7 @@ std::vector<sensitivity::Factor> Factors(const StudyConfig& c) {
 std::vector<sim::Scenario> BaseScenarios(const StudyConfig& c) {
   std::vector<sim::Scenario> scenarios;
   for (const std::string& name : c.scenarios) {
-    sim::Scenario s = io::ReadScenario(name);
+    sim::Scenario s = config::ReadScenario(name);
     if (c.uav_count > 0) s.fleet.uav_count = c.uav_count;
     if (c.steps > 0) s.steps = c.steps;
     if (const core::Verdict v = sim::ScenarioVerdict(s)) {
@@ -76,9 +77,9 @@ sim::StudyBase MakeBase(const StudyConfig& c) {
   sim::StudyBase base;
   base.scenarios = BaseScenarios(c);
   for (const sim::Scenario& s : base.scenarios) {
-    base.airframes.push_back(io::ReadAirframe(c.airframe.empty() ? s.rigid_body.airframe : c.airframe));
+    base.airframes.push_back(config::ReadAirframe(c.airframe.empty() ? s.rigid_body.airframe : c.airframe));
   }
-  base.gains = io::ReadGains(c.gains);
+  base.gains = config::ReadGains(c.gains);
   for (sim::Dynamics d : c.dynamics) {
     const sim::EnergyModel e = d == sim::Dynamics::kRigidBody ? c.energy : sim::EnergyModel::kIdealised;
     std::string label = sim::DynamicsName(d);
@@ -86,7 +87,7 @@ sim::StudyBase MakeBase(const StudyConfig& c) {
     base.variants.push_back({d, e, label});
   }
   base.replicates = c.replicates;
-  for (const io::StudyParameter& p : c.parameters) base.parameters.push_back(p.factor.name);
+  for (const config::StudyParameter& p : c.parameters) base.parameters.push_back(p.factor.name);
   base.metrics = c.outputs;
   return base;
 }
@@ -95,7 +96,7 @@ sim::StudyBase MakeBase(const StudyConfig& c) {
 /// its airframe's, the gains'; the middle of the bounds for the Ishigami model.
 std::vector<double> BaseValues(const StudyConfig& c, const sim::StudyBase* base) {
   std::vector<double> values;
-  for (const io::StudyParameter& p : c.parameters) {
+  for (const config::StudyParameter& p : c.parameters) {
     const std::string& path = p.factor.name;
     if (base == nullptr) {
       values.push_back(sensitivity::FromUnit(p.factor, 0.5));
@@ -154,7 +155,7 @@ Design MakeDesign(const StudyConfig& c, const std::vector<double>& base_values) 
 /// Everything the rows' outputs depend on, as text (the checkpoint's fingerprint).
 std::string Fingerprint(const StudyConfig& c, const Design& d, const std::vector<std::string>& outputs) {
   // Appends, not operator+ chains: GCC 12 at -O3 warns falsely (-Wrestrict) on those.
-  std::string text = io::StudyMethodName(c.method);
+  std::string text = config::StudyMethodName(c.method);
   const auto word = [&text](const std::string& key, const std::string& value) {
     text += ' ';
     text += key;
@@ -253,8 +254,8 @@ sensitivity::RowsFunction MakeRowsFunction(const sim::StudyEvaluator* evaluator,
   };
 }
 
-io::StudyOutputIndices Analyze(const StudyConfig& c, const Design& d, const io::StudyOutcome& o, std::size_t output) {
-  io::StudyOutputIndices x;
+output::StudyOutputIndices Analyze(const StudyConfig& c, const Design& d, const output::StudyOutcome& o, std::size_t output) {
+  output::StudyOutputIndices x;
   x.output = o.outputs[output];
   std::vector<double> y, s;
   for (std::size_t r = 0; r < o.mean.size(); ++r) {
@@ -327,14 +328,14 @@ std::vector<std::string> BaseDescription(const StudyConfig& c, const sim::StudyB
 constexpr std::size_t kVerifiedRows = 3;
 
 StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const fs::path& out, const std::string& label) {
-  const bool simulation = c.model == io::StudyModel::kSimulation;
+  const bool simulation = c.model == config::StudyModel::kSimulation;
   std::optional<sim::StudyBase> base;
   if (simulation) base = MakeBase(c);
   const Design design = MakeDesign(c, BaseValues(c, base ? &*base : nullptr));
   if (base) CheckDesign(c, *base, design);  // every sample, before any work
   const std::vector<std::string> outputs = base ? sim::StudyOutputNames(*base) : c.outputs;
   const std::size_t jobs_per_point = base ? sim::StudyJobsPerPoint(*base) : 1;
-  io::FileCheckpoint store(out / kCheckpointName);
+  output::FileCheckpoint store(out / kCheckpointName);
   const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(threads);
   exec::Executor& executor = *executor_owner;
   sensitivity::StudySession session(Fingerprint(c, design, outputs), design.run_rows, outputs.size(),
@@ -342,7 +343,7 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   session.set_max_failed_runs(static_cast<int>(jobs_per_point));
   if (base) session.set_output_domains(sim::StudyOutputDomains(*base));
   if (resume) session.Resume(store);  // read and checked before anything is built or written
-  io::CheckWritableDirectory(out.string());
+  output::CheckWritableDirectory(out.string());
   // The fires, built once and shared by every run on every thread.
   std::unique_ptr<sim::StudyEvaluator> evaluator;
   if (base) evaluator = std::make_unique<sim::StudyEvaluator>(*base);
@@ -350,9 +351,9 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
     StudyProgress check(label + " (checking the checkpoint)", kVerifiedRows, jobs_per_point);
     session.VerifyResumed(MakeRowsFunction(evaluator.get(), executor, check, design.oat_base), store.label(), kVerifiedRows);
   }
-  io::EnsureDirectory(out);
-  io::RemoveLeftovers(out);  // temporaries of a run killed before it could clean up
-  io::RemoveFile(out / kDoneMarker);
+  output::EnsureDirectory(out);
+  output::RemoveLeftovers(out);  // temporaries of a run killed before it could clean up
+  output::RemoveFile(out / kDoneMarker);
   StudySummary summary{design.run_rows.size(), session.rows_done(), 0, 0.0};
   if (resume) std::cerr << label << ": resuming after point " << session.rows_done() << "/" << summary.rows << "\n";
   StudyProgress progress(label, design.run_rows.size(), jobs_per_point);
@@ -361,7 +362,7 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
               [&progress](const sensitivity::StudySession& s) { progress.StartBlock(s.rows_done()); });
   summary.runs = progress.runs();
   summary.wall_s = progress.elapsed_s();
-  io::StudyOutcome o;
+  output::StudyOutcome o;
   o.config = &c;
   o.factors = Factors(c);
   o.samples = design.physical;
@@ -377,8 +378,8 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   o.jobs_per_point = static_cast<int>(jobs_per_point);
   o.wall_s = summary.wall_s;
   o.threads = static_cast<unsigned>(executor.concurrency());
-  io::WriteStudyOutputs(out, o);
-  io::WriteFileAtomic(out / kDoneMarker, "firetrack sensitivity: complete, " + std::to_string(summary.rows) + " points\n");
+  workflow::WriteStudyOutputs(out, o);
+  output::WriteFileAtomic(out / kDoneMarker, "firetrack sensitivity: complete, " + std::to_string(summary.rows) + " points\n");
   return summary;
 }
 

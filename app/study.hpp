@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "io/study_config.hpp"
+#include "config/study_config.hpp"
 
 namespace firetrack::app {
 
@@ -24,7 +24,7 @@ struct StudySummary {
 /// the study file), `out` is checked writable, the checkpoint (with `resume`) read and
 /// checked first. Progress lines start with `label`. Each artifact is written atomically,
 /// then the done marker (app/evolution.hpp).
-StudySummary RunStudy(const io::StudyConfig& study, unsigned threads, bool resume, const std::filesystem::path& out,
+StudySummary RunStudy(const config::StudyConfig& study, unsigned threads, bool resume, const std::filesystem::path& out,
                       const std::string& label);
 
 }  // namespace firetrack::app

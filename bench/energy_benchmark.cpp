@@ -37,7 +37,7 @@
 #include "dynamics/rigid_body_fleet.hpp"
 #include "energy/rotor_power.hpp"
 #include "fire/fire_history.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/flight_model.hpp"
 #include "sim/simulation.hpp"
 
@@ -50,7 +50,7 @@ constexpr int kRunSteps = 500;  // high-level steps of the shortened train-1 [1 
 constexpr int kRounds = 3;       // A B B A rounds per measurement (this VM is noisy: report the median too)
 
 sim::Scenario ShortTrain1() {
-  sim::Scenario s = io::ReadScenario("train-1");
+  sim::Scenario s = config::ReadScenario("train-1");
   s.steps = kRunSteps;
   return s;
 }
@@ -65,8 +65,8 @@ void BM_EnergyShareOfRigidBodyRun(benchmark::State& state) {
   sim::Scenario s = ShortTrain1();
   // Argument 1: the rotor power model at every physics step instead of the default rate.
   if (state.range(0) == 1) s.rigid_body.power_sample_hz = s.rigid_body.physics_hz;
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const sim::Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const sim::FlightModel ideal{sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kIdealised};
   const sim::FlightModel physical{sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kPhysical};
@@ -155,8 +155,8 @@ class TimedObserver final : public core::PhysicsObserver {
 void BM_EnergyShareInOneRun(benchmark::State& state) {
   sim::Scenario s = ShortTrain1();
   if (state.range(0) == 1) s.rigid_body.power_sample_hz = s.rigid_body.physics_hz;
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const sim::Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   double run_ns = 0.0, observer_ns = 0.0, battery_ns = 0.0, clock_ns = 0.0;
   for (auto _ : state) {
@@ -215,7 +215,7 @@ const std::vector<core::RigidBodyState>& RecordedStates(const sim::Airframe& air
     sim::Scenario s = ShortTrain1();
     s.steps = 102;
     const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-    const core::Gains gains = io::ReadGains("hand-tuned");
+    const core::Gains gains = config::ReadGains("hand-tuned");
     const sim::RunModel model(s, gains, history, {sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kIdealised});
     sim::RunState run(model);
     const long hz = std::lround(s.rigid_body.physics_hz);
@@ -228,11 +228,11 @@ const std::vector<core::RigidBodyState>& RecordedStates(const sim::Airframe& air
 }
 
 void BM_RotorPowerPerUavStep(benchmark::State& state) {
-  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  const sim::Airframe airframe = config::ReadAirframe("paper-quad");
   const std::vector<core::RigidBodyState>& states = RecordedStates(airframe);
   constexpr int kUavs = 15;
   std::vector<energy::RotorPowerModel> models(kUavs, energy::RotorPowerModel(airframe.power, airframe.physics));
-  const core::Vec3 wind = sim::WindOnUavs_W(io::ReadScenario("train-1"));
+  const core::Vec3 wind = sim::WindOnUavs_W(config::ReadScenario("train-1"));
   double sum_w = 0.0;
   Clock::duration elapsed{};
   for (auto _ : state) {
@@ -249,7 +249,7 @@ void BM_RotorPowerPerUavStep(benchmark::State& state) {
 }
 
 void BM_BatteryPerUavStep(benchmark::State& state) {
-  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  const sim::Airframe airframe = config::ReadAirframe("paper-quad");
   energy::BatteryModel battery(airframe.battery);
   constexpr int kSteps = 600;  // 10 minutes of 1 s steps, well within the pack
   Clock::duration elapsed{};
@@ -277,7 +277,7 @@ void BM_BatteryPerUavStep(benchmark::State& state) {
 
 // The same for a fleet's batteries in one stacked CVODE integration (what a run uses).
 void BM_BatteryBankPerUavStep(benchmark::State& state) {
-  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  const sim::Airframe airframe = config::ReadAirframe("paper-quad");
   constexpr int kUavs = 15;
   constexpr int kSteps = 600;
   energy::BatteryBank bank(airframe.battery, kUavs);

@@ -28,7 +28,7 @@
 #include "bench/thread_cpu_clock.hpp"
 #include "dynamics/kinematic_fleet.hpp"
 #include "fire/fire_history.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/association.hpp"
 #include "sim/metrics.hpp"
 #include "sim/simulation.hpp"
@@ -45,7 +45,7 @@ constexpr int kSmallRunsPerHalf = 4;  // small-fleet runs before and after each 
 constexpr int kScalingRounds = 3;  // rounds per measurement (this VM is noisy: report the median too)
 
 void BM_FireHistoryBuild(benchmark::State& state, const std::string& name) {
-  const sim::Scenario s = io::ReadScenario(name);
+  const sim::Scenario s = config::ReadScenario(name);
   std::size_t points = 0;
   for (auto _ : state) {
     const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
@@ -57,8 +57,8 @@ void BM_FireHistoryBuild(benchmark::State& state, const std::string& name) {
 }
 
 void BM_KinematicRun(benchmark::State& state, const std::string& name) {
-  const sim::Scenario s = io::ReadScenario(name);
-  const core::Gains gains = io::ReadGains("hand-tuned");
+  const sim::Scenario s = config::ReadScenario(name);
+  const core::Gains gains = config::ReadGains("hand-tuned");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   double coverage = 0.0;
   for (auto _ : state) {
@@ -77,14 +77,14 @@ void BM_KinematicRun(benchmark::State& state, const std::string& name) {
 }
 
 sim::Scenario Train1WithFleet(int uavs) {
-  sim::Scenario s = io::ReadScenario("train-1");
+  sim::Scenario s = config::ReadScenario("train-1");
   s.fleet.uav_count = uavs;
   return s;
 }
 
 void BM_KinematicFleetScaling(benchmark::State& state) {
   const sim::Scenario small = Train1WithFleet(kSmallFleet), large = Train1WithFleet(kLargeFleet);
-  const core::Gains gains = io::ReadGains("hand-tuned");
+  const core::Gains gains = config::ReadGains("hand-tuned");
   const fire::FireHistory history(small.fire, small.aoi, small.steps, small.dt_s);  // the same fire
   double coverage_small = 0.0, coverage_large = 0.0;
   // Thread CPU time of `runs` runs of `s`; the result is used, so no call can be elided.
@@ -132,7 +132,7 @@ void Timed(Clock::duration& sum, F&& phase) {
 
 void BM_KinematicStepPhases(benchmark::State& state) {
   const sim::Scenario s = Train1WithFleet(static_cast<int>(state.range(0)));
-  const core::Gains gains = io::ReadGains("hand-tuned");
+  const core::Gains gains = config::ReadGains("hand-tuned");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const sim::RunModel model(s, gains, history, sim::FlightModel{});
   Clock::duration associate{}, field{}, coverage{}, step{};

@@ -24,8 +24,8 @@
 #include "core/sealed_text.hpp"
 #include "exec/mpi_executor.hpp"
 #include "exec/thread_executor.hpp"
-#include "io/config_reader.hpp"
-#include "io/experiment_config.hpp"
+#include "config/config_reader.hpp"
+#include "config/experiment_config.hpp"
 #include "sim/batch.hpp"
 
 namespace {
@@ -64,10 +64,10 @@ double CpuSeconds() {
 double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 void Evaluations(const Options& o, exec::Executor& executor, bool print) {
-  io::ExperimentConfig e = io::ReadExperiment("paper");
+  config::ExperimentConfig e = config::ReadExperiment("paper");
   e.steps = o.steps;
   sim::RunContext train;
-  for (const std::string& name : e.train_scenarios) train.AddScenario(io::ReadExperimentScenario(name, e));
+  for (const std::string& name : e.train_scenarios) train.AddScenario(config::ReadExperimentScenario(name, e));
   core::Rng rng(2026);
   std::vector<std::vector<double>> genes(static_cast<std::size_t>(o.population), std::vector<double>(core::kGeneCount));
   for (std::vector<double>& x : genes) {

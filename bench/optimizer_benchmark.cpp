@@ -11,8 +11,8 @@
 #include "core/gains.hpp"
 #include "core/rng.hpp"
 #include "exec/thread_executor.hpp"
-#include "io/config_reader.hpp"
-#include "io/experiment_config.hpp"
+#include "config/config_reader.hpp"
+#include "config/experiment_config.hpp"
 #include "sim/batch.hpp"
 
 namespace {
@@ -20,9 +20,9 @@ namespace {
 using namespace firetrack;
 
 void BM_PaperProblemEvaluations(benchmark::State& state) {
-  const io::ExperimentConfig e = io::ReadExperiment("paper");
+  const config::ExperimentConfig e = config::ReadExperiment("paper");
   sim::RunContext train;
-  for (const std::string& name : e.train_scenarios) train.AddScenario(io::ReadExperimentScenario(name, e));
+  for (const std::string& name : e.train_scenarios) train.AddScenario(config::ReadExperimentScenario(name, e));
   // A generation of uniformly drawn chromosomes, as NSGA-II's initial population is.
   const int batch = e.optimizer.population;
   core::Rng rng(2026);

@@ -47,7 +47,7 @@
 #include "core/uav_state.hpp"
 #include "dynamics/rigid_body_fleet.hpp"
 #include "fire/fire_history.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/flight_model.hpp"
 #include "sim/simulation.hpp"
 
@@ -224,9 +224,9 @@ void BM_RigidBodyFleetVsBareBullet(benchmark::State& state) {
 }
 
 void BM_RigidBodyRun(benchmark::State& state) {
-  const sim::Scenario s = io::ReadScenario("train-1");
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const sim::Airframe airframe = io::ReadAirframe("paper-quad");
+  const sim::Scenario s = config::ReadScenario("train-1");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const sim::Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const sim::FlightModel model{sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kPhysical};
   BareWorld world(airframe.physics);  // kBodies = 15 = the scenario's fleet

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "exec/thread_executor.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sensitivity/factor.hpp"
 #include "sensitivity/morris.hpp"
 #include "sim/batch.hpp"
@@ -29,22 +29,22 @@ using namespace firetrack;
 constexpr int kSteps = 1000;  // per run (the shipped study flies 6000)
 
 struct GainsStudy {
-  io::StudyConfig config = io::ReadStudy("gains-morris");
+  config::StudyConfig config = config::ReadStudy("gains-morris");
   sim::StudyBase base;
   std::vector<std::vector<double>> rows;  // one Morris trajectory, physical values
 
   GainsStudy() {
     for (const std::string& name : config.scenarios) {
-      sim::Scenario s = io::ReadScenario(name);
+      sim::Scenario s = config::ReadScenario(name);
       s.steps = kSteps;
       base.scenarios.push_back(s);
-      base.airframes.push_back(io::ReadAirframe(s.rigid_body.airframe));
+      base.airframes.push_back(config::ReadAirframe(s.rigid_body.airframe));
     }
-    base.gains = io::ReadGains(config.gains);
+    base.gains = config::ReadGains(config.gains);
     base.variants = {{sim::Dynamics::kKinematic, sim::EnergyModel::kIdealised, "kinematic"}};
     base.replicates = config.replicates;
     std::vector<sensitivity::Factor> factors;
-    for (const io::StudyParameter& p : config.parameters) {
+    for (const config::StudyParameter& p : config.parameters) {
       base.parameters.push_back(p.factor.name);
       factors.push_back(p.factor);
     }

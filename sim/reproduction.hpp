@@ -2,7 +2,7 @@
 // The runs of `firetrack reproduce` after the evolution (paper section V, DESIGN section 14)
 // as a plan, one batch and a summary: a job table keyed by (scenario, fleet size, dynamics,
 // energy model, boundary target, gains), run as one batch through the batch seam, and the
-// numbers the report shows, computed from the results. io::ReproductionMarkdown only
+// numbers the report shows, computed from the results. report::ReproductionMarkdown only
 // formats them.
 
 #include <cstddef>

@@ -1,7 +1,7 @@
 # One GoogleTest executable; sources mirror the tree (tests/fire/boundary_test.cpp, ...).
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(firetrack_tests ${TEST_SOURCES})
-target_link_libraries(firetrack_tests PRIVATE io optimizer sensitivity sim exec control dynamics energy fire core
+target_link_libraries(firetrack_tests PRIVATE workflow replay report plot output config optimizer sensitivity sim exec control dynamics energy fire core
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(firetrack_tests PRIVATE
   FIRETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -11,7 +11,7 @@ gtest_discover_tests(firetrack_tests DISCOVERY_TIMEOUT 60)
 # The CLI tests run the executable.
 add_dependencies(firetrack_tests firetrack)
 target_link_libraries(firetrack_tests PRIVATE nlohmann_json::nlohmann_json)
-# tests/io/plot_canvas_test.cpp includes io/plot_canvas.hpp, which includes <cairo.h>.
+# tests/plot/plot_canvas_test.cpp includes plot/plot_canvas.hpp, which includes <cairo.h>.
 target_link_libraries(firetrack_tests PRIVATE PkgConfig::CAIRO)
 # The MPI tests (tests/app/mpi_cli_test.cpp) launch the executable with mpirun.
 if(FIRETRACK_HAVE_MPI)

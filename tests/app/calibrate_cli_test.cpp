@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "tests/test_support.hpp"
 
 namespace {
@@ -83,7 +83,7 @@ TEST_F(CalibrateCliTest, APerturbedAirframeIsCalibratedBackToTheTargets) {
   EXPECT_NE(o.output.find("warning: the pack alone is 87.1 % of the take-off mass"), std::string::npos) << o.output;
 
   // The written airframe holds the fitted values and the input's comments.
-  const firetrack::sim::Airframe a = firetrack::io::ReadAirframe(out.string());
+  const firetrack::sim::Airframe a = firetrack::config::ReadAirframe(out.string());
   EXPECT_EQ(a.physics.mass_kg, j["fitted"]["body.mass_kg"].get<double>());
   EXPECT_EQ(a.physics.rotor_radius_m, j["fitted"]["rotors.radius_m"].get<double>());
   EXPECT_EQ(a.calibration.climb_rate_mps, j["fitted"]["calibration.climb_rate_mps"].get<double>());

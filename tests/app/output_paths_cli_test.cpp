@@ -2,7 +2,7 @@
 // that would replace an input or another output, an --out the file system cannot hold, and
 // a file --out that is a directory are refused with exit 2 before any work, leaving the
 // inputs' bytes and the file tree as they were; and each command's list of what it writes
-// (io::written) holds every file a real run writes.
+// (output::written) holds every file a real run writes.
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-#include "io/output_paths.hpp"
+#include "output/output_paths.hpp"
 #include "tests/test_support.hpp"
 
 namespace {
@@ -27,10 +27,10 @@ std::set<std::string> Tree(const fs::path& dir) {
   return out;
 }
 
-// Whether io::PathPlan, given `names` and `subdirectories`, counts `file` (in `dir`) as written.
+// Whether output::PathPlan, given `names` and `subdirectories`, counts `file` (in `dir`) as written.
 bool Declared(const fs::path& dir, const fs::path& file, const std::vector<std::string>& names,
               const std::vector<std::string>& subdirectories = {}) {
-  firetrack::io::PathPlan plan;
+  firetrack::output::PathPlan plan;
   plan.Input(file, "probe");
   plan.OutputDirectory(dir, "--out", names, subdirectories);
   try {
@@ -116,20 +116,20 @@ TEST_F(OutputPathsCliTest, CalibrateRefusesToOverwriteTheAirframeItReads) {
 
 TEST_F(OutputPathsCliTest, EachCommandsListHoldsEveryFileItsRunWrites) {
   // Kinematic and rigid-body simulate (the rigid-body run adds tracking and energy figures),
-  // and evaluate: each file the run left must be one io::written names.
+  // and evaluate: each file the run left must be one output::written names.
   for (const std::string args : {"--steps 20 --uavs 3", "--steps 10 --uavs 2 --dynamics rigid-body"}) {
     const fs::path run = Simulate("sim", args);
     const std::set<std::string> files = Tree(run);
     EXPECT_GE(files.size(), 4u) << args;
-    for (const std::string& f : files) EXPECT_TRUE(Declared(run, run / f, firetrack::io::written::kSimulate)) << f;
+    for (const std::string& f : files) EXPECT_TRUE(Declared(run, run / f, firetrack::output::written::kSimulate)) << f;
     fs::remove_all(run);
   }
   const fs::path eval = dir_ / "eval";
   const RunOutcome o = Run("evaluate --gains hand-tuned --scenarios train-1 --steps 10 --uavs 3 --out " + eval.string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  for (const std::string& f : Tree(eval)) EXPECT_TRUE(Declared(eval, eval / f, firetrack::io::written::kEvaluate)) << f;
+  for (const std::string& f : Tree(eval)) EXPECT_TRUE(Declared(eval, eval / f, firetrack::output::written::kEvaluate)) << f;
   // And a name the list does not hold is not counted as written.
-  EXPECT_FALSE(Declared(eval, eval / "scenario.yaml", firetrack::io::written::kEvaluate));
+  EXPECT_FALSE(Declared(eval, eval / "scenario.yaml", firetrack::output::written::kEvaluate));
 }
 
 TEST_F(OutputPathsCliTest, AnInputInsideOutAtANameTheRunWritesIsRefused) {

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/io/replay_page.hpp"
+#include "tests/replay/replay_page.hpp"
 
 #include "tests/test_support.hpp"
 

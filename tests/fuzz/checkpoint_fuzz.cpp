@@ -19,10 +19,11 @@
 
 #include "core/error.hpp"
 #include "core/gains.hpp"
-#include "io/config_reader.hpp"
-#include "io/evolution_output.hpp"
+#include "config/config_reader.hpp"
+#include "output/evolution_output.hpp"
 #include "optimizer/checkpoint_format.hpp"
 #include "optimizer/evolution_session.hpp"
+#include "config/evolution_settings.hpp"
 
 namespace {
 
@@ -42,7 +43,7 @@ constexpr char kExperiment[] =
 
 const optimizer::EvolutionSettings& Settings() {
   static const optimizer::EvolutionSettings settings =
-      io::EvolutionSettingsOf(io::ParseExperiment(kExperiment, "fuzz-experiment.yaml"));
+      config::EvolutionSettingsOf(config::ParseExperiment(kExperiment, "fuzz-experiment.yaml"));
   return settings;
 }
 

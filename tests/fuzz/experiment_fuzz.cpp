@@ -1,4 +1,4 @@
-// libFuzzer target: experiment files (io::ParseExperiment). The input is the file's text; refusing it with
+// libFuzzer target: experiment files (config::ParseExperiment). The input is the file's text; refusing it with
 // core::InputError is the expected outcome for bad input. Anything else escaping (which
 // std::terminate turns into an abort), a crash, a hang or a sanitizer report is a finding.
 
@@ -7,12 +7,12 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    static_cast<void>(firetrack::io::ParseExperiment(text, "fuzz-experiment.yaml"));
+    static_cast<void>(firetrack::config::ParseExperiment(text, "fuzz-experiment.yaml"));
   } catch (const firetrack::core::InputError&) {
     // bad input, refused as it should be
   }

@@ -1,5 +1,5 @@
 // libFuzzer target: the run-directory reader of `firetrack replay RUN_DIR`
-// (io::ParseRecordedRun: metrics.json, then trajectory.csv). The input is metrics.json's text,
+// (replay::ParseRecordedRun: metrics.json, then trajectory.csv). The input is metrics.json's text,
 // a NUL byte, then trajectory.csv's text (no NUL: trajectory.csv empty). Refusing it with
 // core::InputError is the expected outcome for bad input. A run that is accepted and short
 // (at most 50 steps) is replayed over train-1's fire with its fleet size and steps, so that a
@@ -11,9 +11,9 @@
 
 #include "core/error.hpp"
 #include "fire/fire_history.hpp"
-#include "io/config_reader.hpp"
-#include "io/replay.hpp"
-#include "io/replay_input.hpp"
+#include "config/config_reader.hpp"
+#include "replay/replay.hpp"
+#include "replay/replay_input.hpp"
 
 namespace {
 
@@ -21,14 +21,14 @@ using namespace firetrack;
 
 constexpr int kMaxReplayedSteps = 50;
 
-void Replay(const io::RecordedRun& run) {
-  sim::Scenario scenario = io::ReadScenario("train-1");
+void Replay(const replay::RecordedRun& run) {
+  sim::Scenario scenario = config::ReadScenario("train-1");
   scenario.fleet.uav_count = run.metrics.uav_count;
   scenario.steps = run.metrics.steps;
   const fire::FireHistory history(scenario.fire, scenario.aoi, scenario.steps, scenario.dt_s);
-  const io::ReplaySource source{scenario, history, run.metrics, run.trajectory, run.tilt_recorded,
+  const replay::ReplaySource source{scenario, history, run.metrics, run.trajectory, run.tilt_recorded,
                                 run.idealised_recorded};
-  static_cast<void>(io::ReplayHtml(source));
+  static_cast<void>(replay::ReplayHtml(source));
 }
 
 }  // namespace
@@ -39,7 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string metrics = input.substr(0, nul);
   std::string trajectory = nul == std::string::npos ? std::string() : input.substr(nul + 1);
   try {
-    const io::RecordedRun run = io::ParseRecordedRun(metrics, "fuzz/metrics.json", std::move(trajectory), "fuzz/trajectory.csv");
+    const replay::RecordedRun run = replay::ParseRecordedRun(metrics, "fuzz/metrics.json", std::move(trajectory), "fuzz/trajectory.csv");
     if (run.metrics.steps <= kMaxReplayedSteps) Replay(run);
   } catch (const core::InputError&) {
     // bad input, refused as it should be

@@ -1,4 +1,4 @@
-// libFuzzer target: study files (io::ParseStudy, then io::StudySizeOf). The input is the file's text; refusing it with
+// libFuzzer target: study files (config::ParseStudy, then config::StudySizeOf). The input is the file's text; refusing it with
 // core::InputError is the expected outcome for bad input. Anything else escaping (which
 // std::terminate turns into an abort), a crash, a hang or a sanitizer report is a finding.
 
@@ -7,16 +7,16 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "io/config_reader.hpp"
-#include "io/study_schema.hpp"
+#include "config/config_reader.hpp"
+#include "config/study_schema.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const firetrack::io::StudyConfig study = firetrack::io::ParseStudy(text, "fuzz-study.yaml");
+    const firetrack::config::StudyConfig study = firetrack::config::ParseStudy(text, "fuzz-study.yaml");
     // The size check every accepted study meets before anything is built (it must not
     // overflow or throw, whatever the keys: docs/sensitivity.md "Limits").
-    static_cast<void>(firetrack::io::StudySizeOf(study));
+    static_cast<void>(firetrack::config::StudySizeOf(study));
   } catch (const firetrack::core::InputError&) {
     // bad input, refused as it should be
   }

@@ -11,7 +11,7 @@
 
 #include "core/error.hpp"
 #include "exec/thread_executor.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/calibration_flights.hpp"
 #include "optimizer/calibration.hpp"
 #include "sim/parameter_paths.hpp"
@@ -129,7 +129,7 @@ struct PerturbedShipped {
   PerturbedShipped(const PerturbedShipped&) = delete;
 
   static sim::Airframe Perturbed(std::vector<std::string> free) {
-    sim::Airframe a = io::ReadAirframe("paper-quad");
+    sim::Airframe a = config::ReadAirframe("paper-quad");
     if (!free.empty()) a.calibration.free = std::move(free);
     a.physics.mass_kg = 2.1;
     a.physics.rotor_radius_m = 0.17;
@@ -150,7 +150,7 @@ TEST(CalibrationFitTest, APerturbedAirframeIsFittedBackToTheTargetsInBullet) {
   const CalibrationFit fit = FitCalibration(p, CalibrationOptions{});
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(fit.achieved_w[i], p.targets_w[i], 1e-5 * p.targets_w[i]) << p.regimes[i];
   // Back where the shipped file's own calibration put them: the problem has one root.
-  const sim::Airframe shipped = io::ReadAirframe("paper-quad");
+  const sim::Airframe shipped = config::ReadAirframe("paper-quad");
   EXPECT_NEAR(fit.fitted[0], shipped.physics.mass_kg, 1e-6 * shipped.physics.mass_kg);
   EXPECT_NEAR(fit.fitted[1], shipped.physics.rotor_radius_m, 1e-4 * shipped.physics.rotor_radius_m);
   EXPECT_NEAR(fit.fitted[2], shipped.calibration.climb_rate_mps, 1e-4 * shipped.calibration.climb_rate_mps);
@@ -163,7 +163,7 @@ TEST(CalibrationFitTest, MassRadiusAndClimbRateCannotMeetAllThreeTargetsWithTheD
   // the side drag area (0.04 m^2), so that airframe (1.9 kg, 0.19 m) fitted on mass, radius
   // and climb rate stalls at a non-zero least-squares minimum (about -0.7 % hover, +0.6 %
   // level): why the shipped airframe has 0.018 m^2.
-  sim::Airframe a = io::ReadAirframe("paper-quad");
+  sim::Airframe a = config::ReadAirframe("paper-quad");
   a.physics.mass_kg = 1.9;
   a.physics.rotor_radius_m = 0.19;
   a.physics.drag_area_side_m2 = 0.04;

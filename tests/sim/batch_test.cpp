@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "exec/thread_executor.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/batch.hpp"
 #include "sim/run_codec.hpp"
 #include "tests/sim/short_scenario.hpp"
@@ -68,7 +68,7 @@ class BatchTest : public ::testing::Test {
   void SetUp() override {
     context_.AddScenario(test::ShortScenario("train-1", 5, 200));
     context_.AddScenario(test::ShortScenario("test-2", 7, 150));
-    gains_ = io::ReadGains("hand-tuned");
+    gains_ = config::ReadGains("hand-tuned");
   }
   RunContext context_;
   core::Gains gains_;
@@ -154,9 +154,9 @@ TEST_F(BatchTest, ARunFailureComesBackWithItsIndexAndABadJobStopsTheBatch) {
 
 TEST_F(BatchTest, OverridesSetKeysByTheirPathsAndAreCheckedLikeTheFiles) {
   // A heavier airframe by override flies the very run of a heavier airframe in the context.
-  Airframe heavy = io::ReadAirframe("paper-quad");
+  Airframe heavy = config::ReadAirframe("paper-quad");
   heavy.physics.mass_kg = 2.25;
-  const int standard = static_cast<int>(context_.AddAirframe(io::ReadAirframe("paper-quad")));
+  const int standard = static_cast<int>(context_.AddAirframe(config::ReadAirframe("paper-quad")));
   const int heavier = static_cast<int>(context_.AddAirframe(heavy));
   Job job;
   job.gains = gains_;

@@ -11,7 +11,7 @@
 #include <iostream>
 #include <vector>
 
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/batch.hpp"
 #include "sim/flight_model.hpp"
 #include "sim/metrics_accumulator.hpp"
@@ -118,7 +118,7 @@ TEST(ChatterMetricsTest, AKinematicRunsFractionsAreThoseOfItsRecordedSetpoints) 
   const Scenario s = test::ShortScenario("train-1", 6, 400);
   Job job;
   job.scenario = context.AddScenario(s);
-  job.gains = io::ReadGains("hand-tuned");
+  job.gains = config::ReadGains("hand-tuned");
   job.record.trajectory = true;
   const RunResult r = RunJob(context, job);
   const Recomputed want = FromTrajectory(r, s.control.max_speed_mps);
@@ -150,7 +150,7 @@ TEST(ChatterMetricsTest, TheSmoothFieldDoesNotChatterAndCoversAsThePapersDoes) {
   for (const Scenario& s : {paper, smooth}) {
     Job job;
     job.scenario = context.AddScenario(s);
-    job.gains = io::ReadGains("paper-balanced");
+    job.gains = config::ReadGains("paper-balanced");
     job.record.trajectory = true;
     const RunResult r = RunJob(context, job);
     got[i] = FromTrajectory(r, s.control.max_speed_mps);
@@ -168,10 +168,10 @@ class RigidBodyChatterTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     context_ = new RunContext;
-    const int a = static_cast<int>(context_->AddAirframe(io::ReadAirframe("paper-quad")));
+    const int a = static_cast<int>(context_->AddAirframe(config::ReadAirframe("paper-quad")));
     Job job;
     job.scenario = context_->AddScenario(test::ShortScenario("train-1", 3, 200), a);
-    job.gains = io::ReadGains("hand-tuned");
+    job.gains = config::ReadGains("hand-tuned");
     job.dynamics = Dynamics::kRigidBody;
     job.energy = EnergyModel::kPhysical;
     job.record.trajectory = true;
@@ -277,7 +277,7 @@ TEST_F(RigidBodyChatterTest, TheNewMetricsCrossTheResultCodec) {
 TEST(UnsteadyPowerTest, AUavHoldingStationHasAlmostNoUnsteadyPower) {
   for (const double wind_scale : {0.0, 1.0}) {
     RunContext context;
-    const int a = static_cast<int>(context.AddAirframe(io::ReadAirframe("paper-quad")));
+    const int a = static_cast<int>(context.AddAirframe(config::ReadAirframe("paper-quad")));
     Scenario s = test::ShortScenario("train-1", 1, 300);
     s.rigid_body.wind_on_uav_scale = wind_scale;
     Job job;

@@ -12,7 +12,7 @@
 #include "control/fleet_controller.hpp"
 #include "core/uav_state.hpp"
 #include "dynamics/rigid_body_fleet.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/flight_model.hpp"
 #include "sim/simulation.hpp"
 #include "tests/sim/short_scenario.hpp"
@@ -31,7 +31,7 @@ Airframe SingleRate(Airframe a) {
 
 TEST(LoopRatesFlightTest, TheShippedAirframesRunTheOuterLoopsSlowerThanThePhysics) {
   for (const std::string name : {"paper-quad", "consistent-quad"}) {
-    const Airframe a = io::ReadAirframe(name);
+    const Airframe a = config::ReadAirframe(name);
     const double h_s = 1.0 / kPhysicsHz;
     // The velocity loop slower than the attitude loop, both slower than the rate loop.
     EXPECT_EQ(control::CascadeController::StepsPerUpdate(a.controller.velocity_loop_hz, h_s), 4) << name;
@@ -42,9 +42,9 @@ TEST(LoopRatesFlightTest, TheShippedAirframesRunTheOuterLoopsSlowerThanThePhysic
 TEST(LoopRatesFlightTest, RatesEqualToThePhysicsRateFlyTheSingleRateRunBitForBit) {
   const Scenario s = test::ShortScenario("train-1", 4, 100);
   ASSERT_EQ(s.rigid_body.physics_hz, kPhysicsHz);
-  const core::Gains gains = io::ReadGains("hand-tuned");
+  const core::Gains gains = config::ReadGains("hand-tuned");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-  const Airframe single = SingleRate(io::ReadAirframe("paper-quad"));
+  const Airframe single = SingleRate(config::ReadAirframe("paper-quad"));
   Airframe at_physics = single;
   at_physics.controller.velocity_loop_hz = kPhysicsHz;
   at_physics.controller.attitude_loop_hz = kPhysicsHz;
@@ -60,7 +60,7 @@ TEST(LoopRatesFlightTest, RatesEqualToThePhysicsRateFlyTheSingleRateRunBitForBit
   EXPECT_EQ(a.metrics.energy_remaining, b.metrics.energy_remaining);
   EXPECT_EQ(a.metrics.mean_power_w, b.metrics.mean_power_w);
   // The shipped rates do change the flight (else the above would prove nothing).
-  const Airframe shipped = io::ReadAirframe("paper-quad");
+  const Airframe shipped = config::ReadAirframe("paper-quad");
   const RunResult c = Fly(s, gains, history, FlightModel{Dynamics::kRigidBody, &shipped, EnergyModel::kPhysical});
   EXPECT_NE(a.metrics.per_uav[0].final_state.p_WB, c.metrics.per_uav[0].final_state.p_WB);
 }
@@ -93,7 +93,7 @@ TEST(LoopRatesFlightTest, AtTheShippedRatesAFiveMetrePerSecondStepSettlesWithinT
   // DESIGN section 8's target, on both shipped airframes (consistent-quad is 55 % heavier,
   // with the same gains), along x and along a diagonal.
   for (const std::string name : {"paper-quad", "consistent-quad"}) {
-    const Airframe shipped = io::ReadAirframe(name);
+    const Airframe shipped = config::ReadAirframe(name);
     ASSERT_GT(shipped.controller.velocity_loop_hz, 0.0) << name;
     for (const core::Vec3& dir : {core::Vec3(1.0, 0.0, 0.0), core::Vec3(-0.6, 0.8, 0.0)}) {
       const Step multi = FlyStep(shipped, dir);
@@ -121,9 +121,9 @@ TEST(LoopRatesFlightTest, OnTrain1TheShippedRatesTrackCoverAndSpendLikeTheSingle
   //   15 MJ = 4e-4): power is set by the weight and the flight; the held loops change only
   //   the rotor speeds' ripple, as the 400 / 1000 Hz physics-rate test allows 1 %.
   const Scenario s = test::ShortScenario("train-1", 15, 300);
-  const core::Gains gains = io::ReadGains("hand-tuned");
+  const core::Gains gains = config::ReadGains("hand-tuned");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
-  const Airframe shipped = io::ReadAirframe("paper-quad");
+  const Airframe shipped = config::ReadAirframe("paper-quad");
   const Airframe single = SingleRate(shipped);
   const RunMetrics m = Fly(s, gains, history, FlightModel{Dynamics::kRigidBody, &shipped, EnergyModel::kPhysical}).metrics;
   const RunMetrics r = Fly(s, gains, history, FlightModel{Dynamics::kRigidBody, &single, EnergyModel::kPhysical}).metrics;

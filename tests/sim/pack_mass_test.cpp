@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/steady_flight.hpp"
 
 namespace firetrack::sim {
@@ -18,7 +18,7 @@ constexpr double kStoredJ = 1e6;        // both shipped packs store the paper's 
 constexpr double kJoulesPerWh = 3600.0;
 
 TEST(PackMassTest, ThePaperQuadsPackWouldOutweighEightyPercentOfItsTakeOffMass) {
-  const Airframe a = io::ReadAirframe("paper-quad");
+  const Airframe a = config::ReadAirframe("paper-quad");
   const PackMass p = ImpliedPackMass(a);
   EXPECT_NEAR(p.stored_energy_j, kStoredJ, 1e-6);
   EXPECT_TRUE(p.assumed);  // paper-quad gives no specific energy
@@ -36,7 +36,7 @@ TEST(PackMassTest, ThePaperQuadsPackWouldOutweighEightyPercentOfItsTakeOffMass) 
 }
 
 TEST(PackMassTest, TheConsistentQuadTakesOffWithItsPartsAndItsPack) {
-  const Airframe a = io::ReadAirframe("consistent-quad");
+  const Airframe a = config::ReadAirframe("consistent-quad");
   const PackMass p = ImpliedPackMass(a);
   const double pack_kg = kStoredJ / kJoulesPerWh / 175.0;
   EXPECT_TRUE(p.coupled);
@@ -47,7 +47,7 @@ TEST(PackMassTest, TheConsistentQuadTakesOffWithItsPartsAndItsPack) {
   EXPECT_FALSE(p.heavy());                                 // 56 %
   EXPECT_EQ(PackMassWarning(p), "");
   // Paper-quad's rotors, controller, power model and pack.
-  const Airframe paper = io::ReadAirframe("paper-quad");
+  const Airframe paper = config::ReadAirframe("paper-quad");
   EXPECT_EQ(a.physics.rotor_radius_m, paper.physics.rotor_radius_m);
   EXPECT_EQ(a.physics.thrust_coefficient, paper.physics.thrust_coefficient);
   EXPECT_EQ(a.physics.rotor_speed_max_rad_s, paper.physics.rotor_speed_max_rad_s);
@@ -67,7 +67,7 @@ TEST(PackMassTest, TheConsistentQuadTakesOffWithItsPartsAndItsPack) {
 }
 
 TEST(PackMassTest, TheConsistentQuadsSteadyFlightsStayInsideItsRotorLimits) {
-  const Airframe a = io::ReadAirframe("consistent-quad");
+  const Airframe a = config::ReadAirframe("consistent-quad");
   const std::vector<SteadyFlightResult> flights = FlyCalibrationRegimes(a, SteadyFlightSettings{});
   const std::vector<double> model_w = ModelCalibrationPowers_w(a);
   ASSERT_EQ(flights.size(), 3u);

@@ -11,7 +11,7 @@
 #include "dynamics/rigid_body_fleet.hpp"
 #include "energy/battery_params.hpp"
 #include "energy/rotor_power.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/flight_model.hpp"
 #include "sim/physical_energy.hpp"
 #include "sim/simulation.hpp"
@@ -31,7 +31,7 @@ constexpr double kPhysicsHz = 400.0;
 Scenario ShortTrain1(int uavs, int steps) { return test::ShortScenario("train-1", uavs, steps); }
 
 TEST(PhysicalEnergyTest, AHoveringUavDrawsTheSteadyHoverPowerFromItsBattery) {
-  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const Airframe airframe = config::ReadAirframe("paper-quad");
   control::FleetController controller(airframe.controller, airframe.physics, 1);
   dynamics::RigidBodyFleet fleet({airframe.physics, kPhysicsHz, core::Vec3::Zero()}, controller);
   PhysicalEnergy energy(airframe, core::Vec3::Zero(), 1);
@@ -63,8 +63,8 @@ TEST(PhysicalEnergyTest, AHoveringUavDrawsTheSteadyHoverPowerFromItsBattery) {
 
 TEST(PhysicalEnergyTest, WatchingTheFleetDoesNotChangeTheFlight) {
   const Scenario s = ShortTrain1(3, 120);
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const RunResult ideal = Fly(s, gains, history, {Dynamics::kRigidBody, &airframe, EnergyModel::kIdealised});
   const RunResult phys = Fly(s, gains, history, {Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical});
@@ -82,8 +82,8 @@ TEST(PhysicalEnergyTest, WatchingTheFleetDoesNotChangeTheFlight) {
 
 TEST(PhysicalEnergyTest, TheTrajectoryPowerAddsUpToTheEnergyTheBatteriesLost) {
   const Scenario s = ShortTrain1(3, 200);
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const RunResult r = Fly(s, gains, history, {Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical},
                           RunOptions{.record_trajectory = true});
@@ -111,8 +111,8 @@ TEST(PhysicalEnergyTest, TheTrajectoryPowerAddsUpToTheEnergyTheBatteriesLost) {
 
 TEST(PhysicalEnergyTest, AUavWhoseBatteryEmptiesLandsAndCountsAsCrashed) {
   const Scenario s = ShortTrain1(2, 60);
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  Airframe airframe = config::ReadAirframe("paper-quad");
   // A battery holding about 25 s of hover: it empties at its SoC floor well within the run.
   const double hover_w = energy::SteadyPower_w(airframe.power, airframe.physics, 0.0, 0.0);
   const double full_j = energy::StoredEnergy_j(airframe.battery);
@@ -140,8 +140,8 @@ TEST(PhysicalEnergyTest, SamplingRotorPowerAt100Or200HzChangesTheMeanPowerByLess
   // the shipped 100 Hz (N = 4). The 200 Hz bound (1e-4 relative, launch climb and first
   // manoeuvres included) therefore scales to 3e-4 at 100 Hz; the flight itself is the same.
   Scenario s = ShortTrain1(3, 200);
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const FlightModel model{Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical};
   ASSERT_EQ(s.rigid_body.power_sample_hz, 100.0);  // the default: every 4th physics step at 400 Hz
@@ -161,7 +161,7 @@ TEST(PhysicalEnergyTest, SamplingRotorPowerAt100Or200HzChangesTheMeanPowerByLess
 
 TEST(PhysicalEnergyTest, PhysicalEnergyNeedsRigidBodyDynamics) {
   const Scenario s = ShortTrain1(2, 10);
-  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const Airframe airframe = config::ReadAirframe("paper-quad");
   EXPECT_THROW(Fleet(s, FlightModel{Dynamics::kKinematic, &airframe, EnergyModel::kPhysical}),
                std::invalid_argument);
 }

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "exec/thread_executor.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/batch.hpp"
 #include "tests/sim/short_scenario.hpp"
 
@@ -20,8 +20,8 @@ ReproductionSettings Settings(int uavs, int ablation, bool rigid) {
   s.uav_count = uavs;
   s.ablation_uav_count = ablation;
   s.train_count = 1;
-  s.balanced = io::ReadGains("paper-balanced");
-  s.hand_tuned = io::ReadGains("hand-tuned");
+  s.balanced = config::ReadGains("paper-balanced");
+  s.hand_tuned = config::ReadGains("hand-tuned");
   s.rigid_body = rigid;
   return s;
 }
@@ -30,7 +30,7 @@ TEST(ReproductionPlanTest, OneJobPerKeyRigidBodyFirst) {
   RunContext context;
   for (const char* name : {"train-1", "test-1", "test-2"}) context.AddScenario(test::ShortScenario(name, 4, 10));
   ReproductionSettings s = Settings(4, 2, true);
-  s.airframes.assign(3, static_cast<int>(context.AddAirframe(io::ReadAirframe("paper-quad"))));
+  s.airframes.assign(3, static_cast<int>(context.AddAirframe(config::ReadAirframe("paper-quad"))));
   const ReproductionPlan plan = PlanReproduction(context, s);
   // Per scenario: two rigid-body runs, nearest and centroid for both fleets, hand-tuned.
   ASSERT_EQ(plan.batch.size(), 3u * (2 + 4 + 1));
@@ -69,7 +69,7 @@ TEST(ReproductionSummaryTest, MeansAndTheFirstMinuteComeFromTheRuns) {
   context.AddScenario(a);
   context.AddScenario(b);
   ReproductionSettings s = Settings(3, 2, true);
-  s.airframes.assign(2, static_cast<int>(context.AddAirframe(io::ReadAirframe("paper-quad"))));
+  s.airframes.assign(2, static_cast<int>(context.AddAirframe(config::ReadAirframe("paper-quad"))));
   const ReproductionPlan plan = PlanReproduction(context, s);
   exec::ThreadExecutor two(2);
   const std::vector<RunResult> results = RunBatch(context, plan.batch, two);
@@ -106,7 +106,7 @@ TEST(ReproductionSummaryTest, ReplicatesGiveMeansAndSpreadsAndTheSmoothFieldFlie
   context.AddScenario(test::ShortScenario("train-1", 4, 60));
   context.AddScenario(test::ShortScenario("test-2", 4, 60));
   ReproductionSettings s = Settings(4, 2, true);
-  s.airframes.assign(2, static_cast<int>(context.AddAirframe(io::ReadAirframe("paper-quad"))));
+  s.airframes.assign(2, static_cast<int>(context.AddAirframe(config::ReadAirframe("paper-quad"))));
   s.replicates = 3;
   s.smooth_rigid_body = true;
   const ReproductionPlan plan = PlanReproduction(context, s);

@@ -12,7 +12,7 @@
 #include "control/fleet_controller.hpp"
 #include "core/uav_state.hpp"
 #include "dynamics/rigid_body_fleet.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/flight_model.hpp"
 #include "sim/simulation.hpp"
 #include "tests/sim/short_scenario.hpp"
@@ -27,7 +27,7 @@ constexpr double kSampleS = 0.01;  // Advance in 10 ms slices to sample the resp
 class Flight {
  public:
   explicit Flight(std::vector<core::Vec3> p_W, core::Vec3 wind_W = core::Vec3::Zero(),
-                  Airframe airframe = io::ReadAirframe("paper-quad"))
+                  Airframe airframe = config::ReadAirframe("paper-quad"))
       : airframe_(std::move(airframe)),
         controller_(airframe_.controller, airframe_.physics, static_cast<int>(p_W.size())),
         fleet_(dynamics::RigidBodyFleetParams{airframe_.physics, kPhysicsHz, wind_W}, controller_),
@@ -108,7 +108,7 @@ TEST(RigidBodyFlightTest, AFiveMetrePerSecondCrosswindIsRejectedWithinFiveSecond
 TEST(RigidBodyFlightTest, AnImpossibleClimbSaturatesWithoutNanFlipOrIntegratorRunaway) {
   // Lift the setpoint's climb clamp so that 50 m/s reaches the velocity loop: the thrust
   // ceiling (0.9 x full thrust) then limits the climb to where drag balances it.
-  Airframe airframe = io::ReadAirframe("paper-quad");
+  Airframe airframe = config::ReadAirframe("paper-quad");
   airframe.controller.max_ascent_rate_mps = 60.0;
   const core::AirframeParams& p = airframe.physics;
   const double ceiling = airframe.controller.thrust_max_fraction * 4.0 * p.RotorThrust_n(p.rotor_speed_max_rad_s);
@@ -160,8 +160,8 @@ Scenario ShortTrain1(int uavs, int steps) { return test::ShortScenario("train-1"
 
 TEST(RigidBodyFlightTest, TheRigidBodyFleetCoversTheFireLikeTheKinematicOne) {
   const Scenario s = ShortTrain1(8, 1500);
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const RunMetrics kin = Fly(s, gains, history, FlightModel{}).metrics;
   const RunMetrics rb = Fly(s, gains, history, FlightModel{Dynamics::kRigidBody, &airframe}).metrics;
@@ -181,8 +181,8 @@ TEST(RigidBodyFlightTest, TheRigidBodyFleetCoversTheFireLikeTheKinematicOne) {
 
 TEST(RigidBodyFlightTest, CoverageAndEnergyDoNotDependOnThePhysicsRate) {
   Scenario s = ShortTrain1(6, 1200);
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const FlightModel model{Dynamics::kRigidBody, &airframe, EnergyModel::kPhysical};
   s.rigid_body.physics_hz = 400.0;
@@ -200,8 +200,8 @@ TEST(RigidBodyFlightTest, CoverageAndEnergyDoNotDependOnThePhysicsRate) {
 
 TEST(RigidBodyFlightTest, TheSameInputsGiveTheSameBits) {
   const Scenario s = ShortTrain1(4, 200);
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const FlightModel model{Dynamics::kRigidBody, &airframe};
   const RunResult a = Fly(s, gains, history, model);
@@ -221,8 +221,8 @@ TEST(RigidBodyFlightTest, InAGaleEverySetpointStaysWithinTheLimitsAndTheTimeOuts
   Scenario s = test::ShortScenario("test-2", 3, 200);
   s.fire.wind_speed_mps = 30.0;
   s.rigid_body.wind_on_uav_scale = 2.0;
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const RunResult r = Fly(s, gains, history, FlightModel{Dynamics::kRigidBody, &airframe},
                           RunOptions{.record_trajectory = true});
@@ -256,8 +256,8 @@ TEST(RigidBodyFlightTest, InAGaleEverySetpointStaysWithinTheLimitsAndTheTimeOuts
 // energy is the run's idealised RE.
 TEST(RigidBodyFlightTest, TrajectoryTiltAndTableOneEnergyAgreeWithTheSummaries) {
   const Scenario s = test::ShortScenario("train-1", 3, 120);
-  const core::Gains gains = io::ReadGains("hand-tuned");
-  const Airframe airframe = io::ReadAirframe("paper-quad");
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const Airframe airframe = config::ReadAirframe("paper-quad");
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   const RunResult r = Fly(s, gains, history, FlightModel{Dynamics::kRigidBody, &airframe},
                           RunOptions{.record_trajectory = true});

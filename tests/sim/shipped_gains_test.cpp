@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/simulation.hpp"
 
 namespace firetrack::sim {
@@ -14,15 +14,15 @@ namespace {
 class ShippedGainsTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedGainsTest, HandTunedAndPaperBalancedCoverTheBoundary) {
-  const Scenario s = io::ReadScenario(GetParam());
+  const Scenario s = config::ReadScenario(GetParam());
   ASSERT_EQ(s.fleet.uav_count, 15);
   ASSERT_EQ(s.steps, 6000);
   const fire::FireHistory history(s.fire, s.aoi, s.steps, s.dt_s);
   // Issue 2 asks >= 0.9 of the hand-tuned gains (their lowest is 0.9898, on test-1),
   // issue 3 >= 0.99 of the evolved ones.
-  const RunMetrics hand = Fly(s, io::ReadGains("hand-tuned"), history, FlightModel{}).metrics;
+  const RunMetrics hand = Fly(s, config::ReadGains("hand-tuned"), history, FlightModel{}).metrics;
   EXPECT_GE(hand.coverage_final, 0.98);
-  const RunMetrics evolved = Fly(s, io::ReadGains("paper-balanced"), history, FlightModel{}).metrics;
+  const RunMetrics evolved = Fly(s, config::ReadGains("paper-balanced"), history, FlightModel{}).metrics;
   EXPECT_GE(evolved.coverage_final, 0.99);
   // Under Table I no run of 6000 steps keeps more than 1 - 6000 x 109.44 J / 1 MJ.
   EXPECT_LE(evolved.energy_remaining, 1.0 - 6000 * 109.44 / 1e6 + 1e-12);

@@ -3,13 +3,13 @@
 
 #include <string>
 
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/scenario.hpp"
 
 namespace firetrack::sim::test {
 
 inline Scenario ShortScenario(const std::string& name, int uavs, int steps) {
-  Scenario s = io::ReadScenario(name);
+  Scenario s = config::ReadScenario(name);
   s.fleet.uav_count = uavs;
   s.steps = steps;
   return s;

@@ -9,14 +9,14 @@
 
 #include "core/error.hpp"
 #include "energy/rotor_power.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/steady_flight.hpp"
 
 namespace firetrack::sim {
 namespace {
 
 const Airframe& Shipped() {
-  static const Airframe airframe = io::ReadAirframe("paper-quad");
+  static const Airframe airframe = config::ReadAirframe("paper-quad");
   return airframe;
 }
 

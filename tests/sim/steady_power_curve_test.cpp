@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/run_context.hpp"
 #include "sim/steady_flight.hpp"
 #include "sim/steady_power_curve.hpp"
@@ -20,7 +20,7 @@ namespace firetrack::sim {
 namespace {
 
 const Airframe& PaperQuad() {
-  static const Airframe airframe = io::ReadAirframe("paper-quad");
+  static const Airframe airframe = config::ReadAirframe("paper-quad");
   return airframe;
 }
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "exec/thread_executor.hpp"
-#include "io/config_reader.hpp"
+#include "config/config_reader.hpp"
 #include "sim/batch.hpp"
 #include "sim/parameter_paths.hpp"
 #include "sim/study.hpp"
@@ -22,7 +22,7 @@ constexpr int kSteps = 120;
 constexpr int kUavs = 4;
 
 Scenario Small(const char* name) {
-  Scenario s = io::ReadScenario(name);
+  Scenario s = config::ReadScenario(name);
   s.steps = kSteps;
   s.fleet.uav_count = kUavs;
   return s;
@@ -31,8 +31,8 @@ Scenario Small(const char* name) {
 StudyBase Base(int replicates) {
   StudyBase base;
   base.scenarios = {Small("train-1"), Small("train-2")};
-  base.airframes = {io::ReadAirframe("paper-quad"), io::ReadAirframe("paper-quad")};
-  base.gains = io::ReadGains("paper-balanced");
+  base.airframes = {config::ReadAirframe("paper-quad"), config::ReadAirframe("paper-quad")};
+  base.gains = config::ReadGains("paper-balanced");
   base.variants = {{Dynamics::kKinematic, EnergyModel::kIdealised, "kinematic"}};
   base.replicates = replicates;
   base.parameters = {"gains.c5", "scenario.fire.wind_speed_mps"};
@@ -45,7 +45,7 @@ double PlainRun(const Scenario& scenario, double c5, int replicate, const char* 
   RunContext context;
   context.AddScenario(scenario);
   Job job;
-  job.gains = io::ReadGains("paper-balanced");
+  job.gains = config::ReadGains("paper-balanced");
   job.gains.c[4] = c5;
   job.replicate = replicate;
   return StudyMetric(RunJob(context, job).metrics, metric);

@@ -1,0 +1,49 @@
+// Scenario files (models/scenarios/): sim::ScenarioSchema read key by key.
+
+#include "config/config_reader.hpp"
+#include "config/yaml_reader.hpp"
+
+namespace firetrack::config {
+namespace {
+
+using detail::Value;
+
+constexpr std::size_t kMaxSources = 10000;  // explicit heat sources
+
+/// fire.sources: 1 to 10000 maps of fire::HeatSourceParamTable's keys.
+void ReadSources(const Value& list, sim::Scenario& s) {
+  s.fire.sources.clear();
+  for (const Value& item : list.AsList(1, kMaxSources)) {
+    detail::MapReader m(item);
+    detail::GivenKeys unused;
+    fire::HeatSourceSpec source;
+    detail::ReadEntries(m, fire::HeatSourceParamTable(), "", source, unused);
+    m.Finish();
+    s.fire.sources.push_back(source);
+  }
+}
+
+}  // namespace
+
+sim::Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
+  return detail::GuardYaml(file, [&] {
+    const Value root = detail::LoadRoot(yaml_text, &file);
+    sim::Scenario s;
+    s.source = file;
+    detail::ReadSchema(root, sim::ScenarioSchema(), s, {{"fire.sources", ReadSources}});
+    // The airframe it names is read now, in a kinematic run too (a bad one is bad input).
+    const YAML::Node rigid_body = root.node()["rigid_body"];
+    if (rigid_body && rigid_body.IsMap() && rigid_body["airframe"]) {
+      const Value at(&file, rigid_body["airframe"], "rigid_body.airframe", root.line());
+      detail::ReadReferenced(at, s.rigid_body.airframe, "airframe", [](const std::string& name) { ReadAirframe(name); });
+    }
+    return s;
+  });
+}
+
+sim::Scenario ReadScenario(const std::string& name_or_path) {
+  const detail::ModelText model = detail::Resolve(name_or_path, detail::kScenarioDir, "scenario");
+  return ParseScenario(model.text, model.label);
+}
+
+}  // namespace firetrack::config

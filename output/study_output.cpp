@@ -1,0 +1,135 @@
+#include "output/study_output.hpp"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "output/atomic_file.hpp"
+#include "output/csv_writer.hpp"
+
+namespace firetrack::output {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const char* ScaleName(sensitivity::Scale s) { return s == sensitivity::Scale::kLog ? "log" : "linear"; }
+
+// A number, or null for NaN and infinities (JSON has neither).
+Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json MethodSettings(const config::StudyConfig& c, const StudyOutcome& o) {
+  switch (c.method) {
+    case config::StudyMethod::kMorris:
+      return {{"trajectories", c.morris.trajectories},
+              {"levels", c.morris.levels},
+              {"delta", sensitivity::MorrisDelta(c.morris.levels)}};
+    case config::StudyMethod::kSobol:
+      return {{"base_samples", c.sobol.base_samples},
+              {"skip", sensitivity::SobolSkip(c.sobol.base_samples)},
+              {"second_order", false}};
+    case config::StudyMethod::kOat: {
+      Json base = Json::array();
+      for (double v : o.oat_base) base.push_back(Number(v));
+      return {{"points", c.oat.points}, {"base", base}};
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string ProblemJson(const StudyOutcome& o) {
+  const config::StudyConfig& c = *o.config;
+  Json j;
+  j["num_vars"] = o.factors.size();
+  Json names = Json::array(), bounds = Json::array(), scales = Json::array(), integer = Json::array();
+  for (std::size_t i = 0; i < o.factors.size(); ++i) {
+    const sensitivity::Factor& f = o.factors[i];
+    names.push_back(f.name);
+    bounds.push_back(Json::array({f.lo, f.hi}));
+    scales.push_back(ScaleName(f.scale));
+    integer.push_back(c.parameters[i].integer);
+  }
+  j["names"] = names;
+  j["bounds"] = bounds;
+  j["scales"] = scales;
+  j["integer"] = integer;
+  j["name"] = c.name;
+  j["method"] = config::StudyMethodName(c.method);
+  j["model"] = c.model == config::StudyModel::kIshigami ? "ishigami" : "simulation";
+  j[StudyMethodName(c.method)] = MethodSettings(c, o);
+  j["outputs"] = o.outputs;
+  j["replicates"] = c.replicates;
+  j["seed"] = c.seed;
+  j["bootstrap"] = {{"resamples", c.bootstrap.resamples}, {"confidence", c.bootstrap.confidence}};
+  j["rows"] = o.samples.rows();
+  j["jobs_per_point"] = o.jobs_per_point;
+  return j.dump(2) + "\n";
+}
+
+void WriteProblemJson(const std::filesystem::path& path, const StudyOutcome& o) { WriteFileAtomic(path, ProblemJson(o)); }
+
+void WriteSamplesCsv(const std::filesystem::path& path, const StudyOutcome& o) {
+  std::vector<std::string> header;
+  for (const sensitivity::Factor& f : o.factors) header.push_back(f.name);
+  CsvWriter csv(header);
+  csv.Reserve(static_cast<std::size_t>(o.samples.rows()));
+  for (Eigen::Index r = 0; r < o.samples.rows(); ++r) {
+    for (Eigen::Index c = 0; c < o.samples.cols(); ++c) csv.Add(o.samples(r, c));
+    csv.EndRow();
+  }
+  csv.Save(path);
+}
+
+void WriteResultsCsv(const std::filesystem::path& path, const StudyOutcome& o) {
+  std::vector<std::string> header{"row"};
+  for (const std::string& name : o.outputs) header.push_back(name);
+  for (const std::string& name : o.outputs) header.push_back(name + "_std");
+  header.emplace_back("failed_runs");
+  CsvWriter csv(header);
+  csv.Reserve(o.mean.size());
+  for (std::size_t r = 0; r < o.mean.size(); ++r) {
+    csv.Add(r);
+    for (double v : o.mean[r]) csv.Add(v);
+    for (double v : o.std[r]) csv.Add(v);
+    csv.Add(o.failed_runs[r]).EndRow();
+  }
+  csv.Save(path);
+}
+
+void WriteIndicesCsv(const std::filesystem::path& path, const StudyOutcome& o) {
+  const config::StudyMethod method = o.config->method;
+  std::vector<std::string> header{"output", "parameter"};
+  switch (method) {
+    case config::StudyMethod::kMorris: header.insert(header.end(), {"mu", "mu_star", "sigma", "mu_star_conf"}); break;
+    case config::StudyMethod::kSobol: header.insert(header.end(), {"S1", "S1_conf", "ST", "ST_conf"}); break;
+    case config::StudyMethod::kOat: header.insert(header.end(), {"low", "high", "range"}); break;
+  }
+  header.insert(header.end(), {"noise_floor", "below_noise"});
+  CsvWriter csv(header);
+  for (const StudyOutputIndices& x : o.indices) {
+    for (std::size_t i = 0; i < o.factors.size(); ++i) {
+      csv.Add(x.output).Add(o.factors[i].name);
+      switch (method) {
+        case config::StudyMethod::kMorris:
+          csv.Add(x.morris.mu[i]).Add(x.morris.mu_star[i]).Add(x.morris.sigma[i]).Add(x.morris.mu_star_conf[i]);
+          break;
+        case config::StudyMethod::kSobol:
+          csv.Add(x.sobol.s1[i]).Add(x.sobol.s1_conf[i]).Add(x.sobol.st[i]).Add(x.sobol.st_conf[i]);
+          break;
+        case config::StudyMethod::kOat: csv.Add(x.oat.low[i]).Add(x.oat.high[i]).Add(x.oat.range[i]); break;
+      }
+      csv.Add(x.noise_floor).Add(static_cast<bool>(x.below_noise[i])).EndRow();
+    }
+  }
+  csv.Save(path);
+}
+
+void WriteStudyData(const std::filesystem::path& out, const StudyOutcome& o) {
+  WriteProblemJson(out / "problem.json", o);
+  WriteSamplesCsv(out / "samples.csv", o);
+  WriteResultsCsv(out / "results.csv", o);
+  WriteIndicesCsv(out / "indices.csv", o);
+}
+
+}  // namespace firetrack::output

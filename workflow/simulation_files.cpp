@@ -1,0 +1,27 @@
+#include "workflow/simulation_files.hpp"
+
+#include "output/atomic_file.hpp"
+#include "plot/run_figures.hpp"
+#include "replay/replay.hpp"
+
+namespace firetrack::workflow {
+
+void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenario& scenario,
+                            const core::Gains& gains, const fire::FireHistory& history,
+                            const sim::RunResult& result, const output::RunProvenance& provenance, const ReplayPage& replay) {
+  const sim::RunMetrics& m = result.metrics;
+  output::WriteFileAtomic(dir / "metrics.json", output::MetricsJson(m, gains, provenance));
+
+  if (!result.trajectory.empty()) output::WriteTrajectoryCsv(dir / "trajectory.csv", result, scenario.dt_s);
+
+  plot::RenderRunFigure(dir / "final.png", dir / "final.svg", scenario, history, result);
+  if (m.dynamics == sim::Dynamics::kRigidBody && !result.trajectory.empty()) {
+    plot::RenderTrackingFigure(dir / "tracking.png", dir / "tracking.svg", result);
+  }
+  if (m.energy_model == sim::EnergyModel::kPhysical) plot::RenderEnergyFigure(dir / "energy.png", dir / "energy.svg", m, result.fleet_energy);
+  if (replay.write && !result.trajectory.empty()) {
+    replay::WriteReplay(dir / "replay.html", {scenario, history, m, result.trajectory}, replay.stride);
+  }
+}
+
+}  // namespace firetrack::workflow
