@@ -53,7 +53,7 @@ find_package(TBB REQUIRED)
 # nonlinear solver (SUNNonlinSol_FixedPoint) and the SUNContext.
 find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial)
 find_package(Threads REQUIRED)
-# Open MPI (libopenmpi-dev) for the master-worker executor (DESIGN section 16): built whenever
+# Open MPI (libopenmpi-dev) for the master-worker executor (docs/design.md section 16): built whenever
 # it is found; without it `mpirun -np N firetrack` is refused and everything else works.
 option(FIRETRACK_MPI "Build the MPI executor when MPI is found" ON)
 set(FIRETRACK_HAVE_MPI OFF)

@@ -191,7 +191,7 @@ void RunCalibrate(const CalibrateOptions& o) {
   paths.OutputFile(out, "--out");
   paths.OutputFile(report, "--report");
   paths.Check();
-  // Both files are staged and moved into place together at the end (io/staged_output.hpp).
+  // Both files are staged and moved into place together at the end (output/staged_output.hpp).
   output::StagedOutput out_stage(DirectoryOf(out).string(), "--out");
   std::optional<output::StagedOutput> report_stage;
   if (DirectoryOf(report) != DirectoryOf(out)) report_stage.emplace(DirectoryOf(report).string(), "--report");

@@ -1,6 +1,6 @@
 #pragma once
 // `firetrack calibrate`: fits an airframe's free parameters so that its steady hover, climb
-// and level-flight power in Bullet hit the calibration targets (DESIGN section 9), and
+// and level-flight power in Bullet hit the calibration targets (docs/design.md section 9), and
 // writes the calibrated airframe and calibration.json; reports the airframe's implied pack
 // mass and warns when the pack outweighs 80 % of the take-off mass (sim/pack_mass.hpp).
 // `--check` flies the three regimes of the airframe as it is and fits nothing.

@@ -1,6 +1,6 @@
 #pragma once
 // `firetrack evaluate`: one gains file on named scenarios or an experiment's train and test
-// sets, any fleet size (DESIGN section 14).
+// sets, any fleet size (docs/design.md section 14).
 
 #include <string>
 #include <vector>

@@ -39,7 +39,7 @@ EvolutionSummary EvolveExperiment(const config::ExperimentConfig& e, unsigned th
   // The training fires, built once and shared by every evaluation on every thread.
   const auto start = Clock::now();
   sim::RunContext train;
-  sim::Job flight;  // how every fitness run flies (DESIGN section 11)
+  sim::Job flight;  // how every fitness run flies (docs/design.md section 11)
   flight.dynamics = e.dynamics;
   flight.energy = e.energy;
   // Rigid-body runs fly each scenario's rigid_body.airframe, read once per name.

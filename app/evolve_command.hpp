@@ -1,5 +1,5 @@
 #pragma once
-// `firetrack evolve`: NSGA-II on an experiment's training scenarios (DESIGN sections 11, 14).
+// `firetrack evolve`: NSGA-II on an experiment's training scenarios (docs/design.md sections 11, 14).
 
 #include <string>
 

@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
   }
   exec::MpiWorld mpi(argc, argv);
   // One job, one voice: rank 0 prints and owns every file; the workers run the same command
-  // in step with it (DESIGN section 16) and write nothing.
+  // in step with it (docs/design.md section 16) and write nothing.
   NullBuffer null_buffer;
   std::streambuf* const out_buffer = std::cout.rdbuf();
   std::streambuf* const err_buffer = std::cerr.rdbuf();

@@ -1,5 +1,5 @@
 #pragma once
-// Which executor a batch command runs on (DESIGN section 16): threads on one machine, or,
+// Which executor a batch command runs on (docs/design.md section 16): threads on one machine, or,
 // under `mpirun -np N firetrack ...` with N > 1, MPI master-worker over the ranks. main()
 // sets up the MPI world once; every command asks here for its executor.
 

@@ -1,5 +1,5 @@
 #pragma once
-// `firetrack replay RUN_DIR`: rebuilds replay.html (DESIGN section 18) from a run directory's
+// `firetrack replay RUN_DIR`: rebuilds replay.html (docs/design.md section 18) from a run directory's
 // metrics.json and trajectory.csv and the scenario metrics.json names, for runs made with
 // --no-replay or by older versions.
 

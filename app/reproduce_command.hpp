@@ -1,6 +1,6 @@
 #pragma once
 // `firetrack reproduce`: the paper's whole experiment (section V) and a report that sets
-// our numbers beside the paper's (DESIGN section 14).
+// our numbers beside the paper's (docs/design.md section 14).
 
 #include <string>
 

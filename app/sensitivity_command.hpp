@@ -1,5 +1,5 @@
 #pragma once
-// `firetrack sensitivity`: a sensitivity study (DESIGN section 17; docs/sensitivity.md).
+// `firetrack sensitivity`: a sensitivity study (docs/design.md section 17; docs/sensitivity.md).
 
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// `firetrack simulate`: one scenario, one gains file, one fleet (DESIGN sections 13-14).
+// `firetrack simulate`: one scenario, one gains file, one fleet (docs/design.md sections 13-14).
 
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// A sensitivity study as `firetrack sensitivity` runs it (DESIGN section 17): the design
+// A sensitivity study as `firetrack sensitivity` runs it (docs/design.md section 17): the design
 // from the sampler (sensitivity/), the base point read into a sim::StudyEvaluator (or the
 // Ishigami function), the threaded executor, the checkpointed session, the estimators, and
 // the files written into the output directory.

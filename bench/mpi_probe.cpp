@@ -1,5 +1,5 @@
 // firetrack_mpi_probe: what bench/mpi_benchmark.cpp launches, alone (--threads T) or under
-// `mpirun -np N`, to time the batch seam's executors on the same batch (DESIGN section 16).
+// `mpirun -np N`, to time the batch seam's executors on the same batch (docs/design.md section 16).
 //  - evaluations: one batch of the paper problem's fitness (a generation of uniformly drawn
 //    chromosomes, each flown on the three training fires, 15 UAVs, --steps steps), timed
 //    after the fires are built; prints evals_per_s and a digest of the objectives' bits,

@@ -1,4 +1,4 @@
-// Cost of the rigid-body fleet against bare Bullet (DESIGN section 7 measured about 0.3 us
+// Cost of the rigid-body fleet against bare Bullet (docs/design.md section 7 measured about 0.3 us
 // per body-step in bare Bullet at 400 Hz; issue 2's target: the co-simulation step <= 1.5x
 // the bare Bullet step for the same 15 bodies; issue 13's: <= 1.45x the still world and
 // <= 1.25x the spinning one in BM_RigidBodyRun):

@@ -1,6 +1,6 @@
 # Embeds the replay page's files viewer/*.{html,css,js} into a C++ source file, so that
 # `firetrack simulate` writes a self-contained replay.html from any working directory
-# (replay/viewer_assets.hpp, DESIGN section 18).
+# (replay/viewer_assets.hpp, docs/design.md section 18).
 #
 # Two modes in one file, as cmake/EmbedModels.cmake:
 #   include(cmake/EmbedViewer.cmake); firetrack_embed_viewer(TARGET VIEWER_DIR)

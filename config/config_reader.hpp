@@ -1,11 +1,11 @@
 #pragma once
 // YAML configuration readers: scenario, gains, experiment and airframe files -> plain config structs.
 // The only yaml-cpp user in firetrack. Each file kind is read from its schema, a parameter
-// table (sim::ScenarioSchema, core::GainsParamTable, config::ExperimentSchema (io/experiment_schema.hpp),
+// table (sim::ScenarioSchema, core::GainsParamTable, config::ExperimentSchema (config/experiment_schema.hpp),
 // sim::AirframeSchema): every key is checked (type, range, the checks between keys) here,
 // once; unknown keys are errors, and a renamed key's error names the new key. Keys and
-// ranges: docs/configuration.md. Implemented in io/scenario_reader.cpp,
-// io/gains_experiment_reader.cpp, io/airframe_reader.cpp over io/yaml_reader.hpp.
+// ranges: docs/configuration.md. Implemented in config/scenario_reader.cpp,
+// config/gains_experiment_reader.cpp, config/airframe_reader.cpp over config/yaml_reader.hpp.
 //
 // Every problem throws core::InputError(file, line, key, message):
 //   file    the path as given, or "models/scenarios/train-1.yaml (embedded)";

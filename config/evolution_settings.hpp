@@ -1,5 +1,5 @@
 #pragma once
-// The evolution an experiment file asks for (DESIGN section 11): NSGA-II settings, the warm
+// The evolution an experiment file asks for (docs/design.md section 11): NSGA-II settings, the warm
 // starts and the problem part of the fingerprint.
 
 #include "config/experiment_config.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // The experiment file's content (models/experiments/*.yaml): which scenarios to train and
 // test on, the fleet and run length applied to all of them, and the NSGA-II settings.
-// Plain data. Keys, units and ranges: io/experiment_schema.hpp (docs/configuration.md).
+// Plain data. Keys, units and ranges: config/experiment_schema.hpp (docs/configuration.md).
 
 #include <cstdint>
 #include <optional>
@@ -47,7 +47,7 @@ struct ExperimentConfig {
   std::vector<std::string> test_scenarios{"test-1", "test-2", "test-3"};      // may be empty
   int ablation_uav_count = 8;           // fleet size of the reduced-fleet run, [1, 200] (paper: 8)
   // How every fitness run (and evolve's, reproduce's runs of the evolved gains) flies and pays
-  // (DESIGN section 11): the paper's kinematic fleet and Table I constants by default;
+  // (docs/design.md section 11): the paper's kinematic fleet and Table I constants by default;
   // rigid-body with physical energy makes the energy objective a real trade-off. Physical
   // energy needs rigid-body dynamics; rigid bodies fly each scenario's rigid_body.airframe.
   sim::Dynamics dynamics = sim::Dynamics::kKinematic;

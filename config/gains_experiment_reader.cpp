@@ -1,5 +1,5 @@
 // Gains files (models/gains/) and experiment files (models/experiments/): core::GainsParamTable
-// and config::ExperimentSchema (io/experiment_schema.hpp) read key by key.
+// and config::ExperimentSchema (config/experiment_schema.hpp) read key by key.
 
 #include "core/param_table.hpp"
 #include "config/config_reader.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// A gains file as text (DESIGN section 12): what evolve writes as balanced.yaml, and what
+// A gains file as text (docs/design.md section 12): what evolve writes as balanced.yaml, and what
 // ReadGains reads back bit for bit.
 
 #include <string>

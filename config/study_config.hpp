@@ -1,5 +1,5 @@
 #pragma once
-// A sensitivity study file's content (models/studies/*.yaml, DESIGN section 17): the
+// A sensitivity study file's content (models/studies/*.yaml, docs/design.md section 17): the
 // method and its settings, the base point every sample starts from, the outputs, and the
 // parameters varied with their bounds and scales. Plain data; keys, units and ranges:
 // config::StudySchema (docs/configuration.md, "Study files"); read by config::ReadStudy.

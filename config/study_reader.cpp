@@ -1,4 +1,4 @@
-// Study files (models/studies/, DESIGN section 17): config::StudySchema read key by key; the
+// Study files (models/studies/, docs/design.md section 17): config::StudySchema read key by key; the
 // scenarios, gains and airframe a study names are read too, and every parameter is checked
 // against its key's range, so a bad study is refused before any run.
 

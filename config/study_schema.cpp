@@ -157,7 +157,7 @@ const core::ParamTable<StudyConfig>& StudySchema() {
     core::ParamTable<S> t;
     t.Text("name", &S::name, "label for reports").Required();
     t.IgnoredText("description", "free text");
-    t.Choice("method", &S::method, {"morris", "sobol", "oat"}, "the sensitivity method (DESIGN section 17)")
+    t.Choice("method", &S::method, {"morris", "sobol", "oat"}, "the sensitivity method (docs/design.md section 17)")
         .Required();
     t.Choice("model", &S::model, {"simulation", "ishigami"},
              "what a point runs: the co-simulation, or the Ishigami function (a = 7, b = 0.1) as an analytic check");

@@ -1,5 +1,5 @@
 #pragma once
-// Included by io/*.cpp only: it exposes yaml-cpp. The documents of a YAML text, loaded with a
+// Included by config/*.cpp only: it exposes yaml-cpp. The documents of a YAML text, loaded with a
 // guard against a yaml-cpp 0.7 hang.
 
 #include <string>

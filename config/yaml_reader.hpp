@@ -1,10 +1,10 @@
 #pragma once
-// io-internal: the YAML side of the config readers (io/config_reader.hpp). A Value is a
+// io-internal: the YAML side of the config readers (config/config_reader.hpp). A Value is a
 // YAML node with its file, dotted key and line; a MapReader reads the keys of one map and
 // rejects the keys it was never asked for; ReadSchema fills a struct from a parameter
 // table (core/param_table.hpp), key by key, and blames the checks between keys on the
 // last-given key involved. Name resolution (a model name or a path) lives here too.
-// Included by io/*.cpp only: it exposes yaml-cpp.
+// Included by config/*.cpp only: it exposes yaml-cpp.
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The low-level controller of one quadrotor (DESIGN section 8), PX4 style: velocity
+// The low-level controller of one quadrotor (docs/design.md section 8), PX4 style: velocity
 // setpoint -> velocity PI(D) -> thrust vector (tilt and collective limited) -> attitude
 // setpoint (yaw held) -> quaternion attitude P -> body-rate PID -> torque -> X-quad
 // allocation -> rotor speed commands. Sees only core types.
@@ -27,7 +27,7 @@
 // at rates at or above 1 / h) every loop runs every Update: the single-rate cascade, bit
 // for bit.
 //
-// Setpoint shaping (CascadeParams::setpoint_shaping, DESIGN section 19): with `jerk-limited`
+// Setpoint shaping (CascadeParams::setpoint_shaping, docs/design.md section 19): with `jerk-limited`
 // each velocity-loop run first advances a VelocitySmoothing towards the (vertically clamped)
 // raw setpoint over the time since the loop's last run; the loop then tracks the shaped
 // velocity and adds the shaped acceleration: a = K_p e + I - K_d dv/dt + a_ff. Reset starts

@@ -1,5 +1,5 @@
 #pragma once
-// Gains and limits of the low-level cascade (DESIGN section 8): velocity PI(D) -> thrust
+// Gains and limits of the low-level cascade (docs/design.md section 8): velocity PI(D) -> thrust
 // vector -> attitude P -> body-rate PID -> X-quad allocation. Physical units throughout
 // (accelerations per error, not PX4's normalised thrust), so the same gains fit any
 // airframe whose inertia and rotor limits are known. Defaults: models/airframes/paper-quad.yaml;
@@ -15,7 +15,7 @@
 
 namespace firetrack::control {
 
-/// How the velocity loop treats its setpoint (DESIGN section 19): `kNone` passes the raw
+/// How the velocity loop treats its setpoint (docs/design.md section 19): `kNone` passes the raw
 /// setpoint through, as PX4's OFFBOARD mode does; `kJerkLimited` shapes it as PX4's auto
 /// modes do (control::VelocitySmoothing) and feeds the shaped acceleration forward.
 enum class SetpointShaping { kNone = 0, kJerkLimited = 1 };
@@ -51,7 +51,7 @@ struct CascadeParams {
   core::Vec3 rate_d{0.0, 0.0, 0.0};     // D on the measured angular acceleration [-], each [0, 2]
   double rate_integrator_max_rad_s2 = 20.0;  // per-axis rate integrator clamp [rad/s^2], [0, 1000]
 
-  // Loop rates (DESIGN section 8): the velocity loop (with the thrust vector and attitude
+  // Loop rates (docs/design.md section 8): the velocity loop (with the thrust vector and attitude
   // setpoint) and the attitude loop run every max(1, round(1 / (rate x h))) physics steps of
   // h, the first after Reset included, and hold their outputs in between; the rate loop and
   // the mixer run every step. 0 (the key absent): every physics step, the single-rate
@@ -59,7 +59,7 @@ struct CascadeParams {
   double velocity_loop_hz = 0.0;  // [Hz], [1, 10000] or 0; the shipped airframes give theirs
   double attitude_loop_hz = 0.0;  // [Hz], [1, 10000] or 0
 
-  // Setpoint shaping (DESIGN section 19; docs/model.md, "Setpoint shaping"): with
+  // Setpoint shaping (docs/design.md section 19; docs/model.md, "Setpoint shaping"): with
   // kJerkLimited the velocity loop tracks a jerk-limited S-curve towards the raw setpoint
   // (x and y time-synchronised, z apart) and adds its acceleration as a feed-forward. The
   // limits are PX4's auto-mode defaults; kNone (the key absent) ignores them.

@@ -1,5 +1,5 @@
 #pragma once
-// X-quad control allocation (DESIGN section 8): collective thrust and body torque ->
+// X-quad control allocation (docs/design.md section 8): collective thrust and body torque ->
 // rotor thrusts -> rotor speed commands, with thrust priority under saturation.
 
 #include "core/airframe_params.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's potential fields (eq. 5-10, DESIGN section 6): five attractive/repulsive term
+// The paper's potential fields (eq. 5-10, docs/design.md section 6): five attractive/repulsive term
 // pairs whose resultant, saturated and clamped, is a UAV's velocity setpoint.
 
 #include <span>
@@ -67,7 +67,7 @@ class PotentialField {
   double NeighbourTaper(double d_m, double* slope = nullptr) const;
   static constexpr double kNeighbourTaperBand = 0.1;  // share of the range over which a neighbour fades [-]
 
-  /// The analytic derivative of Resultant(in) with respect to in.p_WB (DESIGN section 19),
+  /// The analytic derivative of Resultant(in) with respect to in.p_WB (docs/design.md section 19),
   /// the targets' weights held: per term g(d) u, with u the unit vector towards the object,
   /// -(g'(d) u u^T + g(d)/d (I - u u^T)); g' = 0 where the distance (altitude) is clamped.
   /// The magnitude spans of `in` are not used (they hold at the unmoved position only).

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the high-level potential-field controller (DESIGN section 6): the scenario
+// Parameters of the high-level potential-field controller (docs/design.md section 6): the scenario
 // file's control section. Keys, units and ranges: PotentialFieldParamTable()
 // (docs/configuration.md), which PotentialField's constructor checks.
 
@@ -14,7 +14,7 @@ enum class BoundaryTarget {
   kCentroid,  // one term, weight m, towards the centroid of all associated points
 };
 
-/// How the resultant becomes a velocity setpoint (DESIGN section 19, docs/model.md "Field
+/// How the resultant becomes a velocity setpoint (docs/design.md section 19, docs/model.md "Field
 /// modes").
 enum class FieldMode {
   kPaper,   // the paper: the resultant itself, saturated (an explicit Euler step of the field)

@@ -1,5 +1,5 @@
 #pragma once
-// Jerk-limited velocity setpoint shaping (DESIGN section 19), after PX4's VelocitySmoothing
+// Jerk-limited velocity setpoint shaping (docs/design.md section 19), after PX4's VelocitySmoothing
 // (src/lib/motion_planning): the velocity of each world axis follows an S-curve towards the
 // target velocity, three phases of constant jerk (+j, 0, -j in the direction of the
 // change), reaching the target in minimum time and ending at zero acceleration. The

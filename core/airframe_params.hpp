@@ -1,5 +1,5 @@
 #pragma once
-// Physical description of an X-configuration quadrotor (DESIGN section 7), shared by the
+// Physical description of an X-configuration quadrotor (docs/design.md section 7), shared by the
 // rigid-body dynamics (forces and inertia), the low-level controller (allocation, limits)
 // and the rotor power model. Defaults: models/airframes/paper-quad.yaml, a 1.8219 kg
 // quadrotor with 15-inch-class rotors (radius 0.18546 m) whose mass, rotor radius and

@@ -12,7 +12,7 @@ struct BoundaryPoint {
   double fim_value;  // accumulated fire influence [kW/m x steps], > 0
 };
 
-/// A read-only view of one step's boundary, in the fixed order of DESIGN section 4.
+/// A read-only view of one step's boundary, in the fixed order of docs/design.md section 4.
 using BoundaryView = std::span<const BoundaryPoint>;
 
 }  // namespace firetrack::core

@@ -1,5 +1,5 @@
 #pragma once
-// The two kinds of failure the command line reports (DESIGN section 13):
+// The two kinds of failure the command line reports (docs/design.md section 13):
 // InputError -> exit code 2 (bad usage or bad input), RunError -> exit code 1.
 
 #include <stdexcept>

@@ -1,7 +1,7 @@
 #pragma once
 // The interface through which a rigid-body fleet (dynamics/) asks a low-level controller
 // (control/) for rotor commands every physics step, without either library including the
-// other (DESIGN section 2: they meet only through core types; sim wires them).
+// other (docs/design.md section 2: they meet only through core types; sim wires them).
 
 #include "core/rigid_body_state.hpp"
 #include "core/types.hpp"

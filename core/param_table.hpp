@@ -1,7 +1,7 @@
 #pragma once
-// Parameter tables (DESIGN section 2, STYLE 15): one table per *Params struct lists every
+// Parameter tables (docs/design.md section 2, STYLE 15): one table per *Params struct lists every
 // YAML key of it with its section, unit, valid range and one-line meaning, and how to reach
-// the struct's field. The YAML readers (io/), the constructors' range checks, the key
+// the struct's field. The YAML readers (config/), the constructors' range checks, the key
 // tables of docs/configuration.md and the parameter paths (sim/parameter_paths.hpp) all
 // come from the tables. Defaults are never written in a table: they are read from a
 // default-constructed struct.
@@ -277,7 +277,7 @@ class ParamTable {
     return e;
   }
 
-  /// A list with its own reader (in io/); `describe` gives its value as the docs show it,
+  /// A list with its own reader (in config/); `describe` gives its value as the docs show it,
   /// `check` its own range checks on the struct (may be empty).
   Entry& Custom(std::string key, std::string unit, std::string range_text, std::string meaning,
                 std::function<std::string(const S&)> describe, Check check = {}) {

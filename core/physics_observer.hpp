@@ -1,7 +1,7 @@
 #pragma once
 // The interface through which a rigid-body fleet (dynamics/) shows every physics step of
 // every UAV to a watcher such as the physical energy model (energy/, wired by sim), without
-// dynamics including energy (DESIGN section 2: siblings meet only through core types).
+// dynamics including energy (docs/design.md section 2: siblings meet only through core types).
 
 #include "core/rigid_body_state.hpp"
 

@@ -7,7 +7,7 @@
 
 namespace firetrack::core {
 
-/// A seeded generator with portable uniform and normal draws (DESIGN section 4).
+/// A seeded generator with portable uniform and normal draws (docs/design.md section 4).
 class Rng {
  public:
   explicit Rng(std::uint64_t seed) : engine_(seed) {}

@@ -1,5 +1,5 @@
 #pragma once
-// Text checks and escapes: UTF-8 validity (every text a user gives is UTF-8, DESIGN section
+// Text checks and escapes: UTF-8 validity (every text a user gives is UTF-8, docs/design.md section
 // 13), and the forms in which a user's text is echoed in messages and written to outputs.
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// The one fleet interface both dynamics models implement (DESIGN section 7).
+// The one fleet interface both dynamics models implement (docs/design.md section 7).
 
 #include <span>
 #include <utility>

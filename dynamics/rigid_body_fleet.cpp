@@ -14,7 +14,7 @@
 namespace firetrack::dynamics {
 namespace {
 
-// DESIGN section 7: in single precision a 0.01 m/s motion at x = 2000 m is lost.
+// docs/design.md section 7: in single precision a 0.01 m/s motion at x = 2000 m is lost.
 static_assert(std::is_same_v<btScalar, double>, "link Bullet's bullet-float64 pkg-config module");
 
 constexpr int kGroundIndex = -1;            // user index of the ground body; UAV i has index i

@@ -1,5 +1,5 @@
 #pragma once
-// Rigid-body quadrotors in Bullet (DESIGN section 7): one btDiscreteDynamicsWorld per
+// Rigid-body quadrotors in Bullet (docs/design.md section 7): one btDiscreteDynamicsWorld per
 // fleet, one btRigidBody per UAV, a fixed physics step, motor lag, rotor thrust and yaw
 // torque, body drag against the air, a ground plane, contacts and crashes. Bullet types
 // stay in rigid_body_fleet.cpp. The low-level controller is reached through

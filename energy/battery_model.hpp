@@ -1,5 +1,5 @@
 #pragma once
-// Battery equivalent-circuit model on SUNDIALS CVODE (DESIGN section 9). CVODE types stay
+// Battery equivalent-circuit model on SUNDIALS CVODE (docs/design.md section 9). CVODE types stay
 // in battery_model.cpp.
 //
 // Circuit: pack OCV(SoC) (series_cells x the cell curve), series resistance R0, one RC pair

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the battery equivalent-circuit model (DESIGN section 9): a pack of
+// Parameters of the battery equivalent-circuit model (docs/design.md section 9): a pack of
 // `series_cells` identical LiPo cells with an open-circuit voltage OCV(SoC) per cell, a
 // series resistance R0 and one RC pair (R1 || C1) for the pack. Defaults: a 6S ~12 Ah
 // LiPo that stores 1 MJ, the paper's initial energy per UAV.

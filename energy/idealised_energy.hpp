@@ -1,5 +1,5 @@
 #pragma once
-// The paper's per-step energy model (Table I, DESIGN section 9).
+// The paper's per-step energy model (Table I, docs/design.md section 9).
 
 #include "core/types.hpp"
 #include "energy/idealised_energy_params.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's per-step energy constants (Table I), DESIGN section 9: the scenario file's
+// The paper's per-step energy constants (Table I), docs/design.md section 9: the scenario file's
 // energy section. Keys, units and ranges: IdealisedEnergyParamTable() (docs/configuration.md).
 
 #include "core/param_table_fwd.hpp"

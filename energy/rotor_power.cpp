@@ -150,7 +150,7 @@ double DescentInducedVelocity(double v_glauert, double v_h, double V_n, double V
   return v_glauert + v_h * (1.0 - mu) * (v_axial - v_momentum);
 }
 
-// DESIGN section 9's v_i for N rotors at once, from v_h^2, V_n, V_t^2 (the squares are what
+// docs/design.md section 9's v_i for N rotors at once, from v_h^2, V_n, V_t^2 (the squares are what
 // the hot path has) and each rotor's last Glauert root. The rotors' Newton steps are
 // independent; running them in lockstep lets the CPU overlap their divisions.
 template <int N>

@@ -1,5 +1,5 @@
 #pragma once
-// Physical rotor power (DESIGN section 9): momentum theory with Glauert's forward-flight
+// Physical rotor power (docs/design.md section 9): momentum theory with Glauert's forward-flight
 // inflow, a vortex-ring fit in descent, blade profile drag, and motor/ESC efficiency.
 // Pure functions plus RotorPowerModel, which keeps each rotor's last Glauert root to
 // warm-start the next solve. No I/O; sees only core types.
@@ -24,7 +24,7 @@ struct InducedVelocitySolution {
   int newton_iterations = 0;      // Newton steps taken (tests, diagnostics, cost checks)
 };
 
-/// Induced velocity v_i by DESIGN section 9, with x = V_n / v_h and mu = V_t / v_h:
+/// Induced velocity v_i by docs/design.md section 9, with x = V_n / v_h and mu = V_t / v_h:
 /// - x >= 0: the root of v_i sqrt(V_t^2 + (V_n + v_i)^2) = v_h^2 by Newton from the guess
 ///   (from v_h when the guess is not finite, positive and <= v_h) until |dv| < 1e-9 v_h;
 /// - x < 0: v_glauert + (1 - min(1, mu)) (v_ax - v_h (-x/2 + sqrt(x^2/4 + 1))), v_glauert the largest

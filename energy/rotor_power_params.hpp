@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the physical rotor power model (DESIGN section 9): the airframe file's power
+// Parameters of the physical rotor power model (docs/design.md section 9): the airframe file's power
 // section. The defaults are typical values for 15-inch two-blade propellers on brushless
 // motors (docs/model.md, "Rotor power"); the calibration fits the airframe, not these.
 // Keys, units and ranges: RotorPowerParamTable() (docs/configuration.md), which

@@ -1,5 +1,5 @@
 # exec: executors that map a batch of payloads (vectors of numbers) to results placed by
-# index (DESIGN section 16). Knows nothing of fires or UAVs: core only, TBB for the threaded
+# index (docs/design.md section 16). Knows nothing of fires or UAVs: core only, TBB for the threaded
 # executor and Open MPI (when found) for the master-worker one; MPI stays inside
 # mpi_executor.cpp, so nothing above exec sees an MPI header.
 add_library(exec executor.cpp thread_executor.cpp mpi_executor.cpp)

@@ -1,5 +1,5 @@
 #pragma once
-// The batch seam (DESIGN sections 2 and 16): an executor runs one job function on every
+// The batch seam (docs/design.md sections 2 and 16): an executor runs one job function on every
 // payload of a batch and returns one result per payload, placed by index, so that what a
 // batch computes never depends on the executor, its thread count or (later) its rank count.
 // Payloads and results are vectors of numbers: every worker builds the same job function

@@ -1,5 +1,5 @@
 #pragma once
-// The executor across machines (DESIGN section 16): Open MPI master-worker. Every rank runs
+// The executor across machines (docs/design.md section 16): Open MPI master-worker. Every rank runs
 // the same command on the same inputs, so every rank builds the same batches and the same
 // job function, and the ranks meet only in Map:
 //  - rank 0, the master, hands job indices out dynamically (the next free job to the first

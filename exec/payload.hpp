@@ -1,6 +1,6 @@
 #pragma once
 // Writing and reading the numbers of a payload or a result in order: what a job sends
-// across the batch seam (DESIGN section 16). Doubles are copied, never printed, so every
+// across the batch seam (docs/design.md section 16). Doubles are copied, never printed, so every
 // value (NaN and infinities included) crosses bit for bit; integers must be exact in a
 // double (|n| <= 2^53), text is sent as its character codes.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Incremental boundary extraction (DESIGN section 4): per row and per column the first and
+// Incremental boundary extraction (docs/design.md section 4): per row and per column the first and
 // last burnt cell. Cells only ever ignite, so the extremes only widen.
 
 #include <cstdint>

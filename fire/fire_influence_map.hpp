@@ -1,5 +1,5 @@
 #pragma once
-// The fire influence map (paper Algorithm 1, DESIGN section 4): a grid over the AOI whose
+// The fire influence map (paper Algorithm 1, docs/design.md section 4): a grid over the AOI whose
 // cells accumulate the intensity of every heat source whose per-step path meets them.
 
 #include <algorithm>

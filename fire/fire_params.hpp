@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the paper's fire model (DESIGN section 4): the scenario file's fire section.
+// Parameters of the paper's fire model (docs/design.md section 4): the scenario file's fire section.
 // Immutable once built. Keys, units and ranges: FireParamTable() (docs/configuration.md);
 // ValidateFireParams checks a FireParams against them.
 

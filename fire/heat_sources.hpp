@@ -15,7 +15,7 @@ struct HeatSource {
 
 /// The explicit sources of `params`, or `source_count` sources drawn from `params.seed`:
 /// per source x, y ~ Normal(centre, spread), then intensity ~ Normal(mean, sd) redrawn until
-/// inside [min, max], in that order (DESIGN section 4).
+/// inside [min, max], in that order (docs/design.md section 4).
 std::vector<HeatSource> MakeHeatSources(const FireParams& params);
 
 }  // namespace firetrack::fire

@@ -1,5 +1,5 @@
 #pragma once
-// The airframe calibration fit (DESIGN sections 2 and 9): find the free parameters that
+// The airframe calibration fit (docs/design.md sections 2 and 9): find the free parameters that
 // make measured powers hit their targets. Like the rest of the optimizer it sees the
 // simulation only through functions, here "parameter values -> powers of the regimes";
 // sim/steady_flight provides the analytic steady-flight model, sim/calibration_flights the

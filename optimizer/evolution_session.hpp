@@ -1,5 +1,5 @@
 #pragma once
-// An NSGA-II evolution as a session (DESIGN section 11): generation 0, then one generation
+// An NSGA-II evolution as a session (docs/design.md section 11): generation 0, then one generation
 // per call, each recorded and checkpointed, so that a run killed anywhere resumes with the
 // bits of an uninterrupted one. The session owns the fingerprint (what makes two runs the
 // same), the checkpoint's format and the resume checks; where the checkpoint lives is the

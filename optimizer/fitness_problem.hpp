@@ -1,5 +1,5 @@
 #pragma once
-// A pagmo user-defined problem around a batch fitness function (DESIGN section 11): pagmo's
+// A pagmo user-defined problem around a batch fitness function (docs/design.md section 11): pagmo's
 // NSGA-II hands every generation's offspring to pagmo::member_bfe, which calls the problem's
 // batch_fitness once, so the whole generation becomes one batch of the batch seam.
 

@@ -1,7 +1,7 @@
 #pragma once
 // NSGA-II one generation per call, with its whole state (algorithm with its RNG, population,
 // per-generation records) serialisable, so that a killed run resumes bit-identically
-// (DESIGN section 11). No I/O: the caller writes and reads the checkpoint text.
+// (docs/design.md section 11). No I/O: the caller writes and reads the checkpoint text.
 
 #include <cstdint>
 #include <memory>

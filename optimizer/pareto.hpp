@@ -1,5 +1,5 @@
 #pragma once
-// Fronts in (coverage, remaining energy) space, both maximised (DESIGN sections 10-11).
+// Fronts in (coverage, remaining energy) space, both maximised (docs/design.md sections 10-11).
 
 #include <cstddef>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Atomic output files (DESIGN section 13): every result file is written to a temporary file
+// Atomic output files (docs/design.md section 13): every result file is written to a temporary file
 // in the same directory and renamed over its final name, so a reader never sees half a
 // file and a killed run leaves either the old file or the new one.
 
@@ -8,7 +8,7 @@
 
 namespace firetrack::output {
 
-/// Turns this process's file output on or off (on by default). In an MPI job (DESIGN section
+/// Turns this process's file output on or off (on by default). In an MPI job (docs/design.md section
 /// 16) rank 0 owns every file: the workers run the same command in step with it and turn
 /// their output off, so that WriteFileAtomic, EnsureDirectory, RemoveFile, StagedOutput and
 /// CheckWritableDirectory touch no file there (their read-only checks still run). Set once,

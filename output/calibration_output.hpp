@@ -80,7 +80,7 @@ struct CalibrationOutcome {
 /// changed and one comment line; it must read back, else core::RunError) and `report`
 /// (calibration.json), creating their directories; returns the record written. The files
 /// are written to `write_out` and `write_report` instead when given (a staging directory,
-/// io/staged_output.hpp); the record still names `out`.
+/// output/staged_output.hpp); the record still names `out`.
 CalibrationRecord WriteCalibration(const CalibrationOutcome& outcome, const std::filesystem::path& out,
                                    const std::filesystem::path& report, const std::filesystem::path& write_out = {},
                                    const std::filesystem::path& write_report = {});

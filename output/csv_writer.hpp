@@ -1,5 +1,5 @@
 #pragma once
-// A CSV table built in memory and saved atomically (DESIGN section 14: trajectory.csv,
+// A CSV table built in memory and saved atomically (docs/design.md section 14: trajectory.csv,
 // evaluation.csv, generations.csv, front.csv, ...).
 //
 // Cells are appended to the current row with Add(...) and the row is closed with EndRow():

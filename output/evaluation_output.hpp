@@ -1,5 +1,5 @@
 #pragma once
-// evaluation.csv (DESIGN section 14): one row per run of an evaluation batch.
+// evaluation.csv (docs/design.md section 14): one row per run of an evaluation batch.
 
 #include <filesystem>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The data files `firetrack evolve` writes (DESIGN section 14): generations.csv, front.csv,
+// The data files `firetrack evolve` writes (docs/design.md section 14): generations.csv, front.csv,
 // population.csv, balanced.yaml and checkpoint.txt (a FileCheckpoint, which a sensitivity
 // study uses too).
 

@@ -21,7 +21,7 @@ inline constexpr std::size_t kMaxNameBytes = 255;
 void CheckPathLimits(const std::string& path, const std::string& key);
 
 /// What each command writes into its --out directory (names may hold '*', any run of
-/// characters), as its writers name the files (io/simulation_output.cpp, ...);
+/// characters), as its writers name the files (output/simulation_output.cpp, ...);
 /// tests/app/output_paths_cli_test.cpp checks each list against a real run's directory.
 namespace written {
 inline const std::vector<std::string> kSimulate{"metrics.json", "trajectory.csv", "*.png", "*.svg", "replay.html"};

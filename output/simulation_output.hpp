@@ -1,5 +1,5 @@
 #pragma once
-// The data files of one run (DESIGN section 14): metrics.json and trajectory.csv. Its
+// The data files of one run (docs/design.md section 14): metrics.json and trajectory.csv. Its
 // figures are plot/run_figures.hpp's, its replay page replay/replay.hpp's; simulate's whole
 // set is workflow/simulation_files.hpp's.
 
@@ -19,7 +19,7 @@ struct RunProvenance {
   double fire_history_s = 0.0;  // wall time spent building the fire history [s]
 };
 
-/// metrics.json text: the DESIGN section 14 keys, per-UAV summaries and the gains used.
+/// metrics.json text: the docs/design.md section 14 keys, per-UAV summaries and the gains used.
 std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
                         const RunProvenance& provenance);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Output directories (DESIGN section 13, docs/outputs.md "Output directories").
+// Output directories (docs/design.md section 13, docs/outputs.md "Output directories").
 //
 // A one-shot command (simulate, evaluate, calibrate, reproduce) builds its files in a
 // staging directory and moves them into --out at the end, so that --out holds the complete
@@ -26,7 +26,7 @@ class StagedOutput {
   /// `<parent>/.<name>.firetrack-staging-PID-XXXXXX` (the missing parents are created, and
   /// removed again if nothing is committed). First it removes what killed runs left in and
   /// beside `out` (RemoveLeftovers); the staging directory and the parents it creates are
-  /// registered for removal on a stop signal until Commit (io/signal_cleanup.hpp). Throws
+  /// registered for removal on a stop signal until Commit (output/signal_cleanup.hpp). Throws
   /// core::InputError(out, 0, key, ...) when `out` is empty, exists and is not a
   /// directory, or cannot be created or written.
   explicit StagedOutput(const std::string& out, std::string key = "--out");

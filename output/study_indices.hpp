@@ -1,5 +1,5 @@
 #pragma once
-// Reading a finished study's indices the way its report and figures tell them (DESIGN
+// Reading a finished study's indices the way its report and figures tell them (docs/design.md
 // section 17): the method, each parameter's importance (Morris mu_star, Sobol ST, OAT
 // range), the parameters ranked by it, which effects are below the replicate noise floor,
 // and numbers printed with a few significant digits.

@@ -1,5 +1,5 @@
 #pragma once
-// A finished study's files (DESIGN section 17): problem.json (SALib's problem dictionary
+// A finished study's files (docs/design.md section 17): problem.json (SALib's problem dictionary
 // plus scales and the design's settings), samples.csv (the design in physical units),
 // results.csv (row, each output's mean, then each output's replicate standard deviation),
 // indices.csv (long form: output, parameter, the method's indices, below_noise),

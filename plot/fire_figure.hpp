@@ -1,5 +1,5 @@
 #pragma once
-// The paper's Fig. 2 view (DESIGN section 14, final.png / final.svg): burnt cells coloured
+// The paper's Fig. 2 view (docs/design.md section 14, final.png / final.svg): burnt cells coloured
 // by accumulated fire influence, the fire boundary as red dots, UAV coverage circles in
 // green, UAV tracks in blue.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Drawing helpers shared by the cairo figures of io/ (final.png, front.png, tracking.png):
+// Drawing helpers shared by the figures of plot/ (final.png, front.png, tracking.png):
 // a plot frame mapping data to pixels, axes with ticks and labels, a title block, a
 // one-row legend, and the atomic save of one drawing as PNG and SVG.
 //

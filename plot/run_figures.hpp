@@ -1,5 +1,5 @@
 #pragma once
-// The figures of one run (DESIGN section 14): the paper's Fig. 2 map (final.png), the
+// The figures of one run (docs/design.md section 14): the paper's Fig. 2 map (final.png), the
 // rigid-body tracking figure and the energy figure, as PNG and SVG, written atomically.
 
 #include <filesystem>

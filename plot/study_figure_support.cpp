@@ -10,7 +10,7 @@
 namespace firetrack::plot::study_plot {
 namespace {
 
-constexpr const char* kFontFamily = "DejaVu Sans";  // the font of io/plot_canvas.cpp
+constexpr const char* kFontFamily = "DejaVu Sans";  // the font of plot/plot_canvas.cpp
 constexpr double kLabelPaddingPx = 2.5;             // label text to its box edge
 constexpr double kLabelGapPx = 2.0;                 // kept free around a placed label
 constexpr double kHaloPx = 1.2;                     // white ring around a dot

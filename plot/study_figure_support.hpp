@@ -1,6 +1,6 @@
 #pragma once
-// Drawing pieces shared by the study figures (io/study_figures.hpp) on top of
-// io/plot_canvas.hpp: their colours and layout, text measured and drawn in the figures'
+// Drawing pieces shared by the study figures (plot/study_figures.hpp) on top of
+// plot/plot_canvas.hpp: their colours and layout, text measured and drawn in the figures'
 // font, error bars, dashed lines, and a label placer that keeps point labels off each
 // other, off the points and inside the plot.
 //

@@ -1,6 +1,6 @@
 #pragma once
-// The figures of a finished sensitivity study (DESIGN section 17), one per output, written
-// beside report.md as PNG and SVG (io/plot_canvas.hpp's SaveFigure, atomically):
+// The figures of a finished sensitivity study (docs/design.md section 17), one per output, written
+// beside report.md as PNG and SVG (plot/plot_canvas.hpp's SaveFigure, atomically):
 //   morris_<output>: every parameter's mu_star (x, with its bootstrap interval) against its
 //                    sigma (y), labelled; the dashed line sigma = mu_star (points above it
 //                    act nonlinearly or through interactions) and the noise floor band.

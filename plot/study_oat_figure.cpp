@@ -1,4 +1,4 @@
-// oat_<output>.png/.svg (io/study_figures.hpp): a grid of panels, one per parameter, most
+// oat_<output>.png/.svg (plot/study_figures.hpp): a grid of panels, one per parameter, most
 // important first, sharing one y scale so that a flat panel reads as "no effect".
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #pragma once
-// replay.html (DESIGN section 18): one self-contained page that animates a finished run. The
-// page's code is viewer/ (embedded at build time, io/viewer_assets.hpp); the run's data goes
+// replay.html (docs/design.md section 18): one self-contained page that animates a finished run. The
+// page's code is viewer/ (embedded at build time, replay/viewer_assets.hpp); the run's data goes
 // into it as one JSON document of base64 typed arrays (docs/replay.md has the layout).
 
 #include <cstddef>
@@ -17,7 +17,7 @@
 namespace firetrack::replay {
 
 /// The file size the automatic stride keeps a replay under [bytes]: 24 MiB, one below the
-/// 25 MiB of DESIGN section 18, left for the page's code and the JSON around the arrays.
+/// 25 MiB of docs/design.md section 18, left for the page's code and the JSON around the arrays.
 inline constexpr std::size_t kReplayDataBudgetBytes = std::size_t{24} << 20;
 
 /// What a replay is made from. `metrics` needs scenario, uav_count, steps, dt_s, dynamics,

@@ -1,6 +1,6 @@
 #pragma once
 // Reading a finished run back from its directory for `firetrack replay RUN_DIR`: the
-// metrics.json and trajectory.csv that `simulate` writes (DESIGN section 14), from this
+// metrics.json and trajectory.csv that `simulate` writes (docs/design.md section 14), from this
 // version or an older one (docs/replay.md says which columns are needed).
 
 #include <filesystem>

@@ -202,7 +202,7 @@ void PhysicsIntro(Report& r) {
        << "The balanced gains flown again under rigid-body dynamics (airframe `" << s.airframe << "`, "
        << s.physics_hz << " Hz physics, the scenario's wind on the UAVs), each flight paid for twice: by the "
        << "batteries (rotor power sampled at " << Fmt("%.0f", s.power_sample_hz)
-       << " Hz, DESIGN section 9) and, on the same path, by Table I's per-step rule. The airframe's calibration "
+       << " Hz, docs/design.md section 9) and, on the same path, by Table I's per-step rule. The airframe's calibration "
           "targets are Table I's constants: hover "
        << Fmt("%.2f", c.hover_target_w) << " W, climb at " << Fmt("%.2f", c.climb_rate_mps) << " m/s "
        << Fmt("%.2f", c.climb_target_w) << " W, level flight at " << Fmt("%.0f", c.level_speed_mps) << " m/s "

@@ -1,6 +1,6 @@
 #pragma once
 // report.md of `firetrack reproduce`: formats what sim::SummariseReproduction computed, the
-// evolution's outcome and the paper's numbers (io/paper_results.hpp) side by side. It only
+// evolution's outcome and the paper's numbers (report/paper_results.hpp) side by side. It only
 // formats: every number comes from its arguments.
 
 #include <cstddef>

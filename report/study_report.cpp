@@ -578,7 +578,7 @@ std::string StudyReportMarkdown(const output::StudyOutcome& outcome) {
   r.md << "# Sensitivity study " << Code(name) << ": " << MethodTitle(r.method) << "\n\n"
        << "Written by `firetrack sensitivity`";
   if (outcome.config != nullptr && !outcome.config->source.empty()) r.md << " from " << Code(outcome.config->source);
-  r.md << " (DESIGN section 17). The numbers behind it are in `problem.json`, `samples.csv`, `results.csv` and "
+  r.md << " (docs/design.md section 17). The numbers behind it are in `problem.json`, `samples.csv`, `results.csv` and "
           "`indices.csv` beside it. Parameters are ranked by " << ImportanceName(r.method) << ", most important "
           "first.\n\n";
   WhatWasRun(r);

@@ -1,6 +1,6 @@
 #pragma once
-// report.md of a finished sensitivity study (DESIGN section 17) and its figures
-// (io/study_figures.hpp). The report says what was run (method settings, base point,
+// report.md of a finished sensitivity study (docs/design.md section 17) and its figures
+// (plot/study_figures.hpp). The report says what was run (method settings, base point,
 // replicates, runs, wall time), then per output a table of the parameters ranked by
 // importance (Morris mu_star, Sobol ST, OAT range) with the effects below the replicate
 // noise floor marked, a paragraph reading the numbers in plain words, and the figure. It

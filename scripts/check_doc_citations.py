@@ -13,7 +13,7 @@ are skipped) for:
     headings;
   - a titled part of another document, `docs/NAME.md, "Title"` (or without the comma): a
     heading of that file, or a bold lead-in (`**Title ...**`), must start with the title;
-  - a leftover `DESIGN section N` (or `DESIGN.md section N`): the starting specification is
+  - a leftover `docs/design.md section N` (or `docs/design.md section N`): the starting specification is
     not in the repository, so every such citation is broken (cite docs/design.md section N,
     which keeps DESIGN's numbering);
   - in docs/*.md and README.md, every markdown link or image `[text](path)` whose target is
@@ -205,7 +205,7 @@ def check(root, list_mentions):
             for n in numbers_in(m.group(1)):
                 checked += 1
                 report(rel, text, starts, m.start(),
-                       "cites DESIGN section %d; DESIGN.md is not in the repository (cite docs/design.md section %d)" % (n, n))
+                       "cites docs/design.md section %d; DESIGN.md is not in the repository (cite docs/design.md section %d)" % (n, n))
         old = {m.start() for m in OLD_DESIGN_SECTION.finditer(text)}
         for m in OLD_DESIGN_MENTION.finditer(text):
             if m.start() not in old:

@@ -2,7 +2,7 @@
 """Predicted parallel efficiency of firetrack's MPI master-worker executor (docs/cluster.md).
 
 A small discrete-event simulation of what exec::MpiExecutor does with one batch after
-another (DESIGN section 16):
+another (docs/design.md section 16):
   - rank 0 is the master and runs no job once there are workers; it handles one message at a
     time and spends `overhead` seconds of its own per job (receive a result, send the next
     index); a job index goes out as soon as a worker slot is free and the master is, and the

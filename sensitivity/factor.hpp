@@ -1,5 +1,5 @@
 #pragma once
-// A study's factors and their unit coordinates (DESIGN section 17): a factor is a named
+// A study's factors and their unit coordinates (docs/design.md section 17): a factor is a named
 // parameter with bounds [lo, hi] in its own unit and a scale; samplers draw in unit
 // coordinates u in [0, 1] and the study writes and runs physical values x.
 //   linear: u = (x - lo) / (hi - lo)

@@ -1,5 +1,5 @@
 #pragma once
-// The Morris method (Morris 1991, with SALib's conventions; DESIGN section 17).
+// The Morris method (Morris 1991, with SALib's conventions; docs/design.md section 17).
 //
 // Sampling: r trajectories of k + 1 rows in unit coordinates on a grid of p levels
 // {0, 1/(p-1), ..., 1}; step Delta = p / (2 (p - 1)). Each trajectory starts at a base

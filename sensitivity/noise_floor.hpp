@@ -1,5 +1,5 @@
 #pragma once
-// The noise floor of a study's indices (DESIGN section 17): with replicates, each point's
+// The noise floor of a study's indices (docs/design.md section 17): with replicates, each point's
 // output is a mean whose standard error SE = s / sqrt(R) comes from the replicate standard
 // deviation s. An effect smaller than what that noise alone produces is flagged in the
 // report. With SE_rms the root mean square of the points' SE:

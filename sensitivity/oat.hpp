@@ -1,5 +1,5 @@
 #pragma once
-// One-at-a-time sweeps (DESIGN section 17): each factor in turn over `points` evenly spaced
+// One-at-a-time sweeps (docs/design.md section 17): each factor in turn over `points` evenly spaced
 // unit coordinates 0, 1/(points-1), ..., 1 (physical values evenly spaced on its scale),
 // the other factors at the base point.
 

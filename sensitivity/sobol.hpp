@@ -1,6 +1,6 @@
 #pragma once
 // Variance-based (Sobol) indices with Saltelli's sampling and the Saltelli 2010 / Jansen
-// estimators, in SALib's layout without second-order indices (DESIGN section 17).
+// estimators, in SALib's layout without second-order indices (docs/design.md section 17).
 //
 // Sampling: a 2k-dimensional Sobol sequence (Boost.Random's boost::random::sobol, the
 // first SobolSkip(N) points skipped) gives A (its first k columns) and B (its last k). For

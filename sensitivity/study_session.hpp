@@ -1,5 +1,5 @@
 #pragma once
-// A study's points run in blocks of rows with a checkpoint after each block (DESIGN
+// A study's points run in blocks of rows with a checkpoint after each block (docs/design.md
 // sections 16 and 17), so that a killed study resumes where it stopped and finishes with
 // the same bits, on any thread or rank count: a row's outputs depend on its values alone.
 // The session sees the simulation only through a function (rows -> outputs); where the

@@ -16,7 +16,7 @@
 
 namespace firetrack::sim {
 
-/// The calibration of DESIGN section 9: three steady still-air flights and their targets.
+/// The calibration of docs/design.md section 9: three steady still-air flights and their targets.
 struct CalibrationSettings {
   double hover_target_w = 138.24;  // paper Table I hover energy per 1 s step [W], (0, 1e5]
   double climb_target_w = 164.16;  // paper Table I altitude energy per 1 s step [W], (0, 1e5]

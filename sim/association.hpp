@@ -1,5 +1,5 @@
 #pragma once
-// AssociateBoundary and FindNeighbours (paper Algorithm 2, DESIGN sections 3 and 6): per
+// AssociateBoundary and FindNeighbours (paper Algorithm 2, docs/design.md sections 3 and 6): per
 // step, which boundary points each UAV uses, which UAVs are its neighbours, and how much
 // fire each UAV sees under its coverage circle.
 

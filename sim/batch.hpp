@@ -1,5 +1,5 @@
 #pragma once
-// Batches of runs through the batch seam (DESIGN section 16): every job of a batch becomes a
+// Batches of runs through the batch seam (docs/design.md section 16): every job of a batch becomes a
 // payload of numbers, an executor (exec/) runs them on threads or, later, MPI ranks, and the
 // results come back by index, so nothing depends on the executor or its worker count.
 // evaluate, reproduce and evolve's fitness all run their flights this way.

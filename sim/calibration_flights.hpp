@@ -1,5 +1,5 @@
 #pragma once
-// The steady flights of `firetrack calibrate` through the batch seam (DESIGN sections 9
+// The steady flights of `firetrack calibrate` through the batch seam (docs/design.md sections 9
 // and 16): an airframe with its free keys (airframe key paths, calibration.free) set to a
 // point, flown in the three calibration regimes; every (point, regime) flight one job of an
 // executor, so the flights of a Jacobian's points run in parallel and give the same bits as

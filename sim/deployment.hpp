@@ -1,5 +1,5 @@
 #pragma once
-// Initial deployment (DESIGN section 5): the centres of a hexagonal packing of
+// Initial deployment (docs/design.md section 5): the centres of a hexagonal packing of
 // non-overlapping coverage circles around the launch centre.
 
 #include <vector>

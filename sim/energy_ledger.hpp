@@ -1,5 +1,5 @@
 #pragma once
-// The energy side of a run (DESIGN section 9): the paper's per-step rule, always applied to
+// The energy side of a run (docs/design.md section 9): the paper's per-step rule, always applied to
 // the flown path, and under physical energy the batteries, which then pay. The ledger keeps
 // what each UAV has left and has drawn, lands a UAV whose energy runs out, and records the
 // fleet's energy and power per step.

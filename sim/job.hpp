@@ -1,5 +1,5 @@
 #pragma once
-// A job and a batch (DESIGN section 16): one run of the co-simulation, described by
+// A job and a batch (docs/design.md section 16): one run of the co-simulation, described by
 // numbers so that it can cross the batch seam (exec/): which scenario and airframe of the
 // RunContext, the gains, the dynamics and energy model, the run length, the replicate, and
 // what to record.
@@ -27,7 +27,7 @@ struct JobRecording {
                               // energy series (fitness evaluations, which need two numbers)
 };
 
-/// A key of the job's scenario or airframe set to a value (DESIGN sections 16 and 17): the
+/// A key of the job's scenario or airframe set to a value (docs/design.md sections 16 and 17): the
 /// key's dotted path behind "scenario." or "airframe." ("scenario.fleet.uav_count",
 /// "airframe.body.mass_kg"), the value in the key's unit.
 struct Override {

@@ -1,5 +1,5 @@
 #pragma once
-// Fire coverage (eq. 11, DESIGN section 10) and the run summary.
+// Fire coverage (eq. 11, docs/design.md section 10) and the run summary.
 
 #include <cmath>
 #include <limits>
@@ -39,7 +39,7 @@ CoverageSample MeasureCoverage(core::BoundaryView b, std::span<const core::UavSt
 double DistanceOutsideAoi_m(const core::Vec2& p_W, const core::Aoi& aoi);
 
 /// Whether a live UAV at p_WB has left the AOI by more than its coverage radius (= its
-/// altitude, DESIGN section 10): its coverage circle then misses the AOI, and with it every
+/// altitude, docs/design.md section 10): its coverage circle then misses the AOI, and with it every
 /// boundary point (they lie inside the AOI).
 inline bool IsBeyondAoi(const core::Vec3& p_WB, const core::Aoi& aoi) {
   return DistanceOutsideAoi_m(p_WB.head<2>(), aoi) > p_WB.z();
@@ -80,7 +80,7 @@ struct UavSummary {
   core::UavState final_state;
 };
 
-/// The run summary behind metrics.json (DESIGN section 14).
+/// The run summary behind metrics.json (docs/design.md section 14).
 struct RunMetrics {
   std::string scenario;
   int uav_count = 0;
@@ -109,7 +109,7 @@ struct RunMetrics {
   double max_tilt_rad = 0.0;          // largest tilt from level of any UAV, any physics step [rad]
   double time_outside_aoi_s = 0.0;    // sum of the per-UAV time_outside_aoi_s, in UAV order [s];
                                       // 0 under kinematic dynamics (the setpoint keeps UAVs inside)
-  // Field chatter (DESIGN section 19). A UAV's step k is "flown" when the UAV was live at its
+  // Field chatter (docs/design.md section 19). A UAV's step k is "flown" when the UAV was live at its
   // start (its setpoint came from the field; the steps mean_power_w averages).
   double setpoint_reversal_fraction = 0.0;    // of the flown steps k >= 1 of each UAV whose horizontal
                                               // setpoint and step k - 1's are both non-zero, the share

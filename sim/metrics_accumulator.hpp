@@ -1,8 +1,8 @@
 #pragma once
-// What a run measures step by step (DESIGN section 10), apart from energy (EnergyLedger):
+// What a run measures step by step (docs/design.md section 10), apart from energy (EnergyLedger):
 // path lengths, tracking errors, crashes, coverage of each B(k), separations and contacts,
 // time spent beyond the AOI, the field's chatter (setpoint reversals and saturation), the
-// step-end tilts and the steady-flight power of each step (DESIGN section 19).
+// step-end tilts and the steady-flight power of each step (docs/design.md section 19).
 
 #include <limits>
 #include <span>

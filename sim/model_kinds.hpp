@@ -1,5 +1,5 @@
 #pragma once
-// The two choices every run makes (DESIGN sections 7 and 9): how the fleet moves and how
+// The two choices every run makes (docs/design.md sections 7 and 9): how the fleet moves and how
 // its flight is paid for.
 
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Pack mass (DESIGN section 9, "Pack mass"; docs/model.md, "Pack mass"): a battery that
+// Pack mass (docs/design.md section 9, "Pack mass"; docs/model.md, "Pack mass"): a battery that
 // stores E joules at a pack-level specific energy e [Wh/kg] weighs E / (3600 e). An airframe
 // that gives `body.dry_mass_kg` (with `battery.specific_energy_wh_per_kg`) takes off with
 // its dry mass plus that pack mass, so a bigger pack costs lift; one without keeps
@@ -22,7 +22,7 @@ namespace firetrack::sim {
 inline constexpr double kDefaultPackSpecificEnergy_wh_per_kg = 175.0;
 
 /// `firetrack calibrate` warns when the pack alone is more than this share of the take-off
-/// mass [-] (DESIGN section 9).
+/// mass [-] (docs/design.md section 9).
 inline constexpr double kHeavyPackShare = 0.8;
 
 /// The take-off mass [kg]: body.dry_mass_kg + the pack's mass at

@@ -1,5 +1,5 @@
 #pragma once
-// Physical energy of a rigid-body fleet (DESIGN section 9): the rotor power model watches
+// Physical energy of a rigid-body fleet (docs/design.md section 9): the rotor power model watches
 // every physics step of every UAV, and at the end of each high-level step the mean
 // electrical power over it is fed to that UAV's battery.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The runs of `firetrack reproduce` after the evolution (paper section V, DESIGN section 14)
+// The runs of `firetrack reproduce` after the evolution (paper section V, docs/design.md section 14)
 // as a plan, one batch and a summary: a job table keyed by (scenario, fleet size, dynamics,
 // energy model, boundary target, gains), run as one batch through the batch seam, and the
 // numbers the report shows, computed from the results. report::ReproductionMarkdown only
@@ -27,7 +27,7 @@ struct ReproductionSettings {
   bool rigid_body = true;             // also fly the balanced gains as rigid bodies on batteries
   std::vector<int> airframes;         // rigid body: per scenario, its airframe's index in the context
   bool replays = true;                // record the trajectories of the kinematic figure runs of the
-                                      // main fleet, for their replay.html (DESIGN section 18)
+                                      // main fleet, for their replay.html (docs/design.md section 18)
   int replicates = 1;                 // kinematic runs: launch-jitter replicates 0..n-1 of each (>= 1;
                                       // replicate 0 is the unjittered launch, the figures' run)
   int rigid_replicates = 1;           // rigid-body runs: likewise (>= 1)

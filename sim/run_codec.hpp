@@ -1,5 +1,5 @@
 #pragma once
-// A run's result as numbers, and back (the result side of the batch seam, DESIGN section
+// A run's result as numbers, and back (the result side of the batch seam, docs/design.md section
 // 16). Every double crosses bit for bit. The text of the metrics (scenario and airframe
 // names) does not travel: the decoder takes it from the job and the RunContext, which every
 // worker shares.

@@ -1,5 +1,5 @@
 #pragma once
-// What the jobs of a batch run against (DESIGN section 16): scenarios with their fire
+// What the jobs of a batch run against (docs/design.md section 16): scenarios with their fire
 // histories, each built once, and the airframes rigid-body jobs fly. Immutable once built,
 // shared read-only by every job on every thread; every worker builds the same context from
 // the same inputs, so a job refers to its scenario and airframe by index. The one thing it

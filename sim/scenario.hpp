@@ -22,7 +22,7 @@ struct FleetParams {
   double collision_distance_m = 0.5;    // kinematic runs: centres closer than this collide [m], [0, 100]
 };
 
-/// Settings of rigid-body runs (DESIGN section 7); kinematic runs ignore them.
+/// Settings of rigid-body runs (docs/design.md section 7); kinematic runs ignore them.
 struct RigidBodySettings {
   std::string airframe = "paper-quad";  // airframe name (models/airframes/) or YAML file, non-empty
   double physics_hz = 400.0;            // fixed physics rate [Hz], [50, 10000]

@@ -1,5 +1,5 @@
 #pragma once
-// One run of the co-simulation (paper Algorithm 2, DESIGN section 3), split as MuJoCo splits
+// One run of the co-simulation (paper Algorithm 2, docs/design.md section 3), split as MuJoCo splits
 // mj_step over mjModel and mjData: RunModel holds what a run does not change (the scenario,
 // the gains as a potential field, the fire history, the flight model, the options), RunState
 // what it does (the fleet and the models that watch it, the UAVs, the step, the energy
@@ -115,7 +115,7 @@ struct RunState {
 };
 
 /// Advances `state` by step k = state.step: B(k), association and neighbours, potential
-/// fields, MoveAll, energy, coverage (DESIGN section 3). Throws core::RunError when a
+/// fields, MoveAll, energy, coverage (docs/design.md section 3). Throws core::RunError when a
 /// potential field is not finite.
 void Step(const RunModel& model, RunState& state);
 

@@ -1,5 +1,5 @@
 #pragma once
-// field_mode smooth's association (DESIGN section 19, docs/model.md "Field modes"): the
+// field_mode smooth's association (docs/design.md section 19, docs/model.md "Field modes"): the
 // paper's targets (the m nearest of the points whose nearest UAV is k, or the m nearest
 // overall for a UAV with none) as weights that change continuously with the UAVs'
 // positions, and the smooth field's step built on them.

@@ -1,5 +1,5 @@
 #pragma once
-// Steady still-air flights of one UAV in Bullet (DESIGN sections 2 and 9): the runs
+// Steady still-air flights of one UAV in Bullet (docs/design.md sections 2 and 9): the runs
 // `firetrack calibrate` measures. One UAV of an airframe, flown by its own controller at a
 // constant velocity setpoint, high above the ground (nothing to touch during a climb),
 // with sim::PhysicalEnergy watching every physics step. After `settle_s` the mean
@@ -49,7 +49,7 @@ struct SteadyFlightResult {
 SteadyFlightResult FlySteady(const Airframe& airframe, const core::Vec3& v_sp_W,
                              const SteadyFlightSettings& settings);
 
-/// The three calibration regimes of DESIGN section 9, in this order.
+/// The three calibration regimes of docs/design.md section 9, in this order.
 enum class CalibrationRegime { kHover = 0, kClimb = 1, kLevel = 2 };
 inline constexpr int kCalibrationRegimes = 3;
 

@@ -1,5 +1,5 @@
 #pragma once
-// The steady-flight power of an airframe against horizontal airspeed (DESIGN section 19):
+// The steady-flight power of an airframe against horizontal airspeed (docs/design.md section 19):
 // the reference of a run's unsteady power. One UAV flown by FlySteady (as calibrate flies its
 // regimes: settle 40 s, average 10 s, still air, 500 m up) in level flight along +x at each
 // airspeed of a uniform grid 0, h, 2h, ..., top, at the run's physics rate; between grid

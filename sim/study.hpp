@@ -1,5 +1,5 @@
 #pragma once
-// The simulation side of a sensitivity study (DESIGN section 17): every point (a row of
+// The simulation side of a sensitivity study (docs/design.md section 17): every point (a row of
 // parameter values) becomes one job per dynamics variant, scenario and replicate on the
 // batch seam; its outputs are the metrics averaged over scenarios and replicates, with the
 // replicate standard deviation. The samplers and estimators (sensitivity/) see the

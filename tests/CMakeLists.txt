@@ -17,6 +17,10 @@ target_link_libraries(firetrack_tests PRIVATE PkgConfig::CAIRO)
 if(FIRETRACK_HAVE_MPI)
   target_compile_definitions(firetrack_tests PRIVATE FIRETRACK_HAVE_MPI FIRETRACK_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+# Every docs/ path and docs/design.md section a source or docs file cites exists
+# (scripts/check_doc_citations.py).
+add_test(NAME doc_citations COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_doc_citations.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # The replay page in a real browser (tests/browser): headless Chromium (scripts/setup.sh
 # installs it). Without it the test fails and says so, rather than vanishing. Not in the
 # sanitizer tree: it tests the page, not C++.

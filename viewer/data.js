@@ -1,7 +1,7 @@
-// firetrack replay viewer (DESIGN section 18), part 1 of 4: constants, decoding the run
+// firetrack replay viewer (docs/design.md section 18), part 1 of 4: constants, decoding the run
 // (format 1: base64 little-endian typed arrays, docs/replay.md), queries on it, formatting.
 // The four parts (data.js, map.js, charts.js, page.js) hold declarations, and page.js ends
-// by starting the page; io/replay.cpp inlines them, in that order, into one strict-mode
+// by starting the page; replay/replay.cpp inlines them, in that order, into one strict-mode
 // function in one classic script after the data elements, so they share its scope.
 // Nothing is fetched.
 
@@ -15,7 +15,7 @@ const kZoomMin = 0.5;             // relative to the fit of the whole AOI
 const kZoomMax = 80;
 const kMargin = {left: 58, right: 16, top: 24, bottom: 38};  // map axes [CSS px]
 
-// final.png's colours (io/fire_figure.cpp).
+// final.png's colours (plot/fire_figure.cpp).
 const kFireRamp = [[254, 225, 170], [246, 160, 80], [196, 98, 42], [102, 42, 22]];
 const kColour = {
   background: '#ffffff',

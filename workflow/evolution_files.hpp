@@ -1,5 +1,5 @@
 #pragma once
-// The files `firetrack evolve` writes (DESIGN section 14): generations.csv, front.csv,
+// The files `firetrack evolve` writes (docs/design.md section 14): generations.csv, front.csv,
 // population.csv, balanced.yaml (output/evolution_output.hpp) and front.png/.svg.
 
 #include <filesystem>

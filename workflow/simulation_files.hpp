@@ -1,5 +1,5 @@
 #pragma once
-// The files `firetrack simulate` writes (DESIGN section 14): metrics.json, trajectory.csv,
+// The files `firetrack simulate` writes (docs/design.md section 14): metrics.json, trajectory.csv,
 // final.png and final.svg, the tracking and energy figures, and replay.html (section 18).
 
 #include <filesystem>
@@ -12,7 +12,7 @@
 
 namespace firetrack::workflow {
 
-/// Whether and how `simulate` writes replay.html (DESIGN section 18, replay/replay.hpp).
+/// Whether and how `simulate` writes replay.html (docs/design.md section 18, replay/replay.hpp).
 struct ReplayPage {
   bool write = true;  // --no-replay: false
   int stride = 0;     // boundary points every `stride` steps; 0: the size rule's

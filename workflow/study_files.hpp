@@ -1,5 +1,5 @@
 #pragma once
-// The files of a finished sensitivity study (DESIGN section 17): problem.json, samples.csv,
+// The files of a finished sensitivity study (docs/design.md section 17): problem.json, samples.csv,
 // results.csv, indices.csv (output/study_output.hpp), the figures (plot/study_figures.hpp)
 // and report.md (report/study_report.hpp).
 

@@ -25,7 +25,7 @@ rotors:
   speed_max_rad_s: 540              # full throttle: 10.5 N per rotor, thrust-to-weight 2.35
 environment:
   air_density_kg_m3: 1.225          # ISA sea level
-controller:                         # PX4-style cascade (DESIGN section 8), physical units
+controller:                         # PX4-style cascade (docs/design.md section 8), physical units
   velocity_xy_p: 3.5                # [1/s]; DESIGN: settles a 0 -> 5 m/s step in under 3 s (PX4's 1.8 takes ~9 s)
   velocity_xy_i: 0.8                # [1/s^2]; removes the drag and wind offset
   velocity_xy_d: 0.0                # [-]
@@ -51,12 +51,12 @@ controller:                         # PX4-style cascade (DESIGN section 8), phys
   velocity_loop_hz: 100             # velocity loop, thrust vector and attitude setpoint every 4th physics step at 400 Hz (PX4: EKF2's 100 Hz)
   attitude_loop_hz: 200             # attitude P every 2nd step; rate loop and mixer every step. Absent keys: every step (docs/model.md, "Loop rates")
                                     # against every step, train-1 (hand-tuned, 15 UAVs, 6000 s): tracking error +0.45 %, coverage_mean -0.0003, mean power +0.46 % (physical RE 0.212 -> 0.209); the 5 m/s step unchanged within 10 ms
-  setpoint_shaping: jerk-limited    # PX4's auto-mode S-curves on the field's setpoint, acceleration fed forward (DESIGN section 19; docs/model.md, "Setpoint shaping")
+  setpoint_shaping: jerk-limited    # PX4's auto-mode S-curves on the field's setpoint, acceleration fed forward (docs/design.md section 19; docs/model.md, "Setpoint shaping")
   max_accel_hor_mps2: 3.0           # per horizontal axis; PX4's MPC_ACC_HOR default: the 0 -> 5 m/s step peaks at 20 deg of tilt, not 35
   max_jerk_mps3: 4.0                # every axis; PX4's MPC_JERK_AUTO default: the 0 -> 5 m/s profile takes 5/3 + 3/4 = 2.42 s
   max_accel_up_mps2: 4.0            # PX4's MPC_ACC_UP_MAX default
   max_accel_down_mps2: 3.0          # PX4's MPC_ACC_DOWN_MAX default
-power:                              # rotor power model (DESIGN section 9; energy/rotor_power_params.hpp)
+power:                              # rotor power model (docs/design.md section 9; energy/rotor_power_params.hpp)
   induced_power_factor: 0.15        # k in (1 + k) T v_i [-]: tip loss and uneven inflow, Leishman's hover kappa 1.15
   profile_drag_coefficient: 0.012   # delta, mean blade drag coefficient [-]: 0.01 on helicopters, more at Re ~1e5
   solidity: 0.1                     # s, blade area / disc area [-]: 2 blades x 30 mm chord at R = 0.19 m
@@ -93,10 +93,10 @@ battery:                            # equivalent circuit on CVODE (energy/batter
     - [0.90, 4.11]
     - [0.95, 4.15]
     - [1.00, 4.20]
-calibration:                        # `firetrack calibrate` (DESIGN section 9; docs/model.md, "Calibration")
+calibration:                        # `firetrack calibrate` (docs/design.md section 9; docs/model.md, "Calibration")
   hover_target_w: 138.24            # paper Table I hover energy per 1 s step [W]
   climb_target_w: 164.16            # paper Table I altitude energy per 1 s step [W]
   level_target_w: 109.44            # paper Table I linear energy per 1 s step [W]
   climb_rate_mps: 2.093628006204048 # climb rate of the climb regime [m/s]; fitted (climb power)
   level_speed_mps: 5.0              # speed of the level-flight regime [m/s]
-  free: [body.mass_kg, rotors.radius_m, calibration.climb_rate_mps]  # fitted (DESIGN section 9 and issue 5: mass, rotor radius, climb rate)
+  free: [body.mass_kg, rotors.radius_m, calibration.climb_rate_mps]  # fitted (docs/design.md section 9 and issue 5: mass, rotor radius, climb rate)

@@ -1,4 +1,4 @@
-# NSGA-II under physics (DESIGN section 11, docs/optimizer.md "NSGA-II under physics"): the
+# NSGA-II under physics (docs/design.md section 11, docs/optimizer.md "NSGA-II under physics"): the
 # paper's experiment, but every fitness run is a Bullet rigid-body flight of 15 quadrotors
 # under the PX4-style cascade, paid for by the CVODE batteries (rotor power), so the energy
 # objective measures what the gains make the airframes spend. Sized so that one 2-core

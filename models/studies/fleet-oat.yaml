@@ -1,5 +1,5 @@
 # How does coverage depend on the fleet size and on the wind, and does rigid-body flight
-# change the answer? One-at-a-time sweeps (DESIGN section 17) of the UAV count (4 to 20)
+# change the answer? One-at-a-time sweeps (docs/design.md section 17) of the UAV count (4 to 20)
 # and the wind speed (0 to 10 m/s; it drives the fire and, in rigid-body runs, pushes the
 # vehicles), the other at train-1's value (15 UAVs, 5 m/s), for the balanced gains,
 # kinematic and rigid-body (paper-quad, idealised energy so both pay alike), three

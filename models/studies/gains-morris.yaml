@@ -1,5 +1,5 @@
 # Which potential-field gains do coverage and energy hinge on, around the balanced solution?
-# Morris screening (DESIGN section 17) of the ten genes of the three terms the balanced
+# Morris screening (docs/design.md section 17) of the ten genes of the three terms the balanced
 # solution (models/gains/paper-balanced.yaml) uses: PF_nd (neighbours), PF_fb (boundary
 # distance) and PF_alt (altitude), plus PF_fI's c7: the six genes it sets (c2, e2, c5, e5,
 # c9, e9) and four coefficients it leaves at 0 whose terms would switch on (c1, c6, c7, c10,

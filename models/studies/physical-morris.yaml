@@ -1,5 +1,5 @@
 # Which physical parameters does a rigid-body fleet's power, energy, coverage and tracking
-# hinge on? Morris screening (DESIGN section 17) of eight factors of the vehicle, its
+# hinge on? Morris screening (docs/design.md section 17) of eight factors of the vehicle, its
 # controller, its battery and the co-simulation, around consistent-quad (paper-quad's
 # rotors, controller and 1 MJ pack on a 1.23 kg dry airframe whose take-off mass includes
 # the pack: docs/model.md, "Pack mass"), flying the balanced gains on train-1 with 15 UAVs

@@ -263,7 +263,7 @@ void AddLocationCases(std::vector<BadInput>& c) {
   c.push_back({"aoi_not_whole_cells", {{"s.yaml", "name: t\naoi:\n  size_x_m: 1003\n"}}, kSim, {"{d}/s.yaml:3", "aoi.size_x_m", "multiple"}});
 }
 
-// 9. Study files (DESIGN section 17): refused before any fire is built or any run starts.
+// 9. Study files (docs/design.md section 17): refused before any fire is built or any run starts.
 void AddStudyCases(std::vector<BadInput>& c) {
   const std::string study_head = "name: t\nmethod: morris\noutputs: [coverage_final]\nsteps: 20\n";
   const std::string kStudy = "sensitivity --study {d}/st.yaml";
@@ -386,7 +386,7 @@ void AddReplayCases(std::vector<BadInput>& c) {
 }
 
 // Outputs that would replace an input or another output, or that the file system cannot hold
-// (io/output_paths.hpp): refused before any work.
+// (output/output_paths.hpp): refused before any work.
 void AddOutputPathCases(std::vector<BadInput>& c) {
   const std::vector<std::pair<std::string, std::string>> run{{"metrics.json", "{}"}, {"trajectory.csv", "step\n"}};
   c.push_back({"replay_out_is_its_own_trajectory", run, "replay {d}", {"--out", "trajectory.csv", "which this command reads"},

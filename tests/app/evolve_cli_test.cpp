@@ -256,7 +256,7 @@ double RelativeSpread(const std::vector<double>& v) {
 
 }  // namespace
 
-// DESIGN section 11, issue 13: physical.yaml shortened to 60 s. Its fitness runs are Bullet
+// docs/design.md section 11, issue 13: physical.yaml shortened to 60 s. Its fitness runs are Bullet
 // flights paid for by the batteries: the same bits on 1 and 2 threads, and individuals whose
 // energies spent differ by more than 3 % (issue 13's check; under Table I the paper's front
 // spans 0.0014 in RE). Measured here: 0.0065 to 0.0079 of the packs, 22 % apart.

@@ -1,4 +1,4 @@
-// `mpirun -np 3 firetrack ...` (DESIGN section 16): the batch commands give the bits of
+// `mpirun -np 3 firetrack ...` (docs/design.md section 16): the batch commands give the bits of
 // `--threads 1`, bad input ends every rank with exit 2 and one message, a killed or hung
 // worker ends the job naming its rank, and the checkpoint it leaves resumes to the bits of
 // an uninterrupted run. Runs when the build has MPI (FIRETRACK_HAVE_MPI) and mpirun exists.

@@ -1,4 +1,4 @@
-// The output-path check (io/output_paths.hpp, issue 22) through the executable: an output
+// The output-path check (output/output_paths.hpp, issue 22) through the executable: an output
 // that would replace an input or another output, an --out the file system cannot hold, and
 // a file --out that is a directory are refused with exit 2 before any work, leaving the
 // inputs' bytes and the file tree as they were; and each command's list of what it writes

@@ -1,4 +1,4 @@
-// End-to-end checks of replay.html (DESIGN section 18) through the executable: simulate
+// End-to-end checks of replay.html (docs/design.md section 18) through the executable: simulate
 // writes it, `firetrack replay RUN_DIR` rebuilds the same bytes from the run's files, older
 // run directories still replay, and a run directory that is not what it claims is refused.
 
@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 using firetrack::test::ReadAll;
 using firetrack::test::RunOutcome;
 
-constexpr std::size_t kReplayLimitBytes = std::size_t{25} << 20;  // DESIGN section 18
+constexpr std::size_t kReplayLimitBytes = std::size_t{25} << 20;  // docs/design.md section 18
 
 nlohmann::json PageData(const std::string& page) { return firetrack::test::ReplayPageData(page); }
 

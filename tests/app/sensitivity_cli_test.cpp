@@ -108,7 +108,7 @@ TEST(SensitivityCliTest, IshigamiSobolIndicesMatchTheAnalyticValuesAndTheFiles) 
     const double expected = std::sin(x1) + 7.0 * std::sin(x2) * std::sin(x2) + 0.1 * std::pow(x3, 4) * std::sin(x1);
     ASSERT_NEAR(y.rows[r][1], expected, 1e-12) << "row " << r;
   }
-  // The estimators of DESIGN section 17 recomputed from results.csv alone.
+  // The estimators of docs/design.md section 17 recomputed from results.csv alone.
   std::vector<double> all;
   for (const auto& row : y.rows) all.push_back(row[1]);
   double mean = 0.0, var = 0.0;

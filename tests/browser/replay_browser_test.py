@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Browser tests of replay.html (DESIGN section 18) in headless Chromium over the DevTools
+"""Browser tests of replay.html (docs/design.md section 18) in headless Chromium over the DevTools
 protocol (tests/browser/cdp.py). Standard library only.
 
 usage: replay_browser_test.py --kinematic DIR_OR_HTML --rigid DIR_OR_HTML [--screenshot-dir D]

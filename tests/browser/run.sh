@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The replay's browser tests (DESIGN section 18), run by CTest: flies a whole 6000-step
+# The replay's browser tests (docs/design.md section 18), run by CTest: flies a whole 6000-step
 # kinematic run of train-1 (the size of a real replay) and a short rigid-body one with
 # physical energy, then opens both replay.html files in headless Chromium
 # (tests/browser/replay_browser_test.py). Usage: run.sh FIRETRACK_BINARY [SCREENSHOT_DIR]

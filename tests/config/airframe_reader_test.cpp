@@ -1,5 +1,5 @@
 // The airframe file's body, rotors, environment and controller sections
-// (io/airframe_reader.cpp): the shipped airframe, units, renamed keys, bad values and the
+// (config/airframe_reader.cpp): the shipped airframe, units, renamed keys, bad values and the
 // checks between keys.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Study files (DESIGN section 17): a good file reads into its struct, and every kind of bad
+// Study files (docs/design.md section 17): a good file reads into its struct, and every kind of bad
 // file is refused with the file, the line and the key at fault, before anything runs.
 
 #include <gtest/gtest.h>

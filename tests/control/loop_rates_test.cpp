@@ -1,4 +1,4 @@
-// Loop rates of the cascade (DESIGN section 8): the velocity and attitude loops run every
+// Loop rates of the cascade (docs/design.md section 8): the velocity and attitude loops run every
 // max(1, round(1 / (rate h))) physics steps and hold their outputs in between, the rate loop
 // and the mixer every step; rates at or above the physics rate are the single-rate cascade,
 // bit for bit. Flown against the small plant of quadrotor_test_plant.hpp.
@@ -166,7 +166,7 @@ TEST(LoopRatesTest, TheVelocityIntegratorIntegratesOverTheTimeSinceItsLastRun) {
 }
 
 TEST(LoopRatesTest, OuterLoopsAt100And200HzStillSettleAFiveMetrePerSecondStep) {
-  // DESIGN section 8's target on the test plant: within +-2 % in <= 3 s, <= 10 % overshoot.
+  // docs/design.md section 8's target on the test plant: within +-2 % in <= 3 s, <= 10 % overshoot.
   CascadeParams p;
   p.velocity_loop_hz = 100.0;
   p.attitude_loop_hz = 200.0;

@@ -1,6 +1,6 @@
 #pragma once
 // A small Newton-Euler quadrotor for closed-loop tests of the low-level controller, built
-// only from core::AirframeParams and the physics DESIGN section 7 asks of the Bullet fleet:
+// only from core::AirframeParams and the physics docs/design.md section 7 asks of the Bullet fleet:
 // gravity 9.81 along -z_W, first-order motor lag, rotor thrust k_f w^2 along +z_B at the
 // rotor hubs, yaw reaction -spin_i k_m w_i^2 about z_B, body drag
 // F = -0.5 rho |v_air| diag(S_side, S_side, S_top) v_air in world axes (v_air = v - wind),

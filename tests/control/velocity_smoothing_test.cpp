@@ -1,4 +1,4 @@
-// Jerk-limited setpoint shaping (DESIGN section 19): the S-curve kernel against closed-form
+// Jerk-limited setpoint shaping (docs/design.md section 19): the S-curve kernel against closed-form
 // facts (limits, minimum time, the exact polynomials, x/y synchronisation), and the cascade
 // with and without it against the small plant of quadrotor_test_plant.hpp.
 

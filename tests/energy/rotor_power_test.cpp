@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// DESIGN section 9's axial descent fit (Leishman / 1.15), in units of v_h.
+// docs/design.md section 9's axial descent fit (Leishman / 1.15), in units of v_h.
 double AxialFit(double x) {
   return 1.0 - 0.9783 * x - 1.1930 * x * x - 1.4939 * x * x * x - 0.5696 * x * x * x * x;
 }

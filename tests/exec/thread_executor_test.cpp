@@ -1,4 +1,4 @@
-// The batch seam's threaded executor (DESIGN section 16): results by index, a failed job
+// The batch seam's threaded executor (docs/design.md section 16): results by index, a failed job
 // reported with its index, the same bits whatever the thread count.
 
 #include "exec/thread_executor.hpp"

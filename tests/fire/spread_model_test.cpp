@@ -5,7 +5,7 @@
 namespace firetrack::fire {
 namespace {
 
-// DESIGN section 4 check values at U = 5 m/s, R = 25 m/min.
+// docs/design.md section 4 check values at U = 5 m/s, R = 25 m/min.
 TEST(SpreadModelTest, MatchesTheDesignCheckValuesAtFiveMetresPerSecond) {
   EXPECT_NEAR(LengthToBreadth(5.0), 3.192166, 1e-6);
   EXPECT_NEAR(HeadToBack(LengthToBreadth(5.0)), 38.733884, 1e-6);

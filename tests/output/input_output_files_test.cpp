@@ -1,5 +1,5 @@
-// Input files (io/input_file.hpp: only regular files, capped at 16 MiB) and output
-// directories (io/staged_output.hpp: all of a run's files or none).
+// Input files (config/input_file.hpp: only regular files, capped at 16 MiB) and output
+// directories (output/staged_output.hpp: all of a run's files or none).
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -1,4 +1,4 @@
-// The registry of what a stop signal removes (io/signal_cleanup.hpp): the temporaries of
+// The registry of what a stop signal removes (output/signal_cleanup.hpp): the temporaries of
 // StagedOutput and WriteFileAtomic are registered exactly while they exist, their names
 // carry the PID, and only names of our own patterns whose PID is dead count as leftovers.
 // The signals themselves: tests/app/signal_cli_test.cpp.

@@ -1,4 +1,4 @@
-// Axis ticks of the figures (io/plot_canvas.hpp): ordinary ranges give the 1-2-5 ticks a
+// Axis ticks of the figures (plot/plot_canvas.hpp): ordinary ranges give the 1-2-5 ticks a
 // reader expects; degenerate ranges (span 0, one ulp, wider than the doubles, a step below
 // the ulp, k x step that no longer advances) give at most kMaxAxisTicks increasing ticks
 // inside the range, where the tick loop used to append without end (issue 22).

@@ -1,4 +1,4 @@
-// replay.html's data (DESIGN section 18), decoded here by a base64 reader of the test's own
+// replay.html's data (docs/design.md section 18), decoded here by a base64 reader of the test's own
 // and checked against the run it shows: the fire, the boundary, the UAVs and the metrics.
 #include "replay/replay.hpp"
 

@@ -1,4 +1,4 @@
-// Unit coordinates of a study's factors (DESIGN section 17): linear and log round trips,
+// Unit coordinates of a study's factors (docs/design.md section 17): linear and log round trips,
 // exact end points, and the refusals of bad bounds.
 
 #include "sensitivity/factor.hpp"

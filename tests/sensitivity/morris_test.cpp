@@ -1,4 +1,4 @@
-// The Morris method (DESIGN section 17): the trajectory layout on the p-level grid, seeded
+// The Morris method (docs/design.md section 17): the trajectory layout on the p-level grid, seeded
 // designs, and the indices of functions whose elementary effects are known in closed form.
 
 #include "sensitivity/morris.hpp"

@@ -1,4 +1,4 @@
-// One-at-a-time sweeps (DESIGN section 17): the layout (each factor over its points, the
+// One-at-a-time sweeps (docs/design.md section 17): the layout (each factor over its points, the
 // others at the base), even spacing on the factor's scale, and a linear function's ranges.
 
 #include "sensitivity/oat.hpp"

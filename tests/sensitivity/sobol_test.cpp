@@ -1,4 +1,4 @@
-// Sobol indices on Saltelli's design (DESIGN section 17): the row layout, the Sobol points
+// Sobol indices on Saltelli's design (docs/design.md section 17): the row layout, the Sobol points
 // used (the skip), the Ishigami and additive-linear analytic indices, and the estimators
 // recomputed by a plain loop from their formulas.
 

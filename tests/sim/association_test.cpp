@@ -18,7 +18,7 @@ core::UavState Uav(double x, double y, double z) {
   return u;
 }
 
-// The association written plainly from DESIGN section 6, all pairs, for comparison bit for
+// The association written plainly from docs/design.md section 6, all pairs, for comparison bit for
 // bit: squared horizontal distances dx^2 + dy^2 of the widened float coordinates; each point
 // to its nearest live UAV (lowest index on ties); a UAV's targets the m nearest of its points
 // (equal distances in boundary order), or of all points when it has none; in centroid mode the

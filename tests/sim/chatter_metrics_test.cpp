@@ -1,4 +1,4 @@
-// The field's chatter and the power it costs (DESIGN section 19; sim/metrics_accumulator):
+// The field's chatter and the power it costs (docs/design.md section 19; sim/metrics_accumulator):
 // setpoint reversals and saturation on a sequence worked out by hand and recomputed from a
 // run's recorded trajectory, the rigid body's tilt percentiles against a sort of the recorded
 // tilts, and the unsteady power: recomputed from the trajectory, near 0 for a UAV holding

@@ -1,4 +1,4 @@
-// The shipped loop rates in Bullet (DESIGN section 8): rates equal to the physics rate are
+// The shipped loop rates in Bullet (docs/design.md section 8): rates equal to the physics rate are
 // the single-rate cascade bit for bit; at the shipped rates the velocity step still meets
 // DESIGN's target, and a train-1 flight tracks, covers and spends like the single-rate one.
 
@@ -90,7 +90,7 @@ Step FlyStep(const Airframe& airframe, const core::Vec3& dir) {
 }
 
 TEST(LoopRatesFlightTest, AtTheShippedRatesAFiveMetrePerSecondStepSettlesWithinThreeSecondsAndTenPercent) {
-  // DESIGN section 8's target, on both shipped airframes (consistent-quad is 55 % heavier,
+  // docs/design.md section 8's target, on both shipped airframes (consistent-quad is 55 % heavier,
   // with the same gains), along x and along a diagonal.
   for (const std::string name : {"paper-quad", "consistent-quad"}) {
     const Airframe shipped = config::ReadAirframe(name);

@@ -1,4 +1,4 @@
-// Physical energy in the co-simulation (DESIGN section 9): the rotor power model watching
+// Physical energy in the co-simulation (docs/design.md section 9): the rotor power model watching
 // the Bullet fleet, each step's mean power into a battery, and what an empty battery does.
 
 #include <gtest/gtest.h>

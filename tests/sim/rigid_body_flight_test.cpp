@@ -1,4 +1,4 @@
-// Closed-loop flight of the Bullet quadrotor under the cascade controller (DESIGN sections
+// Closed-loop flight of the Bullet quadrotor under the cascade controller (docs/design.md sections
 // 7 and 8): hover, velocity steps, wind, saturation, contacts, and the whole pipeline.
 
 #include <gtest/gtest.h>
