@@ -1,5 +1,6 @@
-// firetrack: UAV fleets tracking a spreading wildfire boundary (DESIGN.md).
-// Entry point: parses the command line, runs one subcommand, maps failures to exit codes
+// firetrack: UAV fleets tracking a spreading wildfire boundary (docs/design.md).
+// Entry point: parses the command line into a request, runs its workflow function
+// (workflow/commands.hpp), prints its lines on stderr, maps failures to exit codes
 // (0 success, 1 run failure, 2 bad usage or bad input; stopped by SIGINT, SIGTERM or SIGHUP:
 // the signal's own status, 128 + its number, after removing what the run staged).
 
@@ -12,20 +13,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/calibrate_command.hpp"
 #include "app/cli_checks.hpp"
-#include "app/evaluate_command.hpp"
-#include "app/evolve_command.hpp"
-#include "app/replay_command.hpp"
-#include "app/reproduce_command.hpp"
-#include "app/sensitivity_command.hpp"
-#include "app/parallel.hpp"
-#include "app/simulate_command.hpp"
+#include "app/commands.hpp"
 #include "core/error.hpp"
-#include "exec/mpi_executor.hpp"
 #include "core/text.hpp"
-#include "output/atomic_file.hpp"
-#include "output/signal_cleanup.hpp"
+#include "workflow/commands.hpp"
+#include "workflow/process.hpp"
 
 namespace {
 
@@ -67,24 +60,24 @@ firetrack::core::InputError WithItsOption(const firetrack::core::InputError& e, 
 
 // Parses the command line and runs one command; every failure becomes an exit code and one
 // message on stderr.
-Outcome RunCommandLine(int argc, char** argv, const firetrack::exec::MpiWorld& mpi) {
+Outcome RunCommandLine(int argc, char** argv, const firetrack::workflow::MpiWorld& mpi) {
   using namespace firetrack;
   CLI::App app{"firetrack: potential-field UAV fleets tracking a spreading wildfire"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "firetrack 0.1.0");
-  app::SimulateOptions simulate;
+  workflow::SimulateRequest simulate;
   CLI::App* simulate_cmd = app::AddSimulateCommand(app, simulate);
-  app::EvaluateOptions evaluate;
+  workflow::EvaluateRequest evaluate;
   CLI::App* evaluate_cmd = app::AddEvaluateCommand(app, evaluate);
-  app::EvolveOptions evolve;
+  workflow::EvolveRequest evolve;
   CLI::App* evolve_cmd = app::AddEvolveCommand(app, evolve);
-  app::ReproduceOptions reproduce;
+  workflow::ReproduceRequest reproduce;
   CLI::App* reproduce_cmd = app::AddReproduceCommand(app, reproduce);
-  app::CalibrateOptions calibrate;
+  workflow::CalibrateRequest calibrate;
   CLI::App* calibrate_cmd = app::AddCalibrateCommand(app, calibrate);
-  app::SensitivityOptions sensitivity;
+  workflow::SensitivityRequest sensitivity;
   CLI::App* sensitivity_cmd = app::AddSensitivityCommand(app, sensitivity);
-  app::ReplayOptions replay;
+  workflow::ReplayRequest replay;
   CLI::App* replay_cmd = app::AddReplayCommand(app, replay);
 
   // Usage errors in firetrack's words: "firetrack: error: command line: --uavs: expected ...".
@@ -113,30 +106,28 @@ Outcome RunCommandLine(int argc, char** argv, const firetrack::exec::MpiWorld& m
                        std::to_string(mpi.size()) + " run evaluate, evolve, sensitivity, reproduce or calibrate");
   }
 
+  const workflow::ProgressSink say = [](const std::string& line) { std::cerr << line << "\n"; };
   try {
-    if (*simulate_cmd) app::RunSimulate(simulate);
-    if (*evaluate_cmd) app::RunEvaluate(evaluate);
-    if (*evolve_cmd) app::RunEvolve(evolve);
-    if (*reproduce_cmd) app::RunReproduce(reproduce);
-    if (*calibrate_cmd) app::RunCalibrate(calibrate);
-    if (*sensitivity_cmd) app::RunSensitivity(sensitivity);
-    if (*replay_cmd) app::RunReplay(replay);
+    evaluate.scenarios = app::SplitList(evaluate.scenarios, "--scenarios");  // "a,,b" refused, not read as "a,b"
+    if (*simulate_cmd) workflow::Simulate(simulate, say);
+    if (*evaluate_cmd) workflow::Evaluate(evaluate, say);
+    if (*evolve_cmd) workflow::Evolve(evolve, say);
+    if (*reproduce_cmd) workflow::Reproduce(reproduce, say);
+    if (*calibrate_cmd) workflow::Calibrate(calibrate, say);
+    if (*sensitivity_cmd) workflow::Sensitivity(sensitivity, say);
+    if (*replay_cmd) workflow::Replay(replay, say);
   } catch (const core::InputError& e) {
     const CLI::App* command = nullptr;
     for (const CLI::App* c : {simulate_cmd, evaluate_cmd, evolve_cmd, reproduce_cmd, calibrate_cmd, sensitivity_cmd, replay_cmd}) {
       if (*c) command = c;
     }
     return Failure(kExitBadInput, std::string("firetrack: error: ") + WithItsOption(e, *command).what());
-  } catch (const exec::WorkerFailure& e) {
-    return Failure(e.exit_code(), std::string("firetrack: run failed: ") + e.what());
-  } catch (const core::RunError& e) {
-    return Failure(kExitRunFailure, std::string("firetrack: run failed: ") + e.what());
   } catch (const std::bad_alloc&) {
     return Failure(kExitRunFailure, "firetrack: run failed: out of memory");
   } catch (const std::length_error&) {
     return Failure(kExitRunFailure, "firetrack: run failed: out of memory (a table grew past its largest size)");
-  } catch (const std::exception& e) {
-    return Failure(kExitRunFailure, std::string("firetrack: run failed: ") + e.what());
+  } catch (const std::exception& e) {  // core::RunError, exec::WorkerFailure (its rank's code), others
+    return Failure(workflow::WorkerExitCode(e).value_or(kExitRunFailure), std::string("firetrack: run failed: ") + e.what());
   }
   return {};
 }
@@ -151,12 +142,12 @@ class NullBuffer : public std::streambuf {
 
 int main(int argc, char** argv) {
   using namespace firetrack;
-  if (exec::MpiWorld::Launched() && !exec::MpiWorld::Built()) {
+  if (workflow::MpiWorld::Launched() && !workflow::MpiWorld::Built()) {
     std::cerr << "firetrack: error: started by mpirun or srun, but this firetrack was built without MPI "
                  "(install libopenmpi-dev and rebuild: docs/cluster.md)\n";
     return kExitBadInput;
   }
-  exec::MpiWorld mpi(argc, argv);
+  workflow::MpiWorld mpi(argc, argv);
   // One job, one voice: rank 0 prints and owns every file; the workers run the same command
   // in step with it (docs/design.md section 16) and write nothing.
   NullBuffer null_buffer;
@@ -165,15 +156,15 @@ int main(int argc, char** argv) {
   if (mpi.rank() != 0) {
     std::cout.rdbuf(&null_buffer);
     std::cerr.rdbuf(&null_buffer);
-    output::SetFileOutput(false);
+    workflow::DisableFileOutput();
   }
   // SIGINT, SIGTERM, SIGHUP: remove what the run staged, say so, die of the signal; SIGXFSZ
   // ignored (a write past `ulimit -f` fails as a full disk does). After MPI_Init, whose
   // threads the handlers then serve too.
-  output::InstallSignalCleanup([](const std::string& line) { std::cerr << line << std::endl; });
+  workflow::InstallStopSignals([](const std::string& line) { std::cerr << line << std::endl; });
   Outcome outcome;
   try {
-    app::SetMpiWorld(&mpi, exec::MpiExecutor::TimeoutFromEnvironment());
+    workflow::UseMpiWorld(mpi);
   } catch (const std::invalid_argument& e) {
     outcome = Failure(kExitBadInput, std::string("firetrack: error: environment: ") + e.what());
   }

@@ -3,9 +3,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <initializer_list>
 #include <string_view>
 #include <system_error>
@@ -86,6 +88,28 @@ void MergeInto(const fs::path& from, const fs::path& to) {
   }
 }
 
+// The process's umask, read without changing it (umask(2) would, for every thread).
+mode_t CurrentUmask() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("Umask:", 0) == 0) return static_cast<mode_t>(std::strtoul(line.c_str() + 6, nullptr, 8));
+  }
+  return 022;
+}
+
+// The staged files under `stage` (regular files, recursively, sorted) as they will be named
+// under `out`.
+std::vector<fs::path> StagedFiles(const fs::path& stage, const fs::path& out) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(stage, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_regular_file(ec)) files.push_back(out / it->path().lexically_relative(stage));
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 }  // namespace
 
 StagedOutput::StagedOutput(const std::string& out, std::string key) : out_(Normalised(out)) {
@@ -118,6 +142,9 @@ StagedOutput::StagedOutput(const std::string& out, std::string key) : out_(Norma
     throw;
   }
   cleanups_.emplace_back(stage_, SignalCleanup::Kind::kTree);
+  // mkdtemp makes it 0700; renamed into place it becomes --out, which should have the mode
+  // any new directory gets.
+  ::chmod(stage_.c_str(), 0777 & ~CurrentUmask());
 }
 
 StagedOutput::~StagedOutput() {
@@ -129,9 +156,10 @@ StagedOutput::~StagedOutput() {
   cleanups_.clear();
 }
 
-void StagedOutput::Commit() {
-  if (!FileOutput()) return;
+std::vector<fs::path> StagedOutput::Commit() {
+  if (!FileOutput()) return {};
   const OutputOperation operation;  // a stop signal's cleanup waits for the files to be in place
+  std::vector<fs::path> files = StagedFiles(stage_, out_);
   std::error_code ec;
   if (!out_existed_ && !fs::exists(out_, ec)) {
     fs::rename(stage_, out_, ec);
@@ -142,6 +170,7 @@ void StagedOutput::Commit() {
   }
   committed_ = true;
   cleanups_.clear();
+  return files;
 }
 
 void CheckWritableDirectory(const std::string& dir, const std::string& key) {

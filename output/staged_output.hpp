@@ -43,8 +43,9 @@ class StagedOutput {
   /// Moves the staged files into `out`: the staging directory is renamed to `out` when
   /// `out` did not exist; else each staged file is renamed over its namesake in `out`
   /// (subdirectories merged the same way), which needs no space. Files of an earlier run
-  /// that this run did not write stay. Throws core::RunError naming the file.
-  void Commit();
+  /// that this run did not write stay. Returns the files moved, as named in `out`, sorted.
+  /// Throws core::RunError naming the file.
+  std::vector<std::filesystem::path> Commit();
 
  private:
   std::filesystem::path out_;

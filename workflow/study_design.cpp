@@ -1,62 +1,33 @@
-#include "app/study.hpp"
+#include "workflow/study_design.hpp"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <iostream>
 #include <limits>
-#include <memory>
-#include <optional>
+#include <string_view>
 
-#include "app/evolution.hpp"
-#include "app/progress.hpp"
-#include "core/error.hpp"
-#include "app/parallel.hpp"
-#include "output/atomic_file.hpp"
 #include "config/config_reader.hpp"
-#include "output/evolution_output.hpp"
-#include "output/signal_cleanup.hpp"
-#include "output/staged_output.hpp"
-#include "output/study_output.hpp"
-#include "sensitivity/ishigami.hpp"
+#include "core/error.hpp"
+#include "core/param_table.hpp"
+#include "sensitivity/morris.hpp"
 #include "sensitivity/noise_floor.hpp"
-#include "sensitivity/study_session.hpp"
+#include "sensitivity/oat.hpp"
+#include "sensitivity/sobol.hpp"
 #include "sim/parameter_paths.hpp"
-#include "sim/study.hpp"
-#include "workflow/study_files.hpp"
 
-namespace firetrack::app {
+namespace firetrack::workflow {
 
 namespace {
 
-namespace fs = std::filesystem;
 using config::StudyConfig;
 using config::StudyMethod;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr const char* kCheckpointName = "checkpoint.txt";
 constexpr std::size_t kJobsPerWorkerPerBlock = 4;  // a block keeps every worker busy
 constexpr std::size_t kMaxCheckpoints = 200;       // blocks are merged beyond this many
-constexpr double kProgressEvery_s = 2.0;           // progress lines at most this often
 constexpr std::uint64_t kBootstrapSeedOffset = 1;  // bootstrap draws: seed + 1 (the design uses seed)
 constexpr std::string_view kAirframePrefix = "airframe.";
 constexpr std::string_view kScenarioPrefix = "scenario.";
-
-/// The design: unit coordinates, physical values, the rows as run (OAT: NaN for the factors
-/// at the base point), and the rows of one group (a trajectory, base row or sweep).
-struct Design {
-  Eigen::MatrixXd unit;
-  Eigen::MatrixXd physical;
-  std::vector<std::vector<double>> run_rows;
-  std::size_t group_rows = 1;
-  std::vector<double> oat_base;
-};
-
-std::vector<sensitivity::Factor> Factors(const StudyConfig& c) {
-  std::vector<sensitivity::Factor> factors;
-  for (const config::StudyParameter& p : c.parameters) factors.push_back(p.factor);
-  return factors;
-}
 
 /// Each base scenario as the study flies it: its fleet size and steps replaced when given.
 std::vector<sim::Scenario> BaseScenarios(const StudyConfig& c) {
@@ -71,6 +42,14 @@ std::vector<sim::Scenario> BaseScenarios(const StudyConfig& c) {
     scenarios.push_back(std::move(s));
   }
   return scenarios;
+}
+
+}  // namespace
+
+std::vector<sensitivity::Factor> Factors(const StudyConfig& c) {
+  std::vector<sensitivity::Factor> factors;
+  for (const config::StudyParameter& p : c.parameters) factors.push_back(p.factor);
+  return factors;
 }
 
 sim::StudyBase MakeBase(const StudyConfig& c) {
@@ -92,8 +71,6 @@ sim::StudyBase MakeBase(const StudyConfig& c) {
   return base;
 }
 
-/// The base point's value of each parameter (OAT's other factors): the first scenario's,
-/// its airframe's, the gains'; the middle of the bounds for the Ishigami model.
 std::vector<double> BaseValues(const StudyConfig& c, const sim::StudyBase* base) {
   std::vector<double> values;
   for (const config::StudyParameter& p : c.parameters) {
@@ -152,7 +129,6 @@ Design MakeDesign(const StudyConfig& c, const std::vector<double>& base_values) 
   return d;
 }
 
-/// Everything the rows' outputs depend on, as text (the checkpoint's fingerprint).
 std::string Fingerprint(const StudyConfig& c, const Design& d, const std::vector<std::string>& outputs) {
   // Appends, not operator+ chains: GCC 12 at -O3 warns falsely (-Wrestrict) on those.
   std::string text = config::StudyMethodName(c.method);
@@ -178,7 +154,6 @@ std::string Fingerprint(const StudyConfig& c, const Design& d, const std::vector
   return text;
 }
 
-/// Refuses a design with a row the scenarios or airframes cannot fly, before any run.
 void CheckDesign(const StudyConfig& c, const sim::StudyBase& base, const Design& d) {
   for (std::size_t r = 0; r < d.run_rows.size(); ++r) {
     try {
@@ -197,61 +172,6 @@ void CheckDesign(const StudyConfig& c, const sim::StudyBase& base, const Design&
                                  "; narrow the bounds");
     }
   }
-}
-
-/// "LABEL: point P/N, run R/M, E s elapsed, ETA S s", at most every kProgressEvery_s.
-class StudyProgress {
- public:
-  StudyProgress(std::string label, std::size_t rows, std::size_t jobs_per_point)
-      : label_(std::move(label)), rows_(rows), jobs_per_point_(jobs_per_point) {}
-  void StartBlock(std::size_t rows_done) { rows_done_ = rows_done; }
-  void Run(std::size_t done_in_block, std::size_t block_total) {
-    ++runs_;
-    const double elapsed = SecondsSince(start_);
-    if (elapsed - last_ < kProgressEvery_s && done_in_block != block_total) return;
-    last_ = elapsed;
-    const std::size_t total = rows_ * jobs_per_point_, done = rows_done_ * jobs_per_point_ + done_in_block;
-    const double eta = elapsed / static_cast<double>(runs_) * static_cast<double>(total - std::min(total, done));
-    std::cerr << label_ << ": point " << std::min(rows_, rows_done_ + done_in_block / jobs_per_point_) << "/" << rows_
-              << ", run " << done << "/" << total << ", " << static_cast<int>(elapsed) << " s elapsed, ETA "
-              << static_cast<int>(eta) << " s\n";
-  }
-  std::size_t runs() const { return runs_; }
-  double elapsed_s() const { return SecondsSince(start_); }
-
- private:
-  std::string label_;
-  std::size_t rows_, jobs_per_point_, rows_done_ = 0, runs_ = 0;
-  Clock::time_point start_ = Clock::now();
-  double last_ = -1e9;
-};
-
-/// The rows of one block through the batch seam: a sim::StudyEvaluator or the Ishigami function
-/// (whose NaN entries, an OAT row's factors at the base point, take `base_values`).
-sensitivity::RowsFunction MakeRowsFunction(const sim::StudyEvaluator* evaluator, exec::Executor& executor,
-                                           StudyProgress& progress, const std::vector<double>& base_values) {
-  if (evaluator != nullptr) {
-    return [evaluator, &executor, &progress](const std::vector<std::vector<double>>& rows) {
-      const std::vector<sim::PointOutputs> points = evaluator->EvaluateRows(
-          rows, executor, [&progress](std::size_t done, std::size_t total, std::size_t) { progress.Run(done, total); });
-      std::vector<sensitivity::RowOutputs> out;
-      for (const sim::PointOutputs& p : points) out.push_back({p.mean, p.std, p.failed_runs});
-      return out;
-    };
-  }
-  return [&executor, &progress, base_values](const std::vector<std::vector<double>>& rows) {
-    const exec::JobFunction ishigami = [base_values](std::span<const double> x) {
-      const auto at = [&](std::size_t i) { return std::isnan(x[i]) && i < base_values.size() ? base_values[i] : x[i]; };
-      return std::vector<double>{sensitivity::Ishigami(at(0), at(1), at(2))};
-    };
-    const std::vector<exec::JobResult> done = executor.Map(
-        std::vector<exec::Payload>(rows.begin(), rows.end()), ishigami,
-        [&progress](std::size_t d, std::size_t total, std::size_t) { progress.Run(d, total); });
-    exec::ThrowOnError(done, true);
-    std::vector<sensitivity::RowOutputs> out;
-    for (const exec::JobResult& r : done) out.push_back({r.values, {kNaN}, 0});
-    return out;
-  };
 }
 
 output::StudyOutputIndices Analyze(const StudyConfig& c, const Design& d, const output::StudyOutcome& o, std::size_t output) {
@@ -322,65 +242,4 @@ std::vector<std::string> BaseDescription(const StudyConfig& c, const sim::StudyB
   return lines;
 }
 
-}  // namespace
-
-// Resumed points flown again to check the checkpoint against its run (first, middle, last).
-constexpr std::size_t kVerifiedRows = 3;
-
-StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const fs::path& out, const std::string& label) {
-  const bool simulation = c.model == config::StudyModel::kSimulation;
-  std::optional<sim::StudyBase> base;
-  if (simulation) base = MakeBase(c);
-  const Design design = MakeDesign(c, BaseValues(c, base ? &*base : nullptr));
-  if (base) CheckDesign(c, *base, design);  // every sample, before any work
-  const std::vector<std::string> outputs = base ? sim::StudyOutputNames(*base) : c.outputs;
-  const std::size_t jobs_per_point = base ? sim::StudyJobsPerPoint(*base) : 1;
-  output::FileCheckpoint store(out / kCheckpointName);
-  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(threads);
-  exec::Executor& executor = *executor_owner;
-  sensitivity::StudySession session(Fingerprint(c, design, outputs), design.run_rows, outputs.size(),
-                                    BlockRows(design, jobs_per_point, executor.concurrency()));
-  session.set_max_failed_runs(static_cast<int>(jobs_per_point));
-  if (base) session.set_output_domains(sim::StudyOutputDomains(*base));
-  if (resume) session.Resume(store);  // read and checked before anything is built or written
-  output::CheckWritableDirectory(out.string());
-  // The fires, built once and shared by every run on every thread.
-  std::unique_ptr<sim::StudyEvaluator> evaluator;
-  if (base) evaluator = std::make_unique<sim::StudyEvaluator>(*base);
-  if (resume && session.rows_done() > 0) {  // the checkpoint against its run, before anything is written
-    StudyProgress check(label + " (checking the checkpoint)", kVerifiedRows, jobs_per_point);
-    session.VerifyResumed(MakeRowsFunction(evaluator.get(), executor, check, design.oat_base), store.label(), kVerifiedRows);
-  }
-  output::EnsureDirectory(out);
-  output::RemoveLeftovers(out);  // temporaries of a run killed before it could clean up
-  output::RemoveFile(out / kDoneMarker);
-  StudySummary summary{design.run_rows.size(), session.rows_done(), 0, 0.0};
-  if (resume) std::cerr << label << ": resuming after point " << session.rows_done() << "/" << summary.rows << "\n";
-  StudyProgress progress(label, design.run_rows.size(), jobs_per_point);
-  progress.StartBlock(session.rows_done());
-  session.Run(MakeRowsFunction(evaluator.get(), executor, progress, design.oat_base), store,
-              [&progress](const sensitivity::StudySession& s) { progress.StartBlock(s.rows_done()); });
-  summary.runs = progress.runs();
-  summary.wall_s = progress.elapsed_s();
-  output::StudyOutcome o;
-  o.config = &c;
-  o.factors = Factors(c);
-  o.samples = design.physical;
-  o.outputs = outputs;
-  for (const sensitivity::RowOutputs& r : session.outputs()) {
-    o.mean.push_back(r.mean);
-    o.std.push_back(r.std);
-    o.failed_runs.push_back(r.failed_runs);
-  }
-  for (std::size_t i = 0; i < outputs.size(); ++i) o.indices.push_back(Analyze(c, design, o, i));
-  o.oat_base = design.oat_base;
-  o.base_description = BaseDescription(c, base ? &*base : nullptr);
-  o.jobs_per_point = static_cast<int>(jobs_per_point);
-  o.wall_s = summary.wall_s;
-  o.threads = static_cast<unsigned>(executor.concurrency());
-  workflow::WriteStudyOutputs(out, o);
-  output::WriteFileAtomic(out / kDoneMarker, "firetrack sensitivity: complete, " + std::to_string(summary.rows) + " points\n");
-  return summary;
-}
-
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

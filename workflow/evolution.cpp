@@ -1,14 +1,10 @@
-#include "app/evolution.hpp"
+#include "workflow/evolution.hpp"
 
-#include <iostream>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "app/flight_options.hpp"
-#include "app/parallel.hpp"
-#include "app/progress.hpp"
 #include "core/error.hpp"
 #include "output/atomic_file.hpp"
 #include "config/config_reader.hpp"
@@ -18,10 +14,14 @@
 #include "sim/batch.hpp"
 #include "config/evolution_settings.hpp"
 #include "workflow/evolution_files.hpp"
+#include "workflow/flight.hpp"
+#include "workflow/parallel.hpp"
+#include "workflow/progress.hpp"
 
-namespace firetrack::app {
+namespace firetrack::workflow {
 EvolutionSummary EvolveExperiment(const config::ExperimentConfig& e, unsigned threads, bool resume,
-                                  const std::filesystem::path& out, const std::string& label) {
+                                  const std::filesystem::path& out, const std::string& label,
+                                  const ProgressSink& say) {
   EvolutionSummary summary;
   const optimizer::EvolutionSettings settings = config::EvolutionSettingsOf(e);
   output::FileCheckpoint checkpoint(out / "checkpoint.txt");
@@ -52,24 +52,24 @@ EvolutionSummary EvolveExperiment(const config::ExperimentConfig& e, unsigned th
     train.AddScenario(std::move(scenario), job.airframe);
   }
   summary.fire_history_s = SecondsSince(start);
-  std::cerr << label << ": fitness runs: " << sim::DynamicsName(e.dynamics) << " with " << sim::EnergyModelName(e.energy)
+  Line(say) << label << ": fitness runs: " << sim::DynamicsName(e.dynamics) << " with " << sim::EnergyModelName(e.energy)
             << " energy, " << e.steps << " steps, " << e.uav_count << " UAVs, " << e.train_scenarios.size()
-            << " training fires\n";
+            << " training fires";
   output::EnsureDirectory(out);
   output::RemoveLeftovers(out);  // temporaries of a run killed before it could clean up
   output::RemoveFile(out / kDoneMarker);  // the set is incomplete until the end
-  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(threads);
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(threads, say);
   exec::Executor& executor = *executor_owner;
   optimizer::BatchFitness fitness = sim::MeanObjectivesFitness(train, executor, flight);
   optimizer::EvolutionSession session =
       stored ? optimizer::EvolutionSession::Resume(settings, std::move(fitness), checkpoint, std::move(*stored))
              : optimizer::EvolutionSession::Start(settings, std::move(fitness), checkpoint);
-  if (resume) std::cerr << label << ": resuming after generation " << session.generation() << "\n";
+  if (resume) Line(say) << label << ": resuming after generation " << session.generation();
   session.Run([&](const optimizer::EvolutionSession& s) {
     output::WriteGenerationsCsv(out / "generations.csv", s.generations());
-    PrintGeneration(label, s);
+    SayGeneration(say, label, s);
   });
-  workflow::WriteEvolutionOutputs(out, session, e);
+  WriteEvolutionOutputs(out, session, e);
   output::WriteFileAtomic(out / kDoneMarker, "firetrack evolve: complete after generation " +
                                              std::to_string(session.generation()) + "\n");
   summary.front = session.Front();
@@ -79,4 +79,4 @@ EvolutionSummary EvolveExperiment(const config::ExperimentConfig& e, unsigned th
   return summary;
 }
 
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

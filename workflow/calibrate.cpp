@@ -1,17 +1,13 @@
-#include "app/calibrate_command.hpp"
+#include "workflow/commands.hpp"
 
 #include <filesystem>
 #include <iomanip>
-#include <iostream>
 #include <numbers>
 #include <optional>
 #include <sstream>
 #include <vector>
 
-#include "app/cli_checks.hpp"
-#include "app/progress.hpp"
 #include "core/error.hpp"
-#include "app/parallel.hpp"
 #include "output/calibration_output.hpp"
 #include "config/config_reader.hpp"
 #include "output/output_paths.hpp"
@@ -20,8 +16,9 @@
 #include "sim/calibration_flights.hpp"
 #include "sim/pack_mass.hpp"
 #include "sim/parameter_paths.hpp"
+#include "workflow/parallel.hpp"
 
-namespace firetrack::app {
+namespace firetrack::workflow {
 namespace {
 
 constexpr const char* kReportName = "calibration.json";
@@ -65,14 +62,14 @@ optimizer::CalibrationProblem Problem(const sim::Airframe& airframe, const std::
 }
 
 /// Each Levenberg-Marquardt iteration's residuals and values, on stderr.
-optimizer::CalibrationOptions Options(const optimizer::CalibrationProblem& problem) {
+optimizer::CalibrationOptions Options(const optimizer::CalibrationProblem& problem, const ProgressSink& say) {
   optimizer::CalibrationOptions options;
-  options.progress = [&problem](const optimizer::CalibrationProgress& p) {
-    std::cerr << "  " << p.stage << " iteration " << p.iteration << " (" << p.evaluations
+  options.progress = [&problem, say](const optimizer::CalibrationProgress& p) {
+    Line line(say);
+    line << "  " << p.stage << " iteration " << p.iteration << " (" << p.evaluations
               << (p.stage == "model" ? " evaluations" : " x 3 flights") << "): residuals "
               << Residuals(problem.regimes, p.residuals) << "; " << std::setprecision(9);
-    for (std::size_t j = 0; j < p.x.size(); ++j) std::cerr << (j ? ", " : "") << problem.unknowns[j].name << " " << p.x[j];
-    std::cerr << "\n";
+    for (std::size_t j = 0; j < p.x.size(); ++j) line << (j ? ", " : "") << problem.unknowns[j].name << " " << p.x[j];
   };
   return options;
 }
@@ -92,24 +89,24 @@ std::filesystem::path DirectoryOf(const std::filesystem::path& file) {
 }
 
 // Each regime's flown and analytic power against its target, one line each, on stderr.
-void PrintRegimes(const sim::Airframe& airframe, const std::vector<sim::SteadyFlightResult>& flights,
+void SayRegimes(const ProgressSink& say, const sim::Airframe& airframe, const std::vector<sim::SteadyFlightResult>& flights,
                   const std::vector<double>& model_w) {
   constexpr double kDegPerRad = 180.0 / std::numbers::pi;
   for (int i = 0; i < sim::kCalibrationRegimes; ++i) {
     const auto regime = static_cast<sim::CalibrationRegime>(i);
     const sim::SteadyFlightResult& f = flights[static_cast<std::size_t>(i)];
     const double target = sim::RegimeTarget_w(airframe, regime);
-    std::cerr << "  " << sim::RegimeName(regime) << ": " << std::setprecision(7) << f.mean_power_w << " W in Bullet, "
+    Line(say) << "  " << sim::RegimeName(regime) << ": " << std::setprecision(7) << f.mean_power_w << " W in Bullet, "
               << model_w[static_cast<std::size_t>(i)] << " W analytic; target " << target << " W (residual "
               << std::showpos << std::setprecision(3) << (f.mean_power_w - target) / target << std::noshowpos
               << "); rotor speed " << std::setprecision(5) << f.mean_rotor_speed_rad_s << " rad/s, tilt "
-              << std::setprecision(3) << f.mean_tilt_rad * kDegPerRad << " deg\n";
+              << std::setprecision(3) << f.mean_tilt_rad * kDegPerRad << " deg";
   }
 }
 
 // --check: the airframe's three regimes flown as it is, nothing fitted; calibration.json
 // only with --report.
-void RunCheck(const CalibrateOptions& o) {
+Written RunCheck(const CalibrateRequest& o, const ProgressSink& say) {
   const auto start = Clock::now();
   const config::AirframeSource source = config::ReadAirframeSource(o.airframe);
   const sim::Airframe airframe = config::ParseAirframe(source.text, source.label);
@@ -129,47 +126,29 @@ void RunCheck(const CalibrateOptions& o) {
   outcome.problem = &regimes;
   outcome.settings.physics_hz = o.physics_hz;
   outcome.pack = sim::ImpliedPackMass(airframe);
-  std::cerr << "firetrack calibrate --check: " << airframe.name << " (" << source.label << "), nothing fitted; "
+  Line(say) << "firetrack calibrate --check: " << airframe.name << " (" << source.label << "), nothing fitted; "
             << o.physics_hz << " Hz, settle " << outcome.settings.settle_s << " s, average "
-            << outcome.settings.window_s << " s\n  " << sim::PackMassLine(outcome.pack) << "\n";
-  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads);
+            << outcome.settings.window_s << " s\n  " << sim::PackMassLine(outcome.pack);
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads, say);
   exec::Executor& executor = *executor_owner;
   const sim::CalibrationFlights flights(airframe, {}, outcome.settings, executor);
   outcome.flights = flights.Fly({{}}).front();
   outcome.model_w = sim::ModelCalibrationPowers_w(airframe);
-  PrintRegimes(airframe, outcome.flights, outcome.model_w);
+  SayRegimes(say, airframe, outcome.flights, outcome.model_w);
   outcome.wall_time_s = SecondsSince(start);
   output::WriteCalibrationCheck(outcome, report_stage ? report_stage->dir() / report.filename() : std::filesystem::path());
+  Written written;
   if (report_stage) {
-    report_stage->Commit();
-    std::cerr << "  wrote " << report.string() << "\n";
+    written.files = report_stage->Commit();
+    Line(say) << "  wrote " << report.string();
   }
+  return written;
 }
 
 }  // namespace
 
-CLI::App* AddCalibrateCommand(CLI::App& app, CalibrateOptions& o) {
-  CLI::App* cmd = app.add_subcommand(
-      "calibrate", "Fit an airframe's free parameters to the hover, climb and level-flight power targets");
-  cmd->add_option("--airframe", o.airframe, "Airframe name (paper-quad) or YAML file")->capture_default_str()->check(NonEmpty());
-  CLI::Option* check = cmd->add_flag(
-      "--check", o.check, "Fly the three regimes of the airframe as it is and report them; fit and write nothing");
-  cmd->add_option("--out", o.out, "Calibrated airframe YAML to write (its directory is created if missing)")
-      ->excludes(check);
-  cmd->add_option("--report", o.report,
-                  "calibration.json path (default: calibration.json beside --out; with --check: none unless given)");
-  cmd->add_option("--physics-hz", o.physics_hz, "Physics rate of the flights [Hz]")
-      ->check(NumberIn(50.0, 10000.0))
-      ->capture_default_str();
-  cmd->add_option("--threads", o.threads, "Flights in parallel (default: one per core)")->check(ThreadCount());
-  return cmd;
-}
-
-void RunCalibrate(const CalibrateOptions& o) {
-  if (o.check) {
-    RunCheck(o);
-    return;
-  }
+Written Calibrate(const CalibrateRequest& o, const ProgressSink& say) {
+  if (o.check) return RunCheck(o, say);
   const auto start = Clock::now();
   if (o.out.empty()) throw core::InputError("", 0, "--out", "is required (or give --check to fit nothing)");
   // Read and check every input before anything is flown or written.
@@ -200,18 +179,18 @@ void RunCalibrate(const CalibrateOptions& o) {
   outcome.source = &source;
   outcome.free = airframe.calibration.free;
   outcome.settings.physics_hz = o.physics_hz;
-  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads);
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads, say);
   exec::Executor& executor = *executor_owner;
   const sim::CalibrationFlights flights(airframe, outcome.free, outcome.settings, executor);
   const optimizer::CalibrationProblem problem = Problem(airframe, source.label, flights);
   outcome.problem = &problem;
-  outcome.options = Options(problem);
+  outcome.options = Options(problem, say);
 
-  std::cerr << "firetrack calibrate: " << airframe.name << " (" << source.label << "), fitting "
+  Line(say) << "firetrack calibrate: " << airframe.name << " (" << source.label << "), fitting "
             << core::FormatList(outcome.free) << " to hover " << problem.targets_w[0] << " W, climb "
             << problem.targets_w[1] << " W, level " << problem.targets_w[2] << " W; " << o.physics_hz
             << " Hz, settle " << outcome.settings.settle_s << " s, average " << outcome.settings.window_s << " s\n  "
-            << sim::PackMassLine(sim::ImpliedPackMass(airframe)) << "\n";
+            << sim::PackMassLine(sim::ImpliedPackMass(airframe));
   const optimizer::CalibrationFit fit = optimizer::FitCalibration(problem, outcome.options);
   outcome.fit = &fit;
   // The calibrated airframe flown once more for the report's diagnostics (deterministic: the
@@ -223,12 +202,15 @@ void RunCalibrate(const CalibrateOptions& o) {
   outcome.wall_time_s = SecondsSince(start);
   const output::CalibrationRecord record =
       output::WriteCalibration(outcome, out, report, out_stage.dir() / out.filename(), report_dir / report.filename());
-  out_stage.Commit();
-  if (report_stage) report_stage->Commit();
-  std::cerr << "  fitted in " << fit.iterations << " iterations, " << record.flights << " flights, "
+  Written written{out_stage.Commit()};
+  if (report_stage) {
+    for (const std::filesystem::path& f : report_stage->Commit()) written.files.push_back(f);
+  }
+  Line(say) << "  fitted in " << fit.iterations << " iterations, " << record.flights << " flights, "
             << record.wall_time_s << " s; residuals " << Residuals(problem.regimes, fit.residuals)
             << "\n  calibrated: " << sim::PackMassLine(outcome.pack) << "\n  wrote " << out.string() << ", "
-            << report.string() << "\n";
+            << report.string();
+  return written;
 }
 
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

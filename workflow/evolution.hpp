@@ -9,8 +9,9 @@
 
 #include "config/experiment_config.hpp"
 #include "optimizer/evolution_session.hpp"
+#include "workflow/progress.hpp"
 
-namespace firetrack::app {
+namespace firetrack::workflow {
 
 /// Written into `out` last, when every artifact is complete; removed when a run (or a
 /// resume) starts. A resumable command's outputs are a complete set only beside it.
@@ -27,8 +28,9 @@ struct EvolutionSummary {
 /// Runs (or with `resume` continues) NSGA-II on `experiment`, `threads` evaluation threads,
 /// into `out` (created if missing, and checked writable before any work; with `resume` the
 /// checkpoint must be there, and is read and checked first). Progress lines
-/// start with `label`. Each artifact is written atomically, then kDoneMarker.
+/// start with `label` and go to `say`. Each artifact is written atomically, then kDoneMarker.
 EvolutionSummary EvolveExperiment(const config::ExperimentConfig& experiment, unsigned threads, bool resume,
-                                  const std::filesystem::path& out, const std::string& label);
+                                  const std::filesystem::path& out, const std::string& label,
+                                  const ProgressSink& say);
 
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

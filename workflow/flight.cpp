@@ -1,32 +1,11 @@
-#include "app/flight_options.hpp"
+#include "workflow/flight.hpp"
 
-#include "app/cli_checks.hpp"
-#include "core/error.hpp"
 #include "config/config_reader.hpp"
+#include "core/error.hpp"
 
-namespace firetrack::app {
+namespace firetrack::workflow {
 
-void AddFlightOptions(CLI::App& cmd, FlightOptions& o) {
-  cmd.add_option("--dynamics", o.dynamics,
-                 "Fleet dynamics: kinematic (the paper's instant velocity) or rigid-body (Bullet)")
-      ->check(OneOf({"kinematic", "rigid-body"}))
-      ->capture_default_str();
-  cmd.add_option("--airframe", o.airframe,
-                 "Rigid body: airframe name (paper-quad) or YAML file (default: the scenario's)")
-      ->check(NonEmpty());
-  cmd.add_option("--physics-hz", o.physics_hz, "Rigid body: physics rate [Hz] (default: the scenario's)")
-      ->check(NumberIn(50.0, 10000.0));
-  cmd.add_option("--energy", o.energy,
-                 "Energy model: idealised (the paper's per-step constants) or physical (rotor power into a "
-                 "battery; rigid body only). Default: physical for rigid-body runs, else idealised")
-      ->check(OneOf({"idealised", "physical"}));
-  cmd.add_option("--field-mode", o.field_mode,
-                 "Potential field: paper (the paper's, which dithers at its equilibrium) or smooth (docs/model.md, "
-                 "\"Field modes\"). Default: the scenario's control.field_mode")
-      ->check(OneOf({"paper", "smooth"}));
-}
-
-FlightResolver::FlightResolver(const FlightOptions& o)
+FlightResolver::FlightResolver(const FlightRequest& o)
     : options_(o), dynamics_(sim::ParseDynamics(o.dynamics).value_or(sim::Dynamics::kKinematic)) {
   const bool rigid = dynamics_ == sim::Dynamics::kRigidBody;
   energy_ = sim::ParseEnergyModel(o.energy).value_or(rigid ? sim::EnergyModel::kPhysical : sim::EnergyModel::kIdealised);
@@ -64,4 +43,4 @@ void FlightResolver::Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunCon
   airframes_.emplace_back(name, job.airframe);
 }
 
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

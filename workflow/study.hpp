@@ -9,8 +9,9 @@
 #include <string>
 
 #include "config/study_config.hpp"
+#include "workflow/progress.hpp"
 
-namespace firetrack::app {
+namespace firetrack::workflow {
 
 struct StudySummary {
   std::size_t rows = 0;          // points of the design
@@ -22,9 +23,9 @@ struct StudySummary {
 /// Runs (or with `resume` continues) `study` on `threads` threads into `out`: every sample
 /// is checked against the scenarios and airframes before any run (core::InputError naming
 /// the study file), `out` is checked writable, the checkpoint (with `resume`) read and
-/// checked first. Progress lines start with `label`. Each artifact is written atomically,
-/// then the done marker (app/evolution.hpp).
+/// checked first. Progress lines start with `label` and go to `say`. Each artifact is written atomically,
+/// then the done marker (workflow/evolution.hpp).
 StudySummary RunStudy(const config::StudyConfig& study, unsigned threads, bool resume, const std::filesystem::path& out,
-                      const std::string& label);
+                      const std::string& label, const ProgressSink& say);
 
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

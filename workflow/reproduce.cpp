@@ -1,27 +1,23 @@
-#include "app/reproduce_command.hpp"
+#include "workflow/commands.hpp"
 
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 
-#include "app/cli_checks.hpp"
-#include "app/evolution.hpp"
-#include "app/progress.hpp"
-#include "app/parallel.hpp"
-#include "output/output_paths.hpp"
-#include "output/atomic_file.hpp"
 #include "config/config_reader.hpp"
+#include "config/gains_writer.hpp"
+#include "output/atomic_file.hpp"
 #include "output/evaluation_output.hpp"
-#include "output/evolution_output.hpp"
-#include "report/reproduction_report.hpp"
+#include "output/output_paths.hpp"
 #include "output/staged_output.hpp"
+#include "report/reproduction_report.hpp"
 #include "sim/batch.hpp"
 #include "sim/parameter_paths.hpp"
 #include "sim/reproduction.hpp"
-#include "config/gains_writer.hpp"
+#include "workflow/evolution.hpp"
+#include "workflow/parallel.hpp"
 #include "workflow/reproduction_files.hpp"
 
-namespace firetrack::app {
+namespace firetrack::workflow {
 
 namespace {
 
@@ -33,7 +29,7 @@ struct ReproductionInputs {
   core::Gains hand_tuned;
 };
 
-ReproductionInputs ReadInputs(const ReproduceOptions& o) {
+ReproductionInputs ReadInputs(const ReproduceRequest& o) {
   ReproductionInputs in;
   in.experiment = config::ReadExperiment(o.experiment);
   const config::ExperimentConfig& e = in.experiment;
@@ -70,27 +66,7 @@ report::EvolutionFacts Facts(const EvolutionSummary& evo) {
 
 }  // namespace
 
-CLI::App* AddReproduceCommand(CLI::App& app, ReproduceOptions& o) {
-  CLI::App* cmd = app.add_subcommand("reproduce", "Run the paper's whole experiment and write report.md");
-  cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str()->check(NonEmpty());
-  cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(ThreadCount());
-  cmd->add_option("--out", o.out, "Output directory (created if missing)")->capture_default_str();
-  cmd->add_flag("--kinematic-only", o.kinematic_only,
-                "Skip the rigid-body flights that compare idealised and physical energy");
-  cmd->add_option("--replicates", o.replicates,
-                  "Launch-jitter replicates of every kinematic run: the report gives each FC and RE as their mean "
-                  "and standard deviation")
-      ->check(IntegerIn(1, 100))
-      ->capture_default_str();
-  cmd->add_option("--rigid-body-replicates", o.rigid_body_replicates,
-                  "Launch-jitter replicates of every rigid-body run (each is a long one)")
-      ->check(IntegerIn(1, 100))
-      ->capture_default_str();
-  cmd->add_flag("--no-replay", o.no_replay, "Write no replay.html of the main fleet's runs (figures/replay-*.html)");
-  return cmd;
-}
-
-void RunReproduce(const ReproduceOptions& o) {
+Written Reproduce(const ReproduceRequest& o, const ProgressSink& say) {
   const auto start = Clock::now();
   ReproductionInputs in = ReadInputs(o);
   const config::ExperimentConfig& e = in.experiment;
@@ -105,7 +81,7 @@ void RunReproduce(const ReproduceOptions& o) {
   report::ReproductionTimes times;
 
   // 1. Evolve on the training scenarios.
-  const EvolutionSummary evo = EvolveExperiment(e, o.threads, false, out / "evolve", "reproduce: evolve");
+  const EvolutionSummary evo = EvolveExperiment(e, o.threads, false, out / "evolve", "reproduce: evolve", say);
   times.training_fires_s = evo.fire_history_s;
   times.evolution_s = evo.evolution_s;
   const optimizer::Individual& balanced = evo.front.at(static_cast<std::size_t>(evo.balanced));
@@ -127,12 +103,12 @@ void RunReproduce(const ReproduceOptions& o) {
   const sim::ReproductionPlan plan = sim::PlanReproduction(context, settings);
   times.runs = plan.batch.size();
   for (const sim::Job& job : plan.batch) times.rigid_body_runs += job.dynamics == sim::Dynamics::kRigidBody ? 1 : 0;
-  std::cerr << "reproduce: " << times.runs << " runs (" << times.rigid_body_runs << " rigid body) in one batch\n";
+  Line(say) << "reproduce: " << times.runs << " runs (" << times.rigid_body_runs << " rigid body) in one batch";
   const auto runs_start = Clock::now();
-  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads);
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads, say);
   exec::Executor& executor = *executor_owner;
   const std::vector<sim::RunResult> results =
-      sim::RunBatch(context, plan.batch, executor, BatchProgress("reproduce", [&](std::size_t j) {
+      sim::RunBatch(context, plan.batch, executor, BatchProgress(say, "reproduce", [&](std::size_t j) {
         const sim::PlanKey& k = plan.keys[j];
         return context.scenario(k.scenario).name + ", " + std::to_string(k.uav_count) + " UAVs, " +
                sim::DynamicsName(k.dynamics);
@@ -143,17 +119,21 @@ void RunReproduce(const ReproduceOptions& o) {
 
   // 3. Figures, 4. the report.
   const auto figures_start = Clock::now();
-  workflow::RenderReproductionFigures(out / "figures", context, settings, plan, results);
+  RenderReproductionFigures(out / "figures", context, settings, plan, results);
   times.figures_s = SecondsSince(figures_start);
   times.total_s = SecondsSince(start);
   const sim::ReproductionSummary summary = sim::SummariseReproduction(context, settings, plan, results);
   output::WriteFileAtomic(out / "report.md", report::ReproductionMarkdown(e, Facts(evo), summary, times));
-  staged.Commit();
-  std::fprintf(stderr,
-               "reproduce: time: training fires %.1f s, evolution %.1f s, all fires %.1f s, %zu runs %.1f s, figures "
-               "%.1f s, total %.1f s\nreproduce: wrote %s\n",
-               times.training_fires_s, times.evolution_s, times.all_fires_s, times.runs, times.runs_s,
-               times.figures_s, times.total_s, (staged.out() / "report.md").string().c_str());
+  Written written{staged.Commit()};
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "reproduce: time: training fires %.1f s, evolution %.1f s, all fires %.1f s, %zu runs %.1f s, figures "
+                "%.1f s, total %.1f s",
+                times.training_fires_s, times.evolution_s, times.all_fires_s, times.runs, times.runs_s, times.figures_s,
+                times.total_s);
+  say(line);
+  Line(say) << "reproduce: wrote " << (staged.out() / "report.md").string();
+  return written;
 }
 
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

@@ -1,23 +1,19 @@
-#include "app/replay_command.hpp"
+#include "workflow/commands.hpp"
 
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 
-#include "app/cli_checks.hpp"
-#include "app/progress.hpp"
+#include "config/config_reader.hpp"
 #include "core/error.hpp"
 #include "core/param_table.hpp"
 #include "core/text.hpp"
-#include "output/atomic_file.hpp"
-#include "config/config_reader.hpp"
 #include "output/output_paths.hpp"
+#include "output/staged_output.hpp"
 #include "replay/replay.hpp"
 #include "replay/replay_input.hpp"
-#include "output/staged_output.hpp"
 #include "sim/run_context.hpp"
 
-namespace firetrack::app {
+namespace firetrack::workflow {
 
 namespace {
 
@@ -25,7 +21,7 @@ namespace {
 // rounding when the scenario is the run's (both are sums of the same doubles in one order).
 constexpr double kCoverageTolerance = 1e-9;
 
-sim::Scenario RunScenario(const ReplayOptions& o, const sim::RunMetrics& m, const std::string& metrics_file) {
+sim::Scenario RunScenario(const ReplayRequest& o, const sim::RunMetrics& m, const std::string& metrics_file) {
   sim::Scenario scenario;
   if (o.scenario.empty()) {
     try {
@@ -49,28 +45,7 @@ sim::Scenario RunScenario(const ReplayOptions& o, const sim::RunMetrics& m, cons
 
 }  // namespace
 
-CLI::Option* AddReplayStrideOption(CLI::App& cmd, int& stride) {
-  return cmd.add_option("--replay-stride", stride,
-                 "replay.html keeps the fire boundary every N steps (default: the smallest N that keeps the file "
-                 "under 25 MiB; docs/replay.md)")
-      ->check(IntegerIn(1, 1000000));
-}
-
-void AddReplayOptions(CLI::App& cmd, bool& no_replay, int& stride) {
-  CLI::Option* none = cmd.add_flag("--no-replay", no_replay, "Write no replay.html");
-  none->excludes(AddReplayStrideOption(cmd, stride));  // a stride for no page: refused, not ignored
-}
-
-CLI::App* AddReplayCommand(CLI::App& app, ReplayOptions& o) {
-  CLI::App* cmd = app.add_subcommand("replay", "Rebuild replay.html from a run directory (metrics.json, trajectory.csv)");
-  cmd->add_option("RUN_DIR", o.run_dir, "Directory written by firetrack simulate")->required()->check(NonEmpty());
-  cmd->add_option("--scenario", o.scenario, "The run's scenario, name or YAML file (default: the one metrics.json names)")->check(NonEmpty());
-  AddReplayStrideOption(*cmd, o.stride);
-  cmd->add_option("--out", o.out, "Output file (default: RUN_DIR/replay.html)")->check(NonEmpty());
-  return cmd;
-}
-
-void RunReplay(const ReplayOptions& o) {
+Written Replay(const ReplayRequest& o, const ProgressSink& say) {
   const std::filesystem::path dir(o.run_dir);
   const std::string metrics_file = (dir / "metrics.json").string();
   const auto start = Clock::now();
@@ -100,14 +75,15 @@ void RunReplay(const ReplayOptions& o) {
                                core::Printable(context.scenario(index).name) + "' covers " + core::FormatNumber(fc) +
                                " at the last step: not the run's scenario (pass it with --scenario)");
   }
-  std::cerr << "firetrack replay: " << m.scenario << ", " << m.uav_count << " UAVs, " << m.steps << " steps, "
+  Line(say) << "firetrack replay: " << m.scenario << ", " << m.uav_count << " UAVs, " << m.steps << " steps, "
             << sim::DynamicsName(m.dynamics) << ", " << sim::EnergyModelName(m.energy_model) << " energy"
-            << (run.tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)") << "\n";
+            << (run.tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)");
   const int stride = o.stride > 0 ? o.stride : replay::AutomaticReplayStride(source);
   replay::WriteReplay(staged.dir() / out.filename(), source, stride);
-  staged.Commit();
-  std::cerr << "  wrote " << out.string() << " (" << std::filesystem::file_size(out) / 1024 << " KiB, boundary every "
-            << stride << " steps) in " << SecondsSince(start) << " s\n";
+  Written written{staged.Commit()};
+  Line(say) << "  wrote " << out.string() << " (" << std::filesystem::file_size(out) / 1024 << " KiB, boundary every "
+            << stride << " steps) in " << SecondsSince(start) << " s";
+  return written;
 }
 
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

@@ -1,16 +1,14 @@
-#include "app/sensitivity_command.hpp"
+#include "workflow/commands.hpp"
 
 #include <filesystem>
-#include <iostream>
 
-#include "app/cli_checks.hpp"
-#include "app/study.hpp"
+#include "config/config_reader.hpp"
+#include "config/study_schema.hpp"
 #include "core/error.hpp"
 #include "output/output_paths.hpp"
-#include "config/study_schema.hpp"
-#include "config/config_reader.hpp"
+#include "workflow/study.hpp"
 
-namespace firetrack::app {
+namespace firetrack::workflow {
 
 namespace {
 
@@ -25,24 +23,7 @@ void RequireMethod(const config::StudyConfig& s, config::StudyMethod method, con
 
 }  // namespace
 
-CLI::App* AddSensitivityCommand(CLI::App& app, SensitivityOptions& o) {
-  CLI::App* cmd = app.add_subcommand("sensitivity", "Run a sensitivity study (Morris, Sobol or one-at-a-time)");
-  cmd->add_option("--study", o.study, "Study name (models/studies: gains-morris, ...) or YAML file")->required()->check(NonEmpty());
-  cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
-  cmd->add_option("--threads", o.threads, "Run threads (default: one per core)")->check(ThreadCount());
-  cmd->add_flag("--resume", o.resume, "Continue from the checkpoint in --out");
-  cmd->add_option("--trajectories", o.trajectories, "Morris trajectories (default: the study's)")
-      ->check(IntegerIn(2, 100000));
-  cmd->add_option("--base-samples", o.base_samples, "Sobol base samples N (default: the study's)")
-      ->check(IntegerIn(2, 1000000));
-  cmd->add_option("--points", o.points, "OAT values per parameter (default: the study's)")->check(IntegerIn(2, 10000));
-  cmd->add_option("--steps", o.steps, "Steps per run (default: the study's)")->check(IntegerIn(1, 1000000));
-  cmd->add_option("--replicates", o.replicates, "Runs per scenario and point (default: the study's)")
-      ->check(IntegerIn(1, 1000));
-  return cmd;
-}
-
-void RunSensitivity(const SensitivityOptions& o) {
+Written Sensitivity(const SensitivityRequest& o, const ProgressSink& say) {
   config::StudyConfig s = config::ReadStudy(o.study);
   output::PathPlan paths;
   paths.Input(o.study, "--study");
@@ -72,10 +53,11 @@ void RunSensitivity(const SensitivityOptions& o) {
     throw core::InputError(s.source, 0, size.key, size.problem);
   }
   const std::filesystem::path out(o.out);
-  const StudySummary r = RunStudy(s, o.threads, o.resume, out, "sensitivity");
-  std::cerr << "sensitivity: " << s.name << ", " << config::StudyMethodName(s.method) << ", " << r.rows << " points ("
+  const StudySummary r = RunStudy(s, o.threads, o.resume, out, "sensitivity", say);
+  Line(say) << "sensitivity: " << s.name << ", " << config::StudyMethodName(s.method) << ", " << r.rows << " points ("
             << r.rows_resumed << " from the checkpoint), " << r.runs << " runs in " << r.wall_s << " s; wrote "
-            << out.string() << "\n";
+            << out.string();
+  return FilesIn(out, output::written::kSensitivity);
 }
 
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

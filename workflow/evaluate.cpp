@@ -1,38 +1,19 @@
-#include "app/evaluate_command.hpp"
+#include "workflow/commands.hpp"
 
 #include <filesystem>
-#include <iostream>
 
-#include "app/cli_checks.hpp"
-#include "app/progress.hpp"
+#include "config/config_reader.hpp"
+#include "config/experiment_config.hpp"
 #include "core/error.hpp"
-#include "app/parallel.hpp"
+#include "output/evaluation_output.hpp"
 #include "output/output_paths.hpp"
 #include "output/staged_output.hpp"
-#include "config/config_reader.hpp"
-#include "output/evaluation_output.hpp"
-#include "config/experiment_config.hpp"
 #include "sim/batch.hpp"
 #include "sim/parameter_paths.hpp"
+#include "workflow/flight.hpp"
+#include "workflow/parallel.hpp"
 
-namespace firetrack::app {
-
-CLI::App* AddEvaluateCommand(CLI::App& app, EvaluateOptions& o) {
-  CLI::App* cmd = app.add_subcommand("evaluate", "Fly one gains file on several scenarios");
-  cmd->add_option("--gains", o.gains, "Gains name (hand-tuned, paper-balanced) or YAML file")->required()->check(NonEmpty());
-  auto* scenarios = cmd->add_option("--scenarios", o.scenarios, "Scenario names or files, comma separated");
-  auto* experiment =
-      cmd->add_option("--experiment", o.experiment, "Experiment: its train and test scenarios")->check(NonEmpty());
-  scenarios->excludes(experiment);
-  cmd->add_option("--uavs", o.uavs, "Number of UAVs")->check(IntegerIn(1, 200));
-  cmd->add_option("--steps", o.steps, "Number of steps")->check(IntegerIn(1, 1000000));
-  cmd->add_option("--boundary-target", o.boundary_target, "Override the scenarios' boundary target")
-      ->check(OneOf({"nearest", "centroid"}));
-  cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(ThreadCount());
-  AddFlightOptions(*cmd, o.flight);
-  cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
-  return cmd;
-}
+namespace firetrack::workflow {
 
 namespace {
 
@@ -40,7 +21,7 @@ constexpr const char* kBoundaryTarget = "control.boundary_target";
 
 /// The scenarios the options name, with --uavs, --steps and --boundary-target applied, and
 /// the set each belongs to ("train", "test" or "").
-std::vector<std::pair<sim::Scenario, std::string>> ReadScenarios(const EvaluateOptions& o) {
+std::vector<std::pair<sim::Scenario, std::string>> ReadScenarios(const EvaluateRequest& o) {
   std::vector<std::pair<sim::Scenario, std::string>> out;
   if (!o.experiment.empty()) {
     const config::ExperimentConfig e = config::ReadExperiment(o.experiment);
@@ -63,9 +44,7 @@ std::vector<std::pair<sim::Scenario, std::string>> ReadScenarios(const EvaluateO
 
 }  // namespace
 
-void RunEvaluate(const EvaluateOptions& options) {
-  EvaluateOptions o = options;
-  o.scenarios = SplitList(options.scenarios, "--scenarios");  // "a,,b" refused, not read as "a,b"
+Written Evaluate(const EvaluateRequest& o, const ProgressSink& say) {
   if (o.scenarios.empty() == o.experiment.empty()) {
     throw core::InputError("", 0, "--scenarios", "give either --scenarios or --experiment");
   }
@@ -93,26 +72,27 @@ void RunEvaluate(const EvaluateOptions& options) {
   output::StagedOutput staged(o.out);  // --out checked (and writable) before any run
   const std::filesystem::path& out = staged.out();
 
-  std::cerr << "evaluate: " << batch.size() << " runs\n";
-  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads);
+  Line(say) << "evaluate: " << batch.size() << " runs";
+  const std::unique_ptr<exec::Executor> executor_owner = MakeExecutor(o.threads, say);
   exec::Executor& executor = *executor_owner;
   const std::vector<sim::RunResult> results = sim::RunBatch(
-      context, batch, executor, BatchProgress("evaluate", [&](std::size_t i) {
+      context, batch, executor, BatchProgress(say, "evaluate", [&](std::size_t i) {
         return context.scenario(batch[i].scenario).name + ", " + sim::DynamicsName(batch[i].dynamics);
       }));
   for (std::size_t i = 0; i < results.size(); ++i) rows[i].result = &results[i];
   output::WriteEvaluationCsv(staged.dir() / "evaluation.csv", rows);
-  staged.Commit();
+  Written written{staged.Commit()};
   for (const sim::RunResult& r : results) {
-    std::cerr << "  " << r.metrics.scenario << ": ";
+    Line line(say);
+    line << "  " << r.metrics.scenario << ": ";
     if (!r.failure.empty()) {
-      std::cerr << "failed: " << r.failure << "\n";
+      line << "failed: " << r.failure;
     } else {
-      std::cerr << "coverage_final " << r.metrics.coverage_final << ", energy_remaining " << r.metrics.energy_remaining
-                << "\n";
+      line << "coverage_final " << r.metrics.coverage_final << ", energy_remaining " << r.metrics.energy_remaining;
     }
   }
-  std::cerr << "  wrote " << (out / "evaluation.csv").string() << "\n";
+  Line(say) << "  wrote " << (out / "evaluation.csv").string();
+  return written;
 }
 
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

@@ -8,8 +8,9 @@
 
 #include "exec/executor.hpp"
 #include "exec/mpi_executor.hpp"
+#include "workflow/progress.hpp"
 
-namespace firetrack::app {
+namespace firetrack::workflow {
 
 /// The process's MPI world (main owns it; unset, batches run on threads) and how long rank 0
 /// waits for a silent worker.
@@ -17,8 +18,8 @@ void SetMpiWorld(exec::MpiWorld* world, std::chrono::duration<double> timeout);
 
 /// The executor for a batch: with more than one MPI rank, master-worker with `threads` jobs
 /// at once on each worker (0: one, so that one rank per core fills the cores); else a
-/// ThreadExecutor of `threads` threads (0: one per core), with a note on stderr when it runs
+/// ThreadExecutor of `threads` threads (0: one per core), with a note to `say` when it runs
 /// fewer than asked.
-std::unique_ptr<exec::Executor> MakeExecutor(unsigned threads);
+std::unique_ptr<exec::Executor> MakeExecutor(unsigned threads, const ProgressSink& say);
 
-}  // namespace firetrack::app
+}  // namespace firetrack::workflow

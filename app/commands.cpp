@@ -1,0 +1,169 @@
+#include "app/commands.hpp"
+
+#include <string>
+
+#include "app/cli_checks.hpp"
+
+namespace firetrack::app {
+
+namespace {
+
+void AddFlightOptions(CLI::App& cmd, workflow::FlightRequest& o) {
+  cmd.add_option("--dynamics", o.dynamics,
+                 "Fleet dynamics: kinematic (the paper's instant velocity) or rigid-body (Bullet)")
+      ->check(OneOf({"kinematic", "rigid-body"}))
+      ->capture_default_str();
+  cmd.add_option("--airframe", o.airframe,
+                 "Rigid body: airframe name (paper-quad) or YAML file (default: the scenario's)")
+      ->check(NonEmpty());
+  cmd.add_option("--physics-hz", o.physics_hz, "Rigid body: physics rate [Hz] (default: the scenario's)")
+      ->check(NumberIn(50.0, 10000.0));
+  cmd.add_option("--energy", o.energy,
+                 "Energy model: idealised (the paper's per-step constants) or physical (rotor power into a "
+                 "battery; rigid body only). Default: physical for rigid-body runs, else idealised")
+      ->check(OneOf({"idealised", "physical"}));
+  cmd.add_option("--field-mode", o.field_mode,
+                 "Potential field: paper (the paper's, which dithers at its equilibrium) or smooth (docs/model.md, "
+                 "\"Field modes\"). Default: the scenario's control.field_mode")
+      ->check(OneOf({"paper", "smooth"}));
+}
+
+CLI::Option* AddReplayStrideOption(CLI::App& cmd, int& stride) {
+  return cmd.add_option("--replay-stride", stride,
+                 "replay.html keeps the fire boundary every N steps (default: the smallest N that keeps the file "
+                 "under 25 MiB; docs/replay.md)")
+      ->check(IntegerIn(1, 1000000));
+}
+
+void AddReplayOptions(CLI::App& cmd, bool& no_replay, int& stride) {
+  CLI::Option* none = cmd.add_flag("--no-replay", no_replay, "Write no replay.html");
+  none->excludes(AddReplayStrideOption(cmd, stride));  // a stride for no page: refused, not ignored
+}
+
+// CLI11 check: a multiple of 4 and at least 8 (what pagmo's nsga2 accepts).
+std::string CheckPopulation(std::string& value) {
+  std::string problem = IntegerIn(8, 100000)(value);
+  if (problem.empty() && std::stoll(value) % 4 == 0) return {};
+  return "expected a multiple of 4 in [8, 100000] (pagmo's NSGA-II), got '" + value + "'";
+}
+
+}  // namespace
+
+CLI::App* AddSimulateCommand(CLI::App& app, workflow::SimulateRequest& o) {
+  CLI::App* cmd = app.add_subcommand("simulate", "Fly one scenario with one set of gains");
+  cmd->add_option("--scenario", o.scenario, "Scenario name (train-1 ... test-3) or YAML file")->required()->check(NonEmpty());
+  cmd->add_option("--gains", o.gains, "Gains name (hand-tuned) or YAML file")->required()->check(NonEmpty());
+  cmd->add_option("--uavs", o.uavs, "Number of UAVs (default: the scenario's)")->check(IntegerIn(1, 200));
+  cmd->add_option("--steps", o.steps, "Number of steps (default: the scenario's)")->check(IntegerIn(1, 1000000));
+  cmd->add_option("--replicate", o.replicate,
+                  "Launch-jitter replicate: 0 (default) the scenario's launch, R > 0 each launch position moved by a "
+                  "seeded Normal(0, 1 m) draw per axis, as reproduce's and the studies' replicate R")
+      ->check(IntegerIn(0, 1000000));
+  AddFlightOptions(*cmd, o.flight);
+  AddReplayOptions(*cmd, o.no_replay, o.replay_stride);
+  cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
+  return cmd;
+}
+
+CLI::App* AddEvaluateCommand(CLI::App& app, workflow::EvaluateRequest& o) {
+  CLI::App* cmd = app.add_subcommand("evaluate", "Fly one gains file on several scenarios");
+  cmd->add_option("--gains", o.gains, "Gains name (hand-tuned, paper-balanced) or YAML file")->required()->check(NonEmpty());
+  auto* scenarios = cmd->add_option("--scenarios", o.scenarios, "Scenario names or files, comma separated");
+  auto* experiment =
+      cmd->add_option("--experiment", o.experiment, "Experiment: its train and test scenarios")->check(NonEmpty());
+  scenarios->excludes(experiment);
+  cmd->add_option("--uavs", o.uavs, "Number of UAVs")->check(IntegerIn(1, 200));
+  cmd->add_option("--steps", o.steps, "Number of steps")->check(IntegerIn(1, 1000000));
+  cmd->add_option("--boundary-target", o.boundary_target, "Override the scenarios' boundary target")
+      ->check(OneOf({"nearest", "centroid"}));
+  cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(ThreadCount());
+  AddFlightOptions(*cmd, o.flight);
+  cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
+  return cmd;
+}
+
+CLI::App* AddEvolveCommand(CLI::App& app, workflow::EvolveRequest& o) {
+  CLI::App* cmd = app.add_subcommand("evolve", "Tune the 20 potential-field gains with NSGA-II");
+  cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str()->check(NonEmpty());
+  cmd->add_option("--generations", o.generations, "Generations (default: the experiment's)")
+      ->check(IntegerIn(1, 100000));
+  cmd->add_option("--population", o.population, "Population size, a multiple of 4 and >= 8")
+      ->check(CLI::Validator(CheckPopulation, "MULTIPLE OF 4, >= 8"));
+  cmd->add_option("--seed", o.seed, "NSGA-II seed (default: the experiment's)")->check(IntegerIn(0, 4294967295LL));
+  cmd->add_option("--dynamics", o.dynamics, "Fitness runs' dynamics: kinematic or rigid-body (default: the experiment's)")
+      ->check(OneOf({"kinematic", "rigid-body"}));
+  cmd->add_option("--energy", o.energy,
+                  "Fitness runs' energy model: idealised or physical (rigid body only; default: the experiment's)")
+      ->check(OneOf({"idealised", "physical"}));
+  cmd->add_option("--steps", o.steps, "Steps per fitness run (default: the experiment's)")->check(IntegerIn(1, 1000000));
+  cmd->add_option("--threads", o.threads, "Evaluation threads (default: one per core; under mpirun: per worker rank, default 1)")
+      ->check(ThreadCount());
+  cmd->add_flag("--resume", o.resume, "Continue from the checkpoint in --out");
+  cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
+  return cmd;
+}
+
+CLI::App* AddReproduceCommand(CLI::App& app, workflow::ReproduceRequest& o) {
+  CLI::App* cmd = app.add_subcommand("reproduce", "Run the paper's whole experiment and write report.md");
+  cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str()->check(NonEmpty());
+  cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(ThreadCount());
+  cmd->add_option("--out", o.out, "Output directory (created if missing)")->capture_default_str();
+  cmd->add_flag("--kinematic-only", o.kinematic_only,
+                "Skip the rigid-body flights that compare idealised and physical energy");
+  cmd->add_option("--replicates", o.replicates,
+                  "Launch-jitter replicates of every kinematic run: the report gives each FC and RE as their mean "
+                  "and standard deviation")
+      ->check(IntegerIn(1, 100))
+      ->capture_default_str();
+  cmd->add_option("--rigid-body-replicates", o.rigid_body_replicates,
+                  "Launch-jitter replicates of every rigid-body run (each is a long one)")
+      ->check(IntegerIn(1, 100))
+      ->capture_default_str();
+  cmd->add_flag("--no-replay", o.no_replay, "Write no replay.html of the main fleet's runs (figures/replay-*.html)");
+  return cmd;
+}
+
+CLI::App* AddCalibrateCommand(CLI::App& app, workflow::CalibrateRequest& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate", "Fit an airframe's free parameters to the hover, climb and level-flight power targets");
+  cmd->add_option("--airframe", o.airframe, "Airframe name (paper-quad) or YAML file")->capture_default_str()->check(NonEmpty());
+  CLI::Option* check = cmd->add_flag(
+      "--check", o.check, "Fly the three regimes of the airframe as it is and report them; fit and write nothing");
+  cmd->add_option("--out", o.out, "Calibrated airframe YAML to write (its directory is created if missing)")
+      ->excludes(check);
+  cmd->add_option("--report", o.report,
+                  "calibration.json path (default: calibration.json beside --out; with --check: none unless given)");
+  cmd->add_option("--physics-hz", o.physics_hz, "Physics rate of the flights [Hz]")
+      ->check(NumberIn(50.0, 10000.0))
+      ->capture_default_str();
+  cmd->add_option("--threads", o.threads, "Flights in parallel (default: one per core)")->check(ThreadCount());
+  return cmd;
+}
+
+CLI::App* AddSensitivityCommand(CLI::App& app, workflow::SensitivityRequest& o) {
+  CLI::App* cmd = app.add_subcommand("sensitivity", "Run a sensitivity study (Morris, Sobol or one-at-a-time)");
+  cmd->add_option("--study", o.study, "Study name (models/studies: gains-morris, ...) or YAML file")->required()->check(NonEmpty());
+  cmd->add_option("--out", o.out, "Output directory (created if missing)")->required();
+  cmd->add_option("--threads", o.threads, "Run threads (default: one per core)")->check(ThreadCount());
+  cmd->add_flag("--resume", o.resume, "Continue from the checkpoint in --out");
+  cmd->add_option("--trajectories", o.trajectories, "Morris trajectories (default: the study's)")
+      ->check(IntegerIn(2, 100000));
+  cmd->add_option("--base-samples", o.base_samples, "Sobol base samples N (default: the study's)")
+      ->check(IntegerIn(2, 1000000));
+  cmd->add_option("--points", o.points, "OAT values per parameter (default: the study's)")->check(IntegerIn(2, 10000));
+  cmd->add_option("--steps", o.steps, "Steps per run (default: the study's)")->check(IntegerIn(1, 1000000));
+  cmd->add_option("--replicates", o.replicates, "Runs per scenario and point (default: the study's)")
+      ->check(IntegerIn(1, 1000));
+  return cmd;
+}
+
+CLI::App* AddReplayCommand(CLI::App& app, workflow::ReplayRequest& o) {
+  CLI::App* cmd = app.add_subcommand("replay", "Rebuild replay.html from a run directory (metrics.json, trajectory.csv)");
+  cmd->add_option("RUN_DIR", o.run_dir, "Directory written by firetrack simulate")->required()->check(NonEmpty());
+  cmd->add_option("--scenario", o.scenario, "The run's scenario, name or YAML file (default: the one metrics.json names)")->check(NonEmpty());
+  AddReplayStrideOption(*cmd, o.stride);
+  cmd->add_option("--out", o.out, "Output file (default: RUN_DIR/replay.html)")->check(NonEmpty());
+  return cmd;
+}
+
+}  // namespace firetrack::app

@@ -1,0 +1,96 @@
+#pragma once
+// What each command asks for, resolved from its command line (docs/cli.md): one Request per
+// workflow function of workflow/commands.hpp. Names and paths are as given (a model name or
+// a file); 0 or empty means "the file's own value" where the comment says so.
+
+#include <string>
+#include <vector>
+
+namespace firetrack::workflow {
+
+/// How the runs of simulate and evaluate fly: --dynamics, --airframe, --physics-hz,
+/// --energy, --field-mode.
+struct FlightRequest {
+  std::string dynamics = "kinematic";  // "kinematic" | "rigid-body"
+  std::string airframe;                // empty: each scenario's rigid_body.airframe
+  double physics_hz = 0.0;             // 0: each scenario's rigid_body.physics_hz
+  std::string energy;                  // "idealised" | "physical"; empty: physical for rigid body, else idealised
+  std::string field_mode;              // "paper" | "smooth"; empty: each scenario's control.field_mode
+};
+
+struct SimulateRequest {
+  std::string scenario;   // name of an embedded scenario or a path
+  std::string gains;      // name of an embedded gains file or a path
+  int uavs = 0;           // 0: the scenario's own count
+  int steps = 0;          // 0: the scenario's own count
+  int replicate = 0;      // > 0 jitters the launch, as reproduce's replicates
+  FlightRequest flight;
+  bool no_replay = false;  // write no replay.html
+  int replay_stride = 0;   // boundary points every N steps; 0: automatic
+  std::string out;
+};
+
+struct EvaluateRequest {
+  std::string gains;
+  std::vector<std::string> scenarios;  // or
+  std::string experiment;
+  int uavs = 0;                        // 0: the experiment's or the scenario's
+  int steps = 0;                       // 0: likewise
+  std::string boundary_target;         // "", "nearest" or "centroid"
+  unsigned threads = 0;                // 0: one per core
+  FlightRequest flight;
+  std::string out;
+};
+
+struct EvolveRequest {
+  std::string experiment = "paper";  // embedded name or YAML file
+  int generations = 0;               // 0: the experiment's
+  int population = 0;                // 0: the experiment's
+  long long seed = -1;               // < 0: the experiment's
+  std::string dynamics;              // "kinematic" | "rigid-body"; empty: the experiment's
+  std::string energy;                // "idealised" | "physical"; empty: the experiment's
+  int steps = 0;                     // steps per fitness run; 0: the experiment's
+  unsigned threads = 0;              // 0: one per hardware thread
+  bool resume = false;
+  std::string out;
+};
+
+struct ReproduceRequest {
+  std::string experiment = "paper";  // embedded name or YAML file
+  unsigned threads = 0;              // 0: one per hardware thread
+  std::string out = "out/reproduce";
+  bool kinematic_only = false;       // skip the rigid-body comparison of idealised and physical energy
+  bool no_replay = false;            // write no figures/replay-*.html
+  int replicates = 5;                // launch-jitter replicates of each kinematic run, [1, 100]
+  int rigid_body_replicates = 1;     // and of each rigid-body run, [1, 100]
+};
+
+struct CalibrateRequest {
+  std::string airframe = "paper-quad";  // name of an embedded airframe or a path
+  std::string out;                      // calibrated airframe YAML to write
+  std::string report;                   // calibration.json path; empty: beside `out`
+  double physics_hz = 400.0;            // physics rate of the flights [Hz]
+  unsigned threads = 0;                 // flights in parallel; 0: one per hardware thread
+  bool check = false;                   // fly the regimes of the airframe as it is; fit and write nothing
+};
+
+struct SensitivityRequest {
+  std::string study;     // a study name (models/studies) or file
+  std::string out;
+  unsigned threads = 0;  // 0: one per core
+  bool resume = false;
+  int trajectories = 0;  // > 0: replaces morris.trajectories
+  int base_samples = 0;  // > 0: replaces sobol.base_samples
+  int points = 0;        // > 0: replaces oat.points
+  int steps = 0;         // > 0: replaces the study's steps
+  int replicates = 0;    // > 0: replaces the study's replicates
+};
+
+struct ReplayRequest {
+  std::string run_dir;   // a directory `firetrack simulate --out` wrote
+  std::string scenario;  // empty: the scenario metrics.json names (an embedded name)
+  int stride = 0;        // boundary points every N steps; 0: the size rule's
+  std::string out;       // empty: RUN_DIR/replay.html
+};
+
+}  // namespace firetrack::workflow
