@@ -55,6 +55,27 @@ CLI::Validator NumberIn(double lo, double hi) {
       "NUMBER in " + range);
 }
 
+CLI::Validator IntegerIn(const core::Range& range) {
+  const double lo = range.lo_open ? std::floor(range.lo) + 1 : std::ceil(range.lo);
+  const double hi = range.hi_open ? std::ceil(range.hi) - 1 : std::floor(range.hi);
+  return IntegerIn(static_cast<long long>(lo), static_cast<long long>(hi));
+}
+
+CLI::Validator NumberIn(const core::Range& range) {
+  if (!range.lo_open && !range.hi_open) return NumberIn(range.lo, range.hi);
+  const std::string text = range.ToString();
+  return CLI::Validator(
+      [range, text](std::string& value) -> std::string {
+        char* end = nullptr;
+        const double v = value.empty() ? 0.0 : std::strtod(value.c_str(), &end);
+        if (value.empty() || end != value.c_str() + value.size()) return "expected a number in " + text + ", " + Got(value);
+        if (!std::isfinite(v)) return "expected a finite number in " + text + ", " + Got(value);
+        if (!range.Contains(v)) return "must be in " + text + ", " + Got(value);
+        return {};
+      },
+      "NUMBER in " + text);
+}
+
 CLI::Validator NonEmpty() {
   return CLI::Validator([](std::string& value) -> std::string { return value.empty() ? "must not be empty" : ""; },
                         "TEXT");

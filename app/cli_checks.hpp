@@ -1,12 +1,15 @@
 #pragma once
 // Checks of command-line values in firetrack's own words, before any file is read: every
 // number finite and inside its documented range ("--uavs: expected an integer in [1, 200],
-// got 'abc'"), every choice one of its names. Ranges: docs/cli.md.
+// got 'abc'"), every choice one of its names. Ranges: docs/cli.md; an option that replaces
+// a file's key takes the key's range from its table (workflow::KeyRange).
 
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "core/param_table.hpp"
 
 namespace firetrack::app {
 
@@ -14,6 +17,11 @@ namespace firetrack::app {
 CLI::Validator IntegerIn(long long lo, long long hi);
 /// A finite number in [lo, hi] (NaN and infinities refused).
 CLI::Validator NumberIn(double lo, double hi);
+
+/// The same, for the range of a file's key (workflow::KeyRange): an integer inside it, a
+/// number inside it.
+CLI::Validator IntegerIn(const core::Range& range);
+CLI::Validator NumberIn(const core::Range& range);
 /// A name or a path: not empty (an empty one would be taken for none given).
 CLI::Validator NonEmpty();
 /// One of `names`.

@@ -17,7 +17,7 @@ void AddFlightOptions(CLI::App& cmd, workflow::FlightRequest& o) {
                  "Rigid body: airframe name (paper-quad) or YAML file (default: the scenario's)")
       ->check(NonEmpty());
   cmd.add_option("--physics-hz", o.physics_hz, "Rigid body: physics rate [Hz] (default: the scenario's)")
-      ->check(NumberIn(50.0, 10000.0));
+      ->check(NumberIn(workflow::KeyRange(workflow::KeyFile::kScenario, "rigid_body.physics_hz")));
   cmd.add_option("--energy", o.energy,
                  "Energy model: idealised (the paper's per-step constants) or physical (rotor power into a "
                  "battery; rigid body only). Default: physical for rigid-body runs, else idealised")
@@ -42,9 +42,10 @@ void AddReplayOptions(CLI::App& cmd, bool& no_replay, int& stride) {
 
 // CLI11 check: a multiple of 4 and at least 8 (what pagmo's nsga2 accepts).
 std::string CheckPopulation(std::string& value) {
-  std::string problem = IntegerIn(8, 100000)(value);
+  const core::Range range = workflow::KeyRange(workflow::KeyFile::kExperiment, "optimizer.population");
+  std::string problem = IntegerIn(range)(value);
   if (problem.empty() && std::stoll(value) % 4 == 0) return {};
-  return "expected a multiple of 4 in [8, 100000] (pagmo's NSGA-II), got '" + value + "'";
+  return "expected a multiple of 4 in " + range.ToString() + " (pagmo's NSGA-II), got '" + value + "'";
 }
 
 }  // namespace
@@ -53,8 +54,10 @@ CLI::App* AddSimulateCommand(CLI::App& app, workflow::SimulateRequest& o) {
   CLI::App* cmd = app.add_subcommand("simulate", "Fly one scenario with one set of gains");
   cmd->add_option("--scenario", o.scenario, "Scenario name (train-1 ... test-3) or YAML file")->required()->check(NonEmpty());
   cmd->add_option("--gains", o.gains, "Gains name (hand-tuned) or YAML file")->required()->check(NonEmpty());
-  cmd->add_option("--uavs", o.uavs, "Number of UAVs (default: the scenario's)")->check(IntegerIn(1, 200));
-  cmd->add_option("--steps", o.steps, "Number of steps (default: the scenario's)")->check(IntegerIn(1, 1000000));
+  cmd->add_option("--uavs", o.uavs, "Number of UAVs (default: the scenario's)")
+      ->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kScenario, "fleet.uav_count")));
+  cmd->add_option("--steps", o.steps, "Number of steps (default: the scenario's)")
+      ->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kScenario, "steps")));
   cmd->add_option("--replicate", o.replicate,
                   "Launch-jitter replicate: 0 (default) the scenario's launch, R > 0 each launch position moved by a "
                   "seeded Normal(0, 1 m) draw per axis, as reproduce's and the studies' replicate R")
@@ -72,8 +75,8 @@ CLI::App* AddEvaluateCommand(CLI::App& app, workflow::EvaluateRequest& o) {
   auto* experiment =
       cmd->add_option("--experiment", o.experiment, "Experiment: its train and test scenarios")->check(NonEmpty());
   scenarios->excludes(experiment);
-  cmd->add_option("--uavs", o.uavs, "Number of UAVs")->check(IntegerIn(1, 200));
-  cmd->add_option("--steps", o.steps, "Number of steps")->check(IntegerIn(1, 1000000));
+  cmd->add_option("--uavs", o.uavs, "Number of UAVs")->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kScenario, "fleet.uav_count")));
+  cmd->add_option("--steps", o.steps, "Number of steps")->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kScenario, "steps")));
   cmd->add_option("--boundary-target", o.boundary_target, "Override the scenarios' boundary target")
       ->check(OneOf({"nearest", "centroid"}));
   cmd->add_option("--threads", o.threads, "Threads (default: one per core)")->check(ThreadCount());
@@ -86,16 +89,17 @@ CLI::App* AddEvolveCommand(CLI::App& app, workflow::EvolveRequest& o) {
   CLI::App* cmd = app.add_subcommand("evolve", "Tune the 20 potential-field gains with NSGA-II");
   cmd->add_option("--experiment", o.experiment, "Experiment name (paper) or YAML file")->capture_default_str()->check(NonEmpty());
   cmd->add_option("--generations", o.generations, "Generations (default: the experiment's)")
-      ->check(IntegerIn(1, 100000));
+      ->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kExperiment, "optimizer.generations")));
   cmd->add_option("--population", o.population, "Population size, a multiple of 4 and >= 8")
       ->check(CLI::Validator(CheckPopulation, "MULTIPLE OF 4, >= 8"));
-  cmd->add_option("--seed", o.seed, "NSGA-II seed (default: the experiment's)")->check(IntegerIn(0, 4294967295LL));
+  cmd->add_option("--seed", o.seed, "NSGA-II seed (default: the experiment's)")->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kExperiment, "optimizer.seed")));
   cmd->add_option("--dynamics", o.dynamics, "Fitness runs' dynamics: kinematic or rigid-body (default: the experiment's)")
       ->check(OneOf({"kinematic", "rigid-body"}));
   cmd->add_option("--energy", o.energy,
                   "Fitness runs' energy model: idealised or physical (rigid body only; default: the experiment's)")
       ->check(OneOf({"idealised", "physical"}));
-  cmd->add_option("--steps", o.steps, "Steps per fitness run (default: the experiment's)")->check(IntegerIn(1, 1000000));
+  cmd->add_option("--steps", o.steps, "Steps per fitness run (default: the experiment's)")
+      ->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kExperiment, "steps")));
   cmd->add_option("--threads", o.threads, "Evaluation threads (default: one per core; under mpirun: per worker rank, default 1)")
       ->check(ThreadCount());
   cmd->add_flag("--resume", o.resume, "Continue from the checkpoint in --out");
@@ -134,7 +138,7 @@ CLI::App* AddCalibrateCommand(CLI::App& app, workflow::CalibrateRequest& o) {
   cmd->add_option("--report", o.report,
                   "calibration.json path (default: calibration.json beside --out; with --check: none unless given)");
   cmd->add_option("--physics-hz", o.physics_hz, "Physics rate of the flights [Hz]")
-      ->check(NumberIn(50.0, 10000.0))
+      ->check(NumberIn(workflow::KeyRange(workflow::KeyFile::kScenario, "rigid_body.physics_hz")))
       ->capture_default_str();
   cmd->add_option("--threads", o.threads, "Flights in parallel (default: one per core)")->check(ThreadCount());
   return cmd;
@@ -147,13 +151,15 @@ CLI::App* AddSensitivityCommand(CLI::App& app, workflow::SensitivityRequest& o) 
   cmd->add_option("--threads", o.threads, "Run threads (default: one per core)")->check(ThreadCount());
   cmd->add_flag("--resume", o.resume, "Continue from the checkpoint in --out");
   cmd->add_option("--trajectories", o.trajectories, "Morris trajectories (default: the study's)")
-      ->check(IntegerIn(2, 100000));
+      ->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kStudy, "morris.trajectories")));
   cmd->add_option("--base-samples", o.base_samples, "Sobol base samples N (default: the study's)")
-      ->check(IntegerIn(2, 1000000));
-  cmd->add_option("--points", o.points, "OAT values per parameter (default: the study's)")->check(IntegerIn(2, 10000));
-  cmd->add_option("--steps", o.steps, "Steps per run (default: the study's)")->check(IntegerIn(1, 1000000));
+      ->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kStudy, "sobol.base_samples")));
+  cmd->add_option("--points", o.points, "OAT values per parameter (default: the study's)")
+      ->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kStudy, "oat.points")));
+  cmd->add_option("--steps", o.steps, "Steps per run (default: the study's)")
+      ->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kScenario, "steps")));
   cmd->add_option("--replicates", o.replicates, "Runs per scenario and point (default: the study's)")
-      ->check(IntegerIn(1, 1000));
+      ->check(IntegerIn(workflow::KeyRange(workflow::KeyFile::kStudy, "replicates")));
   return cmd;
 }
 

@@ -4,9 +4,21 @@
 // a file); 0 or empty means "the file's own value" where the comment says so.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "core/param_table.hpp"
+
 namespace firetrack::workflow {
+
+/// The files whose keys a command-line option overrides.
+enum class KeyFile { kScenario, kExperiment, kStudy };
+
+/// The range of `path` ("fleet.uav_count", "optimizer.generations") in the table of `file`
+/// (sim::ScenarioSchema, config::ExperimentSchema, config::StudySchema): the one the option
+/// that replaces it checks, so the command line and the files cannot disagree. Throws
+/// std::logic_error for a path the table does not have.
+core::Range KeyRange(KeyFile file, std::string_view path);
 
 /// How the runs of simulate and evaluate fly: --dynamics, --airframe, --physics-hz,
 /// --energy, --field-mode.
