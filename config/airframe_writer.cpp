@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 
 namespace firetrack::config {
 namespace {
@@ -81,7 +82,7 @@ std::string SetValue(const std::string& text, const std::string& file, const Air
   const YAML::Node root = Load(text, file);
   if (!root.IsMap()) throw InputError(file, 1, "", "the top level must be a map of keys");
   std::vector<std::string> lines = SplitLines(text);
-  const std::string number = ShortestNumber(v.value);
+  const std::string number = core::ShortestNumber(v.value);
 
   const YAML::Node section_key = KeyNode(root, section);
   if (!section_key.IsDefined() || section_key.IsNull()) {
@@ -121,12 +122,6 @@ std::string SetValue(const std::string& text, const std::string& file, const Air
 }
 
 }  // namespace
-
-std::string ShortestNumber(double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), result.ptr);
-}
 
 std::string RewriteAirframeValues(const std::string& yaml_text, const std::string& file,
                                   const std::vector<AirframeValue>& values, const std::string& comment) {

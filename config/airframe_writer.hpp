@@ -26,7 +26,4 @@ struct AirframeValue {
 std::string RewriteAirframeValues(const std::string& yaml_text, const std::string& file,
                                   const std::vector<AirframeValue>& values, const std::string& comment);
 
-/// The shortest decimal text that reads back as `value` exactly ("1.9", "0.18375411").
-std::string ShortestNumber(double value);
-
 }  // namespace firetrack::config

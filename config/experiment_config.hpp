@@ -67,8 +67,7 @@ std::optional<control::FieldMode> ExperimentFieldMode(const ExperimentConfig& e)
 std::string FlightProblem(const ExperimentConfig& e);
 
 /// The scenario `name_or_path` (config::ReadScenario) as `experiment` runs it: its fleet size,
-/// steps and dt_s replaced by the experiment's (uav_count > 0 and steps > 0 override those too).
-sim::Scenario ReadExperimentScenario(const std::string& name_or_path, const ExperimentConfig& experiment,
-                                     int uav_count = 0, int steps = 0);
+/// steps and dt_s replaced by the experiment's, and its field mode when the experiment sets one.
+sim::Scenario ReadExperimentScenario(const std::string& name_or_path, const ExperimentConfig& experiment);
 
 }  // namespace firetrack::config

@@ -3,11 +3,10 @@
 
 namespace firetrack::config {
 
-sim::Scenario ReadExperimentScenario(const std::string& name_or_path, const ExperimentConfig& e, int uav_count,
-                                     int steps) {
+sim::Scenario ReadExperimentScenario(const std::string& name_or_path, const ExperimentConfig& e) {
   sim::Scenario s = ReadScenario(name_or_path);
-  s.fleet.uav_count = uav_count > 0 ? uav_count : e.uav_count;
-  s.steps = steps > 0 ? steps : e.steps;
+  s.fleet.uav_count = e.uav_count;
+  s.steps = e.steps;
   s.dt_s = e.dt_s;
   if (const auto field_mode = ExperimentFieldMode(e)) s.control.field_mode = *field_mode;
   return s;

@@ -1,23 +1,18 @@
 #include "config/gains_writer.hpp"
 
 #include <array>
-#include <charconv>
+
+#include "core/text.hpp"
 
 namespace firetrack::config {
 
 namespace {
 
-std::string Shortest(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 std::string List(const std::array<double, core::kGainPairs>& values) {
   std::string out = "[";
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i > 0) out += ", ";
-    out += Shortest(values[i]);
+    out += core::ShortestNumber(values[i]);
   }
   out += ']';
   return out;

@@ -1,5 +1,7 @@
 #include "core/text.hpp"
 
+#include <charconv>
+
 #include <array>
 
 namespace firetrack::core {
@@ -99,6 +101,12 @@ std::string PrintablePath(std::string_view path, std::size_t max_bytes) {
   out += " bytes) ...";
   out += Printable(path.substr(start), max_bytes);
   return out;
+}
+
+std::string ShortestNumber(double value) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
 }
 
 }  // namespace firetrack::core

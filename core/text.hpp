@@ -28,4 +28,10 @@ std::string Printable(std::string_view text, std::size_t max_bytes = 80);
 /// (where the file name is), "(N bytes) ..." before them.
 std::string PrintablePath(std::string_view path, std::size_t max_bytes = 80);
 
+/// The shortest text that reads back as exactly `value` (std::to_chars: "0.1", "5e+05",
+/// "-0"): what files firetrack writes for a reader to get the same bits back (gains and
+/// airframe files, messages that quote a stored double). Text for people, with integers in
+/// full ("600000"), is core::FormatNumber (core/param_table.hpp).
+std::string ShortestNumber(double value);
+
 }  // namespace firetrack::core

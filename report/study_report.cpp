@@ -34,9 +34,9 @@ constexpr double kSecondsPerMinute = 60.0;
 constexpr std::size_t kMaxListedRows = 10;   // failed points listed by row, at most
 constexpr std::size_t kMaxListedNames = 6;   // parameters named in a sentence, at most
 
-std::string Num(double v) { return output::FormatSignificant(v, 4); }
-std::string Conf(double v) { return output::FormatSignificant(v, 3); }
-std::string Code(const std::string& s) { return "`" + s + "`"; }
+std::string FourDigits(double v) { return output::FormatSignificant(v, 4); }
+std::string ThreeDigits(double v) { return output::FormatSignificant(v, 3); }
+std::string Backticked(const std::string& s) { return "`" + s + "`"; }
 double At(const std::vector<double>& v, std::size_t i) { return i < v.size() ? v[i] : kNaN; }
 
 // "`a`", "`a` and `b`", "`a`, `b` and `c`"; beyond kMaxListedNames, "`a`, ... and 7 more".
@@ -45,7 +45,7 @@ std::string NameList(const output::StudyOutcome& outcome, const std::vector<std:
   std::string out;
   for (std::size_t j = 0; j < shown; ++j) {
     if (j > 0) out += j + 1 == factors.size() ? " and " : ", ";
-    out += Code(outcome.factors[factors[j]].name);
+    out += Backticked(outcome.factors[factors[j]].name);
   }
   if (shown < factors.size()) {
     out += " and ";
@@ -103,7 +103,7 @@ std::string MethodSettings(const Report& r) {
       s << "Morris elementary effects (Morris 1991, SALib's conventions)";
       if (c != nullptr) {
         s << ": r = " << c->morris.trajectories << " trajectories of k + 1 = " << k + 1 << " points, p = "
-          << c->morris.levels << " levels, step Δ = " << Num(sensitivity::MorrisDelta(c->morris.levels)) << " in unit coordinates";
+          << c->morris.levels << " levels, step Δ = " << FourDigits(sensitivity::MorrisDelta(c->morris.levels)) << " in unit coordinates";
       }
       break;
     case config::StudyMethod::kSobol:
@@ -170,7 +170,7 @@ void WhatWasRun(Report& r) {
   else r.md << "\n";
   for (const std::string& line : o.base_description) r.md << "  - " << line << "\n";
   r.md << "- **Parameters:** " << o.factors.size() << " (table below). **Outputs:** ";
-  for (std::size_t i = 0; i < o.outputs.size(); ++i) r.md << (i == 0 ? "" : ", ") << Code(o.outputs[i]);
+  for (std::size_t i = 0; i < o.outputs.size(); ++i) r.md << (i == 0 ? "" : ", ") << Backticked(o.outputs[i]);
   r.md << ".\n";
   const int replicates = output::OutcomeReplicates(o);
   r.md << "- **Replicates:** " << replicates
@@ -199,9 +199,9 @@ void ParameterTable(Report& r) {
        << "\n|---|---|---|---|" << (oat ? "---|" : "") << "\n";
   for (std::size_t i = 0; i < o.factors.size(); ++i) {
     const sensitivity::Factor& f = o.factors[i];
-    r.md << "| " << Code(f.name) << " | " << Num(f.lo) << " | " << Num(f.hi) << " | "
+    r.md << "| " << Backticked(f.name) << " | " << FourDigits(f.lo) << " | " << FourDigits(f.hi) << " | "
          << (f.scale == sensitivity::Scale::kLog ? "log" : "linear") << " |";
-    if (oat) r.md << " " << Num(At(o.oat_base, i)) << " |";
+    if (oat) r.md << " " << FourDigits(At(o.oat_base, i)) << " |";
     r.md << "\n";
   }
   r.md << "\n";
@@ -260,23 +260,23 @@ void NoiseFootnote(Report& r, std::size_t output) {
   }
   const double se = OutputIndices(o, output).rms_standard_error;
   r.md << (BelowList(r, output).empty() ? "The noise floor: " : "† Below the noise floor: ")
-       << ImportanceName(r.method) << " < " << Num(floor) << ". A point's output is a mean over R";
+       << ImportanceName(r.method) << " < " << FourDigits(floor) << ". A point's output is a mean over R";
   if (replicates >= 2) r.md << " = " << replicates;
   r.md << " replicates with the standard error SE = s / √R (s: the replicate standard deviation, `"
        << o.outputs[output] << "_std` in results.csv)";
-  if (std::isfinite(se)) r.md << "; its root mean square over the points is SE_rms = " << Num(se);
+  if (std::isfinite(se)) r.md << "; its root mean square over the points is SE_rms = " << FourDigits(se);
   r.md << ". ";
   switch (r.method) {
     case config::StudyMethod::kMorris:
       r.md << "An elementary effect of pure noise is N(0, 2 SE²) / Δ, so |EE| stays below 2 √2 SE_rms / Δ = "
-           << Num(floor) << " about 95 % of the time";
+           << FourDigits(floor) << " about 95 % of the time";
       break;
     case config::StudyMethod::kSobol:
-      r.md << "Independent noise of variance SE² adds SE² / V to every ST (V = " << Num(OutputIndices(o, output).output_variance)
-           << ", the variance of the outputs over the design), so the floor is 2 SE_rms² / V = " << Num(floor);
+      r.md << "Independent noise of variance SE² adds SE² / V to every ST (V = " << FourDigits(OutputIndices(o, output).output_variance)
+           << ", the variance of the outputs over the design), so the floor is 2 SE_rms² / V = " << FourDigits(floor);
       break;
     case config::StudyMethod::kOat:
-      r.md << "The difference of two noisy points is N(0, 2 SE²), so a range below 2 √2 SE_rms = " << Num(floor)
+      r.md << "The difference of two noisy points is N(0, 2 SE²), so a range below 2 √2 SE_rms = " << FourDigits(floor)
            << " is what noise alone gives about 95 % of the time";
       break;
   }
@@ -290,10 +290,10 @@ void NoiseSentence(Report& r, std::size_t output) {
   if (!std::isfinite(floor)) {
     if (!Deterministic(r.outcome)) r.md << "Without a known noise floor, small effects may be run-to-run noise.";
   } else if (below.empty()) {
-    r.md << "Every effect is above the noise floor (" << ImportanceName(r.method) << " = " << Num(floor) << ").";
+    r.md << "Every effect is above the noise floor (" << ImportanceName(r.method) << " = " << FourDigits(floor) << ").";
   } else {
     r.md << Capitalised(EffectsOf(r.outcome, below)) << " below the noise floor (" << ImportanceName(r.method)
-         << " < " << Num(floor) << "): lost in the run-to-run noise.";
+         << " < " << FourDigits(floor) << "): lost in the run-to-run noise.";
   }
 }
 
@@ -303,18 +303,18 @@ void DominantSentence(Report& r, std::size_t output, const std::string& verb, co
   const std::vector<std::size_t> order = output::ImportanceOrder(o, output);
   const std::size_t top = order[0];
   const double v0 = output::Importance(o, output, top);
-  r.md << Code(o.factors[top].name) << " " << verb << " " << Code(o.outputs[output]) << " the most (" << label
-       << " = " << Num(v0) << ")";
+  r.md << Backticked(o.factors[top].name) << " " << verb << " " << Backticked(o.outputs[output]) << " the most (" << label
+       << " = " << FourDigits(v0) << ")";
   if (order.size() > 1 && std::isfinite(Importance(o, output, order[1]))) {
     const double v1 = Importance(o, output, order[1]);
-    const std::string next = Code(o.factors[order[1]].name);
+    const std::string next = Backticked(o.factors[order[1]].name);
     if (v1 > 0.0 && v0 / v1 >= kSimilarRatio) {
-      r.md << ", " << output::FormatSignificant(v0 / v1, 2) << " times as much as the next, " << next << " (" << Num(v1)
+      r.md << ", " << output::FormatSignificant(v0 / v1, 2) << " times as much as the next, " << next << " (" << FourDigits(v1)
            << ")";
     } else if (v1 > 0.0 && v0 / v1 >= kCloseRatio) {
-      r.md << ", a little more than the next, " << next << " (" << Num(v1) << ")";
+      r.md << ", a little more than the next, " << next << " (" << FourDigits(v1) << ")";
     } else {
-      r.md << ", about as much as " << next << " (" << Num(v1) << ")";
+      r.md << ", about as much as " << next << " (" << FourDigits(v1) << ")";
     }
   }
   r.md << ". ";
@@ -350,8 +350,8 @@ void MorrisTable(Report& r, std::size_t output) {
   for (const std::size_t i : output::ImportanceOrder(r.outcome, output)) {
     const double mu_star = At(m.mu_star, i), sigma = At(m.sigma, i);
     const double ratio = mu_star > 0.0 ? sigma / mu_star : kNaN;
-    r.md << "| " << rank++ << " | " << Code(r.outcome.factors[i].name) << " | " << Num(mu_star) << " ± "
-         << Conf(At(m.mu_star_conf, i)) << " | " << Num(At(m.mu, i)) << " | " << Num(sigma) << " | "
+    r.md << "| " << rank++ << " | " << Backticked(r.outcome.factors[i].name) << " | " << FourDigits(mu_star) << " ± "
+         << ThreeDigits(At(m.mu_star_conf, i)) << " | " << FourDigits(At(m.mu, i)) << " | " << FourDigits(sigma) << " | "
          << output::FormatSignificant(ratio, 3) << " |" << NoiseCell(r, output, i) << "\n";
   }
   r.md << "\n";
@@ -379,9 +379,9 @@ void MorrisShape(Report& r, std::size_t output) {
                               : GroupIs(o, strong, all, floor_known) + " strongly nonlinear or dependent on the "
                                                                        "other parameters (σ/μ* ≥ 1)"});
   std::string direction;
-  if (!rises.empty()) direction = Code(o.outputs[output]) + " rises with " + NameList(o, rises) + " (μ > 0)";
+  if (!rises.empty()) direction = Backticked(o.outputs[output]) + " rises with " + NameList(o, rises) + " (μ > 0)";
   if (!falls.empty()) {
-    direction += rises.empty() ? Code(o.outputs[output]) + " falls with " : std::string(" and falls with ");
+    direction += rises.empty() ? Backticked(o.outputs[output]) + " falls with " : std::string(" and falls with ");
     direction += NameList(o, falls);
     direction += " (μ < 0)";
   }
@@ -397,11 +397,11 @@ void MorrisSummary(Report& r, std::size_t output) {
   const std::vector<std::size_t> order = output::ImportanceOrder(o, output);
   const double top = order.empty() ? kNaN : output::Importance(o, output, order[0]);
   if (!std::isfinite(top)) {
-    r.md << "No finite indices for " << Code(o.outputs[output]) << ".\n\n";
+    r.md << "No finite indices for " << Backticked(o.outputs[output]) << ".\n\n";
     return;
   }
   if (top == 0.0) {
-    r.md << "No parameter changes " << Code(o.outputs[output]) << ": every elementary effect is zero.\n\n";
+    r.md << "No parameter changes " << Backticked(o.outputs[output]) << ": every elementary effect is zero.\n\n";
     return;
   }
   DominantSentence(r, output, "changes", "μ*");
@@ -428,9 +428,9 @@ void SobolTable(Report& r, std::size_t output) {
        << NoiseHeader(r, output) << "\n|---|---|---|---|---|" << NoiseRule(r, output) << "\n";
   int rank = 1;
   for (const std::size_t i : output::ImportanceOrder(r.outcome, output)) {
-    r.md << "| " << rank++ << " | " << Code(r.outcome.factors[i].name) << " | " << Num(At(s.s1, i)) << " ± "
-         << Conf(At(s.s1_conf, i)) << " | " << Num(At(s.st, i)) << " ± " << Conf(At(s.st_conf, i)) << " | "
-         << Num(At(s.st, i) - At(s.s1, i)) << " |" << NoiseCell(r, output, i) << "\n";
+    r.md << "| " << rank++ << " | " << Backticked(r.outcome.factors[i].name) << " | " << FourDigits(At(s.s1, i)) << " ± "
+         << ThreeDigits(At(s.s1_conf, i)) << " | " << FourDigits(At(s.st, i)) << " ± " << ThreeDigits(At(s.st_conf, i)) << " | "
+         << FourDigits(At(s.st, i) - At(s.s1, i)) << " |" << NoiseCell(r, output, i) << "\n";
   }
   r.md << "\n";
 }
@@ -441,7 +441,7 @@ void SobolAdditivity(Report& r, std::size_t output) {
   double sum = 0.0;
   for (const double v : s.s1) sum += std::isfinite(v) ? v : 0.0;
   const std::string pct = output::FormatSignificant(100.0 * std::clamp(sum, 0.0, 1.0), 2);
-  r.md << "The first-order indices sum to " << Num(sum) << ": ";
+  r.md << "The first-order indices sum to " << FourDigits(sum) << ": ";
   if (sum >= kAdditiveSum) {
     r.md << "the output is nearly additive, the parameters' separate effects explain about " << pct
          << " % of its variance";
@@ -470,12 +470,12 @@ void SobolSummary(Report& r, std::size_t output) {
   const output::StudyOutcome& o = r.outcome;
   const std::vector<std::size_t> order = output::ImportanceOrder(o, output);
   if (order.empty() || !std::isfinite(output::Importance(o, output, order[0]))) {
-    r.md << "No finite indices for " << Code(o.outputs[output]) << ".\n\n";
+    r.md << "No finite indices for " << Backticked(o.outputs[output]) << ".\n\n";
     return;
   }
   const sensitivity::SobolIndices& s = output::OutputIndices(o, output).sobol;
   DominantSentence(r, output, "drives the variance of", "ST");
-  r.md << "On its own (S1) it explains " << Num(At(s.s1, order[0])) << " of the variance. ";
+  r.md << "On its own (S1) it explains " << FourDigits(At(s.s1, order[0])) << " of the variance. ";
   SobolAdditivity(r, output);
   std::vector<std::size_t> negative;
   double widest = 0.0;
@@ -488,10 +488,10 @@ void SobolSummary(Report& r, std::size_t output) {
     for (const std::size_t i : negative) lowest = std::min(lowest, At(s.s1, i));
     if (negative.size() == 1) r.md << "S1 below zero (" << NameList(o, negative) << ": ";
     else r.md << "S1 below zero (" << negative.size() << " parameters, down to ";
-    r.md << Num(lowest) << ") is estimation noise around zero. ";
+    r.md << FourDigits(lowest) << ") is estimation noise around zero. ";
   }
   if (widest > kWideInterval) {
-    r.md << "Intervals reach ±" << Conf(widest) << ": more base samples (`sobol: {base_samples}`) would narrow them. ";
+    r.md << "Intervals reach ±" << ThreeDigits(widest) << ": more base samples (`sobol: {base_samples}`) would narrow them. ";
   }
   r.md << "Variance-based indices give no direction (Morris' μ or an OAT sweep does). ";
   NoiseSentence(r, output);
@@ -510,9 +510,9 @@ void OatTable(Report& r, std::size_t output) {
   int rank = 1;
   for (const std::size_t i : output::ImportanceOrder(o, output)) {
     const sensitivity::Factor& f = o.factors[i];
-    r.md << "| " << rank++ << " | " << Code(f.name) << " | " << Num(At(o.oat_base, i)) << " | " << Num(At(t.low, i))
-         << " (at " << Num(f.lo) << ") | " << Num(At(t.high, i)) << " (at " << Num(f.hi) << ") | "
-         << Num(At(t.range, i)) << " |" << NoiseCell(r, output, i) << "\n";
+    r.md << "| " << rank++ << " | " << Backticked(f.name) << " | " << FourDigits(At(o.oat_base, i)) << " | " << FourDigits(At(t.low, i))
+         << " (at " << FourDigits(f.lo) << ") | " << FourDigits(At(t.high, i)) << " (at " << FourDigits(f.hi) << ") | "
+         << FourDigits(At(t.range, i)) << " |" << NoiseCell(r, output, i) << "\n";
   }
   r.md << "\n";
 }
@@ -521,14 +521,14 @@ void OatSummary(Report& r, std::size_t output) {
   const output::StudyOutcome& o = r.outcome;
   const std::vector<std::size_t> order = output::ImportanceOrder(o, output);
   if (order.empty() || !std::isfinite(output::Importance(o, output, order[0]))) {
-    r.md << "No finite sweep summary for " << Code(o.outputs[output]) << ".\n\n";
+    r.md << "No finite sweep summary for " << Backticked(o.outputs[output]) << ".\n\n";
     return;
   }
   const sensitivity::OatIndices& t = output::OutputIndices(o, output).oat;
   DominantSentence(r, output, "moves", "range");
   const sensitivity::Factor& top = o.factors[order[0]];
-  r.md << "Over its bounds it takes the output from " << Num(At(t.low, order[0])) << " (at " << Num(top.lo)
-       << ") to " << Num(At(t.high, order[0])) << " (at " << Num(top.hi) << "). ";
+  r.md << "Over its bounds it takes the output from " << FourDigits(At(t.low, order[0])) << " (at " << FourDigits(top.lo)
+       << ") to " << FourDigits(At(t.high, order[0])) << " (at " << FourDigits(top.hi) << "). ";
   std::vector<std::size_t> rises, falls, inside;
   for (const std::size_t i : Considered(r, output)) {
     const double d = At(t.high, i) - At(t.low, i);
@@ -536,9 +536,9 @@ void OatSummary(Report& r, std::size_t output) {
     else inside.push_back(i);
   }
   std::string direction;
-  if (!rises.empty()) direction = Code(o.outputs[output]) + " rises with " + NameList(o, rises);
+  if (!rises.empty()) direction = Backticked(o.outputs[output]) + " rises with " + NameList(o, rises);
   if (!falls.empty()) {
-    direction += rises.empty() ? Code(o.outputs[output]) + " falls with " : std::string(" and falls with ");
+    direction += rises.empty() ? Backticked(o.outputs[output]) + " falls with " : std::string(" and falls with ");
     direction += NameList(o, falls);
   }
   std::string peaks;
@@ -558,7 +558,7 @@ void OatSummary(Report& r, std::size_t output) {
 
 void OutputSection(Report& r, std::size_t output) {
   const std::string& name = r.outcome.outputs[output];
-  r.md << "## Output " << Code(name) << "\n\n";
+  r.md << "## Output " << Backticked(name) << "\n\n";
   switch (r.method) {
     case config::StudyMethod::kMorris: MorrisSummary(r, output); MorrisTable(r, output); break;
     case config::StudyMethod::kSobol: SobolSummary(r, output); SobolTable(r, output); break;
@@ -575,9 +575,9 @@ void OutputSection(Report& r, std::size_t output) {
 std::string StudyReportMarkdown(const output::StudyOutcome& outcome) {
   Report r{outcome, output::OutcomeMethod(outcome), {}};
   const std::string name = outcome.config != nullptr ? outcome.config->name : std::string("study");
-  r.md << "# Sensitivity study " << Code(name) << ": " << MethodTitle(r.method) << "\n\n"
+  r.md << "# Sensitivity study " << Backticked(name) << ": " << MethodTitle(r.method) << "\n\n"
        << "Written by `firetrack sensitivity`";
-  if (outcome.config != nullptr && !outcome.config->source.empty()) r.md << " from " << Code(outcome.config->source);
+  if (outcome.config != nullptr && !outcome.config->source.empty()) r.md << " from " << Backticked(outcome.config->source);
   r.md << " (docs/design.md section 17). The numbers behind it are in `problem.json`, `samples.csv`, `results.csv` and "
           "`indices.csv` beside it. Parameters are ranked by " << ImportanceName(r.method) << ", most important "
           "first.\n\n";

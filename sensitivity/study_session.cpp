@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/sealed_text.hpp"
+#include "core/text.hpp"
 
 namespace firetrack::sensitivity {
 
@@ -28,13 +29,6 @@ bool ParseBits(const std::string& word, double& v) {
   if (error != std::errc{} || end != word.data() + word.size()) return false;
   v = std::bit_cast<double>(b);
   return true;
-}
-
-// A double as its shortest round-trip text ("1.7e+308").
-std::string Shortest(double v) {
-  char text[32];
-  const auto result = std::to_chars(text, text + sizeof text, v);
-  return std::string(text, result.ptr);
 }
 
 // Whether `mean` and `std` of one output lie in `domain`, with a rounding allowance of 1e-9
@@ -113,7 +107,7 @@ void StudySession::Resume(const StudyStore& store) {
     for (std::size_t k = 0; k < domains_.size(); ++k) {
       if (!InDomain(row.mean[k], row.std[k], domains_[k])) {
         refuse(0, "the checkpoint's point " + std::to_string(r + 1) + " holds output " + std::to_string(k + 1) + " = " +
-                      Shortest(row.mean[k]) + " (sd " + Shortest(row.std[k]) +
+                      core::ShortestNumber(row.mean[k]) + " (sd " + core::ShortestNumber(row.std[k]) +
                       "), which no run can give; start again without --resume");
       }
     }

@@ -26,19 +26,12 @@ std::vector<std::pair<sim::Scenario, std::string>> ReadScenarios(const EvaluateR
   if (!o.experiment.empty()) {
     const config::ExperimentConfig e = config::ReadExperiment(o.experiment);
     for (const auto& [names, set] : {std::pair{&e.train_scenarios, "train"}, std::pair{&e.test_scenarios, "test"}}) {
-      for (const std::string& n : *names) out.emplace_back(config::ReadExperimentScenario(n, e, o.uavs, o.steps), set);
+      for (const std::string& n : *names) out.emplace_back(config::ReadExperimentScenario(n, e), set);
     }
   } else {
-    for (const std::string& n : o.scenarios) {
-      sim::Scenario s = config::ReadScenario(n);
-      if (o.uavs > 0) s.fleet.uav_count = o.uavs;
-      if (o.steps > 0) s.steps = o.steps;
-      out.emplace_back(std::move(s), "");
-    }
+    for (const std::string& n : o.scenarios) out.emplace_back(config::ReadScenario(n), "");
   }
-  if (!o.boundary_target.empty()) {
-    for (auto& [s, set] : out) sim::SetScenarioChoice(s, kBoundaryTarget, o.boundary_target);
-  }
+  for (auto& [s, set] : out) ApplyOverrides({.uavs = o.uavs, .steps = o.steps, .physics_hz = 0.0, .boundary_target = o.boundary_target, .field_mode = ""}, s);
   return out;
 }
 

@@ -2,8 +2,17 @@
 
 #include "config/config_reader.hpp"
 #include "core/error.hpp"
+#include "sim/parameter_paths.hpp"
 
 namespace firetrack::workflow {
+
+void ApplyOverrides(const ScenarioOverrides& o, sim::Scenario& scenario) {
+  if (o.uavs > 0) sim::SetScenarioValue(scenario, "fleet.uav_count", o.uavs);
+  if (o.steps > 0) sim::SetScenarioValue(scenario, "steps", o.steps);
+  if (o.physics_hz > 0.0) sim::SetScenarioValue(scenario, "rigid_body.physics_hz", o.physics_hz);
+  if (!o.boundary_target.empty()) sim::SetScenarioChoice(scenario, "control.boundary_target", o.boundary_target);
+  if (!o.field_mode.empty()) sim::SetScenarioChoice(scenario, "control.field_mode", o.field_mode);
+}
 
 FlightResolver::FlightResolver(const FlightRequest& o)
     : options_(o), dynamics_(sim::ParseDynamics(o.dynamics).value_or(sim::Dynamics::kKinematic)) {
@@ -21,8 +30,7 @@ FlightResolver::FlightResolver(const FlightRequest& o)
 }
 
 void FlightResolver::Resolve(sim::Scenario& scenario, sim::Job& job, sim::RunContext& context) {
-  if (options_.physics_hz > 0.0) scenario.rigid_body.physics_hz = options_.physics_hz;
-  if (const auto field_mode = sim::ParseFieldMode(options_.field_mode)) scenario.control.field_mode = *field_mode;
+  ApplyOverrides({.uavs = 0, .steps = 0, .physics_hz = options_.physics_hz, .boundary_target = "", .field_mode = options_.field_mode}, scenario);
   // The scenario as the options changed it (--uavs, --steps, --physics-hz, ...) must still
   // hold together: checked here, before any run.
   if (const core::Verdict verdict = sim::ScenarioVerdict(scenario)) {

@@ -13,6 +13,21 @@
 
 namespace firetrack::workflow {
 
+/// The command-line options that replace a scenario's keys (0 or empty: keep the file's):
+/// --uavs, --steps, --physics-hz, --boundary-target and --field-mode.
+struct ScenarioOverrides {
+  int uavs = 0;                 // fleet.uav_count
+  int steps = 0;                // steps
+  double physics_hz = 0.0;      // rigid_body.physics_hz
+  std::string boundary_target;  // control.boundary_target
+  std::string field_mode;       // control.field_mode
+};
+
+/// Applies `overrides` to `scenario`, in one place and through the keys' parameter paths
+/// (sim/parameter_paths.hpp), as a study's row would set them. Does not check the result:
+/// FlightResolver::Resolve (or the caller) does, naming the scenario file.
+void ApplyOverrides(const ScenarioOverrides& overrides, sim::Scenario& scenario);
+
 /// Turns the options into each scenario's flight: reads every airframe once (into the run
 /// context) and hands out its index.
 class FlightResolver {

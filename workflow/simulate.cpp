@@ -27,8 +27,7 @@ Written Simulate(const SimulateRequest& o, const ProgressSink& say) {
   job.gains = config::ReadGains(o.gains);
   job.record = {.trajectory = true, .tracks = true};
   job.replicate = o.replicate;
-  if (o.uavs > 0) scenario.fleet.uav_count = o.uavs;
-  if (o.steps > 0) scenario.steps = o.steps;
+  ApplyOverrides({.uavs = o.uavs, .steps = o.steps, .physics_hz = 0.0, .boundary_target = "", .field_mode = ""}, scenario);
   sim::RunContext context;
   FlightResolver(o.flight).Resolve(scenario, job, context);
   output::PathPlan paths;

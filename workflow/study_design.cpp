@@ -14,6 +14,7 @@
 #include "sensitivity/oat.hpp"
 #include "sensitivity/sobol.hpp"
 #include "sim/parameter_paths.hpp"
+#include "workflow/flight.hpp"
 
 namespace firetrack::workflow {
 
@@ -34,8 +35,7 @@ std::vector<sim::Scenario> BaseScenarios(const StudyConfig& c) {
   std::vector<sim::Scenario> scenarios;
   for (const std::string& name : c.scenarios) {
     sim::Scenario s = config::ReadScenario(name);
-    if (c.uav_count > 0) s.fleet.uav_count = c.uav_count;
-    if (c.steps > 0) s.steps = c.steps;
+    ApplyOverrides({.uavs = c.uav_count, .steps = c.steps, .physics_hz = 0.0, .boundary_target = "", .field_mode = ""}, s);
     if (const core::Verdict v = sim::ScenarioVerdict(s)) {
       throw core::InputError(c.source, 0, "uav_count", "scenario " + name + " with the study's fleet and steps: " + v->message);
     }
