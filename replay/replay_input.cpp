@@ -17,105 +17,13 @@
 #include "core/param_table.hpp"
 #include "core/text.hpp"
 #include "config/input_file.hpp"
+#include "output/metrics_json.hpp"
 
 namespace firetrack::replay {
 
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
-// nlohmann::json's what() without its "[json.exception.NAME.ID] " tag and a parse error's
-// "parse error at line L, column C: " (the message gives the line itself).
-std::string LibraryReason(std::string_view what) {
-  if (what.starts_with("[json.exception.")) {
-    const std::size_t close = what.find("] ");
-    if (close != std::string_view::npos) what.remove_prefix(close + 2);
-  }
-  if (what.starts_with("parse error")) {
-    const std::size_t colon = what.find(": ");
-    if (colon != std::string_view::npos) what.remove_prefix(colon + 2);
-  }
-  return std::string(what);
-}
-
-// metrics.json: the keys a replay needs, each checked for its type and range.
-class MetricsJson {
- public:
-  MetricsJson(std::string file, const std::string& text) : file_(std::move(file)) {
-    try {
-      j_ = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      // The line of the byte where parsing stopped, and the library's reason without its
-      // "[json.exception.parse_error.101] parse error at line L, column C: " prefix.
-      const std::size_t at = std::min<std::size_t>(e.byte, text.size());
-      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-      throw core::InputError(file_, line, "", "not valid JSON: " + LibraryReason(e.what()));
-    } catch (const nlohmann::json::exception& e) {  // out_of_range for 1e400
-      throw core::InputError(file_, 0, "", "not valid JSON: " + LibraryReason(e.what()));
-    }
-    if (!j_.is_object()) throw core::InputError(file_, 0, "", "expected a JSON object");
-  }
-
-  const nlohmann::json& At(const nlohmann::json& parent, const std::string& key, const std::string& path) const {
-    if (!parent.contains(key)) throw core::InputError(file_, 0, path, "missing (a metrics.json written by firetrack simulate has it)");
-    return parent.at(key);
-  }
-  double Number(const nlohmann::json& parent, const std::string& key, const std::string& path, double lo, double hi) const {
-    const nlohmann::json& v = At(parent, key, path);
-    if (!v.is_number() || !(v.get<double>() >= lo && v.get<double>() <= hi)) {
-      throw core::InputError(file_, 0, path, "expected a number in [" + core::FormatNumber(lo) + ", " +
-                                                 core::FormatNumber(hi) + "], got " + core::Printable(v.dump()));
-    }
-    return v.get<double>();
-  }
-  int Integer(const nlohmann::json& parent, const std::string& key, const std::string& path, int lo, int hi) const {
-    const double v = Number(parent, key, path, lo, hi);
-    if (v != std::floor(v)) throw core::InputError(file_, 0, path, "expected an integer, got " + core::FormatNumber(v));
-    return static_cast<int>(v);
-  }
-  std::string String(const nlohmann::json& parent, const std::string& key, const std::string& path) const {
-    const nlohmann::json& v = At(parent, key, path);
-    if (!v.is_string()) throw core::InputError(file_, 0, path, "expected a string, got " + core::Printable(v.dump()));
-    return v.get<std::string>();
-  }
-
-  sim::RunMetrics Read() const {
-    sim::RunMetrics m;
-    m.scenario = String(j_, "scenario", "scenario");
-    m.uav_count = Integer(j_, "uav_count", "uav_count", 1, 200);
-    m.steps = Integer(j_, "steps", "steps", 1, 1000000);
-    m.dt_s = Number(j_, "dt_s", "dt_s", 1e-6, 1e6);
-    const std::string dynamics = String(j_, "dynamics", "dynamics");
-    const std::string energy = String(j_, "energy_model", "energy_model");
-    if (!sim::ParseDynamics(dynamics)) throw core::InputError(file_, 0, "dynamics", "expected kinematic or rigid-body, got " + core::Printable(dynamics));
-    if (!sim::ParseEnergyModel(energy)) throw core::InputError(file_, 0, "energy_model", "expected idealised or physical, got " + core::Printable(energy));
-    m.dynamics = *sim::ParseDynamics(dynamics);
-    m.energy_model = *sim::ParseEnergyModel(energy);
-    if (m.dynamics == sim::Dynamics::kRigidBody) m.airframe = String(j_, "airframe", "airframe");
-    m.coverage_final = Number(j_, "coverage_final", "coverage_final", 0, 1);
-    m.coverage_mean = Number(j_, "coverage_mean", "coverage_mean", 0, 1);
-    m.energy_remaining = Number(j_, "energy_remaining", "energy_remaining", 0, 1);
-    m.collisions = Integer(j_, "collisions", "collisions", 0, std::numeric_limits<int>::max());
-    m.crashed = Integer(j_, "crashed", "crashed", 0, m.uav_count);
-    const nlohmann::json& per_uav = At(j_, "per_uav", "per_uav");
-    if (!per_uav.is_array() || static_cast<int>(per_uav.size()) != m.uav_count) {
-      throw core::InputError(file_, 0, "per_uav", "expected a list of uav_count = " + std::to_string(m.uav_count) + " entries");
-    }
-    for (std::size_t i = 0; i < per_uav.size(); ++i) {
-      const std::string path = "per_uav[" + std::to_string(i) + "].";
-      sim::UavSummary u;
-      u.energy_initial_j = Number(per_uav[i], "energy_initial_j", path + "energy_initial_j", 0, 1e12);
-      u.crashed_step = Integer(per_uav[i], "crashed_step", path + "crashed_step", -1, m.steps - 1);
-      u.crashed = u.crashed_step >= 0;
-      m.per_uav.push_back(u);
-    }
-    return m;
-  }
-
- private:
-  std::string file_;
-  nlohmann::json j_;
-};
 
 // trajectory.csv, column by name.
 class TrajectoryCsv {
@@ -249,7 +157,7 @@ class TrajectoryCsv {
 RecordedRun ParseRecordedRun(const std::string& metrics_text, const std::string& metrics_file,
                              std::string trajectory_text, const std::string& trajectory_file) {
   RecordedRun run;
-  run.metrics = MetricsJson(metrics_file, metrics_text).Read();
+  run.metrics = output::ReadMetricsJson(metrics_text, metrics_file);
   TrajectoryCsv csv(trajectory_file, std::move(trajectory_text));
   run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded);
   return run;
@@ -260,7 +168,7 @@ RecordedRun ReadRecordedRun(const std::filesystem::path& dir) {
   const std::string trajectory_file = (dir / "trajectory.csv").string();
   // metrics.json is read and checked before trajectory.csv is read: its faults are named first.
   RecordedRun run;
-  run.metrics = MetricsJson(metrics_file, config::ReadInputFile(metrics_file)).Read();
+  run.metrics = output::ReadMetricsJson(config::ReadInputFile(metrics_file), metrics_file);
   TrajectoryCsv csv(trajectory_file, config::ReadInputFile(trajectory_file, "", kMaxTrajectoryBytes));
   run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded);
   return run;

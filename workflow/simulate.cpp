@@ -6,6 +6,7 @@
 
 #include "config/config_reader.hpp"
 #include "output/output_paths.hpp"
+#include "output/metrics_json.hpp"
 #include "output/simulation_output.hpp"
 #include "output/staged_output.hpp"
 #include "sim/batch.hpp"

@@ -6,6 +6,7 @@
 
 #include "core/gains.hpp"
 #include "fire/fire_history.hpp"
+#include "output/metrics_json.hpp"
 #include "output/simulation_output.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulation.hpp"
