@@ -152,7 +152,6 @@ std::string StudyParameterProblem(const sensitivity::Factor& f, bool& integer) {
 const core::ParamTable<StudyConfig>& StudySchema() {
   static const core::ParamTable<StudyConfig> table = [] {
     using core::Closed;
-    constexpr core::Range kOpenUnit{0.0, 1.0, true, true};
     using S = StudyConfig;
     core::ParamTable<S> t;
     t.Text("name", &S::name, "label for reports").Required();
@@ -189,22 +188,12 @@ const core::ParamTable<StudyConfig>& StudySchema() {
              "the factors: paths into the base point (docs/sensitivity.md)",
              [](const S& s) { return std::to_string(s.parameters.size()) + " factors"; })
         .Required();
-    t.InSection("morris");
-    t.Integer("trajectories", [](auto& s) -> auto& { return s.morris.trajectories; }, Closed(2, 100000),
-              "Morris trajectories r, of k + 1 points each");
-    t.Integer("levels", [](auto& s) -> auto& { return s.morris.levels; }, Closed(2, 1000), "grid levels p, even");
+    t.Embed(sensitivity::MorrisParamTable(), &S::morris);
+    t.Embed(sensitivity::SobolParamTable(), &S::sobol);
     t.InSection("sobol");
-    t.Integer("base_samples", [](auto& s) -> auto& { return s.sobol.base_samples; }, Closed(2, 1000000),
-              "base samples N; the design has N (k + 2) points");
     t.Choice("second_order", &S::sobol_second_order, {"false", "true"}, "second-order indices (not computed: false)");
-    t.InSection("oat");
-    t.Integer("points", [](auto& s) -> auto& { return s.oat.points; }, Closed(2, 10000),
-              "values per factor, evenly spaced on its scale between its bounds");
-    t.InSection("bootstrap");
-    t.Integer("resamples", [](auto& s) -> auto& { return s.bootstrap.resamples; }, Closed(10, 100000),
-              "bootstrap resamples of the confidence intervals");
-    t.Real("confidence", [](auto& s) -> auto& { return s.bootstrap.confidence; }, "-", kOpenUnit,
-           "confidence level of the intervals");
+    t.Embed(sensitivity::OatParamTable(), &S::oat);
+    t.Embed(sensitivity::BootstrapParamTable(), &S::bootstrap);
     t.AddCheck(MethodVerdict);
     t.AddCheck(ModelVerdict);
     return t;

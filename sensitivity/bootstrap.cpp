@@ -1,5 +1,7 @@
 #include "sensitivity/bootstrap.hpp"
 
+#include "core/param_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -37,6 +39,18 @@ double AcklamLowerHalf(double q) {
 }
 
 }  // namespace
+
+const core::ParamTable<BootstrapSettings>& BootstrapParamTable() {
+  static const core::ParamTable<BootstrapSettings> table = [] {
+    core::ParamTable<BootstrapSettings> t("bootstrap");
+    t.Integer("resamples", &BootstrapSettings::resamples, core::Closed(kMinResamples, kMaxResamples),
+              "bootstrap resamples of the confidence intervals");
+    t.Real("confidence", &BootstrapSettings::confidence, "-", core::Range{0.0, 1.0, true, true},
+           "confidence level of the intervals");
+    return t;
+  }();
+  return table;
+}
 
 void ValidateBootstrap(const BootstrapSettings& settings) {
   if (settings.resamples < kMinResamples || settings.resamples > kMaxResamples) {

@@ -6,12 +6,18 @@
 #include <cstdint>
 #include <span>
 
+#include "core/param_table_fwd.hpp"
+
 namespace firetrack::sensitivity {
 
 struct BootstrapSettings {
   int resamples = 1000;     // [-], [10, 100000]
   double confidence = 0.95; // [-], (0, 1)
 };
+
+/// Its keys in a study file's `bootstrap:` section, with their ranges and meanings (the readers
+/// and docs/configuration.md take them from here).
+const core::ParamTable<BootstrapSettings>& BootstrapParamTable();
 
 /// Throws std::invalid_argument unless resamples in [10, 100000] and confidence in (0, 1).
 void ValidateBootstrap(const BootstrapSettings& settings);

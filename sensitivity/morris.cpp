@@ -1,5 +1,7 @@
 #include "sensitivity/morris.hpp"
 
+#include "core/param_table.hpp"
+
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -101,6 +103,17 @@ double MuStarConfidence(const std::vector<double>& effects, const BootstrapSetti
 }
 
 }  // namespace
+
+const core::ParamTable<MorrisSettings>& MorrisParamTable() {
+  static const core::ParamTable<MorrisSettings> table = [] {
+    core::ParamTable<MorrisSettings> t("morris");
+    t.Integer("trajectories", &MorrisSettings::trajectories, core::Closed(kMinTrajectories, kMaxTrajectories),
+              "Morris trajectories r, of k + 1 points each");
+    t.Integer("levels", &MorrisSettings::levels, core::Closed(kMinLevels, kMaxLevels), "grid levels p, even");
+    return t;
+  }();
+  return table;
+}
 
 void ValidateMorris(const MorrisSettings& settings) {
   if (settings.trajectories < kMinTrajectories || settings.trajectories > kMaxTrajectories) {

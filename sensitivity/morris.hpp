@@ -32,6 +32,7 @@
 #include <Eigen/Core>
 
 #include "sensitivity/bootstrap.hpp"
+#include "core/param_table_fwd.hpp"
 
 namespace firetrack::sensitivity {
 
@@ -39,6 +40,10 @@ struct MorrisSettings {
   int trajectories = 10;  // r [-], [2, 100000]
   int levels = 4;         // p [-], even, [2, 1000]
 };
+
+/// Its keys in a study file's `morris:` section, with their ranges and meanings (the readers
+/// and docs/configuration.md take them from here).
+const core::ParamTable<MorrisSettings>& MorrisParamTable();
 
 /// Throws std::invalid_argument unless the ranges above hold.
 void ValidateMorris(const MorrisSettings& settings);

@@ -1,5 +1,7 @@
 #include "sensitivity/oat.hpp"
 
+#include "core/param_table.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <stdexcept>
@@ -12,6 +14,16 @@ constexpr int kMinPoints = 2;      // [-], a sweep needs both bounds
 constexpr int kMaxPoints = 10000;  // [-]
 
 }  // namespace
+
+const core::ParamTable<OatSettings>& OatParamTable() {
+  static const core::ParamTable<OatSettings> table = [] {
+    core::ParamTable<OatSettings> t("oat");
+    t.Integer("points", &OatSettings::points, core::Closed(kMinPoints, kMaxPoints),
+              "values per factor, evenly spaced on its scale between its bounds");
+    return t;
+  }();
+  return table;
+}
 
 void ValidateOat(const OatSettings& settings) {
   if (settings.points < kMinPoints || settings.points > kMaxPoints) {

@@ -8,11 +8,17 @@
 
 #include <Eigen/Core>
 
+#include "core/param_table_fwd.hpp"
+
 namespace firetrack::sensitivity {
 
 struct OatSettings {
   int points = 5;  // values per factor [-], [2, 10000]
 };
+
+/// Its keys in a study file's `oat:` section, with their ranges and meanings (the readers
+/// and docs/configuration.md take them from here).
+const core::ParamTable<OatSettings>& OatParamTable();
 
 /// Throws std::invalid_argument unless points in [2, 10000].
 void ValidateOat(const OatSettings& settings);

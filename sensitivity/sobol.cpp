@@ -1,5 +1,7 @@
 #include "sensitivity/sobol.hpp"
 
+#include "core/param_table.hpp"
+
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -82,6 +84,16 @@ std::size_t BaseRows(int factors, std::size_t size) {
 }
 
 }  // namespace
+
+const core::ParamTable<SobolSettings>& SobolParamTable() {
+  static const core::ParamTable<SobolSettings> table = [] {
+    core::ParamTable<SobolSettings> t("sobol");
+    t.Integer("base_samples", &SobolSettings::base_samples, core::Closed(kMinBaseSamples, kMaxBaseSamples),
+              "base samples N; the design has N (k + 2) points");
+    return t;
+  }();
+  return table;
+}
 
 void ValidateSobol(const SobolSettings& settings) {
   if (settings.base_samples < kMinBaseSamples || settings.base_samples > kMaxBaseSamples) {

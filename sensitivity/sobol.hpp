@@ -33,12 +33,17 @@
 #include <Eigen/Core>
 
 #include "sensitivity/bootstrap.hpp"
+#include "core/param_table_fwd.hpp"
 
 namespace firetrack::sensitivity {
 
 struct SobolSettings {
   int base_samples = 256;  // N [-], [2, 1000000]
 };
+
+/// Its keys in a study file's `sobol:` section, with their ranges and meanings (the readers
+/// and docs/configuration.md take them from here).
+const core::ParamTable<SobolSettings>& SobolParamTable();
 
 /// Throws std::invalid_argument unless base_samples in [2, 1000000].
 void ValidateSobol(const SobolSettings& settings);
