@@ -8,6 +8,7 @@ namespace firetrack::optimizer {
 namespace {
 
 constexpr std::string_view kOldMagic = " serialization::archive ";  // after the archive's version number
+constexpr std::string_view kFormat2Header = "firetrack-checkpoint format=2 ";  // a sealed Boost archive
 constexpr char kKey[] = "--resume";
 constexpr int kHeaderLine = 1;
 constexpr core::SealKind kKind{"firetrack-checkpoint", kCheckpointFormat, kKey, "firetrack checkpoint"};
@@ -29,6 +30,11 @@ std::string UnsealCheckpoint(const std::string& text, const std::string& label) 
   if (IsOldFormat(text)) {
     throw core::InputError(label, kHeaderLine, kKey,
                            "this checkpoint was written by an older firetrack (format 1, without a checksum) and "
+                           "cannot be resumed; start the run again without --resume, or into another --out");
+  }
+  if (std::string_view(text).substr(0, kFormat2Header.size()) == kFormat2Header) {
+    throw core::InputError(label, kHeaderLine, kKey,
+                           "this checkpoint was written by an older firetrack (format 2, a Boost archive) and "
                            "cannot be resumed; start the run again without --resume, or into another --out");
   }
   return core::UnsealText(kKind, text, label);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/text.hpp"
 #include "optimizer/checkpoint_format.hpp"
 #include "optimizer/pareto.hpp"
 
@@ -71,25 +72,30 @@ GenerationRow FromRecord(const std::vector<double>& v) {
 
 bool InUnit(double v) { return v >= 0.0 && v <= 1.0; }  // false for NaN too
 
+constexpr std::size_t kQuotedFingerprintBytes = 1000;  // of a fingerprint, in a message
+
 // The per-generation records must be those Record() wrote: one per generation 0..G, the
 // evaluations of a population evaluated once per generation, fractions in [0, 1], wall time
 // finite and never decreasing, and the last row the summary of the stored population.
 std::vector<GenerationRow> CheckedRows(const Nsga2Driver& d, const std::vector<Individual>& pop) {
   const std::vector<std::vector<double>>& records = d.records();
   if (d.generation() < 0 || records.size() != static_cast<std::size_t>(d.generation()) + 1) {
-    throw std::runtime_error("unreadable checkpoint: " + std::to_string(records.size()) +
-                             " generation records for generation " + std::to_string(d.generation()));
+    throw CheckpointError(d.lines().records, "unreadable checkpoint: " + std::to_string(records.size()) +
+                                                 " generation records for generation " + std::to_string(d.generation()));
   }
   std::vector<GenerationRow> rows;
   for (std::size_t g = 0; g < records.size(); ++g) {
     const std::vector<double>& v = records[g];
     const std::string which = "unreadable checkpoint: the record of generation " + std::to_string(g);
-    if (v.size() != kRecordSize) throw std::runtime_error(which + " does not have " + std::to_string(kRecordSize) + " numbers");
+    if (v.size() != kRecordSize) {
+      throw CheckpointError(d.lines().record(g), which + " does not have " + std::to_string(kRecordSize) + " numbers");
+    }
     const double evaluations = static_cast<double>(pop.size()) * static_cast<double>(g + 1);
     const double wall_before = rows.empty() ? 0.0 : rows.back().wall_s;
     if (v[0] != static_cast<double>(g) || v[1] != evaluations || !InUnit(v[2]) || !InUnit(v[3]) || !InUnit(v[4]) ||
         !std::isfinite(v[5]) || !(v[5] >= wall_before)) {
-      throw std::runtime_error(which + " is inconsistent (generation, evaluations, fractions in [0, 1], wall time)");
+      throw CheckpointError(d.lines().record(g),
+                            which + " is inconsistent (generation, evaluations, fractions in [0, 1], wall time)");
     }
     rows.push_back(FromRecord(v));
   }
@@ -97,8 +103,9 @@ std::vector<GenerationRow> CheckedRows(const Nsga2Driver& d, const std::vector<I
   const GenerationRow& last = rows.back();
   if (now.evaluations != last.evaluations || now.hypervolume != last.hypervolume ||
       now.best_coverage != last.best_coverage || now.best_energy != last.best_energy) {
-    throw std::runtime_error("unreadable checkpoint: the last generation's record does not summarise its population "
-                             "(or the evaluation count is damaged)");
+    throw CheckpointError(d.lines().record(rows.size() - 1),
+                          "unreadable checkpoint: the last generation's record does not summarise its population "
+                          "(or the evaluation count is damaged)");
   }
   return rows;
 }
@@ -107,20 +114,25 @@ std::vector<GenerationRow> CheckedRows(const Nsga2Driver& d, const std::vector<I
 // -FC and -RE, in [-1, 0].
 void CheckFiretrackPopulation(const Nsga2Driver& d) {
   const auto [lower, upper] = d.population().get_problem().get_bounds();
+  if (lower.size() != static_cast<std::size_t>(core::kGeneCount)) {
+    throw CheckpointError(d.lines().problem, "unreadable checkpoint: its problem does not have the gains' " +
+                                                 std::to_string(core::kGeneCount) + " genes");
+  }
   for (int g = 0; g < core::kGeneCount; ++g) {
-    if (lower.size() != static_cast<std::size_t>(core::kGeneCount) || lower[g] != core::Gains::LowerBound(g) ||
-        upper[g] != core::Gains::UpperBound(g)) {
-      throw std::runtime_error("unreadable checkpoint: its problem's bounds are not the gains' bounds");
+    if (lower[g] != core::Gains::LowerBound(g) || upper[g] != core::Gains::UpperBound(g)) {
+      throw CheckpointError(lower[g] != core::Gains::LowerBound(g) ? d.lines().lower : d.lines().upper,
+                            "unreadable checkpoint: its problem's bounds are not the gains' bounds");
     }
   }
   if (d.population().get_problem().get_nf() != 2) {
-    throw std::runtime_error("unreadable checkpoint: its problem does not have two objectives");
+    throw CheckpointError(d.lines().problem, "unreadable checkpoint: its problem does not have two objectives");
   }
   for (std::size_t i = 0; i < d.population().size(); ++i) {
     for (double f : d.population().get_f()[i]) {
       if (!(f >= -1.0 && f <= 0.0)) {
-        throw std::runtime_error("unreadable checkpoint: individual " + std::to_string(i) +
-                                 " has an objective outside [-1, 0] (coverage and energy are fractions)");
+        throw CheckpointError(d.lines().individual(i), "unreadable checkpoint: individual " + std::to_string(i) +
+                                                           " has an objective outside [-1, 0] (coverage and energy "
+                                                           "are fractions)");
       }
     }
   }
@@ -178,21 +190,18 @@ CheckedCheckpoint EvolutionSession::ParseCheckpoint(const std::string& text, con
   CheckedCheckpoint c;
   try {
     c.driver = std::make_unique<Nsga2Driver>(Nsga2Driver::Deserialize(body));
-  } catch (const std::runtime_error& e) {
-    throw core::InputError(label, 0, "--resume", e.what());
-  }
-  const std::string expected = Fingerprint(settings);
-  if (c.driver->fingerprint() != expected) {
-    throw core::InputError(label, 0, "--resume",
-                           "the checkpoint belongs to another run (" + c.driver->fingerprint() +
-                               "), not to this one (" + expected + ")");
-  }
-  try {
+    const std::string expected = Fingerprint(settings);
+    if (c.driver->fingerprint() != expected) {
+      throw CheckpointError(c.driver->lines().fingerprint,
+                            "the checkpoint belongs to another run (" +
+                                core::Printable(c.driver->fingerprint(), kQuotedFingerprintBytes) +
+                                "), not to this one (" + core::Printable(expected, kQuotedFingerprintBytes) + ")");
+    }
     c.driver->Validate(settings.nsga2);
     CheckFiretrackPopulation(*c.driver);
     c.rows = CheckedRows(*c.driver, Individuals(c.driver->population()));
-  } catch (const std::runtime_error& e) {
-    throw core::InputError(label, 0, "--resume", e.what());
+  } catch (const CheckpointError& e) {
+    throw core::InputError(label, CheckpointFileLine(e.line()), "--resume", e.what());
   }
   return c;
 }

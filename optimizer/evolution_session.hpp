@@ -74,12 +74,12 @@ class EvolutionSession {
   /// is refused by ParseCheckpoint.
   static CheckedCheckpoint ReadCheckpoint(const EvolutionSettings& settings, const CheckpointStore& store);
   /// The checkpoint text `text` (labelled `label` in messages) checked for a resume under
-  /// `settings`. Throws core::InputError(label, line, "--resume", ...) when its envelope is
-  /// refused (UnsealCheckpoint: old format, changed, truncated), its body cannot be read, it
-  /// belongs to another run (fingerprint), or its state is not one this run could have
-  /// reached (Nsga2Driver::Validate; genes outside core::Gains' bounds; objectives outside
-  /// [-1, 0]; records that do not match the generation count, the evaluations or the
-  /// population).
+  /// `settings`. Throws core::InputError(label, line, "--resume", ...), `line` the file's
+  /// line of the bad field, when its envelope is refused (UnsealCheckpoint: old format,
+  /// changed, truncated), its body cannot be read (Nsga2Driver::Deserialize), it belongs to
+  /// another run (fingerprint), or its state is not one this run could have reached
+  /// (Nsga2Driver::Validate; bounds other than core::Gains'; objectives outside [-1, 0];
+  /// records that do not match the generation count, the evaluations or the population).
   static CheckedCheckpoint ParseCheckpoint(const std::string& text, const EvolutionSettings& settings,
                                            const std::string& label);
   /// Continues `checkpoint` (from ReadCheckpoint with the same settings and store) up to

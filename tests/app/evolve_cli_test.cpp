@@ -105,15 +105,15 @@ TEST_F(EvolveCliTest, AChangedCheckpointIsRefusedBeforeAnyWork) {
   const fs::path checkpoint = out / "checkpoint.txt";
   const std::string original = Read(checkpoint), generations = Read(out / "generations.csv");
   const std::string body = firetrack::test::CheckpointBody(original);
-  const std::string gene = firetrack::test::ArchiveDouble(FirstGene(Read(out / "population.csv")));
+  const std::string gene = firetrack::test::CheckpointDouble(FirstGene(Read(out / "population.csv")));
   std::string in_range = gene;
-  in_range[8] = in_range[8] == '3' ? '4' : '3';  // the eighth significant digit
+  in_range[8] = in_range[8] == '3' ? '4' : '3';  // the ninth hex digit: a few mantissa bits
   const std::pair<std::string, std::string> cases[] = {
       {firetrack::test::ReplaceOnce(original, gene, in_range), "checksum does not match"},
       {original.substr(0, original.size() - 100), "truncated"},
-      {body, "written by an older firetrack"},
+      {"22 serialization::archive 19 0 0 1 9.49999999999999956e-01\n", "written by an older firetrack"},
       {"", "not a firetrack checkpoint"},
-      {firetrack::test::Reseal(firetrack::test::ReplaceOnce(body, gene, "-7.00000000000000000e+05")), "is outside"},
+      {firetrack::test::Reseal(firetrack::test::ReplaceOnce(body, gene, firetrack::test::CheckpointDouble(-7e5))), "is outside"},
   };
   for (const auto& [text, says] : cases) {
     Write("cp/checkpoint.txt", text);

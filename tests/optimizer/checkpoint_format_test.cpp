@@ -27,11 +27,11 @@ TEST(CheckpointFormatTest, ASealedBodyReadsBackByteForByte) {
   const std::string sealed = SealCheckpoint(body);
   char digest[17];
   std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(Fnv1a64(body)));
-  EXPECT_EQ(sealed, "firetrack-checkpoint format=2 body_bytes=" + std::to_string(body.size()) + " fnv1a64=" +
+  EXPECT_EQ(sealed, "firetrack-checkpoint format=3 body_bytes=" + std::to_string(body.size()) + " fnv1a64=" +
                         std::string(digest) + "\n" + body);
   EXPECT_EQ(UnsealCheckpoint(sealed, "cp.txt"), body);
   // The header of "a" carries the published digest.
-  EXPECT_EQ(SealCheckpoint("a"), "firetrack-checkpoint format=2 body_bytes=1 fnv1a64=af63dc4c8601ec8c\na");
+  EXPECT_EQ(SealCheckpoint("a"), "firetrack-checkpoint format=3 body_bytes=1 fnv1a64=af63dc4c8601ec8c\na");
 }
 
 // The message of the InputError that UnsealCheckpoint throws for `text`, or "" if none.
@@ -60,10 +60,10 @@ TEST(CheckpointFormatTest, EveryChangeToASealedFileIsRefused) {
   std::string header = sealed;
   header[header.find('\n') - 1] = header[header.find('\n') - 1] == '0' ? '1' : '0';
   EXPECT_NE(Refusal(header).find("checksum does not match"), std::string::npos);
-  EXPECT_EQ(Refusal("firetrack-checkpoint format=2 body_bytes=1 fnv1a64=af63dc4c8601ec8c\na"), "");
-  EXPECT_NE(Refusal("firetrack-checkpoint format=2 body_bytes=1 fnv1a64=AF63DC4C8601EC8C\na").find("header line is damaged"),
+  EXPECT_EQ(Refusal("firetrack-checkpoint format=3 body_bytes=1 fnv1a64=af63dc4c8601ec8c\na"), "");
+  EXPECT_NE(Refusal("firetrack-checkpoint format=3 body_bytes=1 fnv1a64=AF63DC4C8601EC8C\na").find("header line is damaged"),
             std::string::npos);
-  EXPECT_NE(Refusal("firetrack-checkpoint format=2  body_bytes=1 fnv1a64=af63dc4c8601ec8c\na").find("damaged"),
+  EXPECT_NE(Refusal("firetrack-checkpoint format=3  body_bytes=1 fnv1a64=af63dc4c8601ec8c\na").find("damaged"),
             std::string::npos);
   // A leading zero on the length (appends, not insert: GCC 12 warns falsely on that).
   const std::size_t length_at = sealed.find("body_bytes=") + 11;
@@ -72,11 +72,24 @@ TEST(CheckpointFormatTest, EveryChangeToASealedFileIsRefused) {
   padded += sealed.substr(length_at);
   EXPECT_NE(Refusal(padded).find("header line is damaged"), std::string::npos);
   std::string newer = sealed;
-  newer.replace(newer.find("format=2"), 8, "format=3");
+  newer.replace(newer.find("format=3"), 8, "format=4");
   EXPECT_NE(Refusal(newer).find("a newer firetrack"), std::string::npos) << Refusal(newer);
   std::string older = sealed;
-  older.replace(older.find("format=2"), 8, "format=1");
+  older.replace(older.find("format=3"), 8, "format=1");
   EXPECT_NE(Refusal(older).find("an older firetrack"), std::string::npos);
+}
+
+TEST(CheckpointFormatTest, AFormat2FileIsRefusedAsWrittenByAnOlderFiretrack) {
+  // Format 2: a Boost text archive under the header (firetrack before the line-oriented body).
+  const std::string body = "22 serialization::archive 18 0 0 1 9.49999999999999956e-01\n";
+  char digest[17];
+  std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(Fnv1a64(body)));
+  const std::string message = Refusal("firetrack-checkpoint format=2 body_bytes=" + std::to_string(body.size()) +
+                                      " fnv1a64=" + digest + "\n" + body);
+  EXPECT_EQ(message.rfind("out/checkpoint.txt:1: key '--resume': ", 0), 0u) << message;
+  EXPECT_NE(message.find("written by an older firetrack (format 2"), std::string::npos) << message;
+  EXPECT_NE(message.find("cannot be resumed; start the run again without --resume"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
 TEST(CheckpointFormatTest, ABareArchiveIsTheOldFormatAndCannotBeResumed) {

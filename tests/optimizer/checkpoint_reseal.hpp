@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -27,7 +28,7 @@ inline std::string CheckpointBody(const std::string& file) { return file.substr(
 // A checkpoint file around `body`, with the checksum `body` has.
 inline std::string Reseal(const std::string& body) {
   char header[128];
-  std::snprintf(header, sizeof header, "firetrack-checkpoint format=2 body_bytes=%zu fnv1a64=%016llx\n", body.size(),
+  std::snprintf(header, sizeof header, "firetrack-checkpoint format=3 body_bytes=%zu fnv1a64=%016llx\n", body.size(),
                 static_cast<unsigned long long>(IndependentFnv1a64(body)));
   return header + body;
 }
@@ -41,11 +42,26 @@ inline std::string ReplaceOnce(std::string text, const std::string& from, const 
   return text;
 }
 
-// Boost's text archive spelling of a double (17 significant digits, scientific).
-inline std::string ArchiveDouble(double v) {
-  char out[40];
-  std::snprintf(out, sizeof out, "%.17e", v);
+// The checkpoint body's spelling of a double: the 16 lower-case hex digits of its bits
+// (docs/optimizer.md), written here without optimizer::HexDouble.
+inline std::string CheckpointDouble(double v) {
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(std::bit_cast<std::uint64_t>(v)));
   return out;
+}
+
+// The line of `file` (1-based) on which byte `offset` is.
+inline int LineOfOffset(const std::string& file, std::size_t offset) {
+  int line = 1;
+  for (std::size_t i = 0; i < offset && i < file.size(); ++i) line += file[i] == '\n' ? 1 : 0;
+  return line;
+}
+
+// The 1-based line of `file` that starts with `prefix` (0 if none).
+inline int LineStartingWith(const std::string& file, const std::string& prefix) {
+  if (file.rfind(prefix, 0) == 0) return 1;
+  const std::size_t at = file.find("\n" + prefix);
+  return at == std::string::npos ? 0 : LineOfOffset(file, at + 1);
 }
 
 }  // namespace firetrack::test

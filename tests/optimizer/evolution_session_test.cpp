@@ -115,7 +115,7 @@ TEST(EvolutionSessionTest, AnotherRunsCheckpointOrNoneIsABadInput) {
     EXPECT_EQ(e.key(), "--resume");
     EXPECT_NE(std::string(e.what()).find("another run"), std::string::npos) << e.what();
   }
-  store.text = "22 serialization::archive garbage";
+  store.text = "firetrack-checkpoint garbage";
   EXPECT_THROW(EvolutionSession::Resume(Settings(3), Zdt1OnGenes, store), core::InputError);
 }
 
@@ -178,51 +178,97 @@ class CheckpointRefusalTest : public ::testing::Test {
 
 TEST_F(CheckpointRefusalTest, ADigitChangedInRangeIsRefusedByTheChecksum) {
   const double gene = population_[3].gains.c[4];
-  const std::string spelled = test::ArchiveDouble(gene);
-  // The ninth significant digit changed: still well inside [-5e5, 5e5].
+  const std::string spelled = test::CheckpointDouble(gene);
+  // The tenth hex digit (mantissa bits 24..27) changed: still well inside [-5e5, 5e5].
   std::string changed = spelled;
   changed[9] = changed[9] == '5' ? '6' : '5';
   const std::string tampered = test::ReplaceOnce(*store_.text, spelled, changed);
   EXPECT_NE(Refusal(tampered).find("checksum does not match"), std::string::npos) << Refusal(tampered);
   EXPECT_NE(Refusal(store_.text->substr(0, store_.text->size() / 2)).find("truncated"), std::string::npos);
-  EXPECT_NE(Refusal(body_).find("older firetrack"), std::string::npos);
+  EXPECT_NE(Refusal(body_).find("not a firetrack checkpoint"), std::string::npos) << Refusal(body_);
 }
 
-TEST_F(CheckpointRefusalTest, AResealedGeneOutsideTheGainsBoundsIsRefused) {
-  const std::string spelled = test::ArchiveDouble(population_[2].gains.c[0]);
-  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, spelled, "6.00000000000000000e+05")));
+TEST_F(CheckpointRefusalTest, AResealedGeneOutsideTheGainsBoundsIsRefusedOnItsLine) {
+  const std::string spelled = test::CheckpointDouble(population_[2].gains.c[0]);
+  const std::string file = test::Reseal(test::ReplaceOnce(body_, spelled, test::CheckpointDouble(6e5)));
+  const std::string message = Refusal(file);
   EXPECT_NE(message.find("gene 1 of individual 2 is outside"), std::string::npos) << message;
-  const std::string nan = Refusal(test::Reseal(test::ReplaceOnce(body_, spelled, "nan")));
-  EXPECT_FALSE(nan.empty());
+  const int line = test::LineStartingWith(file, "individual 2 ");
+  ASSERT_GT(line, 0);
+  EXPECT_EQ(message.rfind("memory:" + std::to_string(line) + ": key '--resume': ", 0), 0u) << message;
+  const std::string nan = Refusal(test::Reseal(test::ReplaceOnce(body_, spelled, "7ff8000000000000")));
+  EXPECT_NE(nan.find("is not finite"), std::string::npos) << nan;
+  const std::string decimal = Refusal(test::Reseal(test::ReplaceOnce(body_, spelled, "1.5")));
+  EXPECT_NE(decimal.find("'1.5' is not a number as 16 lower-case hex digits"), std::string::npos) << decimal;
 }
 
 TEST_F(CheckpointRefusalTest, AResealedObjectiveOutOfRangeIsRefused) {
-  // Individual 1's -FC, the first number after its genes.
-  const std::string spelled = test::ArchiveDouble(-population_[1].coverage);
-  const std::size_t after = body_.find(test::ArchiveDouble(population_.back().gains.e.back()));
-  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, spelled, "-1.50000000000000000e+00", after)));
+  // Individual 1's -FC, the first number after the " f " of its line.
+  const std::size_t line_at = body_.find("\nindividual 1 ");
+  ASSERT_NE(line_at, std::string::npos);
+  const std::size_t f_at = body_.find(" f ", line_at);
+  const std::string spelled = test::CheckpointDouble(-population_[1].coverage);
+  ASSERT_EQ(body_.substr(f_at + 3, 16), spelled);
+  const std::string message =
+      Refusal(test::Reseal(test::ReplaceOnce(body_, " f " + spelled, " f " + test::CheckpointDouble(-1.5), line_at)));
   EXPECT_NE(message.find("outside [-1, 0]"), std::string::npos) << message;
 }
 
 TEST_F(CheckpointRefusalTest, AResealedGenerationCountOtherThanTheRecordsIsRefused) {
-  const std::string fingerprint = Fingerprint(Settings(2));
-  const std::string spelled = " " + std::to_string(fingerprint.size()) + " " + fingerprint;
-  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, " 2" + spelled, " 5" + spelled)));
+  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, "\ngeneration 2\n", "\ngeneration 5\n")));
   EXPECT_NE(message.find("3 generation records for generation 5"), std::string::npos) << message;
 }
 
 TEST_F(CheckpointRefusalTest, AResealedAlgorithmOfOtherSettingsIsRefused) {
-  // The crossover probability 0.95 in the archived nsga2, made 0.9: a valid probability.
-  const std::string message =
-      Refusal(test::Reseal(test::ReplaceOnce(body_, test::ArchiveDouble(0.95), test::ArchiveDouble(0.9))));
+  // The crossover probability 0.95 in the nsga2 line, made 0.9: a valid probability.
+  const std::string message = Refusal(test::Reseal(
+      test::ReplaceOnce(body_, "cr=" + test::CheckpointDouble(0.95), "cr=" + test::CheckpointDouble(0.9))));
   EXPECT_NE(message.find("NSGA-II settings are not those of this run"), std::string::npos) << message;
+  EXPECT_EQ(message.rfind("memory:4: key '--resume': ", 0), 0u) << message;  // header, fingerprint, generation
+  const std::string out_of_range = Refusal(test::Reseal(
+      test::ReplaceOnce(body_, "cr=" + test::CheckpointDouble(0.95), "cr=" + test::CheckpointDouble(1.0))));
+  EXPECT_NE(out_of_range.find("cr 1.000000 is outside [0.000000, 1.000000)"), std::string::npos) << out_of_range;
 }
 
-TEST_F(CheckpointRefusalTest, AResealedLengthLongerThanTheFileIsRefusedWithoutAllocatingIt) {
-  const std::string fingerprint = Fingerprint(Settings(2));
-  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(
-      body_, " " + std::to_string(fingerprint.size()) + " " + fingerprint, " 4611686018427387904 " + fingerprint)));
-  EXPECT_NE(message.find("longer than the file"), std::string::npos) << message;
+TEST_F(CheckpointRefusalTest, AResealedCountLargerThanTheFileIsRefusedWithoutAllocatingIt) {
+  const std::string huge = "4611686018427387904";
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"\nrecords 3\n", "\nrecords " + huge + "\n"},
+                                 {"population size=12 ", "population size=" + huge + " "},
+                                 {" genes=20 ", " genes=" + huge + " "}}) {
+    const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, from, to)));
+    EXPECT_NE(message.find("'" + huge + "' is not an integer in [0, "), std::string::npos) << message;
+  }
+  // A count within the file's length but beyond its lines: refused at the first missing one.
+  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, "\nrecords 3\n", "\nrecords 900\n")));
+  EXPECT_NE(message.find("expected a 'record' line, found 'end'"), std::string::npos) << message;
+}
+
+TEST_F(CheckpointRefusalTest, AResealedEngineOutsideItsRangeIsRefused) {
+  const std::size_t at = body_.find("\nnsga2_engine ");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t first_word = at + 14;
+  const std::size_t end_word = body_.find(' ', first_word);
+  std::string big = body_;
+  big.replace(first_word, end_word - first_word, "4294967296");  // 2^32
+  EXPECT_NE(Refusal(test::Reseal(big)).find("word 1 of 624 '4294967296' is not an integer in [0, 4294967295]"),
+            std::string::npos)
+      << Refusal(test::Reseal(big));
+  const std::size_t line_end = body_.find('\n', first_word);
+  const std::size_t index_at = body_.rfind(' ', line_end) + 1;
+  std::string index = body_;
+  index.replace(index_at, line_end - index_at, "625");
+  EXPECT_NE(Refusal(test::Reseal(index)).find("index (the 625th number) '625' is not an integer in [0, 624]"),
+            std::string::npos)
+      << Refusal(test::Reseal(index));
+  std::string short_engine = body_;
+  short_engine.erase(index_at - 1, line_end - index_at + 1);  // 624 numbers: the index is missing
+  EXPECT_NE(Refusal(test::Reseal(short_engine)).find("the line ends before its index"), std::string::npos)
+      << Refusal(test::Reseal(short_engine));
+}
+
+TEST_F(CheckpointRefusalTest, AnotherRunsFingerprintIsRefusedOnItsLine) {
+  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, "seed=5;", "seed=6;")));
+  EXPECT_EQ(message.rfind("memory:2: key '--resume': the checkpoint belongs to another run", 0), 0u) << message;
 }
 
 }  // namespace

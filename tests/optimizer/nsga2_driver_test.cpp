@@ -4,6 +4,11 @@
 
 #include <cmath>
 #include <memory>
+#include <sstream>
+#include <utility>
+
+#include <boost/archive/text_oarchive.hpp>
+#include <pagmo/s11n.hpp>
 
 #include "exec/thread_executor.hpp"
 
@@ -133,45 +138,117 @@ TEST(Nsga2DriverTest, ValidateAcceptsItsOwnStateAndRefusesOtherSettings) {
   }
 }
 
-// Found by fuzz_checkpoint: an archive that breaks inside the problem's own members (here a
-// bound spelled "1.0_+00", so the objective count after it cannot be read) used to leak the
-// half-loaded problem (Boost 1.74 frees no object it loads through a pointer when loading
-// its members throws); LeakSanitizer (scripts/test.sh --sanitize) reported it.
-TEST(Nsga2DriverTest, AnArchiveBrokenInsideTheProblemIsRefusedWithoutALeak) {
-  const std::string text = Nsga2Driver(Zdt1Problem(), Settings(), "zdt1").Serialize();
-  const std::string whole = "1.00000000000000000e+00 2 ";  // the last upper bound, then the objective count
-  const std::size_t at = text.find(whole);
-  ASSERT_NE(at, std::string::npos);
-  std::string broken = text;
-  broken[at + 19] = '_';
-  try {
-    Nsga2Driver::Deserialize(broken);
-    FAIL() << "accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("unreadable checkpoint"), std::string::npos) << e.what();
+// pagmo's own archive of each object: every member, the random engines and IDs included.
+template <typename T>
+std::string PagmoArchive(const T& object) {
+  std::ostringstream out;
+  {
+    boost::archive::text_oarchive ar(out);
+    ar << object;
   }
-  EXPECT_NO_THROW(Nsga2Driver::Deserialize(text).Validate(Settings()));
+  return out.str();
 }
 
-// Found by fuzz_checkpoint: an archive whose population has fewer IDs than decision vectors
-// (here its first ID cut out and the count lowered) made pagmo's ~population assertion
-// abort the process (Debian's libpagmo keeps its asserts) when the refused driver was
-// destroyed.
-TEST(Nsga2DriverTest, APopulationOfMismatchedVectorsIsRefusedWithoutAbort) {
-  const Nsga2Driver d(Zdt1Problem(), Settings(), "zdt1");
-  const std::string text = d.Serialize();
-  const std::string ids = " 20 0 " + std::to_string(d.population().get_ID()[0]) + " ";
-  const std::size_t at = text.find(ids);
-  ASSERT_NE(at, std::string::npos);
-  std::string broken = text;
-  broken.replace(at, ids.size(), " 19 0 ");
-  try {
-    Nsga2Driver::Deserialize(broken);
-    FAIL() << "accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("IDs, decision and fitness vectors differ in number"), std::string::npos)
-        << e.what();
+TEST(Nsga2DriverTest, ARoundTripRestoresEveryBitAndWritesTheSameText) {
+  Nsga2Driver first(Zdt1Problem(), Settings(), "zdt1 \n%", {std::vector<double>(30, 0.25)});
+  for (int g = 0; g < 3; ++g) first.Evolve();
+  first.records() = {{0.5, -0.0}, {}, {1e-300, 4.9e-324, -1.7976931348623157e308}};
+  const std::string text = first.Serialize();
+  const Nsga2Driver loaded = Nsga2Driver::Deserialize(text);
+  // pagmo's archives of the algorithm (settings, engine, seed, verbosity, log, evaluator)
+  // and of the population (problem with its counters, IDs, vectors, engine, seed) are the
+  // same bytes: nothing was lost or rounded.
+  EXPECT_EQ(PagmoArchive(loaded.algorithm()), PagmoArchive(first.algorithm()));
+  EXPECT_EQ(PagmoArchive(loaded.population()), PagmoArchive(first.population()));
+  EXPECT_EQ(loaded.generation(), 3);
+  EXPECT_EQ(loaded.fingerprint(), "zdt1 \n%");
+  EXPECT_EQ(loaded.evaluations(), 20u * 4u);
+  ASSERT_EQ(loaded.records().size(), 3u);
+  EXPECT_TRUE(std::signbit(loaded.records()[0][1]));
+  EXPECT_EQ(loaded.records()[2], first.records()[2]);
+  // One spelling for each value: the loaded state is written as the same text.
+  EXPECT_EQ(loaded.Serialize(), text);
+  EXPECT_NE(text.find("fingerprint zdt1%20%0A%25\n"), std::string::npos) << text.substr(0, 80);
+}
+
+TEST(Nsga2DriverTest, TheAlgorithmsEngineSurvivesTheRoundTrip) {
+  Nsga2Driver a(Zdt1Problem(), Settings(), "zdt1");
+  for (int g = 0; g < 2; ++g) a.Evolve();
+  Nsga2Driver b = Nsga2Driver::Deserialize(a.Serialize(), Zdt1Batch(Threads(1)));
+  // The same random draws from here on: the next generations are the same bits.
+  for (int g = 0; g < 3; ++g) {
+    a.Evolve();
+    b.Evolve();
+    EXPECT_EQ(a.Serialize(), b.Serialize()) << "generation " << a.generation();
   }
+}
+
+// A body refused by Deserialize: its message and line.
+std::pair<std::string, int> Refused(const std::string& body) {
+  try {
+    Nsga2Driver::Deserialize(body);
+  } catch (const CheckpointError& e) {
+    return {e.what(), e.line()};
+  }
+  return {"", 0};
+}
+
+// Was a Boost archive broken inside the problem's own members (found by fuzz_checkpoint, a
+// leak); now a bound is a token of the "lower" line, checked before any object exists.
+TEST(Nsga2DriverTest, ABrokenBoundIsRefusedOnItsLine) {
+  const std::string text = Nsga2Driver(Zdt1Problem(), Settings(), "zdt1").Serialize();
+  const std::size_t lower = text.find("\nlower ");
+  ASSERT_NE(lower, std::string::npos);
+  std::string broken = text;
+  broken[lower + 7] = '_';  // the first bound's first digit
+  const auto [message, line] = Refused(broken);
+  EXPECT_NE(message.find("unreadable checkpoint: lower: lower bounds 1 '_"), std::string::npos) << message;
+  EXPECT_EQ(line, 6);  // fingerprint, generation, nsga2, nsga2_engine, problem, lower
+  std::string inverted = text;
+  const std::size_t upper = text.find("\nupper ");
+  inverted.replace(upper + 7, 16, "0000000000000000");  // upper bound 1: 0, as the lower one
+  EXPECT_NE(Refused(inverted).first.find("upper bound 1 is not above lower bound 1"), std::string::npos)
+      << Refused(inverted).first;
+}
+
+// Was a population with fewer IDs than decision vectors (found by fuzz_checkpoint, an abort
+// in pagmo's ~population); now a population's size is checked against its lines.
+TEST(Nsga2DriverTest, APopulationOfAnotherSizeThanItsLinesIsRefused) {
+  const std::string text = Nsga2Driver(Zdt1Problem(), Settings(), "zdt1").Serialize();
+  std::string fewer = text;
+  const std::size_t last = fewer.find("\nindividual 19 ");
+  fewer.erase(last, fewer.find('\n', last + 1) - last);
+  EXPECT_NE(Refused(fewer).first.find("expected an 'individual' line, found 'records'"), std::string::npos)
+      << Refused(fewer).first;
+  std::string bigger = text;
+  bigger.replace(bigger.find("population size=20 "), 19, "population size=24 ");
+  EXPECT_NE(Refused(bigger).first.find("expected an 'individual' line, found 'records'"), std::string::npos);
+  std::string odd = text;
+  odd.replace(odd.find("population size=20 "), 19, "population size=18 ");
+  EXPECT_NE(Refused(odd).first.find("a population of 18, not a multiple of 4"), std::string::npos);
+  std::string swapped = text;
+  swapped.replace(swapped.find("\nindividual 3 "), 14, "\nindividual 4 ");
+  EXPECT_NE(Refused(swapped).first.find("its index is not 3"), std::string::npos);
+}
+
+TEST(Nsga2DriverTest, EveryLineIsCheckedToItsEnd) {
+  const std::string text = Nsga2Driver(Zdt1Problem(), Settings(), "zdt1").Serialize();
+  EXPECT_NE(Refused(text + "x\n").first.find("more text after its 'end' line"), std::string::npos);
+  EXPECT_NE(Refused(text.substr(0, text.size() - 1)).first.find("does not end with a line break"), std::string::npos);
+  std::string extra = text;
+  extra.replace(extra.find("\ngeneration 0\n"), 14, "\ngeneration 0 0\n");
+  EXPECT_NE(Refused(extra).first.find("generation: 1 more token than it should have, from '0'"), std::string::npos)
+      << Refused(extra).first;
+  std::string spaced = text;
+  spaced.replace(spaced.find("\ngeneration 0\n"), 14, "\ngeneration  0\n");
+  EXPECT_NE(Refused(spaced).first.find("an empty token"), std::string::npos);
+  std::string zero = text;
+  zero.replace(zero.find("\ngeneration 0\n"), 14, "\ngeneration 00\n");
+  EXPECT_NE(Refused(zero).first.find("without leading zeros"), std::string::npos);
+  std::string escape = text;
+  escape.replace(0, 16, "fingerprint zdt%31");  // '1' needs no escape: one spelling only
+  EXPECT_NE(Refused(escape).first.find("is not a text with each byte"), std::string::npos) << Refused(escape).first;
+  EXPECT_EQ(Refused(text).first, "");
 }
 
 }  // namespace
