@@ -1,11 +1,13 @@
 // libFuzzer target: the checkpoint reader of `evolve --resume`, the whole load path: file text
-// -> header and checksum (optimizer::UnsealCheckpoint) -> Boost archive
-// (Nsga2Driver::Deserialize) -> fingerprint and state checks (EvolutionSession::ParseCheckpoint).
-// The first input byte chooses what the rest is: even, the file as it is; odd, a checkpoint
-// body, which the target seals with a right header, so that the archive parser and the
-// checks behind the checksum are fuzzed too. A checkpoint that is accepted is resumed for one
-// generation with a cheap stand-in fitness, so a state that passes the checks but cannot be
-// evolved is a finding as well. core::InputError is the expected outcome for a bad file.
+// -> header and checksum (optimizer::UnsealCheckpoint) -> the line-oriented body, every
+// field checked (Nsga2Driver::Deserialize) -> fingerprint and state checks
+// (EvolutionSession::ParseCheckpoint). The first input byte chooses what the rest is: even,
+// the file as it is; odd, a checkpoint body, which the target seals with a right header
+// (length and checksum), so that the body's reader and the checks behind the checksum are
+// fuzzed too. core::InputError is the expected outcome for a bad file. A checkpoint that is
+// accepted must be one firetrack could have written: written back, it is the same bytes
+// (each value has one spelling), and it resumes for one generation with a cheap stand-in
+// fitness; either failing is a finding (a trap), as is a crash or any other exception.
 //
 // The seeds in corpus/checkpoint/ are checkpoints of kExperiment (docs/fuzzing.md says how
 // they were made); the settings here are that experiment's, so their fingerprint matches.
@@ -83,7 +85,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const core::InputError&) {
     return 0;  // refused, as a bad checkpoint should be
   }
-  // Accepted: it must behave as a checkpoint this run wrote.
+  // Accepted: it must be a checkpoint this run could have written, and behave as one.
+  if (optimizer::SealCheckpoint(checked->driver->Serialize()) != text) __builtin_trap();
   optimizer::EvolutionSession session =
       optimizer::EvolutionSession::Resume(Settings(), CheapFitness, store, std::move(*checked));
   session.Evolve();
