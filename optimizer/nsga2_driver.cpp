@@ -1,11 +1,11 @@
 #include "optimizer/nsga2_driver.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cstdint>
 #include <limits>
 #include <locale>
-#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
