@@ -122,9 +122,18 @@ void BodyLine::Fail(const std::string& message) const {
   throw CheckpointError(line_, Cat({"unreadable checkpoint: ", key_, ": ", message}));
 }
 
+BodyLine::BodyLine(int line, std::string_view key, std::string_view rest)
+    : line_(line), key_(key), rest_(rest), left_(rest.empty() ? 0 : 1) {
+  for (const char c : rest) left_ += c == ' ' ? 1 : 0;
+}
+
 std::string_view BodyLine::Next(std::string_view what) {
-  if (next_ >= tokens_.size()) Fail(Cat({"the line ends before its ", what}));
-  return tokens_[next_++];
+  if (left_ == 0) Fail(Cat({"the line ends before its ", what}));
+  const std::size_t space = rest_.find(' ');
+  const std::string_view token = rest_.substr(0, space);
+  rest_.remove_prefix(space == std::string_view::npos ? rest_.size() : space + 1);
+  --left_;
+  return token;
 }
 
 std::uint64_t BodyLine::Uint(std::string_view what, std::uint64_t max) { return UintAt(what, 0, 0, max); }
@@ -140,7 +149,11 @@ std::vector<std::uint64_t> BodyLine::Uints(std::string_view what, std::size_t n,
 }
 
 std::uint64_t BodyLine::UintAt(std::string_view what, std::size_t number, std::size_t of, std::uint64_t max) {
-  const std::string_view token = next_ < tokens_.size() ? tokens_[next_++] : Next(what);
+  return UintOf(Next(what), what, number, of, max);
+}
+
+std::uint64_t BodyLine::UintOf(std::string_view token, std::string_view what, std::size_t number, std::size_t of,
+                               std::uint64_t max) const {
   std::uint64_t v = 0;
   const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), v);
   const bool canonical = !token.empty() && (token[0] != '0' || token.size() == 1);
@@ -155,8 +168,9 @@ std::uint64_t BodyLine::UintAt(std::string_view what, std::size_t number, std::s
 
 double BodyLine::Double(std::string_view what) { return DoubleAt(what, 0); }
 
-double BodyLine::DoubleAt(std::string_view what, std::size_t number) {
-  const std::string_view token = next_ < tokens_.size() ? tokens_[next_++] : Next(what);
+double BodyLine::DoubleAt(std::string_view what, std::size_t number) { return DoubleOf(Next(what), what, number); }
+
+double BodyLine::DoubleOf(std::string_view token, std::string_view what, std::size_t number) const {
   std::uint64_t bits = 0;
   bool hex = token.size() == kDoubleDigits;
   for (const char c : token) {
@@ -195,16 +209,10 @@ std::string_view BodyLine::FieldValue(std::string_view name) {
 }
 
 std::uint64_t BodyLine::UintField(std::string_view name, std::uint64_t max) {
-  const std::string_view value = FieldValue(name);
-  BodyLine one(line_, key_, {value});
-  return one.Uint(name, max);
+  return UintOf(FieldValue(name), name, 0, 0, max);
 }
 
-double BodyLine::DoubleField(std::string_view name) {
-  const std::string_view value = FieldValue(name);
-  BodyLine one(line_, key_, {value});
-  return one.Double(name);
-}
+double BodyLine::DoubleField(std::string_view name) { return DoubleOf(FieldValue(name), name, 0); }
 
 namespace {
 
@@ -232,7 +240,7 @@ void BodyLine::Word(std::string_view word) {
 void BodyLine::Done() const {
   if (left() != 0) {
     Fail(Cat({std::to_string(left()), left() == 1 ? " more token" : " more tokens", " than it should have, from ",
-              Quoted(tokens_[next_])}));
+              Quoted(rest_.substr(0, rest_.find(' ')))}));
   }
 }
 
@@ -247,20 +255,16 @@ BodyLine BodyReader::Next(std::string_view key) {
   const std::string_view text = body_.substr(pos_, newline - pos_);
   pos_ = newline + 1;
   if (text.empty()) fail(Cat({"an empty line where its '", key, "' line must be"}));
-  std::vector<std::string_view> tokens;
-  for (std::size_t start = 0;;) {
-    const std::size_t space = text.find(' ', start);
-    tokens.push_back(text.substr(start, space == std::string_view::npos ? std::string_view::npos : space - start));
-    if (tokens.back().empty()) fail("an empty token (two spaces, or a space at either end of the line)");
-    if (space == std::string_view::npos) break;
-    start = space + 1;
+  if (text.front() == ' ' || text.back() == ' ' || text.find("  ") != std::string_view::npos) {
+    fail("an empty token (two spaces, or a space at either end of the line)");
   }
-  if (tokens.front() != key) {
+  const std::size_t space = text.find(' ');
+  const std::string_view first = text.substr(0, space);
+  if (first != key) {
     fail(Cat({key.starts_with("individual") ? "expected an '" : "expected a '", key, "' line, found ",
-              Quoted(tokens.front())}));
+              Quoted(first)}));
   }
-  tokens.erase(tokens.begin());
-  return BodyLine(line_, key, std::move(tokens));
+  return BodyLine(line_, key, space == std::string_view::npos ? std::string_view() : text.substr(space + 1));
 }
 
 void BodyReader::End() const {

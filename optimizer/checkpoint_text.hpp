@@ -56,12 +56,13 @@ class BodyWriter {
 /// One line of a body being read: its tokens after the key, taken in order.
 class BodyLine {
  public:
-  BodyLine(int line, std::string_view key, std::vector<std::string_view> tokens)
-      : line_(line), key_(key), tokens_(std::move(tokens)) {}
+  /// `rest`: the tokens after the key, separated by single spaces (BodyReader checks that),
+  /// taken one by one as they are read: nothing is kept per token.
+  BodyLine(int line, std::string_view key, std::string_view rest);
 
   int line() const { return line_; }
   /// Tokens not yet taken.
-  std::size_t left() const { return tokens_.size() - next_; }
+  std::size_t left() const { return left_; }
   /// The next token, an integer in [0, max] (`what` names it in messages).
   std::uint64_t Uint(std::string_view what, std::uint64_t max);
   /// The next `n` tokens, integers in [0, max] ("WHAT i of n" in messages).
@@ -89,12 +90,15 @@ class BodyLine {
   std::string_view Next(std::string_view what);
   double DoubleAt(std::string_view what, std::size_t number);  // "WHAT NUMBER" in messages, WHAT if 0
   std::uint64_t UintAt(std::string_view what, std::size_t number, std::size_t of, std::uint64_t max);
+  std::uint64_t UintOf(std::string_view token, std::string_view what, std::size_t number, std::size_t of,
+                       std::uint64_t max) const;
+  double DoubleOf(std::string_view token, std::string_view what, std::size_t number) const;
   std::string_view FieldValue(std::string_view name);
 
   int line_;
   std::string_view key_;
-  std::vector<std::string_view> tokens_;
-  std::size_t next_ = 0;
+  std::string_view rest_;  // the tokens not yet taken
+  std::size_t left_;       // how many
 };
 
 /// Reads a body line by line.

@@ -67,8 +67,8 @@ class Nsga2Driver {
   /// distribution indices in pagmo's ranges, seeds below 2^32, a random engine of 624 words
   /// below 2^32 and an index <= 624), a count that its lines do not match, a non-finite
   /// number, bounds with lower >= upper, a population that is not a multiple of 4 of at
-  /// least 8, a gene outside the bounds. Nothing is reserved for a count before its items
-  /// are read, and no library parses the text.
+  /// least 8, a gene outside the bounds. Memory is taken only for items that are in the
+  /// text, and no library parses the text.
   static Nsga2Driver Deserialize(const std::string& text, std::shared_ptr<const BatchFitness> fitness = nullptr);
 
   /// Throws CheckpointError, naming the line, if the algorithm is not a one-generation nsga2
