@@ -24,7 +24,7 @@ void BM_PaperProblemEvaluations(benchmark::State& state) {
   sim::RunContext train;
   for (const std::string& name : e.train_scenarios) train.AddScenario(config::ReadExperimentScenario(name, e));
   // A generation of uniformly drawn chromosomes, as NSGA-II's initial population is.
-  const int batch = e.optimizer.population;
+  const int batch = e.optimizer.nsga2.population;
   core::Rng rng(2026);
   std::vector<std::vector<double>> genes(batch, std::vector<double>(core::kGeneCount));
   for (std::vector<double>& x : genes) {

@@ -11,13 +11,8 @@ namespace firetrack::config {
 
 optimizer::EvolutionSettings EvolutionSettingsOf(const ExperimentConfig& e) {
   optimizer::EvolutionSettings s;
-  const OptimizerConfig& o = e.optimizer;
-  s.nsga2.population = static_cast<unsigned>(o.population);
-  s.nsga2.crossover_probability = o.crossover_probability;
-  s.nsga2.mutation_probability = o.mutation_probability;
-  s.nsga2.eta_c = o.eta_c;
-  s.nsga2.eta_m = o.eta_m;
-  s.nsga2.seed = o.seed;
+  const OptimizerSection& o = e.optimizer;
+  s.nsga2 = o.nsga2;
   s.generations = o.generations;
   for (const std::string& g : o.initial_gains) s.initial.push_back(ReadGains(g));
   s.initial_names = o.initial_gains;

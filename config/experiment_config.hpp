@@ -8,21 +8,17 @@
 #include <string>
 #include <vector>
 
+#include "optimizer/nsga2_settings.hpp"
 #include "sim/model_kinds.hpp"
 #include "sim/scenario.hpp"
 
 namespace firetrack::config {
 
-/// NSGA-II settings (pagmo::nsga2). Defaults: the paper's Table I where it gives a value.
-struct OptimizerConfig {
-  int population = 20;                  // individuals, a multiple of 4, [8, 100000] (Table I: 20)
-  int generations = 20;                 // generations evolved, [1, 100000] (Table I: 20)
-  double crossover_probability = 0.95;  // SBX crossover probability, [0, 1) (Table I: 0.95)
-  double mutation_probability = 0.05;   // polynomial mutation probability, [0, 1] (Table I: 0.05)
-  // The paper gives no distribution indices: these are pagmo::nsga2's own defaults.
-  double eta_c = 10.0;                  // SBX crossover distribution index, [1, 100]
-  double eta_m = 50.0;                  // polynomial mutation distribution index, [1, 100]
-  std::uint32_t seed = 1;  // [0, 2^32 - 1] (pagmo's unsigned); not in the paper, fixed to reproduce
+/// The experiment file's `optimizer:` section: NSGA-II's own settings (optimizer/'s struct and
+/// table, not a copy), how many generations, and the warm starts.
+struct OptimizerSection {
+  optimizer::Nsga2Settings nsga2;  // population, crossover_probability, mutation_probability, eta_c, eta_m, seed
+  int generations = 20;            // generations evolved, [1, 100000] (Table I: 20)
   // Gains files (names or paths) placed in the initial population in place of as many
   // random individuals; at most population - 1. The paper says nothing of its initial
   // population. Default none: all random.
@@ -56,7 +52,7 @@ struct ExperimentConfig {
   // modes"): each scenario's own (`scenario`, the default), or `paper` / `smooth` for all.
   enum class FieldMode { kScenario, kPaper, kSmooth };
   FieldMode field_mode = FieldMode::kScenario;
-  OptimizerConfig optimizer;
+  OptimizerSection optimizer;
 };
 
 /// The field mode every run of `e` flies, or nullopt for each scenario's own.

@@ -1,29 +1,24 @@
 #include "config/experiment_schema.hpp"
 
 #include "core/param_table.hpp"
+#include "optimizer/nsga2_settings.hpp"
 
 namespace firetrack::config {
 namespace {
 
-constexpr int kPopulationMultiple = 4;  // pagmo's NSGA-II takes populations of 4 k
-
-core::Verdict PopulationVerdict(const OptimizerConfig& o) {
-  if (o.population % kPopulationMultiple != 0) {
-    return core::ParamVerdict{{"optimizer.population"},
-                              "optimizer.population must be a multiple of 4 (pagmo's NSGA-II), got " +
-                                  std::to_string(o.population)};
-  }
-  if (o.initial_gains.size() >= static_cast<std::size_t>(o.population)) {
+core::Verdict PopulationVerdict(const OptimizerSection& o) {
+  const int population = o.nsga2.population;
+  if (o.initial_gains.size() >= static_cast<std::size_t>(population)) {
     return core::ParamVerdict{{"optimizer.initial_gains", "optimizer.population"},
                               "optimizer.initial_gains may have at most population - 1 = " +
-                                  std::to_string(o.population - 1) + " entries, got " +
+                                  std::to_string(population - 1) + " entries, got " +
                                   std::to_string(o.initial_gains.size())};
   }
-  if (InitialCount(o) >= static_cast<std::size_t>(o.population)) {
+  if (InitialCount(o) >= static_cast<std::size_t>(population)) {
     return core::ParamVerdict{{"optimizer.initial_field_scales", "optimizer.initial_gains", "optimizer.population"},
                               "optimizer.initial_gains x (1 + initial_field_scales) = " +
                                   std::to_string(InitialCount(o)) + " warm-start individuals, at most population - 1 = " +
-                                  std::to_string(o.population - 1)};
+                                  std::to_string(population - 1)};
   }
   return std::nullopt;
 }
@@ -37,7 +32,7 @@ core::Verdict FlightVerdict(const ExperimentConfig& e) {
 
 }  // namespace
 
-std::size_t InitialCount(const OptimizerConfig& o) {
+std::size_t InitialCount(const OptimizerSection& o) {
   return o.initial_gains.size() * (1 + o.initial_field_scales.size());
 }
 
@@ -54,22 +49,13 @@ std::string FlightProblem(const ExperimentConfig& e) {
   return {};
 }
 
-const core::ParamTable<OptimizerConfig>& OptimizerParamTable() {
-  static const core::ParamTable<OptimizerConfig> table = [] {
-    using core::Closed, core::ClosedOpen;
-    using O = OptimizerConfig;
+const core::ParamTable<OptimizerSection>& OptimizerParamTable() {
+  static const core::ParamTable<OptimizerSection> table = [] {
+    using core::Closed;
+    using O = OptimizerSection;
     core::ParamTable<O> t("optimizer");
-    t.Integer("population", &O::population, Closed(8, 100000),
-              "NSGA-II population (Table I: 20; pagmo's NSGA-II needs a multiple of 4)")
-        .Note("a multiple of 4");
+    t.Embed(optimizer::Nsga2ParamTable(), &O::nsga2);
     t.Integer("generations", &O::generations, Closed(1, 100000), "generations evolved (Table I: 20)");
-    t.Real("crossover_probability", &O::crossover_probability, "-", ClosedOpen(0, 1),
-           "SBX crossover probability (Table I: 0.95)");
-    t.Real("mutation_probability", &O::mutation_probability, "-", Closed(0, 1),
-           "polynomial mutation probability (Table I: 0.05)");
-    t.Real("eta_c", &O::eta_c, "-", Closed(1, 100), "SBX distribution index");
-    t.Real("eta_m", &O::eta_m, "-", Closed(1, 100), "polynomial mutation distribution index");
-    t.Unsigned("seed", &O::seed, "NSGA-II seed (pagmo takes a 32-bit unsigned)");
     t.Custom("initial_gains", "-", "list of gains names or files, at most population - 1",
              "placed in the initial population in place of as many random individuals (see below)",
              [](const O& o) {

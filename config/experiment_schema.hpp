@@ -13,11 +13,11 @@ namespace firetrack::config {
 
 /// The experiment file's optimizer keys; its check: population a multiple of 4, and at most
 /// population - 1 warm-start individuals (InitialCount).
-const core::ParamTable<OptimizerConfig>& OptimizerParamTable();
+const core::ParamTable<OptimizerSection>& OptimizerParamTable();
 
 /// The warm-start individuals an optimizer section asks for: each initial gains set, then
 /// each of them once per initial_field_scales entry.
-std::size_t InitialCount(const OptimizerConfig& o);
+std::size_t InitialCount(const OptimizerSection& o);
 
 /// The horizontal field coefficients that initial_field_scales multiplies: c1..c8 (PF_nd,
 /// PF_nI, PF_fb, PF_fI); PF_alt's c9, c10 and every exponent are kept.

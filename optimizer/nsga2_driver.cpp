@@ -30,7 +30,7 @@ constexpr unsigned kGenerationsPerCall = 1;  // one generation per evolve() call
 constexpr std::size_t kEngineWords = 624;    // std::mt19937's state (pagmo's random engine)
 constexpr std::uint64_t kMaxWord = 0xffffffffULL;
 constexpr std::uint64_t kMaxSeed = std::numeric_limits<unsigned>::max();
-constexpr unsigned kMinPopulation = 8;       // Nsga2Driver's constructor: a multiple of 4, >= 8
+constexpr int kMinPopulation = 8;            // Nsga2Driver's constructor: a multiple of 4, >= 8
 
 // pagmo 2.18's members of nsga2 and population in the order their serialize/save archive
 // them (pagmo/algorithms/nsga2.cpp, pagmo/population.hpp), with the same types, so that an
@@ -156,7 +156,7 @@ Nsga2Driver::Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& s, 
     throw std::invalid_argument("Nsga2Driver: population must be a multiple of 4 and >= 8, got " +
                                 std::to_string(s.population));
   }
-  if (initial.size() >= s.population) {
+  if (initial.size() >= static_cast<std::size_t>(s.population)) {
     throw std::invalid_argument("Nsga2Driver: at most population - 1 initial individuals");
   }
   if (problem.get_nobj() < 2) throw std::invalid_argument("Nsga2Driver: NSGA-II needs at least two objectives");
@@ -278,7 +278,7 @@ Nsga2Driver Nsga2Driver::Deserialize(const std::string& text, std::shared_ptr<co
   population.problem.increment_fevals(fevals);
   d.population_ = Rebuilt<pagmo::population>(population);
   d.algorithm_ = Rebuilt<pagmo::nsga2>(algorithm);
-  d.settings_ = {static_cast<unsigned>(size), algorithm.cr, algorithm.eta_c, algorithm.m, algorithm.eta_m,
+  d.settings_ = {static_cast<int>(size), algorithm.cr, algorithm.eta_c, algorithm.m, algorithm.eta_m,
                  algorithm.seed};
   d.Attach(std::move(fitness));
   d.algorithm_.set_bfe(pagmo::bfe{pagmo::member_bfe{}});
@@ -297,7 +297,7 @@ void Nsga2Driver::Validate(const Nsga2Settings& s) const {
             std::to_string(s.seed) + ")");
   }
   const std::size_t n = population_.size();
-  if (n != s.population) {
+  if (n != static_cast<std::size_t>(s.population)) {
     throw CheckpointError(lines_.population, "unreadable checkpoint: a population of " + std::to_string(n) +
                                                  ", but this run's is " + std::to_string(s.population));
   }

@@ -19,17 +19,9 @@
 
 #include "optimizer/checkpoint_text.hpp"
 #include "optimizer/fitness_problem.hpp"
+#include "optimizer/nsga2_settings.hpp"
 
 namespace firetrack::optimizer {
-
-struct Nsga2Settings {
-  unsigned population = 20;              // a multiple of 4, >= 8 (pagmo's nsga2)
-  double crossover_probability = 0.95;   // [0, 1)
-  double eta_c = 10.0;                   // SBX distribution index, [1, 100]
-  double mutation_probability = 0.05;    // [0, 1]
-  double eta_m = 50.0;                   // polynomial mutation distribution index, [1, 100]
-  unsigned seed = 1;                     // seeds both the population and the algorithm
-};
 
 /// The lines of a checkpoint body (1-based) on which Nsga2Driver::Deserialize read each part;
 /// 0 for a driver that was not read from a body.

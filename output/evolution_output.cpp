@@ -57,7 +57,7 @@ void WriteEvolutionData(const std::filesystem::path& dir, const optimizer::Evolu
   char description[200];
   std::snprintf(description, sizeof description,
                 "balanced solution of NSGA-II on %s, seed %u, generation %d: mean FC %.6f, RE %.6f", e.name.c_str(),
-                e.optimizer.seed, session.generation(), b.coverage, b.energy_remaining);
+                e.optimizer.nsga2.seed, session.generation(), b.coverage, b.energy_remaining);
   WriteFileAtomic(dir / "balanced.yaml", config::GainsYaml(b.gains, e.name + "-balanced", description));
 }
 

@@ -36,13 +36,13 @@ struct Report {
 void Header(Report& r) {
   const config::ExperimentConfig& e = r.e;
   r.md << "# Reproduction of \"Multi Objective UAV Network Deployment for Dynamic Fire Coverage\"\n\n"
-       << "Written by `firetrack reproduce` (experiment `" << e.name << "`, NSGA-II seed " << e.optimizer.seed
-       << ", population " << e.optimizer.population << ", " << e.optimizer.generations << " generations, "
+       << "Written by `firetrack reproduce` (experiment `" << e.name << "`, NSGA-II seed " << e.optimizer.nsga2.seed
+       << ", population " << e.optimizer.nsga2.population << ", " << e.optimizer.generations << " generations, "
        << r.evo.evaluations << " evaluations of " << r.s.train_count << " training scenarios each; " << e.uav_count
        << " UAVs, " << e.steps << " steps of " << e.dt_s << " s; kinematic dynamics, Table I energy).\n\n";
   if (!e.optimizer.initial_gains.empty()) {
     r.md << "Initial population: "
-         << static_cast<std::size_t>(e.optimizer.population) - config::InitialCount(e.optimizer)
+         << static_cast<std::size_t>(e.optimizer.nsga2.population) - config::InitialCount(e.optimizer)
          << " random individuals drawn from the seed, plus the gains";
     for (const std::string& g : e.optimizer.initial_gains) r.md << " `" << g << "`";
     if (!e.optimizer.initial_field_scales.empty()) {
@@ -164,7 +164,7 @@ void Discussion(Report& r) {
        << " (mean over the run: " << Pct(s.ablation.coverage_mean_centroid) << " against "
        << Pct(s.ablation.coverage_mean_nearest) << "). The gains were evolved for the nearest-point rule.\n"
        << "- **Optimiser.** We use pagmo's NSGA-II with the paper's population, generations, crossover and mutation "
-          "rates; the distribution indices (eta_c " << e.optimizer.eta_c << ", eta_m " << e.optimizer.eta_m
+          "rates; the distribution indices (eta_c " << e.optimizer.nsga2.eta_c << ", eta_m " << e.optimizer.nsga2.eta_m
        << ") and the seed are ours, as the paper gives none"
        << (e.optimizer.initial_gains.empty()
                ? std::string(".")

@@ -19,8 +19,8 @@ void WriteEvolutionOutputs(const std::filesystem::path& dir, const optimizer::Ev
   for (const optimizer::Individual& i : front) fig.front.push_back({i.coverage, i.energy_remaining});
   fig.balanced = balanced;
   fig.title = "NSGA-II front, " + e.name + " experiment, generation " + std::to_string(session.generation());
-  fig.subtitle = "population " + std::to_string(e.optimizer.population) + ", seed " +
-                 std::to_string(e.optimizer.seed) + ", mean over " + std::to_string(e.train_scenarios.size()) +
+  fig.subtitle = "population " + std::to_string(e.optimizer.nsga2.population) + ", seed " +
+                 std::to_string(e.optimizer.nsga2.seed) + ", mean over " + std::to_string(e.train_scenarios.size()) +
                  " training scenarios, " + std::to_string(e.uav_count) + " UAVs, " + std::to_string(e.steps) + " steps, " +
                  sim::DynamicsName(e.dynamics) + ", " + sim::EnergyModelName(e.energy) + " energy";
   plot::RenderFrontFigure(fig, dir / "front.png", dir / "front.svg");

@@ -13,8 +13,8 @@ namespace firetrack::workflow {
 Written Evolve(const EvolveRequest& o, const ProgressSink& say) {
   config::ExperimentConfig e = config::ReadExperiment(o.experiment);
   if (o.generations > 0) e.optimizer.generations = o.generations;
-  if (o.population > 0) e.optimizer.population = o.population;
-  if (o.seed >= 0) e.optimizer.seed = static_cast<std::uint32_t>(o.seed);
+  if (o.population > 0) e.optimizer.nsga2.population = o.population;
+  if (o.seed >= 0) e.optimizer.nsga2.seed = static_cast<std::uint32_t>(o.seed);
   if (!o.dynamics.empty()) e.dynamics = *sim::ParseDynamics(o.dynamics);
   if (!o.energy.empty()) e.energy = *sim::ParseEnergyModel(o.energy);
   if (o.steps > 0) e.steps = o.steps;

@@ -87,7 +87,7 @@ Written Reproduce(const ReproduceRequest& o, const ProgressSink& say) {
   const optimizer::Individual& balanced = evo.front.at(static_cast<std::size_t>(evo.balanced));
   output::WriteFileAtomic(out / "balanced.yaml", config::GainsYaml(balanced.gains, e.name + "-balanced",
                                                            "balanced solution of firetrack reproduce, experiment " +
-                                                               e.name + ", seed " + std::to_string(e.optimizer.seed)));
+                                                               e.name + ", seed " + std::to_string(e.optimizer.nsga2.seed)));
 
   // 2. Every other run in one batch: the plan's job table.
   const auto fire_start = Clock::now();

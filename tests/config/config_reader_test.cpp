@@ -153,13 +153,13 @@ TEST(ExperimentTest, PaperExperimentCarriesThePapersSettings) {
   EXPECT_EQ(e.train_scenarios, (std::vector<std::string>{"train-1", "train-2", "train-3"}));
   EXPECT_EQ(e.test_scenarios, (std::vector<std::string>{"test-1", "test-2", "test-3"}));
   EXPECT_EQ(e.ablation_uav_count, 8);
-  EXPECT_EQ(e.optimizer.population, 20);
+  EXPECT_EQ(e.optimizer.nsga2.population, 20);
   EXPECT_EQ(e.optimizer.generations, 20);
-  EXPECT_EQ(e.optimizer.crossover_probability, 0.95);
-  EXPECT_EQ(e.optimizer.mutation_probability, 0.05);
-  EXPECT_EQ(e.optimizer.eta_c, 10.0);
-  EXPECT_EQ(e.optimizer.eta_m, 50.0);
-  EXPECT_EQ(e.optimizer.seed, 9u);
+  EXPECT_EQ(e.optimizer.nsga2.crossover_probability, 0.95);
+  EXPECT_EQ(e.optimizer.nsga2.mutation_probability, 0.05);
+  EXPECT_EQ(e.optimizer.nsga2.eta_c, 10.0);
+  EXPECT_EQ(e.optimizer.nsga2.eta_m, 50.0);
+  EXPECT_EQ(e.optimizer.nsga2.seed, 9u);
   EXPECT_EQ(e.optimizer.initial_gains, std::vector<std::string>{"hand-tuned"});
 }
 
@@ -169,8 +169,8 @@ TEST(ExperimentTest, DefaultsAreThePaperExperiment) {
   EXPECT_EQ(parsed.uav_count, paper.uav_count);
   EXPECT_EQ(parsed.train_scenarios, paper.train_scenarios);
   EXPECT_EQ(parsed.test_scenarios, paper.test_scenarios);
-  EXPECT_EQ(parsed.optimizer.population, paper.optimizer.population);
-  EXPECT_EQ(parsed.optimizer.eta_m, paper.optimizer.eta_m);
+  EXPECT_EQ(parsed.optimizer.nsga2.population, paper.optimizer.nsga2.population);
+  EXPECT_EQ(parsed.optimizer.nsga2.eta_m, paper.optimizer.nsga2.eta_m);
 }
 
 TEST(ExperimentTest, FieldModeAppliesToEveryScenarioOrLeavesEachItsOwn) {

@@ -174,13 +174,13 @@ TEST(ParamDefaultsTest, AnExperimentFileWithOnlyItsNameIsTheDefaultExperiment) {
   EXPECT_SAME(r, d, train_scenarios);
   EXPECT_SAME(r, d, test_scenarios);
   EXPECT_SAME(r, d, ablation_uav_count);
-  EXPECT_SAME(r, d, optimizer.population);
+  EXPECT_SAME(r, d, optimizer.nsga2.population);
   EXPECT_SAME(r, d, optimizer.generations);
-  EXPECT_SAME(r, d, optimizer.crossover_probability);
-  EXPECT_SAME(r, d, optimizer.mutation_probability);
-  EXPECT_SAME(r, d, optimizer.eta_c);
-  EXPECT_SAME(r, d, optimizer.eta_m);
-  EXPECT_SAME(r, d, optimizer.seed);
+  EXPECT_SAME(r, d, optimizer.nsga2.crossover_probability);
+  EXPECT_SAME(r, d, optimizer.nsga2.mutation_probability);
+  EXPECT_SAME(r, d, optimizer.nsga2.eta_c);
+  EXPECT_SAME(r, d, optimizer.nsga2.eta_m);
+  EXPECT_SAME(r, d, optimizer.nsga2.seed);
   EXPECT_SAME(r, d, optimizer.initial_gains);
 }
 
