@@ -1,10 +1,10 @@
 #include "config/evolution_settings.hpp"
 
-#include <sstream>
 #include <string>
 
 #include "config/config_reader.hpp"
 #include "config/experiment_schema.hpp"
+#include "core/fingerprint.hpp"
 #include "core/param_table.hpp"
 
 namespace firetrack::config {
@@ -23,20 +23,15 @@ optimizer::EvolutionSettings EvolutionSettingsOf(const ExperimentConfig& e) {
       s.initial_names.push_back(o.initial_gains[i] + "*" + core::FormatNumber(scale));
     }
   }
-  std::ostringstream problem;
-  problem.precision(17);
-  problem << "experiment=" << e.name << ";train=";
-  for (const std::string& name : e.train_scenarios) problem << name << ",";
-  problem << ";uavs=" << e.uav_count << ";steps=" << e.steps << ";dt=" << e.dt_s;
-  // Kinematic, idealised runs keep the fingerprint they always had; other flights are named.
-  if (e.dynamics != sim::Dynamics::kKinematic || e.energy != sim::EnergyModel::kIdealised) {
-    problem << ";dynamics=" << sim::DynamicsName(e.dynamics) << ";energy=" << sim::EnergyModelName(e.energy);
-  }
-  // Likewise the field mode, when the experiment sets one; rigid-body runs now score a
-  // crashed UAV's unspent energy as spent, which an older checkpoint did not.
-  if (const auto field_mode = ExperimentFieldMode(e)) problem << ";field_mode=" << sim::FieldModeName(*field_mode);
-  if (e.dynamics == sim::Dynamics::kRigidBody) problem << ";crashed_energy=spent";
-  s.problem = problem.str();
+  core::Fingerprint problem("experiment");
+  problem.Add("name", e.name);
+  for (const std::string& name : e.train_scenarios) problem.Add("train", name);
+  problem.Add("uavs", e.uav_count).Add("steps", e.steps).Add("dt", e.dt_s);
+  problem.Add("dynamics", sim::DynamicsName(e.dynamics)).Add("energy", sim::EnergyModelName(e.energy));
+  if (const auto field_mode = ExperimentFieldMode(e)) problem.Add("field_mode", sim::FieldModeName(*field_mode));
+  // Rigid-body runs score a crashed UAV's unspent energy as spent.
+  if (e.dynamics == sim::Dynamics::kRigidBody) problem.Add("crashed_energy", "spent");
+  s.problem = problem.text();
   return s;
 }
 

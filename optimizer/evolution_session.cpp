@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "core/fingerprint.hpp"
 #include "core/error.hpp"
 #include "core/text.hpp"
 #include "optimizer/checkpoint_format.hpp"
@@ -145,14 +145,12 @@ std::shared_ptr<const BatchFitness> Shared(BatchFitness fitness) {
 }  // namespace
 
 std::string Fingerprint(const EvolutionSettings& s) {
-  std::ostringstream f;
-  f.precision(17);
   const Nsga2Settings& o = s.nsga2;
-  f << s.problem << ";population=" << o.population << ";cr=" << o.crossover_probability
-    << ";m=" << o.mutation_probability << ";eta_c=" << o.eta_c << ";eta_m=" << o.eta_m << ";seed=" << o.seed
-    << ";initial=";
-  for (const std::string& g : s.initial_names) f << g << ",";
-  return f.str();
+  core::Fingerprint f(s.problem);
+  f.Add("population", o.population).Add("cr", o.crossover_probability).Add("m", o.mutation_probability);
+  f.Add("eta_c", o.eta_c).Add("eta_m", o.eta_m).Add("seed", o.seed);
+  for (const std::string& g : s.initial_names) f.Add("initial", g);
+  return f.text();
 }
 
 EvolutionSession::EvolutionSession(const EvolutionSettings& settings, std::unique_ptr<Nsga2Driver> driver,

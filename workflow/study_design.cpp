@@ -8,6 +8,7 @@
 
 #include "config/config_reader.hpp"
 #include "core/error.hpp"
+#include "core/fingerprint.hpp"
 #include "core/param_table.hpp"
 #include "sensitivity/morris.hpp"
 #include "sensitivity/noise_floor.hpp"
@@ -130,28 +131,17 @@ Design MakeDesign(const StudyConfig& c, const std::vector<double>& base_values) 
 }
 
 std::string Fingerprint(const StudyConfig& c, const Design& d, const std::vector<std::string>& outputs) {
-  // Appends, not operator+ chains: GCC 12 at -O3 warns falsely (-Wrestrict) on those.
-  std::string text = config::StudyMethodName(c.method);
-  const auto word = [&text](const std::string& key, const std::string& value) {
-    text += ' ';
-    text += key;
-    text += ' ';
-    text += value;
-  };
-  word("model", std::to_string(static_cast<int>(c.model)));
-  for (const std::string& s : c.scenarios) word("scenario", s);
-  word("gains", c.gains);
-  word("airframe", c.airframe);
-  word("uavs", std::to_string(c.uav_count));
-  word("steps", std::to_string(c.steps));
-  word("energy", std::to_string(static_cast<int>(c.energy)));
-  word("replicates", std::to_string(c.replicates));
-  for (sim::Dynamics dyn : c.dynamics) word("dynamics", std::to_string(static_cast<int>(dyn)));
-  for (const std::string& o : outputs) word("output", o);
+  core::Fingerprint f(config::StudyMethodName(c.method));
+  f.Add("model", static_cast<int>(c.model));
+  for (const std::string& s : c.scenarios) f.Add("scenario", s);
+  f.Add("gains", c.gains).Add("airframe", c.airframe).Add("uavs", c.uav_count).Add("steps", c.steps);
+  f.Add("energy", static_cast<int>(c.energy)).Add("replicates", c.replicates);
+  for (sim::Dynamics dyn : c.dynamics) f.Add("dynamics", static_cast<int>(dyn));
+  for (const std::string& o : outputs) f.Add("output", o);
   for (const std::vector<double>& row : d.run_rows) {
-    for (double v : row) word("x", std::to_string(std::bit_cast<std::uint64_t>(v)));
+    for (double v : row) f.Add("x", std::bit_cast<std::uint64_t>(v));
   }
-  return text;
+  return f.text();
 }
 
 void CheckDesign(const StudyConfig& c, const sim::StudyBase& base, const Design& d) {

@@ -123,8 +123,8 @@ TEST(EvolutionSessionTest, TheFingerprintNamesTheProblemTheSettingsAndTheWarmSta
   EvolutionSettings s = Settings(3);
   s.initial_names = {"hand-tuned"};
   const std::string f = Fingerprint(s);
-  EXPECT_EQ(f.rfind("experiment=zdt1;population=12;", 0), 0u) << f;
-  EXPECT_NE(f.find(";seed=5;initial=hand-tuned,"), std::string::npos) << f;
+  EXPECT_EQ(f.rfind("experiment=zdt1 population 12 cr ", 0), 0u) << f;
+  EXPECT_NE(f.find(" seed 5 initial hand-tuned"), std::string::npos) << f;
   s.nsga2.eta_m = 20.0;
   EXPECT_NE(Fingerprint(s), f);
 }
@@ -267,7 +267,7 @@ TEST_F(CheckpointRefusalTest, AResealedEngineOutsideItsRangeIsRefused) {
 }
 
 TEST_F(CheckpointRefusalTest, AnotherRunsFingerprintIsRefusedOnItsLine) {
-  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, "seed=5;", "seed=6;")));
+  const std::string message = Refusal(test::Reseal(test::ReplaceOnce(body_, "%20seed%205", "%20seed%206")));
   EXPECT_EQ(message.rfind("memory:2: key '--resume': the checkpoint belongs to another run", 0), 0u) << message;
 }
 
