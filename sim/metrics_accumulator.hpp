@@ -17,7 +17,7 @@
 namespace firetrack::sim {
 
 /// What the accumulator needs of the run beyond its fleet size.
-struct MetricsAccumulatorParams {
+struct MetricsAccumulatorOptions {
   double max_speed_mps = 5.0;    // the field's horizontal saturation (PotentialFieldParams) [m/s]
   bool sample_tilts = false;     // rigid body: keep every step-end tilt for the percentiles
   const SteadyPowerCurve* steady_power = nullptr;  // rigid body, physical energy: the airframe's
@@ -28,7 +28,7 @@ struct MetricsAccumulatorParams {
 
 class MetricsAccumulator {
  public:
-  explicit MetricsAccumulator(int uav_count, const MetricsAccumulatorParams& params = {})
+  explicit MetricsAccumulator(int uav_count, const MetricsAccumulatorOptions& params = {})
       : params_(params), per_uav_(uav_count), chatter_(uav_count), v_sp_prev_W_(uav_count, core::Vec2::Zero()) {}
 
   /// The motion of one step: `was_live[i]` says UAV i was live at its start, dp_W[i] is its
@@ -62,7 +62,7 @@ class MetricsAccumulator {
     double steady_sum_w = 0.0; // sum of the steady-flight power over the flown steps [W]
   };
 
-  MetricsAccumulatorParams params_;
+  MetricsAccumulatorOptions params_;
   std::vector<UavSummary> per_uav_;
   std::vector<Chatter> chatter_;
   std::vector<core::Vec2> v_sp_prev_W_;  // per UAV: the last step's horizontal setpoint [m/s]

@@ -49,7 +49,7 @@ double Mean(const std::vector<double>& v) {
 }
 
 // Adds the job of `key` unless the plan has it already (a reduced fleet equal to the main one).
-void Add(ReproductionPlan& plan, const PlanKey& key, const ReproductionSettings& s) {
+void Add(ReproductionPlan& plan, const PlanKey& key, const ReproductionOptions& s) {
   if (std::find(plan.keys.begin(), plan.keys.end(), key) != plan.keys.end()) return;
   Job job;
   job.scenario = key.scenario;
@@ -224,7 +224,7 @@ double SpreadOfMeans(const RunContext& context, const ReproductionPlan& plan, co
   return SampleSd(means);
 }
 
-FleetSummary SummariseFleet(const RunContext& context, const ReproductionSettings& s, const ReproductionPlan& plan,
+FleetSummary SummariseFleet(const RunContext& context, const ReproductionOptions& s, const ReproductionPlan& plan,
                             const std::vector<RunResult>& results, int uavs, bool main) {
   FleetSummary f;
   f.uav_count = uavs;
@@ -298,7 +298,7 @@ std::size_t ReproductionPlan::Index(const PlanKey& key) const {
   return static_cast<std::size_t>(it - keys.begin());
 }
 
-ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionSettings& s) {
+ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionOptions& s) {
   ReproductionPlan plan;
   const std::size_t n = context.scenario_count();
   if (s.replicates < 1 || s.rigid_replicates < 1) {
@@ -328,7 +328,7 @@ ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionS
   return plan;
 }
 
-ReproductionSummary SummariseReproduction(const RunContext& context, const ReproductionSettings& settings,
+ReproductionSummary SummariseReproduction(const RunContext& context, const ReproductionOptions& settings,
                                           const ReproductionPlan& plan, const std::vector<RunResult>& results) {
   ReproductionSummary r;
   for (std::size_t i = 0; i < context.scenario_count(); ++i) r.scenarios.push_back(context.scenario(i).name);

@@ -18,7 +18,7 @@
 
 namespace firetrack::sim {
 
-struct ReproductionSettings {
+struct ReproductionOptions {
   int uav_count = 15;                 // the experiment's fleet
   int ablation_uav_count = 8;         // the reduced fleet (may equal uav_count)
   std::size_t train_count = 3;        // the context's first train_count scenarios are the training set
@@ -64,7 +64,7 @@ struct ReproductionPlan {
 /// (the main fleet also with field_mode smooth when settings.smooth_rigid_body). Each run
 /// settings.replicates (kinematic) or settings.rigid_replicates (rigid body) times, replicates
 /// 0, 1, ... of the launch jitter; the field mode of the others is the scenario's.
-ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionSettings& settings);
+ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionOptions& settings);
 
 /// The numbers of one run that the report's kinematic tables show: means over its replicates
 /// (replicate 0 alone when there is one), and their sample standard deviations.
@@ -155,7 +155,7 @@ struct ReproductionSummary {
 };
 
 /// The report's numbers from the plan's results (results[i] belongs to plan.batch[i]).
-ReproductionSummary SummariseReproduction(const RunContext& context, const ReproductionSettings& settings,
+ReproductionSummary SummariseReproduction(const RunContext& context, const ReproductionOptions& settings,
                                           const ReproductionPlan& plan, const std::vector<RunResult>& results);
 
 }  // namespace firetrack::sim

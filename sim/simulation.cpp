@@ -90,7 +90,7 @@ void Record(const RunModel& m, RunState& d) {
 
 // What the metrics need of the run: the field's saturation, the step, the wind on the UAVs
 // and, rigid body, the tilts and the steady-flight power curve.
-MetricsAccumulatorParams MetricsParamsOf(const RunModel& m) {
+MetricsAccumulatorOptions MetricsParamsOf(const RunModel& m) {
   const bool rigid = m.flight().dynamics == Dynamics::kRigidBody;
   return {.max_speed_mps = m.scenario().control.max_speed_mps,
           .sample_tilts = rigid,

@@ -92,7 +92,7 @@ Written Reproduce(const ReproduceRequest& o, const ProgressSink& say) {
   // 2. Every other run in one batch: the plan's job table.
   const auto fire_start = Clock::now();
   sim::RunContext context;
-  sim::ReproductionSettings settings{e.uav_count, e.ablation_uav_count, e.train_scenarios.size(), balanced.gains,
+  sim::ReproductionOptions settings{e.uav_count, e.ablation_uav_count, e.train_scenarios.size(), balanced.gains,
                                      in.hand_tuned, !o.kinematic_only, {}, !o.no_replay};
   settings.replicates = o.replicates;
   settings.rigid_replicates = o.rigid_body_replicates;

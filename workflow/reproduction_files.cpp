@@ -8,7 +8,7 @@
 namespace firetrack::workflow {
 
 void RenderReproductionFigures(const std::filesystem::path& dir, const sim::RunContext& context,
-                               const sim::ReproductionSettings& settings, const sim::ReproductionPlan& plan,
+                               const sim::ReproductionOptions& settings, const sim::ReproductionPlan& plan,
                                const std::vector<sim::RunResult>& results) {
   for (std::size_t j = 0; j < plan.batch.size(); ++j) {
     const sim::PlanKey& key = plan.keys[j];

@@ -13,7 +13,7 @@ namespace firetrack::workflow {
 /// balanced gains at the nearest-point rule (STEM.png/.svg, FigureStem) and the energy figure
 /// of every completed rigid-body run of the main fleet (energy-STEM.png/.svg).
 void RenderReproductionFigures(const std::filesystem::path& dir, const sim::RunContext& context,
-                               const sim::ReproductionSettings& settings, const sim::ReproductionPlan& plan,
+                               const sim::ReproductionOptions& settings, const sim::ReproductionPlan& plan,
                                const std::vector<sim::RunResult>& results);
 
 }  // namespace firetrack::workflow

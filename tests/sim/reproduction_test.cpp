@@ -15,8 +15,8 @@
 namespace firetrack::sim {
 namespace {
 
-ReproductionSettings Settings(int uavs, int ablation, bool rigid) {
-  ReproductionSettings s;
+ReproductionOptions Settings(int uavs, int ablation, bool rigid) {
+  ReproductionOptions s;
   s.uav_count = uavs;
   s.ablation_uav_count = ablation;
   s.train_count = 1;
@@ -29,7 +29,7 @@ ReproductionSettings Settings(int uavs, int ablation, bool rigid) {
 TEST(ReproductionPlanTest, OneJobPerKeyRigidBodyFirst) {
   RunContext context;
   for (const char* name : {"train-1", "test-1", "test-2"}) context.AddScenario(test::ShortScenario(name, 4, 10));
-  ReproductionSettings s = Settings(4, 2, true);
+  ReproductionOptions s = Settings(4, 2, true);
   s.airframes.assign(3, static_cast<int>(context.AddAirframe(config::ReadAirframe("paper-quad"))));
   const ReproductionPlan plan = PlanReproduction(context, s);
   // Per scenario: two rigid-body runs, nearest and centroid for both fleets, hand-tuned.
@@ -52,7 +52,7 @@ TEST(ReproductionPlanTest, AReducedFleetEqualToTheMainOneIsFlownOnce) {
   RunContext context;
   context.AddScenario(test::ShortScenario("train-1", 4, 10));
   context.AddScenario(test::ShortScenario("test-3", 4, 10));
-  ReproductionSettings s = Settings(4, 4, false);
+  ReproductionOptions s = Settings(4, 4, false);
   const ReproductionPlan plan = PlanReproduction(context, s);
   EXPECT_EQ(plan.batch.size(), 2u * 3u);  // nearest, centroid, hand-tuned
   exec::ThreadExecutor two(2);
@@ -68,7 +68,7 @@ TEST(ReproductionSummaryTest, MeansAndTheFirstMinuteComeFromTheRuns) {
   a.dt_s = b.dt_s = 2.0;
   context.AddScenario(a);
   context.AddScenario(b);
-  ReproductionSettings s = Settings(3, 2, true);
+  ReproductionOptions s = Settings(3, 2, true);
   s.airframes.assign(2, static_cast<int>(context.AddAirframe(config::ReadAirframe("paper-quad"))));
   const ReproductionPlan plan = PlanReproduction(context, s);
   exec::ThreadExecutor two(2);
@@ -105,7 +105,7 @@ TEST(ReproductionSummaryTest, ReplicatesGiveMeansAndSpreadsAndTheSmoothFieldFlie
   RunContext context;
   context.AddScenario(test::ShortScenario("train-1", 4, 60));
   context.AddScenario(test::ShortScenario("test-2", 4, 60));
-  ReproductionSettings s = Settings(4, 2, true);
+  ReproductionOptions s = Settings(4, 2, true);
   s.airframes.assign(2, static_cast<int>(context.AddAirframe(config::ReadAirframe("paper-quad"))));
   s.replicates = 3;
   s.smooth_rigid_body = true;
@@ -131,7 +131,7 @@ TEST(ReproductionSummaryTest, ReplicatesGiveMeansAndSpreadsAndTheSmoothFieldFlie
   EXPECT_EQ(r.main.nearest[1].replicates, 3);
   EXPECT_EQ(r.replicates, 3);
   // Replicate 0 flies as the plan without replicates does.
-  ReproductionSettings one = s;
+  ReproductionOptions one = s;
   one.replicates = 1;
   one.rigid_body = false;
   const ReproductionPlan single = PlanReproduction(context, one);
