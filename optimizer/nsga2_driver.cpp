@@ -144,6 +144,33 @@ double InRange(BodyLine& line, std::string_view name, double lo, double hi, bool
   return v;
 }
 
+// The population's `size` individual lines: index, pagmo ID, genes (each inside
+// [lower, upper]) and objectives; `first_line` gets the first one's line.
+void ReadIndividuals(BodyReader& in, std::uint64_t size, const std::vector<double>& lower,
+                     const std::vector<double>& upper, std::uint64_t objectives, std::uint64_t body_bytes,
+                     int& first_line, PopulationFields& population) {
+  const std::uint64_t genes = lower.size();
+  for (std::uint64_t i = 0; i < size; ++i) {
+    BodyLine line = in.Next("individual");
+    if (i == 0) first_line = line.line();
+    const std::string who = "individual " + std::to_string(i);
+    if (line.Uint("index", body_bytes) != i) line.Fail("its index is not " + std::to_string(i) + ", its place");
+    population.ids.push_back(line.UintField("id", std::numeric_limits<unsigned long long>::max()));
+    line.Word("x");
+    population.x.push_back(line.Doubles("genes", genes));
+    for (std::size_t g = 0; g < genes; ++g) {
+      const double v = population.x.back()[g];
+      if (v < lower[g] || v > upper[g]) {
+        line.Fail("gene " + std::to_string(g + 1) + " of " + who + " is outside [" + std::to_string(lower[g]) +
+                  ", " + std::to_string(upper[g]) + "]");
+      }
+    }
+    line.Word("f");
+    population.f.push_back(line.Doubles("objectives", objectives));
+    line.Done();
+  }
+}
+
 }  // namespace
 
 Nsga2Driver::Nsga2Driver(const FitnessProblem& problem, const Nsga2Settings& s, std::string fingerprint,
@@ -235,25 +262,7 @@ Nsga2Driver Nsga2Driver::Deserialize(const std::string& text, std::shared_ptr<co
   at.population_engine = line.line();
   population.engine = ReadEngine(line);
 
-  for (std::uint64_t i = 0; i < size; ++i) {
-    line = in.Next("individual");
-    if (i == 0) at.first_individual = line.line();
-    const std::string who = "individual " + std::to_string(i);
-    if (line.Uint("index", body_bytes) != i) line.Fail("its index is not " + std::to_string(i) + ", its place");
-    population.ids.push_back(line.UintField("id", std::numeric_limits<unsigned long long>::max()));
-    line.Word("x");
-    population.x.push_back(line.Doubles("genes", genes));
-    for (std::size_t g = 0; g < genes; ++g) {
-      const double v = population.x.back()[g];
-      if (v < lower[g] || v > upper[g]) {
-        line.Fail("gene " + std::to_string(g + 1) + " of " + who + " is outside [" + std::to_string(lower[g]) +
-                  ", " + std::to_string(upper[g]) + "]");
-      }
-    }
-    line.Word("f");
-    population.f.push_back(line.Doubles("objectives", objectives));
-    line.Done();
-  }
+  ReadIndividuals(in, size, lower, upper, objectives, body_bytes, at.first_individual, population);
 
   line = in.Next("records");
   at.records = line.line();

@@ -11,7 +11,7 @@ are skipped) for:
     `design.md sections 7 to 9` (every number named), and `docs/design.md, "Title"`: the
     number must be one of docs/design.md's `## N. Title` headings, the title one of its
     headings;
-  - a titled part of another document, `docs/NAME.md, "Title"` (or without the comma): a
+  - a titled part of another document, `docs/<name>.md, "Title"` (or without the comma): a
     heading of that file, or a bold lead-in (`**Title ...**`), must start with the title;
   - a leftover `docs/design.md section N` (or `docs/design.md section N`): the starting specification is
     not in the repository, so every such citation is broken (cite docs/design.md section N,
