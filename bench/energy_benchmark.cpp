@@ -125,13 +125,13 @@ class TimedObserver final : public core::PhysicsObserver {
     }
     clock_ns_ = std::chrono::duration<double, std::nano>(C::now() - start).count() / kProbes;
   }
-  void OnPhysicsStep(int uav, const core::RigidBodyState& x, double h_s) override {
+  void OnPhysicsStep(int uav, const core::RigidBodyState& x, const core::Vec3& wind_W, double h_s) override {
     if (++calls_ % kEvery != 0) {
-      inner_.OnPhysicsStep(uav, x, h_s);
+      inner_.OnPhysicsStep(uav, x, wind_W, h_s);
       return;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    inner_.OnPhysicsStep(uav, x, h_s);
+    inner_.OnPhysicsStep(uav, x, wind_W, h_s);
     const auto t1 = std::chrono::steady_clock::now();
     timed_ns_ += std::chrono::duration<double, std::nano>(t1 - t0).count();
     ++timed_;
@@ -196,7 +196,7 @@ void BM_EnergyShareInOneRun(benchmark::State& state) {
 class Recorder final : public core::PhysicsObserver {
  public:
   Recorder(int uavs, long first, long last) : uavs_(uavs), first_(first), last_(last) {}
-  void OnPhysicsStep(int, const core::RigidBodyState& x, double) override {
+  void OnPhysicsStep(int, const core::RigidBodyState& x, const core::Vec3&, double) override {
     const long step = calls_++ / uavs_;
     if (step >= first_ && step < last_) states.push_back(x);
   }

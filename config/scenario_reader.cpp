@@ -23,6 +23,21 @@ void ReadSources(const Value& list, sim::Scenario& s) {
   }
 }
 
+constexpr std::size_t kMaxGusts = 1000;
+
+/// rigid_body.gusts: 0 to 1000 maps of wind::GustParamTable's keys.
+void ReadGusts(const Value& list, sim::Scenario& s) {
+  s.rigid_body.gusts.clear();
+  for (const Value& item : list.AsList(0, kMaxGusts)) {
+    detail::MapReader m(item);
+    detail::GivenKeys unused;
+    wind::GustParams gust;
+    detail::ReadEntries(m, wind::GustParamTable(), "", gust, unused);
+    m.Finish();
+    s.rigid_body.gusts.push_back(gust);
+  }
+}
+
 }  // namespace
 
 sim::Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
@@ -30,7 +45,7 @@ sim::Scenario ParseScenario(const std::string& yaml_text, const std::string& fil
     const Value root = detail::LoadRoot(yaml_text, &file);
     sim::Scenario s;
     s.source = file;
-    detail::ReadSchema(root, sim::ScenarioSchema(), s, {{"fire.sources", ReadSources}});
+    detail::ReadSchema(root, sim::ScenarioSchema(), s, {{"fire.sources", ReadSources}, {"rigid_body.gusts", ReadGusts}});
     // The airframe it names is read now, in a kinematic run too (a bad one is bad input).
     const YAML::Node rigid_body = root.node()["rigid_body"];
     if (rigid_body && rigid_body.IsMap() && rigid_body["airframe"]) {

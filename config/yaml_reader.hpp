@@ -242,22 +242,33 @@ void CheckSupersededKeys(const core::ParamTable<S>& schema, const GivenKeys& giv
 /// (required when one of its keys is); unknown keys are errors; an optional key and the key
 /// it supersedes must not both be given; then the schema's derivations, then its checks
 /// between keys, each blamed on the last-given key involved.
+/// Reads section `section` of the schema from `m` (the map it names): its entries, then the
+/// sections nested in it ("rigid_body.turbulence" inside "rigid_body"), each as a map.
+template <class S>
+void ReadSectionMap(MapReader& m, const core::ParamTable<S>& schema, const std::string& section,
+                    const std::vector<std::string>& sections, S& s, GivenKeys& given,
+                    const std::vector<CustomReader<S>>& custom) {
+  ReadEntries(m, schema, section, s, given, custom);
+  const std::string prefix = section.empty() ? "" : section + ".";
+  for (const std::string& child : sections) {
+    if (child.empty() || child.size() <= prefix.size() || child.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string key = child.substr(prefix.size());
+    if (key.find('.') != std::string::npos) continue;  // nested deeper: read by its own parent
+    bool required = false;
+    for (const core::ParamEntry<S>& e : schema.entries()) required = required || (e.section == child && e.required);
+    const Given v = m.Section(key, required ? Presence::kRequired : Presence::kOptional, [&](MapReader& inner) {
+      ReadSectionMap(inner, schema, child, sections, s, given, custom);
+    });
+    if (v) given.Add(child, *v);
+  }
+}
+
 template <class S>
 void ReadSchema(const Value& root, const core::ParamTable<S>& schema, S& s,
                 const std::vector<CustomReader<S>>& custom = {}) {
   MapReader top(root, &schema.renames());
   GivenKeys given;
-  for (const std::string& section : schema.Sections()) {
-    if (section.empty()) {
-      ReadEntries(top, schema, section, s, given, custom);
-      continue;
-    }
-    bool required = false;
-    for (const core::ParamEntry<S>& e : schema.entries()) required = required || (e.section == section && e.required);
-    const Given v = top.Section(section, required ? Presence::kRequired : Presence::kOptional,
-                                [&](MapReader& m) { ReadEntries(m, schema, section, s, given, custom); });
-    if (v) given.Add(section, *v);
-  }
+  ReadSectionMap(top, schema, "", schema.Sections(), s, given, custom);
   top.Finish();
   CheckSupersededKeys(schema, given, root);
   schema.ApplyDerivations(s);

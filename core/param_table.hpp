@@ -288,12 +288,20 @@ class ParamTable {
     return e;
   }
 
-  /// Appends the entries, renames and checks of `sub`, reached through `proj`.
+  /// Appends the entries, renames and checks of `sub`, reached through `proj`. A non-empty
+  /// `into` nests sub's sections inside it: section "turbulence" into "rigid_body" becomes
+  /// "rigid_body.turbulence" (a YAML map inside the map rigid_body), and the key paths of
+  /// sub's supersessions and of its checks' verdicts gain the prefix too.
   template <class T, class Proj>
-  ParamTable& Embed(const ParamTable<T>& sub, Proj proj) {
+  ParamTable& Embed(const ParamTable<T>& sub, Proj proj, const std::string& into = "") {
+    const auto nest = [into](const std::string& path) { return into.empty() ? path : into + "." + path; };
     for (const ParamEntry<T>& from : sub.entries()) {
       Entry e;
       static_cast<ParamFacts&>(e) = static_cast<const ParamFacts&>(from);
+      if (!into.empty()) {
+        e.section = from.section.empty() ? into : nest(from.section);
+        if (!e.supersedes.empty()) e.supersedes = nest(e.supersedes);
+      }
       if (from.get) e.get = [f = from.get, proj](const S& s, int i) { return f(std::invoke(proj, s), i); };
       if (from.set) e.set = [f = from.set, proj](S& s, int i, double v) { f(std::invoke(proj, s), i, v); };
       if (from.get_unsigned) {
@@ -312,7 +320,13 @@ class ParamTable {
     }
     for (const auto& rename : sub.renames()) renames_.push_back(rename);
     for (const auto& check : sub.checks()) {
-      checks_.push_back([check, proj](const S& s) { return check(std::invoke(proj, s)); });
+      checks_.push_back([check, proj, nest](const S& s) {
+        Verdict v = check(std::invoke(proj, s));
+        if (v) {
+          for (std::string& key : v->keys) key = nest(key);
+        }
+        return v;
+      });
     }
     for (const auto& derive : sub.derivations()) {
       derivations_.push_back([derive, proj](S& s) { derive(std::invoke(proj, s)); });

@@ -12,9 +12,10 @@ class PhysicsObserver {
   virtual ~PhysicsObserver() = default;
   /// Called once per physics step for every live UAV, after its rotor speeds for the step
   /// are set and before the step is integrated: `state` holds the pose and velocities at
-  /// the start of the step and the rotor speeds whose thrust acts during it; h_s is the
-  /// step [s]. A UAV that crashes stops being reported from the step after.
-  virtual void OnPhysicsStep(int uav, const RigidBodyState& state, double h_s) = 0;
+  /// the start of the step and the rotor speeds whose thrust acts during it; wind_W is the
+  /// air velocity at the UAV during the step (world frame [m/s]), the one its drag sees;
+  /// h_s is the step [s]. A UAV that crashes stops being reported from the step after.
+  virtual void OnPhysicsStep(int uav, const RigidBodyState& state, const Vec3& wind_W, double h_s) = 0;
 };
 
 }  // namespace firetrack::core

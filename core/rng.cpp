@@ -19,6 +19,18 @@ double Rng::Normal(double mean, double sd) {
   return mean + sd * z;
 }
 
+void Rng::StandardNormalPair(double& a, double& b) {
+  double x = 0.0, y = 0.0, r2 = 0.0;
+  do {
+    x = 2.0 * Uniform01() - 1.0;
+    y = 2.0 * Uniform01() - 1.0;
+    r2 = x * x + y * y;
+  } while (r2 >= 1.0 || r2 == 0.0);
+  const double scale = std::sqrt(-2.0 * std::log(r2) / r2);
+  a = x * scale;
+  b = y * scale;
+}
+
 double Rng::TruncatedNormal(double mean, double sd, double lo, double hi) {
   if (!(lo <= hi)) throw std::invalid_argument("TruncatedNormal: need lo <= hi");
   // A draw this far from a window that contains the mean is practically impossible; the cap

@@ -18,6 +18,10 @@ class Rng {
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform01(); }
   /// Normal(mean, sd) by Box-Muller; every call consumes exactly two engine outputs.
   double Normal(double mean, double sd);
+  /// Two independent standard normals by Marsaglia's polar method (no trigonometry: about
+  /// half the cost of two Normal calls); consumes two engine outputs per try, 1.27 tries on
+  /// average.
+  void StandardNormalPair(double& a, double& b);
   /// Normal(mean, sd) redrawn until inside [lo, hi]; requires lo <= hi.
   double TruncatedNormal(double mean, double sd, double lo, double hi);
 

@@ -41,6 +41,9 @@ void CheckParams(const RigidBodyFleetParams& p) {
   }
   core::ValidateAirframeParams(p.airframe, "RigidBodyFleet");
   if (!p.wind_W.allFinite()) Invalid("wind_W must be finite");
+  if (!(p.wind_sample_hz >= 1.0 && p.wind_sample_hz <= kMaxPhysicsHz)) {
+    Invalid("wind_sample_hz must be in [1, 10000], got " + core::FormatNumber(p.wind_sample_hz));
+  }
 }
 
 // Pools sized for every UAV touching the ground and every pair of UAVs touching at once.
@@ -116,6 +119,7 @@ struct RigidBodyFleet::Impl {
   const RigidBodyFleetParams params_;
   core::FlightController& controller_;
   core::PhysicsObserver* observer_ = nullptr;
+  core::WindSource* wind_source_ = nullptr;
 
   // Derived constants.
   std::array<double, 4> rotor_x_m_{};  // hub x in B, order FR, RL, FL, RR [m]
@@ -127,6 +131,7 @@ struct RigidBodyFleet::Impl {
   int n_ = 0;
   std::vector<core::RigidBodyState> states_;  // per UAV, after the last physics step
   std::vector<char> live_;                    // per UAV: its body is in the world_
+  std::vector<core::Vec3> wind_W_;            // per UAV: the air velocity it flies through
   std::vector<char> ground_hit_;              // per UAV: touched the ground in this physics step
   std::vector<double> cos_tilt_min_;          // per UAV: cosine of max_tilt_rad_
   std::vector<double> max_tilt_rad_;          // per UAV: largest tilt since Launch [rad]
@@ -135,6 +140,7 @@ struct RigidBodyFleet::Impl {
   std::vector<UavPair> touching_pairs_;       // the pairs with touching_ set
   std::vector<UavPair> new_contacts_;         // of the last Advance
   long physics_steps_ = 0;
+  long wind_every_ = 1;       // physics steps per wind sample
   double h_s_ = 0.0;          // physics step of the last Advance [s]
   double motor_alpha_ = 0.0;  // 1 - exp(-h / tau): exact first-order lag over one step
 };
@@ -150,6 +156,7 @@ RigidBodyFleet::Impl::Impl(const RigidBodyFleetParams& p, core::FlightController
   }
   drag_side_kg_m_ = 0.5 * a.air_density_kg_m3 * a.drag_area_side_m2;
   drag_top_kg_m_ = 0.5 * a.air_density_kg_m3 * a.drag_area_top_m2;
+  wind_every_ = std::max(1L, std::lround(p.physics_hz / p.wind_sample_hz));
 }
 
 void RigidBodyFleet::Impl::Launch(std::span<const core::UavState> uavs) {
@@ -162,6 +169,7 @@ void RigidBodyFleet::Impl::Launch(std::span<const core::UavState> uavs) {
   const double w_hover = a.HoverRotorSpeed_rad_s();
   states_.assign(n_, core::RigidBodyState{});
   live_.assign(n_, 0);
+  wind_W_.assign(n_, params_.wind_W);
   ground_hit_.assign(n_, 0);
   cos_tilt_min_.assign(n_, 1.0);
   max_tilt_rad_.assign(n_, 0.0);
@@ -202,6 +210,7 @@ void RigidBodyFleet::Impl::Launch(std::span<const core::UavState> uavs) {
     }
     world_->bodies.push_back(std::move(body));
     if (live_[i]) controller_.Reset(i, s);
+    if (wind_source_ != nullptr) wind_source_->Reset(i);
   }
 }
 
@@ -214,7 +223,12 @@ void RigidBodyFleet::Impl::ApplyRotorsAndDrag(int i, const core::Vec3& v_sp_W) {
   const core::Vec4 w_cmd = controller_.Update(i, s, v_sp_W, h_s_);
   core::Vec4& w = s.w_rotor_rad_s;
   w += motor_alpha_ * (w_cmd - w);
-  if (observer_ != nullptr) observer_->OnPhysicsStep(i, s, h_s_);
+  core::Vec3& wind_W = wind_W_[i];
+  if (wind_source_ != nullptr && physics_steps_ % wind_every_ == 0) {
+    wind_W = wind_source_->Sample(i, s, static_cast<double>(physics_steps_) * h_s_,
+                                  static_cast<double>(wind_every_) * h_s_);
+  }
+  if (observer_ != nullptr) observer_->OnPhysicsStep(i, s, wind_W, h_s_);
   const core::Vec4 w2 = w.cwiseAbs2();
   const core::Vec4 thrust_n = a.thrust_coefficient * w2;
 
@@ -230,7 +244,7 @@ void RigidBodyFleet::Impl::ApplyRotorsAndDrag(int i, const core::Vec3& v_sp_W) {
   const double thrust_total_n = thrust_n.sum();
 
   // Body drag against the air, world axes: F = -0.5 rho |v_air| diag(S_side, S_side, S_top) v_air.
-  const core::Vec3 v_air = s.v_WB - params_.wind_W;
+  const core::Vec3 v_air = s.v_WB - wind_W;
   const double speed = v_air.norm();
   const btVector3 f_W(R_WB[0][2] * thrust_total_n - drag_side_kg_m_ * speed * v_air.x(),
                       R_WB[1][2] * thrust_total_n - drag_side_kg_m_ * speed * v_air.y(),
@@ -388,6 +402,16 @@ void RigidBodyFleet::Advance(std::span<const core::Vec3> v_sp_W, double dt_s,
 }
 
 void RigidBodyFleet::set_observer(core::PhysicsObserver* observer) { impl_->observer_ = observer; }
+
+void RigidBodyFleet::set_wind_source(core::WindSource* wind) { impl_->wind_source_ = wind; }
+
+const core::Vec3& RigidBodyFleet::wind_W(int uav) const {
+  if (uav < 0 || uav >= impl_->n_) {
+    throw std::out_of_range("RigidBodyFleet: no UAV " + std::to_string(uav) + " of " +
+                            std::to_string(impl_->n_));
+  }
+  return impl_->wind_W_[uav];
+}
 
 std::span<const UavPair> RigidBodyFleet::new_contacts() const { return impl_->new_contacts_; }
 

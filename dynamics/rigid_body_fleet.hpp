@@ -9,7 +9,9 @@
 // handed to the controller, rotor speeds follow its commands through the exact first-order
 // motor lag, thrust k_f w^2 along z_B and the reaction torques -+k_m w^2 are applied (as one
 // central force and one torque), drag acts against v_WB - wind_W, then Bullet takes one
-// semi-implicit Euler step. After it:
+// semi-implicit Euler step. The wind is params.wind_W, or, with a core::WindSource set, the
+// source's sample for each UAV, taken every round(physics_hz / wind_sample_hz) physics steps
+// (at least every step) and held in between. After it:
 //  - contacts come from Bullet's manifolds, which Bullet computes at the start of its step
 //    (so they lag the positions by one physics step). A UAV pair comes into contact when
 //    its spheres interpenetrate (a point at distance <= 0) and stays in contact while
@@ -31,6 +33,7 @@
 #include "core/flight_controller.hpp"
 #include "core/physics_observer.hpp"
 #include "core/rigid_body_state.hpp"
+#include "core/wind_source.hpp"
 #include "dynamics/fleet_model.hpp"
 
 namespace firetrack::dynamics {
@@ -39,6 +42,8 @@ struct RigidBodyFleetParams {
   core::AirframeParams airframe;
   double physics_hz = 400.0;           // fixed physics rate [Hz], [50, 10000]; dt_s * physics_hz is rounded
   core::Vec3 wind_W = core::Vec3::Zero();  // air velocity relative to the ground, world frame [m/s]
+                                           // (without a wind source)
+  double wind_sample_hz = 50.0;  // with a wind source: its sample rate [Hz], [1, 10000]
 };
 
 class RigidBodyFleet final : public FleetModel {
@@ -65,6 +70,12 @@ class RigidBodyFleet final : public FleetModel {
   /// must outlive the fleet or be replaced first. The observer sees the same states the
   /// forces are computed from, so watching does not change the flight.
   void set_observer(core::PhysicsObserver* observer);
+  /// Takes each UAV's wind from `wind` (nullptr: params.wind_W), which must outlive the
+  /// fleet or be replaced first; set it before Launch (Launch resets its streams).
+  void set_wind_source(core::WindSource* wind);
+  /// The air velocity at UAV `uav` during the last physics step, world frame [m/s]
+  /// (params.wind_W before the first; a crashed UAV keeps its last). Throws std::out_of_range.
+  const core::Vec3& wind_W(int uav) const;
   /// Physics steps taken since Launch (sum over Advance calls of round(dt_s * physics_hz)).
   long physics_steps() const;
 

@@ -5,4 +5,4 @@ add_library(sim study.cpp deployment.cpp association.cpp soft_association.cpp bo
             flight_model.cpp physical_energy.cpp steady_flight.cpp steady_power_curve.cpp energy_ledger.cpp metrics_accumulator.cpp
             run_context.cpp job.cpp run_codec.cpp batch.cpp reproduction.cpp scenario.cpp airframe.cpp pack_mass.cpp parameter_paths.cpp
             calibration_flights.cpp)
-target_link_libraries(sim PUBLIC exec fire energy dynamics control core)
+target_link_libraries(sim PUBLIC exec fire energy dynamics control wind core)

@@ -16,7 +16,20 @@ core::Vec3 WindOnUavs_W(const Scenario& scenario) {
   return core::Vec3(speed * std::cos(theta), speed * std::sin(theta), 0.0);
 }
 
-Fleet::Fleet(const Scenario& scenario, const FlightModel& model) {
+wind::WindFieldParams WindFieldOf(const Scenario& scenario, int replicate) {
+  constexpr std::uint64_t kReplicateStride = 0x9E3779B97F4A7C15ull;  // 2^64 / golden ratio
+  constexpr std::uint64_t kTurbulenceSalt = 0xD1B54A32D192ED03ull;   // apart from the launch jitter's streams
+  wind::WindFieldParams w;
+  w.mean_W = WindOnUavs_W(scenario);
+  w.mean_direction_rad = scenario.fire.wind_direction_rad;
+  w.turbulence = scenario.rigid_body.turbulence;
+  w.shear = scenario.rigid_body.shear;
+  w.gusts = scenario.rigid_body.gusts;
+  w.seed = (scenario.fire.seed ^ kTurbulenceSalt) + kReplicateStride * static_cast<std::uint64_t>(replicate);
+  return w;
+}
+
+Fleet::Fleet(const Scenario& scenario, const FlightModel& model, int replicate) {
   if (model.dynamics == Dynamics::kKinematic) {
     if (model.energy == EnergyModel::kPhysical) {
       throw std::invalid_argument("physical energy needs rigid-body dynamics (rotor speeds and air velocities)");
@@ -31,16 +44,23 @@ Fleet::Fleet(const Scenario& scenario, const FlightModel& model) {
   p.airframe = a.physics;
   p.physics_hz = scenario.rigid_body.physics_hz;
   p.wind_W = WindOnUavs_W(scenario);
+  p.wind_sample_hz = scenario.rigid_body.wind_sample_hz;
   auto fleet = std::make_unique<dynamics::RigidBodyFleet>(p, *controller_);
+  wind_ = std::make_unique<wind::WindField>(WindFieldOf(scenario, replicate), scenario.fleet.uav_count);
+  // A constant wind is params.wind_W: no source, no cost, the bits of a run without one.
+  if (!wind_->IsConstant()) fleet->set_wind_source(wind_.get());
+  rigid_ = fleet.get();
   if (model.energy == EnergyModel::kPhysical) {
     const int sample_every = std::max(
         1, static_cast<int>(std::lround(scenario.rigid_body.physics_hz / scenario.rigid_body.power_sample_hz)));
-    physical_ = std::make_unique<PhysicalEnergy>(a, p.wind_W, scenario.fleet.uav_count, sample_every);
+    physical_ = std::make_unique<PhysicalEnergy>(a, scenario.fleet.uav_count, sample_every);
     fleet->set_observer(physical_.get());
   }
   model_ = std::move(fleet);
 }
 
 Fleet::~Fleet() = default;
+
+core::Vec3 Fleet::wind_W(int uav) const { return rigid_ != nullptr ? rigid_->wind_W(uav) : core::Vec3::Zero(); }
 
 }  // namespace firetrack::sim

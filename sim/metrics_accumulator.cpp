@@ -52,7 +52,9 @@ void MetricsAccumulator::AddMotion(std::span<const char> was_live, std::span<con
     }
     // Steady-flight power at the step's mean horizontal airspeed (vertical motion ignored).
     if (params_.steady_power != nullptr) {
-      const core::Vec2 v_air = dp_W[i].head<2>() / params_.dt_s - params_.wind_W.head<2>();
+      const core::Vec2 wind_xy = params_.wind != nullptr ? core::Vec2(params_.wind->MeanAt_W(uavs[i].p_WB.z()).head<2>())
+                                                         : core::Vec2::Zero();
+      const core::Vec2 v_air = dp_W[i].head<2>() / params_.dt_s - wind_xy;
       c.steady_sum_w += params_.steady_power->Power_w(v_air.norm());
     }
     UavSummary& s = per_uav_[i];

@@ -13,6 +13,7 @@
 #include "core/uav_state.hpp"
 #include "sim/metrics.hpp"
 #include "sim/steady_power_curve.hpp"
+#include "wind/wind_field.hpp"
 
 namespace firetrack::sim {
 
@@ -22,7 +23,9 @@ struct MetricsAccumulatorOptions {
   bool sample_tilts = false;     // rigid body: keep every step-end tilt for the percentiles
   const SteadyPowerCurve* steady_power = nullptr;  // rigid body, physical energy: the airframe's
                                                    // steady-flight power by airspeed; null: not measured
-  core::Vec3 wind_W = core::Vec3::Zero();  // the wind the UAVs feel (WindOnUavs_W), world frame [m/s]
+  const wind::WindField* wind = nullptr;  // rigid body: the UAVs' wind, whose mean wind at a UAV's
+                                          // step-end height its airspeed is taken against (turbulence
+                                          // and gusts count as unsteady); null: still air
   double dt_s = 1.0;             // the step [s], > 0
 };
 

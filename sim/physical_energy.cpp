@@ -7,9 +7,8 @@
 
 namespace firetrack::sim {
 
-PhysicalEnergy::PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_W, int uav_count,
-                               int sample_every)
-    : wind_W_(wind_W), batteries_(airframe.battery, uav_count),
+PhysicalEnergy::PhysicalEnergy(const Airframe& airframe, int uav_count, int sample_every)
+    : batteries_(airframe.battery, uav_count),
       sample_every_(sample_every) {
   if (sample_every < 1) {
     throw std::invalid_argument("PhysicalEnergy: sample_every must be >= 1, got " + std::to_string(sample_every));
@@ -23,9 +22,10 @@ PhysicalEnergy::PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_
   initial_energy_j_ = energy::StoredEnergy_j(batteries_.params(), batteries_.params().initial_soc);
 }
 
-void PhysicalEnergy::OnPhysicsStep(int uav, const core::RigidBodyState& state, double h_s) {
+void PhysicalEnergy::OnPhysicsStep(int uav, const core::RigidBodyState& state, const core::Vec3& wind_W,
+                                   double h_s) {
   if (steps_to_sample_[uav] == 0) {
-    sample_w_[uav] = rotors_[uav].Update_w(state, wind_W_);
+    sample_w_[uav] = rotors_[uav].Update_w(state, wind_W);
     steps_to_sample_[uav] = sample_every_;
   }
   --steps_to_sample_[uav];

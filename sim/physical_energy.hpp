@@ -15,15 +15,15 @@ namespace firetrack::sim {
 
 class PhysicalEnergy final : public core::PhysicsObserver {
  public:
-  /// One rotor power model and one full battery per UAV; wind_W is the air velocity the
-  /// UAVs fly in (world frame [m/s]). The rotor power model is evaluated on the first of
-  /// every `sample_every` physics steps of a UAV and its value held for the others (1: every
-  /// step). Throws std::invalid_argument on a bad parameter.
-  PhysicalEnergy(const Airframe& airframe, const core::Vec3& wind_W, int uav_count, int sample_every = 1);
+  /// One rotor power model and one full battery per UAV. The rotor power model is evaluated
+  /// (in the air velocity the fleet reports) on the first of every `sample_every` physics
+  /// steps of a UAV and its value held for the others (1: every step). Throws
+  /// std::invalid_argument on a bad parameter.
+  PhysicalEnergy(const Airframe& airframe, int uav_count, int sample_every = 1);
 
   /// Adds the step's electrical power (the latest sample) x h_s to UAV `uav`'s energy of
   /// the current step.
-  void OnPhysicsStep(int uav, const core::RigidBodyState& state, double h_s) override;
+  void OnPhysicsStep(int uav, const core::RigidBodyState& state, const core::Vec3& wind_W, double h_s) override;
 
   /// Ends a high-level step of dt_s for every UAV: the energy each one's rotors and avionics
   /// drew in the physics steps since the last call, divided by dt_s, is the constant power
@@ -48,7 +48,6 @@ class PhysicalEnergy final : public core::PhysicsObserver {
   const energy::RotorPowerModel& rotor_power(int uav) const { return rotors_[uav]; }
 
  private:
-  core::Vec3 wind_W_;
   std::vector<energy::RotorPowerModel> rotors_;
   energy::BatteryBank batteries_;
   std::vector<double> step_energy_j_;  // drawn since the last FinishStep [J]

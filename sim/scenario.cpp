@@ -68,6 +68,25 @@ const core::ParamTable<RigidBodySettings>& RigidBodyParamTable() {
            "physical energy: the rotor power model is evaluated every round(physics_hz / this) physics steps (at "
            "least every step) and held in between; 100 at 400 Hz physics changes a run's mean power by about 1e-5 "
            "and quarters the model's cost (docs/model.md)");
+    t.Real("wind_sample_hz", &R::wind_sample_hz, "Hz", Closed(1, 10000),
+           "with turbulence, gusts or shear: each UAV's wind is sampled every round(physics_hz / this) physics steps "
+           "(at least every step) and held in between (docs/model.md, \"Wind\")");
+    t.Custom("gusts", "-", "list of 0 to 1000 gusts",
+             "discrete 1-cosine gusts (MIL-F-8785C), each met by every UAV at its start time",
+             [](const R& r) { return r.gusts.empty() ? std::string("none") : std::to_string(r.gusts.size()) + " gusts"; },
+             [](const R& r) -> core::Verdict {
+               for (std::size_t i = 0; i < r.gusts.size(); ++i) {
+                 if (core::Verdict v = wind::GustParamTable().CheckAll(r.gusts[i])) {
+                   v->message = "rigid_body.gusts[" + std::to_string(i) + "]." + v->message;
+                   for (std::string& key : v->keys) key = "rigid_body.gusts";
+                   return v;
+                 }
+               }
+               return std::nullopt;
+             });
+    t.DocRows(wind::GustParamTable(), "rigid_body.gusts[i]");
+    t.Embed(wind::TurbulenceParamTable(), &R::turbulence, "rigid_body");
+    t.Embed(wind::ShearParamTable(), &R::shear, "rigid_body");
     return t;
   }();
   return table;

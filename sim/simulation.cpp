@@ -80,7 +80,7 @@ void Record(const RunModel& m, RunState& d) {
       const core::UavState& u = d.uavs[i];
       d.trajectory.push_back({d.step, i, u.p_WB, u.v_WB, d.v_sp_W[i], u.energy_j, d.energy.step_power_w(i),
                               d.energy.soc(i), d.energy.voltage_v(i), TiltOf_rad(u.q_WB),
-                              d.energy.idealised_energy_j(i)});
+                              d.energy.idealised_energy_j(i), d.fleet.wind_W(i)});
     }
   }
   if (m.options().record_tracks) {
@@ -90,12 +90,12 @@ void Record(const RunModel& m, RunState& d) {
 
 // What the metrics need of the run: the field's saturation, the step, the wind on the UAVs
 // and, rigid body, the tilts and the steady-flight power curve.
-MetricsAccumulatorOptions MetricsParamsOf(const RunModel& m) {
+MetricsAccumulatorOptions MetricsParamsOf(const RunModel& m, const Fleet& fleet) {
   const bool rigid = m.flight().dynamics == Dynamics::kRigidBody;
   return {.max_speed_mps = m.scenario().control.max_speed_mps,
           .sample_tilts = rigid,
           .steady_power = rigid && m.flight().energy == EnergyModel::kPhysical ? m.flight().steady_power : nullptr,
-          .wind_W = rigid ? WindOnUavs_W(m.scenario()) : core::Vec3::Zero(),
+          .wind = fleet.wind_field(),
           .dt_s = m.scenario().dt_s};
 }
 
@@ -134,14 +134,14 @@ RunModel::RunModel(const Scenario& scenario, const core::Gains& gains, const fir
 }
 
 RunState::RunState(const RunModel& model)
-    : fleet(model.scenario(), model.flight()),
+    : fleet(model.scenario(), model.flight(), model.options().replicate),
       uavs(DeployFleet(model.scenario(), model.options().replicate)),
       v_sp_W(uavs.size(), core::Vec3::Zero()),
       p_start_W(uavs.size(), core::Vec3::Zero()),
       dp_W(uavs.size(), core::Vec3::Zero()),
       was_live(uavs.size(), 1),
       energy(model.scenario().energy, model.uav_count(), fleet.physical_energy(), model.scenario().steps),
-      metrics(model.uav_count(), MetricsParamsOf(model)) {
+      metrics(model.uav_count(), MetricsParamsOf(model, fleet)) {
   for (core::UavState& u : uavs) u.energy_j = energy.initial_energy_j();
   if (model.options().record_tracks) {
     tracks.resize(uavs.size());

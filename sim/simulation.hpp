@@ -44,6 +44,8 @@ struct TrajectorySample {
   double voltage_v;   // physical: the battery's terminal voltage [V]; idealised: NaN
   double tilt_rad;    // angle of z_B from +z_W at the end of the step [rad] (kinematic: 0)
   double energy_idealised_j;  // energy left under the paper's per-step rule on the same path [J]
+  core::Vec3 wind_W = core::Vec3::Zero();  // the air velocity at the UAV in its step's last physics
+                                           // step, world frame [m/s] (kinematic: 0)
 };
 
 /// What a run gives back.

@@ -26,8 +26,8 @@ class SteadyObserver final : public core::PhysicsObserver {
  public:
   explicit SteadyObserver(PhysicalEnergy& energy) : energy_(energy) {}
 
-  void OnPhysicsStep(int uav, const core::RigidBodyState& state, double h_s) override {
-    energy_.OnPhysicsStep(uav, state, h_s);
+  void OnPhysicsStep(int uav, const core::RigidBodyState& state, const core::Vec3& wind_W, double h_s) override {
+    energy_.OnPhysicsStep(uav, state, wind_W, h_s);
     if (!averaging) return;
     energy_j[half] += energy_.rotor_power(uav).electrical_power_w() * h_s;
     time_s[half] += h_s;
@@ -72,7 +72,7 @@ SteadyFlightResult FlySteady(const Airframe& airframe, const core::Vec3& v_sp_W,
   control::FleetController controller(airframe.controller, airframe.physics, 1);
   dynamics::RigidBodyFleet fleet(
       dynamics::RigidBodyFleetParams{airframe.physics, settings.physics_hz, core::Vec3::Zero()}, controller);
-  PhysicalEnergy energy(airframe, core::Vec3::Zero(), 1);
+  PhysicalEnergy energy(airframe, 1);
   SteadyObserver observer(energy);
   fleet.set_observer(&observer);
 

@@ -161,7 +161,7 @@ TEST_F(CliTest, SimulateWritesEveryOutputAndTheHandTunedGainsCoverTrainOne) {
   std::getline(csv, line);
   EXPECT_EQ(line,
             "step,t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,energy_j,vx_sp_mps,vy_sp_mps,vz_sp_mps,power_w,soc,"
-            "voltage_v,tilt_deg,energy_idealised_j");
+            "voltage_v,tilt_deg,energy_idealised_j,wind_x_mps,wind_y_mps,wind_z_mps");
   // The chatter metrics from the file's setpoint columns (vx_sp_mps, vy_sp_mps; nobody
   // crashes): a reversal is a pair of non-zero horizontal setpoints of one UAV in successive
   // steps with a negative dot product, saturation a horizontal speed within 1e-9 of 5 m/s.

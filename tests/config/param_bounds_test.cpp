@@ -63,32 +63,34 @@ class YamlFile {
     std::string out;
     int line = 0;
     lines_.clear();
-    for (const auto& [path, text] : keys_) {  // top-level keys first
-      if (path.find('.') != std::string::npos) continue;
-      out += path + ": " + text + "\n";
-      lines_[path] = ++line;
-    }
-    std::vector<std::string> sections;
-    for (const auto& [path, text] : keys_) {
-      const std::size_t dot = path.find('.');
-      if (dot == std::string::npos) continue;
-      const std::string section = path.substr(0, dot);
-      if (std::find(sections.begin(), sections.end(), section) == sections.end()) sections.push_back(section);
-    }
-    for (const std::string& section : sections) {
-      out += section + ":\n";
-      ++line;
-      for (const auto& [path, text] : keys_) {
-        if (path.rfind(section + ".", 0) != 0) continue;
-        out += "  " + path.substr(section.size() + 1) + ": " + text + "\n";
-        lines_[path] = ++line;
-      }
-    }
+    RenderLevel("", "", out, line);
     return out;
   }
   int Line(const std::string& path) const { return lines_.at(path); }
 
  private:
+  // The keys under `prefix` ("" or "rigid_body.turbulence."), at `indent`: its own keys
+  // first, then each nested section (the part up to the next dot) as a map.
+  void RenderLevel(const std::string& prefix, const std::string& indent, std::string& out, int& line) {
+    std::vector<std::string> sections;
+    for (const auto& [path, text] : keys_) {
+      if (path.rfind(prefix, 0) != 0) continue;
+      const std::string rest = path.substr(prefix.size());
+      const std::size_t dot = rest.find('.');
+      if (dot == std::string::npos) {
+        out += indent + rest + ": " + text + "\n";
+        lines_[path] = ++line;
+      } else if (std::find(sections.begin(), sections.end(), rest.substr(0, dot)) == sections.end()) {
+        sections.push_back(rest.substr(0, dot));
+      }
+    }
+    for (const std::string& section : sections) {
+      out += indent + section + ":\n";
+      ++line;
+      RenderLevel(prefix + section + ".", indent + "  ", out, line);
+    }
+  }
+
   std::vector<std::pair<std::string, std::string>> keys_;
   std::map<std::string, int> lines_;
 };
@@ -255,7 +257,7 @@ TEST(ParamBoundsTest, ScenarioBoundsAreTheReadersAndTheConstructors) {
                                  [](const std::string& yaml) { return ParseScenario(yaml, "b.yaml"); },
                                  ValidateScenario};
   // Every closed finite bound of the scenario keys: seed's 0, steps' two, dt_s' 0.01 and 60, ...
-  EXPECT_EQ(CheckBounds(kind), 58);
+  EXPECT_EQ(CheckBounds(kind), 66);  // 58 before the wind keys (wind_sample_hz, turbulence, shear: 8)
 }
 
 TEST(ParamBoundsTest, AFireSourcesIntensityBoundIsTheReadersAndTheValidators) {

@@ -34,7 +34,7 @@ TEST(PhysicalEnergyTest, AHoveringUavDrawsTheSteadyHoverPowerFromItsBattery) {
   const Airframe airframe = config::ReadAirframe("paper-quad");
   control::FleetController controller(airframe.controller, airframe.physics, 1);
   dynamics::RigidBodyFleet fleet({airframe.physics, kPhysicsHz, core::Vec3::Zero()}, controller);
-  PhysicalEnergy energy(airframe, core::Vec3::Zero(), 1);
+  PhysicalEnergy energy(airframe, 1);
   fleet.set_observer(&energy);
   std::vector<core::UavState> uavs(1);
   uavs[0].p_WB = core::Vec3(0.0, 0.0, 100.0);
