@@ -44,6 +44,8 @@ struct StudyConfig {
   int steps = 0;                                  // steps per run, [0, 1e6]; 0: each scenario's
   std::vector<sim::Dynamics> dynamics{sim::Dynamics::kKinematic};  // 1 or 2 distinct models
   sim::EnergyModel energy = sim::EnergyModel::kIdealised;          // for the rigid-body runs
+  enum class FieldMode { kScenario, kPaper, kSmooth };
+  FieldMode field_mode = FieldMode::kScenario;    // every run's control.field_mode: each scenario's, or this
   std::vector<std::string> outputs;               // metric names (sim::StudyMetricNames), >= 1
   int replicates = 1;                             // runs per scenario and point, [1, 1000]
   std::uint64_t seed = 1;                         // draws the Morris trajectories and the bootstraps

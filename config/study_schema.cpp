@@ -176,6 +176,9 @@ const core::ParamTable<StudyConfig>& StudySchema() {
                return names.size() == 1 ? names[0] : core::FormatList(names);
              });
     t.Choice("energy", &S::energy, {"idealised", "physical"}, "how the rigid-body runs pay for flight (kinematic runs: idealised)");
+    t.Choice("field_mode", &S::field_mode, {"scenario", "paper", "smooth"},
+             "the potential field's mode in every run: each scenario's `control.field_mode`, or `paper` / `smooth` "
+             "(docs/model.md, \"Field modes\")");
     t.Custom("outputs", "-", "list of 1 to 50 metric names of metrics.json",
              "coverage_final, coverage_mean, energy_remaining, energy_remaining_physical, mean_power_w, "
              "tracking_error_mps, ... (docs/sensitivity.md)",

@@ -157,6 +157,12 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
   if (m.dynamics == sim::Dynamics::kRigidBody) {
     j["physics_hz"] = m.physics_hz;
     j["airframe"] = core::EscapeInvalidUtf8(m.airframe);
+    const sim::TurbulenceSummary& t = m.turbulence;
+    j["turbulence"] = {{"level", t.level()}, {"w20_mps", t.w20_mps},
+                       {"at_height_m", t.height_m},     {"length_u_m", t.length_u_m},
+                       {"length_v_m", t.length_u_m},    {"length_w_m", t.length_w_m},
+                       {"sigma_u_mps", t.sigma_u_mps}, {"sigma_v_mps", t.sigma_u_mps},
+                       {"sigma_w_mps", t.sigma_w_mps}};
   }
   j["wall_time_s"] = m.wall_time_s;
   j["fire_history_s"] = provenance.fire_history_s;

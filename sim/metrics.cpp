@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "wind/wind_params.hpp"
+
 namespace firetrack::sim {
+
+const char* TurbulenceSummary::level() const { return wind::LevelName(w20_mps); }
 
 namespace {
 

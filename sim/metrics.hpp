@@ -81,6 +81,20 @@ struct UavSummary {
 };
 
 /// The run summary behind metrics.json (docs/design.md section 14).
+/// The Dryden turbulence of a rigid-body run (docs/model.md "Wind"): W20 and the scales at the
+/// launch altitude (the UAVs' own height sets them as they fly).
+struct TurbulenceSummary {
+  double w20_mps = 0.0;      // 0: no turbulence [m/s]
+  double height_m = 0.0;     // the launch altitude the scales below are for [m]
+  double length_u_m = 0.0;   // L_u = L_v [m]
+  double length_w_m = 0.0;   // L_w [m]
+  double sigma_u_mps = 0.0;  // sigma_u = sigma_v [m/s]
+  double sigma_w_mps = 0.0;  // [m/s]
+
+  /// "off", "light", "moderate", "severe" (W20 exactly one of MIL-F-8785C's levels) or "custom".
+  const char* level() const;
+};
+
 struct RunMetrics {
   std::string scenario;
   int uav_count = 0;
@@ -125,6 +139,7 @@ struct RunMetrics {
   double unsteady_power_w = std::numeric_limits<double>::quiet_NaN();  // mean_power_w - steady_power_w [W]
   double physics_hz = 0.0;            // rigid body: physics rate [Hz]; 0 for kinematic runs
   std::string airframe;               // rigid body: the airframe's name; empty for kinematic runs
+  TurbulenceSummary turbulence;       // rigid body: the Dryden turbulence flown; zeros for kinematic runs
   double wall_time_s = 0.0;           // simulation loop only (the fire history excluded)
   std::vector<UavSummary> per_uav;
 };

@@ -89,6 +89,9 @@ void WriteScalars(exec::PayloadWriter& w, const RunMetrics& m) {
   w.Number(m.setpoint_reversal_fraction).Number(m.setpoint_saturation_fraction);
   w.Number(m.tilt_p50_rad).Number(m.tilt_p90_rad).Number(m.steady_power_w).Number(m.unsteady_power_w);
   w.Number(m.physics_hz).Number(m.wall_time_s);
+  const TurbulenceSummary& t = m.turbulence;
+  w.Number(t.w20_mps).Number(t.height_m).Number(t.length_u_m).Number(t.length_w_m).Number(t.sigma_u_mps);
+  w.Number(t.sigma_w_mps);
 }
 
 void ReadScalars(exec::PayloadReader& r, RunMetrics& m) {
@@ -116,6 +119,10 @@ void ReadScalars(exec::PayloadReader& r, RunMetrics& m) {
                     &m.time_outside_aoi_s, &m.setpoint_reversal_fraction, &m.setpoint_saturation_fraction,
                     &m.tilt_p50_rad, &m.tilt_p90_rad, &m.steady_power_w, &m.unsteady_power_w, &m.physics_hz,
                     &m.wall_time_s}) {
+    *v = r.Number();
+  }
+  TurbulenceSummary& t = m.turbulence;
+  for (double* v : {&t.w20_mps, &t.height_m, &t.length_u_m, &t.length_w_m, &t.sigma_u_mps, &t.sigma_w_mps}) {
     *v = r.Number();
   }
 }

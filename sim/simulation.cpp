@@ -184,6 +184,10 @@ RunResult Finish(const RunModel& m, RunState& d) {
   if (m.flight().dynamics == Dynamics::kRigidBody) {
     metrics.physics_hz = m.scenario().rigid_body.physics_hz;
     metrics.airframe = m.flight().airframe->name;
+    const double z = m.scenario().fleet.start_altitude_m;
+    const wind::DrydenScales scales = d.fleet.wind_field()->ScalesAt(z);
+    metrics.turbulence = {d.fleet.wind_field()->w20_mps(), z, scales.length_u_m, scales.length_w_m,
+                          scales.sigma_u_mps, scales.sigma_w_mps};
   }
   r.trajectory = std::move(d.trajectory);
   r.tracks = std::move(d.tracks);

@@ -36,7 +36,10 @@ std::vector<sim::Scenario> BaseScenarios(const StudyConfig& c) {
   std::vector<sim::Scenario> scenarios;
   for (const std::string& name : c.scenarios) {
     sim::Scenario s = config::ReadScenario(name);
-    ApplyOverrides({.uavs = c.uav_count, .steps = c.steps, .physics_hz = 0.0, .boundary_target = "", .field_mode = ""}, s);
+    const char* field_mode = c.field_mode == StudyConfig::FieldMode::kPaper    ? "paper"
+                             : c.field_mode == StudyConfig::FieldMode::kSmooth ? "smooth"
+                                                                               : "";
+    ApplyOverrides({.uavs = c.uav_count, .steps = c.steps, .physics_hz = 0.0, .boundary_target = "", .field_mode = field_mode}, s);
     if (const core::Verdict v = sim::ScenarioVerdict(s)) {
       throw core::InputError(c.source, 0, "uav_count", "scenario " + name + " with the study's fleet and steps: " + v->message);
     }
@@ -136,6 +139,8 @@ std::string Fingerprint(const StudyConfig& c, const Design& d, const std::vector
   for (const std::string& s : c.scenarios) f.Add("scenario", s);
   f.Add("gains", c.gains).Add("airframe", c.airframe).Add("uavs", c.uav_count).Add("steps", c.steps);
   f.Add("energy", static_cast<int>(c.energy)).Add("replicates", c.replicates);
+  // Only when given, so that the fingerprints (and checkpoints) of studies without it keep their text.
+  if (c.field_mode != StudyConfig::FieldMode::kScenario) f.Add("field_mode", static_cast<int>(c.field_mode));
   for (sim::Dynamics dyn : c.dynamics) f.Add("dynamics", static_cast<int>(dyn));
   for (const std::string& o : outputs) f.Add("output", o);
   for (const std::vector<double>& row : d.run_rows) {

@@ -225,6 +225,39 @@ TEST_F(CliTest, RigidBodyRunsPayPhysicallyByDefaultAndDrawEnergyPng) {
   EXPECT_EQ(row.find("nan"), std::string::npos) << row;  // every energy column is filled
 }
 
+// metrics.json states the turbulence flown: MIL-F-8785C's light level (W20 = 15 kt) at the
+// launch altitude of 100 m has L_u = L_v = 262.79 m, L_w = 100 m, sigma_u = sigma_v =
+// 1.0649 m/s and sigma_w = 0.7717 m/s (the check values, from the standard's
+// formulas by hand). The step-end wind in trajectory.csv is the mean wind (5 m/s towards
+// 45 deg) plus turbulence: not the mean wind itself.
+TEST_F(CliTest, MetricsStateTheTurbulenceAndTheTrajectoryItsWind) {
+  const fs::path scenario = Write("light.yaml", kGoodScenario + "rigid_body:\n  turbulence:\n    level: light\n");
+  const fs::path out = dir_ / "light";
+  const RunOutcome o = Run("simulate --scenario " + scenario.string() +
+                           " --gains hand-tuned --uavs 2 --steps 3 --dynamics rigid-body --out " + out.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  std::ifstream in(out / "metrics.json");
+  const nlohmann::json t = nlohmann::json::parse(in)["turbulence"];
+  EXPECT_EQ(t["level"], "light");
+  EXPECT_NEAR(t["w20_mps"].get<double>(), 15.0 * 1852.0 / 3600.0, 1e-12);
+  EXPECT_EQ(t["at_height_m"].get<double>(), 100.0);
+  EXPECT_NEAR(t["length_u_m"].get<double>(), 262.79, 0.005);
+  EXPECT_NEAR(t["length_v_m"].get<double>(), 262.79, 0.005);
+  EXPECT_NEAR(t["length_w_m"].get<double>(), 100.0, 1e-9);
+  EXPECT_NEAR(t["sigma_u_mps"].get<double>(), 1.0649, 5e-5);
+  EXPECT_NEAR(t["sigma_v_mps"].get<double>(), 1.0649, 5e-5);
+  EXPECT_NEAR(t["sigma_w_mps"].get<double>(), 0.7717, 5e-5);
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  ASSERT_NE(header.find(",wind_x_mps,wind_y_mps,wind_z_mps"), std::string::npos) << header;
+  const std::size_t wz = row.rfind(',');
+  const double wind_z = std::stod(row.substr(wz + 1));
+  EXPECT_NE(wind_z, 0.0) << row;  // the mean wind is horizontal: w is the turbulence's
+  EXPECT_LT(std::abs(wind_z), 5 * 0.7717) << row;  // within 5 sigma_w
+}
+
 TEST_F(CliTest, PhysicalEnergyWithKinematicDynamicsIsABadInput) {
   ExpectBadInput("simulate --scenario train-1 --gains hand-tuned --energy physical", {"--energy", "rigid-body"});
 }

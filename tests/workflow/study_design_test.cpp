@@ -69,6 +69,20 @@ TEST(StudyDesignTest, TheFingerprintChangesWithAnyValueItDependsOn) {
   EXPECT_NE(Fingerprint(c, d, {"y"}), f);
 }
 
+// field_mode sets every base scenario's control.field_mode (train-1's own is paper); without
+// it the scenario keeps its own and the fingerprint its old text (no field_mode entry).
+TEST(StudyDesignTest, TheFieldModeReachesEveryScenarioAndOnlyThenTheFingerprint) {
+  const std::string head = "name: t\nmethod: oat\nscenarios: [train-1, test-2]\nuav_count: 3\nsteps: 5\noutputs: [coverage_final]\n";
+  const std::string tail = "parameters:\n  - {name: scenario.fire.wind_speed_mps, bounds: [1, 2]}\n";
+  const config::StudyConfig plain = config::ParseStudy(head + tail, "t.yaml");
+  const config::StudyConfig smooth = config::ParseStudy(head + "field_mode: smooth\n" + tail, "t.yaml");
+  for (const sim::Scenario& s : MakeBase(plain).scenarios) EXPECT_EQ(s.control.field_mode, control::FieldMode::kPaper);
+  for (const sim::Scenario& s : MakeBase(smooth).scenarios) EXPECT_EQ(s.control.field_mode, control::FieldMode::kSmooth);
+  const Design d = MakeDesign(plain, BaseValues(plain, nullptr));
+  EXPECT_EQ(Fingerprint(plain, d, {"coverage_final"}).find("field_mode"), std::string::npos);
+  EXPECT_NE(Fingerprint(smooth, d, {"coverage_final"}), Fingerprint(plain, d, {"coverage_final"}));
+}
+
 TEST(StudyDesignTest, BlocksHoldWholeGroupsKeepWorkersBusyAndCapTheCheckpoints) {
   for (const int trajectories : {2, 50, 1000}) {
     const config::StudyConfig c = Study("morris\nmorris: {trajectories: " + std::to_string(trajectories) + "}");
