@@ -22,6 +22,9 @@ class Rng {
   /// half the cost of two Normal calls); consumes two engine outputs per try, 1.27 tries on
   /// average.
   void StandardNormalPair(double& a, double& b);
+  /// One standard normal by the ziggurat method (Marsaglia and Tsang 2000, 128 layers, with
+  /// Doornik's 2005 independent layer bits): one engine output 99 % of the time, a few ns.
+  double StandardNormal();
   /// Normal(mean, sd) redrawn until inside [lo, hi]; requires lo <= hi.
   double TruncatedNormal(double mean, double sd, double lo, double hi);
 

@@ -8,9 +8,41 @@
 namespace firetrack::wind {
 namespace {
 
-// 2x below this: Q's integrals by their series (their closed forms lose about a digit per
-// decade of 2x below 1).
+// Where 2x is below this, Q's integrals (and exp(-x)) are polynomials of degree kTerms + 2 in
+// y = 2x, evaluated by Horner's rule: the next term is below 2e-17 of the sum there. Up to
+// 2x = 1 the series are summed term by term, beyond it the closed forms are used (they lose
+// about a digit per decade of 2x below 1).
+constexpr double kPolynomialBelow = 1.0 / 32.0;
 constexpr double kSeriesBelow = 1.0;
+constexpr int kTerms = 9;
+
+struct SeriesCoefficients {
+  double expm1[kTerms];  // 1 - exp(-y)             = y   sum_j (-1)^j y^j / (j + 1)!
+  double s1[kTerms];     // 1 - exp(-y)(1 + y)      = y^2 sum_j (-1)^j (j + 1) y^j / (j + 2)!
+  double s2[kTerms];     // 2 - exp(-y)(2 + 2y + y^2) = y^3 sum_j (-1)^j (j + 2)(j + 1) y^j / (j + 3)!
+  double exp[kTerms];    // exp(-x)                 = sum_j (-x)^j / j!
+};
+
+constexpr SeriesCoefficients MakeCoefficients() {
+  SeriesCoefficients c{};
+  double factorial = 1.0;  // j!
+  for (int j = 0; j < kTerms; ++j) {
+    if (j > 0) factorial *= j;
+    const double sign = j % 2 == 0 ? 1.0 : -1.0;
+    c.exp[j] = sign / factorial;
+    c.expm1[j] = sign / (factorial * (j + 1));
+    c.s1[j] = sign * (j + 1) / (factorial * (j + 1) * (j + 2));
+    c.s2[j] = sign * (j + 2) * (j + 1) / (factorial * (j + 1) * (j + 2) * (j + 3));
+  }
+  return c;
+}
+constexpr SeriesCoefficients kCoefficients = MakeCoefficients();
+
+double Horner(const double (&c)[kTerms], double y) {
+  double sum = c[kTerms - 1];
+  for (int j = kTerms - 2; j >= 0; --j) sum = sum * y + c[j];
+  return sum;
+}
 
 // sum_{k>=2} (-1)^k (k - 1) y^k / k!  =  1 - exp(-y)(1 + y)
 // sum_{k>=3} (-1)^(k+1) (k - 1)(k - 2) y^k / k!  =  2 - exp(-y)(2 + 2y + y^2)
@@ -29,24 +61,15 @@ void Series(double y, double& s1, double& s2) {
   }
 }
 
-}  // namespace
-
-DrydenScales DrydenLowAltitude(double w20_mps, double z_m) {
-  const double h_ft = std::clamp(z_m, kDrydenMinHeight_m, kDrydenMaxHeight_m) / kMetresPerFoot;
-  const double base = 0.177 + 0.000823 * h_ft;
-  const double log_base = std::log(base);
-  DrydenScales s;
-  s.length_w_m = h_ft * kMetresPerFoot;
-  s.length_u_m = h_ft / std::exp(1.2 * log_base) * kMetresPerFoot;
-  s.sigma_w_mps = 0.1 * w20_mps;
-  s.sigma_u_mps = s.sigma_w_mps * std::exp(-0.4 * log_base);
-  return s;
-}
-
-FirstOrderStep LongitudinalStep(double x) { return {std::exp(-x), std::sqrt(-std::expm1(-2.0 * x))}; }
-
-core::Vec3 TransverseNoiseCovariance(double x) {
+// exp(-x) and Q's entries (q11, q12, q22) for one x.
+void Coefficients(double x, double& decay, core::Vec3& q) {
   const double y = 2.0 * x;
+  if (y < kPolynomialBelow) {
+    decay = Horner(kCoefficients.exp, x);
+    q = {y * y * y * Horner(kCoefficients.s2, y) / 8.0, y * y * Horner(kCoefficients.s1, y) / 4.0,
+         y * Horner(kCoefficients.expm1, y) / 2.0};
+    return;
+  }
   double s1 = 0.0, s2 = 0.0;
   if (y < kSeriesBelow) {
     Series(y, s1, s2);
@@ -55,13 +78,13 @@ core::Vec3 TransverseNoiseCovariance(double x) {
     s1 = 1.0 - e * (1.0 + y);
     s2 = 2.0 - e * (2.0 + y * (2.0 + y));
   }
-  return {s2 / 8.0, s1 / 4.0, -std::expm1(-y) / 2.0};
+  decay = std::exp(-x);
+  q = {s2 / 8.0, s1 / 4.0, -std::expm1(-y) / 2.0};
 }
 
-SecondOrderStep TransverseStep(double x) {
-  const core::Vec3 q = TransverseNoiseCovariance(x);
+SecondOrderStep FromCoefficients(double x, double decay, const core::Vec3& q) {
   SecondOrderStep s;
-  s.decay = std::exp(-x);
+  s.decay = decay;
   s.x = x;
   s.l11 = std::sqrt(q[0]);
   s.l21 = q[1] / s.l11;
@@ -69,19 +92,52 @@ SecondOrderStep TransverseStep(double x) {
   return s;
 }
 
+}  // namespace
+
+DrydenScales DrydenLowAltitude(double w20_mps, double z_m) {
+  const double h_ft = std::clamp(z_m, kDrydenMinHeight_m, kDrydenMaxHeight_m) / kMetresPerFoot;
+  const double base = 0.177 + 0.000823 * h_ft;
+  const double fifth = std::exp(0.2 * std::log(base));  // base^0.2: base^1.2 = base fifth, base^0.4 = fifth^2
+  DrydenScales s;
+  s.length_w_m = h_ft * kMetresPerFoot;
+  s.length_u_m = h_ft / (base * fifth) * kMetresPerFoot;
+  s.sigma_w_mps = 0.1 * w20_mps;
+  s.sigma_u_mps = s.sigma_w_mps / (fifth * fifth);
+  return s;
+}
+
+FirstOrderStep LongitudinalStep(double x) {
+  double decay = 0.0;
+  core::Vec3 q;
+  Coefficients(x, decay, q);
+  return {decay, std::sqrt(2.0 * q[2])};  // 1 - phi^2 = 1 - exp(-2x) = 2 q22
+}
+
+core::Vec3 TransverseNoiseCovariance(double x) {
+  double decay = 0.0;
+  core::Vec3 q;
+  Coefficients(x, decay, q);
+  return q;
+}
+
+SecondOrderStep TransverseStep(double x) {
+  double decay = 0.0;
+  core::Vec3 q;
+  Coefficients(x, decay, q);
+  return FromCoefficients(x, decay, q);
+}
+
 void DrydenTurbulence::Reset() {
   rng_ = core::Rng(seed_);
-  double a = 0.0, b = 0.0, c = 0.0, d = 0.0, e = 0.0, f = 0.0;
-  rng_.StandardNormalPair(a, b);
-  rng_.StandardNormalPair(c, d);
-  rng_.StandardNormalPair(e, f);
-  // Stationary: chol([[1/4, 1/4], [1/4, 1/2]]) = [[1/2, 0], [1/2, 1/2]].
-  u_ = a;
-  v1_ = 0.5 * b;
-  v2_ = 0.5 * b + 0.5 * c;
-  w1_ = 0.5 * d;
-  w2_ = 0.5 * d + 0.5 * e;
-  (void)f;
+  // Stationary: u ~ N(0, 1); xi ~ N(0, [[1/4, 1/4], [1/4, 1/2]]), whose Cholesky factor is
+  // [[1/2, 0], [1/2, 1/2]].
+  u_ = rng_.StandardNormal();
+  const double v_a = rng_.StandardNormal(), v_b = rng_.StandardNormal();
+  const double w_a = rng_.StandardNormal(), w_b = rng_.StandardNormal();
+  v1_ = 0.5 * v_a;
+  v2_ = 0.5 * v_a + 0.5 * v_b;
+  w1_ = 0.5 * w_a;
+  w2_ = 0.5 * w_a + 0.5 * w_b;
 }
 
 core::Vec3 DrydenTurbulence::Value(const DrydenScales& s) const {
@@ -90,26 +146,29 @@ core::Vec3 DrydenTurbulence::Value(const DrydenScales& s) const {
 }
 
 void DrydenTurbulence::Advance(const DrydenScales& s, double airspeed_mps, double dt_s) {
-  double a = 0.0, b = 0.0, c = 0.0, d = 0.0, e = 0.0, f = 0.0;
-  rng_.StandardNormalPair(a, b);
-  rng_.StandardNormalPair(c, d);
-  rng_.StandardNormalPair(e, f);
-  (void)f;
+  const double eta_u = rng_.StandardNormal();
+  const double eta_v1 = rng_.StandardNormal(), eta_v2 = rng_.StandardNormal();
+  const double eta_w1 = rng_.StandardNormal(), eta_w2 = rng_.StandardNormal();
+
+  // u and v share L_u = L_v, hence x, exp(-x) and Q (1 - phi^2 = 2 q22).
   const double x_u = airspeed_mps * dt_s / s.length_u_m;
-  const FirstOrderStep lu = LongitudinalStep(x_u);
-  u_ = lu.phi * u_ + lu.noise * a;
-
-  const SecondOrderStep sv = TransverseStep(x_u);  // L_v = L_u
-  const double v1 = sv.decay * (v1_ + sv.x * v2_) + sv.l11 * b;
-  const double v2 = sv.decay * v2_ + sv.l21 * b + sv.l22 * c;
+  double decay_u = 0.0;
+  core::Vec3 q_u;
+  Coefficients(x_u, decay_u, q_u);
+  u_ = decay_u * u_ + std::sqrt(2.0 * q_u[2]) * eta_u;
+  const SecondOrderStep sv = FromCoefficients(x_u, decay_u, q_u);
+  const double v1 = sv.decay * (v1_ + sv.x * v2_) + sv.l11 * eta_v1;
+  v2_ = sv.decay * v2_ + sv.l21 * eta_v1 + sv.l22 * eta_v2;
   v1_ = v1;
-  v2_ = v2;
 
-  const SecondOrderStep sw = TransverseStep(airspeed_mps * dt_s / s.length_w_m);
-  const double w1 = sw.decay * (w1_ + sw.x * w2_) + sw.l11 * d;
-  const double w2 = sw.decay * w2_ + sw.l21 * d + sw.l22 * e;
+  const double x_w = airspeed_mps * dt_s / s.length_w_m;
+  double decay_w = 0.0;
+  core::Vec3 q_w;
+  Coefficients(x_w, decay_w, q_w);
+  const SecondOrderStep sw = FromCoefficients(x_w, decay_w, q_w);
+  const double w1 = sw.decay * (w1_ + sw.x * w2_) + sw.l11 * eta_w1;
+  w2_ = sw.decay * w2_ + sw.l21 * eta_w1 + sw.l22 * eta_w2;
   w1_ = w1;
-  w2_ = w2;
 }
 
 }  // namespace firetrack::wind
