@@ -29,5 +29,6 @@ Written Reproduce(const ReproduceRequest& request, const ProgressSink& say);
 Written Calibrate(const CalibrateRequest& request, const ProgressSink& say);
 Written Sensitivity(const SensitivityRequest& request, const ProgressSink& say);
 Written Replay(const ReplayRequest& request, const ProgressSink& say);
+Written Wind(const WindRequest& request, const ProgressSink& say);
 
 }  // namespace firetrack::workflow

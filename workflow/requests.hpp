@@ -105,4 +105,22 @@ struct ReplayRequest {
   std::string out;       // empty: RUN_DIR/replay.html
 };
 
+/// wind's ranges: the command line checks them, and Wind again (a library caller's request).
+/// T up to the latest start a gust may have (rigid_body.gusts[i].start_s); R up to the
+/// ceiling of the flights' own wind and physics rates (rigid_body.wind_sample_hz,
+/// rigid_body.physics_hz); at most 1e8 samples (some 17 GB of wind.csv, 170 bytes a row).
+inline constexpr core::Range kWindSeconds = core::OpenClosed(0.0, 1e7);
+inline constexpr core::Range kWindRateHz = core::OpenClosed(0.0, 10000.0);
+inline constexpr long long kWindMaxSamples = 100'000'000;
+inline constexpr int kWindMaxReplicate = 1'000'000;  // as simulate's --replicate
+
+struct WindRequest {
+  std::string scenario;  // name of an embedded scenario or a path
+  double seconds = 0.0;  // record length T [s], (0, 1e7]
+  double rate_hz = 0.0;  // samples per second R [Hz], (0, 10000]; dt = 1 / R
+  int uav = 0;           // whose turbulence stream and launch point, [0, the scenario's uav_count)
+  int replicate = 0;     // as simulate's: the launch jitter and the turbulence streams
+  std::string out;       // the CSV file to write
+};
+
 }  // namespace firetrack::workflow
