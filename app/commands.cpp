@@ -172,4 +172,26 @@ CLI::App* AddReplayCommand(CLI::App& app, workflow::ReplayRequest& o) {
   return cmd;
 }
 
+CLI::App* AddWindCommand(CLI::App& app, workflow::WindRequest& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "wind", "Write the wind one rigid-body UAV feels hovering at its launch point (the flights' generator) to a CSV file");
+  cmd->add_option("--scenario", o.scenario, "Scenario name (train-1 ... test-3) or YAML file")->required()->check(NonEmpty());
+  cmd->add_option("--seconds", o.seconds, "Record length T [s]: samples at t = k / R for t < T")
+      ->required()
+      ->check(NumberIn(workflow::kWindSeconds));
+  cmd->add_option("--rate-hz", o.rate_hz, "Samples per second R [Hz]; the generator steps by 1 / R")
+      ->required()
+      ->check(NumberIn(workflow::kWindRateHz));
+  const core::Range uavs = workflow::KeyRange(workflow::KeyFile::kScenario, "fleet.uav_count");
+  cmd->add_option("--uav", o.uav, "Which UAV: its launch point and its turbulence stream, below the scenario's uav_count")
+      ->check(IntegerIn(0, static_cast<long long>(uavs.hi) - 1))
+      ->capture_default_str();
+  cmd->add_option("--replicate", o.replicate,
+                  "Replicate: N > 0 draws other turbulence streams and jitters the launch, as simulate's --replicate N")
+      ->check(IntegerIn(0, workflow::kWindMaxReplicate))
+      ->capture_default_str();
+  cmd->add_option("--out", o.out, "CSV file to write (its directory is created if missing)")->required()->check(NonEmpty());
+  return cmd;
+}
+
 }  // namespace firetrack::app

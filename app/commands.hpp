@@ -16,5 +16,6 @@ CLI::App* AddReproduceCommand(CLI::App& app, workflow::ReproduceRequest& request
 CLI::App* AddCalibrateCommand(CLI::App& app, workflow::CalibrateRequest& request);
 CLI::App* AddSensitivityCommand(CLI::App& app, workflow::SensitivityRequest& request);
 CLI::App* AddReplayCommand(CLI::App& app, workflow::ReplayRequest& request);
+CLI::App* AddWindCommand(CLI::App& app, workflow::WindRequest& request);
 
 }  // namespace firetrack::app

@@ -9,6 +9,7 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -58,6 +59,21 @@ firetrack::core::InputError WithItsOption(const firetrack::core::InputError& e, 
   return e;
 }
 
+// The message for a command that runs in one process, started under mpirun -np N > 1, or
+// empty.
+std::string OneProcessProblem(const CLI::App& app, const firetrack::workflow::MpiWorld& mpi) {
+  if (!mpi.parallel()) return {};
+  for (const auto& [command, what] : {std::pair{"simulate", "simulate flies one run"},
+                                      std::pair{"replay", "replay writes one file"},
+                                      std::pair{"wind", "wind writes one record"}}) {
+    if (!app.got_subcommand(command)) continue;
+    std::string message = what;
+    message.append(" and does not use MPI ranks; under mpirun -np ").append(std::to_string(mpi.size()));
+    return message.append(" run evaluate, evolve, sensitivity, reproduce or calibrate");
+  }
+  return {};
+}
+
 // Parses the command line and runs one command; every failure becomes an exit code and one
 // message on stderr.
 Outcome RunCommandLine(int argc, char** argv, const firetrack::workflow::MpiWorld& mpi) {
@@ -79,6 +95,8 @@ Outcome RunCommandLine(int argc, char** argv, const firetrack::workflow::MpiWorl
   CLI::App* sensitivity_cmd = app::AddSensitivityCommand(app, sensitivity);
   workflow::ReplayRequest replay;
   CLI::App* replay_cmd = app::AddReplayCommand(app, replay);
+  workflow::WindRequest wind;
+  CLI::App* wind_cmd = app::AddWindCommand(app, wind);
 
   // Usage errors in firetrack's words: "firetrack: error: command line: --uavs: expected ...".
   const auto usage_error = [](const std::string& message) {
@@ -100,11 +118,7 @@ Outcome RunCommandLine(int argc, char** argv, const firetrack::workflow::MpiWorl
   } catch (const CLI::ParseError& e) {
     return usage_error(std::string(e.what()) + " (firetrack COMMAND --help lists the options)");
   }
-  if (mpi.parallel() && (*simulate_cmd || *replay_cmd)) {
-    return usage_error(std::string(*simulate_cmd ? "simulate flies one run" : "replay writes one file") +
-                       " and does not use MPI ranks; under mpirun -np " +
-                       std::to_string(mpi.size()) + " run evaluate, evolve, sensitivity, reproduce or calibrate");
-  }
+  if (const std::string problem = OneProcessProblem(app, mpi); !problem.empty()) return usage_error(problem);
 
   const workflow::ProgressSink say = [](const std::string& line) { std::cerr << line << "\n"; };
   try {
@@ -116,11 +130,9 @@ Outcome RunCommandLine(int argc, char** argv, const firetrack::workflow::MpiWorl
     if (*calibrate_cmd) workflow::Calibrate(calibrate, say);
     if (*sensitivity_cmd) workflow::Sensitivity(sensitivity, say);
     if (*replay_cmd) workflow::Replay(replay, say);
+    if (*wind_cmd) workflow::Wind(wind, say);
   } catch (const core::InputError& e) {
-    const CLI::App* command = nullptr;
-    for (const CLI::App* c : {simulate_cmd, evaluate_cmd, evolve_cmd, reproduce_cmd, calibrate_cmd, sensitivity_cmd, replay_cmd}) {
-      if (*c) command = c;
-    }
+    const CLI::App* command = app.get_subcommands().front();  // the one parsed (require_subcommand(1))
     return Failure(kExitBadInput, std::string("firetrack: error: ") + WithItsOption(e, *command).what());
   } catch (const std::bad_alloc&) {
     return Failure(kExitRunFailure, "firetrack: run failed: out of memory");
