@@ -168,7 +168,8 @@ void SaySummary(const ProgressSink& say, const WindPlan& plan, const wind::WindF
            << s.sigma_u_mps << " m/s, sigma_w " << s.sigma_w_mps << " m/s";
       if (z < wind::kDrydenMinHeight_m || z > wind::kDrydenMaxHeight_m) line << " (height clamped to [10, 1000] ft)";
     }
-    line << "; " << plan.scenario.rigid_body.gusts.size() << " gusts";
+    const std::size_t gusts = plan.scenario.rigid_body.gusts.size();
+    line << "; " << gusts << (gusts == 1 ? " gust" : " gusts");
   }
   const core::Vec3 spread = moments.Std();
   Line(say) << "  record: sample std turb_u " << spread.x() << ", turb_v " << spread.y() << ", turb_w " << spread.z()

@@ -264,6 +264,7 @@ TEST_F(WindCliTest, AGustRisesAsOneMinusCosineOverTheDistanceTheAirCarriesIt) {
   const fs::path scenario = Write("s.yaml", ScenarioText(5, direction_deg, kGust));
   const Record r = ReadRecord(Wind(scenario, "--seconds 40 --rate-hz 4"));
   ASSERT_EQ(r.rows.size(), 160u);
+  EXPECT_NE(last_.output.find("turbulence off, W20 0 m/s; 1 gust\n"), std::string::npos) << last_.output;
   const auto gust = [&](double t_s) {
     const std::vector<double>& row = r.rows[static_cast<std::size_t>(std::lround(t_s * 4))];
     EXPECT_EQ(row[0], t_s);
