@@ -12,13 +12,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "tests/test_support.hpp"
+#include "workflow/commands.hpp"
 #include "workflow/requests.hpp"
 
 namespace {
@@ -357,6 +360,55 @@ TEST_F(WindCliTest, OutIsOneFileReplacedWholeOrNotAtAll) {
   }
   // Without the limit it is replaced by the whole record.
   EXPECT_EQ(ReadRecord(Wind(scenario, "--seconds 2000 --rate-hz 10", "old.csv")).rows.size(), 20000u);
+}
+
+// As a library caller sees it (workflow/commands.hpp): the file it returns is the one it
+// left, its lines go to the sink one per call, and a request the command line would have
+// refused is refused again, naming the option, with nothing written.
+TEST(WindWorkflowTest, ReturnsTheFileItWroteAndRefusesARequestOutOfRange) {
+  const firetrack::test::TempDir dir;
+  firetrack::workflow::WindRequest r;
+  r.scenario = firetrack::test::WriteFile(dir.path() / "s.yaml", ScenarioText(5, 30, kLight)).string();
+  r.seconds = 10;
+  r.rate_hz = 4;
+  r.out = (dir.path() / "rec" / "w.csv").string();
+  std::vector<std::string> lines;
+  const auto sink = [&lines](const std::string& line) { lines.push_back(line); };
+  const firetrack::workflow::Written written = firetrack::workflow::Wind(r, sink);
+  EXPECT_EQ(written.files, std::vector<fs::path>{dir.path() / "rec" / "w.csv"});
+  EXPECT_EQ(ReadRecord(dir.path() / "rec" / "w.csv").rows.size(), 40u);
+  ASSERT_GE(lines.size(), 3u);
+  EXPECT_EQ(lines.front().rfind("firetrack wind: windy, UAV 0 of 3", 0), 0u) << lines.front();
+  for (const std::string& line : lines) EXPECT_EQ(line.find('\n'), std::string::npos) << line;
+  fs::remove_all(dir.path() / "rec");
+  const auto refused = [&](firetrack::workflow::WindRequest bad, const std::string& key) {
+    try {
+      firetrack::workflow::Wind(bad, {});
+      ADD_FAILURE() << key << ": not refused";
+    } catch (const firetrack::core::InputError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(dir.path() / "rec")) << key;
+  };
+  for (const double seconds : {std::nan(""), 0.0, 2e7}) {
+    firetrack::workflow::WindRequest bad = r;
+    bad.seconds = seconds;
+    refused(bad, "--seconds");
+  }
+  for (const double rate : {-1.0, std::numeric_limits<double>::infinity(), 20000.0}) {
+    firetrack::workflow::WindRequest bad = r;
+    bad.rate_hz = rate;
+    refused(bad, "--rate-hz");
+  }
+  firetrack::workflow::WindRequest bad = r;
+  bad.uav = 3;
+  refused(bad, "--uav");
+  bad = r;
+  bad.replicate = -1;
+  refused(bad, "--replicate");
+  bad = r;
+  bad.out = (dir.path() / "rec" / "..").string();
+  refused(bad, "--out");
 }
 
 TEST(WindRangesTest, TheRateCeilingIsTheFlightsOwnWindAndPhysicsRatesCeiling) {
