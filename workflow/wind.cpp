@@ -132,7 +132,7 @@ void SayProgress(const ProgressSink& say, std::int64_t done, std::int64_t total,
             << static_cast<int>(elapsed) << " s elapsed, ETA " << static_cast<int>(left) << " s";
 }
 
-// Samples UAV `uav`'s wind at t_k = k / R with dt = 1 / R, hovering at plan.p_WB, into `file`.
+// Samples UAV o.uav's wind at t_k = k / R with dt = 1 / R, hovering at plan.p_WB, into `file`.
 TurbulenceMoments WriteRecord(wind::WindField& field, const WindPlan& plan, const WindRequest& o,
                               const std::filesystem::path& file, const ProgressSink& say) {
   output::CsvFileWriter csv(file, output::WindColumns());
