@@ -188,6 +188,31 @@ ParamVerdict OutOfRange(const std::string& path, const ParamFacts& f, double yam
   return {{path}, path + " must be in " + range + ", got " + FormatNumber(yaml_value)};
 }
 
+namespace {
+bool IsPathChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+}  // namespace
+
+std::string ReplacePath(const std::string& text, const std::string& path, const std::string& replacement) {
+  if (path.empty()) return text;
+  std::string out;
+  std::size_t from = 0;
+  for (std::size_t at = text.find(path); at != std::string::npos; at = text.find(path, at + 1)) {
+    const std::size_t end = at + path.size();
+    // A whole path: not the tail of a longer one ("x.shear.z") nor the head ("shear.z_m.b").
+    const bool starts = at == 0 || !(IsPathChar(text[at - 1]) || text[at - 1] == '.');
+    const bool ends = end == text.size() || !(IsPathChar(text[end]) ||
+                                              (text[end] == '.' && end + 1 < text.size() && IsPathChar(text[end + 1])));
+    if (!starts || !ends || at < from) continue;
+    out.append(text, from, at - from);
+    out.append(replacement);
+    from = end;
+  }
+  out.append(text, from, std::string::npos);
+  return out;
+}
+
 }  // namespace detail
 
 std::string KeyTableMarkdown(const std::vector<KeyDoc>& rows) {

@@ -145,6 +145,9 @@ void CheckPathIndex(const ParamFacts& facts, std::string_view path, int index);
 [[noreturn]] void ThrowUnknownPath(std::string_view path);
 /// "<path> must be in <range>, got <value>".
 ParamVerdict OutOfRange(const std::string& path, const ParamFacts& facts, double yaml_value);
+/// `text` with every whole mention of the key path `path` (not part of a longer path or
+/// word) replaced by `replacement`: "needs shear.z_m" -> "needs rigid_body.shear.z_m".
+std::string ReplacePath(const std::string& text, const std::string& path, const std::string& replacement);
 }  // namespace detail
 
 /// Throws std::invalid_argument("<who>: <message>").
@@ -291,7 +294,8 @@ class ParamTable {
   /// Appends the entries, renames and checks of `sub`, reached through `proj`. A non-empty
   /// `into` nests sub's sections inside it: section "turbulence" into "rigid_body" becomes
   /// "rigid_body.turbulence" (a YAML map inside the map rigid_body), and the key paths of
-  /// sub's supersessions and of its checks' verdicts gain the prefix too.
+  /// sub's supersessions and of its checks' verdicts gain the prefix too, also where a
+  /// verdict's message names them (a path with a section: "shear.reference_height_m").
   template <class T, class Proj>
   ParamTable& Embed(const ParamTable<T>& sub, Proj proj, const std::string& into = "") {
     const auto nest = [into](const std::string& path) { return into.empty() ? path : into + "." + path; };
@@ -323,7 +327,11 @@ class ParamTable {
       checks_.push_back([check, proj, nest](const S& s) {
         Verdict v = check(std::invoke(proj, s));
         if (v) {
-          for (std::string& key : v->keys) key = nest(key);
+          for (std::string& key : v->keys) {
+            const std::string nested = nest(key);
+            if (key.find('.') != std::string::npos) v->message = detail::ReplacePath(v->message, key, nested);
+            key = nested;
+          }
         }
         return v;
       });

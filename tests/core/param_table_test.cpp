@@ -192,5 +192,55 @@ TEST(ParamTableTest, AnOptionalKeyIsZeroWhileNotGivenAndItsDerivationFollowsEver
   EXPECT_EQ(SumTable().CheckRanges(s)->message, "sum.part must be in [1, 50], got 0.5");
 }
 
+// A table nested into a section of another (as rigid_body.turbulence in a scenario).
+struct Gusty {
+  double level = 0.0;
+  double speed = 1.0;
+  double height = 0.0;
+};
+struct Outer {
+  Gusty gusty;
+};
+
+const ParamTable<Outer>& NestingTable() {
+  static const ParamTable<Outer> t = [] {
+    ParamTable<Gusty> sub("gusty");
+    sub.Real("level", &Gusty::level, "-", Closed(0, 3), "a level").Optional().Supersedes("gusty.speed");
+    sub.Real("speed", &Gusty::speed, "m/s", Closed(0, 9), "a speed");
+    sub.Real("height", &Gusty::height, "m", Closed(0, 100), "a height");
+    sub.AddCheck([](const Gusty& g) -> Verdict {
+      if (g.height < 50.0 || g.speed > 2.0) return std::nullopt;
+      // Mentions of the keys by path, a longer path, and words that are no path.
+      return ParamVerdict{{"gusty.height", "gusty.speed"},
+                          "gusty.height above 50 needs gusty.speed > 2 (gusty.speed_max and x.gusty.height are "
+                          "other keys; a gusty speed is no key), got gusty.speed."};
+    });
+    ParamTable<Outer> o;
+    o.Embed(sub, &Outer::gusty, "air");
+    return o;
+  }();
+  return t;
+}
+
+TEST(ParamTableTest, ANestedTableGainsThePrefixInSectionsSupersessionsAndVerdicts) {
+  const ParamTable<Outer>& t = NestingTable();
+  EXPECT_EQ(t.Sections(), std::vector<std::string>{"air.gusty"});
+  Outer s;
+  t.Set(s, "air.gusty.speed", 2.0);
+  EXPECT_EQ(s.gusty.speed, 2.0);
+  t.Set(s, "air.gusty.level", 1.0);
+  EXPECT_EQ(t.Superseded(s, "air.gusty.speed"),
+            "'air.gusty.speed' cannot be set while air.gusty.level is given, which makes it a derived value; set "
+            "air.gusty.level instead");
+  s = Outer{};
+  s.gusty.height = 60.0;
+  const Verdict v = t.CheckRules(s);
+  ASSERT_TRUE(v.has_value());
+  EXPECT_EQ(v->keys, (std::vector<std::string>{"air.gusty.height", "air.gusty.speed"}));
+  EXPECT_EQ(v->message,
+            "air.gusty.height above 50 needs air.gusty.speed > 2 (gusty.speed_max and x.gusty.height are other keys; a "
+            "gusty speed is no key), got air.gusty.speed.");
+}
+
 }  // namespace
 }  // namespace firetrack::core
