@@ -344,6 +344,132 @@ TEST(RigidBodyFleetTest, SameInputsGiveBitIdenticalStatesAndARelaunchRepeatsThem
   }
 }
 
+// ---------------------------------------------------------------------------------------
+// A wind source: sampled every round(physics_hz / wind_sample_hz) physics steps, held between
+
+// Answers a new air velocity at each sample and records its calls.
+class RecordingWind final : public core::WindSource {
+ public:
+  struct Call {
+    int uav;
+    double t_s, dt_s;
+    core::Vec3 p_WB;    // the state it was handed
+    core::Vec3 answer;  // what it answered
+  };
+  void Reset(int uav) override { resets.push_back(uav); }
+  core::Vec3 Sample(int uav, const core::RigidBodyState& state, double t_s, double dt_s) override {
+    const core::Vec3 answer(0.01 * static_cast<double>(calls.size()), -0.5 * uav, 0.001);
+    calls.push_back({uav, t_s, dt_s, state.p_WB, answer});
+    return answer;
+  }
+  std::vector<int> resets;
+  std::vector<Call> calls;
+};
+
+// Records the wind and state each physics step hands the observer.
+class WindObserver final : public core::PhysicsObserver {
+ public:
+  struct Step {
+    int uav;
+    core::Vec3 p_WB, wind_W;
+  };
+  void OnPhysicsStep(int uav, const core::RigidBodyState& state, const core::Vec3& wind_W, double) override {
+    steps.push_back({uav, state.p_WB, wind_W});
+  }
+  std::vector<Step> steps;
+};
+
+TEST(RigidBodyFleetTest, AWindSourceIsSampledEveryRoundedPhysicsStepsAndItsAnswerHeld) {
+  // physics 400 Hz: 50 Hz samples every 8 steps, 150 Hz every round(2.67) = 3, 400 Hz and
+  // 10000 Hz every step, 1 Hz every 400.
+  const std::pair<double, long> rates[] = {{50.0, 8}, {150.0, 3}, {400.0, 1}, {10000.0, 1}, {1.0, 400}};
+  for (const auto& [hz, every] : rates) {
+    ConstantController hover(Hover(core::AirframeParams{}));
+    RigidBodyFleetParams p = Params(core::AirframeParams{}, core::Vec3(9.0, 9.0, 9.0));
+    p.wind_sample_hz = hz;
+    RigidBodyFleet fleet(p, hover);
+    RecordingWind wind;
+    WindObserver observer;
+    fleet.set_wind_source(&wind);
+    fleet.set_observer(&observer);
+    std::vector<core::UavState> uavs = UavsAt({{0.0, 0.0, 100.0}, {30.0, 0.0, 100.0}});
+    fleet.Launch(uavs);
+    EXPECT_EQ(wind.resets, (std::vector<int>{0, 1})) << hz;
+    EXPECT_EQ(fleet.wind_W(1), p.wind_W) << "before the first step: params.wind_W";
+    const std::vector<core::Vec3> v_sp(2, core::Vec3::Zero());
+    fleet.Advance(v_sp, 0.5, uavs);  // 200 physics steps, then 200 more
+    fleet.Advance(v_sp, 0.5, uavs);
+
+    // Samples at physics steps 0, every, 2 every, ... < 400, UAV by UAV, at t = step h for dt
+    // = every h, each handed the state at the start of its step.
+    const long samples = (400 + every - 1) / every;
+    ASSERT_EQ(wind.calls.size(), static_cast<std::size_t>(2 * samples)) << hz;
+    for (long m = 0; m < samples; ++m) {
+      for (int i = 0; i < 2; ++i) {
+        const RecordingWind::Call& c = wind.calls[static_cast<std::size_t>(2 * m + i)];
+        EXPECT_EQ(c.uav, i);
+        EXPECT_DOUBLE_EQ(c.t_s, static_cast<double>(m * every) * kH) << hz << ", sample " << m;
+        EXPECT_DOUBLE_EQ(c.dt_s, static_cast<double>(every) * kH) << hz;
+      }
+    }
+    // Each physics step hands the observer the last sample's answer: the wind its drag sees.
+    ASSERT_EQ(observer.steps.size(), 800u);
+    for (long k = 0; k < 400; ++k) {
+      for (int i = 0; i < 2; ++i) {
+        const WindObserver::Step& s = observer.steps[static_cast<std::size_t>(2 * k + i)];
+        const RecordingWind::Call& held = wind.calls[static_cast<std::size_t>(2 * (k / every) + i)];
+        ASSERT_EQ(s.uav, i);
+        ASSERT_EQ(s.wind_W, held.answer) << hz << ", step " << k << ", UAV " << i;
+        if (k % every == 0) {
+          ASSERT_EQ(s.p_WB, held.p_WB) << hz << ", step " << k;
+        }
+      }
+    }
+    // wind_W(i): the held value of the last physics step.
+    EXPECT_EQ(fleet.wind_W(0), wind.calls[static_cast<std::size_t>(2 * (samples - 1))].answer) << hz;
+    EXPECT_EQ(fleet.wind_W(1), wind.calls.back().answer) << hz;
+    EXPECT_THROW(fleet.wind_W(2), std::out_of_range);
+  }
+}
+
+// Answers the same air velocity always.
+class SteadyWind final : public core::WindSource {
+ public:
+  explicit SteadyWind(const core::Vec3& wind_W) : wind_W_(wind_W) {}
+  void Reset(int) override {}
+  core::Vec3 Sample(int, const core::RigidBodyState&, double, double) override { return wind_W_; }
+
+ private:
+  core::Vec3 wind_W_;
+};
+
+TEST(RigidBodyFleetTest, ASourceAnsweringTheParamsWindFliesTheSameBitsAsNoSource) {
+  const core::AirframeParams a;
+  const double w_h = a.HoverRotorSpeed_rad_s();
+  const std::vector<core::Vec4> commands{core::Vec4(w_h, 1.01 * w_h, w_h, 0.99 * w_h), core::Vec4::Constant(w_h),
+                                         core::Vec4(w_h, w_h, 1.02 * w_h, w_h), core::Vec4::Zero()};
+  const core::Vec3 wind_W(3.0, -1.0, 0.0);
+  ConstantController c1(commands), c2(commands);
+  RigidBodyFleet without(Params(a, wind_W), c1);
+  RigidBodyFleetParams p = Params(a);  // no params wind: the source alone blows
+  p.wind_sample_hz = 20.0;
+  RigidBodyFleet with(p, c2);
+  SteadyWind steady(wind_W);
+  with.set_wind_source(&steady);
+  const std::vector<core::UavState> u1 = RunBusyFleet(without);
+  const std::vector<core::UavState> u2 = RunBusyFleet(with);
+  for (std::size_t i = 0; i < u1.size(); ++i) {
+    EXPECT_EQ(u1[i].p_WB, u2[i].p_WB) << i;
+    EXPECT_EQ(u1[i].v_WB, u2[i].v_WB) << i;
+    EXPECT_EQ(u1[i].q_WB.coeffs(), u2[i].q_WB.coeffs()) << i;
+    EXPECT_EQ(u1[i].crashed, u2[i].crashed) << i;
+  }
+  EXPECT_EQ(with.wind_W(0), wind_W);
+  // A UAV that crashed keeps its last wind.
+  EXPECT_TRUE(u2[3].crashed);
+  EXPECT_EQ(with.wind_W(3), wind_W);
+}
+
 TEST(RigidBodyFleetTest, StepCountIsRoundedAndAtLeastOne) {
   ConstantController hover(Hover(core::AirframeParams{}));
   RigidBodyFleet fleet(Params(core::AirframeParams{}), hover);
@@ -368,6 +494,11 @@ TEST(RigidBodyFleetTest, BadParametersAndCallsThrow) {
   p = RigidBodyFleetParams{};
   p.airframe.collision_radius_m = -1.0;
   EXPECT_THROW(RigidBodyFleet(p, c), std::invalid_argument);
+  for (const double hz : {0.0, 0.5, 10001.0, std::nan("")}) {
+    p = RigidBodyFleetParams{};
+    p.wind_sample_hz = hz;
+    EXPECT_THROW(RigidBodyFleet(p, c), std::invalid_argument) << hz;
+  }
 
   RigidBodyFleet fleet(RigidBodyFleetParams{}, c);
   std::vector<core::UavState> uavs = UavsAt({{0.0, 0.0, 100.0}});
