@@ -20,6 +20,7 @@
 #include "tests/config/input_error_support.hpp"
 #include "energy/battery_params.hpp"
 #include "energy/rotor_power_params.hpp"
+#include "wind/wind_params.hpp"
 
 namespace firetrack::config {
 namespace {
@@ -270,6 +271,69 @@ energy:
   EXPECT_EQ(s.energy.hover_energy_j, 1.0);
   EXPECT_EQ(s.energy.altitude_energy_j, 2.0);
   EXPECT_EQ(s.energy.linear_energy_j, 3.0);
+}
+
+TEST(ParseScenarioTest, ReadsTheNestedWindSections) {
+  const std::string yaml = R"(name: windy
+rigid_body:
+  wind_sample_hz: 100
+  turbulence:
+    w20_mps: 12.5
+  shear:
+    law: log
+    reference_height_m: 10
+    roughness_length_m: 0.1
+  gusts:
+    - {start_s: 30, length_m: 60, amplitude_mps: [2, -1, 0.5], direction_deg: -270}
+    - start_s: 0
+      amplitude_mps: [0, 0, 0]
+)";
+  const sim::Scenario s = ParseScenario(yaml, "windy.yaml");
+  EXPECT_EQ(s.rigid_body.wind_sample_hz, 100.0);
+  EXPECT_EQ(s.rigid_body.turbulence.level, wind::TurbulenceLevel::kOff);
+  EXPECT_EQ(s.rigid_body.turbulence.w20_mps, 12.5);
+  EXPECT_EQ(s.rigid_body.shear.law, wind::ShearLaw::kLog);
+  EXPECT_EQ(s.rigid_body.shear.reference_height_m, 10.0);
+  EXPECT_EQ(s.rigid_body.shear.roughness_length_m, 0.1);
+  EXPECT_EQ(s.rigid_body.shear.exponent, wind::ShearParams{}.exponent);
+  ASSERT_EQ(s.rigid_body.gusts.size(), 2u);
+  const wind::GustParams& g = s.rigid_body.gusts[0];
+  EXPECT_EQ(g.start_s, 30.0);
+  EXPECT_EQ(g.length_m, 60.0);
+  EXPECT_EQ(g.amplitude_mps, core::Vec3(2.0, -1.0, 0.5));
+  EXPECT_NEAR(g.direction_rad, 90.0 * kRadPerDeg, 1e-12);  // -270 deg, one turn up
+  EXPECT_TRUE(g.direction_given);
+  EXPECT_EQ(s.rigid_body.gusts[1].length_m, 120.0);  // the default
+  EXPECT_FALSE(s.rigid_body.gusts[1].direction_given);
+
+  // A named level, in flow style; and the defaults: off, no shear, no gusts, 50 Hz.
+  const sim::Scenario severe = ParseScenario("name: s\nrigid_body: {turbulence: {level: severe}}\n", "s.yaml");
+  EXPECT_EQ(severe.rigid_body.turbulence.level, wind::TurbulenceLevel::kSevere);
+  EXPECT_EQ(severe.rigid_body.turbulence.w20_mps, 0.0);
+  EXPECT_DOUBLE_EQ(wind::W20_mps(severe.rigid_body.turbulence), 45.0 * 1852.0 / 3600.0);
+  const sim::Scenario bare = ParseScenario("name: b\n", "b.yaml");
+  EXPECT_EQ(wind::W20_mps(bare.rigid_body.turbulence), 0.0);
+  EXPECT_EQ(bare.rigid_body.shear.law, wind::ShearLaw::kNone);
+  EXPECT_TRUE(bare.rigid_body.gusts.empty());
+  EXPECT_EQ(bare.rigid_body.wind_sample_hz, 50.0);
+}
+
+TEST(ConfigErrorTest, WindSectionErrorsNameTheirWholeKeyPathAndLine) {
+  ExpectAt(ScenarioError("name: a\nrigid_body:\n  turbulence:\n    w20_mps: -1\n"), "s.yaml", 4,
+           "rigid_body.turbulence.w20_mps", "must be in [0, 100], got -1");
+  ExpectAt(ScenarioError("name: a\nrigid_body:\n  turbulence:\n    level: light\n    w20_mps: 5\n"), "s.yaml", 5,
+           "rigid_body.turbulence.w20_mps", "give rigid_body.turbulence.w20_mps or rigid_body.turbulence.level, not both");
+  ExpectAt(ScenarioError("name: a\nrigid_body:\n  turbulence:\n    w20: 5\n"), "s.yaml", 4, "rigid_body.turbulence.w20",
+           "unknown key 'w20'; allowed keys: level, w20_mps");
+  ExpectAt(ScenarioError("name: a\nrigid_body:\n  shear:\n    law: power\n"), "s.yaml", 4, "rigid_body.shear.law",
+           "needs rigid_body.shear.reference_height_m");
+  ExpectAt(ScenarioError("name: a\nrigid_body:\n  shear: {reference_height_m: 2, law: log, roughness_length_m: 3}\n"),
+           "s.yaml", 3, "rigid_body.shear.roughness_length_m",
+           "rigid_body.shear.roughness_length_m must be below rigid_body.shear.reference_height_m = 2, got 3");
+  ExpectAt(ScenarioError("name: a\nrigid_body:\n  gusts:\n    - {start_s: 1, amplitude_mps: [1, 2, 3]}\n"
+                         "    - {amplitude_mps: [1, 2, 3]}\n"),
+           "s.yaml", 5, "rigid_body.gusts[1].start_s", "missing required key 'start_s'");
+  ExpectAt(ScenarioError("name: a\nrigid_body:\n  gusts: {start_s: 1}\n"), "s.yaml", 3, "rigid_body.gusts", "list");
 }
 
 TEST(ParseScenarioTest, NameAloneGivesTheDefaults) {

@@ -126,6 +126,47 @@ TEST(ScenarioPathsTest, KeyInfoGivesUnitRangeAndMeaning) {
   EXPECT_EQ(ScenarioKeyInfo("fire.wind_direction_deg").unit, "deg");
 }
 
+TEST(ScenarioPathsTest, NestedWindKeysAreReachedByTheirWholePath) {
+  Scenario s;
+  SetScenarioValue(s, "rigid_body.turbulence.w20_mps", 7.5);
+  EXPECT_EQ(s.rigid_body.turbulence.w20_mps, 7.5);
+  EXPECT_EQ(ScenarioValue(s, "rigid_body.turbulence.w20_mps"), 7.5);
+  SetScenarioChoice(s, "rigid_body.shear.law", "power");
+  EXPECT_EQ(s.rigid_body.shear.law, wind::ShearLaw::kPower);
+  SetScenarioValue(s, "rigid_body.shear.reference_height_m", 30.0);
+  SetScenarioValue(s, "rigid_body.shear.exponent", 0.25);
+  EXPECT_EQ(s.rigid_body.shear.reference_height_m, 30.0);
+  EXPECT_EQ(s.rigid_body.shear.exponent, 0.25);
+  SetScenarioValue(s, "rigid_body.wind_sample_hz", 400.0);
+  EXPECT_EQ(s.rigid_body.wind_sample_hz, 400.0);
+  EXPECT_FALSE(ScenarioVerdict(s).has_value());
+  EXPECT_EQ(ScenarioKeyInfo("rigid_body.turbulence.w20_mps").unit, "m/s");
+  EXPECT_EQ(ScenarioKeyInfo("rigid_body.turbulence.level").choices,
+            (std::vector<std::string>{"off", "light", "moderate", "severe"}));
+  ExpectMentions(Rejection([&] { SetScenarioValue(s, "rigid_body.turbulence.w20_mps", -1.0); }),
+                 {"rigid_body.turbulence.w20_mps", "[0, 100]", "-1"});
+  EXPECT_EQ(s.rigid_body.turbulence.w20_mps, 7.5);  // unchanged
+  ExpectMentions(Rejection([&] { SetScenarioValue(s, "turbulence.w20_mps", 1.0); }), {"unknown"});
+  ExpectMentions(Rejection([&] { ScenarioValue(s, "rigid_body.gusts"); }), {"rigid_body.gusts", "not a number"});
+  // A law without its height is the verdict's, naming the nested keys.
+  Scenario bare;
+  SetScenarioChoice(bare, "rigid_body.shear.law", "log");
+  ASSERT_TRUE(ScenarioVerdict(bare).has_value());
+  ExpectMentions(ScenarioVerdict(bare)->message, {"rigid_body.shear.reference_height_m"});
+}
+
+TEST(ScenarioPathsTest, W20IsRefusedWhileALevelIsGiven) {
+  Scenario s;
+  SetScenarioChoice(s, "rigid_body.turbulence.level", "moderate");
+  ExpectMentions(Rejection([&] { SetScenarioValue(s, "rigid_body.turbulence.w20_mps", 5.0); }),
+                 {"'rigid_body.turbulence.w20_mps' cannot be set while rigid_body.turbulence.level is given"});
+  EXPECT_EQ(s.rigid_body.turbulence.w20_mps, 0.0);
+  // Level off gives w20_mps back.
+  SetScenarioChoice(s, "rigid_body.turbulence.level", "off");
+  SetScenarioValue(s, "rigid_body.turbulence.w20_mps", 5.0);
+  EXPECT_EQ(wind::W20_mps(s.rigid_body.turbulence), 5.0);
+}
+
 TEST(AirframePathsTest, SetValuesLandInTheirFieldsAndReadBackBitForBit) {
   Airframe a;
   SetAirframeValue(a, "body.mass_kg", 2.1);
