@@ -433,6 +433,57 @@ void AddMessageCases(std::vector<BadInput>& c) {
                {"(100000 bytes) ...sss", "no such file"}});
 }
 
+// 11. The wind of rigid-body UAVs (docs/model.md "Wind"; issue 24): negative or non-finite
+// intensities, unknown level names, gusts with no length, shear without a reference height.
+// Nested sections name their whole key path.
+void AddWindCases(std::vector<BadInput>& c) {
+  // rigid_body.SECTION with LINES below it (line 4 is the first).
+  const auto in = [](const std::string& section, const std::string& lines) {
+    return std::pair<std::string, std::string>{"s.yaml", "name: tiny\nrigid_body:\n  " + section + ":\n" + lines};
+  };
+  const std::string t = "rigid_body.turbulence.";
+  c.push_back({"turbulence_w20_negative", {in("turbulence", "    w20_mps: -1\n")}, kSim,
+               {"{d}/s.yaml:4", t + "w20_mps", "[0, 100]", "got -1"}});
+  c.push_back({"turbulence_w20_nan", {in("turbulence", "    w20_mps: .nan\n")}, kSim, {"{d}/s.yaml:4", t + "w20_mps", "finite"}});
+  c.push_back({"turbulence_w20_huge", {in("turbulence", "    w20_mps: 1e9\n")}, kSim, {"{d}/s.yaml:4", t + "w20_mps", "[0, 100]"}});
+  c.push_back({"turbulence_level_unknown", {in("turbulence", "    level: extreme\n")}, kSim,
+               {"{d}/s.yaml:4", t + "level", "off, light, moderate, severe", "got 'extreme'"}});
+  c.push_back({"turbulence_level_and_w20", {in("turbulence", "    level: light\n    w20_mps: 5\n")}, kSim,
+               {"{d}/s.yaml:5", t + "w20_mps", t + "level", "not both"}});
+  c.push_back({"turbulence_unknown_key", {in("turbulence", "    sigma_mps: 1\n")}, kSim,
+               {"{d}/s.yaml:4", t + "sigma_mps", "unknown key", "level, w20_mps"}});
+  c.push_back({"turbulence_not_a_map", {{"s.yaml", "name: tiny\nrigid_body:\n  turbulence: moderate\n"}}, kSim,
+               {"{d}/s.yaml:3", "rigid_body.turbulence", "map"}});
+  const std::string g = "rigid_body.gusts[0].";
+  c.push_back({"gust_length_zero", {in("gusts", "    - {start_s: 10, length_m: 0, amplitude_mps: [1, 0, 0]}\n")}, kSim,
+               {"{d}/s.yaml:4", g + "length_m", "(0, 100000]", "got 0"}});
+  c.push_back({"gust_length_negative", {in("gusts", "    - {start_s: 10, length_m: -5, amplitude_mps: [1, 0, 0]}\n")}, kSim,
+               {"{d}/s.yaml:4", g + "length_m", "(0, 100000]", "got -5"}});
+  c.push_back({"gust_missing_start", {in("gusts", "    - {length_m: 50, amplitude_mps: [1, 0, 0]}\n")}, kSim,
+               {"{d}/s.yaml:4", g + "start_s", "missing required key"}});
+  c.push_back({"gust_amplitude_of_two", {in("gusts", "    - {start_s: 10, amplitude_mps: [1, 0]}\n")}, kSim,
+               {"{d}/s.yaml:4", g + "amplitude_mps", "3 numbers"}});
+  c.push_back({"gust_unknown_key", {in("gusts", "    - {start_s: 10, amplitude_mps: [1, 0, 0], width_m: 3}\n")}, kSim,
+               {"{d}/s.yaml:4", g + "width_m", "unknown key", "start_s, length_m, amplitude_mps, direction_deg"}});
+  c.push_back({"second_gust_length_zero",
+               {in("gusts", "    - start_s: 1\n      amplitude_mps: [1, 0, 0]\n    - start_s: 2\n      length_m: 0\n"
+                            "      amplitude_mps: [1, 0, 0]\n")},
+               kSim, {"{d}/s.yaml:7", "rigid_body.gusts[1].length_m", "got 0"}});
+  c.push_back({"gust_amplitude_nan", {in("gusts", "    - {start_s: 10, amplitude_mps: [1, .nan, 0]}\n")}, kSim,
+               {"{d}/s.yaml:4", g + "amplitude_mps[1]", "finite"}});
+  const std::string sh = "rigid_body.shear.";
+  c.push_back({"shear_power_without_reference_height", {in("shear", "    law: power\n")}, kSim,
+               {"{d}/s.yaml:4", sh + "law", "needs " + sh + "reference_height_m"}});
+  c.push_back({"shear_log_roughness_at_reference_height",
+               {in("shear", "    law: log\n    reference_height_m: 5\n    roughness_length_m: 5\n")}, kSim,
+               {"{d}/s.yaml:6", sh + "roughness_length_m", "below " + sh + "reference_height_m = 5", "got 5"}});
+  c.push_back({"shear_log_reference_below_default_roughness", {in("shear", "    law: log\n    reference_height_m: 0.04\n")},
+               kSim, {"{d}/s.yaml:5", sh + "reference_height_m", "got 0.0457"}});
+  c.push_back({"shear_law_unknown", {in("shear", "    law: cubic\n")}, kSim, {"{d}/s.yaml:4", sh + "law", "none, power, log"}});
+  c.push_back({"wind_sample_hz_zero", {ScenarioWith("rigid_body", "wind_sample_hz: 0")}, kSim,
+               {"{d}/s.yaml:3", "rigid_body.wind_sample_hz", "[1, 10000]", "got 0"}});
+}
+
 std::vector<BadInput> Cases() {
   std::vector<BadInput> c;
   AddFileCases(c);
@@ -443,6 +494,7 @@ std::vector<BadInput> Cases() {
   AddReplayCases(c);
   AddOutputPathCases(c);
   AddMessageCases(c);
+  AddWindCases(c);
   return c;
 }
 
