@@ -22,6 +22,14 @@
 //    integrates a rotating body with sin and cos (a non-rotating one with a Taylor series),
 //    so C is Bullet's own floor for a fleet that rotates as real quadrotors do. Neither
 //    floor translates, so neither pays the broadphase updates of moving bodies.
+//  - BM_TurbulenceCost/0 and /400: issue 24's "turbulence on costs at most 3 % of a
+//    rigid-body step (side by side)": the run of BM_RigidBodyRun shortened to 600 steps, flown
+//    twice in one process, turbulence off (the scenario as shipped: no wind source, the
+//    constant-wind path) and on (rigid_body.turbulence.level moderate, one Dryden stream
+//    per UAV sampled at rigid_body.wind_sample_hz: /0 the default, 50 Hz, every 8th physics
+//    step; /400 every physics step, to show what the default saves), in slices of 25 steps
+//    A B B A (off, on, on, off). The turbulent UAVs fly other paths, so the difference also
+//    holds what their controllers and contacts do differently, not the wind model alone.
 // All times are thread CPU times (a descheduled thread does not count; the real-time factor
 // is simulated time per CPU second). The ratios still move with the load of this shared
 // 2-core VM (a neighbour's build competes for caches and memory): compare builds side by
@@ -29,7 +37,9 @@
 // Counters: ns_per_body_step and body_steps_per_s; for the A B B A run
 // bare_ns_per_body_step, fleet_ns_per_body_step and ratio (fleet / bare); for
 // BM_RigidBodyRun cosim_ns_per_body_step, bare_ns_per_body_step,
-// bare_spinning_ns_per_body_step, ratio (cosim / still) and ratio_to_spinning.
+// bare_spinning_ns_per_body_step, ratio (cosim / still) and ratio_to_spinning; for
+// BM_TurbulenceCost off_ns_per_body_step, on_ns_per_body_step, ratio (on / off) and
+// wind_sample_hz.
 
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
@@ -50,6 +60,7 @@
 #include "config/config_reader.hpp"
 #include "sim/flight_model.hpp"
 #include "sim/simulation.hpp"
+#include "wind/wind_params.hpp"
 
 namespace {
 
@@ -284,9 +295,58 @@ void BM_RigidBodyRun(benchmark::State& state) {
   state.counters["crashed"] = m.crashed;
 }
 
+void BM_TurbulenceCost(benchmark::State& state) {
+  constexpr int kSteps = 600;       // of 1 s: 3.6e6 body-steps per run
+  constexpr int kSliceSteps = 25;   // a slice takes a few tenths of a second
+  sim::Scenario off = config::ReadScenario("train-1");
+  off.steps = kSteps;
+  sim::Scenario on = off;
+  on.rigid_body.turbulence.level = wind::TurbulenceLevel::kModerate;
+  if (state.range(0) > 0) on.rigid_body.wind_sample_hz = static_cast<double>(state.range(0));
+  const core::Gains gains = config::ReadGains("hand-tuned");
+  const sim::Airframe airframe = config::ReadAirframe("paper-quad");
+  const fire::FireHistory history(off.fire, off.aoi, off.steps, off.dt_s);
+  const sim::FlightModel model{sim::Dynamics::kRigidBody, &airframe, sim::EnergyModel::kPhysical};
+  // Flies `run` up to `steps` further steps; returns the thread CPU time it took.
+  const auto fly = [](const sim::RunModel& m, sim::RunState& run, int steps) {
+    const int end = std::min(run.step + steps, m.scenario().steps);
+    const auto t0 = Clock::now();
+    while (run.step < end) sim::Step(m, run);
+    return Clock::now() - t0;
+  };
+  Clock::duration off_time{}, on_time{};
+  sim::RunMetrics off_metrics, on_metrics;
+  for (auto _ : state) {
+    const sim::RunModel off_model(off, gains, history, model), on_model(on, gains, history, model);
+    sim::RunState off_run(off_model), on_run(on_model);
+    while (off_run.step < kSteps || on_run.step < kSteps) {
+      off_time += fly(off_model, off_run, kSliceSteps);  // A B B A
+      on_time += fly(on_model, on_run, kSliceSteps);
+      on_time += fly(on_model, on_run, kSliceSteps);
+      off_time += fly(off_model, off_run, kSliceSteps);
+    }
+    off_metrics = sim::Finish(off_model, off_run).metrics;
+    on_metrics = sim::Finish(on_model, on_run).metrics;
+    benchmark::DoNotOptimize(&off_metrics);
+    benchmark::DoNotOptimize(&on_metrics);
+    benchmark::ClobberMemory();
+  }
+  const double body_steps = static_cast<double>(state.iterations()) * kSteps *
+                            static_cast<double>(std::lround(off.dt_s * off.rigid_body.physics_hz)) * off.fleet.uav_count;
+  const double off_ns = std::chrono::duration<double, std::nano>(off_time).count() / body_steps;
+  const double on_ns = std::chrono::duration<double, std::nano>(on_time).count() / body_steps;
+  state.counters["off_ns_per_body_step"] = off_ns;
+  state.counters["on_ns_per_body_step"] = on_ns;
+  state.counters["ratio"] = on_ns / off_ns;
+  state.counters["wind_sample_hz"] = on.rigid_body.wind_sample_hz;
+  state.counters["on_collisions"] = on_metrics.collisions;
+  state.counters["on_crashed"] = on_metrics.crashed;
+}
+
 }  // namespace
 
 BENCHMARK(BM_RigidBodyRun)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_BareBulletStep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RigidBodyFleetHover)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RigidBodyFleetVsBareBullet)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TurbulenceCost)->Arg(0)->Arg(400)->Unit(benchmark::kSecond)->Iterations(1);
