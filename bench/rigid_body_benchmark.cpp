@@ -26,7 +26,7 @@
 //    rigid-body step (side by side)": the run of BM_RigidBodyRun shortened to 600 steps, flown
 //    twice in one process, turbulence off (the scenario as shipped: no wind source, the
 //    constant-wind path) and on (rigid_body.turbulence.level moderate, one Dryden stream
-//    per UAV sampled at rigid_body.wind_sample_hz: /0 the default, 50 Hz, every 8th physics
+//    per UAV sampled at rigid_body.wind_sample_hz: /0 the default, 40 Hz, every 10th physics
 //    step; /400 every physics step, to show what the default saves), in slices of 25 steps
 //    A B B A (off, on, on, off). The turbulent UAVs fly other paths, so the difference also
 //    holds what their controllers and contacts do differently, not the wind model alone.

@@ -1,6 +1,7 @@
 #include "core/rng.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -31,58 +32,46 @@ void Rng::StandardNormalPair(double& a, double& b) {
   b = y * scale;
 }
 
-namespace {
+namespace detail {
 
-// The ziggurat's layers for f(x) = exp(-x^2 / 2): layer i has right edge x[i] (x[0] the bottom
-// layer's width V / f(R), which holds the tail beyond R; x[1] = R; x[128] = 0), each of area V.
-struct Ziggurat {
-  static constexpr int kLayers = 128;
-  static constexpr double kR = 3.442619855899;          // start of the tail
-  static constexpr double kV = 9.91256303526217e-3;     // area of each layer
-  double x[kLayers + 1];
-  double ratio[kLayers];  // x[i + 1] / x[i]: inside this share of layer i, a point is under f
-
-  Ziggurat() {
-    double f = std::exp(-0.5 * kR * kR);
-    x[0] = kV / f;
-    x[1] = kR;
-    x[kLayers] = 0.0;
-    for (int i = 2; i < kLayers; ++i) {
-      x[i] = std::sqrt(-2.0 * std::log(kV / x[i - 1] + f));
-      f = std::exp(-0.5 * x[i] * x[i]);
-    }
-    for (int i = 0; i < kLayers; ++i) ratio[i] = x[i + 1] / x[i];
+ZigguratLayers::ZigguratLayers() {
+  double f = std::exp(-0.5 * kR * kR);
+  x[0] = kV / f;
+  x[1] = kR;
+  x[kLayers] = 0.0;
+  for (int i = 2; i < kLayers; ++i) {
+    x[i] = std::sqrt(-2.0 * std::log(kV / x[i - 1] + f));
+    f = std::exp(-0.5 * x[i] * x[i]);
   }
-};
+  for (int i = 0; i < kLayers; ++i) ratio[i] = x[i + 1] / x[i];
+}
 
-const Ziggurat& Layers() {
-  static const Ziggurat z;
+const ZigguratLayers& Ziggurat() {
+  static const ZigguratLayers z;
   return z;
 }
 
-}  // namespace
+}  // namespace detail
 
 double Rng::StandardNormal() {
-  constexpr double kTwoPow53Inv = 1.0 / 9007199254740992.0;  // 2^-53
-  const Ziggurat& z = Layers();
+  const detail::ZigguratLayers& z = detail::Ziggurat();
   for (;;) {
     const std::uint64_t bits = engine_();
-    const double u = 2.0 * (static_cast<double>(bits >> 11) * kTwoPow53Inv) - 1.0;  // [-1, 1), top 53 bits
-    const int i = static_cast<int>(bits & 0x7F);                                    // the layer, low 7 bits
+    const double u = 2.0 * (static_cast<double>(bits >> 11) * 0x1.0p-53) - 1.0;  // [-1, 1), top 53 bits
+    const int i = static_cast<int>(bits & 0x7F);                                 // the layer, low 7 bits
     if (std::abs(u) < z.ratio[i]) return u * z.x[i];
-    if (i == 0) {  // the tail beyond R (Marsaglia 1964)
-      double t = 0.0, y = 0.0;
-      do {
-        t = -std::log(1.0 - Uniform01()) / Ziggurat::kR;
-        y = -std::log(1.0 - Uniform01());
-      } while (2.0 * y < t * t);
-      return u < 0.0 ? -(Ziggurat::kR + t) : Ziggurat::kR + t;
-    }
-    // A wedge: under f with probability (f(x) - f(x_i)) / (f(x_{i+1}) - f(x_i)).
-    const double x = u * z.x[i];
-    const double f0 = std::exp(-0.5 * (z.x[i] * z.x[i] - x * x));          // f(x_i) / f(x)
-    const double f1 = std::exp(-0.5 * (z.x[i + 1] * z.x[i + 1] - x * x));  // f(x_{i+1}) / f(x)
-    if (f0 + Uniform01() * (f1 - f0) < 1.0) return x;
+    const double x = detail::ZigguratSlowPath(bits, [this] { return Uniform01(); });
+    if (!std::isnan(x)) return x;
+  }
+}
+
+StreamRng::StreamRng(std::uint64_t seed) {
+  for (std::uint64_t& word : s_) {  // SplitMix64
+    seed += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = seed;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    word = z ^ (z >> 31);
   }
 }
 

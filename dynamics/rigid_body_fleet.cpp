@@ -107,7 +107,8 @@ struct RigidBodyFleet::Impl {
   void Advance(std::span<const core::Vec3> v_sp_W, double dt_s, std::span<core::UavState> uavs);
 
   // Applies UAV i's rotor thrust and torques and its body drag for the coming physics step.
-  void ApplyRotorsAndDrag(int i, const core::Vec3& v_sp_W);
+  // sample_wind: this physics step takes a new wind sample from the source.
+  void ApplyRotorsAndDrag(int i, const core::Vec3& v_sp_W, bool sample_wind);
   // Reads UAV i's state from Bullet into states_[i] and tracks its tilt; returns the cosine
   // of its tilt (z_B . z_W).
   double ReadState(int i);
@@ -214,7 +215,7 @@ void RigidBodyFleet::Impl::Launch(std::span<const core::UavState> uavs) {
   }
 }
 
-void RigidBodyFleet::Impl::ApplyRotorsAndDrag(int i, const core::Vec3& v_sp_W) {
+void RigidBodyFleet::Impl::ApplyRotorsAndDrag(int i, const core::Vec3& v_sp_W, bool sample_wind) {
   const core::AirframeParams& a = params_.airframe;
   btRigidBody& body = *world_->bodies[i];
   core::RigidBodyState& s = states_[i];
@@ -224,7 +225,7 @@ void RigidBodyFleet::Impl::ApplyRotorsAndDrag(int i, const core::Vec3& v_sp_W) {
   core::Vec4& w = s.w_rotor_rad_s;
   w += motor_alpha_ * (w_cmd - w);
   core::Vec3& wind_W = wind_W_[i];
-  if (wind_source_ != nullptr && physics_steps_ % wind_every_ == 0) {
+  if (sample_wind) {
     wind_W = wind_source_->Sample(i, s, static_cast<double>(physics_steps_) * h_s_,
                                   static_cast<double>(wind_every_) * h_s_);
   }
@@ -355,8 +356,9 @@ void RigidBodyFleet::Impl::Advance(std::span<const core::Vec3> v_sp_W, double dt
   }
 
   for (long k = 0; k < n_sub; ++k) {
+    const bool sample_wind = wind_source_ != nullptr && physics_steps_ % wind_every_ == 0;  // once per step
     for (int i = 0; i < n_; ++i) {
-      if (live_[i]) ApplyRotorsAndDrag(i, v_sp_W[i]);
+      if (live_[i]) ApplyRotorsAndDrag(i, v_sp_W[i], sample_wind);
     }
     world_->world.stepSimulation(h, 0);  // exactly one step of h
     ++physics_steps_;

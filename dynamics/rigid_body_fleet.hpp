@@ -43,7 +43,7 @@ struct RigidBodyFleetParams {
   double physics_hz = 400.0;           // fixed physics rate [Hz], [50, 10000]; dt_s * physics_hz is rounded
   core::Vec3 wind_W = core::Vec3::Zero();  // air velocity relative to the ground, world frame [m/s]
                                            // (without a wind source)
-  double wind_sample_hz = 50.0;  // with a wind source: its sample rate [Hz], [1, 10000]
+  double wind_sample_hz = 40.0;  // with a wind source: its sample rate [Hz], [1, 10000]
 };
 
 class RigidBodyFleet final : public FleetModel {

@@ -30,7 +30,7 @@ struct RigidBodySettings {
   double physics_hz = 400.0;            // fixed physics rate [Hz], [50, 10000]
   double wind_on_uav_scale = 1.0;       // the UAVs feel the fire's wind times this [-], [0, 10]
   double power_sample_hz = 100.0;       // physical energy: rotor power evaluated at this rate [Hz], [1, 10000]
-  double wind_sample_hz = 50.0;         // turbulence, gusts, shear: the wind on each UAV sampled at this rate [Hz], [1, 10000]
+  double wind_sample_hz = 40.0;         // turbulence, gusts, shear: the wind on each UAV sampled at this rate [Hz], [1, 10000]
   wind::TurbulenceParams turbulence;    // Dryden turbulence (off by default)
   wind::ShearParams shear;              // the mean wind's change with height (none by default)
   std::vector<wind::GustParams> gusts;  // discrete 1-cosine gusts (none by default)

@@ -128,7 +128,7 @@ SecondOrderStep TransverseStep(double x) {
 }
 
 void DrydenTurbulence::Reset() {
-  rng_ = core::Rng(seed_);
+  rng_ = core::StreamRng(seed_);
   // Stationary: u ~ N(0, 1); xi ~ N(0, [[1/4, 1/4], [1/4, 1/2]]), whose Cholesky factor is
   // [[1/2, 0], [1/2, 1/2]].
   u_ = rng_.StandardNormal();

@@ -78,7 +78,7 @@ class DrydenTurbulence {
 
  private:
   std::uint64_t seed_;
-  core::Rng rng_;
+  core::StreamRng rng_;
   double u_ = 0.0;                 // unit variance
   double v1_ = 0.0, v2_ = 0.0;     // normalised states of v
   double w1_ = 0.0, w2_ = 0.0;     // of w

@@ -315,7 +315,7 @@ rigid_body:
   EXPECT_EQ(wind::W20_mps(bare.rigid_body.turbulence), 0.0);
   EXPECT_EQ(bare.rigid_body.shear.law, wind::ShearLaw::kNone);
   EXPECT_TRUE(bare.rigid_body.gusts.empty());
-  EXPECT_EQ(bare.rigid_body.wind_sample_hz, 50.0);
+  EXPECT_EQ(bare.rigid_body.wind_sample_hz, 40.0);  // docs/model.md, "Wind": every 10th physics step at 400 Hz
 }
 
 TEST(ConfigErrorTest, WindSectionErrorsNameTheirWholeKeyPathAndLine) {
