@@ -9,33 +9,32 @@ namespace {
 using detail::Value;
 
 constexpr std::size_t kMaxSources = 10000;  // explicit heat sources
+constexpr std::size_t kMaxGusts = 1000;
+
+/// A list of min_size to max_size maps, each of `table`'s keys.
+template <class T>
+std::vector<T> ReadMaps(const Value& list, const core::ParamTable<T>& table, std::size_t min_size,
+                        std::size_t max_size) {
+  std::vector<T> out;
+  for (const Value& item : list.AsList(min_size, max_size)) {
+    detail::MapReader m(item);
+    detail::GivenKeys unused;
+    T element;
+    detail::ReadEntries(m, table, "", element, unused);
+    m.Finish();
+    out.push_back(element);
+  }
+  return out;
+}
 
 /// fire.sources: 1 to 10000 maps of fire::HeatSourceParamTable's keys.
 void ReadSources(const Value& list, sim::Scenario& s) {
-  s.fire.sources.clear();
-  for (const Value& item : list.AsList(1, kMaxSources)) {
-    detail::MapReader m(item);
-    detail::GivenKeys unused;
-    fire::HeatSourceSpec source;
-    detail::ReadEntries(m, fire::HeatSourceParamTable(), "", source, unused);
-    m.Finish();
-    s.fire.sources.push_back(source);
-  }
+  s.fire.sources = ReadMaps(list, fire::HeatSourceParamTable(), 1, kMaxSources);
 }
-
-constexpr std::size_t kMaxGusts = 1000;
 
 /// rigid_body.gusts: 0 to 1000 maps of wind::GustParamTable's keys.
 void ReadGusts(const Value& list, sim::Scenario& s) {
-  s.rigid_body.gusts.clear();
-  for (const Value& item : list.AsList(0, kMaxGusts)) {
-    detail::MapReader m(item);
-    detail::GivenKeys unused;
-    wind::GustParams gust;
-    detail::ReadEntries(m, wind::GustParamTable(), "", gust, unused);
-    m.Finish();
-    s.rigid_body.gusts.push_back(gust);
-  }
+  s.rigid_body.gusts = ReadMaps(list, wind::GustParamTable(), 0, kMaxGusts);
 }
 
 }  // namespace

@@ -6,9 +6,9 @@
 # be most of what the vehicles do) with the gains tuned for it, and paper-quad's
 # jerk-limited setpoint shaping. Eight replicates per point (the launch jittered by 1 m and
 # new turbulence streams) give the noise floor; the paper's 6000 steps (100 minutes), since
-# vertical turbulence moves each UAV's power by +-60 W at severe and its mean cost is about
-# 1 % (docs/model.md): shorter runs or fewer replicates leave it in the noise.
-# 4 points x 8 replicates = 32 runs: about 9 minutes on 2 cores;
+# vertical turbulence swings each UAV's power by about +-46 W at severe while its mean effect
+# is about -0.6 % (docs/model.md): shorter runs or fewer replicates leave it in the noise.
+# 4 points x 8 replicates = 32 runs: about 7 minutes on 2 cores;
 # `--steps 600 --replicates 2` runs in 20 s.
 # Findings: docs/model.md, "What turbulence costs".
 name: turbulence-oat
