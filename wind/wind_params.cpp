@@ -36,10 +36,14 @@ double W20_mps(const TurbulenceParams& t) {
 }
 
 const char* LevelName(double w20_mps) {
+  // Within 1e-9 relative: a file's 23.15 is 45 kt, though 45 x 1852 / 3600 rounds otherwise.
+  const auto is = [w20_mps](TurbulenceLevel level) {
+    return std::abs(w20_mps - LevelW20_mps(level)) <= 1e-9 * LevelW20_mps(level);
+  };
   if (w20_mps == 0.0) return "off";
-  if (w20_mps == LevelW20_mps(TurbulenceLevel::kLight)) return "light";
-  if (w20_mps == LevelW20_mps(TurbulenceLevel::kModerate)) return "moderate";
-  if (w20_mps == LevelW20_mps(TurbulenceLevel::kSevere)) return "severe";
+  if (is(TurbulenceLevel::kLight)) return "light";
+  if (is(TurbulenceLevel::kModerate)) return "moderate";
+  if (is(TurbulenceLevel::kSevere)) return "severe";
   return "custom";
 }
 

@@ -26,8 +26,8 @@ struct TurbulenceParams {
 double LevelW20_mps(TurbulenceLevel level);
 /// The W20 the turbulence has [m/s]: the level's, or w20_mps when the level is off.
 double W20_mps(const TurbulenceParams& turbulence);
-/// The level's name ("off", "light", "moderate", "severe") of a W20 that is exactly one of
-/// them, else "custom".
+/// The level's name ("off", "light", "moderate", "severe") of a W20 that is one of them
+/// (to 1e-9 relative: 23.15 m/s is 45 kt), else "custom".
 const char* LevelName(double w20_mps);
 
 enum class ShearLaw {
