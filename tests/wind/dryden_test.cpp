@@ -61,7 +61,7 @@ TEST(DrydenScalesTest, TheNamedLevelsAreFifteenThirtyAndFortyFiveKnots) {
   EXPECT_EQ(W20_mps({TurbulenceLevel::kOff, 3.0}), 3.0);
   EXPECT_STREQ(LevelName(LevelW20_mps(TurbulenceLevel::kSevere)), "severe");
   EXPECT_STREQ(LevelName(3.0), "custom");
-  // A file's 23.15 m/s (45 kt to the cent) and 7.7167 m/s are the levels, 23.2 m/s is not.
+  // A file's 23.15 m/s is 45 kt (to within 1e-9), 23.2 m/s is no level.
   EXPECT_STREQ(LevelName(23.15), "severe");
   EXPECT_STREQ(LevelName(15.0 * 1852.0 / 3600.0), "light");
   EXPECT_STREQ(LevelName(23.2), "custom");
