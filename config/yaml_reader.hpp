@@ -226,11 +226,14 @@ void ReadEntries(MapReader& m, const core::ParamTable<S>& table, std::string_vie
 }
 
 /// Throws, on the later of the two, for a file that gives an optional key and the key it
-/// supersedes (core::ParamEntry::Supersedes).
+/// supersedes (core::ParamEntry::Supersedes), unless the superseding key is 0 (not in effect).
 template <class S>
-void CheckSupersededKeys(const core::ParamTable<S>& schema, const GivenKeys& given, const Value& root) {
+void CheckSupersededKeys(const core::ParamTable<S>& schema, const S& s, const GivenKeys& given, const Value& root) {
   for (const core::ParamEntry<S>& e : schema.entries()) {
     if (e.supersedes.empty() || given.Find(e.Path()) == nullptr || given.Find(e.supersedes) == nullptr) continue;
+    // A superseding key at 0 is not in effect (a turbulence level `off`: w20_mps as given), as
+    // ParamTable::Superseded has it for paths; an optional key given is never 0.
+    if (e.get(s, 0) == 0.0) continue;
     given.Blame({{e.Path(), e.supersedes},
                  "give " + e.supersedes + " or " + e.Path() + ", not both: with " + e.Path() + " given, " +
                      e.supersedes + " is derived from it"},
@@ -270,7 +273,7 @@ void ReadSchema(const Value& root, const core::ParamTable<S>& schema, S& s,
   GivenKeys given;
   ReadSectionMap(top, schema, "", schema.Sections(), s, given, custom);
   top.Finish();
-  CheckSupersededKeys(schema, given, root);
+  CheckSupersededKeys(schema, s, given, root);
   schema.ApplyDerivations(s);
   if (const core::Verdict verdict = schema.CheckRules(s)) given.Blame(*verdict, root);
 }

@@ -64,7 +64,7 @@ struct GustParams {
 /// The gust's speed at distance x into it [m/s] for build-up length d_m > 0 and amplitude v_m.
 double OneMinusCosineGust(double x_m, double d_m, double v_m);
 
-/// The turbulence section's keys (a file gives level or w20_mps, not both); a scenario nests
+/// The turbulence section's keys (a file gives a level other than off or w20_mps, not both); a scenario nests
 /// it in rigid_body.
 const core::ParamTable<TurbulenceParams>& TurbulenceParamTable();
 /// The shear section's keys; its checks: a law needs reference_height_m, the log law a

@@ -306,7 +306,7 @@ rigid_body:
   EXPECT_EQ(s.rigid_body.gusts[1].length_m, 120.0);  // the default
   EXPECT_FALSE(s.rigid_body.gusts[1].direction_given);
 
-  // A named level, in flow style; and the defaults: off, no shear, no gusts, 50 Hz.
+  // A named level, in flow style; and the defaults: off, no shear, no gusts, 40 Hz.
   const sim::Scenario severe = ParseScenario("name: s\nrigid_body: {turbulence: {level: severe}}\n", "s.yaml");
   EXPECT_EQ(severe.rigid_body.turbulence.level, wind::TurbulenceLevel::kSevere);
   EXPECT_EQ(severe.rigid_body.turbulence.w20_mps, 0.0);
@@ -316,6 +316,10 @@ rigid_body:
   EXPECT_EQ(bare.rigid_body.shear.law, wind::ShearLaw::kNone);
   EXPECT_TRUE(bare.rigid_body.gusts.empty());
   EXPECT_EQ(bare.rigid_body.wind_sample_hz, 40.0);  // docs/model.md, "Wind": every 10th physics step at 400 Hz
+  // `level: off` is no level: w20_mps beside it is what the turbulence has (a path may set it
+  // then too), while `level: light` beside it is refused (the bad-input table).
+  const sim::Scenario off = ParseScenario("name: o\nrigid_body: {turbulence: {level: off, w20_mps: 5}}\n", "o.yaml");
+  EXPECT_EQ(wind::W20_mps(off.rigid_body.turbulence), 5.0);
 }
 
 TEST(ConfigErrorTest, WindSectionErrorsNameTheirWholeKeyPathAndLine) {
