@@ -20,16 +20,16 @@ double Rng::Normal(double mean, double sd) {
   return mean + sd * z;
 }
 
-void Rng::StandardNormalPair(double& a, double& b) {
-  double x = 0.0, y = 0.0, r2 = 0.0;
-  do {
-    x = 2.0 * Uniform01() - 1.0;
-    y = 2.0 * Uniform01() - 1.0;
-    r2 = x * x + y * y;
-  } while (r2 >= 1.0 || r2 == 0.0);
-  const double scale = std::sqrt(-2.0 * std::log(r2) / r2);
-  a = x * scale;
-  b = y * scale;
+double Rng::TruncatedNormal(double mean, double sd, double lo, double hi) {
+  if (!(lo <= hi)) throw std::invalid_argument("TruncatedNormal: need lo <= hi");
+  // A draw this far from a window that contains the mean is practically impossible; the cap
+  // only guards against windows placed many sigma away.
+  constexpr int kMaxDraws = 1000000;
+  for (int i = 0; i < kMaxDraws; ++i) {
+    const double x = Normal(mean, sd);
+    if (x >= lo && x <= hi) return x;
+  }
+  throw std::invalid_argument("TruncatedNormal: window [lo, hi] is too far from the mean");
 }
 
 namespace detail {
@@ -53,38 +53,38 @@ const ZigguratLayers& Ziggurat() {
 
 }  // namespace detail
 
-double Rng::StandardNormal() {
-  const detail::ZigguratLayers& z = detail::Ziggurat();
-  for (;;) {
-    const std::uint64_t bits = engine_();
-    const double u = 2.0 * (static_cast<double>(bits >> 11) * 0x1.0p-53) - 1.0;  // [-1, 1), top 53 bits
-    const int i = static_cast<int>(bits & 0x7F);                                 // the layer, low 7 bits
-    if (std::abs(u) < z.ratio[i]) return u * z.x[i];
-    const double x = detail::ZigguratSlowPath(bits, [this] { return Uniform01(); });
-    if (!std::isnan(x)) return x;
-  }
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
 }
 
 StreamRng::StreamRng(std::uint64_t seed) {
-  for (std::uint64_t& word : s_) {  // SplitMix64
+  for (std::uint64_t& word : s_) {  // SplitMix64's sequence from the seed
+    word = SplitMix64(seed);
     seed += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = seed;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    word = z ^ (z >> 31);
   }
 }
 
-double Rng::TruncatedNormal(double mean, double sd, double lo, double hi) {
-  if (!(lo <= hi)) throw std::invalid_argument("TruncatedNormal: need lo <= hi");
-  // A draw this far from a window that contains the mean is practically impossible; the cap
-  // only guards against windows placed many sigma away.
-  constexpr int kMaxDraws = 1000000;
-  for (int i = 0; i < kMaxDraws; ++i) {
-    const double x = Normal(mean, sd);
-    if (x >= lo && x <= hi) return x;
+double StreamRng::SlowNormal(std::uint64_t bits) {
+  const detail::ZigguratLayers& z = detail::Ziggurat();
+  const double u = 2.0 * (static_cast<double>(bits >> 11) * 0x1.0p-53) - 1.0;
+  const int i = static_cast<int>(bits & 0x7F);
+  if (i == 0) {  // the tail beyond R (Marsaglia 1964)
+    double t = 0.0, y = 0.0;
+    do {
+      t = -std::log(1.0 - Uniform01()) / detail::ZigguratLayers::kR;
+      y = -std::log(1.0 - Uniform01());
+    } while (2.0 * y < t * t);
+    return u < 0.0 ? -(detail::ZigguratLayers::kR + t) : detail::ZigguratLayers::kR + t;
   }
-  throw std::invalid_argument("TruncatedNormal: window [lo, hi] is too far from the mean");
+  // A wedge: under f with probability (f(x) - f(x_i)) / (f(x_{i+1}) - f(x_i)).
+  const double x = u * z.x[i];
+  const double f0 = std::exp(-0.5 * (z.x[i] * z.x[i] - x * x));          // f(x_i) / f(x)
+  const double f1 = std::exp(-0.5 * (z.x[i + 1] * z.x[i + 1] - x * x));  // f(x_{i+1}) / f(x)
+  if (f0 + Uniform01() * (f1 - f0) < 1.0) return x;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace firetrack::core

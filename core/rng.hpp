@@ -4,10 +4,14 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <random>
 
 namespace firetrack::core {
+
+/// SplitMix64's output for state x (Steele, Lea and Flood 2014): x + 0x9E3779B97F4A7C15,
+/// mixed. Successive states x, x + 0x9E3779B97F4A7C15, ... give a seeding sequence; one call
+/// turns a structured seed (an index) into well-spread bits.
+std::uint64_t SplitMix64(std::uint64_t x);
 
 namespace detail {
 /// The ziggurat's layers for f(x) = exp(-x^2 / 2) (Marsaglia and Tsang 2000, 128 layers):
@@ -22,29 +26,6 @@ struct ZigguratLayers {
   ZigguratLayers();
 };
 const ZigguratLayers& Ziggurat();
-/// The ziggurat's rare branch (the tail, a wedge; about 1 % of draws), for `bits` that did
-/// not land inside layer i's rectangle: a normal, or NaN to draw again. `uniform` gives
-/// further uniforms in [0, 1).
-template <class Uniform>
-double ZigguratSlowPath(std::uint64_t bits, Uniform&& uniform) {
-  const ZigguratLayers& z = Ziggurat();
-  const double u = 2.0 * (static_cast<double>(bits >> 11) * 0x1.0p-53) - 1.0;
-  const int i = static_cast<int>(bits & 0x7F);
-  if (i == 0) {  // the tail beyond R (Marsaglia 1964)
-    double t = 0.0, y = 0.0;
-    do {
-      t = -std::log(1.0 - uniform()) / ZigguratLayers::kR;
-      y = -std::log(1.0 - uniform());
-    } while (2.0 * y < t * t);
-    return u < 0.0 ? -(ZigguratLayers::kR + t) : ZigguratLayers::kR + t;
-  }
-  // A wedge: under f with probability (f(x) - f(x_i)) / (f(x_{i+1}) - f(x_i)).
-  const double x = u * z.x[i];
-  const double f0 = std::exp(-0.5 * (z.x[i] * z.x[i] - x * x));          // f(x_i) / f(x)
-  const double f1 = std::exp(-0.5 * (z.x[i + 1] * z.x[i + 1] - x * x));  // f(x_{i+1}) / f(x)
-  if (f0 + uniform() * (f1 - f0) < 1.0) return x;
-  return std::numeric_limits<double>::quiet_NaN();
-}
 }  // namespace detail
 
 /// A seeded generator with portable uniform and normal draws (docs/design.md section 4).
@@ -58,13 +39,6 @@ class Rng {
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform01(); }
   /// Normal(mean, sd) by Box-Muller; every call consumes exactly two engine outputs.
   double Normal(double mean, double sd);
-  /// Two independent standard normals by Marsaglia's polar method (no trigonometry: about
-  /// half the cost of two Normal calls); consumes two engine outputs per try, 1.27 tries on
-  /// average.
-  void StandardNormalPair(double& a, double& b);
-  /// One standard normal by the ziggurat method (Marsaglia and Tsang 2000, 128 layers, with
-  /// Doornik's 2005 independent layer bits): one engine output 99 % of the time, a few ns.
-  double StandardNormal();
   /// Normal(mean, sd) redrawn until inside [lo, hi]; requires lo <= hi.
   double TruncatedNormal(double mean, double sd, double lo, double hi);
 
@@ -74,8 +48,9 @@ class Rng {
 
 /// A small, fast seeded stream for per-vehicle noise (one per UAV: 32 bytes of state where
 /// the Mersenne Twister has 2.5 KB): xoshiro256++ (Blackman and Vigna 2018), its state filled
-/// by SplitMix64 from the seed; standard normals by the same ziggurat as Rng::StandardNormal.
-/// Portable: integer arithmetic and the ziggurat's tables.
+/// by SplitMix64 from the seed; standard normals by the ziggurat method (Marsaglia and Tsang
+/// 2000, 128 layers, with Doornik's 2005 independent layer bits). Portable: integer
+/// arithmetic and the ziggurat's tables.
 class StreamRng {
  public:
   explicit StreamRng(std::uint64_t seed);
@@ -101,12 +76,16 @@ class StreamRng {
       const double u = 2.0 * (static_cast<double>(bits >> 11) * 0x1.0p-53) - 1.0;  // top 53 bits
       const int i = static_cast<int>(bits & 0x7F);                                 // low 7 bits
       if (std::abs(u) < z.ratio[i]) return u * z.x[i];
-      const double x = detail::ZigguratSlowPath(bits, [this] { return Uniform01(); });
+      const double x = SlowNormal(bits);
       if (!std::isnan(x)) return x;
     }
   }
 
  private:
+  // The ziggurat's rare branch (the tail, a wedge; about 1 % of draws), for `bits` that did
+  // not land inside their layer's rectangle: a normal, or NaN to draw again.
+  double SlowNormal(std::uint64_t bits);
+
   static std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::uint64_t s_[4];
 };

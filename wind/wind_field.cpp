@@ -6,16 +6,10 @@
 #include <string>
 
 #include "core/param_table.hpp"
+#include "core/rng.hpp"
 
 namespace firetrack::wind {
 namespace {
-
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 core::Vec3 Horizontal(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad), 0.0}; }
 core::Vec3 LeftOf(const core::Vec3& along) { return {-along.y(), along.x(), 0.0}; }
@@ -40,7 +34,7 @@ WindField::WindField(const WindFieldParams& p, int uav_count) : params_(p) {
   if (w20_mps_ > 0.0) {
     turbulence_.reserve(static_cast<std::size_t>(uav_count));
     for (int i = 0; i < uav_count; ++i) {
-      turbulence_.emplace_back(SplitMix64(p.seed ^ SplitMix64(static_cast<std::uint64_t>(i))));
+      turbulence_.emplace_back(core::SplitMix64(p.seed ^ core::SplitMix64(static_cast<std::uint64_t>(i))));
     }
   }
   gust_distance_m_.assign(static_cast<std::size_t>(uav_count) * p.gusts.size(), 0.0);
@@ -71,7 +65,7 @@ WindParts WindField::SampleParts(int uav, const core::Vec3& p_WB, const core::Ve
                                  double dt_s) {
   WindParts w;
   w.mean_W = MeanAt_W(p_WB.z());
-  const double airspeed = std::max((w.mean_W - v_WB).norm(), kMinAirspeed_mps);
+  const double airspeed = FrozenFieldAirspeed(w.mean_W, v_WB);
   if (!turbulence_.empty()) {
     DrydenTurbulence& stream = turbulence_[static_cast<std::size_t>(uav)];
     const DrydenScales scales = ScalesAt(p_WB.z());

@@ -53,19 +53,25 @@ TEST(RngTest, ATruncatedNormalRedrawsUntilInside) {
   EXPECT_THROW(rng.TruncatedNormal(6.0, 2.0, 3.0, 2.0), std::invalid_argument);
 }
 
-TEST(RngTest, StandardNormalPairsAreIndependentStandardNormals) {
-  // 10^6 pairs (a, b) by the polar method. Standard errors: 1e-3 for a mean or a correlation,
+TEST(StreamRngTest, SplitMix64IsTheReferenceGenerator) {
+  // Vigna's splitmix64.c from state 0: its first two outputs.
+  EXPECT_EQ(SplitMix64(0), 0xE220A8397B1DCDAFull);
+  EXPECT_EQ(SplitMix64(0x9E3779B97F4A7C15ull), 0x6E789E6AA1B965F4ull);
+}
+
+TEST(StreamRngTest, ZigguratNormalsAreIndependentStandardNormals) {
+  // 10^6 pairs (a, b) of consecutive ziggurat draws. Standard errors: 1e-3 for a mean or a correlation,
   // 1.4e-3 for a variance, 2.8e-3 for E[a^2 b^2] (var = 9 - 1), 9.8e-3 for E[a^4] (var =
   // 105 - 9), 4.7e-4 and 1.5e-4 for P(|a| < 1) = 0.682689 and P(a > 2) = 0.022750 (the
   // normal's); tolerances five of them.
-  Rng rng(2024);
+  StreamRng rng(2024);
   constexpr int kPairs = 1000000;
   double sa = 0.0, sb = 0.0, saa = 0.0, sbb = 0.0, sab = 0.0, sa2b2 = 0.0, sa4 = 0.0, s_next = 0.0;
-  int within_1 = 0, above_2 = 0;
+  int within_1 = 0, above_2 = 0, tail = 0;
   double last_b = 0.0;
   for (int k = 0; k < kPairs; ++k) {
-    double a = 0.0, b = 0.0;
-    rng.StandardNormalPair(a, b);
+    const double a = rng.StandardNormal();
+    const double b = rng.StandardNormal();
     sa += a;
     sb += b;
     saa += a * a;
@@ -77,6 +83,7 @@ TEST(RngTest, StandardNormalPairsAreIndependentStandardNormals) {
     last_b = b;
     within_1 += std::abs(a) < 1.0;
     above_2 += b > 2.0;
+    tail += std::abs(a) > 3.442619855899;  // beyond the ziggurat's R: its tail branch
   }
   const double n = kPairs;
   EXPECT_NEAR(sa / n, 0.0, 5e-3);
@@ -89,15 +96,10 @@ TEST(RngTest, StandardNormalPairsAreIndependentStandardNormals) {
   EXPECT_NEAR(sa4 / n, 3.0, 0.05);
   EXPECT_NEAR(within_1 / n, 0.682689, 2.4e-3);
   EXPECT_NEAR(above_2 / n, 0.022750, 7.5e-4);
-  // The same seed, the same pairs.
-  Rng x(9), y(9);
-  for (int k = 0; k < 100; ++k) {
-    double a1 = 0.0, b1 = 0.0, a2 = 0.0, b2 = 0.0;
-    x.StandardNormalPair(a1, b1);
-    y.StandardNormalPair(a2, b2);
-    ASSERT_EQ(a1, a2);
-    ASSERT_EQ(b1, b2);
-  }
+  EXPECT_NEAR(tail / n, 5.7614e-4, 1.2e-4);  // erfc(R / sqrt 2); standard error 2.4e-5
+  // The same seed, the same draws.
+  StreamRng x(9), y(9);
+  for (int k = 0; k < 200; ++k) ASSERT_EQ(x.StandardNormal(), y.StandardNormal());
 }
 
 }  // namespace

@@ -430,7 +430,7 @@ TEST(DrydenProcessTest, TheWelchEstimateGivesWhiteNoiseItsLevel) {
   // A check of the estimator: unit white noise at dt has the one-sided level 2 dt.
   core::Rng rng(5);
   std::vector<double> y(std::size_t{1} << 18);
-  for (std::size_t n = 0; n < y.size(); n += 2) rng.StandardNormalPair(y[n], y[n + 1]);
+  for (double& v : y) v = rng.Normal(0.0, 1.0);  // Box-Muller: not the generator under test
   const double dt = 0.01;
   const std::vector<double> psd = WelchPsd(y, 1024, dt);
   double mean = 0.0;
