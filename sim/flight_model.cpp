@@ -17,7 +17,6 @@ core::Vec3 WindOnUavs_W(const Scenario& scenario) {
 }
 
 wind::WindFieldParams WindFieldOf(const Scenario& scenario, int replicate) {
-  constexpr std::uint64_t kReplicateStride = 0x9E3779B97F4A7C15ull;  // 2^64 / golden ratio
   constexpr std::uint64_t kTurbulenceSalt = 0xD1B54A32D192ED03ull;   // apart from the launch jitter's streams
   wind::WindFieldParams w;
   w.mean_W = WindOnUavs_W(scenario);
@@ -25,7 +24,7 @@ wind::WindFieldParams WindFieldOf(const Scenario& scenario, int replicate) {
   w.turbulence = scenario.rigid_body.turbulence;
   w.shear = scenario.rigid_body.shear;
   w.gusts = scenario.rigid_body.gusts;
-  w.seed = (scenario.fire.seed ^ kTurbulenceSalt) + kReplicateStride * static_cast<std::uint64_t>(replicate);
+  w.seed = (scenario.fire.seed ^ kTurbulenceSalt) + kReplicateSeedStride * static_cast<std::uint64_t>(replicate);
   return w;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Which dynamics fly a run and how it is paid for, and the fleet model built from that choice.
 
+#include <cstdint>
 #include <memory>
 
 #include "core/flight_controller.hpp"
@@ -55,6 +56,10 @@ class Fleet {
   std::unique_ptr<PhysicalEnergy> physical_;
   std::unique_ptr<dynamics::FleetModel> model_;
 };
+
+/// Replicate r draws its streams (the launch jitter, the turbulence) from seeds offset by
+/// r x this (2^64 / the golden ratio).
+inline constexpr std::uint64_t kReplicateSeedStride = 0x9E3779B97F4A7C15ull;
 
 /// The mean wind the UAVs feel in `scenario` (at the shear's reference height), world frame [m/s].
 core::Vec3 WindOnUavs_W(const Scenario& scenario);

@@ -14,8 +14,6 @@ namespace firetrack::sim {
 
 namespace {
 
-constexpr std::uint64_t kReplicateSeedStride = 0x9E3779B97F4A7C15ull;  // 2^64 / golden ratio
-
 // field_mode smooth: UAV k's step before saturation (docs/model.md, "Field modes"): over the
 // soft association's targets, or with centroid targets over the paper's one point.
 core::Vec3 SmoothStep(const RunModel& m, RunState& d, int k, const control::PotentialFieldInput& in) {
