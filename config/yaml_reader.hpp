@@ -241,10 +241,6 @@ void CheckSupersededKeys(const core::ParamTable<S>& schema, const S& s, const Gi
   }
 }
 
-/// Fills `s` from the file's root map: the top-level keys, then each section of the schema
-/// (required when one of its keys is); unknown keys are errors; an optional key and the key
-/// it supersedes must not both be given; then the schema's derivations, then its checks
-/// between keys, each blamed on the last-given key involved.
 /// Reads section `section` of the schema from `m` (the map it names): its entries, then the
 /// sections nested in it ("rigid_body.turbulence" inside "rigid_body"), each as a map.
 template <class S>
@@ -266,6 +262,10 @@ void ReadSectionMap(MapReader& m, const core::ParamTable<S>& schema, const std::
   }
 }
 
+/// Fills `s` from the file's root map: the top-level keys, then each section of the schema
+/// (required when one of its keys is); unknown keys are errors; an optional key and the key
+/// it supersedes must not both be given; then the schema's derivations, then its checks
+/// between keys, each blamed on the last-given key involved.
 template <class S>
 void ReadSchema(const Value& root, const core::ParamTable<S>& schema, S& s,
                 const std::vector<CustomReader<S>>& custom = {}) {

@@ -32,6 +32,13 @@ inline constexpr double kDrydenMinHeight_m = 10.0 * 0.3048;    // 10 ft
 inline constexpr double kDrydenMaxHeight_m = 1000.0 * 0.3048;  // 1000 ft
 inline constexpr double kMinAirspeed_mps = 1.0;                // V's floor through the frozen field
 
+/// The airspeed V through the frozen field of a UAV moving at v_WB in the mean wind mean_W:
+/// max(|mean_W - v_WB|, kMinAirspeed_mps) [m/s].
+inline double FrozenFieldAirspeed(const core::Vec3& mean_W, const core::Vec3& v_WB) {
+  const double v = (mean_W - v_WB).norm();
+  return v > kMinAirspeed_mps ? v : kMinAirspeed_mps;
+}
+
 struct DrydenScales {
   double length_u_m = 0.0;   // L_u = L_v [m]
   double length_w_m = 0.0;   // L_w [m]

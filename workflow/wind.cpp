@@ -159,7 +159,7 @@ void SaySummary(const ProgressSink& say, const WindPlan& plan, const wind::WindF
   {
     Line line(say);
     line << "  at z = " << z << " m: mean wind (" << mean.x() << ", " << mean.y() << ", " << mean.z()
-         << ") m/s, airspeed V " << std::max(mean.norm(), wind::kMinAirspeed_mps) << " m/s (|mean wind|, at least "
+         << ") m/s, airspeed V " << wind::FrozenFieldAirspeed(mean, core::Vec3::Zero()) << " m/s (|mean wind|, at least "
          << wind::kMinAirspeed_mps << " m/s); turbulence " << wind::LevelName(field.w20_mps()) << ", W20 "
          << field.w20_mps() << " m/s";
     if (field.w20_mps() > 0.0) {
