@@ -99,6 +99,41 @@ TEST_F(BatchTest, AResultCrossesAsNumbersBitForBit) {
   EXPECT_TRUE(summary.metrics.per_uav.empty());
 }
 
+TEST(RunCodecTest, EveryFieldOfARigidBodyTrajectoryCrossesTheWindIncluded) {
+  // Field by field, against the run itself: a field the codec leaves out (the wind did, until
+  // a batch's trajectory was compared with simulate's) comes back as its default.
+  RunContext context;
+  const Scenario s = test::ShortScenario("train-2", 2, 12);
+  ASSERT_GT(s.fire.wind_speed_mps * s.rigid_body.wind_on_uav_scale, 0.0);  // the UAVs feel a wind
+  const int airframe = static_cast<int>(context.AddAirframe(config::ReadAirframe(s.rigid_body.airframe)));
+  Job job;
+  job.scenario = context.AddScenario(s);
+  job.gains = config::ReadGains("hand-tuned");
+  job.dynamics = Dynamics::kRigidBody;
+  job.energy = EnergyModel::kPhysical;
+  job.airframe = airframe;
+  job.record = {.trajectory = true, .tracks = false};
+  const RunResult r = RunJob(context, job);
+  const RunResult back = DecodeRunResult(EncodeRunResult(r, false), job, context);
+  ASSERT_EQ(back.trajectory.size(), r.trajectory.size());
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    const TrajectorySample &a = r.trajectory[i], &b = back.trajectory[i];
+    EXPECT_EQ(a.step, b.step);
+    EXPECT_EQ(a.uav, b.uav);
+    EXPECT_EQ(a.p_WB, b.p_WB);
+    EXPECT_EQ(a.v_WB, b.v_WB);
+    EXPECT_EQ(a.v_sp_W, b.v_sp_W);
+    EXPECT_EQ(a.energy_j, b.energy_j);
+    EXPECT_EQ(a.power_w, b.power_w);
+    EXPECT_EQ(a.soc, b.soc);
+    EXPECT_EQ(a.voltage_v, b.voltage_v);
+    EXPECT_EQ(a.tilt_rad, b.tilt_rad);
+    EXPECT_EQ(a.energy_idealised_j, b.energy_idealised_j);
+    EXPECT_EQ(a.wind_W, b.wind_W);
+    EXPECT_NE(a.wind_W.norm(), 0.0);
+  }
+}
+
 TEST_F(BatchTest, ABatchGivesTheBitsOfItsRunsFlownOneByOneOnAnyThreadCount) {
   Batch batch;
   for (std::size_t s : {0u, 1u, 0u, 1u}) {
