@@ -5,6 +5,7 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -54,6 +55,22 @@ std::vector<JobResult> ThreadExecutor::Map(const std::vector<Payload>& payloads,
     tbb::parallel_for(0, workers, [&](int) { work(); }, tbb::simple_partitioner());
   });
   return results;
+}
+
+void ThreadExecutor::ForEach(std::size_t n, const std::function<void(std::size_t)>& body) {
+  std::vector<std::exception_ptr> errors(n);
+  arena_->arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+      try {
+        body(i);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }, tbb::simple_partitioner());
+  });
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
 }
 
 }  // namespace firetrack::exec

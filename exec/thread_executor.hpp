@@ -3,6 +3,8 @@
 // job not yet taken (jobs are long and of uneven cost; a batch puts its longest first),
 // results placed by index.
 
+#include <cstddef>
+#include <functional>
 #include <memory>
 
 #include "exec/executor.hpp"
@@ -21,6 +23,11 @@ class ThreadExecutor final : public Executor {
   std::vector<JobResult> Map(const std::vector<Payload>& payloads, const JobFunction& job,
                              const ProgressFunction& progress = {}) override;
   int concurrency() const override { return threads_; }
+
+  /// Calls body(i) for every i < n on the arena's threads, each index once, and returns when
+  /// all are done: short, even work in lockstep (a vectorised environment's step), where Map's
+  /// payloads would cost more than the work. The first exception (by index) is rethrown.
+  void ForEach(std::size_t n, const std::function<void(std::size_t)>& body);
 
  private:
   struct Arena;

@@ -1,5 +1,6 @@
 #include "sim/batch.hpp"
 
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -31,10 +32,8 @@ Scenario JobScenario(const RunContext& context, const Job& job) {
   return scenario;
 }
 
-RunResult RunJob(const RunContext& context, const Job& job, const std::function<void(int)>& progress) {
-  const Scenario scenario = JobScenario(context, job);
-  FlightModel flight{job.dynamics, nullptr, job.energy};
-  std::optional<Airframe> airframe;
+JobFlight ResolveJobFlight(const RunContext& context, const Job& job) {
+  JobFlight out{JobScenario(context, job), nullptr, {job.dynamics, nullptr, job.energy, nullptr}};
   int index = -1;
   if (job.dynamics == Dynamics::kRigidBody) {
     // The job's airframe, else its scenario's.
@@ -42,41 +41,54 @@ RunResult RunJob(const RunContext& context, const Job& job, const std::function<
     if (index < 0 || static_cast<std::size_t>(index) >= context.airframe_count()) {
       throw std::invalid_argument("job: rigid-body dynamics need an airframe, got index " + std::to_string(index));
     }
-    airframe = context.airframe(static_cast<std::size_t>(index));
-    flight.airframe = &*airframe;
+    out.airframe = std::make_unique<Airframe>(context.airframe(static_cast<std::size_t>(index)));
+    out.flight.airframe = out.airframe.get();
   }
   for (const Override& o : job.overrides) {
     if (!IsAirframePath(o.path)) continue;
-    if (!airframe) throw std::invalid_argument("job: the override " + o.path + " needs rigid-body dynamics");
-    ApplyAirframeOverride(o, *airframe);
+    if (!out.airframe) throw std::invalid_argument("job: the override " + o.path + " needs rigid-body dynamics");
+    ApplyAirframeOverride(o, *out.airframe);
   }
-  if (airframe && !job.overrides.empty()) core::RequireValid("job", AirframeVerdict(*airframe));
-  if (airframe && job.energy == EnergyModel::kPhysical) {
+  if (out.airframe && !job.overrides.empty()) core::RequireValid("job", AirframeVerdict(*out.airframe));
+  if (out.airframe && job.energy == EnergyModel::kPhysical) {
     // The reference of the unsteady power: the context's curve for this airframe, rate and
     // airspeed range, flown by the first job that needs it.
     std::vector<Override> airframe_overrides;
     for (const Override& o : job.overrides) {
       if (IsAirframePath(o.path)) airframe_overrides.push_back(o);
     }
-    flight.steady_power = &context.SteadyPower(*airframe, index, airframe_overrides, scenario.rigid_body.physics_hz,
-                                               SteadyPowerTop_mps(scenario));
+    out.flight.steady_power = &context.SteadyPower(*out.airframe, index, airframe_overrides,
+                                                   out.scenario.rigid_body.physics_hz, SteadyPowerTop_mps(out.scenario));
   }
+  return out;
+}
+
+RunResult RunJob(const RunContext& context, const Job& job, const std::function<void(int)>& progress) {
+  const JobFlight f = ResolveJobFlight(context, job);
   RunOptions options{.record_trajectory = job.record.trajectory, .record_tracks = job.record.tracks,
                      .replicate = job.replicate, .progress = progress};
-  return Fly(scenario, job.gains, context.history(job.scenario), flight, options);
+  return Fly(f.scenario, job.gains, context.history(job.scenario), f.flight, options);
 }
 
 std::vector<RunResult> RunBatch(const RunContext& context, const Batch& batch, exec::Executor& executor,
-                                const exec::ProgressFunction& progress) {
+                                const exec::ProgressFunction& progress, const std::atomic<bool>* stop) {
   std::vector<exec::Payload> payloads;
   payloads.reserve(batch.size());
   for (const Job& job : batch) payloads.push_back(EncodeJob(job));
   // What every worker runs: the numbers of a job in, the numbers of its result out.
-  const exec::JobFunction run = [&context](std::span<const double> payload) {
+  const exec::JobFunction run = [&context, stop](std::span<const double> payload) {
     const Job job = DecodeJob(payload);
-    return EncodeRunResult(RunJob(context, job), job.record.summary_only);
+    std::function<void(int)> check;
+    if (stop != nullptr) {
+      if (stop->load()) throw BatchStopped();
+      check = [stop](int) {
+        if (stop->load()) throw BatchStopped();
+      };
+    }
+    return EncodeRunResult(RunJob(context, job, check), job.record.summary_only);
   };
   const std::vector<exec::JobResult> done = executor.Map(payloads, run, progress);
+  if (stop != nullptr && stop->load()) throw BatchStopped();
   exec::ThrowOnError(done, false, [&](std::size_t i) {
     const Job& job = batch[i];
     const std::string name = job.scenario < context.scenario_count() ? context.scenario(job.scenario).name : "?";

@@ -4,7 +4,10 @@
 // results come back by index, so nothing depends on the executor or its worker count.
 // evaluate, reproduce and evolve's fitness all run their flights this way.
 
+#include <atomic>
 #include <functional>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "core/gains.hpp"
@@ -19,16 +22,35 @@ namespace firetrack::sim {
 /// Throws std::invalid_argument like RunJob.
 Scenario JobScenario(const RunContext& context, const Job& job);
 
+/// What RunJob flies for `job`: its scenario (JobScenario), for a rigid body its airframe with
+/// the job's airframe overrides (checked), and the flight model over them (under physical
+/// energy with the context's steady-power curve). The airframe is held by pointer, so a moved
+/// JobFlight's flight model still points at it. Throws like RunJob.
+struct JobFlight {
+  Scenario scenario;
+  std::unique_ptr<Airframe> airframe;
+  FlightModel flight;
+};
+JobFlight ResolveJobFlight(const RunContext& context, const Job& job);
+
 /// Runs `job` here, in the calling thread; `progress` (if set) is called with k + 1 after each
 /// step k. Throws like Fly, and std::invalid_argument for a job `context` cannot run (an index
 /// out of range, more steps than the fire history holds, rigid body without an airframe).
 RunResult RunJob(const RunContext& context, const Job& job, const std::function<void(int)>& progress = {});
 
+/// What RunBatch throws when its `stop` flag was raised: jobs not started were skipped, running
+/// ones stopped at their next step.
+class BatchStopped : public std::runtime_error {
+ public:
+  BatchStopped() : std::runtime_error("the batch was stopped") {}
+};
+
 /// Runs every job of `batch` on `executor`; result i belongs to job i. A job that stops with
 /// core::RunError comes back with RunResult::failure set, and the batch goes on; any other
-/// error throws exec::JobError naming the job's index, scenario and fleet size.
+/// error throws exec::JobError naming the job's index, scenario and fleet size. With `stop`
+/// (which another thread may raise), a raised flag ends the batch with BatchStopped.
 std::vector<RunResult> RunBatch(const RunContext& context, const Batch& batch, exec::Executor& executor,
-                                const exec::ProgressFunction& progress = {});
+                                const exec::ProgressFunction& progress = {}, const std::atomic<bool>* stop = nullptr);
 
 /// FC and RE averaged over a set of scenarios (paper Algorithm 2, lines 12-16).
 struct MeanObjectives {

@@ -55,6 +55,9 @@ class MetricsAccumulator {
   /// fields (and unsteady_power_w, which needs mean_power_w) are left for EnergyLedger::Finish.
   RunMetrics Finish(int steps, std::span<const core::UavState> uavs) const;
 
+  /// The coverage of the last step's boundary (AddStepEnd's); before any step, none.
+  const CoverageSample& last_coverage() const { return last_; }
+
  private:
   // Per UAV: what its setpoints and steady-flight power add up to.
   struct Chatter {

@@ -16,28 +16,29 @@ namespace {
 
 // field_mode smooth: UAV k's step before saturation (docs/model.md, "Field modes"): over the
 // soft association's targets, or with centroid targets over the paper's one point.
-core::Vec3 SmoothStep(const RunModel& m, RunState& d, int k, const control::PotentialFieldInput& in) {
+core::Vec3 SmoothStep(const RunModel& m, const control::PotentialField& field, RunState& d, int k,
+                      const control::PotentialFieldInput& in) {
   const double dt_s = m.scenario().dt_s;
   if (m.scenario().control.boundary_target == control::BoundaryTarget::kCentroid) {
-    control::FieldJacobian stiffness = m.field().Jacobian(in);
+    control::FieldJacobian stiffness = field.Jacobian(in);
     stiffness.xy += stiffness.xy_neighbours;  // a neighbour moves too: counted twice
-    return control::PotentialField::ImplicitStep(m.field().Resultant(in), stiffness, dt_s, in.p_WB, m.scenario().aoi);
+    return control::PotentialField::ImplicitStep(field.Resultant(in), stiffness, dt_s, in.p_WB, m.scenario().aoi);
   }
-  return SmoothFieldStep(m.field(), d.soft_association, k, in, dt_s, m.scenario().aoi, d.soft_targets, d.soft_weights);
+  return SmoothFieldStep(field, d.soft_association, k, in, dt_s, m.scenario().aoi, d.soft_targets, d.soft_weights);
 }
 
-// 4: the potential field of every live UAV, turned into its velocity setpoint.
-void ComputeSetpoints(const RunModel& m, core::BoundaryView b, RunState& d) {
+// 4: the potential field `field` of every live UAV, as the velocity command Advance saturates.
+void ComputeCommands(const RunModel& m, const control::PotentialField& field, RunState& d,
+                     std::span<core::Vec3> command_W) {
   const int n = m.uav_count();
+  const core::BoundaryView b = m.history().Boundary(std::min(d.step, m.scenario().steps - 1));
   // The neighbour terms' magnitudes, each pair's and each UAV's once (the same bits).
-  if (!b.empty()) d.association.ComputeNeighbourMagnitudes(m.field(), d.uavs);
+  if (!b.empty()) d.association.ComputeNeighbourMagnitudes(field, d.uavs);
   const bool smooth = m.scenario().control.field_mode == control::FieldMode::kSmooth;
   if (smooth && !b.empty()) d.soft_association.Compute(b, d.uavs, m.scenario().control);
   for (int i = 0; i < n; ++i) {
-    d.p_start_W[i] = d.uavs[i].p_WB;
-    d.was_live[i] = d.uavs[i].crashed ? 0 : 1;
     if (d.uavs[i].crashed || b.empty()) {
-      d.v_sp_W[i].setZero();  // no fire yet: hold position
+      command_W[i].setZero();  // no fire yet: hold position
       continue;
     }
     d.neighbour_p_W.clear();
@@ -55,18 +56,17 @@ void ComputeSetpoints(const RunModel& m, core::BoundaryView b, RunState& d) {
     in.targets = d.association.targets(i);
     in.target_weight = d.association.target_weight();
     const double dt_s = m.scenario().dt_s;
-    const core::Vec3 step = smooth ? SmoothStep(m, d, i, in) : m.field().Resultant(in);
+    const core::Vec3 step = smooth ? SmoothStep(m, field, d, i, in) : field.Resultant(in);
     if (!step.allFinite()) {
       throw core::RunError("step " + std::to_string(d.step) + ", UAV " + std::to_string(i) +
                            ": the potential field is not finite (gains too extreme for this state)");
     }
-    const core::Vec3 v_sp_W = m.field().Setpoint(step, d.uavs[i].p_WB, m.scenario().aoi, dt_s);
-    // field_mode smooth: a first-order filter of the setpoint, clamped again (a convex
-    // combination of two saturated setpoints is saturated; the altitude and AOI clamps of
-    // this step hold for it).
-    d.v_sp_W[i] = smooth ? m.field().Setpoint(d.v_sp_W[i] + kSmoothSetpointFilter * (v_sp_W - d.v_sp_W[i]),
-                                              d.uavs[i].p_WB, m.scenario().aoi, dt_s)
-                         : v_sp_W;
+    // field_mode smooth: a first-order filter of the saturated step, which Advance saturates
+    // again (a convex combination of two saturated setpoints is saturated; the altitude and
+    // AOI clamps of this step hold for it).
+    command_W[i] = smooth ? core::Vec3(d.v_sp_W[i] + kSmoothSetpointFilter *
+                                                     (field.Setpoint(step, d.uavs[i].p_WB, m.scenario().aoi, dt_s) - d.v_sp_W[i]))
+                          : step;
   }
 }
 
@@ -138,6 +138,7 @@ RunState::RunState(const RunModel& model)
       p_start_W(uavs.size(), core::Vec3::Zero()),
       dp_W(uavs.size(), core::Vec3::Zero()),
       was_live(uavs.size(), 1),
+      command_W(uavs.size(), core::Vec3::Zero()),
       energy(model.scenario().energy, model.uav_count(), fleet.physical_energy(), model.scenario().steps),
       metrics(model.uav_count(), MetricsParamsOf(model, fleet)) {
   for (core::UavState& u : uavs) u.energy_j = energy.initial_energy_j();
@@ -149,30 +150,52 @@ RunState::RunState(const RunModel& model)
   fleet.model().Launch(uavs);
 }
 
-void Step(const RunModel& m, RunState& d) {
-  // 1-3: the fire's B(k) (precomputed), association and neighbours.
+void Associate(const RunModel& m, RunState& d) {
+  // 1-3: the fire's B(k) (precomputed; after the last step, the last one), association and
+  // neighbours.
+  d.association.Compute(m.history().Boundary(std::min(d.step, m.scenario().steps - 1)), d.uavs, m.scenario().control);
+}
+
+void FieldCommands(const RunModel& m, const control::PotentialField& field, RunState& d,
+                   std::span<core::Vec3> command_W) {
+  if (command_W.size() != d.uavs.size()) throw std::invalid_argument("FieldCommands: one command per UAV");
+  ComputeCommands(m, field, d, command_W);
+}
+
+void Advance(const RunModel& m, RunState& d, std::span<const core::Vec3> command_W) {
+  if (command_W.size() != d.uavs.size()) throw std::invalid_argument("Advance: one command per UAV");
+  if (d.step >= m.scenario().steps) throw std::logic_error("Advance: the run's last step is done");
   const core::BoundaryView b = m.history().Boundary(d.step);
-  d.association.Compute(b, d.uavs, m.scenario().control);
-  // 4: potential fields -> velocity setpoints.
-  ComputeSetpoints(m, b, d);
+  const double dt_s = m.scenario().dt_s;
+  // 4: the commands, saturated (a crashed UAV's is zero).
+  for (std::size_t i = 0; i < d.uavs.size(); ++i) {
+    d.p_start_W[i] = d.uavs[i].p_WB;
+    d.was_live[i] = d.uavs[i].crashed ? 0 : 1;
+    d.v_sp_W[i] = d.uavs[i].crashed ? core::Vec3::Zero()
+                                    : m.field().Setpoint(command_W[i], d.uavs[i].p_WB, m.scenario().aoi, dt_s);
+  }
   // 5: MoveAll.
-  d.fleet.model().Advance(d.v_sp_W, m.scenario().dt_s, d.uavs);
+  d.fleet.model().Advance(d.v_sp_W, dt_s, d.uavs);
   for (std::size_t i = 0; i < d.uavs.size(); ++i) d.dp_W[i] = d.uavs[i].p_WB - d.p_start_W[i];
   // 6: motion, energy (which may land a UAV), then crashes, coverage of B(k), contacts and
   // the time beyond the AOI.
   d.metrics.AddMotion(d.was_live, d.dp_W, d.uavs, d.v_sp_W);
-  d.energy.PayStep(m.scenario().dt_s, d.was_live, d.dp_W, d.uavs);
+  d.energy.PayStep(dt_s, d.was_live, d.dp_W, d.uavs);
   d.metrics.AddStepEnd(d.step, d.was_live, d.uavs, b, static_cast<int>(d.fleet.model().new_contacts().size()));
-  d.metrics.AddTimeOutside(d.uavs, m.scenario().aoi, m.scenario().dt_s);
+  d.metrics.AddTimeOutside(d.uavs, m.scenario().aoi, dt_s);
   Record(m, d);
   ++d.step;
 }
 
-RunResult Finish(const RunModel& m, RunState& d) {
-  RunResult r;
-  r.metrics = d.metrics.Finish(d.step, d.uavs);
-  d.energy.Finish(d.uavs, r.metrics);
-  RunMetrics& metrics = r.metrics;
+void Step(const RunModel& m, RunState& d) {
+  Associate(m, d);
+  ComputeCommands(m, m.field(), d, d.command_W);
+  Advance(m, d, d.command_W);
+}
+
+RunMetrics MetricsOf(const RunModel& m, const RunState& d) {
+  RunMetrics metrics = d.metrics.Finish(d.step, d.uavs);
+  d.energy.Finish(d.uavs, metrics);
   metrics.scenario = m.scenario().name;
   metrics.dt_s = m.scenario().dt_s;
   metrics.dynamics = m.flight().dynamics;
@@ -187,6 +210,12 @@ RunResult Finish(const RunModel& m, RunState& d) {
     metrics.turbulence = {d.fleet.wind_field()->w20_mps(), z, scales.length_u_m, scales.length_w_m,
                           scales.sigma_u_mps, scales.sigma_w_mps};
   }
+  return metrics;
+}
+
+RunResult Finish(const RunModel& m, RunState& d) {
+  RunResult r;
+  r.metrics = MetricsOf(m, d);
   r.trajectory = std::move(d.trajectory);
   r.tracks = std::move(d.tracks);
   r.fleet_energy = d.energy.TakeSeries();

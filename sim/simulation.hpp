@@ -4,9 +4,12 @@
 // the gains as a potential field, the fire history, the flight model, the options), RunState
 // what it does (the fleet and the models that watch it, the UAVs, the step, the energy
 // ledger, the metrics accumulator, the recordings), and Step(model, state) advances one
-// high-level step. Fly() is the whole run: a model, a state, every step, Finish.
+// high-level step. Fly() is the whole run: a model, a state, every step, Finish. Step is
+// Associate, FieldCommands and Advance, which an environment (env/) calls apart to fly
+// commands of its own.
 
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -104,6 +107,7 @@ struct RunState {
   std::vector<core::Vec3> p_start_W;  // per UAV: position at the last step's start [m]
   std::vector<core::Vec3> dp_W;       // per UAV: displacement over the last step [m]
   std::vector<char> was_live;         // per UAV: live at the last step's start (0 or 1)
+  std::vector<core::Vec3> command_W;  // scratch: the step's field commands (Step) [m/s]
   Association association;            // of the last step's boundary
   SoftAssociation soft_association;   // field_mode smooth: the same, continuous
   std::vector<core::BoundaryPoint> soft_targets;  // scratch: one UAV's soft targets
@@ -116,10 +120,32 @@ struct RunState {
   std::vector<double> neighbour_nI;             // scratch: their covered intensities
 };
 
-/// Advances `state` by step k = state.step: B(k), association and neighbours, potential
-/// fields, MoveAll, energy, coverage (docs/design.md section 3). Throws core::RunError when a
-/// potential field is not finite.
+/// Steps 1-3 of step k = state.step (docs/design.md section 3): state.association of B(k)
+/// and the UAVs' positions; once the last step is done, of the last boundary.
+void Associate(const RunModel& model, RunState& state);
+
+/// Step 4 for `field` (the model's, or another gains set's over the same control keys), after
+/// Associate: each UAV's velocity command [m/s] into `command_W` (one per UAV), which Advance
+/// saturates into its setpoint. field_mode paper: the resultant; smooth: the filtered
+/// setpoint (docs/model.md, "Field modes"); a crashed UAV, or any UAV before the fire's first
+/// boundary, commands zero. Changes only scratch of `state`: a second call gives the same
+/// bits. Throws core::RunError when a potential field is not finite.
+void FieldCommands(const RunModel& model, const control::PotentialField& field, RunState& state,
+                   std::span<core::Vec3> command_W);
+
+/// The rest of step k after Associate: each live UAV's setpoint is its command saturated by
+/// PotentialField::Setpoint (the horizontal speed, the climb rate, the altitude band and the
+/// AOI over one step; a crashed UAV's is zero), then MoveAll, energy, coverage of B(k) and
+/// the recordings; state.step becomes k + 1. Throws std::logic_error after the last step.
+void Advance(const RunModel& model, RunState& state, std::span<const core::Vec3> command_W);
+
+/// Advances `state` by step k = state.step: Associate, FieldCommands with the model's field,
+/// Advance (docs/design.md section 3). Throws core::RunError when a potential field is not
+/// finite.
 void Step(const RunModel& model, RunState& state);
+
+/// The metrics of the steps done so far (those of Finish), leaving `state` as it is.
+RunMetrics MetricsOf(const RunModel& model, const RunState& state);
 
 /// The result of a run whose every step is done; moves the recordings out of `state`.
 RunResult Finish(const RunModel& model, RunState& state);
