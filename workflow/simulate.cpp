@@ -4,13 +4,12 @@
 #include <filesystem>
 #include <numbers>
 
-#include "config/config_reader.hpp"
 #include "output/output_paths.hpp"
 #include "output/metrics_json.hpp"
 #include "output/simulation_output.hpp"
 #include "output/staged_output.hpp"
 #include "sim/batch.hpp"
-#include "workflow/flight.hpp"
+#include "workflow/runs.hpp"
 #include "workflow/simulation_files.hpp"
 
 namespace firetrack::workflow {
@@ -23,14 +22,10 @@ constexpr int kProgressEverySteps = 500;  // rigid-body runs report progress thi
 
 Written Simulate(const SimulateRequest& o, const ProgressSink& say) {
   // Read and check every input before anything is written.
-  sim::Scenario scenario = config::ReadScenario(o.scenario);
-  sim::Job job;
-  job.gains = config::ReadGains(o.gains);
-  job.record = {.trajectory = true, .tracks = true};
-  job.replicate = o.replicate;
-  ApplyOverrides({.uavs = o.uavs, .steps = o.steps, .physics_hz = 0.0, .boundary_target = "", .field_mode = ""}, scenario);
   sim::RunContext context;
-  FlightResolver(o.flight).Resolve(scenario, job, context);
+  ResolvedRun run = ReadRun(o, {}, context);
+  sim::Scenario& scenario = run.scenario;
+  sim::Job& job = run.job;
   output::PathPlan paths;
   paths.Input(o.scenario, "--scenario");
   paths.Input(o.gains, "--gains");
