@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the libraries link into the Python module (python/,
+# a shared object) as well as into the firetrack executable, and both fly the same code.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(FIRETRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FIRETRACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -76,6 +79,7 @@ add_subdirectory(dynamics)
 add_subdirectory(control)
 add_subdirectory(wind)
 add_subdirectory(sim)
+add_subdirectory(env)
 add_subdirectory(sensitivity)
 add_subdirectory(optimizer)
 add_subdirectory(config)
@@ -85,6 +89,19 @@ add_subdirectory(report)
 add_subdirectory(replay)
 add_subdirectory(workflow)
 add_subdirectory(app)
+# `import firetrack` (docs/python.md): needs pybind11-dev and python3-dev (scripts/setup.sh).
+# Debian's /usr/bin/python3 by default (it has numpy and pandas); another interpreter with
+# -DPython_EXECUTABLE=/path/to/python3 (it needs numpy and its development headers).
+option(FIRETRACK_PYTHON "Build the Python module (python/)" ON)
+if(FIRETRACK_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
 
 if(FIRETRACK_BUILD_TESTS)
   enable_testing()

@@ -21,7 +21,7 @@ targets=("$@")
 scripts/setup.sh --packages-only  # clang-14 and libfuzzer-14-dev are in its list
 if [ ! -f build-fuzz/build.ninja ]; then
   CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFIRETRACK_FUZZ=ON -DFIRETRACK_MPI=OFF \
-    -DFIRETRACK_BUILD_TESTS=OFF -DFIRETRACK_BUILD_BENCHMARKS=OFF >&2
+    -DFIRETRACK_BUILD_TESTS=OFF -DFIRETRACK_BUILD_BENCHMARKS=OFF -DFIRETRACK_PYTHON=OFF >&2
 fi
 build_targets=()
 for t in "${targets[@]}"; do build_targets+=("fuzz_$t"); done

@@ -13,7 +13,9 @@ packages=(build-essential cmake ninja-build pkg-config git
           libopenmpi-dev openmpi-bin  # the MPI executor and `mpirun -np N firetrack` (docs/cluster.md)
           clang-14 libfuzzer-14-dev  # only scripts/fuzz.sh: libFuzzer targets (tests/fuzz)
           chromium  # only the replay's browser tests (tests/browser, headless)
-          python3)  # python3: only scripts/check-rigid-body.sh reads metrics.json with it
+          python3 python3-dev pybind11-dev python3-numpy python3-pandas python3-pytest)
+          # python3: scripts/check-rigid-body.sh reads metrics.json with it; the rest: `import
+          # firetrack` (python/, docs/python.md) and its tests (tests/python, pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -10,7 +10,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   # -g1 (line tables: what a sanitizer's stack trace needs) instead of -g: the tree builds in
   # less time, and CI stays inside its budget.
   scripts/setup.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
-    -DFIRETRACK_SANITIZE=ON -DFIRETRACK_BUILD_BENCHMARKS=OFF -DFIRETRACK_MPI=OFF
+    -DFIRETRACK_SANITIZE=ON -DFIRETRACK_BUILD_BENCHMARKS=OFF -DFIRETRACK_MPI=OFF -DFIRETRACK_PYTHON=OFF
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
   ctest --test-dir build-asan --output-on-failure -j 2

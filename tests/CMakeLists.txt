@@ -1,7 +1,7 @@
 # One GoogleTest executable; sources mirror the tree (tests/fire/boundary_test.cpp, ...).
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(firetrack_tests ${TEST_SOURCES})
-target_link_libraries(firetrack_tests PRIVATE workflow replay report plot output config optimizer sensitivity sim exec control dynamics energy fire core
+target_link_libraries(firetrack_tests PRIVATE workflow env replay report plot output config optimizer sensitivity sim exec control dynamics energy fire core
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(firetrack_tests PRIVATE
   FIRETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -32,4 +32,17 @@ if(NOT FIRETRACK_SANITIZE)
     add_test(NAME replay_browser COMMAND sh -c "echo 'chromium is not installed (scripts/setup.sh installs it)'; exit 1")
   endif()
   set_tests_properties(replay_browser PROPERTIES TIMEOUT 300)
+endif()
+# The Python module (python/, docs/python.md) under pytest, one test per file so that a file
+# whose tests vanished fails (pytest exits 5 when it collects none; CTest fails any non-zero
+# exit). Not in the sanitizer tree: the module loads into an interpreter built without ASan.
+if(FIRETRACK_PYTHON AND NOT FIRETRACK_SANITIZE)
+  file(GLOB PYTHON_TEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${PYTHON_TEST_FILES})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python_${test_name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+    set_tests_properties(python_${test_name} PROPERTIES TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FIRETRACK_BINARY=$<TARGET_FILE:firetrack>;FIRETRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
 endif()

@@ -1,0 +1,156 @@
+#include "bindings/common.hpp"
+
+#include <chrono>
+#include <future>
+#include <thread>
+
+#include "core/error.hpp"
+#include "exec/executor.hpp"
+#include "output/simulation_output.hpp"
+#include "sim/batch.hpp"
+
+namespace firetrack::python {
+
+namespace {
+
+PyObject* input_error_type = nullptr;
+PyObject* run_error_type = nullptr;
+
+void RaiseInputError(const core::InputError& e) {
+  py::object type = py::reinterpret_borrow<py::object>(input_error_type);
+  py::object error = type(e.what());
+  error.attr("file") = e.file();
+  error.attr("line") = e.line();
+  error.attr("key") = e.key();
+  error.attr("message") = e.message();
+  PyErr_SetObject(input_error_type, error.ptr());
+}
+
+}  // namespace
+
+void RegisterErrors(py::module_& m) {
+  input_error_type = PyErr_NewExceptionWithDoc(
+      "firetrack.InputError",
+      "Bad input: a file, a key or an argument that firetrack refuses before any work (the command\n"
+      "line's exit code 2). .file, .line (0 when unknown), .key and .message say where and why.",
+      PyExc_ValueError, nullptr);
+  run_error_type = PyErr_NewExceptionWithDoc(
+      "firetrack.RunError", "A run that could not complete (the command line's exit code 1).", PyExc_RuntimeError,
+      nullptr);
+  m.add_object("InputError", py::handle(input_error_type));
+  m.add_object("RunError", py::handle(run_error_type));
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const core::InputError& e) {
+      RaiseInputError(e);
+    } catch (const core::RunError& e) {
+      PyErr_SetString(run_error_type, e.what());
+    } catch (const exec::JobError& e) {
+      PyErr_SetString(run_error_type, e.what());
+    }
+  });
+}
+
+void ThrowInputError(const std::string& key, const std::string& message) {
+  throw core::InputError("", 0, key, message);
+}
+
+std::vector<workflow::Setting> SettingsOf(const py::object& overrides) {
+  std::vector<workflow::Setting> settings;
+  if (overrides.is_none()) return settings;
+  if (!py::isinstance<py::dict>(overrides)) ThrowInputError("overrides", "expected a dict {path: value}");
+  for (const auto& [key, value] : overrides.cast<py::dict>()) {
+    if (!py::isinstance<py::str>(key)) ThrowInputError("overrides", "a key is no str: " + py::repr(key).cast<std::string>());
+    workflow::Setting s;
+    s.path = key.cast<std::string>();
+    if (py::isinstance<py::bool_>(value) || !(py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value) ||
+                                              py::isinstance<py::str>(value) || PyNumber_Check(value.ptr()))) {
+      throw core::InputError(workflow::kSettingsSource, 0, s.path,
+                             "expected a number or a choice's name, got " + py::repr(value).cast<std::string>());
+    }
+    if (py::isinstance<py::str>(value)) {
+      s.name = value.cast<std::string>();
+      if (s.name.empty()) throw core::InputError(workflow::kSettingsSource, 0, s.path, "an empty name");
+    } else {
+      s.number = py::reinterpret_borrow<py::object>(value).cast<double>();
+    }
+    settings.push_back(std::move(s));
+  }
+  return settings;
+}
+
+workflow::SimulateRequest RunArguments::Request() const {
+  workflow::SimulateRequest r;
+  r.scenario = scenario;
+  r.gains = gains;
+  r.uavs = uavs;
+  r.steps = steps;
+  r.replicate = replicate;
+  r.flight.dynamics = dynamics;
+  r.flight.energy = energy.value_or("");
+  r.flight.airframe = airframe.value_or("");
+  r.flight.physics_hz = physics_hz.value_or(0.0);
+  r.flight.field_mode = field_mode.value_or("");
+  if (scenario.empty()) ThrowInputError("scenario", "expected a scenario's name or path");
+  if (physics_hz && !(*physics_hz > 0.0)) ThrowInputError("physics_hz", "expected a rate > 0 [Hz] or None");
+  return r;
+}
+
+py::dict TrajectoryArrays(const sim::RunResult& result, double dt_s) {
+  const auto& names = output::TrajectoryColumnNames();
+  const auto rows = static_cast<py::ssize_t>(result.trajectory.size());
+  std::vector<py::array_t<double>> columns;
+  std::vector<double*> data;
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    columns.emplace_back(rows);
+    data.push_back(columns.back().mutable_data());
+  }
+  for (py::ssize_t r = 0; r < rows; ++r) {
+    const auto row = output::TrajectoryRow(result.trajectory[static_cast<std::size_t>(r)], dt_s);
+    for (std::size_t c = 0; c < names.size(); ++c) data[c][r] = row[c];
+  }
+  py::dict out;
+  for (std::size_t c = 0; c < names.size(); ++c) out[py::str(std::string(names[c]))] = columns[c];
+  return out;
+}
+
+void RunReleased(const std::function<void()>& body, std::atomic<bool>& stop, const std::function<void()>& tick,
+                 int poll_ms) {
+  std::exception_ptr error, tick_error;
+  bool interrupted = false;
+  std::promise<void> finished;
+  std::future<void> done = finished.get_future();
+  std::thread worker([&] {
+    try {
+      body();
+    } catch (...) {
+      error = std::current_exception();
+    }
+    finished.set_value();
+  });
+  for (bool ready = false; !ready;) {
+    {
+      py::gil_scoped_release release;
+      ready = done.wait_for(std::chrono::milliseconds(poll_ms)) == std::future_status::ready;
+    }
+    if (tick && !tick_error) {
+      try {
+        tick();
+      } catch (...) {
+        tick_error = std::current_exception();  // the callback's own error, raised once the worker stopped
+        stop = true;
+      }
+    }
+    if (!ready && !interrupted && !tick_error && PyErr_CheckSignals() != 0) {
+      interrupted = true;  // the KeyboardInterrupt stays set; the worker stops at its next step
+      stop = true;
+    }
+  }
+  worker.join();
+  if (tick_error) std::rethrow_exception(tick_error);
+  if (interrupted) throw py::error_already_set();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace firetrack::python
