@@ -2,6 +2,8 @@
 
 #include "core/param_table.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -104,9 +106,7 @@ void ValidateSobol(const SobolSettings& settings) {
 
 std::uint64_t SobolSkip(int base_samples) {
   ValidateSobol(SobolSettings{.base_samples = base_samples});
-  std::uint64_t skip = 1;
-  while (skip < static_cast<std::uint64_t>(base_samples)) skip *= 2;
-  return skip;
+  return std::max(kMinSobolSkip, std::bit_ceil(static_cast<std::uint64_t>(base_samples)));
 }
 
 Eigen::MatrixXd SaltelliSample(int factors, const SobolSettings& settings) {

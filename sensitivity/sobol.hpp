@@ -13,8 +13,8 @@
 // (1/4, 3/4, ...), ... So skipping `skip` points discards skip - 1 of Boost's outputs, and
 // base row j is point skip + j. This is SALib's skip_values (its sobol_sequence and scipy's
 // Sobol both start at the origin), and with N = 2^m the N base rows are the aligned block
-// of points [2^m, 2^(m+1)): each column of A and of B has exactly one value in each of the
-// N intervals [i/N, (i+1)/N). Boost's 64-bit integers x become x / 2^64, exact in a double
+// of points [skip, skip + N), skip a multiple of N: each column of A and of B has exactly one
+// value in each of the N intervals [i/N, (i+1)/N). Boost's 64-bit integers x become x / 2^64, exact in a double
 // (the first 2^53 points have at most 53 significant bits).
 //
 // Analysis: y is standardised by its mean and standard deviation (ddof 0) over all rows;
@@ -37,6 +37,10 @@
 
 namespace firetrack::sensitivity {
 
+/// The fewest Sobol points skipped: SALib's saltelli.sample skips at least 16 ("16 is
+/// arbitrarily selected here to avoid initial points for very low sample sizes").
+inline constexpr std::uint64_t kMinSobolSkip = 16;  // [-]
+
 struct SobolSettings {
   int base_samples = 256;  // N [-], [2, 1000000]
 };
@@ -49,9 +53,12 @@ const core::ParamTable<SobolSettings>& SobolParamTable();
 void ValidateSobol(const SobolSettings& settings);
 
 /// The points of the Sobol sequence skipped before the first base row, counted from the
-/// origin (point 0, which Boost does not yield; see above): the smallest power of two >= N
-/// (SALib's recommendation; keeps the balance properties of the first N points used).
-/// Throws std::invalid_argument for an N ValidateSobol refuses.
+/// origin (point 0, which Boost does not yield; see above): the smallest power of two >= N,
+/// and at least 16 (kMinSobolSkip). That is SALib's default for `skip_values` in
+/// `SALib.sample.saltelli.sample` ("a power of 2 >= N, or 16; whichever is greater"), so
+/// that SALib's own Saltelli sample of problem.json gives samples.csv's rows for any N; a
+/// power of two >= N is a multiple of the smallest one, so the N points used keep the
+/// sequence's balance. Throws std::invalid_argument for an N ValidateSobol refuses.
 std::uint64_t SobolSkip(int base_samples);
 
 /// The design: N (k + 2) rows x k columns in unit coordinates, in the layout above. Throws

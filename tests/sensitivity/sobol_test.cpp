@@ -15,6 +15,7 @@
 #include "core/rng.hpp"
 #include "sensitivity/factor.hpp"
 #include "sensitivity/ishigami.hpp"
+#include "tests/sensitivity/salib_saltelli.hpp"
 
 namespace firetrack::sensitivity {
 namespace {
@@ -62,7 +63,7 @@ TEST(SobolSampleTest, BaseRowJIsSequencePointSkipPlusJCountedFromTheOrigin) {
 }
 
 TEST(SobolSampleTest, APowerOfTwoOfBaseRowsPutsOneValuePerIntervalInEveryColumn) {
-  // The aligned block of points [N, 2N) is a (0, m, 1)-net in every coordinate: each column
+  // An aligned block of N points [skip, skip + N) is a (0, m, 1)-net in every coordinate: each column
   // of A and of B has exactly one value in each [i/N, (i+1)/N).
   constexpr int kK = 4, kN = 64;
   const Eigen::MatrixXd u = SaltelliSample(kK, {.base_samples = kN});
@@ -75,17 +76,37 @@ TEST(SobolSampleTest, APowerOfTwoOfBaseRowsPutsOneValuePerIntervalInEveryColumn)
   }
 }
 
-TEST(SobolSampleTest, SkipIsTheSmallestPowerOfTwoAtLeastN) {
-  EXPECT_EQ(SobolSkip(2), 2u);
-  EXPECT_EQ(SobolSkip(3), 4u);
-  EXPECT_EQ(SobolSkip(4), 4u);
+TEST(SobolSampleTest, SkipIsSalibsDefaultThePowerOfTwoAtLeastNAndAtLeast16) {
+  // SALib.sample.saltelli.sample: "skip_values ... (default: a power of 2 >= N, or 16;
+  // whichever is greater)".
+  EXPECT_EQ(SobolSkip(2), 16u);
+  EXPECT_EQ(SobolSkip(3), 16u);
+  EXPECT_EQ(SobolSkip(15), 16u);
+  EXPECT_EQ(SobolSkip(16), 16u);
+  EXPECT_EQ(SobolSkip(17), 32u);
   EXPECT_EQ(SobolSkip(1000), 1024u);
   EXPECT_EQ(SobolSkip(1024), 1024u);
   EXPECT_EQ(SobolSkip(1025), 2048u);
+  for (const int n : {2, 5, 16, 100, 1000000}) EXPECT_EQ(SobolSkip(n), test::SalibDefaultSkip(n)) << n;
   EXPECT_THROW(SobolSkip(1), std::invalid_argument);
   EXPECT_THROW(ValidateSobol({.base_samples = 1000001}), std::invalid_argument);
   EXPECT_THROW(SaltelliSample(0, {}), std::invalid_argument);
   EXPECT_THROW(SaltelliSample(1834, {}), std::invalid_argument);
+}
+
+TEST(SobolSampleTest, EveryRowIsSalibsSaltelliSampleForSmallAndLargeN) {
+  // Oracle: SALib's sobol_sequence and saltelli.sample(calc_second_order=False) rewritten in
+  // tests/sensitivity/salib_saltelli.hpp (31-bit direction numbers from SALib's table, not
+  // Boost's). N < 16 is where the skip used to differ (4 skipped for N = 4, SALib 16).
+  constexpr int kK = 3;
+  for (const int n : {2, 4, 13, 64}) {
+    const Eigen::MatrixXd u = SaltelliSample(kK, {.base_samples = n});
+    const std::vector<std::vector<double>> salib = test::SalibSaltelliUnit(kK, static_cast<std::uint64_t>(n));
+    ASSERT_EQ(static_cast<std::size_t>(u.rows()), salib.size()) << n;
+    for (std::size_t r = 0; r < salib.size(); ++r) {
+      for (int c = 0; c < kK; ++c) EXPECT_EQ(u(static_cast<Eigen::Index>(r), c), salib[r][c]) << n << " row " << r << " col " << c;
+    }
+  }
 }
 
 std::vector<Factor> IshigamiFactors() {
