@@ -54,6 +54,9 @@ void ReadOutputs(const Value& list, StudyConfig& s) {
   const std::vector<std::string>& known = sim::StudyMetricNames();
   for (const Value& item : list.AsList(1, kMaxOutputs)) {
     std::string name = item.AsString();
+    for (const sim::RenamedStudyOutput& r : sim::RenamedStudyOutputs()) {
+      if (name == r.former) item.Fail("output '" + name + "' is now '" + r.now + "' (" + r.why + ")");
+    }
     if (name != kIshigamiOutput && std::find(known.begin(), known.end(), name) == known.end()) {
       item.Fail("unknown output '" + name + "'; outputs: " + detail::Join(known) + " (model ishigami: y)");
     }

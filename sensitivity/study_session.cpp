@@ -82,6 +82,9 @@ void StudySession::Resume(const StudyStore& store) {
       w_rows != "rows" || w_outputs != "outputs" || w_done != "done") {
     refuse(2, "the checkpoint's body is damaged");
   }
+  for (const auto& [former, why] : former_) {
+    if (fingerprint == core::Hex64(core::Fnv1a64(former))) refuse(2, why);
+  }
   if (fingerprint != core::Hex64(core::Fnv1a64(fingerprint_)) || rows != rows_.size() ||
       outputs != output_count_) {
     refuse(2, "the checkpoint belongs to another study (another study file, design, base point or --steps, "

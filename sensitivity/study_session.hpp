@@ -56,6 +56,12 @@ class StudySession {
   /// refused by Resume. Default: no bound.
   void set_max_failed_runs(int runs) { max_failed_runs_ = runs; }
 
+  /// A fingerprint this study had before a change that keeps the design (an output renamed);
+  /// Resume refuses a checkpoint of it with `why` rather than as another study's.
+  void add_former_fingerprint(std::string fingerprint, std::string why) {
+    former_.emplace_back(std::move(fingerprint), std::move(why));
+  }
+
   /// The values each output can take, [lo, hi] (one pair per output); a checkpoint row with a
   /// mean outside (NaN aside: a failed run), or a standard deviation negative or wider than
   /// hi - lo, is refused by Resume. Default: no bound.
@@ -81,6 +87,7 @@ class StudySession {
  private:
   std::string fingerprint_;
   std::vector<std::vector<double>> rows_;
+  std::vector<std::pair<std::string, std::string>> former_;  // (fingerprint, why) of add_former_fingerprint
   std::size_t output_count_;
   std::size_t block_rows_;
   std::size_t done_ = 0;

@@ -52,7 +52,7 @@ const std::vector<MetricEntry>& Metrics() {
       {"min_separation_m", [](const RunMetrics& m) { return m.min_separation_m; }, false, kNonNegative},
       {"distance_flown_m", [](const RunMetrics& m) { return m.distance_flown_m; }, false, kNonNegative},
       {"tracking_error_mps", [](const RunMetrics& m) { return m.tracking_error_mps; }, false, kNonNegative},
-      {"max_tilt_rad", [](const RunMetrics& m) { return m.max_tilt_rad; }, false, kNonNegative},
+      {"max_tilt_deg", [](const RunMetrics& m) { return m.max_tilt_rad * kDegPerRad; }, false, kNonNegative},
       {"time_outside_aoi_s", [](const RunMetrics& m) { return m.time_outside_aoi_s; }, false, kNonNegative},
       {"setpoint_reversal_fraction", [](const RunMetrics& m) { return m.setpoint_reversal_fraction; }, false, kShare},
       {"setpoint_saturation_fraction", [](const RunMetrics& m) { return m.setpoint_saturation_fraction; }, false, kShare},
@@ -85,6 +85,12 @@ const std::vector<std::string>& StudyMetricNames() {
     return out;
   }();
   return names;
+}
+
+const std::vector<RenamedStudyOutput>& RenamedStudyOutputs() {
+  static const std::vector<RenamedStudyOutput> renamed = {
+      {"max_tilt_rad", "max_tilt_deg", "in degrees, as metrics.json's max_tilt_deg"}};
+  return renamed;
 }
 
 std::vector<StudyOutputDomain> StudyOutputDomains(const StudyBase& base) {

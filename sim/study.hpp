@@ -26,6 +26,16 @@ namespace firetrack::sim {
 /// on the machine (not wall_time_s), in metrics.json's names.
 const std::vector<std::string>& StudyMetricNames();
 
+/// An output renamed: a study file naming `former` is refused naming `now`, and a checkpoint
+/// written under `former` is refused on --resume (its values are in `former`'s unit).
+struct RenamedStudyOutput {
+  const char* former;
+  const char* now;
+  const char* why;  // said in both refusals
+};
+/// max_tilt_rad -> max_tilt_deg (metrics.json's name and unit).
+const std::vector<RenamedStudyOutput>& RenamedStudyOutputs();
+
 /// The values an output can take, [lo, hi] (infinite ends: no bound); NaN aside, which a
 /// failed run gives.
 using StudyOutputDomain = std::pair<double, double>;

@@ -117,6 +117,9 @@ TEST(StudyReaderTest, ChecksBetweenKeysNameTheKeyGivenLast) {
 TEST(StudyReaderTest, UnknownOutputsKeysAndMethodsAreRefused) {
   ExpectAt(StudyError("name: t\nmethod: morris\noutputs: [coverage]\nparameters: [{name: gains.c5, bounds: [0, 1]}]\n"),
            "st.yaml", 3, "outputs[0]", "unknown output 'coverage'");
+  // Renamed (issue 25): the message names the new output and its unit.
+  ExpectAt(StudyError("name: t\nmethod: morris\noutputs: [max_tilt_rad]\nparameters: [{name: gains.c5, bounds: [0, 1]}]\n"),
+           "st.yaml", 3, "outputs[0]", "output 'max_tilt_rad' is now 'max_tilt_deg' (in degrees");
   ExpectAt(StudyError("name: t\nmethod: fast\noutputs: [coverage_final]\n"), "st.yaml", 2, "method", "morris");
   ExpectAt(StudyError(WithParameter("gains.c5", "[0, 1]") + "trajectories: 4\n"), "st.yaml", 8, "trajectories",
            "unknown key");

@@ -4,11 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "exec/thread_executor.hpp"
+#include "output/metrics_json.hpp"
 #include "config/config_reader.hpp"
 #include "sim/batch.hpp"
 #include "sim/parameter_paths.hpp"
@@ -132,6 +136,31 @@ TEST(StudyEvaluatorTest, EveryOutputOfARealRunLiesInItsDomain) {
   EXPECT_EQ(domains[0], (StudyOutputDomain{0.0, 1.0}));
   EXPECT_EQ(domains[1].first, -std::numeric_limits<double>::infinity());
   EXPECT_EQ(domains[2], (StudyOutputDomain{0.0, std::numeric_limits<double>::infinity()}));
+}
+
+// Issue 25: the study called the tilt max_tilt_rad (radians) where metrics.json says
+// max_tilt_deg. Oracle: metrics.json's own text for the same rigid-body run: every study
+// output is a key there with the same value (name and unit agree).
+TEST(StudyEvaluatorTest, EveryOutputIsMetricsJsonsKeyOfTheSameNameAndValue) {
+  Scenario s = Small("train-1");
+  s.fleet.uav_count = 2;
+  s.steps = 40;
+  RunContext context;
+  context.AddScenario(s, static_cast<int>(context.AddAirframe(config::ReadAirframe("paper-quad"))));
+  Job job;
+  job.gains = config::ReadGains("paper-balanced");
+  job.dynamics = Dynamics::kRigidBody;
+  job.energy = EnergyModel::kPhysical;
+  const RunMetrics m = RunJob(context, job).metrics;
+  ASSERT_GT(m.max_tilt_rad, 0.0);
+  const nlohmann::json json = nlohmann::json::parse(output::MetricsJson(m, job.gains, {}));
+  for (const std::string& name : StudyMetricNames()) {
+    ASSERT_TRUE(json.contains(name)) << name << " is no key of metrics.json";
+    EXPECT_NEAR(StudyMetric(m, name), json[name].get<double>(), 1e-12 * std::max(1.0, std::abs(StudyMetric(m, name)))) << name;
+  }
+  ASSERT_EQ(RenamedStudyOutputs().size(), 1u);
+  EXPECT_STREQ(RenamedStudyOutputs()[0].former, "max_tilt_rad");
+  EXPECT_FALSE(json.contains("max_tilt_rad"));
 }
 
 TEST(StudyEvaluatorTest, GenePathsNameTheChromosomeOrder) {
