@@ -23,8 +23,11 @@ double RmsStandardError(std::span<const double> replicate_std, int replicates) {
   return n > 0 ? std::sqrt(sum / n) : kNaN;
 }
 
-double MorrisNoiseFloor(double rms_standard_error, double delta) {
-  return kTwoSided95 * std::numbers::sqrt2 * rms_standard_error / delta;
+double MorrisNoiseFloor(double rms_standard_error, double delta, int trajectories) {
+  const double s_ee = std::numbers::sqrt2 * rms_standard_error / delta;  // sd of one pure-noise EE
+  const double half_normal_mean = std::sqrt(2.0 / std::numbers::pi);    // E|Z|, Z ~ N(0, 1)
+  const double half_normal_sd = std::sqrt(1.0 - 2.0 / std::numbers::pi);  // sd |Z|
+  return s_ee * (half_normal_mean + kTwoSided95 * half_normal_sd / std::sqrt(static_cast<double>(trajectories)));
 }
 
 double SobolNoiseFloor(double rms_standard_error, double output_variance) {
