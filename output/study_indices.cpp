@@ -96,9 +96,14 @@ bool NoiseFloorKnown(const StudyOutcome& outcome, std::size_t output) {
   return std::isfinite(OutputIndices(outcome, output).noise_floor);
 }
 
+bool NoEffect(const StudyOutcome& outcome, std::size_t output, std::size_t factor) {
+  return Importance(outcome, output, factor) == 0.0;
+}
+
 bool BelowNoise(const StudyOutcome& outcome, std::size_t output, std::size_t factor) {
   const StudyOutputIndices& ix = OutputIndices(outcome, output);
-  return std::isfinite(ix.noise_floor) && factor < ix.below_noise.size() && ix.below_noise[factor];
+  return std::isfinite(ix.noise_floor) && factor < ix.below_noise.size() && ix.below_noise[factor] &&
+         !NoEffect(outcome, output, factor);
 }
 
 EffectDirection MorrisDirection(double mu, double mu_star) {

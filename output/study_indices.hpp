@@ -36,9 +36,15 @@ std::vector<std::size_t> ImportanceOrder(const StudyOutcome& outcome, std::size_
 /// Whether the noise floor of `output` is known (finite).
 bool NoiseFloorKnown(const StudyOutcome& outcome, std::size_t output);
 
+/// Whether `factor` has no effect on `output` at all: its importance is exactly 0 (every
+/// Morris elementary effect 0, a Sobol ST of 0, an OAT sweep of one value), so the output
+/// never changed when the factor moved. That is no noise: it holds with or without a floor.
+bool NoEffect(const StudyOutcome& outcome, std::size_t output, std::size_t factor);
+
 /// Whether the effect of `factor` on `output` is below the noise floor: the indices'
-/// below_noise flag (set where the floor was computed, app/study.cpp). False when the
-/// floor is unknown or the indices carry no flag for `factor`.
+/// below_noise flag (set where the floor was computed, workflow/study_design.cpp). False
+/// when the floor is unknown, the indices carry no flag for `factor`, or it has no effect
+/// (NoEffect).
 bool BelowNoise(const StudyOutcome& outcome, std::size_t output, std::size_t factor);
 
 

@@ -56,6 +56,7 @@ struct MorrisPoint {
   std::string name;
   double mu_star = 0.0, sigma = 0.0, conf = 0.0, mu = 0.0;
   bool below = false;
+  bool none = false;  // no effect: mu_star exactly 0, the output never changed
 };
 
 // The finite points, most important first.
@@ -64,7 +65,7 @@ std::vector<MorrisPoint> MorrisPoints(const output::StudyOutcome& outcome, std::
   std::vector<MorrisPoint> points;
   for (const std::size_t i : output::ImportanceOrder(outcome, output)) {
     MorrisPoint p{output::FigureName(outcome, i), At(m.mu_star, i), At(m.sigma, i), At(m.mu_star_conf, i), At(m.mu, i),
-                  output::BelowNoise(outcome, output, i)};
+                  output::BelowNoise(outcome, output, i), output::NoEffect(outcome, output, i)};
     if (!std::isfinite(p.mu_star) || !std::isfinite(p.sigma)) continue;
     if (!std::isfinite(p.conf)) p.conf = 0.0;
     points.push_back(p);
@@ -72,10 +73,12 @@ std::vector<MorrisPoint> MorrisPoints(const output::StudyOutcome& outcome, std::
   return points;
 }
 
-// What a dot's colour says: the sign of the effect, or that it is lost in the noise.
-enum class MorrisDot { kRises, kFalls, kMixed, kBelowNoise };
+// What a dot's colour says: the sign of the effect, that it is lost in the noise, or that
+// there is none (every elementary effect exactly 0: not noise, nothing).
+enum class MorrisDot { kRises, kFalls, kMixed, kBelowNoise, kNoEffect };
 
 MorrisDot DotKind(const MorrisPoint& p) {
+  if (p.none) return MorrisDot::kNoEffect;
   if (p.below) return MorrisDot::kBelowNoise;
   switch (output::MorrisDirection(p.mu, p.mu_star)) {
     case output::EffectDirection::kRises: return MorrisDot::kRises;
@@ -91,6 +94,7 @@ Rgba DotColour(MorrisDot kind) {
     case MorrisDot::kRises: return kBlue;
     case MorrisDot::kFalls: return kOrange;
     case MorrisDot::kMixed: return kPurple;
+    case MorrisDot::kNoEffect: return kInk;
     case MorrisDot::kBelowNoise: break;
   }
   return kMuted;
@@ -105,7 +109,8 @@ std::vector<LegendEntry> MorrisLegend(const std::vector<MorrisPoint>& points, bo
   const std::pair<MorrisDot, const char*> kinds[] = {{MorrisDot::kRises, "μ > 0: output rises"},
                                                      {MorrisDot::kFalls, "μ < 0: output falls"},
                                                      {MorrisDot::kMixed, "sign changes"},
-                                                     {MorrisDot::kBelowNoise, "below noise"}};
+                                                     {MorrisDot::kBelowNoise, "below noise"},
+                                                     {MorrisDot::kNoEffect, "no effect: never changed"}};
   std::vector<LegendEntry> legend;
   for (const auto& [kind, label] : kinds) {
     if (present(kind)) legend.push_back({LegendSymbol::kDot, DotColour(kind), DotColour(kind), label});
@@ -367,6 +372,10 @@ void DrawSobolFigure(cairo_t* cr, const output::StudyOutcome& outcome, std::size
                  {kBlue.r, kBlue.g, kBlue.b, alpha});
     DrawSobolBar(cr, frame, centre + 0.5 * bar_w, bar_w, At(ix.sobol.st, i), At(ix.sobol.st_conf, i),
                  {kOrange.r, kOrange.g, kOrange.b, alpha});
+    // ST exactly 0 draws no bar: say why, not noise but nothing.
+    if (output::NoEffect(outcome, output, i)) {
+      DrawText(cr, "no effect", centre, frame.ToPixel(0.0, 0.0).y() - 6.0, kSmallFontPx, kNote, Align::kCentre);
+    }
   }
   canvas.PopClip();
   const int decimals = TickDecimals(layout.step);

@@ -57,6 +57,7 @@ struct OatPanel {
   double base = kNaN;                   // the base point's value
   bool log = false;                     // log scale: the x axis is too
   bool below = false;                   // range below the noise floor
+  bool none = false;                    // no effect: range exactly 0, the output never changed
   double range = kNaN;
 };
 
@@ -75,6 +76,7 @@ std::vector<OatPanel> MakePanels(const output::StudyOutcome& outcome, std::size_
     p.rank = static_cast<int>(rank) + 1;
     p.log = outcome.factors[f].scale == sensitivity::Scale::kLog;
     p.below = output::BelowNoise(outcome, output, f);
+    p.none = output::NoEffect(outcome, output, f);
     p.range = f < oat.range.size() ? oat.range[f] : kNaN;
     p.base = f < outcome.oat_base.size() ? outcome.oat_base[f] : kNaN;
     for (int j = 0; j < points; ++j) {
@@ -296,7 +298,8 @@ void DrawPanel(cairo_t* cr, const output::StudyOutcome& outcome, std::size_t out
   DrawText(cr, heading, frame.left_px, cell_y + kCellHeadingPx - 28.0, font, kInk, Align::kLeft, true);
   std::string note = "range of the mean " + output::FormatSignificant(p.range, 3);
   if (p.below) note += ": below the noise floor";
-  DrawText(cr, note, frame.left_px, cell_y + kCellHeadingPx - 9.0, kSmallFontPx, p.below ? kNote : kInk);
+  if (p.none) note = "no effect: the output never changed";
+  DrawText(cr, note, frame.left_px, cell_y + kCellHeadingPx - 9.0, kSmallFontPx, p.below || p.none ? kNote : kInk);
 }
 
 void DrawOatFigure(cairo_t* cr, const output::StudyOutcome& outcome, std::size_t output, const std::vector<OatPanel>& panels,

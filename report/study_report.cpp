@@ -29,7 +29,7 @@ constexpr double kOverfullSum = 1.1;         // above: estimation error shows
 constexpr double kInteractionGap = 0.05;     // ST - S1 above this (and kInteractionShare x ST): interacts
 constexpr double kInteractionShare = 0.2;
 constexpr double kOnlyInteraction = 0.2;     // S1 below this share of ST: acts mostly through interactions
-constexpr double kWideInterval = 0.1;        // Sobol half-widths above this are "wide"
+constexpr double kWideInterval = 0.1;        // Sobol half-widths above this are "wide": the estimate is unreliable
 constexpr double kSecondsPerMinute = 60.0;
 constexpr std::size_t kMaxListedRows = 10;   // failed points listed by row, at most
 constexpr std::size_t kMaxListedNames = 6;   // parameters named in a sentence, at most
@@ -215,6 +215,7 @@ bool Deterministic(const output::StudyOutcome& o) { return o.config != nullptr &
 // The table cell of the below-noise column, empty when the floor is unknown.
 std::string NoiseCell(const Report& r, std::size_t output, std::size_t factor) {
   if (!output::NoiseFloorKnown(r.outcome, output)) return "";
+  if (output::NoEffect(r.outcome, output, factor)) return " no effect ‡ |";
   return output::BelowNoise(r.outcome, output, factor) ? " yes † |" : " no |";
 }
 std::string NoiseHeader(const Report& r, std::size_t output) {
@@ -238,6 +239,34 @@ std::vector<std::size_t> BelowList(const Report& r, std::size_t output) {
     if (output::BelowNoise(r.outcome, output, i)) out.push_back(i);
   }
   return out;
+}
+
+// What an exactly zero importance means, by method.
+const char* NeverChanged(config::StudyMethod m) {
+  switch (m) {
+    case config::StudyMethod::kMorris: return "every elementary effect is exactly 0";
+    case config::StudyMethod::kSobol: return "ST is exactly 0: the output was the same with and without the parameter's resample";
+    case config::StudyMethod::kOat: return "the sweep gave one value";
+  }
+  return "";
+}
+
+// The parameters whose importance is exactly zero, in the file's order.
+std::vector<std::size_t> NoEffectList(const Report& r, std::size_t output) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < r.outcome.factors.size(); ++i) {
+    if (output::NoEffect(r.outcome, output, i)) out.push_back(i);
+  }
+  return out;
+}
+
+// "`a` has no effect: the output never changed ...", apart from noise (‡ in the table).
+void NoEffectSentence(Report& r, std::size_t output) {
+  const std::vector<std::size_t> none = NoEffectList(r, output);
+  if (none.empty()) return;
+  r.md << NameList(r.outcome, none) << (none.size() == 1 ? " has" : " have") << " no effect: "
+       << Backticked(r.outcome.outputs[output]) << " never changed when " << (none.size() == 1 ? "it" : "they")
+       << " moved (" << NeverChanged(r.method) << "), which is no noise. ";
 }
 
 // The footnote under a table: the floor's value and how it was computed, or why it is unknown.
@@ -268,8 +297,15 @@ void NoiseFootnote(Report& r, std::size_t output) {
   r.md << ". ";
   switch (r.method) {
     case config::StudyMethod::kMorris:
-      r.md << "An elementary effect of pure noise is N(0, 2 SE²) / Δ, so |EE| stays below 2 √2 SE_rms / Δ = "
-           << FourDigits(floor) << " about 95 % of the time";
+      r.md << "An elementary effect of pure noise is N(0, s_EE²) with s_EE = √2 SE_rms / Δ";
+      if (o.config != nullptr && std::isfinite(se)) r.md << " = " << FourDigits(std::sqrt(2.0) * se / sensitivity::MorrisDelta(o.config->morris.levels));
+      r.md << "; μ* averages r";
+      if (o.config != nullptr) r.md << " = " << o.config->morris.trajectories;
+      r.md << " of their absolute values, so for pure noise it has the mean s_EE √(2/π) and the standard deviation "
+              "s_EE √((1 − 2/π) / r). The floor compares μ* with that mean plus two deviations, "
+              "s_EE (√(2/π) + 2 √((1 − 2/π) / r)) = "
+           << FourDigits(floor) << ", which μ* of pure noise stays below about 97 % of the time (not 2 s_EE, the "
+              "level of a single |EE|)";
       break;
     case config::StudyMethod::kSobol:
       r.md << "Independent noise of variance SE² adds SE² / V to every ST (V = " << FourDigits(OutputIndices(o, output).output_variance)
@@ -280,7 +316,12 @@ void NoiseFootnote(Report& r, std::size_t output) {
            << " is what noise alone gives about 95 % of the time";
       break;
   }
-  r.md << ": such an effect cannot be told from run-to-run noise (sensitivity/noise_floor.hpp).\n\n";
+  r.md << ": such an effect cannot be told from run-to-run noise (sensitivity/noise_floor.hpp).";
+  if (!NoEffectList(r, output).empty()) {
+    r.md << " ‡ No effect: " << ImportanceName(r.method) << " is exactly 0, the output never changed when the "
+         << "parameter moved; that is no noise, and no floor is needed to tell it.";
+  }
+  r.md << "\n\n";
 }
 
 // The noise sentence of a summary.
@@ -290,10 +331,11 @@ void NoiseSentence(Report& r, std::size_t output) {
   if (!std::isfinite(floor)) {
     if (!Deterministic(r.outcome)) r.md << "Without a known noise floor, small effects may be run-to-run noise.";
   } else if (below.empty()) {
-    r.md << "Every effect is above the noise floor (" << ImportanceName(r.method) << " = " << FourDigits(floor) << ").";
+    r.md << (NoEffectList(r, output).empty() ? "Every effect" : "Every other effect") << " is above the noise floor ("
+         << ImportanceName(r.method) << " = " << FourDigits(floor) << ").";
   } else {
     r.md << Capitalised(EffectsOf(r.outcome, below)) << " below the noise floor (" << ImportanceName(r.method)
-         << " < " << FourDigits(floor) << "): lost in the run-to-run noise.";
+         << " < " << FourDigits(floor) << ", not 0): lost in the run-to-run noise.";
   }
 }
 
@@ -401,7 +443,8 @@ void MorrisSummary(Report& r, std::size_t output) {
     return;
   }
   if (top == 0.0) {
-    r.md << "No parameter changes " << Backticked(o.outputs[output]) << ": every elementary effect is zero.\n\n";
+    r.md << "No parameter changes " << Backticked(o.outputs[output]) << ": every elementary effect is exactly 0 (no "
+         << "effect: the output never changed).\n\n";
     return;
   }
   DominantSentence(r, output, "changes", "μ*");
@@ -413,6 +456,7 @@ void MorrisSummary(Report& r, std::size_t output) {
     }
   }
   MorrisShape(r, output);
+  NoEffectSentence(r, output);
   NoiseSentence(r, output);
   r.md << "\n\n";
 }
@@ -466,6 +510,42 @@ void SobolAdditivity(Report& r, std::size_t output) {
   Sentence(r, parts);
 }
 
+// An estimate that no share of the variance can be: outside [0, 1] by more than its own
+// interval's half-width (S1 = -0.01 +- 0.03 is zero within its noise; 1.233 +- 0.1 is not).
+bool ImpossibleShare(double value, double conf) {
+  const double reach = std::isfinite(conf) ? conf : 0.0;
+  return std::isfinite(value) && (value < -reach || value > 1.0 + reach);
+}
+
+// Whether the Sobol estimates of `output` hold at this N: every S1 and ST a possible share
+// of the variance and every interval at most kWideInterval; if not, says so and what to do.
+void SobolReliability(Report& r, std::size_t output) {
+  const output::StudyOutcome& o = r.outcome;
+  const sensitivity::SobolIndices& s = output::OutputIndices(o, output).sobol;
+  std::vector<std::string> impossible;
+  double widest = 0.0;
+  for (std::size_t i = 0; i < o.factors.size(); ++i) {
+    if (ImpossibleShare(At(s.s1, i), At(s.s1_conf, i))) impossible.push_back(Backticked(o.factors[i].name) + " S1 = " + FourDigits(At(s.s1, i)));
+    if (ImpossibleShare(At(s.st, i), At(s.st_conf, i))) impossible.push_back(Backticked(o.factors[i].name) + " ST = " + FourDigits(At(s.st, i)));
+    for (const double c : {At(s.s1_conf, i), At(s.st_conf, i)}) widest = std::isfinite(c) ? std::max(widest, c) : widest;
+  }
+  if (impossible.empty() && widest <= kWideInterval) return;
+  const int n = o.config != nullptr ? o.config->sobol.base_samples : 0;
+  r.md << "**Unreliable at this N";
+  if (n > 0) r.md << " (" << n << " base samples)";
+  r.md << ":** ";
+  if (!impossible.empty()) {
+    r.md << "an index is a share of the variance, in [0, 1], yet ";
+    for (std::size_t j = 0; j < impossible.size() && j < kMaxListedNames; ++j) r.md << (j == 0 ? "" : ", ") << impossible[j];
+    if (impossible.size() > kMaxListedNames) r.md << ", ...";
+    r.md << (widest > kWideInterval ? "; and " : ". ");
+  }
+  if (widest > kWideInterval) r.md << "intervals reach ±" << ThreeDigits(widest) << " (wider than ±" << kWideInterval << "). ";
+  r.md << "The estimates below do not hold yet: run again with a larger `sobol: {base_samples}` (or `--base-samples`)";
+  if (n > 0) r.md << ", " << 4 * n << " or more";
+  r.md << "; the intervals shrink as 1/√N.\n\n";
+}
+
 void SobolSummary(Report& r, std::size_t output) {
   const output::StudyOutcome& o = r.outcome;
   const std::vector<std::size_t> order = output::ImportanceOrder(o, output);
@@ -474,14 +554,19 @@ void SobolSummary(Report& r, std::size_t output) {
     return;
   }
   const sensitivity::SobolIndices& s = output::OutputIndices(o, output).sobol;
+  SobolReliability(r, output);
   DominantSentence(r, output, "drives the variance of", "ST");
-  r.md << "On its own (S1) it explains " << FourDigits(At(s.s1, order[0])) << " of the variance. ";
+  const double top_s1 = At(s.s1, order[0]);
+  if (ImpossibleShare(top_s1, At(s.s1_conf, order[0]))) {
+    r.md << "Its S1 estimate, " << FourDigits(top_s1) << ", is no share of the variance (outside [0, 1]). ";
+  } else {
+    r.md << "On its own (S1) it explains " << FourDigits(top_s1) << " of the variance. ";
+  }
   SobolAdditivity(r, output);
+  // Below zero within its interval (SobolReliability names those beyond it).
   std::vector<std::size_t> negative;
-  double widest = 0.0;
   for (std::size_t i = 0; i < o.factors.size(); ++i) {
-    if (At(s.s1, i) < 0.0) negative.push_back(i);
-    for (const double c : {At(s.s1_conf, i), At(s.st_conf, i)}) widest = std::isfinite(c) ? std::max(widest, c) : widest;
+    if (At(s.s1, i) < 0.0 && !ImpossibleShare(At(s.s1, i), At(s.s1_conf, i))) negative.push_back(i);
   }
   if (!negative.empty()) {
     double lowest = 0.0;
@@ -490,10 +575,8 @@ void SobolSummary(Report& r, std::size_t output) {
     else r.md << "S1 below zero (" << negative.size() << " parameters, down to ";
     r.md << FourDigits(lowest) << ") is estimation noise around zero. ";
   }
-  if (widest > kWideInterval) {
-    r.md << "Intervals reach ±" << ThreeDigits(widest) << ": more base samples (`sobol: {base_samples}`) would narrow them. ";
-  }
   r.md << "Variance-based indices give no direction (Morris' μ or an OAT sweep does). ";
+  NoEffectSentence(r, output);
   NoiseSentence(r, output);
   r.md << "\n\n";
 }
@@ -549,6 +632,7 @@ void OatSummary(Report& r, std::size_t output) {
                                      " peak or dip inside their bounds (their ends differ by less than their ranges)";
   }
   Sentence(r, {direction, peaks});
+  NoEffectSentence(r, output);
   NoiseSentence(r, output);
   r.md << " A one-at-a-time sweep moves one parameter away from the base point: it shows no interactions and holds "
           "near the base point only.\n\n";

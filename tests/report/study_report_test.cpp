@@ -16,6 +16,9 @@
 #include "output/study_indices.hpp"
 #include "tests/plot/png_probe.hpp"
 #include "sensitivity/factor.hpp"
+#include "sensitivity/ishigami.hpp"
+#include "sensitivity/morris.hpp"
+#include "sensitivity/sobol.hpp"
 #include "tests/test_support.hpp"
 
 namespace firetrack::report {
@@ -207,7 +210,7 @@ TEST(StudyReportTest, MorrisReportMarksTheEffectBelowTheNoiseFloorAndNoOther) {
   EXPECT_NE(alpha.find("| no |"), std::string::npos) << alpha;
   // The footnote gives the floor and how it came about.
   EXPECT_NE(md.find("† Below the noise floor: μ* < 0.01"), std::string::npos) << md;
-  EXPECT_NE(md.find("2 √2 SE_rms / Δ"), std::string::npos);
+  EXPECT_NE(md.find("s_EE (√(2/π) + 2 √((1 − 2/π) / r)) = 0.01"), std::string::npos) << md;
   EXPECT_NE(md.find("The effect of `c.gamma` is below the noise floor"), std::string::npos) << md;
 }
 
@@ -224,6 +227,57 @@ TEST(StudyReportTest, ReportWithoutReplicatesSaysTheNoiseFloorIsUnknown) {
   EXPECT_NE(md.find("| 0.3139 ± 0.05 | 0.5576 ± 0.07 |"), std::string::npos) << md;
   EXPECT_NE(md.find("`x3` acts almost only through interactions"), std::string::npos) << md;
   EXPECT_NE(md.find("N = 64 base samples, the first 64 points"), std::string::npos) << md;
+}
+
+// Sobol on the Ishigami function from its own design at N base samples, as a study runs it.
+void MakeIshigamiSobol(Study& s, int n) {
+  MakeSobol(s);
+  s.config.sobol.base_samples = n;
+  s.config.bootstrap = {.resamples = 200, .confidence = 0.95};
+  const Eigen::MatrixXd x = sensitivity::ToPhysical(s.outcome.factors, sensitivity::SaltelliSample(3, s.config.sobol));
+  std::vector<double> y;
+  for (Eigen::Index r = 0; r < x.rows(); ++r) y.push_back(sensitivity::Ishigami(x(r, 0), x(r, 1), x(r, 2)));
+  FillRows(s.outcome, static_cast<int>(x.rows()), 0.0, kNaN);
+  s.outcome.indices[0].sobol = sensitivity::AnalyzeSobol(3, y, s.config.bootstrap, 1);
+}
+
+// Issue 25: at small N the report said S1 "explains 1.233 of the variance". Every true
+// index is a share of the variance, in [0, 1]; at N = 4 the Ishigami estimates are not (or
+// their intervals are wider than +-0.1), at N = 4096 they lie within 0.02 of the analytic
+// 0.3139, 0.4424, 0 and 0.5576, 0.4424, 0.2437.
+TEST(StudyReportTest, SobolReportCallsEstimatesOutsideZeroOneOrWithWideIntervalsUnreliable) {
+  Study small;
+  MakeIshigamiSobol(small, 4);
+  const sensitivity::SobolIndices& s = small.outcome.indices[0].sobol;
+  bool outside_or_wide = false;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (const double v : {s.s1[i], s.st[i]}) outside_or_wide |= v < 0.0 || v > 1.0;
+    for (const double c : {s.s1_conf[i], s.st_conf[i]}) outside_or_wide |= c > 0.1;
+  }
+  ASSERT_TRUE(outside_or_wide) << "N = 4 gave sound estimates: the test needs another N";
+  const std::string md = StudyReportMarkdown(small.outcome);
+  EXPECT_NE(md.find("**Unreliable at this N (4 base samples):**"), std::string::npos) << md;
+  EXPECT_NE(md.find("a larger `sobol: {base_samples}`"), std::string::npos) << md;
+  EXPECT_NE(md.find("16 or more"), std::string::npos) << md;
+
+  Study large;
+  MakeIshigamiSobol(large, 4096);
+  const double s1[] = {0.3139, 0.4424, 0.0}, st[] = {0.5576, 0.4424, 0.2437};
+  for (std::size_t i = 0; i < 3; ++i) {
+    ASSERT_NEAR(large.outcome.indices[0].sobol.s1[i], s1[i], 0.02);
+    ASSERT_NEAR(large.outcome.indices[0].sobol.st[i], st[i], 0.02);
+  }
+  EXPECT_EQ(StudyReportMarkdown(large.outcome).find("Unreliable"), std::string::npos);
+
+  // The issue's numbers: S1 = 1.233 is no share, whatever the sentence around it.
+  Study issue;
+  MakeSobol(issue);
+  issue.outcome.indices[0].sobol.s1[0] = 1.233;
+  issue.outcome.indices[0].sobol.st[0] = 1.3;
+  const std::string text = StudyReportMarkdown(issue.outcome);
+  EXPECT_EQ(text.find("explains 1.233"), std::string::npos) << text;
+  EXPECT_NE(text.find("`x1` S1 = 1.233"), std::string::npos) << text;
+  EXPECT_NE(text.find("Its S1 estimate, 1.233, is no share of the variance"), std::string::npos) << text;
 }
 
 TEST(StudyReportTest, OatReportGivesTheSweepEndsAndFlagsTheFlatParameter) {
@@ -293,6 +347,40 @@ TEST(StudyIndicesTest, FiguresLabelAParameterByTheLastPartOfItsPathUnlessTwoShar
   EXPECT_EQ(output::FigureName(o, 1), "c5");
   EXPECT_EQ(output::FigureName(o, 2), "scenario.fire.seed_like");
   EXPECT_EQ(output::FigureName(o, 3), "airframe.body.seed_like");
+}
+
+// Issue 25: an effect that is exactly zero was called "lost in the noise". y = 0.3 u_a +
+// 0.001 u_b + 0.01 replicate-like wobble per row, and no u_c at all: every elementary effect
+// of c is y(b) - y(a) with only c moved, the same value twice, so exactly 0; b's effect is
+// small but not zero. The floor 0.01 lies above both.
+TEST(StudyReportTest, AnExactlyZeroEffectIsNoEffectNotNoise) {
+  Study s;
+  MakeMorris(s);
+  s.outcome.factors.resize(3);
+  const Eigen::MatrixXd u = sensitivity::MorrisSample(3, s.config.morris, 7);
+  std::vector<double> y;
+  for (Eigen::Index r = 0; r < u.rows(); ++r) y.push_back(0.3 * u(r, 0) + 0.001 * u(r, 1));
+  FillRows(s.outcome, static_cast<int>(u.rows()), 0.5, 0.01);
+  output::StudyOutputIndices& ix = s.outcome.indices[0];
+  ix.morris = sensitivity::AnalyzeMorris(u, y, {.resamples = 100, .confidence = 0.95}, 1);
+  ASSERT_EQ(ix.morris.mu_star[2], 0.0);  // the fact the report must tell
+  ASSERT_GT(ix.morris.mu_star[1], 0.0);
+  ix.noise_floor = 0.01;
+  ix.below_noise = {false, true, true};  // as the floor alone would say
+  const std::string md = StudyReportMarkdown(s.outcome);
+  EXPECT_TRUE(output::NoEffect(s.outcome, 0, 2));
+  EXPECT_FALSE(output::BelowNoise(s.outcome, 0, 2));
+  EXPECT_TRUE(output::BelowNoise(s.outcome, 0, 1));
+  EXPECT_NE(md.find("`c.gamma` has no effect: `coverage_final` never changed when it moved"), std::string::npos) << md;
+  EXPECT_NE(TableRow(md, "c.gamma").find("no effect ‡"), std::string::npos) << md;
+  EXPECT_NE(TableRow(md, "b.beta").find("yes †"), std::string::npos) << md;
+  EXPECT_NE(md.find("The effect of `b.beta` is below the noise floor"), std::string::npos) << md;
+  EXPECT_EQ(md.find("`c.gamma` is below the noise floor"), std::string::npos) << md;
+  EXPECT_EQ(md.find("`b.beta` and `c.gamma`"), std::string::npos) << md;
+  // The figure draws it as its own kind of dot (a valid file).
+  TempDir dir;
+  WriteReportAndFigures(dir.path(), s.outcome);
+  ExpectValidFigure(dir.path(), "morris_coverage_final");
 }
 
 }  // namespace
