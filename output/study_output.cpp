@@ -6,6 +6,7 @@
 
 #include "output/atomic_file.hpp"
 #include "output/csv_writer.hpp"
+#include "output/study_indices.hpp"
 
 namespace firetrack::output {
 namespace {
@@ -13,6 +14,10 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 const char* ScaleName(sensitivity::Scale s) { return s == sensitivity::Scale::kLog ? "log" : "linear"; }
+// SALib's name for the scale's distribution (SALib.util._nonuniform_scale_samples): "unif"
+// maps u to lo + u (hi - lo), "logunif" to scipy's loguniform.ppf(u, lo, hi) =
+// lo (hi / lo)^u, our FromUnit on each scale.
+const char* SalibDist(sensitivity::Scale s) { return s == sensitivity::Scale::kLog ? "logunif" : "unif"; }
 
 // A number, or null for NaN and infinities (JSON has neither).
 Json Number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
@@ -36,22 +41,68 @@ Json MethodSettings(const config::StudyConfig& c, const StudyOutcome& o) {
   return {};
 }
 
+// How SALib reads the files: the functions, their keyword arguments, and which file holds
+// X and Y (docs/sensitivity.md, "With SALib").
+Json SalibRecipe(const config::StudyConfig& c) {
+  const Json files = {{"X", "samples.csv: one row per point, columns in `names` order"},
+                      {"Y", "results.csv: the column named as the output; its row i is samples.csv's row i"}};
+  Json recipe = {{"requires", "SALib >= 1.4.8 (the 'logunif' dist)"}, {"files", files}};
+  switch (c.method) {
+    case config::StudyMethod::kMorris:
+      recipe["sample"] = {{"function", "SALib.sample.morris.sample"},
+                          {"kwargs", {{"N", c.morris.trajectories}, {"num_levels", c.morris.levels},
+                                      {"optimal_trajectories", nullptr}}},
+                          {"reproduces_samples_csv", false},
+                          {"note", "firetrack draws its trajectories from its own seeded generator: analyze "
+                                   "samples.csv as X, not a new SALib sample"}};
+      recipe["analyze"] = {{"function", "SALib.analyze.morris.analyze"},
+                           {"kwargs", {{"num_levels", c.morris.levels}, {"num_resamples", c.bootstrap.resamples},
+                                       {"conf_level", c.bootstrap.confidence}}},
+                           {"call", "analyze(problem, X, Y, **kwargs)"}};
+      break;
+    case config::StudyMethod::kSobol:
+      recipe["sample"] = {{"function", "SALib.sample.sobol.sample"},
+                          {"kwargs", {{"N", c.sobol.base_samples}, {"calc_second_order", false}, {"scramble", false},
+                                      {"skip_values", sensitivity::SobolSkip(c.sobol.base_samples)}}},
+                          {"reproduces_samples_csv", true},
+                          {"note", "the same rows as SALib.sample.saltelli.sample(problem, N, "
+                                   "calc_second_order=False) with its default skip_values"}};
+      recipe["analyze"] = {{"function", "SALib.analyze.sobol.analyze"},
+                           {"kwargs", {{"calc_second_order", false}, {"num_resamples", c.bootstrap.resamples},
+                                       {"conf_level", c.bootstrap.confidence}}},
+                           {"call", "analyze(problem, Y, **kwargs)"},
+                           {"note", "calc_second_order must be False: the rows hold no BA blocks, and with True "
+                                    "SALib reads them as N (2k + 2) rows"}};
+      break;
+    case config::StudyMethod::kOat:
+      recipe["sample"] = nullptr;
+      recipe["analyze"] = nullptr;
+      recipe["note"] = "SALib has no one-at-a-time method; indices.csv holds the sweep summary";
+      break;
+  }
+  return recipe;
+}
+
 }  // namespace
 
 std::string ProblemJson(const StudyOutcome& o) {
   const config::StudyConfig& c = *o.config;
   Json j;
   j["num_vars"] = o.factors.size();
-  Json names = Json::array(), bounds = Json::array(), scales = Json::array(), integer = Json::array();
+  Json names = Json::array(), bounds = Json::array(), dists = Json::array(), scales = Json::array(),
+       integer = Json::array();
   for (std::size_t i = 0; i < o.factors.size(); ++i) {
     const sensitivity::Factor& f = o.factors[i];
     names.push_back(f.name);
     bounds.push_back(Json::array({f.lo, f.hi}));
+    dists.push_back(SalibDist(f.scale));
     scales.push_back(ScaleName(f.scale));
     integer.push_back(c.parameters[i].integer);
   }
   j["names"] = names;
   j["bounds"] = bounds;
+  // Without dists SALib rescales every factor linearly, a log factor's samples too.
+  j["dists"] = dists;
   j["scales"] = scales;
   j["integer"] = integer;
   j["name"] = c.name;
@@ -64,6 +115,7 @@ std::string ProblemJson(const StudyOutcome& o) {
   j["bootstrap"] = {{"resamples", c.bootstrap.resamples}, {"confidence", c.bootstrap.confidence}};
   j["rows"] = o.samples.rows();
   j["jobs_per_point"] = o.jobs_per_point;
+  j["salib"] = SalibRecipe(c);
   return j.dump(2) + "\n";
 }
 
@@ -105,9 +157,10 @@ void WriteIndicesCsv(const std::filesystem::path& path, const StudyOutcome& o) {
     case config::StudyMethod::kSobol: header.insert(header.end(), {"S1", "S1_conf", "ST", "ST_conf"}); break;
     case config::StudyMethod::kOat: header.insert(header.end(), {"low", "high", "range"}); break;
   }
-  header.insert(header.end(), {"noise_floor", "below_noise"});
+  header.insert(header.end(), {"noise_floor", "below_noise", "no_effect"});
   CsvWriter csv(header);
-  for (const StudyOutputIndices& x : o.indices) {
+  for (std::size_t output = 0; output < o.indices.size(); ++output) {
+    const StudyOutputIndices& x = o.indices[output];
     for (std::size_t i = 0; i < o.factors.size(); ++i) {
       csv.Add(x.output).Add(o.factors[i].name);
       switch (method) {
@@ -119,7 +172,8 @@ void WriteIndicesCsv(const std::filesystem::path& path, const StudyOutcome& o) {
           break;
         case config::StudyMethod::kOat: csv.Add(x.oat.low[i]).Add(x.oat.high[i]).Add(x.oat.range[i]); break;
       }
-      csv.Add(x.noise_floor).Add(static_cast<bool>(x.below_noise[i])).EndRow();
+      // Exactly zero: the output never changed when the parameter moved (not noise).
+      csv.Add(x.noise_floor).Add(static_cast<bool>(x.below_noise[i])).Add(NoEffect(o, output, i)).EndRow();
     }
   }
   csv.Save(path);

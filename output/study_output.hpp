@@ -48,7 +48,9 @@ struct StudyOutcome {
   unsigned threads = 1;
 };
 
-/// The SALib problem dictionary: {"num_vars", "names", "bounds", "scales", "method", ...}.
+/// The SALib problem dictionary: {"num_vars", "names", "bounds", "dists", "scales", "method", ...,
+/// "salib"}: "dists" in SALib's names ("unif", "logunif"), "salib" the call recipe (which
+/// functions, their keyword arguments, where X and Y are).
 std::string ProblemJson(const StudyOutcome& outcome);
 
 void WriteProblemJson(const std::filesystem::path& path, const StudyOutcome& outcome);
