@@ -55,8 +55,8 @@ Written Sensitivity(const SensitivityRequest& o, const ProgressSink& say) {
   const std::filesystem::path out(o.out);
   const StudySummary r = RunStudy(s, o.threads, o.resume, out, "sensitivity", say);
   Line(say) << "sensitivity: " << s.name << ", " << config::StudyMethodName(s.method) << ", " << r.rows << " points ("
-            << r.rows_resumed << " from the checkpoint), " << r.runs << " runs in " << r.wall_s << " s; wrote "
-            << out.string();
+            << r.rows_resumed << " from the checkpoint), " << r.runs << " runs in " << r.wall_s << " s; "
+            << (r.wrote_files ? "wrote " : "left as it was: ") << out.string();
   return FilesIn(out, output::written::kSensitivity);
 }
 

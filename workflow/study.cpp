@@ -37,7 +37,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kCheckpointName = "checkpoint.txt";
 constexpr double kProgressEvery_s = 2.0;           // progress lines at most this often
 
-/// "LABEL: point P/N, run R/M, E s elapsed, ETA S s", at most every kProgressEvery_s.
+/// "LABEL: point P/N, run R/M, E s elapsed, ETA S s": the first run, then at most one line
+/// every kProgressEvery_s, and the last run (not every block's end: a fast study has hundreds
+/// of blocks in a second).
 class StudyProgress {
  public:
   StudyProgress(const ProgressSink& say, std::string label, std::size_t rows, std::size_t jobs_per_point)
@@ -46,9 +48,10 @@ class StudyProgress {
   void Run(std::size_t done_in_block, std::size_t block_total) {
     ++runs_;
     const double elapsed = SecondsSince(start_);
-    if (elapsed - last_ < kProgressEvery_s && done_in_block != block_total) return;
-    last_ = elapsed;
     const std::size_t total = rows_ * jobs_per_point_, done = rows_done_ * jobs_per_point_ + done_in_block;
+    const bool last_run = done_in_block == block_total && done >= total;
+    if (elapsed - last_ < kProgressEvery_s && !last_run) return;
+    last_ = elapsed;
     const double eta = elapsed / static_cast<double>(runs_) * static_cast<double>(total - std::min(total, done));
     Line(say_) << label_ << ": point " << std::min(rows_, rows_done_ + done_in_block / jobs_per_point_) << "/" << rows_
               << ", run " << done << "/" << total << ", " << static_cast<int>(elapsed) << " s elapsed, ETA "
@@ -93,6 +96,36 @@ sensitivity::RowsFunction MakeRowsFunction(const sim::StudyEvaluator* evaluator,
   };
 }
 
+// Whether `out` holds a finished study's files: its done marker (written last) and the data
+// and report it follows.
+bool StudyFilesComplete(const fs::path& out) {
+  for (const char* name : {kDoneMarker, "problem.json", "samples.csv", "results.csv", "indices.csv", "report.md"}) {
+    if (!fs::is_regular_file(out / name)) return false;
+  }
+  return true;
+}
+
+// The study's fingerprints under its outputs' former names (sim::RenamedStudyOutputs), each with
+// the reason a checkpoint of it is refused: its values are in the former unit.
+void AddFormerFingerprints(sensitivity::StudySession& session, const StudyConfig& c, const Design& design,
+                           const std::vector<std::string>& outputs) {
+  for (const sim::RenamedStudyOutput& r : sim::RenamedStudyOutputs()) {
+    std::vector<std::string> former = outputs;
+    bool renamed = false;
+    for (std::string& name : former) {
+      // The output itself, or one of its per-model names (max_tilt_deg_rigid_body).
+      if (name != r.now && !name.starts_with(std::string(r.now) + "_")) continue;
+      name.replace(0, std::string_view(r.now).size(), r.former);
+      renamed = true;
+    }
+    if (!renamed) continue;
+    session.add_former_fingerprint(Fingerprint(c, design, former),
+                                   std::string("the checkpoint was written when the output '") + r.now + "' was '" +
+                                       r.former + "'; it is now " + r.why +
+                                       ", so the points done cannot be resumed: start again without --resume");
+  }
+}
+
 }  // namespace
 
 // Resumed points flown again to check the checkpoint against its run (first, middle, last).
@@ -113,6 +146,7 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   sensitivity::StudySession session(Fingerprint(c, design, outputs), design.run_rows, outputs.size(),
                                     BlockRows(design, jobs_per_point, executor.concurrency()));
   session.set_max_failed_runs(static_cast<int>(jobs_per_point));
+  AddFormerFingerprints(session, c, design, outputs);
   if (base) session.set_output_domains(sim::StudyOutputDomains(*base));
   if (resume) session.Resume(store);  // read and checked before anything is built or written
   output::CheckWritableDirectory(out.string());
@@ -122,6 +156,12 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   if (resume && session.rows_done() > 0) {  // the checkpoint against its run, before anything is written
     StudyProgress check(say, label + " (checking the checkpoint)", kVerifiedRows, jobs_per_point);
     session.VerifyResumed(MakeRowsFunction(evaluator.get(), executor, check, design.oat_base), store.label(), kVerifiedRows);
+  }
+  // A finished study resumed: nothing to run, so nothing is written (a new report.md would
+  // only change its wall time and thread count to this invocation's).
+  if (resume && session.rows_done() == design.run_rows.size() && StudyFilesComplete(out)) {
+    Line(say) << label << ": complete, " << design.run_rows.size() << " points; nothing to resume, every file left as it was";
+    return StudySummary{design.run_rows.size(), session.rows_done(), 0, 0.0, false};
   }
   output::EnsureDirectory(out);
   output::RemoveLeftovers(out);  // temporaries of a run killed before it could clean up

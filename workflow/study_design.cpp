@@ -169,6 +169,9 @@ void CheckDesign(const StudyConfig& c, const sim::StudyBase& base, const Design&
   }
 }
 
+// An effect below the floor, but not exactly zero: an output that never changed is no noise.
+bool BelowFloor(double importance, double floor) { return importance < floor && importance != 0.0; }
+
 output::StudyOutputIndices Analyze(const StudyConfig& c, const Design& d, const output::StudyOutcome& o, std::size_t output) {
   output::StudyOutputIndices x;
   x.output = o.outputs[output];
@@ -185,8 +188,8 @@ output::StudyOutputIndices Analyze(const StudyConfig& c, const Design& d, const 
   switch (c.method) {
     case StudyMethod::kMorris:
       x.morris = sensitivity::AnalyzeMorris(d.unit, y, c.bootstrap, seed);
-      x.noise_floor = sensitivity::MorrisNoiseFloor(se, sensitivity::MorrisDelta(c.morris.levels));
-      for (int i = 0; i < k; ++i) x.below_noise[static_cast<std::size_t>(i)] = x.morris.mu_star[static_cast<std::size_t>(i)] < x.noise_floor;
+      x.noise_floor = sensitivity::MorrisNoiseFloor(se, sensitivity::MorrisDelta(c.morris.levels), c.morris.trajectories);
+      for (int i = 0; i < k; ++i) x.below_noise[static_cast<std::size_t>(i)] = BelowFloor(x.morris.mu_star[static_cast<std::size_t>(i)], x.noise_floor);
       break;
     case StudyMethod::kSobol: {
       x.sobol = sensitivity::AnalyzeSobol(k, y, c.bootstrap, seed);
@@ -195,13 +198,13 @@ output::StudyOutputIndices Analyze(const StudyConfig& c, const Design& d, const 
       for (double v : y) var += (v - mean) * (v - mean) / static_cast<double>(y.size());
       x.output_variance = var;
       x.noise_floor = sensitivity::SobolNoiseFloor(se, var);
-      for (int i = 0; i < k; ++i) x.below_noise[static_cast<std::size_t>(i)] = x.sobol.st[static_cast<std::size_t>(i)] < x.noise_floor;
+      for (int i = 0; i < k; ++i) x.below_noise[static_cast<std::size_t>(i)] = BelowFloor(x.sobol.st[static_cast<std::size_t>(i)], x.noise_floor);
       break;
     }
     case StudyMethod::kOat:
       x.oat = sensitivity::AnalyzeOat(k, c.oat.points, y);
       x.noise_floor = sensitivity::OatNoiseFloor(se);
-      for (int i = 0; i < k; ++i) x.below_noise[static_cast<std::size_t>(i)] = x.oat.range[static_cast<std::size_t>(i)] < x.noise_floor;
+      for (int i = 0; i < k; ++i) x.below_noise[static_cast<std::size_t>(i)] = BelowFloor(x.oat.range[static_cast<std::size_t>(i)], x.noise_floor);
       break;
   }
   return x;

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <signal.h>
 #include <sys/wait.h>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "core/sealed_text.hpp"
+#include "tests/sensitivity/salib_saltelli.hpp"
 #include "tests/test_support.hpp"
 
 namespace firetrack {
@@ -144,6 +146,97 @@ TEST(SensitivityCliTest, IshigamiSobolIndicesMatchTheAnalyticValuesAndTheFiles) 
   EXPECT_EQ(problem["names"][2], "x3");
   EXPECT_TRUE(fs::exists(out / "report.md"));
   EXPECT_TRUE(fs::exists(out / "done"));
+}
+
+// Issue 25: problem.json had no dists, so SALib rescaled the log-scale factors linearly, and
+// for N < 16 the skip was not SALib's. The oracle is SALib's recipe as SALib documents it:
+// saltelli.sample's unit rows (tests/sensitivity/salib_saltelli.hpp), then scale_samples with
+// the problem's dists (SALib.util._nonuniform_scale_samples): "unif" u * (b2 - b1) + b1,
+// "logunif" scipy.stats.loguniform.ppf(u, a, b), whose documented inverse is
+// G(q; a, b) = a exp(q log(b / a)).
+TEST(SensitivityCliTest, SalibsSampleOfProblemJsonIsSamplesCsvOnLogAndLinearScales) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "log.yaml",
+                                   "name: salib-check\nmethod: sobol\nmodel: ishigami\noutputs: [y]\n"
+                                   "sobol: {base_samples: 8}\nbootstrap: {resamples: 50}\nparameters:\n"
+                                   "  - {name: x1, bounds: [0.1, 3], scale: log}\n"
+                                   "  - {name: x2, bounds: [-" + kPi + ", " + kPi + "]}\n"
+                                   "  - {name: x3, bounds: [1, 100], scale: log}\n");
+  const fs::path out = dir.path() / "out";
+  const test::RunOutcome run = RunFiretrack("sensitivity --study " + study.string() + " --out " + out.string(), dir.path() / "log");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json problem = nlohmann::json::parse(ReadAll(out / "problem.json"));
+  ASSERT_EQ(problem["dists"], nlohmann::json::array({"logunif", "unif", "logunif"}));
+  const nlohmann::json& sample = problem["salib"]["sample"];
+  EXPECT_EQ(sample["function"], "SALib.sample.sobol.sample");
+  EXPECT_EQ(sample["kwargs"]["calc_second_order"], false);
+  EXPECT_EQ(sample["kwargs"]["scramble"], false);
+  EXPECT_EQ(sample["kwargs"]["skip_values"], 16);  // SALib's default for N = 8: max(8, 16)
+  EXPECT_EQ(problem["salib"]["analyze"]["kwargs"]["calc_second_order"], false);
+  const std::uint64_t n = sample["kwargs"]["N"].get<std::uint64_t>();
+  ASSERT_EQ(n, 8u);
+  const std::vector<std::vector<double>> unit = test::SalibSaltelliUnit(3, n);
+  const Table x = ReadCsv(out / "samples.csv");
+  ASSERT_EQ(x.rows.size(), unit.size());
+  for (std::size_t r = 0; r < unit.size(); ++r) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double a = problem["bounds"][c][0].get<double>(), b = problem["bounds"][c][1].get<double>();
+      const double u = unit[r][c];
+      const double salib = problem["dists"][c] == "logunif" ? a * std::exp(u * std::log(b / a)) : u * (b - a) + a;
+      EXPECT_NEAR(x.rows[r][c], salib, 1e-13 * std::max(1.0, std::abs(salib))) << "row " << r << " column " << c;
+    }
+  }
+}
+
+// Every regular file under `dir`, name -> bytes.
+std::map<std::string, std::string> FilesOf(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = ReadAll(e.path());
+  }
+  return files;
+}
+
+// Issue 25: resuming a finished study rewrote report.md with this invocation's wall time.
+// With nothing to run, --resume leaves every file as it was, byte for byte.
+TEST(SensitivityCliTest, ResumingAFinishedStudyLeavesEveryFileByteIdentical) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "i.yaml", IshigamiStudy(64));
+  const fs::path out = dir.path() / "out";
+  ASSERT_EQ(RunFiretrack("sensitivity --study " + study.string() + " --threads 2 --out " + out.string(), dir.path() / "log1")
+                .exit_code, 0);
+  const std::map<std::string, std::string> before = FilesOf(out);
+  ASSERT_TRUE(before.contains("report.md") && before.contains("done") && before.contains("checkpoint.txt"));
+  const auto written = fs::last_write_time(out / "report.md");
+  const test::RunOutcome resumed =
+      RunFiretrack("sensitivity --study " + study.string() + " --threads 1 --resume --out " + out.string(), dir.path() / "log2");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("nothing to resume, every file left as it was"), std::string::npos) << resumed.output;
+  EXPECT_EQ(FilesOf(out), before);
+  EXPECT_EQ(fs::last_write_time(out / "report.md"), written);
+}
+
+// Issue 25: the Ishigami study printed 172 progress lines in 0.24 s (one per block). Lines
+// come at most every 2 s, plus the first and the last run: at most 2 + wall / 2 s of them.
+TEST(SensitivityCliTest, AFastStudyPrintsAFewProgressLinesEndingWithTheLastRun) {
+  TempDir dir;
+  const fs::path study = WriteFile(dir.path() / "i.yaml", IshigamiStudy(1024));
+  const auto start = std::chrono::steady_clock::now();
+  const test::RunOutcome run =
+      RunFiretrack("sensitivity --study " + study.string() + " --out " + (dir.path() / "out").string(), dir.path() / "log");
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::istringstream lines(run.output);
+  std::size_t progress = 0;
+  std::string last;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find(": point ") == std::string::npos) continue;
+    ++progress;
+    last = line;
+  }
+  EXPECT_GE(progress, 1u) << run.output;
+  EXPECT_LE(static_cast<double>(progress), 2.0 + wall_s / 2.0) << run.output;
+  EXPECT_NE(last.find("point 5120/5120, run 5120/5120"), std::string::npos) << run.output;
 }
 
 // An OAT study of the Ishigami function, x1 over `x1_bounds` on `scale`, x2 and x3 over
@@ -307,7 +400,7 @@ TEST(SensitivityCliTest, AListElementIsAParameterThatReachesTheFlight) {
   const fs::path study = WriteFile(dir.path() / "rate.yaml",
                                    "name: rate-p\nmethod: oat\nscenarios: [train-1]\ngains: hand-tuned\n"
                                    "dynamics: rigid-body\nuav_count: 1\nsteps: 20\n"
-                                   "outputs: [tracking_error_mps, max_tilt_rad]\noat: {points: 2}\nparameters:\n"
+                                   "outputs: [tracking_error_mps, max_tilt_deg]\noat: {points: 2}\nparameters:\n"
                                    "  - name: airframe.controller.rate_p[0]\n    bounds: [0.5, 150]\n");
   const fs::path out = dir.path() / "out";
   const test::RunOutcome run = RunFiretrack("sensitivity --study " + study.string() + " --out " + out.string(), dir.path() / "log");
@@ -322,7 +415,7 @@ TEST(SensitivityCliTest, AListElementIsAParameterThatReachesTheFlight) {
   ASSERT_EQ(y.rows.size(), 2u);
   // Same fire, gains, launch and steps: any difference comes from the gain. A roll gain 300
   // times larger changes the attitude response, so both outputs move.
-  for (const char* output : {"tracking_error_mps", "max_tilt_rad"}) {
+  for (const char* output : {"tracking_error_mps", "max_tilt_deg"}) {
     const std::size_t column = y.Column(output);
     EXPECT_TRUE(std::isfinite(y.rows[0][column]) && std::isfinite(y.rows[1][column])) << output;
     EXPECT_NE(y.rows[0][column], y.rows[1][column]) << output << ": rate_p[0] did not reach the flight";
