@@ -23,12 +23,8 @@ void RequireMethod(const config::StudyConfig& s, config::StudyMethod method, con
 
 }  // namespace
 
-Written Sensitivity(const SensitivityRequest& o, const ProgressSink& say) {
+config::StudyConfig ReadStudyRequest(const SensitivityRequest& o) {
   config::StudyConfig s = config::ReadStudy(o.study);
-  output::PathPlan paths;
-  paths.Input(o.study, "--study");
-  paths.OutputDirectory(o.out, "--out", output::written::kSensitivity);
-  paths.Check();
   if (o.trajectories > 0) {
     RequireMethod(s, config::StudyMethod::kMorris, "--trajectories");
     s.morris.trajectories = o.trajectories;
@@ -52,6 +48,15 @@ Written Sensitivity(const SensitivityRequest& o, const ProgressSink& say) {
   if (const config::StudySize size = config::StudySizeOf(s); !size.problem.empty()) {
     throw core::InputError(s.source, 0, size.key, size.problem);
   }
+  return s;
+}
+
+Written Sensitivity(const SensitivityRequest& o, const ProgressSink& say) {
+  output::PathPlan paths;
+  paths.Input(o.study, "--study");
+  paths.OutputDirectory(o.out, "--out", output::written::kSensitivity);
+  const config::StudyConfig s = ReadStudyRequest(o);
+  paths.Check();
   const std::filesystem::path out(o.out);
   const StudySummary r = RunStudy(s, o.threads, o.resume, out, "sensitivity", say);
   Line(say) << "sensitivity: " << s.name << ", " << config::StudyMethodName(s.method) << ", " << r.rows << " points ("
