@@ -6,7 +6,7 @@
 
 # NO_EXTRAS: no LTO (the libraries are not LTO objects, and GCC 12 warns falsely under it).
 pybind11_add_module(_firetrack MODULE NO_EXTRAS
-  bindings/module.cpp bindings/common.cpp bindings/runs.cpp bindings/env.cpp)
+  bindings/module.cpp bindings/common.cpp bindings/runs.cpp bindings/env.cpp bindings/studies.cpp)
 target_include_directories(_firetrack PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(_firetrack PRIVATE workflow env)
 set(FIRETRACK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/firetrack)

@@ -29,6 +29,14 @@ void RegisterErrors(py::module_& m);
 /// Raises firetrack.InputError for a Python caller's bad argument (`key` names it).
 [[noreturn]] void ThrowInputError(const std::string& key, const std::string& message);
 
+/// A new C-contiguous float64 array of rows x cols, uninitialised, straight through numpy's C
+/// API: a step's observation and a field action are made every step, and pybind11's general
+/// constructor costs several times numpy.empty's (docs/python.md, "Measured").
+py::array_t<double> NewArray(py::ssize_t rows, py::ssize_t cols);
+
+/// `value` as a C-contiguous float64 array (no copy when it is one already), or a null array.
+py::array_t<double, py::array::c_style | py::array::forcecast> AsDoubleArray(const py::object& value);
+
 /// The overrides dict ({path: number or choice name}) as settings, in the dict's order; None
 /// is none. A key that is no str, or a value that is no number or str (bool included),
 /// raises firetrack.InputError naming the key.

@@ -31,6 +31,7 @@ struct EnvSetup {
   }
 
   const control::PotentialField& Field(const py::object& gains) {
+    if (gains.is_none() && own_field != nullptr) return *own_field;
     std::string name;
     if (gains.is_none()) {
       if (gains_name.empty()) ThrowInputError("gains", "the environment has no gains of its own: name some");
@@ -45,6 +46,7 @@ struct EnvSetup {
       const core::Gains g = name == gains_name ? job.gains : config::ReadGains(name);
       it = fields.emplace(name, std::make_unique<control::PotentialField>(flight->scenario.control, g)).first;
     }
+    if (name == gains_name) own_field = it->second.get();
     return *it->second;
   }
 
@@ -56,17 +58,13 @@ struct EnvSetup {
   std::unique_ptr<sim::JobFlight> flight;
   double fire_history_s = 0.0;
   std::map<std::string, std::unique_ptr<control::PotentialField>> fields;
+  const control::PotentialField* own_field = nullptr;  // the environment's gains' field, once built
 };
 
 // (N, 3) float64 C-contiguous view of an action, or firetrack.InputError.
 py::array_t<double, py::array::c_style | py::array::forcecast> ActionArray(const py::object& action, int rows,
                                                                           const char* what) {
-  py::array_t<double, py::array::c_style | py::array::forcecast> a;
-  try {
-    a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(action);
-  } catch (const py::error_already_set&) {
-    a = {};
-  }
+  auto a = AsDoubleArray(action);
   if (!a) ThrowInputError(what, "expected an array of numbers");
   if (a.ndim() != 2 || a.shape(0) != rows || a.shape(1) != 3) {
     std::string shape = "(";
@@ -118,17 +116,31 @@ class PyEnv {
       ThrowInputError("action", e.what());
     }
     step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    py::dict info;
-    info["coverage"] = o.coverage;
-    info["energy_spent_j"] = o.energy_spent_j;
-    info["new_crashes"] = o.new_crashes;
-    info["step"] = env_->step();
-    return py::make_tuple(Observation(), o.reward, o.terminated, o.truncated, info);
+    // The info dict and the tuple through the C API, with keys made once: a step's Python
+    // cost is part of what the benchmark holds to 10 % of the step (docs/python.md).
+    static PyObject* const kCoverage = PyUnicode_InternFromString("coverage");
+    static PyObject* const kEnergy = PyUnicode_InternFromString("energy_spent_j");
+    static PyObject* const kCrashes = PyUnicode_InternFromString("new_crashes");
+    static PyObject* const kStep = PyUnicode_InternFromString("step");
+    py::object obs = Observation();
+    PyObject* info = PyDict_New();
+    SetItem(info, kCoverage, PyFloat_FromDouble(o.coverage));
+    SetItem(info, kEnergy, PyFloat_FromDouble(o.energy_spent_j));
+    SetItem(info, kCrashes, PyLong_FromLong(o.new_crashes));
+    SetItem(info, kStep, PyLong_FromLong(env_->step()));
+    PyObject* out = PyTuple_New(5);
+    if (info == nullptr || out == nullptr) throw py::error_already_set();
+    PyTuple_SET_ITEM(out, 0, obs.release().ptr());
+    PyTuple_SET_ITEM(out, 1, PyFloat_FromDouble(o.reward));
+    PyTuple_SET_ITEM(out, 2, py::bool_(o.terminated).release().ptr());
+    PyTuple_SET_ITEM(out, 3, py::bool_(o.truncated).release().ptr());
+    PyTuple_SET_ITEM(out, 4, info);
+    return py::reinterpret_steal<py::tuple>(out);
   }
 
   py::array_t<double> FieldAction(const py::object& gains) {
     RequireStarted();
-    py::array_t<double> out({env_->uav_count(), 3});
+    py::array_t<double> out = NewArray(env_->uav_count(), 3);
     env_->FieldCommands(setup_->Field(gains), {out.mutable_data(), static_cast<std::size_t>(out.size())});
     return out;
   }
@@ -136,9 +148,30 @@ class PyEnv {
   py::array_t<double> Saturate(const py::object& action) {
     RequireStarted();
     const auto a = ActionArray(action, env_->uav_count(), "action");
-    py::array_t<double> out({env_->uav_count(), 3});
+    py::array_t<double> out = NewArray(env_->uav_count(), 3);
     env_->Saturate({a.data(), static_cast<std::size_t>(a.size())}, {out.mutable_data(), static_cast<std::size_t>(out.size())});
     return out;
+  }
+
+  // The rest of the episode with `gains`'s field, each step as a Python loop of field_action,
+  // step and its observation would do it, without Python: the benchmark's C++ loop (and a
+  // fast-forward). Returns the steps flown.
+  int FlyField(const py::object& gains) {
+    RequireStarted();
+    const control::PotentialField& field = setup_->Field(gains);
+    const std::size_t n = static_cast<std::size_t>(env_->uav_count());
+    std::vector<double> command(n * 3), obs(n * static_cast<std::size_t>(env_->layout().row_size()));
+    int steps = 0;
+    py::gil_scoped_release release;
+    const auto start = std::chrono::steady_clock::now();
+    while (!env_->done()) {
+      env_->FieldCommands(field, command);
+      env_->Step(command);
+      env_->Observe(obs);
+      ++steps;
+    }
+    step_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return steps;
   }
 
   std::string MetricsJson() {
@@ -177,10 +210,19 @@ class PyEnv {
     RequireOpen();
     if (!started_) throw std::logic_error("call reset() first");
   }
+  // dict[key] = value, stealing the new reference `value`.
+  static void SetItem(PyObject* dict, PyObject* key, PyObject* value) {
+    if (dict == nullptr || value == nullptr || PyDict_SetItem(dict, key, value) != 0) {
+      Py_XDECREF(value);
+      throw py::error_already_set();
+    }
+    Py_DECREF(value);
+  }
+
   long long episode_key() const { return static_cast<long long>(next_replicate_) * 1'000'003 + env_->step(); }
 
   py::array_t<double> Observation() {
-    py::array_t<double> obs({env_->uav_count(), env_->layout().row_size()});
+    py::array_t<double> obs = NewArray(env_->uav_count(), env_->layout().row_size());
     env_->Observe({obs.mutable_data(), static_cast<std::size_t>(obs.size())});
     return obs;
   }
@@ -221,8 +263,9 @@ class PyVectorEnv {
       first = envs_->next_unused_replicate();
     }
     {
+      const std::span<double> obs = Span(obs_);
       py::gil_scoped_release release;
-      envs_->Reset(first, Span(obs_));
+      envs_->Reset(first, obs);
     }
     started_ = true;
     return py::make_tuple(obs_, py::dict());
@@ -237,9 +280,10 @@ class PyVectorEnv {
       ThrowInputError("actions", "expected shape (" + std::to_string(k) + ", " + std::to_string(n) + ", 3)");
     }
     std::vector<std::uint8_t> term(static_cast<std::size_t>(k)), trunc(static_cast<std::size_t>(k));
+    const std::span<double> obs = Span(obs_), rewards = Span(rewards_);
     try {
       py::gil_scoped_release release;
-      envs_->Step({a.data(), static_cast<std::size_t>(a.size())}, Span(obs_), Span(rewards_), term, trunc);
+      envs_->Step({a.data(), static_cast<std::size_t>(a.size())}, obs, rewards, term, trunc);
     } catch (const std::invalid_argument& e) {
       ThrowInputError("actions", e.what());
     }
@@ -257,10 +301,27 @@ class PyVectorEnv {
     if (!started_) throw std::logic_error("call reset() first");
     const control::PotentialField& field = setup_->Field(gains);
     {
+      const std::span<double> commands = Span(commands_);
       py::gil_scoped_release release;
-      envs_->FieldCommands(field, Span(commands_));
+      envs_->FieldCommands(field, commands);
     }
     return commands_;
+  }
+
+  // `steps` steps of every environment with `gains`'s field, as a Python loop of
+  // field_actions and step would do them (the benchmark's C++ loop).
+  void FlyField(const py::object& gains, int steps) {
+    RequireOpen();
+    if (!started_) throw std::logic_error("call reset() first");
+    const control::PotentialField& field = setup_->Field(gains);
+    const std::size_t k = static_cast<std::size_t>(envs_->count());
+    std::vector<std::uint8_t> term(k), trunc(k);
+    const std::span<double> commands = Span(commands_), obs = Span(obs_), rewards = Span(rewards_);
+    py::gil_scoped_release release;
+    for (int s = 0; s < steps; ++s) {
+      envs_->FieldCommands(field, commands);
+      envs_->Step(commands, obs, rewards, term, trunc);
+    }
   }
 
   std::string MetricsJson(int k) {
@@ -356,6 +417,7 @@ void BindEnv(py::module_& m) {
       .def("field_action", &PyEnv::FieldAction, py::arg("gains") = py::none())
       .def("saturate", &PyEnv::Saturate, py::arg("action"))
       .def("_metrics_json", &PyEnv::MetricsJson)
+      .def("_fly_field", &PyEnv::FlyField, py::arg("gains") = py::none())
       .def("trajectory", &PyEnv::Trajectory)
       .def("close", &PyEnv::Close)
       .def_property_readonly("closed", &PyEnv::closed)
@@ -382,6 +444,7 @@ void BindEnv(py::module_& m) {
       .def("step", &PyVectorEnv::Step, py::arg("actions"))
       .def("field_actions", &PyVectorEnv::FieldActions, py::arg("gains") = py::none())
       .def("_metrics_json", &PyVectorEnv::MetricsJson, py::arg("index"))
+      .def("_fly_field", &PyVectorEnv::FlyField, py::arg("gains") = py::none(), py::arg("steps") = 1)
       .def("close", &PyVectorEnv::Close)
       .def_property_readonly("_layout", [](const PyVectorEnv& e) { return LayoutOf(e.envs().layout()); })
       .def_property_readonly("_limits", [](const PyVectorEnv& e) { return LimitsOf(e.scenario()); })

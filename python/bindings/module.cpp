@@ -28,4 +28,5 @@ PYBIND11_MODULE(_firetrack, m) {
   fp::BindModels(m);
   fp::BindRuns(m);
   fp::BindEnv(m);
+  fp::BindStudies(m);
 }

@@ -8,5 +8,6 @@ namespace firetrack::python {
 void BindRuns(pybind11::module_& m);
 void BindEnv(pybind11::module_& m);
 void BindModels(pybind11::module_& m);
+void BindStudies(pybind11::module_& m);
 
 }  // namespace firetrack::python

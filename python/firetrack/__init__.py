@@ -16,13 +16,14 @@ complete raises firetrack.RunError.
 """
 
 import json as _json
+import sys as _sys
 
 import numpy as _np
 
 from . import _firetrack as _core
 from ._firetrack import InputError, RunError
 
-__all__ = ["InputError", "RunError", "Run", "simulate", "run_batch", "shipped", "Box", "Env", "VectorEnv"]
+__all__ = ["InputError", "RunError", "Run", "simulate", "run_batch", "shipped", "Study", "Box", "Env", "VectorEnv"]
 
 _KINDS = ("scenarios", "gains", "airframes", "experiments", "studies")
 
@@ -102,6 +103,49 @@ def run_batch(jobs, *, threads=0, progress=None, errors="raise"):
             if run.failure:
                 raise RunError(f"run {i}: {run.failure}")
     return runs
+
+
+class Study(_core._Study):
+    """A sensitivity study (docs/sensitivity.md) from Python: a shipped name or a YAML file, with
+    the sizes ``firetrack sensitivity`` can override (0: the file's).
+
+    ``problem`` is SALib's problem dictionary (problem.json: names, bounds, dists, and the
+    "salib" call recipe); ``X`` the study's own design (samples.csv's rows, physical units;
+    OAT rows hold the base point's values); ``evaluate(X)`` the outputs (rows x outputs, the
+    means over scenarios and replicates) of any rows, e.g. a SALib or pymoo sample of your own;
+    ``analyze(Y)`` firetrack's Morris, Sobol or OAT indices of the design's outputs, as the
+    study's report computes them; ``run(out)`` the whole study with its files, as the command
+    line runs it."""
+
+    def __init__(self, study, *, trajectories=0, base_samples=0, points=0, steps=0, replicates=0):
+        super().__init__(study, trajectories=trajectories, base_samples=base_samples, points=points, steps=steps,
+                         replicates=replicates)
+        self.problem = _json.loads(self._problem_json())
+        self.X = self._sample()
+
+    def evaluate(self, X, *, threads=0, progress=None, return_std=False):
+        """Y (rows x outputs) for the rows of X (one column per parameter, physical units); with
+        return_std also the replicate standard deviations (NaN with one replicate). Integer
+        parameters are rounded, NaN keeps the base point's value; a value outside its bounds
+        raises InputError. Ctrl-C stops between blocks of rows."""
+        y, y_std = self._evaluate(_np.asarray(X, dtype=_np.float64), threads=threads, progress=progress)
+        return (y, y_std) if return_std else y
+
+    def analyze(self, Y, Y_std=None):
+        """{output: indices} of the design's outputs Y (rows of X x outputs): Morris mu, mu_star,
+        sigma, mu_star_conf; Sobol S1, S1_conf, ST, ST_conf; OAT low, high, range; each with its
+        noise_floor (from Y_std, the replicate noise; NaN without) and below_noise flags."""
+        return self._analyze(_np.asarray(Y, dtype=_np.float64),
+                             None if Y_std is None else _np.asarray(Y_std, dtype=_np.float64))
+
+    def run(self, out, *, threads=0, resume=False, say=None):
+        """Runs the whole study into directory ``out`` (the command line's files: samples.csv,
+        results.csv, indices.csv, problem.json, report.md, figures); progress lines go to
+        say(line), by default to stderr. Returns the files written."""
+        if say is None:
+            def say(line):
+                print(line, file=_sys.stderr)
+        return self._run(str(out), threads=threads, resume=resume, say=say)
 
 
 class Box:
