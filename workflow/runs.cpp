@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "config/config_reader.hpp"
+#include "config/experiment_config.hpp"
 #include "core/error.hpp"
 #include "sim/parameter_paths.hpp"
 #include "sim/study.hpp"
@@ -70,6 +71,34 @@ void Apply(const Setting& s, sim::Scenario& scenario, sim::Job& job, bool rigid)
   }
 }
 
+// Applies `settings` to a run (ReadRun's rules), naming kSettingsSource and the path.
+void ApplySettings(std::span<const Setting> settings, sim::Scenario& scenario, sim::Job& job, bool rigid) {
+  for (const Setting& s : settings) {
+    try {
+      Apply(s, scenario, job, rigid);
+    } catch (const std::invalid_argument& e) {
+      throw core::InputError(kSettingsSource, 0, s.path, e.what());
+    }
+  }
+}
+
+// The airframe settings of a rigid-body run on a copy of its airframe, and the airframe so
+// changed checked, before any run (sim::RunJob applies them again to its own copy).
+void CheckAirframeSettings(const sim::Job& job, const sim::RunContext& context) {
+  if (job.dynamics != sim::Dynamics::kRigidBody) return;
+  sim::Airframe airframe = context.airframe(static_cast<std::size_t>(job.airframe));
+  for (const sim::Override& o : job.overrides) {
+    try {
+      sim::ApplyAirframeOverride(o, airframe);
+    } catch (const std::invalid_argument& e) {
+      throw core::InputError(kSettingsSource, 0, o.path, e.what());
+    }
+  }
+  if (const core::Verdict v = sim::AirframeVerdict(airframe)) {
+    throw core::InputError(kSettingsSource, 0, v->keys.empty() ? "" : "airframe." + v->keys.front(), v->message);
+  }
+}
+
 }  // namespace
 
 ResolvedRun ReadRun(const SimulateRequest& request, std::span<const Setting> settings, sim::RunContext& context) {
@@ -81,29 +110,9 @@ ResolvedRun ReadRun(const SimulateRequest& request, std::span<const Setting> set
   ApplyOverrides({.uavs = request.uavs, .steps = request.steps, .physics_hz = 0.0, .boundary_target = "", .field_mode = ""},
                  run.scenario);
   const bool rigid = sim::ParseDynamics(request.flight.dynamics) == sim::Dynamics::kRigidBody;
-  for (const Setting& s : settings) {
-    try {
-      Apply(s, run.scenario, run.job, rigid);
-    } catch (const std::invalid_argument& e) {
-      throw core::InputError(kSettingsSource, 0, s.path, e.what());
-    }
-  }
+  ApplySettings(settings, run.scenario, run.job, rigid);
   FlightResolver(request.flight).Resolve(run.scenario, run.job, context);
-  if (rigid) {
-    // The airframe settings on a copy of the job's airframe, and the airframe so changed
-    // checked, before any run (sim::RunJob applies them again to its own copy).
-    sim::Airframe airframe = context.airframe(static_cast<std::size_t>(run.job.airframe));
-    for (const sim::Override& o : run.job.overrides) {
-      try {
-        sim::ApplyAirframeOverride(o, airframe);
-      } catch (const std::invalid_argument& e) {
-        throw core::InputError(kSettingsSource, 0, o.path, e.what());
-      }
-    }
-    if (const core::Verdict v = sim::AirframeVerdict(airframe)) {
-      throw core::InputError(kSettingsSource, 0, v->keys.empty() ? "" : "airframe." + v->keys.front(), v->message);
-    }
-  }
+  CheckAirframeSettings(run.job, context);
   return run;
 }
 
@@ -124,6 +133,51 @@ PreparedBatch PrepareBatch(std::span<const RunSpec> specs) {
     const auto start = std::chrono::steady_clock::now();
     batch.jobs[i].scenario = batch.context.AddScenario(std::move(scenarios[i]));
     batch.fire_history_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return batch;
+}
+
+std::vector<EvaluationRun> ReadEvaluation(const EvaluateRequest& o, std::span<const Setting> settings,
+                                          sim::RunContext& context) {
+  if (o.scenarios.empty() == o.experiment.empty()) {
+    throw core::InputError("", 0, "--scenarios", "give either --scenarios or --experiment");
+  }
+  const core::Gains gains = config::ReadGains(o.gains);
+  FlightResolver flight(o.flight);
+  std::vector<std::pair<sim::Scenario, std::string>> scenarios;
+  if (!o.experiment.empty()) {
+    const config::ExperimentConfig e = config::ReadExperiment(o.experiment);
+    for (const auto& [names, set] : {std::pair{&e.train_scenarios, "train"}, std::pair{&e.test_scenarios, "test"}}) {
+      for (const std::string& n : *names) scenarios.emplace_back(config::ReadExperimentScenario(n, e), set);
+    }
+  } else {
+    for (const std::string& n : o.scenarios) scenarios.emplace_back(config::ReadScenario(n), "");
+  }
+  const bool rigid = sim::ParseDynamics(o.flight.dynamics) == sim::Dynamics::kRigidBody;
+  std::vector<EvaluationRun> out;
+  for (auto& [scenario, set] : scenarios) {
+    ApplyOverrides({.uavs = o.uavs, .steps = o.steps, .physics_hz = 0.0, .boundary_target = o.boundary_target, .field_mode = ""},
+                   scenario);
+    EvaluationRun r{{std::move(scenario), {}}, set};
+    r.run.job.gains = gains;
+    ApplySettings(settings, r.run.scenario, r.run.job, rigid);
+    flight.Resolve(r.run.scenario, r.run.job, context);
+    CheckAirframeSettings(r.run.job, context);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+PreparedBatch PrepareEvaluation(const EvaluateRequest& request, std::span<const Setting> settings,
+                                std::vector<std::string>& sets) {
+  PreparedBatch batch;
+  std::vector<EvaluationRun> runs = ReadEvaluation(request, settings, batch.context);
+  for (EvaluationRun& r : runs) {
+    const auto start = std::chrono::steady_clock::now();
+    r.run.job.scenario = batch.context.AddScenario(std::move(r.run.scenario));
+    batch.fire_history_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    batch.jobs.push_back(std::move(r.run.job));
+    sets.push_back(r.set);
   }
   return batch;
 }

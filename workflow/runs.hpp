@@ -44,6 +44,21 @@ struct ResolvedRun {
 /// file, line and key, or for a setting kSettingsSource and its path, before any work.
 ResolvedRun ReadRun(const SimulateRequest& request, std::span<const Setting> settings, sim::RunContext& context);
 
+/// One run of `evaluate`, and the experiment's set its scenario is in ("train", "test", or ""
+/// for --scenarios).
+struct EvaluationRun {
+  ResolvedRun run;
+  std::string set;
+};
+
+/// The runs `evaluate` flies for `request`: its gains on each scenario it names, or on an
+/// experiment's train and test scenarios (the experiment's fleet size and steps), with its
+/// uavs, steps, boundary target and flight options, then `settings` applied (as ReadRun's),
+/// each checked. Throws core::InputError before any work, naming the file and key; for
+/// neither or both of scenarios and experiment, the key "--scenarios".
+std::vector<EvaluationRun> ReadEvaluation(const EvaluateRequest& request, std::span<const Setting> settings,
+                                          sim::RunContext& context);
+
 /// A batch of runs resolved: one context (each run's scenario and fire history) and a job per run.
 struct PreparedBatch {
   sim::RunContext context;
@@ -62,6 +77,10 @@ struct RunSpec {
 /// fire histories. Throws core::InputError like ReadRun, prefixed by the run's index in `key`'s
 /// message.
 PreparedBatch PrepareBatch(std::span<const RunSpec> specs);
+
+/// ReadEvaluation's runs as a batch (their fire histories built), each run's set in `sets`.
+PreparedBatch PrepareEvaluation(const EvaluateRequest& request, std::span<const Setting> settings,
+                                std::vector<std::string>& sets);
 
 /// Runs the batch on `threads` threads (0: one per core; under MPI, its ranks: MakeExecutor);
 /// result i belongs to job i, each the bits of sim::RunJob whatever the thread count.

@@ -110,6 +110,17 @@ std::vector<workflow::Setting> SettingsOf(const py::object& overrides) {
   return settings;
 }
 
+workflow::FlightRequest RunArguments::Flight() const {
+  workflow::FlightRequest f;
+  f.dynamics = dynamics;
+  f.energy = energy.value_or("");
+  f.airframe = airframe.value_or("");
+  f.physics_hz = physics_hz.value_or(0.0);
+  f.field_mode = field_mode.value_or("");
+  if (physics_hz && !(*physics_hz > 0.0)) ThrowInputError("physics_hz", "expected a rate > 0 [Hz] or None");
+  return f;
+}
+
 workflow::SimulateRequest RunArguments::Request() const {
   workflow::SimulateRequest r;
   r.scenario = scenario;
@@ -117,13 +128,8 @@ workflow::SimulateRequest RunArguments::Request() const {
   r.uavs = uavs;
   r.steps = steps;
   r.replicate = replicate;
-  r.flight.dynamics = dynamics;
-  r.flight.energy = energy.value_or("");
-  r.flight.airframe = airframe.value_or("");
-  r.flight.physics_hz = physics_hz.value_or(0.0);
-  r.flight.field_mode = field_mode.value_or("");
+  r.flight = Flight();
   if (scenario.empty()) ThrowInputError("scenario", "expected a scenario's name or path");
-  if (physics_hz && !(*physics_hz > 0.0)) ThrowInputError("physics_hz", "expected a rate > 0 [Hz] or None");
   return r;
 }
 

@@ -56,6 +56,8 @@ struct RunArguments {
   int replicate = 0;
 
   workflow::SimulateRequest Request() const;
+  /// The flight options alone (evaluate's).
+  workflow::FlightRequest Flight() const;
 };
 
 /// The result's trajectory.csv columns, each one numpy float64 array (rows: steps x uavs,

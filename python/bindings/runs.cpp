@@ -3,10 +3,13 @@
 
 #include <atomic>
 #include <chrono>
+#include <fstream>
+#include <sstream>
 
 #include "bindings/common.hpp"
 #include "bindings/parts.hpp"
 #include "core/error.hpp"
+#include "config/embedded_models.hpp"
 #include "output/metrics_json.hpp"
 #include "sim/batch.hpp"
 
@@ -116,9 +119,76 @@ py::list RunBatch(const py::list& jobs, unsigned threads, const py::object& prog
   return out;
 }
 
+py::list Evaluate(const std::string& gains, const std::vector<std::string>& scenarios, const std::string& experiment,
+                  int uavs, int steps, const std::string& boundary_target, const RunArguments& flight,
+                  const py::object& overrides, unsigned threads, const py::object& progress) {
+  workflow::EvaluateRequest r;
+  r.gains = gains;
+  r.scenarios = scenarios;
+  r.experiment = experiment;
+  r.uavs = uavs;
+  r.steps = steps;
+  r.boundary_target = boundary_target;
+  r.flight = flight.Flight();
+  if (!boundary_target.empty() && boundary_target != "nearest" && boundary_target != "centroid") {
+    ThrowInputError("boundary_target", "expected nearest or centroid, got '" + boundary_target + "'");
+  }
+  std::vector<std::string> sets;
+  const workflow::PreparedBatch batch = workflow::PrepareEvaluation(r, SettingsOf(overrides), sets);
+  std::atomic<bool> stop{false};
+  std::atomic<std::size_t> done{0};
+  std::vector<sim::RunResult> results;
+  std::size_t reported = 0;
+  RunReleased(
+      [&] {
+        results = workflow::RunPreparedBatch(batch, threads, [&](std::size_t d, std::size_t) { done.store(d); }, &stop);
+      },
+      stop, progress.is_none() ? std::function<void()>{} : std::function<void()>([&] {
+        const std::size_t d = done.load();
+        if (d == reported) return;
+        reported = d;
+        progress(d, batch.jobs.size());
+      }));
+  py::list out;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    py::dict d = ResultOf(results[i], batch.jobs[i], batch.context, gains, batch.fire_history_s[i]);
+    d["set"] = sets[i];
+    out.append(d);
+  }
+  return out;
+}
+
+std::string ModelText(const std::string& kind, const std::string& name_or_path) {
+  if (const config::EmbeddedModel* m = config::FindEmbeddedModel("models/" + kind + "/" + name_or_path + ".yaml")) {
+    return std::string(m->text);
+  }
+  std::ifstream in(name_or_path, std::ios::binary);
+  if (!in) {
+    std::string known;
+    for (const std::string& n : config::EmbeddedNames("models/" + kind)) known += (known.empty() ? "" : ", ") + n;
+    throw core::InputError(name_or_path, 0, "", "no such file, and no shipped " + kind + " of that name (" + known + ")");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 }  // namespace
 
 void BindRuns(py::module_& m) {
+  m.def(
+      "_evaluate",
+      [](const std::string& gains, const std::vector<std::string>& scenarios, const std::string& experiment, int uavs,
+         int steps, const std::string& boundary_target, const std::string& dynamics, std::optional<std::string> energy,
+         std::optional<std::string> airframe, std::optional<double> physics_hz, const py::object& overrides,
+         unsigned threads, const py::object& progress) {
+        RunArguments a{"", gains, 0, 0, dynamics, energy, airframe, physics_hz, std::nullopt, 0};
+        return Evaluate(gains, scenarios, experiment, uavs, steps, boundary_target, a, overrides, threads, progress);
+      },
+      py::arg("gains"), py::arg("scenarios"), py::arg("experiment"), py::arg("uavs"), py::arg("steps"),
+      py::arg("boundary_target"), py::arg("dynamics"), py::arg("energy"), py::arg("airframe"), py::arg("physics_hz"),
+      py::arg("overrides"), py::arg("threads"), py::arg("progress"));
+  m.def("_model_text", &ModelText, py::arg("kind"), py::arg("name_or_path"));
   m.def(
       "_simulate",
       [](const std::string& scenario, const std::string& gains, int uavs, int steps, const std::string& dynamics,

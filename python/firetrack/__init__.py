@@ -23,7 +23,8 @@ import numpy as _np
 from . import _firetrack as _core
 from ._firetrack import InputError, RunError
 
-__all__ = ["InputError", "RunError", "Run", "simulate", "run_batch", "shipped", "Study", "Box", "Env", "VectorEnv"]
+__all__ = ["InputError", "RunError", "Run", "simulate", "run_batch", "evaluate", "shipped", "model_text", "Study",
+           "Box", "Env", "VectorEnv"]
 
 _KINDS = ("scenarios", "gains", "airframes", "experiments", "studies")
 
@@ -36,19 +37,28 @@ def shipped(kind):
     return list(_core._shipped(kind))
 
 
+def model_text(kind, name):
+    """The YAML text of a shipped model (``model_text("scenarios", "train-1")``) or of a file:
+    a start for a file of one's own (docs/configuration.md gives every key)."""
+    if kind not in _KINDS:
+        raise InputError(f"kind: expected one of {', '.join(_KINDS)}, got {kind!r}")
+    return _core._model_text(kind, name)
+
+
 class Run:
     """One run's result: ``metrics`` (metrics.json as a dict), ``trajectory`` (trajectory.csv's
     column names -> numpy float64 arrays, one row per UAV per step, step-major; None when not
     kept), ``metrics_json`` (the text simulate writes) and ``failure`` (None, or why a batch's
     run stopped)."""
 
-    __slots__ = ("metrics", "metrics_json", "trajectory", "failure")
+    __slots__ = ("metrics", "metrics_json", "trajectory", "failure", "set")
 
     def __init__(self, raw):
         self.metrics_json = raw["metrics_json"]
         self.metrics = _json.loads(self.metrics_json)
         self.trajectory = raw["trajectory"]
         self.failure = raw["failure"] or None
+        self.set = raw.get("set")  # evaluate: the experiment's set ("train", "test"), else None
 
     @property
     def dataframe(self):
@@ -146,6 +156,25 @@ class Study(_core._Study):
             def say(line):
                 print(line, file=_sys.stderr)
         return self._run(str(out), threads=threads, resume=resume, say=say)
+
+
+def evaluate(gains, *, scenarios=None, experiment=None, uavs=0, steps=0, boundary_target=None,
+             dynamics="kinematic", energy=None, airframe=None, physics_hz=None, overrides=None, threads=0,
+             progress=None, errors="raise"):
+    """``firetrack evaluate`` without its files: ``gains`` flown on each of ``scenarios`` (names
+    or paths), or on an ``experiment``'s train and test scenarios (its fleet size and steps),
+    on ``threads`` threads. Returns one Run per scenario, in order, each with ``.set`` ("train",
+    "test", or "" for scenarios); overrides as simulate's, applied to every run."""
+    if (scenarios is None) == (experiment is None):
+        raise InputError("scenarios: give either scenarios or experiment")
+    raws = _core._evaluate(gains, list(scenarios or []), experiment or "", uavs, steps, boundary_target or "",
+                           dynamics, energy, airframe, physics_hz, overrides, threads, progress)
+    runs = [Run(r) for r in raws]
+    if errors == "raise":
+        for run in runs:
+            if run.failure:
+                raise RunError(f"{run.metrics.get('scenario')}: {run.failure}")
+    return runs
 
 
 class Box:

@@ -157,3 +157,31 @@ def test_shipped_names_list_the_embedded_models():
     assert "paper-quad" in firetrack.shipped("airframes")
     with pytest.raises(firetrack.InputError):
         firetrack.shipped("planets")
+
+
+def test_evaluate_on_an_experiment_is_the_clis_evaluation_csv(tmp_path):
+    out = tmp_path / "eval"
+    import subprocess
+    from conftest import binary
+    subprocess.run([binary(), "evaluate", "--gains", "paper-balanced", "--experiment", "paper", "--uavs", "5",
+                    "--steps", "200", "--threads", "2", "--out", str(out)], check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    import csv
+    with open(out / "evaluation.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    runs = firetrack.evaluate("paper-balanced", experiment="paper", uavs=5, steps=200, threads=2)
+    assert [r.metrics["scenario"] for r in runs] == [row["scenario"] for row in rows]
+    assert [r.set for r in runs] == [row["set"] for row in rows] and {"train", "test"} <= {r.set for r in runs}
+    for run, row in zip(runs, rows):
+        assert run.metrics["coverage_final"] == float(row["coverage_final"])
+        assert run.metrics["energy_remaining"] == float(row["energy_remaining"])
+    with pytest.raises(firetrack.InputError):
+        firetrack.evaluate("paper-balanced")
+
+
+def test_model_text_is_the_shipped_file():
+    path = os.path.join(os.environ["FIRETRACK_SOURCE_DIR"], "models", "gains", "hand-tuned.yaml")
+    assert firetrack.model_text("gains", "hand-tuned") == open(path).read()
+    assert firetrack.model_text("gains", path) == open(path).read()
+    with pytest.raises(firetrack.InputError):
+        firetrack.model_text("gains", "no-such-gains")
