@@ -54,7 +54,12 @@ void VectorEnvironment::Step(std::span<const double> commands, std::span<double>
       rewards[k] = 0.0;
       terminated[k] = truncated[k] = 0;
     } else {
-      const StepOutcome o = e.Step(commands.subspan(k * CommandSize(), CommandSize()));
+      StepOutcome o;
+      try {
+        o = e.Step(commands.subspan(k * CommandSize(), CommandSize()));
+      } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument("environment " + std::to_string(k) + ": " + error.what());
+      }
       rewards[k] = o.reward;
       terminated[k] = o.terminated ? 1 : 0;
       truncated[k] = o.truncated ? 1 : 0;

@@ -126,6 +126,7 @@ PreparedBatch PrepareBatch(std::span<const RunSpec> specs) {
       scenarios.push_back(std::move(run.scenario));
       batch.jobs.push_back(std::move(run.job));
     } catch (const core::InputError& e) {
+      if (specs.size() == 1) throw;
       throw core::InputError(e.file(), e.line(), e.key(), "run " + std::to_string(i) + ": " + e.message());
     }
   }

@@ -74,8 +74,8 @@ struct RunSpec {
 };
 
 /// ReadRun for every spec (all inputs checked before any fire history is built), then the
-/// fire histories. Throws core::InputError like ReadRun, prefixed by the run's index in `key`'s
-/// message.
+/// fire histories. Throws core::InputError like ReadRun, its message prefixed by the run's
+/// index when there are several.
 PreparedBatch PrepareBatch(std::span<const RunSpec> specs);
 
 /// ReadEvaluation's runs as a batch (their fire histories built), each run's set in `sets`.
