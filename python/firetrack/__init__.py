@@ -221,9 +221,10 @@ def _spaces_of(limits, layout, n, k=None):
     return action, observation
 
 
-class Env(_core._Env):
+class Env(_core._Env, _gym.Env if _gym is not None else object):
     """The co-simulation as a Gymnasium-style environment (docs/python.md, "The environment").
 
+    A gymnasium.Env when gymnasium is importable (registered as firetrack/FireTrack-v0).
     One step is one high-level step (dt_s). The action is every UAV's velocity command, shape
     (uav_count, 3) in m/s, world frame; step() saturates it as the potential field's own
     setpoints are (horizontal speed, climb rate, altitude band, the AOI over one step; a
@@ -256,6 +257,10 @@ class Env(_core._Env):
     @property
     def unwrapped(self):
         return self
+
+    def close(self):
+        """Frees the environment; anything but ``closed`` raises after it."""
+        _core._Env.close(self)
 
     def metrics(self):
         """The episode's metrics.json dict (of the steps flown so far); wall_time_s is the time
