@@ -12,6 +12,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Position-independent code everywhere: the libraries link into the Python module (python/,
 # a shared object) as well as into the firetrack executable, and both fly the same code.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# lib/, include/, bin/ of an install (cmake/FiretrackPackage.cmake).
+include(GNUInstallDirs)
 
 option(FIRETRACK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FIRETRACK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -89,6 +91,9 @@ add_subdirectory(report)
 add_subdirectory(replay)
 add_subdirectory(workflow)
 add_subdirectory(app)
+# `cmake --install`: the libraries, headers, executable and firetrackConfig.cmake, so that
+# `find_package(firetrack)` gives firetrack::sim and the rest (docs/cmake.md).
+include(cmake/FiretrackPackage.cmake)
 # `import firetrack` (docs/python.md): needs pybind11-dev and python3-dev (scripts/setup.sh).
 # Debian's /usr/bin/python3 by default (it has numpy and pandas); another interpreter with
 # -DPython_EXECUTABLE=/path/to/python3 (it needs numpy and its development headers).
