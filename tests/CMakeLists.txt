@@ -46,3 +46,19 @@ if(FIRETRACK_PYTHON AND NOT FIRETRACK_SANITIZE)
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FIRETRACK_BINARY=$<TARGET_FILE:firetrack>;FIRETRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
+# The CMake package (docs/cmake.md): `cmake --install` of this tree into a prefix inside it,
+# then a consumer project (tests/cmake/consumer) configured with find_package(firetrack),
+# built and run against it (tests/cmake/run_consumer.cmake). About 5 s, most of it configuring
+# a fresh project and compiling the consumer's one file. Not in the sanitizer tree: its
+# archives need -fsanitize on the consumer's link line too, which an installed package does
+# not carry, and CI's time there is tight; the install rules are the same in both trees.
+if(NOT FIRETRACK_SANITIZE)
+  add_test(NAME cmake_package_consumer
+           COMMAND ${CMAKE_COMMAND} -DFIRETRACK_BINARY_DIR=${CMAKE_BINARY_DIR}
+                   -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake/consumer-test
+                   -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+                   -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_consumer.cmake)
+  set_tests_properties(cmake_package_consumer PROPERTIES TIMEOUT 300)
+endif()
