@@ -28,7 +28,7 @@ OpenStudy::OpenStudy(config::StudyConfig study) : config_(std::move(study)) {
 
 OpenStudy::~OpenStudy() = default;
 
-std::string OpenStudy::ProblemJson() const {
+output::StudyOutcome OpenStudy::OutcomeOf() const {
   output::StudyOutcome o;
   o.config = &config_;
   o.factors = Factors(config_);
@@ -37,12 +37,12 @@ std::string OpenStudy::ProblemJson() const {
   o.oat_base = design_.oat_base;
   o.jobs_per_point = base_ ? static_cast<int>(sim::StudyJobsPerPoint(*base_)) : 1;
   o.base_description = BaseDescription(config_, base_ ? &*base_ : nullptr);
-  return output::ProblemJson(o);
+  return o;
 }
 
-std::vector<sim::PointOutputs> OpenStudy::Evaluate(std::vector<std::vector<double>> rows, unsigned threads,
-                                                   const std::function<void(std::size_t, std::size_t)>& progress,
-                                                   const std::atomic<bool>* stop) const {
+std::string OpenStudy::ProblemJson() const { return output::ProblemJson(OutcomeOf()); }
+
+void OpenStudy::CheckRows(std::vector<std::vector<double>>& rows) const {
   const std::size_t k = config_.parameters.size();
   for (std::size_t r = 0; r < rows.size(); ++r) {
     if (rows[r].size() != k) {
@@ -71,6 +71,12 @@ std::vector<sim::PointOutputs> OpenStudy::Evaluate(std::vector<std::vector<doubl
       }
     }
   }
+}
+
+std::vector<sim::PointOutputs> OpenStudy::Evaluate(std::vector<std::vector<double>> rows, unsigned threads,
+                                                   const std::function<void(std::size_t, std::size_t)>& progress,
+                                                   const std::atomic<bool>* stop) const {
+  CheckRows(rows);
   std::vector<sim::PointOutputs> out;
   out.reserve(rows.size());
   if (!evaluator_) {  // the Ishigami function: no runs
@@ -100,12 +106,7 @@ std::vector<output::StudyOutputIndices> OpenStudy::Analyze(const std::vector<std
     throw core::InputError("", 0, "Y", "expected " + std::to_string(rows) + " rows (the study's design), got " +
                                            std::to_string(mean.size()));
   }
-  output::StudyOutcome o;
-  o.config = &config_;
-  o.factors = Factors(config_);
-  o.samples = design_.physical;
-  o.outputs = outputs_;
-  o.oat_base = design_.oat_base;
+  output::StudyOutcome o = OutcomeOf();
   for (std::size_t r = 0; r < rows; ++r) {
     if (mean[r].size() != outputs_.size() || (!std.empty() && std[r].size() != outputs_.size())) {
       throw core::InputError("", 0, "Y", "row " + std::to_string(r) + ": expected " + std::to_string(outputs_.size()) +

@@ -77,6 +77,9 @@ class OpenStudy {
                                                   const std::vector<std::vector<double>>& std) const;
 
  private:
+  output::StudyOutcome OutcomeOf() const;  // the design's part of an outcome, no outputs yet
+  void CheckRows(std::vector<std::vector<double>>& rows) const;  // Evaluate's checks; NaN -> base, rounding
+
   config::StudyConfig config_;
   std::optional<sim::StudyBase> base_;
   Design design_;

@@ -153,6 +153,16 @@ py::dict TrajectoryArrays(const sim::RunResult& result, double dt_s) {
   return out;
 }
 
+std::function<void()> ProgressTick(const py::object& progress, const std::atomic<std::size_t>& done, std::size_t total) {
+  if (progress.is_none()) return {};
+  return [progress, &done, total, reported = std::size_t{0}]() mutable {
+    const std::size_t d = done.load();
+    if (d == reported) return;
+    reported = d;
+    progress(d, total);
+  };
+}
+
 void RunReleased(const std::function<void()>& body, std::atomic<bool>& stop, const std::function<void()>& tick,
                  int poll_ms) {
   std::exception_ptr error, tick_error;

@@ -64,6 +64,10 @@ struct RunArguments {
 /// step-major), by the CSV's column names.
 py::dict TrajectoryArrays(const sim::RunResult& result, double dt_s);
 
+/// A tick for RunReleased that calls progress(done, total) whenever `done` has moved since the
+/// last call; none when `progress` is None. `done` must outlive the tick.
+std::function<void()> ProgressTick(const py::object& progress, const std::atomic<std::size_t>& done, std::size_t total);
+
 /// Runs `body` without the GIL, polling for Ctrl-C every `poll_ms` while it runs on another
 /// thread: on a pending KeyboardInterrupt, `stop` is raised and the interrupt re-raised once
 /// `body` returns. `tick` (if set) is called with the GIL held at every poll.

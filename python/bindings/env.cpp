@@ -398,7 +398,9 @@ py::dict LimitsOf(const sim::Scenario& s) {
 
 }  // namespace
 
-void BindEnv(py::module_& m) {
+namespace {
+
+void BindSingleEnv(py::module_& m) {
   py::class_<PyEnv>(m, "_Env")
       .def(py::init([](const std::string& scenario, std::optional<std::string> gains, int uavs, int steps,
                        const std::string& dynamics, std::optional<std::string> energy, std::optional<std::string> airframe,
@@ -425,6 +427,9 @@ void BindEnv(py::module_& m) {
       .def_property_readonly("_limits", [](const PyEnv& e) { return LimitsOf(e.env().scenario()); })
       .def_property_readonly("num_uavs", [](const PyEnv& e) { return e.env().uav_count(); })
       .def_property_readonly("step_index", [](const PyEnv& e) { return e.env().step(); });
+}
+
+void BindVectorEnv(py::module_& m) {
   py::class_<PyVectorEnv>(m, "_VectorEnv")
       .def(py::init([](const std::string& scenario, int num_envs, unsigned threads, std::optional<std::string> gains,
                        int uavs, int steps, const std::string& dynamics, std::optional<std::string> energy,
@@ -450,6 +455,13 @@ void BindEnv(py::module_& m) {
       .def_property_readonly("_limits", [](const PyVectorEnv& e) { return LimitsOf(e.scenario()); })
       .def_property_readonly("num_envs", [](const PyVectorEnv& e) { return e.envs().count(); })
       .def_property_readonly("num_uavs", [](const PyVectorEnv& e) { return e.envs().uav_count(); });
+}
+
+}  // namespace
+
+void BindEnv(py::module_& m) {
+  BindSingleEnv(m);
+  BindVectorEnv(m);
 }
 
 }  // namespace firetrack::python

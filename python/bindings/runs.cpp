@@ -52,6 +52,27 @@ py::dict ResultOf(const sim::RunResult& r, const sim::Job& job, const sim::RunCo
   return out;
 }
 
+// The prepared runs on `threads` threads without the GIL (Ctrl-C stops them), as Python
+// results; `sets` (if given) labels each with its evaluation set.
+py::list RunPrepared(const workflow::PreparedBatch& batch, const std::vector<std::string>& gains, unsigned threads,
+                     const py::object& progress, const std::vector<std::string>* sets = nullptr) {
+  std::atomic<bool> stop{false};
+  std::atomic<std::size_t> done{0};
+  std::vector<sim::RunResult> results;
+  RunReleased(
+      [&] {
+        results = workflow::RunPreparedBatch(batch, threads, [&](std::size_t d, std::size_t) { done.store(d); }, &stop);
+      },
+      stop, ProgressTick(progress, done, batch.jobs.size()));
+  py::list out;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    py::dict d = ResultOf(results[i], batch.jobs[i], batch.context, gains[i], batch.fire_history_s[i]);
+    if (sets != nullptr) d["set"] = (*sets)[i];
+    out.append(d);
+  }
+  return out;
+}
+
 py::dict Simulate(const RunArguments& args, const py::object& overrides, bool trajectory, const py::object& progress) {
   workflow::RunSpec spec{args.Request(), SettingsOf(overrides), trajectory};
   if (args.gains.empty()) ThrowInputError("gains", "a run needs gains (a name or a path)");
@@ -59,24 +80,16 @@ py::dict Simulate(const RunArguments& args, const py::object& overrides, bool tr
   sim::Job job = batch.jobs.front();
   const int steps = sim::JobScenario(batch.context, job).steps;
   std::atomic<bool> stop{false};
-  std::atomic<int> step{0};
+  std::atomic<std::size_t> step{0};
   sim::RunResult result;
-  const auto start = std::chrono::steady_clock::now();
-  int reported = -1;
   RunReleased(
       [&] {
         result = sim::RunJob(batch.context, job, [&](int k) {
-          step.store(k, std::memory_order_relaxed);
+          step.store(static_cast<std::size_t>(k), std::memory_order_relaxed);
           if (stop.load(std::memory_order_relaxed)) throw sim::BatchStopped();
         });
       },
-      stop, progress.is_none() ? std::function<void()>{} : [&] {
-        const int k = step.load();
-        if (k == reported) return;
-        reported = k;
-        progress(k, steps);
-      });
-  static_cast<void>(start);
+      stop, ProgressTick(progress, step, static_cast<std::size_t>(steps)));
   return ResultOf(result, job, batch.context, args.gains, batch.fire_history_s.front());
 }
 
@@ -97,26 +110,7 @@ py::list RunBatch(const py::list& jobs, unsigned threads, const py::object& prog
     specs.push_back({a.Request(), SettingsOf(overrides), trajectory});
     gains.push_back(a.gains);
   }
-  const workflow::PreparedBatch batch = workflow::PrepareBatch(specs);
-  std::atomic<bool> stop{false};
-  std::atomic<std::size_t> done{0};
-  std::vector<sim::RunResult> results;
-  std::size_t reported = 0;
-  RunReleased(
-      [&] {
-        results = workflow::RunPreparedBatch(batch, threads, [&](std::size_t d, std::size_t) { done.store(d); }, &stop);
-      },
-      stop, progress.is_none() ? std::function<void()>{} : [&] {
-        const std::size_t d = done.load();
-        if (d == reported) return;
-        reported = d;
-        progress(d, specs.size());
-      });
-  py::list out;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    out.append(ResultOf(results[i], batch.jobs[i], batch.context, gains[i], batch.fire_history_s[i]));
-  }
-  return out;
+  return RunPrepared(workflow::PrepareBatch(specs), gains, threads, progress);
 }
 
 py::list Evaluate(const std::string& gains, const std::vector<std::string>& scenarios, const std::string& experiment,
@@ -135,27 +129,7 @@ py::list Evaluate(const std::string& gains, const std::vector<std::string>& scen
   }
   std::vector<std::string> sets;
   const workflow::PreparedBatch batch = workflow::PrepareEvaluation(r, SettingsOf(overrides), sets);
-  std::atomic<bool> stop{false};
-  std::atomic<std::size_t> done{0};
-  std::vector<sim::RunResult> results;
-  std::size_t reported = 0;
-  RunReleased(
-      [&] {
-        results = workflow::RunPreparedBatch(batch, threads, [&](std::size_t d, std::size_t) { done.store(d); }, &stop);
-      },
-      stop, progress.is_none() ? std::function<void()>{} : std::function<void()>([&] {
-        const std::size_t d = done.load();
-        if (d == reported) return;
-        reported = d;
-        progress(d, batch.jobs.size());
-      }));
-  py::list out;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    py::dict d = ResultOf(results[i], batch.jobs[i], batch.context, gains, batch.fire_history_s[i]);
-    d["set"] = sets[i];
-    out.append(d);
-  }
-  return out;
+  return RunPrepared(batch, std::vector<std::string>(batch.jobs.size(), gains), threads, progress, &sets);
 }
 
 std::string ModelText(const std::string& kind, const std::string& name_or_path) {

@@ -93,15 +93,9 @@ class PyStudy {
     const std::size_t total = rows.size();
     std::atomic<bool> stop{false};
     std::atomic<std::size_t> done{0};
-    std::size_t reported = 0;
     std::vector<sim::PointOutputs> points;
     RunReleased([&] { points = study_->Evaluate(std::move(rows), threads, [&](std::size_t d, std::size_t) { done = d; }, &stop); },
-                stop, progress.is_none() ? std::function<void()>{} : std::function<void()>([&] {
-                  const std::size_t d = done.load();
-                  if (d == reported) return;
-                  reported = d;
-                  progress(d, total);
-                }));
+                stop, ProgressTick(progress, done, total));
     std::vector<std::vector<double>> mean, sd;
     for (const sim::PointOutputs& p : points) {
       mean.push_back(p.mean);
