@@ -38,7 +38,8 @@ PROBE = """
 import json, sys, time
 import firetrack
 start = time.perf_counter()
-run = firetrack.simulate("train-1", "hand-tuned", uavs=15, steps=6000, dynamics="kinematic")
+run = firetrack.simulate("train-1", "hand-tuned", uavs=15, steps=6000, dynamics="kinematic",
+                         trajectory=sys.argv[1] == "1")
 total = time.perf_counter() - start
 print(json.dumps({"total": total, "work": run.metrics["fire_history_s"] + run.metrics["wall_time_s"],
                   "loop": run.metrics["wall_time_s"]}))
@@ -50,6 +51,7 @@ def simulate_overhead():
     # first touch of its memory (tens of ms here), later ones do not, so a warm Python run
     # against a cold CLI run would flatter Python.
     py_total, py_work, py_loop, cli_work, cli_process, cli_loop = [], [], [], [], [], []
+    bare_total, bare_work = [], []
     env = dict(os.environ)
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(REPEATS):
@@ -62,11 +64,15 @@ def simulate_overhead():
             m = json.load(open(os.path.join(out, "metrics.json")))
             cli_work.append(m["fire_history_s"] + m["wall_time_s"])
             cli_loop.append(m["wall_time_s"])
-            probe = json.loads(subprocess.run([sys.executable, "-c", PROBE], check=True, capture_output=True,
+            probe = json.loads(subprocess.run([sys.executable, "-c", PROBE, "1"], check=True, capture_output=True,
                                               text=True, env=env).stdout)
             py_total.append(probe["total"])
             py_work.append(probe["work"])
             py_loop.append(probe["loop"])
+            bare = json.loads(subprocess.run([sys.executable, "-c", PROBE, "0"], check=True, capture_output=True,
+                                             text=True, env=env).stdout)
+            bare_total.append(bare["total"])
+            bare_work.append(bare["work"])
     t_py, t_work, t_proc, t_in = median(py_total), median(cli_work), median(cli_process), median(py_work)
     print(f"simulate train-1, 15 UAVs, 6000 steps, kinematic, trajectory kept; each the first run of a fresh "
           f"process ({REPEATS} of each, interleaved, medians):")
@@ -74,6 +80,8 @@ def simulate_overhead():
     print(f"  CLI's fire history + run           {t_work * 1e3:8.1f} ms   Python overhead {100 * (t_py / t_work - 1):+6.2f} %  (target < 2 %)")
     print(f"  the same work in the Python run    {t_in * 1e3:8.1f} ms   the Python layer adds {100 * (t_py / t_in - 1):+6.2f} %"
           f" (inputs, JSON, trajectory arrays)")
+    print(f"  without the trajectory: simulate() {median(bare_total) * 1e3:8.1f} ms, its work {median(bare_work) * 1e3:.1f} ms:"
+          f" the Python layer adds {100 * (median(bare_total) / median(bare_work) - 1):+6.2f} %")
     print(f"  CLI process (start, read, write)   {t_proc * 1e3:8.1f} ms   Python / CLI process {t_py / t_proc:6.3f}")
     print(f"  run loop alone: Python {median(py_loop) * 1e3:.1f} ms, CLI {median(cli_loop) * 1e3:.1f} ms"
           f"   ratio {median(py_loop) / median(cli_loop):6.3f}")

@@ -133,23 +133,52 @@ workflow::SimulateRequest RunArguments::Request() const {
   return r;
 }
 
-py::dict TrajectoryArrays(const sim::RunResult& result, double dt_s) {
-  // One (columns x rows) block, each column a contiguous row of it: a block of megabytes
-  // gets numpy's huge pages, where 21 separate arrays would take a page fault per 4 KiB
-  // (34 ms against 7 ms for a 6000-step, 15-UAV run on this machine's VM).
-  const auto& names = output::TrajectoryColumnNames();
-  const auto rows = static_cast<py::ssize_t>(result.trajectory.size());
-  const auto columns = static_cast<py::ssize_t>(names.size());
-  py::array_t<double> block = NewArray(columns, rows);
-  double* data = block.mutable_data();
-  for (py::ssize_t r = 0; r < rows; ++r) {
-    const auto row = output::TrajectoryRow(result.trajectory[static_cast<std::size_t>(r)], dt_s);
-    for (py::ssize_t c = 0; c < columns; ++c) data[c * rows + r] = row[static_cast<std::size_t>(c)];
-  }
+py::dict TrajectoryArrays(std::vector<sim::TrajectorySample>&& samples, double dt_s) {
+  // No copy: every column the run stores as a double is a strided view into the run's own
+  // rows (kept alive by a capsule that owns them), step and uav are int32 views, and only
+  // t_s and tilt_deg, which the CSV computes, are new arrays. Copying the 90,000 rows of a
+  // 6000-step, 15-UAV run into new arrays cost 8-27 ms of page faults on this VM.
+  using Samples = std::vector<sim::TrajectorySample>;
+  auto* owned = new Samples(std::move(samples));
+  const py::capsule base(owned, [](void* p) { delete static_cast<Samples*>(p); });
+  const Samples& rows = *owned;
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  const auto stride = static_cast<py::ssize_t>(sizeof(sim::TrajectorySample));
+  static const sim::TrajectorySample kProbe{};
+  const auto* origin = reinterpret_cast<const char*>(&kProbe);
+  const auto offset = [origin](const void* field) { return reinterpret_cast<const char*>(field) - origin; };
+  const auto view = [&](auto dtype_of, std::ptrdiff_t field_offset) -> py::object {
+    using T = decltype(dtype_of);
+    const char* first = rows.empty() ? nullptr : reinterpret_cast<const char*>(rows.data()) + field_offset;
+    py::array_t<T> a({n}, {stride}, reinterpret_cast<const T*>(first), base);
+    py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;  // the run's record
+    return a;
+  };
+  const auto computed = [&](auto value) -> py::object {
+    py::array_t<double> a(n);
+    double* d = a.mutable_data();
+    for (py::ssize_t r = 0; r < n; ++r) d[r] = value(rows[static_cast<std::size_t>(r)]);
+    return a;
+  };
+  const sim::TrajectorySample& p = kProbe;
   py::dict out;
-  for (py::ssize_t c = 0; c < columns; ++c) {
-    out[py::str(std::string(names[static_cast<std::size_t>(c)]))] = block[py::int_(c)];
+  const auto& names = output::TrajectoryColumnNames();
+  const auto put = [&](std::size_t column, py::object array) { out[py::str(std::string(names[column]))] = std::move(array); };
+  put(0, view(std::int32_t{}, offset(&p.step)));
+  put(1, computed([dt_s](const sim::TrajectorySample& t) { return output::TrajectoryRow(t, dt_s)[1]; }));
+  put(2, view(std::int32_t{}, offset(&p.uav)));
+  const core::Vec3* vectors[] = {&p.p_WB, &p.v_WB};
+  for (int v = 0; v < 2; ++v) {
+    for (int a = 0; a < 3; ++a) put(3 + 3 * v + a, view(double{}, offset(vectors[v]->data() + a)));
   }
+  put(9, view(double{}, offset(&p.energy_j)));
+  for (int a = 0; a < 3; ++a) put(10 + a, view(double{}, offset(p.v_sp_W.data() + a)));
+  put(13, view(double{}, offset(&p.power_w)));
+  put(14, view(double{}, offset(&p.soc)));
+  put(15, view(double{}, offset(&p.voltage_v)));
+  put(16, computed([dt_s](const sim::TrajectorySample& t) { return output::TrajectoryRow(t, dt_s)[16]; }));
+  put(17, view(double{}, offset(&p.energy_idealised_j)));
+  for (int a = 0; a < 3; ++a) put(18 + a, view(double{}, offset(p.wind_W.data() + a)));
   return out;
 }
 

@@ -60,9 +60,10 @@ struct RunArguments {
   workflow::FlightRequest Flight() const;
 };
 
-/// The result's trajectory.csv columns, each one numpy float64 array (rows: steps x uavs,
-/// step-major), by the CSV's column names.
-py::dict TrajectoryArrays(const sim::RunResult& result, double dt_s);
+/// trajectory.csv's columns of the rows `samples` (steps x uavs, step-major), by the CSV's
+/// column names: step and uav int32, the rest float64, each a read-only numpy array; all but
+/// t_s and tilt_deg are views into the rows, which the arrays then own (no copy).
+py::dict TrajectoryArrays(std::vector<sim::TrajectorySample>&& samples, double dt_s);
 
 /// A tick for RunReleased that calls progress(done, total) whenever `done` has moved since the
 /// last call; none when `progress` is None. `done` must outlive the tick.

@@ -187,8 +187,10 @@ class PyEnv {
     if (!result_ || result_episode_ != episode_key()) {
       result_ = std::make_unique<sim::RunResult>(env_->Result());
       result_episode_ = episode_key();
+      trajectory_ = py::object();
     }
-    return TrajectoryArrays(*result_, setup_->flight->scenario.dt_s);
+    if (!trajectory_) trajectory_ = TrajectoryArrays(std::move(result_->trajectory), setup_->flight->scenario.dt_s);
+    return trajectory_;
   }
 
   void Close() {
@@ -230,6 +232,7 @@ class PyEnv {
   std::unique_ptr<EnvSetup> setup_;
   std::unique_ptr<env::Environment> env_;
   std::unique_ptr<sim::RunResult> result_;
+  py::object trajectory_;  // the episode's trajectory arrays, once made
   long long result_episode_ = -1;
   int next_replicate_ = 0;
   bool started_ = false;

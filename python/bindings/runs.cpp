@@ -42,13 +42,13 @@ RunArguments ArgumentsOf(const py::dict& job) {
 }
 
 // One run's Python result: its metrics.json text and, when kept, trajectory.csv's columns.
-py::dict ResultOf(const sim::RunResult& r, const sim::Job& job, const sim::RunContext& context, const std::string& gains,
+py::dict ResultOf(sim::RunResult& r, const sim::Job& job, const sim::RunContext& context, const std::string& gains,
                   double fire_history_s) {
   py::dict out;
   out["failure"] = r.failure;
   out["metrics_json"] = output::MetricsJson(r.metrics, job.gains, {gains, fire_history_s});
   const double dt_s = context.scenario(job.scenario).dt_s;
-  out["trajectory"] = job.record.trajectory && r.failure.empty() ? py::object(TrajectoryArrays(r, dt_s)) : py::none();
+  out["trajectory"] = job.record.trajectory && r.failure.empty() ? py::object(TrajectoryArrays(std::move(r.trajectory), dt_s)) : py::none();
   return out;
 }
 

@@ -17,7 +17,8 @@ def expect_same_trajectory(py, cli):
     assert list(py.keys()) == list(cli.keys())
     for name, values in cli.items():
         a = py[name]
-        assert a.dtype == np.float64 and a.shape == (len(values),), name
+        # step and uav are whole numbers (int32 views of the run's rows), the rest float64
+        assert a.dtype == (np.int32 if name in ("step", "uav") else np.float64) and a.shape == (len(values),), name
         # bit for bit: NaN (the idealised runs' voltage_v) equal to NaN
         np.testing.assert_array_equal(a, np.array(values), err_msg=name)
 
