@@ -47,7 +47,8 @@ def model_text(kind, name):
 
 class Run:
     """One run's result: ``metrics`` (metrics.json as a dict), ``trajectory`` (trajectory.csv's
-    column names -> numpy float64 arrays, one row per UAV per step, step-major; None when not
+    column names -> read-only numpy arrays, one row per UAV per step, step-major: step and uav
+    int32, the rest float64, views into the run's rows but t_s and tilt_deg; None when not
     kept), ``metrics_json`` (the text simulate writes) and ``failure`` (None, or why a batch's
     run stopped)."""
 
@@ -62,7 +63,7 @@ class Run:
 
     @property
     def dataframe(self):
-        """The trajectory as a pandas DataFrame (needs pandas; columns share the arrays' data)."""
+        """The trajectory as a pandas DataFrame (needs pandas)."""
         if self.trajectory is None:
             raise ValueError("this run kept no trajectory (trajectory=False)")
         import pandas
