@@ -4,6 +4,7 @@
 // and returns the files it wrote. Bad input throws core::InputError (exit 2), a run that
 // cannot complete core::RunError or exec::WorkerFailure (exit 1).
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,7 +28,8 @@ Written Evaluate(const EvaluateRequest& request, const ProgressSink& say);
 Written Evolve(const EvolveRequest& request, const ProgressSink& say);
 Written Reproduce(const ReproduceRequest& request, const ProgressSink& say);
 Written Calibrate(const CalibrateRequest& request, const ProgressSink& say);
-Written Sensitivity(const SensitivityRequest& request, const ProgressSink& say);
+/// `stop` (a library caller's Ctrl-C) ends the study between blocks (RunStudy).
+Written Sensitivity(const SensitivityRequest& request, const ProgressSink& say, const std::atomic<bool>* stop = nullptr);
 Written Replay(const ReplayRequest& request, const ProgressSink& say);
 Written Wind(const WindRequest& request, const ProgressSink& say);
 

@@ -51,14 +51,14 @@ config::StudyConfig ReadStudyRequest(const SensitivityRequest& o) {
   return s;
 }
 
-Written Sensitivity(const SensitivityRequest& o, const ProgressSink& say) {
+Written Sensitivity(const SensitivityRequest& o, const ProgressSink& say, const std::atomic<bool>* stop) {
   output::PathPlan paths;
   paths.Input(o.study, "--study");
   paths.OutputDirectory(o.out, "--out", output::written::kSensitivity);
   const config::StudyConfig s = ReadStudyRequest(o);
   paths.Check();
   const std::filesystem::path out(o.out);
-  const StudySummary r = RunStudy(s, o.threads, o.resume, out, "sensitivity", say);
+  const StudySummary r = RunStudy(s, o.threads, o.resume, out, "sensitivity", say, stop);
   Line(say) << "sensitivity: " << s.name << ", " << config::StudyMethodName(s.method) << ", " << r.rows << " points ("
             << r.rows_resumed << " from the checkpoint), " << r.runs << " runs in " << r.wall_s << " s; "
             << (r.wrote_files ? "wrote " : "left as it was: ") << out.string();

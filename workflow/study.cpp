@@ -1,5 +1,7 @@
 #include "workflow/study.hpp"
 
+#include "sim/batch.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -132,7 +134,7 @@ void AddFormerFingerprints(sensitivity::StudySession& session, const StudyConfig
 constexpr std::size_t kVerifiedRows = 3;
 
 StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const fs::path& out, const std::string& label,
-                      const ProgressSink& say) {
+                      const ProgressSink& say, const std::atomic<bool>* stop) {
   const bool simulation = c.model == config::StudyModel::kSimulation;
   std::optional<sim::StudyBase> base;
   if (simulation) base = MakeBase(c);
@@ -170,7 +172,15 @@ StudySummary RunStudy(const StudyConfig& c, unsigned threads, bool resume, const
   if (resume) Line(say) << label << ": resuming after point " << session.rows_done() << "/" << summary.rows;
   StudyProgress progress(say, label, design.run_rows.size(), jobs_per_point);
   progress.StartBlock(session.rows_done());
-  session.Run(MakeRowsFunction(evaluator.get(), executor, progress, design.oat_base), store,
+  sensitivity::RowsFunction rows = MakeRowsFunction(evaluator.get(), executor, progress, design.oat_base);
+  if (stop != nullptr) {
+    // A raised flag ends the study before its next block: the checkpoint holds every block done.
+    rows = [stop, inner = std::move(rows)](const std::vector<std::vector<double>>& block) {
+      if (stop->load()) throw sim::BatchStopped();
+      return inner(block);
+    };
+  }
+  session.Run(rows, store,
               [&progress](const sensitivity::StudySession& s) { progress.StartBlock(s.rows_done()); });
   summary.runs = progress.runs();
   summary.wall_s = progress.elapsed_s();

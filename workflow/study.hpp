@@ -36,9 +36,10 @@ struct StudySummary {
 /// checked first. Progress lines start with `label` and go to `say`. Each artifact is written atomically,
 /// then the done marker (workflow/evolution.hpp). Resuming a finished study (every point in
 /// the checkpoint, its files and done marker there) writes nothing: every file stays
-/// byte-identical.
+/// byte-identical. A raised `stop` ends the study before its next block with
+/// sim::BatchStopped, its checkpoint holding every block done (`resume` continues it).
 StudySummary RunStudy(const config::StudyConfig& study, unsigned threads, bool resume, const std::filesystem::path& out,
-                      const std::string& label, const ProgressSink& say);
+                      const std::string& label, const ProgressSink& say, const std::atomic<bool>* stop = nullptr);
 
 /// The study `sensitivity` would run for `request` (its --trajectories, --base-samples,
 /// --points, --steps and --replicates applied and checked); its out, threads and resume are

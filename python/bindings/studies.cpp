@@ -127,7 +127,7 @@ class PyStudy {
       written = workflow::Sensitivity(r, [&](const std::string& line) {
         const std::lock_guard lock(lines_mutex);
         lines.push_back(line);
-      });
+      }, &stop);
     }, stop, [&] {
       std::vector<std::string> batch;
       {

@@ -152,7 +152,9 @@ class Study(_core._Study):
     def run(self, out, *, threads=0, resume=False, say=None):
         """Runs the whole study into directory ``out`` (the command line's files: samples.csv,
         results.csv, indices.csv, problem.json, report.md, figures); progress lines go to
-        say(line), by default to stderr. Returns the files written."""
+        say(line), by default to stderr. Returns the files written. Ctrl-C stops the study
+        after the block of points in progress, whose checkpoint is kept: resume=True continues
+        it with the same bits."""
         if say is None:
             def say(line):
                 print(line, file=_sys.stderr)

@@ -118,3 +118,22 @@ def test_run_writes_the_study_and_a_resume_of_it_changes_nothing(tmp_path):
     before = {f: open(f, "rb").read() for f in files}
     study.run(tmp_path / "s", resume=True, say=lines.append)
     assert {f: open(f, "rb").read() for f in files} == before
+
+
+def test_ctrl_c_stops_a_study_between_blocks_and_resume_finishes_it_with_the_same_bits(tmp_path):
+    import os
+    import signal
+    import threading
+    kwargs = dict(trajectories=4, steps=1500)
+    study = firetrack.Study("gains-morris", **kwargs)
+    timer = threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        study.run(tmp_path / "stopped", threads=2, say=lambda line: None)
+    timer.join()
+    assert (tmp_path / "stopped" / "checkpoint.txt").exists()
+    assert not (tmp_path / "stopped" / "results.csv").exists()
+    study.run(tmp_path / "stopped", threads=2, resume=True, say=lambda line: None)
+    firetrack.Study("gains-morris", **kwargs).run(tmp_path / "whole", threads=1, say=lambda line: None)
+    for name in ("results.csv", "indices.csv", "samples.csv"):
+        assert (tmp_path / "stopped" / name).read_bytes() == (tmp_path / "whole" / name).read_bytes(), name
