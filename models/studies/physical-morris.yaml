@@ -9,7 +9,8 @@
 # 22 % of the controller's collective ceiling above its hover thrust, enough for the 35 deg
 # tilt limit.
 # 8 trajectories x 9 points x 2 replicates = 144 runs of 1500 steps (25 min of flight):
-# about 9 minutes on 2 cores (measured 8 min 38 s); `--trajectories 2 --steps 300` runs in 30 s.
+# about 6.5 minutes on 2 cores (measured 6 min 25 s in issue 25); `--trajectories 2 --steps 300`
+# runs in some 30 s.
 # Findings: docs/sensitivity.md.
 name: physical-morris
 description: Morris screening of eight physical factors of a rigid-body fleet with a mass-coupled pack
