@@ -96,6 +96,7 @@ class PyEnv {
       next_replicate_ = static_cast<int>(s);
     }
     env_->Reset(next_replicate_);
+    trajectory_ = py::object();
     started_ = true;
     step_seconds_ = 0.0;
     py::dict info;
@@ -184,12 +185,8 @@ class PyEnv {
   py::object Trajectory() {
     RequireStarted();
     if (!env_->done()) throw std::logic_error("trajectory: the episode has not ended");
-    if (!result_ || result_episode_ != episode_key()) {
-      result_ = std::make_unique<sim::RunResult>(env_->Result());
-      result_episode_ = episode_key();
-      trajectory_ = py::object();
-    }
-    if (!trajectory_) trajectory_ = TrajectoryArrays(std::move(result_->trajectory), setup_->flight->scenario.dt_s);
+    // Made once per episode: env::Environment::Result moves the recordings out.
+    if (!trajectory_) trajectory_ = TrajectoryArrays(std::move(env_->Result().trajectory), setup_->flight->scenario.dt_s);
     return trajectory_;
   }
 
@@ -221,7 +218,6 @@ class PyEnv {
     Py_DECREF(value);
   }
 
-  long long episode_key() const { return static_cast<long long>(next_replicate_) * 1'000'003 + env_->step(); }
 
   py::array_t<double> Observation() {
     py::array_t<double> obs = NewArray(env_->uav_count(), env_->layout().row_size());
@@ -231,9 +227,7 @@ class PyEnv {
 
   std::unique_ptr<EnvSetup> setup_;
   std::unique_ptr<env::Environment> env_;
-  std::unique_ptr<sim::RunResult> result_;
   py::object trajectory_;  // the episode's trajectory arrays, once made
-  long long result_episode_ = -1;
   int next_replicate_ = 0;
   bool started_ = false;
   double step_seconds_ = 0.0;

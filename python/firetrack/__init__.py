@@ -261,10 +261,6 @@ class Env(_core._Env, _gym.Env if _gym is not None else object):
     def unwrapped(self):
         return self
 
-    def close(self):
-        """Frees the environment; anything but ``closed`` raises after it."""
-        _core._Env.close(self)
-
     def metrics(self):
         """The episode's metrics.json dict (of the steps flown so far); wall_time_s is the time
         spent in step()."""
