@@ -35,4 +35,10 @@ core::Vec4 FleetController::Update(int uav, const core::RigidBodyState& state,
   return controllers_[Index(uav)].Update(state, v_sp_W, h_s);
 }
 
+std::optional<core::Vec3> FleetController::shaped_setpoint_W(int uav) const {
+  const CascadeController& c = controllers_[Index(uav)];
+  if (c.params().setpoint_shaping != SetpointShaping::kJerkLimited) return std::nullopt;
+  return c.smoothing().velocity_W();
+}
+
 }  // namespace firetrack::control

@@ -20,6 +20,9 @@ class FleetController final : public core::FlightController {
   void Reset(int uav, const core::RigidBodyState& state) override;
   core::Vec4 Update(int uav, const core::RigidBodyState& state, const core::Vec3& v_sp_W,
                     double h_s) override;
+  /// With jerk-limited setpoint shaping, UAV `uav`'s shaped velocity (its VelocitySmoothing's);
+  /// nothing without shaping.
+  std::optional<core::Vec3> shaped_setpoint_W(int uav) const override;
 
   int uav_count() const { return static_cast<int>(controllers_.size()); }
   /// The controller of UAV `uav` (for diagnostics); throws std::out_of_range.

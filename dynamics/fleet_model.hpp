@@ -32,6 +32,13 @@ class FleetModel {
   /// end of it (or at some physics step within it) and did not touch at its start. Each
   /// contact is reported once, however long it lasts.
   virtual std::span<const UavPair> new_contacts() const = 0;
+
+  /// The velocity setpoint UAV `uav`'s controller tracks at the end of the last Advance,
+  /// world frame [m/s]: a controller that shapes its setpoint (jerk-limited S-curves) tracks
+  /// the shaped one, any other the v_sp_W it was given (the kinematic model: v_sp_W). Zero
+  /// for a UAV that was crashed when that Advance was called, and before the first Advance.
+  /// Throws std::out_of_range unless 0 <= uav < the fleet's size.
+  virtual core::Vec3 tracked_setpoint_W(int uav) const = 0;
 };
 
 }  // namespace firetrack::dynamics

@@ -17,6 +17,7 @@ KinematicFleet::KinematicFleet(double collision_distance_m) : collision_distance
 void KinematicFleet::Launch(std::span<const core::UavState> uavs) {
   in_contact_.assign(uavs.size() * uavs.size(), 0);
   new_contacts_.clear();
+  v_sp_W_.assign(uavs.size(), core::Vec3::Zero());
 }
 
 void KinematicFleet::Advance(std::span<const core::Vec3> v_sp_W, double dt_s,
@@ -28,8 +29,10 @@ void KinematicFleet::Advance(std::span<const core::Vec3> v_sp_W, double dt_s,
     core::UavState& u = uavs[i];
     if (u.crashed) {
       u.v_WB.setZero();
+      v_sp_W_[i].setZero();
       continue;
     }
+    v_sp_W_[i] = v_sp_W[i];
     u.v_WB = v_sp_W[i];
     u.p_WB += dt_s * u.v_WB;
   }
@@ -45,6 +48,13 @@ void KinematicFleet::Advance(std::span<const core::Vec3> v_sp_W, double dt_s,
       contact = now;
     }
   }
+}
+
+core::Vec3 KinematicFleet::tracked_setpoint_W(int uav) const {
+  if (uav < 0 || static_cast<std::size_t>(uav) >= v_sp_W_.size()) {
+    throw std::out_of_range("KinematicFleet: no UAV " + std::to_string(uav) + " of " + std::to_string(v_sp_W_.size()));
+  }
+  return v_sp_W_[static_cast<std::size_t>(uav)];
 }
 
 }  // namespace firetrack::dynamics

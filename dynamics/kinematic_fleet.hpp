@@ -16,11 +16,13 @@ class KinematicFleet final : public FleetModel {
   void Advance(std::span<const core::Vec3> v_sp_W, double dt_s,
                std::span<core::UavState> uavs) override;
   std::span<const UavPair> new_contacts() const override { return new_contacts_; }
+  core::Vec3 tracked_setpoint_W(int uav) const override;
 
  private:
   double collision_distance_m_;
   std::vector<char> in_contact_;        // n x n, upper triangle: pair (i, j) touches now
   std::vector<UavPair> new_contacts_;   // of the last Advance
+  std::vector<core::Vec3> v_sp_W_;      // per UAV: the last Advance's setpoint (zero if crashed then) [m/s]
 };
 
 }  // namespace firetrack::dynamics

@@ -140,6 +140,8 @@ struct RigidBodyFleet::Impl {
   std::vector<char> seen_;                    // n x n scratch: pair (i, j) has contact points now
   std::vector<UavPair> touching_pairs_;       // the pairs with touching_ set
   std::vector<UavPair> new_contacts_;         // of the last Advance
+  std::vector<core::Vec3> v_sp_W_;            // per UAV: the setpoint it flew in the last Advance (zero: it did not fly)
+  std::vector<char> flew_;                    // per UAV: live when the last Advance began
   long physics_steps_ = 0;
   long wind_every_ = 1;       // physics steps per wind sample
   double h_s_ = 0.0;          // physics step of the last Advance [s]
@@ -171,6 +173,8 @@ void RigidBodyFleet::Impl::Launch(std::span<const core::UavState> uavs) {
   states_.assign(n_, core::RigidBodyState{});
   live_.assign(n_, 0);
   wind_W_.assign(n_, params_.wind_W);
+  v_sp_W_.assign(n_, core::Vec3::Zero());
+  flew_.assign(n_, 0);
   ground_hit_.assign(n_, 0);
   cos_tilt_min_.assign(n_, 1.0);
   max_tilt_rad_.assign(n_, 0.0);
@@ -353,6 +357,8 @@ void RigidBodyFleet::Impl::Advance(std::span<const core::Vec3> v_sp_W, double dt
       Remove(i);
       states_[i].p_WB = uavs[i].p_WB;
     }
+    flew_[i] = live_[i];
+    v_sp_W_[i] = live_[i] ? v_sp_W[i] : core::Vec3::Zero();
   }
 
   for (long k = 0; k < n_sub; ++k) {
@@ -416,6 +422,16 @@ const core::Vec3& RigidBodyFleet::wind_W(int uav) const {
 }
 
 std::span<const UavPair> RigidBodyFleet::new_contacts() const { return impl_->new_contacts_; }
+
+core::Vec3 RigidBodyFleet::tracked_setpoint_W(int uav) const {
+  if (uav < 0 || uav >= impl_->n_) {
+    throw std::out_of_range("RigidBodyFleet: no UAV " + std::to_string(uav) + " of " +
+                            std::to_string(impl_->n_));
+  }
+  // A UAV that flew tracks its controller's shaped setpoint, or the one it was given.
+  if (!impl_->flew_[uav]) return core::Vec3::Zero();
+  return impl_->controller_.shaped_setpoint_W(uav).value_or(impl_->v_sp_W_[uav]);
+}
 
 const core::RigidBodyState& RigidBodyFleet::rigid_state(int uav) const {
   if (uav < 0 || uav >= impl_->n_) {

@@ -62,6 +62,9 @@ class RigidBodyFleet final : public FleetModel {
   void Advance(std::span<const core::Vec3> v_sp_W, double dt_s,
                std::span<core::UavState> uavs) override;
   std::span<const UavPair> new_contacts() const override;
+  /// The controller's shaped setpoint (core::FlightController::shaped_setpoint_W) for a UAV
+  /// that flew in the last Advance, else the interface's.
+  core::Vec3 tracked_setpoint_W(int uav) const override;
 
   /// Full state of UAV `uav` after the last physics step (a crashed UAV: where it
   /// stopped, zero velocities and rotor speeds). Throws std::out_of_range.

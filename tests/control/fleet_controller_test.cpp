@@ -57,6 +57,33 @@ TEST(FleetControllerTest, ResetClearsOnlyThatUav) {
   EXPECT_EQ(fleet.controller(1).velocity_integral(), Vec3::Zero());
 }
 
+// With jerk-limited shaping the setpoint a UAV tracks is its S-curve's velocity: from rest
+// towards a 5 m/s step it has moved, but by no more than jerk x t^2 / 2 after t (the S-curve's
+// first phase, constant jerk from zero acceleration); without shaping there is none.
+TEST(FleetControllerTest, TheShapedSetpointIsTheSCurvesVelocityAndNoneWithoutShaping) {
+  CascadeParams shaped;
+  shaped.setpoint_shaping = SetpointShaping::kJerkLimited;
+  FleetController with(shaped, kAirframe, 2), without({}, kAirframe, 2);
+  const core::RigidBodyState s = StateAtYaw(0.0);
+  with.Reset(1, s);
+  without.Reset(1, s);
+  const Vec3 v_sp(5.0, 0.0, 0.0);
+  const int updates = 20;
+  for (int k = 0; k < updates; ++k) {
+    with.Update(1, s, v_sp, kH);
+    without.Update(1, s, v_sp, kH);
+  }
+  ASSERT_TRUE(with.shaped_setpoint_W(1).has_value());
+  const Vec3 v = *with.shaped_setpoint_W(1);
+  const double t = updates * kH;
+  EXPECT_GT(v.x(), 0.0);
+  EXPECT_LE(v.x(), shaped.max_jerk_mps3 * t * t / 2.0 + 1e-12);
+  EXPECT_EQ(v.y(), 0.0);
+  EXPECT_EQ(v, with.controller(1).velocity_loop_sp_W());  // what its velocity loop tracked
+  EXPECT_FALSE(without.shaped_setpoint_W(1).has_value());
+  EXPECT_THROW(with.shaped_setpoint_W(2), std::out_of_range);
+}
+
 TEST(FleetControllerTest, RejectsABadCountAndOutOfRangeIndices) {
   EXPECT_THROW(FleetController({}, kAirframe, 0), std::invalid_argument);
   CascadeParams bad;

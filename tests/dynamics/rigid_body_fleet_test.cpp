@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -306,6 +307,46 @@ TEST(RigidBodyFleetTest, UavCrashedBeforeAdvanceDoesNotMove) {
   EXPECT_EQ(off.updates[1], 200);  // controlled only before its battery ran out
   EXPECT_LT(uavs[0].p_WB.z(), z0 - 5.0);  // the other one keeps falling
   EXPECT_FALSE(uavs[0].crashed);
+}
+
+// A controller that shapes its setpoints: it answers a fixed shaped setpoint per UAV.
+class ShapingController final : public core::FlightController {
+ public:
+  explicit ShapingController(core::Vec4 command) : command_(std::move(command)) {}
+  void Reset(int, const core::RigidBodyState&) override {}
+  core::Vec4 Update(int, const core::RigidBodyState&, const core::Vec3&, double) override { return command_; }
+  std::optional<core::Vec3> shaped_setpoint_W(int uav) const override { return core::Vec3(uav, 0.5, -0.25); }
+
+ private:
+  core::Vec4 command_;
+};
+
+// The setpoint a UAV tracks: the one it was given by a controller that does not shape it,
+// the controller's shaped one otherwise; zero before the first Advance and for a UAV that
+// was crashed when Advance was called (as sim gives it no setpoint either).
+TEST(RigidBodyFleetTest, TheTrackedSetpointIsTheGivenOrTheControllersShapedOneAndZeroWhenCrashed) {
+  const core::AirframeParams a = NoDragAirframe();
+  ConstantController plain(Hover(a));
+  ShapingController shaping(Hover(a));
+  RigidBodyFleet given(Params(a), plain), shaped(Params(a), shaping);
+  for (RigidBodyFleet* fleet : {&given, &shaped}) {
+    std::vector<core::UavState> uavs = UavsAt({{0.0, 0.0, 100.0}, {10.0, 0.0, 100.0}, {20.0, 0.0, 100.0}});
+    uavs[2].crashed = true;  // launched crashed: no body
+    fleet->Launch(uavs);
+    EXPECT_EQ(fleet->tracked_setpoint_W(0), core::Vec3::Zero()) << "before the first Advance";
+    const std::vector<core::Vec3> v_sp = {{1.0, 2.0, 0.5}, {-3.0, 0.0, 0.0}, {4.0, 4.0, 0.0}};
+    fleet->Advance(v_sp, 0.1, uavs);
+    const bool shapes = fleet == &shaped;
+    EXPECT_EQ(fleet->tracked_setpoint_W(0), shapes ? core::Vec3(0.0, 0.5, -0.25) : v_sp[0]);
+    EXPECT_EQ(fleet->tracked_setpoint_W(1), shapes ? core::Vec3(1.0, 0.5, -0.25) : v_sp[1]);
+    EXPECT_EQ(fleet->tracked_setpoint_W(2), core::Vec3::Zero()) << "crashed before Advance";
+    uavs[1].crashed = true;  // an empty battery, as sim would mark it
+    uavs[1].crash_cause = core::CrashCause::kEnergy;
+    fleet->Advance(v_sp, 0.1, uavs);
+    EXPECT_EQ(fleet->tracked_setpoint_W(1), core::Vec3::Zero());
+    EXPECT_THROW(fleet->tracked_setpoint_W(3), std::out_of_range);
+    EXPECT_THROW(fleet->tracked_setpoint_W(-1), std::out_of_range);
+  }
 }
 
 // A small fleet with wind, a collision and a crash, run for 5 s.
