@@ -22,7 +22,8 @@ const std::array<std::string_view, kTrajectoryColumns>& TrajectoryColumnNames() 
   static constexpr std::array<std::string_view, kTrajectoryColumns> kNames = {
       "step", "t_s", "uav", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "energy_j",
       "vx_sp_mps", "vy_sp_mps", "vz_sp_mps", "power_w", "soc", "voltage_v", "tilt_deg",
-      "energy_idealised_j", "wind_x_mps", "wind_y_mps", "wind_z_mps"};
+      "energy_idealised_j", "wind_x_mps", "wind_y_mps", "wind_z_mps", "vx_shaped_mps", "vy_shaped_mps",
+      "vz_shaped_mps"};
   return kNames;
 }
 
@@ -30,7 +31,8 @@ std::array<double, kTrajectoryColumns> TrajectoryRow(const sim::TrajectorySample
   return {static_cast<double>(t.step), (t.step + 1) * dt_s, static_cast<double>(t.uav),
           t.p_WB.x(), t.p_WB.y(), t.p_WB.z(), t.v_WB.x(), t.v_WB.y(), t.v_WB.z(), t.energy_j,
           t.v_sp_W.x(), t.v_sp_W.y(), t.v_sp_W.z(), t.power_w, t.soc, t.voltage_v, t.tilt_rad * kDegPerRad,
-          t.energy_idealised_j, t.wind_W.x(), t.wind_W.y(), t.wind_W.z()};
+          t.energy_idealised_j, t.wind_W.x(), t.wind_W.y(), t.wind_W.z(),
+          t.v_shaped_W.x(), t.v_shaped_W.y(), t.v_shaped_W.z()};
 }
 
 void WriteTrajectoryCsv(const std::filesystem::path& path, const sim::RunResult& result, double dt_s) {

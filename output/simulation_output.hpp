@@ -15,7 +15,7 @@ namespace firetrack::output {
 
 /// trajectory.csv's columns (docs/outputs.md), and one sample's row in them: step and uav as
 /// whole numbers, t_s = (step + 1) x dt_s, tilt in degrees, the rest as the sample holds it.
-inline constexpr std::size_t kTrajectoryColumns = 21;
+inline constexpr std::size_t kTrajectoryColumns = 24;
 const std::array<std::string_view, kTrajectoryColumns>& TrajectoryColumnNames();
 std::array<double, kTrajectoryColumns> TrajectoryRow(const sim::TrajectorySample& sample, double dt_s);
 

@@ -24,13 +24,15 @@ namespace firetrack::replay {
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+// The shaped velocity setpoint's columns (x, y, z), optional: runs before them lack all three.
+constexpr std::array<const char*, 3> kShapedColumns = {"vx_shaped_mps", "vy_shaped_mps", "vz_shaped_mps"};
 
 // trajectory.csv, column by name.
 class TrajectoryCsv {
  public:
   TrajectoryCsv(std::string file, std::string text) : file_(std::move(file)), text_(std::move(text)) {}
 
-  std::vector<sim::TrajectorySample> Read(const sim::RunMetrics& m, bool& tilt, bool& idealised) {
+  std::vector<sim::TrajectorySample> Read(const sim::RunMetrics& m, bool& tilt, bool& idealised, bool& shaped) {
     std::vector<std::string_view> header = SplitLine();
     for (std::size_t c = 0; c < header.size(); ++c) {
       const auto [at, fresh] = columns_.emplace(std::string(header[c]), c);
@@ -47,6 +49,15 @@ class TrajectoryCsv {
     }
     tilt = columns_.count("tilt_deg") > 0;
     idealised = columns_.count("energy_idealised_j") > 0;
+    // The shaped setpoint's three columns come together (an older run has none of them).
+    shaped = false;
+    for (const char* name : kShapedColumns) shaped = shaped || columns_.count(name) > 0;
+    for (const char* name : kShapedColumns) {
+      if (shaped && !columns_.count(name)) {
+        throw core::InputError(file_, 1, name, "column missing from the header (the other shaped-setpoint columns are there)");
+      }
+    }
+    shaped_ = shaped;
     const std::size_t rows = static_cast<std::size_t>(m.steps) * static_cast<std::size_t>(m.uav_count);
     // The claim is checked against the text before anything is sized by it: each row is a line.
     const std::size_t from = std::min(pos_, text_.size());  // past the end when the header had no newline
@@ -140,6 +151,7 @@ class TrajectoryCsv {
     t.voltage_v = columns_.count("voltage_v") && physical_ ? Finite("voltage_v") : Optional("voltage_v");
     t.tilt_rad = tilt ? Finite("tilt_deg") * kRadPerDeg : 0.0;
     t.energy_idealised_j = idealised ? Finite("energy_idealised_j") : t.energy_j;
+    t.v_shaped_W = shaped_ ? Vec(kShapedColumns[0], kShapedColumns[1], kShapedColumns[2]) : t.v_sp_W;
     return t;
   }
 
@@ -147,6 +159,7 @@ class TrajectoryCsv {
   std::string text_;
   std::size_t pos_ = 0;
   bool physical_ = false;  // the run's energy model is physical: its voltage is finite
+  bool shaped_ = false;    // the file has the shaped setpoint's columns
   int line_ = 0;
   std::map<std::string, std::size_t> columns_;
   std::vector<std::string_view> fields_;
@@ -159,7 +172,7 @@ RecordedRun ParseRecordedRun(const std::string& metrics_text, const std::string&
   RecordedRun run;
   run.metrics = output::ReadMetricsJson(metrics_text, metrics_file);
   TrajectoryCsv csv(trajectory_file, std::move(trajectory_text));
-  run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded);
+  run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded, run.shaped_recorded);
   return run;
 }
 
@@ -170,7 +183,7 @@ RecordedRun ReadRecordedRun(const std::filesystem::path& dir) {
   RecordedRun run;
   run.metrics = output::ReadMetricsJson(config::ReadInputFile(metrics_file), metrics_file);
   TrajectoryCsv csv(trajectory_file, config::ReadInputFile(trajectory_file, "", kMaxTrajectoryBytes));
-  run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded);
+  run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded, run.shaped_recorded);
   return run;
 }
 

@@ -131,7 +131,9 @@ void WriteTrajectory(exec::PayloadWriter& w, const std::vector<TrajectorySample>
   w.Integer(static_cast<long long>(rows.size()));
   for (const TrajectorySample& t : rows) {
     w.Integer(t.step).Integer(t.uav);
-    for (const core::Vec3* v : {&t.p_WB, &t.v_WB, &t.v_sp_W, &t.wind_W}) w.Number(v->x()).Number(v->y()).Number(v->z());
+    for (const core::Vec3* v : {&t.p_WB, &t.v_WB, &t.v_sp_W, &t.wind_W, &t.v_shaped_W}) {
+      w.Number(v->x()).Number(v->y()).Number(v->z());
+    }
     w.Number(t.energy_j).Number(t.power_w).Number(t.soc).Number(t.voltage_v);
     w.Number(t.tilt_rad).Number(t.energy_idealised_j);
   }
@@ -146,6 +148,7 @@ std::vector<TrajectorySample> ReadTrajectory(exec::PayloadReader& r) {
     t.v_WB = ReadVec3(r);
     t.v_sp_W = ReadVec3(r);
     t.wind_W = ReadVec3(r);
+    t.v_shaped_W = ReadVec3(r);
     t.energy_j = r.Number();
     t.power_w = r.Number();
     t.soc = r.Number();

@@ -78,7 +78,8 @@ void Record(const RunModel& m, RunState& d) {
       const core::UavState& u = d.uavs[i];
       d.trajectory.push_back({d.step, i, u.p_WB, u.v_WB, d.v_sp_W[i], u.energy_j, d.energy.step_power_w(i),
                               d.energy.soc(i), d.energy.voltage_v(i), TiltOf_rad(u.q_WB),
-                              d.energy.idealised_energy_j(i), d.fleet.wind_W(i)});
+                              d.energy.idealised_energy_j(i), d.fleet.wind_W(i),
+                              d.fleet.model().tracked_setpoint_W(i)});
     }
   }
   if (m.options().record_tracks) {

@@ -49,6 +49,10 @@ struct TrajectorySample {
   double energy_idealised_j;  // energy left under the paper's per-step rule on the same path [J]
   core::Vec3 wind_W = core::Vec3::Zero();  // the air velocity at the UAV in its step's last physics
                                            // step, world frame [m/s] (kinematic: 0)
+  core::Vec3 v_shaped_W;  // the velocity setpoint the UAV's controller tracks at the end of the step,
+                          // world frame [m/s]: with jerk-limited setpoint shaping the S-curve's
+                          // velocity, otherwise v_sp_W (kinematic: v_sp_W); a crashed UAV's is zero,
+                          // as its v_sp_W (dynamics::FleetModel::tracked_setpoint_W)
 };
 
 /// What a run gives back.

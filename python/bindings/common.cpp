@@ -179,6 +179,7 @@ py::dict TrajectoryArrays(std::vector<sim::TrajectorySample>&& samples, double d
   put(16, computed([dt_s](const sim::TrajectorySample& t) { return output::TrajectoryRow(t, dt_s)[16]; }));
   put(17, view(double{}, offset(&p.energy_idealised_j)));
   for (int a = 0; a < 3; ++a) put(18 + a, view(double{}, offset(p.wind_W.data() + a)));
+  for (int a = 0; a < 3; ++a) put(21 + a, view(double{}, offset(p.v_shaped_W.data() + a)));
   return out;
 }
 

@@ -383,6 +383,17 @@ void AddReplayCases(std::vector<BadInput>& c) {
                 {"trajectory.csv", power_header + "0,1,0,1000,1000,100,0,0,0,9e4,0,0,0,nan\n" +
                                        "1,2,0,1000,1000,100,0,0,0,9e4,0,0,0,100\n"}},
                kReplay, {"{d}/trajectory.csv:2", "key 'power_w'", "finite"}, out});
+  // The optional columns, where present, are checked like the others.
+  const std::string shaped_header = header.substr(0, header.size() - 1) + ",vx_shaped_mps,vz_shaped_mps\n";
+  c.push_back({"replay_trajectory_shaped_columns_incomplete",
+               {{"metrics.json", metrics}, {"trajectory.csv", shaped_header + "0,1,0,1000,1000,100,0,0,0,9e4,0,0,0,0,0\n"}},
+               kReplay, {"{d}/trajectory.csv:1", "key 'vy_shaped_mps'", "column missing"}, out});
+  const std::string shaped_all = header.substr(0, header.size() - 1) + ",vx_shaped_mps,vy_shaped_mps,vz_shaped_mps\n";
+  c.push_back({"replay_trajectory_shaped_inf",
+               {{"metrics.json", metrics},
+                {"trajectory.csv", shaped_all + "0,1,0,1000,1000,100,0,0,0,9e4,0,0,0,0,inf,0\n" +
+                                       "1,2,0,1000,1000,100,0,0,0,9e4,0,0,0,0,0,0\n"}},
+               kReplay, {"{d}/trajectory.csv:2", "key 'vy_shaped_mps'", "finite"}, out});
 }
 
 // Outputs that would replace an input or another output, or that the file system cannot hold

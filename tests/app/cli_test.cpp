@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -161,7 +162,8 @@ TEST_F(CliTest, SimulateWritesEveryOutputAndTheHandTunedGainsCoverTrainOne) {
   std::getline(csv, line);
   EXPECT_EQ(line,
             "step,t_s,uav,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,energy_j,vx_sp_mps,vy_sp_mps,vz_sp_mps,power_w,soc,"
-            "voltage_v,tilt_deg,energy_idealised_j,wind_x_mps,wind_y_mps,wind_z_mps");
+            "voltage_v,tilt_deg,energy_idealised_j,wind_x_mps,wind_y_mps,wind_z_mps,vx_shaped_mps,vy_shaped_mps,"
+            "vz_shaped_mps");
   // The chatter metrics from the file's setpoint columns (vx_sp_mps, vy_sp_mps; nobody
   // crashes): a reversal is a pair of non-zero horizontal setpoints of one UAV in successive
   // steps with a negative dot product, saturation a horizontal speed within 1e-9 of 5 m/s.
@@ -252,8 +254,16 @@ TEST_F(CliTest, MetricsStateTheTurbulenceAndTheTrajectoryItsWind) {
   std::getline(csv, header);
   std::getline(csv, row);
   ASSERT_NE(header.find(",wind_x_mps,wind_y_mps,wind_z_mps"), std::string::npos) << header;
-  const std::size_t wz = row.rfind(',');
-  const double wind_z = std::stod(row.substr(wz + 1));
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream in(line);
+    for (std::string f; std::getline(in, f, ',');) out.push_back(f);
+    return out;
+  };
+  const std::vector<std::string> names = fields(header), values = fields(row);
+  ASSERT_EQ(names.size(), values.size()) << row;
+  const auto wz = std::find(names.begin(), names.end(), "wind_z_mps") - names.begin();
+  const double wind_z = std::stod(values[static_cast<std::size_t>(wz)]);
   EXPECT_NE(wind_z, 0.0) << row;  // the mean wind is horizontal: w is the turbulence's
   EXPECT_LT(std::abs(wind_z), 5 * 0.7717) << row;  // within 5 sigma_w
 }

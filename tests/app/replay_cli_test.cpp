@@ -75,14 +75,15 @@ TEST_F(ReplayCliTest, NoReplayWritesNoneAndTheReplayCommandAddsItToTheRunDirecto
 }
 
 // A trajectory.csv of a version before the replay (no tilt_deg, no energy_idealised_j, no
-// wind columns) still replays: the same fire coverage, no tilt and no second energy.
+// wind or shaped-setpoint columns) still replays: the same fire coverage, no tilt and no
+// second energy.
 TEST_F(ReplayCliTest, AnOlderRunDirectoryWithoutTheNewColumnsStillReplays) {
   const fs::path run = Simulate("rigid", "--steps 20 --uavs 3 --dynamics rigid-body");
   const nlohmann::json full = PageData(ReadAll(run / "replay.html"));
   std::istringstream in(ReadAll(run / "trajectory.csv"));
   std::string line, older;
   while (std::getline(in, line)) {
-    for (int drop = 0; drop < 5; ++drop) line.erase(line.rfind(','));
+    for (int drop = 0; drop < 8; ++drop) line.erase(line.rfind(','));
     older += line + "\n";
   }
   ASSERT_EQ(older.find("tilt_deg"), std::string::npos);

@@ -99,7 +99,7 @@ TEST_F(BatchTest, AResultCrossesAsNumbersBitForBit) {
   EXPECT_TRUE(summary.metrics.per_uav.empty());
 }
 
-TEST(RunCodecTest, EveryFieldOfARigidBodyTrajectoryCrossesTheWindIncluded) {
+TEST(RunCodecTest, EveryFieldOfARigidBodyTrajectoryCrossesTheWindAndShapedSetpointIncluded) {
   // Field by field, against the run itself: a field the codec leaves out (the wind did, until
   // a batch's trajectory was compared with simulate's) comes back as its default.
   RunContext context;
@@ -116,6 +116,7 @@ TEST(RunCodecTest, EveryFieldOfARigidBodyTrajectoryCrossesTheWindIncluded) {
   const RunResult r = RunJob(context, job);
   const RunResult back = DecodeRunResult(EncodeRunResult(r, false), job, context);
   ASSERT_EQ(back.trajectory.size(), r.trajectory.size());
+  bool shaped = false;  // the shaped setpoint is a field of its own: somewhere not the raw one
   for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
     const TrajectorySample &a = r.trajectory[i], &b = back.trajectory[i];
     EXPECT_EQ(a.step, b.step);
@@ -131,7 +132,10 @@ TEST(RunCodecTest, EveryFieldOfARigidBodyTrajectoryCrossesTheWindIncluded) {
     EXPECT_EQ(a.energy_idealised_j, b.energy_idealised_j);
     EXPECT_EQ(a.wind_W, b.wind_W);
     EXPECT_NE(a.wind_W.norm(), 0.0);
+    EXPECT_EQ(a.v_shaped_W, b.v_shaped_W);
+    shaped = shaped || a.v_shaped_W != a.v_sp_W;
   }
+  EXPECT_TRUE(shaped) << "v_shaped_W equal to v_sp_W in every row: the codec's copy is not tested";
 }
 
 TEST_F(BatchTest, ABatchGivesTheBitsOfItsRunsFlownOneByOneOnAnyThreadCount) {
