@@ -9,7 +9,7 @@ namespace firetrack::core {
 
 namespace {
 
-constexpr std::uint64_t kFnvOffsetBasis = 0xcbf29ce484222325ULL;  // FNV-1a 64-bit
+constexpr std::uint64_t kFnvOffsetBasis = kFnv1a64Basis;  // FNV-1a 64-bit
 constexpr std::uint64_t kFnvPrime = 0x100000001b3ULL;
 constexpr std::size_t kMaxHeaderBytes = 128;  // a header line is about 80 bytes
 constexpr int kHeaderLine = 1;
@@ -47,13 +47,14 @@ std::string Hex64(std::uint64_t value) {
   return hex;
 }
 
-std::uint64_t Fnv1a64(std::string_view bytes) {
-  std::uint64_t h = kFnvOffsetBasis;
+std::uint64_t Fnv1a64(std::string_view bytes) { return Fnv1a64(bytes, kFnvOffsetBasis); }
+
+std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash) {
   for (char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= kFnvPrime;
+    hash ^= static_cast<unsigned char>(c);
+    hash *= kFnvPrime;
   }
-  return h;
+  return hash;
 }
 
 std::string SealText(const SealKind& kind, const std::string& body) {

@@ -17,6 +17,13 @@ namespace firetrack::core {
 /// 64-bit FNV-1a of `bytes` (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
 std::uint64_t Fnv1a64(std::string_view bytes);
 
+/// FNV-1a's offset basis: the digest of no bytes, from which a digest of several pieces starts.
+inline constexpr std::uint64_t kFnv1a64Basis = 0xcbf29ce484222325ULL;
+
+/// 64-bit FNV-1a continued over `bytes` from `hash`, the digest of the bytes before them:
+/// Fnv1a64(b, Fnv1a64(a)) == Fnv1a64(a + b).
+std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash);
+
 /// `value` as 16 lower-case hex digits, zero-padded ("00000000000000ff").
 std::string Hex64(std::uint64_t value);
 

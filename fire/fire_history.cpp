@@ -1,9 +1,13 @@
 #include "fire/fire_history.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
+#include "core/sealed_text.hpp"
 #include "fire/boundary_tracker.hpp"
 #include "fire/spread_model.hpp"
 
@@ -12,6 +16,20 @@ namespace firetrack::fire {
 namespace {
 constexpr double kSecondsPerMinute = 60.0;
 constexpr std::size_t kBlockPoints = std::size_t{1} << 18;  // 4 MiB of points per block
+constexpr int kBitsPerByte = 8;
+constexpr unsigned kByteMask = 0xffU;
+
+// FNV-1a continued over the little-endian bytes of `value` (whatever the host's order).
+template <typename Unsigned>
+std::uint64_t HashLittleEndian(Unsigned value, std::uint64_t hash) {
+  std::array<char, sizeof(Unsigned)> bytes{};
+  for (std::size_t b = 0; b < bytes.size(); ++b) {
+    bytes[b] = static_cast<char>(static_cast<unsigned>(value >> (kBitsPerByte * b)) & kByteMask);
+  }
+  return core::Fnv1a64(std::string_view(bytes.data(), bytes.size()), hash);
+}
+std::uint64_t HashInt32(std::int32_t v, std::uint64_t hash) { return HashLittleEndian(static_cast<std::uint32_t>(v), hash); }
+std::uint64_t HashDouble(double v, std::uint64_t hash) { return HashLittleEndian(std::bit_cast<std::uint64_t>(v), hash); }
 }  // namespace
 
 FireHistory::FireHistory(const FireParams& params, const core::Aoi& aoi, int steps, double dt_s)
@@ -54,6 +72,15 @@ FireHistory::FireHistory(const FireParams& params, const core::Aoi& aoi, int ste
     boundaries_.emplace_back(block.data() + begin, scratch.size());
     stored_points_ += scratch.size();
   }
+}
+
+std::string FireDigest(const FireHistory& history) {
+  const FireInfluenceMap& map = history.final_map();
+  std::uint64_t h = core::kFnv1a64Basis;
+  for (const int n : {map.nx(), map.ny(), history.steps()}) h = HashInt32(n, h);
+  for (const std::int32_t k : history.first_burn_step()) h = HashInt32(k, h);
+  for (const double v : map.values()) h = HashDouble(v, h);
+  return "fnv1a64:" + core::Hex64(h);
 }
 
 }  // namespace firetrack::fire

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/boundary_point.hpp"
@@ -48,5 +49,14 @@ class FireHistory {
   std::size_t stored_points_ = 0;
   std::vector<std::int32_t> first_burn_step_;
 };
+
+/// What identifies a fire without its scenario: "fnv1a64:" and the 16 lower-case hex digits of
+/// the 64-bit FNV-1a (core::Fnv1a64) of, in this order and each little-endian: the grid's nx
+/// and ny and the history's steps (int32 each), first_burn_step() (nx ny int32, kNeverBurnt
+/// as -1) and final_map().values() (nx ny IEEE 754 doubles, their bits). Two histories with
+/// the same digest burn the same cells from the same steps to the same final values (up to
+/// FNV's collisions); metrics.json's `fire_digest`, which `firetrack replay` holds against
+/// the scenario it rebuilds (docs/outputs.md).
+std::string FireDigest(const FireHistory& history);
 
 }  // namespace firetrack::fire

@@ -41,6 +41,15 @@ std::string LibraryReason(std::string_view what) {
   return std::string(what);
 }
 
+// fire::FireDigest's form: "fnv1a64:" and 16 lower-case hex digits.
+bool IsFireDigest(std::string_view s) {
+  constexpr std::string_view kPrefix = "fnv1a64:";
+  constexpr std::size_t kDigits = 16;
+  if (!s.starts_with(kPrefix) || s.size() != kPrefix.size() + kDigits) return false;
+  return std::all_of(s.begin() + static_cast<std::ptrdiff_t>(kPrefix.size()), s.end(),
+                     [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+}
+
 // metrics.json: the keys a replay needs, each checked for its type and range.
 class MetricsReader {
  public:
@@ -80,6 +89,23 @@ class MetricsReader {
     const nlohmann::json& v = At(parent, key, path);
     if (!v.is_string()) throw core::InputError(file_, 0, path, "expected a string, got " + core::Printable(v.dump()));
     return v.get<std::string>();
+  }
+
+  // The optional provenance keys (older run directories lack them).
+  RunProvenance ReadProvenance() const {
+    RunProvenance p;
+    if (j_.contains("gains_file")) p.gains_file = String(j_, "gains_file", "gains_file");
+    if (j_.contains("fire_history_s")) {
+      p.fire_history_s = Number(j_, "fire_history_s", "fire_history_s", 0, std::numeric_limits<double>::max());
+    }
+    if (j_.contains("fire_digest")) {
+      p.fire_digest = String(j_, "fire_digest", "fire_digest");
+      if (!IsFireDigest(p.fire_digest)) {
+        throw core::InputError(file_, 0, "fire_digest", "expected \"fnv1a64:\" and 16 lower-case hex digits, got " +
+                                                            core::Printable(j_.at("fire_digest").dump()));
+      }
+    }
+    return p;
   }
 
   sim::RunMetrics Read() const {
@@ -193,9 +219,18 @@ std::string MetricsJson(const sim::RunMetrics& m, const core::Gains& gains,
                        {"final_position_m", {p.x(), p.y(), p.z()}}});
   }
   j["per_uav"] = std::move(per_uav);
+  // Added after the keys before it (docs/outputs.md); only where the run's fire is known.
+  if (!provenance.fire_digest.empty()) j["fire_digest"] = provenance.fire_digest;
   return j.dump(2) + "\n";
 }
 
 sim::RunMetrics ReadMetricsJson(const std::string& text, const std::string& file) { return MetricsReader(file, text).Read(); }
+
+sim::RunMetrics ReadMetricsJson(const std::string& text, const std::string& file, RunProvenance& provenance) {
+  const MetricsReader reader(file, text);
+  sim::RunMetrics m = reader.Read();
+  provenance = reader.ReadProvenance();
+  return m;
+}
 
 }  // namespace firetrack::output

@@ -165,12 +165,20 @@ class TrajectoryCsv {
   std::vector<std::string_view> fields_;
 };
 
+// metrics.json's metrics and the provenance a replay checks against.
+void ReadMetrics(const std::string& text, const std::string& file, RecordedRun& run) {
+  output::RunProvenance provenance;
+  run.metrics = output::ReadMetricsJson(text, file, provenance);
+  run.fire_digest = std::move(provenance.fire_digest);
+  run.gains_file = std::move(provenance.gains_file);
+}
+
 }  // namespace
 
 RecordedRun ParseRecordedRun(const std::string& metrics_text, const std::string& metrics_file,
                              std::string trajectory_text, const std::string& trajectory_file) {
   RecordedRun run;
-  run.metrics = output::ReadMetricsJson(metrics_text, metrics_file);
+  ReadMetrics(metrics_text, metrics_file, run);
   TrajectoryCsv csv(trajectory_file, std::move(trajectory_text));
   run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded, run.shaped_recorded);
   return run;
@@ -181,7 +189,7 @@ RecordedRun ReadRecordedRun(const std::filesystem::path& dir) {
   const std::string trajectory_file = (dir / "trajectory.csv").string();
   // metrics.json is read and checked before trajectory.csv is read: its faults are named first.
   RecordedRun run;
-  run.metrics = output::ReadMetricsJson(config::ReadInputFile(metrics_file), metrics_file);
+  ReadMetrics(config::ReadInputFile(metrics_file), metrics_file, run);
   TrajectoryCsv csv(trajectory_file, config::ReadInputFile(trajectory_file, "", kMaxTrajectoryBytes));
   run.trajectory = csv.Read(run.metrics, run.tilt_recorded, run.idealised_recorded, run.shaped_recorded);
   return run;

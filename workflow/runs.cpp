@@ -6,6 +6,7 @@
 #include "config/config_reader.hpp"
 #include "config/experiment_config.hpp"
 #include "core/error.hpp"
+#include "fire/fire_history.hpp"
 #include "sim/parameter_paths.hpp"
 #include "sim/study.hpp"
 #include "workflow/flight.hpp"
@@ -134,6 +135,7 @@ PreparedBatch PrepareBatch(std::span<const RunSpec> specs) {
     const auto start = std::chrono::steady_clock::now();
     batch.jobs[i].scenario = batch.context.AddScenario(std::move(scenarios[i]));
     batch.fire_history_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    batch.fire_digest.push_back(fire::FireDigest(batch.context.history(batch.jobs[i].scenario)));
   }
   return batch;
 }
@@ -177,6 +179,7 @@ PreparedBatch PrepareEvaluation(const EvaluateRequest& request, std::span<const 
     const auto start = std::chrono::steady_clock::now();
     r.run.job.scenario = batch.context.AddScenario(std::move(r.run.scenario));
     batch.fire_history_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    batch.fire_digest.push_back(fire::FireDigest(batch.context.history(r.run.job.scenario)));
     batch.jobs.push_back(std::move(r.run.job));
     sets.push_back(r.set);
   }

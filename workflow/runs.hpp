@@ -64,6 +64,7 @@ struct PreparedBatch {
   sim::RunContext context;
   sim::Batch jobs;
   std::vector<double> fire_history_s;  // per run: its fire history's wall time [s]
+  std::vector<std::string> fire_digest;  // per run: fire::FireDigest of its fire, for its metrics.json
 };
 
 /// One run of a batch: what simulate would fly, and whether its trajectory is kept.

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "fire/fire_history.hpp"
 #include "output/output_paths.hpp"
 #include "output/metrics_json.hpp"
 #include "output/simulation_output.hpp"
@@ -46,7 +47,8 @@ Written Simulate(const SimulateRequest& o, const ProgressSink& say) {
   }
   const auto fire_start = Clock::now();
   job.scenario = context.AddScenario(scenario);
-  const output::RunProvenance provenance{o.gains, SecondsSince(fire_start)};
+  // Braced: the fire's wall time is taken before its digest is computed.
+  const output::RunProvenance provenance{o.gains, SecondsSince(fire_start), fire::FireDigest(context.history(job.scenario))};
   Line(say) << "  fire history: " << provenance.fire_history_s << " s";
 
   const auto run_start = Clock::now();

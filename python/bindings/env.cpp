@@ -28,6 +28,7 @@ struct EnvSetup {
     job = batch.jobs.front();
     flight = std::make_unique<sim::JobFlight>(sim::ResolveJobFlight(batch.context, job));
     fire_history_s = batch.fire_history_s.front();
+    fire_digest = batch.fire_digest.front();
   }
 
   const control::PotentialField& Field(const py::object& gains) {
@@ -57,6 +58,7 @@ struct EnvSetup {
   sim::Job job;
   std::unique_ptr<sim::JobFlight> flight;
   double fire_history_s = 0.0;
+  std::string fire_digest;  // fire::FireDigest of history(), for metrics.json
   std::map<std::string, std::unique_ptr<control::PotentialField>> fields;
   const control::PotentialField* own_field = nullptr;  // the environment's gains' field, once built
 };
@@ -179,7 +181,7 @@ class PyEnv {
     RequireStarted();
     sim::RunMetrics m = env_->Metrics();
     m.wall_time_s = step_seconds_;
-    return output::MetricsJson(m, setup_->job.gains, {setup_->gains_name, setup_->fire_history_s});
+    return output::MetricsJson(m, setup_->job.gains, {setup_->gains_name, setup_->fire_history_s, setup_->fire_digest});
   }
 
   py::object Trajectory() {
@@ -324,7 +326,7 @@ class PyVectorEnv {
   std::string MetricsJson(int k) {
     RequireOpen();
     if (k < 0 || k >= envs_->count()) throw py::index_error("no environment " + std::to_string(k));
-    return output::MetricsJson(envs_->at(k).Metrics(), setup_->job.gains, {setup_->gains_name, setup_->fire_history_s});
+    return output::MetricsJson(envs_->at(k).Metrics(), setup_->job.gains, {setup_->gains_name, setup_->fire_history_s, setup_->fire_digest});
   }
 
   void Close() {

@@ -43,10 +43,10 @@ RunArguments ArgumentsOf(const py::dict& job) {
 
 // One run's Python result: its metrics.json text and, when kept, trajectory.csv's columns.
 py::dict ResultOf(sim::RunResult& r, const sim::Job& job, const sim::RunContext& context, const std::string& gains,
-                  double fire_history_s) {
+                  double fire_history_s, const std::string& fire_digest) {
   py::dict out;
   out["failure"] = r.failure;
-  out["metrics_json"] = output::MetricsJson(r.metrics, job.gains, {gains, fire_history_s});
+  out["metrics_json"] = output::MetricsJson(r.metrics, job.gains, {gains, fire_history_s, fire_digest});
   const double dt_s = context.scenario(job.scenario).dt_s;
   out["trajectory"] = job.record.trajectory && r.failure.empty() ? py::object(TrajectoryArrays(std::move(r.trajectory), dt_s)) : py::none();
   return out;
@@ -66,7 +66,7 @@ py::list RunPrepared(const workflow::PreparedBatch& batch, const std::vector<std
       stop, ProgressTick(progress, done, batch.jobs.size()));
   py::list out;
   for (std::size_t i = 0; i < results.size(); ++i) {
-    py::dict d = ResultOf(results[i], batch.jobs[i], batch.context, gains[i], batch.fire_history_s[i]);
+    py::dict d = ResultOf(results[i], batch.jobs[i], batch.context, gains[i], batch.fire_history_s[i], batch.fire_digest[i]);
     if (sets != nullptr) d["set"] = (*sets)[i];
     out.append(d);
   }
@@ -90,7 +90,7 @@ py::dict Simulate(const RunArguments& args, const py::object& overrides, bool tr
         });
       },
       stop, ProgressTick(progress, step, static_cast<std::size_t>(steps)));
-  return ResultOf(result, job, batch.context, args.gains, batch.fire_history_s.front());
+  return ResultOf(result, job, batch.context, args.gains, batch.fire_history_s.front(), batch.fire_digest.front());
 }
 
 py::list RunBatch(const py::list& jobs, unsigned threads, const py::object& progress) {

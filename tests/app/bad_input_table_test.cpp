@@ -383,7 +383,16 @@ void AddReplayCases(std::vector<BadInput>& c) {
                 {"trajectory.csv", power_header + "0,1,0,1000,1000,100,0,0,0,9e4,0,0,0,nan\n" +
                                        "1,2,0,1000,1000,100,0,0,0,9e4,0,0,0,100\n"}},
                kReplay, {"{d}/trajectory.csv:2", "key 'power_w'", "finite"}, out});
-  // The optional columns, where present, are checked like the others.
+  // The optional keys and columns, where present, are checked like the others.
+  c.push_back({"replay_metrics_fire_digest_not_a_string",
+               {{"metrics.json", metrics_head + "\"steps\": 2, \"fire_digest\": 7, " + metrics_tail}}, kReplay,
+               {"{d}/metrics.json", "key 'fire_digest'", "expected a string"}, out});
+  c.push_back({"replay_metrics_fire_digest_malformed",
+               {{"metrics.json", metrics_head + "\"steps\": 2, \"fire_digest\": \"fnv1a64:12AB\", " + metrics_tail}}, kReplay,
+               {"{d}/metrics.json", "key 'fire_digest'", "16 lower-case hex digits", "fnv1a64:12AB"}, out});
+  c.push_back({"replay_metrics_gains_file_not_a_string",
+               {{"metrics.json", metrics_head + "\"steps\": 2, \"gains_file\": [], " + metrics_tail}}, kReplay,
+               {"{d}/metrics.json", "key 'gains_file'", "expected a string"}, out});
   const std::string shaped_header = header.substr(0, header.size() - 1) + ",vx_shaped_mps,vz_shaped_mps\n";
   c.push_back({"replay_trajectory_shaped_columns_incomplete",
                {{"metrics.json", metrics}, {"trajectory.csv", shaped_header + "0,1,0,1000,1000,100,0,0,0,9e4,0,0,0,0,0\n"}},

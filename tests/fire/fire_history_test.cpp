@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <map>
 #include <numbers>
+#include <string>
 
 #include "fire/spread_model.hpp"
 
@@ -142,6 +146,56 @@ TEST(FireHistoryTest, FirstBurnStepsMatchTheMapsOfShorterHistories) {
     }
   }
   EXPECT_GT(burnt_late, 0u);  // the fire grew between the cuts, so the raster is not trivial
+}
+
+// The digest's bytes, written out here by hand: FNV-1a 64 (basis 0xcbf29ce484222325, prime
+// 0x100000001b3, the published constants) over nx, ny, steps, every first-burn step (int32)
+// and every final value (the double's bits), each little-endian.
+class ReferenceFnv {
+ public:
+  void Bytes(std::uint64_t v, int n) {
+    for (int b = 0; b < n; ++b) {
+      h_ ^= (v >> (8 * b)) & 0xff;
+      h_ *= 0x100000001b3ULL;
+    }
+  }
+  std::string Hex() const {
+    char text[17];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h_));
+    return text;
+  }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ULL;
+};
+
+TEST(FireHistoryTest, TheDigestIsFnv1aOfTheGridTheFirstBurnStepsAndTheFinalValues) {
+  FireParams params;
+  params.seed = 11;
+  const FireHistory history(params, core::Aoi{}, 50, 1.0);
+  const FireInfluenceMap& map = history.final_map();
+  ReferenceFnv want;
+  for (const int n : {map.nx(), map.ny(), 50}) want.Bytes(static_cast<std::uint32_t>(n), 4);
+  std::size_t burnt = 0;
+  for (const std::int32_t k : history.first_burn_step()) {
+    want.Bytes(static_cast<std::uint32_t>(k), 4);
+    burnt += k != FireHistory::kNeverBurnt;
+  }
+  for (const double v : map.values()) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    want.Bytes(bits, 8);
+  }
+  ASSERT_GT(burnt, 0u);
+  ASSERT_LT(burnt, history.first_burn_step().size());  // both kinds of cell are in the bytes
+  EXPECT_EQ(FireDigest(history), "fnv1a64:" + want.Hex());
+
+  // The same fire gives the same digest; another seed, or the same fire one step longer, another.
+  EXPECT_EQ(FireDigest(FireHistory(params, core::Aoi{}, 50, 1.0)), FireDigest(history));
+  EXPECT_NE(FireDigest(FireHistory(params, core::Aoi{}, 51, 1.0)), FireDigest(history));
+  FireParams other = params;
+  other.seed = 12;
+  EXPECT_NE(FireDigest(FireHistory(other, core::Aoi{}, 50, 1.0)), FireDigest(history));
 }
 
 }  // namespace

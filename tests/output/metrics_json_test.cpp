@@ -24,7 +24,7 @@ TEST(MetricsJsonTest, WhatSimulateWritesReadsBackExactly) {
     if (dynamics == sim::Dynamics::kRigidBody) job.airframe = static_cast<int>(context.AddAirframe(config::ReadAirframe("paper-quad")));
     job.scenario = context.AddScenario(s, job.airframe);
     const sim::RunMetrics m = sim::RunJob(context, job).metrics;
-    const sim::RunMetrics back = ReadMetricsJson(MetricsJson(m, job.gains, {"paper-balanced", 0.25}), "m.json");
+    const sim::RunMetrics back = ReadMetricsJson(MetricsJson(m, job.gains, {"paper-balanced", 0.25, ""}), "m.json");
     EXPECT_EQ(back.scenario, m.scenario);
     EXPECT_EQ(back.uav_count, m.uav_count);
     EXPECT_EQ(back.steps, m.steps);
@@ -43,6 +43,33 @@ TEST(MetricsJsonTest, WhatSimulateWritesReadsBackExactly) {
       EXPECT_EQ(back.per_uav[i].crashed_step, m.per_uav[i].crashed_step);
     }
   }
+}
+
+// The provenance: gains_file, fire_history_s and fire_digest read back as written; a run
+// whose fire is not known writes no fire_digest, and a metrics.json without the keys (an
+// older version's) reads them as empty.
+TEST(MetricsJsonTest, TheProvenanceReadsBackAndAnUnknownFireWritesNoDigest) {
+  sim::RunMetrics m;
+  m.scenario = "train-1";
+  m.uav_count = 1;
+  m.steps = 2;
+  m.dt_s = 1.0;
+  m.per_uav.resize(1);
+  const core::Gains gains{};
+  const std::string with = MetricsJson(m, gains, {"g.yaml", 0.25, "fnv1a64:00ff00ff00ff00ff"});
+  RunProvenance back;
+  ReadMetricsJson(with, "m.json", back);
+  EXPECT_EQ(back.gains_file, "g.yaml");
+  EXPECT_EQ(back.fire_history_s, 0.25);
+  EXPECT_EQ(back.fire_digest, "fnv1a64:00ff00ff00ff00ff");
+  const std::string without = MetricsJson(m, gains, {"g.yaml", 0.25, ""});
+  EXPECT_EQ(without.find("fire_digest"), std::string::npos);
+  ReadMetricsJson(without, "m.json", back);
+  EXPECT_EQ(back.fire_digest, "");
+  std::string older = without;
+  older.replace(older.find("\"gains_file\""), std::string("\"gains_file\"").size(), "\"gains_file_\"");
+  ReadMetricsJson(older, "m.json", back);
+  EXPECT_EQ(back.gains_file, "");
 }
 
 TEST(MetricsJsonTest, AFleetTheScenarioTableForbidsIsRefusedNamingTheKey) {
