@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "core/param_table.hpp"
 #include "core/text.hpp"
+#include "fire/fire_history.hpp"
 #include "output/output_paths.hpp"
 #include "output/staged_output.hpp"
 #include "replay/replay.hpp"
@@ -43,6 +44,42 @@ sim::Scenario RunScenario(const ReplayRequest& o, const sim::RunMetrics& m, cons
   return scenario;
 }
 
+// The run's fire against the one rebuilt in `source`: metrics.json's fire_digest, where it has
+// one, must be the rebuilt fire's (another one is another scenario's, whatever FC says), and
+// its coverage_final the trajectory's FC at the last step over that fire. Says what differs
+// and only what the files show: with the digests equal the fire is the run's, so a different
+// FC means a file was changed; without a digest (an older run) either may be the cause.
+// Throws core::InputError naming `metrics_file` and the key.
+void CheckRecordedFire(const replay::RecordedRun& run, const replay::ReplaySource& source,
+                       const std::string& metrics_file) {
+  const sim::RunMetrics& m = run.metrics;
+  const std::string scenario = core::Printable(source.scenario.name);
+  if (!run.fire_digest.empty()) {
+    const std::string rebuilt = fire::FireDigest(source.history);
+    if (run.fire_digest != rebuilt) {
+      throw core::InputError(metrics_file, 0, "fire_digest",
+                             "is " + run.fire_digest + ", but scenario '" + scenario + "' builds fire " + rebuilt +
+                                 ": the run was made from another scenario (pass it with --scenario)");
+    }
+  }
+  const double fc = replay::ReplayFinalCoverage(source);
+  if (std::abs(fc - m.coverage_final) <= kCoverageTolerance) return;
+  std::string says = "is " + core::FormatNumber(m.coverage_final);
+  if (!run.fire_digest.empty()) {
+    says.append(", but the trajectory's FC at the last step over the run's own fire (its fire_digest agrees) is ")
+        .append(core::FormatNumber(fc))
+        .append(": metrics.json or trajectory.csv was changed after the run");
+  } else {
+    says.append(", but the trajectory's FC at the last step over scenario '")
+        .append(scenario)
+        .append("' is ")
+        .append(core::FormatNumber(fc))
+        .append("; without a fire_digest (a run of an older version) it cannot tell whether metrics.json was "
+                "edited or the run came from another scenario (if so, pass it with --scenario)");
+  }
+  throw core::InputError(metrics_file, 0, "coverage_final", says);
+}
+
 }  // namespace
 
 Written Replay(const ReplayRequest& o, const ProgressSink& say) {
@@ -68,13 +105,7 @@ Written Replay(const ReplayRequest& o, const ProgressSink& say) {
 
   const replay::ReplaySource source{context.scenario(index), context.history(index), m, run.trajectory,
                                 run.tilt_recorded, run.idealised_recorded};
-  const double fc = replay::ReplayFinalCoverage(source);
-  if (!(std::abs(fc - m.coverage_final) <= kCoverageTolerance)) {
-    throw core::InputError(metrics_file, 0, "coverage_final",
-                           "is " + core::FormatNumber(m.coverage_final) + ", but the trajectory over scenario '" +
-                               core::Printable(context.scenario(index).name) + "' covers " + core::FormatNumber(fc) +
-                               " at the last step: not the run's scenario (pass it with --scenario)");
-  }
+  CheckRecordedFire(run, source, metrics_file);
   Line(say) << "firetrack replay: " << m.scenario << ", " << m.uav_count << " UAVs, " << m.steps << " steps, "
             << sim::DynamicsName(m.dynamics) << ", " << sim::EnergyModelName(m.energy_model) << " energy"
             << (run.tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)");

@@ -403,6 +403,11 @@ void AddReplayCases(std::vector<BadInput>& c) {
                 {"trajectory.csv", shaped_all + "0,1,0,1000,1000,100,0,0,0,9e4,0,0,0,0,inf,0\n" +
                                        "1,2,0,1000,1000,100,0,0,0,9e4,0,0,0,0,0,0\n"}},
                kReplay, {"{d}/trajectory.csv:2", "key 'vy_shaped_mps'", "finite"}, out});
+  // A digest that is not the rebuilt fire's (train-1 over 2 steps): another scenario's run.
+  c.push_back({"replay_fire_digest_of_another_fire",
+               {{"metrics.json", metrics_head + "\"steps\": 2, \"fire_digest\": \"fnv1a64:0000000000000000\", " + metrics_tail},
+                {"trajectory.csv", header + row0 + "1,2,0,1000,1000,100,0,0,0,9e4,0,0,0\n"}},
+               kReplay, {"{d}/metrics.json", "key 'fire_digest'", "is fnv1a64:0000000000000000", "another scenario"}, out});
 }
 
 // Outputs that would replace an input or another output, or that the file system cannot hold

@@ -23,6 +23,7 @@ using firetrack::test::RunOutcome;
 constexpr std::size_t kReplayLimitBytes = std::size_t{25} << 20;  // docs/design.md section 18
 
 nlohmann::json PageData(const std::string& page) { return firetrack::test::ReplayPageData(page); }
+nlohmann::json ReadJson(const fs::path& file) { return nlohmann::json::parse(ReadAll(file)); }
 
 class ReplayCliTest : public ::testing::Test {
  protected:
@@ -99,11 +100,86 @@ TEST_F(ReplayCliTest, AnOlderRunDirectoryWithoutTheNewColumnsStillReplays) {
   EXPECT_EQ(d["uav"]["p"], full["uav"]["p"]);
 }
 
-TEST_F(ReplayCliTest, AnotherScenarioThanTheRunsIsRefusedAndNothingIsWritten) {
+// metrics.json's fire_digest names the run's fire: another scenario's fire has another, and
+// the message says so with both digests.
+TEST_F(ReplayCliTest, AnotherScenarioThanTheRunsIsRefusedByItsFireDigestAndNothingIsWritten) {
   const fs::path run = Simulate("run", "--steps 200 --uavs 4 --no-replay");
+  const std::string digest = ReadJson(run / "metrics.json")["fire_digest"].get<std::string>();
   const RunOutcome o = Run("replay " + run.string() + " --scenario test-2");
   EXPECT_EQ(o.exit_code, 2) << o.output;
-  EXPECT_EQ(o.output.find("firetrack: error: " + (run / "metrics.json").string() + ": key 'coverage_final'"), 0u) << o.output;
+  EXPECT_EQ(o.output.find("firetrack: error: " + (run / "metrics.json").string() + ": key 'fire_digest': is " + digest +
+                          ", but scenario 'test-2' builds fire fnv1a64:"),
+            0u)
+      << o.output;
+  EXPECT_NE(o.output.find("another scenario (pass it with --scenario)"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(run / "replay.html"));
+}
+
+// A digest that is not the fire's is refused even where FC happens to agree: the digest says
+// which fire the run had, FC only whether it covered the same.
+TEST_F(ReplayCliTest, AFireDigestOfAnotherFireIsRefusedThoughCoverageAgrees) {
+  const fs::path run = Simulate("run", "--steps 60 --uavs 3 --no-replay");
+  nlohmann::json m = ReadJson(run / "metrics.json");
+  m["fire_digest"] = "fnv1a64:0123456789abcdef";
+  firetrack::test::WriteFile(run / "metrics.json", m.dump(2));
+  const RunOutcome o = Run("replay " + run.string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_EQ(o.output.find("firetrack: error: " + (run / "metrics.json").string() +
+                          ": key 'fire_digest': is fnv1a64:0123456789abcdef, but scenario 'train-1' builds fire "),
+            0u)
+      << o.output;
+  EXPECT_FALSE(fs::exists(run / "replay.html"));
+}
+
+// With the digests equal the fire is the run's: a coverage_final that is not the trajectory's
+// FC over it was edited (or the trajectory was), and the message says that, not "another
+// scenario".
+TEST_F(ReplayCliTest, AnEditedCoverageFinalIsSaidToBeAChangedFileNotAnotherScenario) {
+  const fs::path run = Simulate("run", "--steps 200 --uavs 4 --no-replay");
+  nlohmann::json m = ReadJson(run / "metrics.json");
+  const double fc = m["coverage_final"].get<double>();
+  m["coverage_final"] = fc / 2.0;
+  firetrack::test::WriteFile(run / "metrics.json", m.dump(2));
+  const RunOutcome o = Run("replay " + run.string());
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  // Both values: the one written (shortest round-trip, as metrics.json writes it) and FC.
+  EXPECT_EQ(o.output.find("firetrack: error: " + (run / "metrics.json").string() + ": key 'coverage_final': is " +
+                          m["coverage_final"].dump() + ", but the trajectory's FC at the last step over the run's own fire"),
+            0u)
+      << o.output;
+  const std::string agrees = "(its fire_digest agrees) is ";
+  const std::size_t at = o.output.find(agrees);
+  ASSERT_NE(at, std::string::npos) << o.output;
+  EXPECT_NEAR(std::stod(o.output.substr(at + agrees.size())), fc, 1e-9) << o.output;  // the trajectory's FC
+  EXPECT_NE(o.output.find("metrics.json or trajectory.csv was changed after the run"), std::string::npos) << o.output;
+  EXPECT_EQ(o.output.find("another scenario"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(run / "replay.html"));
+}
+
+// A run directory of a version before the digest: it still replays, and a coverage_final
+// that disagrees gets both values and a message that does not guess the cause.
+TEST_F(ReplayCliTest, WithoutAFireDigestADisagreementSaysItCannotTellTheCause) {
+  const fs::path run = Simulate("run", "--steps 200 --uavs 4 --no-replay");
+  nlohmann::json m = ReadJson(run / "metrics.json");
+  ASSERT_TRUE(m.contains("fire_digest"));
+  m.erase("fire_digest");
+  firetrack::test::WriteFile(run / "metrics.json", m.dump(2));
+  const RunOutcome ok = Run("replay " + run.string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  fs::remove(run / "replay.html");
+
+  const RunOutcome o = Run("replay " + run.string() + " --scenario test-2");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_EQ(o.output.find("firetrack: error: " + (run / "metrics.json").string() + ": key 'coverage_final': is " +
+                          m["coverage_final"].dump() +
+                          ", but the trajectory's FC at the last step over scenario 'test-2' is "),
+            0u)
+      << o.output;
+  EXPECT_NE(o.output.find("without a fire_digest"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("cannot tell whether metrics.json was edited or the run came from another scenario"),
+            std::string::npos)
+      << o.output;
+  EXPECT_NE(o.output.find("--scenario"), std::string::npos) << o.output;
   EXPECT_FALSE(fs::exists(run / "replay.html"));
 }
 
