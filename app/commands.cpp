@@ -164,11 +164,18 @@ CLI::App* AddSensitivityCommand(CLI::App& app, workflow::SensitivityRequest& o) 
 }
 
 CLI::App* AddReplayCommand(CLI::App& app, workflow::ReplayRequest& o) {
-  CLI::App* cmd = app.add_subcommand("replay", "Rebuild replay.html from a run directory (metrics.json, trajectory.csv)");
-  cmd->add_option("RUN_DIR", o.run_dir, "Directory written by firetrack simulate")->required()->check(NonEmpty());
-  cmd->add_option("--scenario", o.scenario, "The run's scenario, name or YAML file (default: the one metrics.json names)")->check(NonEmpty());
+  CLI::App* cmd = app.add_subcommand(
+      "replay", "Rebuild replay.html from a run directory (metrics.json, trajectory.csv), or compare several runs on one page");
+  cmd->add_option("RUN_DIR", o.run_dirs,
+                  "Directory written by firetrack simulate; two or more: one page, one time cursor, their maps side by side")
+      ->required()
+      ->check(NonEmpty());
+  cmd->add_option("--scenario", o.scenarios,
+                  "The runs' scenario, name or YAML file (default: the one each metrics.json names); once for every "
+                  "run, or once per run in order")
+      ->check(NonEmpty());
   AddReplayStrideOption(*cmd, o.stride);
-  cmd->add_option("--out", o.out, "Output file (default: RUN_DIR/replay.html)")->check(NonEmpty());
+  cmd->add_option("--out", o.out, "Output file (default: RUN_DIR/replay.html; required for a comparison)")->check(NonEmpty());
   return cmd;
 }
 

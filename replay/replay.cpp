@@ -102,24 +102,117 @@ double CoverageAt(const ReplaySource& s, int k, std::vector<core::UavState>& uav
   return sim::MeasureCoverage(s.history.Boundary(k), uavs).weighted();
 }
 
-// Every array's base64 bytes but the boundary's.
-std::size_t FixedDataBytes(const ReplaySource& s) {
-  const sim::RunMetrics& m = s.metrics;
-  const std::size_t cells = s.history.first_burn_step().size();
-  const std::size_t rows = static_cast<std::size_t>(m.steps) * static_cast<std::size_t>(m.uav_count);
-  const std::size_t steps = static_cast<std::size_t>(m.steps);
-  const std::size_t per_row_floats = 3 + 2 + (Tilted(s) ? 1 : 0) + 2;  // p, speeds, tilt, power, soc
-  return 2 * Base64Bytes(4 * cells)                                    // first burn, final value
-         + Base64Bytes(12 * static_cast<std::size_t>(m.uav_count)) + per_row_floats * Base64Bytes(4 * rows) +
-         3 * Base64Bytes(4 * steps);
+// ---------------------------------------------------------------- quantised series
+// A Uint16 code per value: value = offset + scale x code for codes 0 .. 65534, one offset and
+// scale per component (the data's own range), 65535 for a value that is not finite. The
+// error is at most scale / 2: 1.5 cm on a 2 km axis (docs/replay.md, "Quantisation").
+constexpr std::uint16_t kQuantNotFinite = 65535;
+constexpr double kQuantLevels = 65534.0;
+
+std::size_t QuantisedBytes(std::size_t values) { return Base64Bytes(2 * values); }
+
+// The values are first rounded to Float32: a value read back from trajectory.csv through a
+// unit conversion (tilt_deg -> rad -> deg) may differ from the one simulate had in its last
+// bit, and the page must be the same either way (replay RUN_DIR rebuilds it byte for byte).
+nlohmann::ordered_json Quantised(std::vector<double> v, int width) {
+  for (double& x : v) x = static_cast<double>(static_cast<float>(x));
+  const std::size_t w = static_cast<std::size_t>(width);
+  std::vector<double> lo(w, std::numeric_limits<double>::infinity()), hi(w, -std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) continue;
+    lo[i % w] = std::min(lo[i % w], v[i]);
+    hi[i % w] = std::max(hi[i % w], v[i]);
+  }
+  std::vector<double> scale(w, 0.0);
+  for (std::size_t c = 0; c < w; ++c) {
+    if (!(lo[c] <= hi[c])) lo[c] = hi[c] = 0.0;  // nothing finite
+    scale[c] = (hi[c] - lo[c]) / kQuantLevels;
+  }
+  std::vector<std::uint16_t> codes(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::size_t c = i % w;
+    codes[i] = !std::isfinite(v[i]) ? kQuantNotFinite
+               : scale[c] > 0.0    ? static_cast<std::uint16_t>(std::lround(std::min(kQuantLevels, (v[i] - lo[c]) / scale[c])))
+                                   : 0;
+  }
+  nlohmann::ordered_json j;
+  j["width"] = width;
+  j["offset"] = lo;
+  j["scale"] = scale;
+  j["u16"] = Base64(codes);
+  return j;
 }
 
-// One Float32 value per trajectory row.
+// The rows the series keep: every `stride`-th step (k = 0, stride, ...), all UAVs.
 template <class F>
-std::vector<float> PerRow(std::span<const sim::TrajectorySample> rows, F&& f) {
-  std::vector<float> out(rows.size());
-  for (std::size_t r = 0; r < rows.size(); ++r) out[r] = static_cast<float>(f(rows[r]));
+std::vector<double> SeriesRows(const ReplaySource& s, int stride, int width, F&& f) {
+  const std::size_t n = static_cast<std::size_t>(s.metrics.uav_count);
+  std::vector<double> out;
+  out.reserve(((static_cast<std::size_t>(s.metrics.steps) + static_cast<std::size_t>(stride) - 1) / static_cast<std::size_t>(stride)) * n * static_cast<std::size_t>(width));
+  for (int k = 0; k < s.metrics.steps; k += stride) {
+    for (std::size_t i = 0; i < n; ++i) f(s.trajectory[static_cast<std::size_t>(k) * n + i], out);
+  }
   return out;
+}
+
+void PushVec(std::vector<double>& out, const core::Vec3& v) { out.insert(out.end(), {v.x(), v.y(), v.z()}); }
+
+// The velocity equals the setpoint on every row (a kinematic fleet): the page is told so and
+// keeps one of them.
+bool VelocityIsSetpoint(const ReplaySource& s) {
+  return std::all_of(s.trajectory.begin(), s.trajectory.end(), [](const sim::TrajectorySample& t) { return t.v_WB == t.v_sp_W; });
+}
+// The shaped setpoint equals the raw one on every row (no setpoint shaping): kept once.
+bool ShapedIsRaw(const ReplaySource& s) {
+  return !s.shaped_recorded ||
+         std::all_of(s.trajectory.begin(), s.trajectory.end(), [](const sim::TrajectorySample& t) { return t.v_shaped_W == t.v_sp_W; });
+}
+
+// The per-row series other than positions: their component counts.
+int SeriesWidth(const ReplaySource& s) {
+  return 3 /* sp */ + (VelocityIsSetpoint(s) ? 0 : 3) + (ShapedIsRaw(s) ? 0 : 3) + (Tilted(s) ? 1 : 0) + 2 /* power, soc */;
+}
+
+std::size_t SeriesRowsKept(const ReplaySource& s, int stride) {
+  return static_cast<std::size_t>((s.metrics.steps + stride - 1) / stride) * static_cast<std::size_t>(s.metrics.uav_count);
+}
+
+// A run's base64 bytes but the fire's (grid and boundary) at series stride `stride`; the
+// quantised arrays are sized per array, as the page holds them.
+std::size_t RunDataBytes(const ReplaySource& s, int stride, int width) {
+  const sim::RunMetrics& m = s.metrics;
+  const std::size_t rows = static_cast<std::size_t>(m.steps) * static_cast<std::size_t>(m.uav_count);
+  const std::size_t kept = SeriesRowsKept(s, stride);
+  std::size_t bytes = Base64Bytes(12 * static_cast<std::size_t>(m.uav_count)) + QuantisedBytes(3 * rows) +
+                      3 * Base64Bytes(4 * static_cast<std::size_t>(m.steps));
+  // Vectors as one array of 3, scalars one each.
+  const int vectors = (width - (Tilted(s) ? 1 : 0) - 2) / 3;
+  bytes += static_cast<std::size_t>(vectors) * QuantisedBytes(3 * kept);
+  bytes += static_cast<std::size_t>(width - 3 * vectors) * QuantisedBytes(kept);
+  return bytes;
+}
+
+std::size_t GridBytes(const ReplaySource& s) { return 2 * Base64Bytes(4 * s.history.first_burn_step().size()); }
+
+// Runs of one fire share its grid and boundary: fire f of the page is the first run with it.
+bool SameFire(const ReplaySource& a, const ReplaySource& b) {
+  if (&a.history == &b.history && a.metrics.steps == b.metrics.steps) return true;
+  const fire::FireInfluenceMap& ma = a.history.final_map();
+  const fire::FireInfluenceMap& mb = b.history.final_map();
+  return a.metrics.steps == b.metrics.steps && ma.nx() == mb.nx() && ma.ny() == mb.ny() && ma.cell_m() == mb.cell_m() &&
+         a.history.first_burn_step() == b.history.first_burn_step() && ma.values() == mb.values();
+}
+
+std::vector<std::size_t> FireOfRun(std::span<const ReplaySource> runs, std::vector<std::size_t>& fire_runs) {
+  std::vector<std::size_t> fire_of(runs.size());
+  fire_runs.clear();
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    std::size_t f = 0;
+    while (f < fire_runs.size() && !SameFire(runs[fire_runs[f]], runs[r])) ++f;
+    if (f == fire_runs.size()) fire_runs.push_back(r);
+    fire_of[r] = f;
+  }
+  return fire_of;
 }
 
 nlohmann::ordered_json GridJson(const ReplaySource& s) {
@@ -192,26 +285,43 @@ nlohmann::ordered_json BoundaryJson(const ReplaySource& s, int stride) {
   return b;
 }
 
-nlohmann::ordered_json UavJson(const ReplaySource& s) {
+nlohmann::ordered_json FireJson(const ReplaySource& s, int stride) {
+  nlohmann::ordered_json f;
+  f["scenario"] = core::EscapeInvalidUtf8(s.scenario.name);
+  f["steps"] = s.metrics.steps;
+  f["aoi"] = {{"width_m", s.scenario.aoi.size_x_m}, {"height_m", s.scenario.aoi.size_y_m}};
+  f["grid"] = GridJson(s);
+  f["boundary"] = BoundaryJson(s, stride);
+  return f;
+}
+
+nlohmann::ordered_json UavJson(const ReplaySource& s, int stride) {
   const std::span<const sim::TrajectorySample> rows = s.trajectory;
-  std::vector<float> start, p(3 * rows.size());
+  std::vector<float> start;
   for (const core::UavState& u : sim::DeployFleet(s.scenario)) {
     for (int a = 0; a < 3; ++a) start.push_back(static_cast<float>(u.p_WB[a]));
   }
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (int a = 0; a < 3; ++a) p[3 * r + a] = static_cast<float>(rows[r].p_WB[a]);
-  }
+  std::vector<double> p;
+  p.reserve(3 * rows.size());
+  for (const sim::TrajectorySample& t : rows) PushVec(p, t.p_WB);
+  const auto vec = [&](core::Vec3 sim::TrajectorySample::*field) {
+    return Quantised(SeriesRows(s, stride, 3, [&](const sim::TrajectorySample& t, std::vector<double>& o) { PushVec(o, t.*field); }), 3);
+  };
+  const auto scalar = [&](auto&& f) {
+    return Quantised(SeriesRows(s, stride, 1, [&](const sim::TrajectorySample& t, std::vector<double>& o) { o.push_back(f(t)); }), 1);
+  };
   constexpr double kDegPerRad = 180.0 / std::numbers::pi;
   nlohmann::ordered_json u;
   u["start"] = Base64(start);
-  u["p"] = Base64(p);
-  u["speed_mps"] = Base64(PerRow(rows, [](const sim::TrajectorySample& t) { return t.v_WB.norm(); }));
-  u["speed_sp_mps"] = Base64(PerRow(rows, [](const sim::TrajectorySample& t) { return t.v_sp_W.norm(); }));
-  u["tilt_deg"] = Tilted(s)
-                      ? nlohmann::ordered_json(Base64(PerRow(rows, [&](const sim::TrajectorySample& t) { return t.tilt_rad * kDegPerRad; })))
-                      : nlohmann::ordered_json();
-  u["power_w"] = Base64(PerRow(rows, [](const sim::TrajectorySample& t) { return t.power_w; }));
-  u["soc"] = Base64(PerRow(rows, [](const sim::TrajectorySample& t) { return t.soc; }));
+  u["p"] = Quantised(std::move(p), 3);
+  u["series_stride"] = stride;
+  u["v"] = VelocityIsSetpoint(s) ? nlohmann::ordered_json() : vec(&sim::TrajectorySample::v_WB);
+  u["sp"] = vec(&sim::TrajectorySample::v_sp_W);
+  u["shaped"] = ShapedIsRaw(s) ? nlohmann::ordered_json() : vec(&sim::TrajectorySample::v_shaped_W);
+  u["tilt_deg"] = Tilted(s) ? scalar([&](const sim::TrajectorySample& t) { return t.tilt_rad * kDegPerRad; })
+                            : nlohmann::ordered_json();
+  u["power_w"] = scalar([](const sim::TrajectorySample& t) { return t.power_w; });
+  u["soc"] = scalar([](const sim::TrajectorySample& t) { return t.soc; });
   nlohmann::ordered_json crashed = nlohmann::ordered_json::array();
   for (const sim::UavSummary& summary : s.metrics.per_uav) crashed.push_back(summary.crashed_step >= 0 ? summary.crashed_step + 1 : -1);
   u["crashed_step"] = std::move(crashed);
@@ -244,25 +354,44 @@ nlohmann::ordered_json SeriesJson(const ReplaySource& s) {
   return j;
 }
 
-nlohmann::ordered_json ReplayJson(const ReplaySource& s, int stride) {
+std::string RunName(const ReplaySource& s) { return core::EscapeInvalidUtf8(s.name.empty() ? s.metrics.scenario : s.name); }
+
+nlohmann::ordered_json RunJson(const ReplaySource& s, std::size_t fire, int series_stride) {
   const sim::RunMetrics& m = s.metrics;
   nlohmann::ordered_json j;
-  j["format"] = 1;
-  j["title"] = core::EscapeInvalidUtf8(m.scenario);
+  j["name"] = RunName(s);
   j["scenario"] = core::EscapeInvalidUtf8(m.scenario);
+  j["fire"] = fire;
   j["steps"] = m.steps;
   j["dt_s"] = m.dt_s;
   j["uav_count"] = m.uav_count;
   j["dynamics"] = sim::DynamicsName(m.dynamics);
   j["energy_model"] = sim::EnergyModelName(m.energy_model);
+  j["field_mode"] = sim::FieldModeName(m.field_mode);
+  j["gains"] = core::EscapeInvalidUtf8(s.gains);
   if (m.dynamics == sim::Dynamics::kRigidBody) j["airframe"] = core::EscapeInvalidUtf8(m.airframe);
-  j["aoi"] = {{"width_m", s.scenario.aoi.size_x_m}, {"height_m", s.scenario.aoi.size_y_m}};
-  j["grid"] = GridJson(s);
-  j["boundary"] = BoundaryJson(s, stride);
-  j["uav"] = UavJson(s);
+  j["max_speed_mps"] = s.scenario.control.max_speed_mps;
+  j["uav"] = UavJson(s, series_stride);
   j["series"] = SeriesJson(s);
   j["summary"] = {{"coverage_final", m.coverage_final}, {"coverage_mean", m.coverage_mean},
                   {"energy_remaining", m.energy_remaining}, {"collisions", m.collisions}, {"crashed", m.crashed}};
+  return j;
+}
+
+nlohmann::ordered_json PageJson(std::span<const ReplaySource> runs, PageStrides strides) {
+  std::vector<std::size_t> fire_runs;
+  const std::vector<std::size_t> fire_of = FireOfRun(runs, fire_runs);
+  std::string title;
+  for (std::size_t r = 0; r < runs.size(); ++r) title.append(r ? " vs " : "").append(RunName(runs[r]));
+  nlohmann::ordered_json j;
+  j["format"] = 2;
+  j["title"] = title;
+  nlohmann::ordered_json fires = nlohmann::ordered_json::array();
+  for (const std::size_t r : fire_runs) fires.push_back(FireJson(runs[r], strides.boundary));
+  j["fires"] = std::move(fires);
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (std::size_t r = 0; r < runs.size(); ++r) list.push_back(RunJson(runs[r], fire_of[r], strides.series));
+  j["runs"] = std::move(list);
   return j;
 }
 
@@ -347,34 +476,112 @@ std::size_t ReplayBoundaryBytes(const ReplaySource& s, int stride) {
   return Base64Bytes(4 * frames.size()) + Base64Bytes(4 * encoded.counts.size()) + Base64Bytes(4 * encoded.cells.size());
 }
 
-std::size_t ReplayDataBytes(const ReplaySource& s, int stride) { return FixedDataBytes(s) + ReplayBoundaryBytes(s, stride); }
+std::size_t ReplayDataBytes(std::span<const ReplaySource> runs, PageStrides strides) {
+  std::vector<std::size_t> fire_runs;
+  FireOfRun(runs, fire_runs);
+  std::size_t bytes = 0;
+  for (const std::size_t r : fire_runs) bytes += GridBytes(runs[r]) + ReplayBoundaryBytes(runs[r], strides.boundary);
+  for (const ReplaySource& s : runs) bytes += RunDataBytes(s, strides.series, SeriesWidth(s));
+  return bytes;
+}
 
-int AutomaticReplayStride(const ReplaySource& s) {
-  const std::size_t fixed = FixedDataBytes(s);
-  for (int stride = 1; stride < s.metrics.steps; ++stride) {
-    const std::size_t boundary = ReplayBoundaryBytes(s, stride);  // encodes the boundary: once per stride
-    if (fixed + boundary <= kReplayDataBudgetBytes || boundary <= kReplayBoundaryFloorBytes) return stride;
+std::size_t ReplayDataBytes(const ReplaySource& s, int stride) {
+  return ReplayDataBytes(std::span<const ReplaySource>(&s, 1), PageStrides{stride, 1});
+}
+
+PageStrides AutomaticStrides(std::span<const ReplaySource> runs, int boundary_stride) {
+  if (runs.empty()) throw std::invalid_argument("replay: a page needs at least one run");
+  for (const ReplaySource& s : runs) CheckSource(s);
+  std::vector<std::size_t> fire_runs;
+  FireOfRun(runs, fire_runs);
+  int longest = 1;
+  std::size_t fixed = 0;  // the grids and every run at series stride 1
+  std::vector<int> widths;
+  for (const ReplaySource& s : runs) {
+    longest = std::max(longest, s.metrics.steps);
+    widths.push_back(SeriesWidth(s));
+    fixed += RunDataBytes(s, 1, widths.back());
   }
-  return std::max(1, s.metrics.steps);
+  for (const std::size_t r : fire_runs) fixed += GridBytes(runs[r]);
+  const auto boundary_bytes = [&](int stride) {
+    std::size_t b = 0;
+    for (const std::size_t r : fire_runs) b += ReplayBoundaryBytes(runs[r], stride);  // encodes: once per stride
+    return b;
+  };
+  PageStrides strides{boundary_stride > 0 ? boundary_stride : 1, 1};
+  std::size_t boundary = boundary_bytes(strides.boundary);
+  if (boundary_stride <= 0) {
+    while (strides.boundary < longest && fixed + boundary > kReplayDataBudgetBytes && boundary > kReplayBoundaryFloorBytes) {
+      boundary = boundary_bytes(++strides.boundary);
+    }
+  }
+  const auto total = [&](int series) {
+    std::size_t b = boundary;
+    for (const std::size_t r : fire_runs) b += GridBytes(runs[r]);
+    for (std::size_t r = 0; r < runs.size(); ++r) b += RunDataBytes(runs[r], series, widths[r]);
+    return b;
+  };
+  const int most = std::min(longest, kReplayMaxSeriesStride);
+  while (strides.series < most && total(strides.series) > kReplayFastDataBytes) ++strides.series;
+  return strides;
+}
+
+int AutomaticReplayStride(const ReplaySource& s) { return AutomaticStrides(std::span<const ReplaySource>(&s, 1)).boundary; }
+
+PageStrides ReplayPageStrides(std::span<const ReplaySource> runs, int boundary_stride) {
+  if (boundary_stride < 0) throw std::invalid_argument("replay: the boundary stride must be >= 0 (0: automatic)");
+  return AutomaticStrides(runs, boundary_stride);
 }
 
 std::span<const std::string_view> ReplayScriptParts() { return kScriptParts; }
 
-std::string ReplayHtml(const ReplaySource& source, int stride) {
-  CheckSource(source);
-  if (stride < 0) throw std::invalid_argument("replay: the boundary stride must be >= 0 (0: automatic)");
-  if (stride == 0) stride = AutomaticReplayStride(source);
+std::string ReplayHtml(std::span<const ReplaySource> runs, int boundary_stride) {
+  const PageStrides strides = ReplayPageStrides(runs, boundary_stride);
   std::string page(Viewer("replay.html"));
   ReplaceMarkerLine(page, "<!--@FIRETRACK_STYLE@-->", "<style>\n" + std::string(Viewer("replay.css")) + "</style>");
-  ReplaceMarkerLine(page, "<!--@FIRETRACK_DATA@-->", DataElements(ScriptSafe(ReplayJson(source, stride).dump())));
+  ReplaceMarkerLine(page, "<!--@FIRETRACK_DATA@-->", DataElements(ScriptSafe(PageJson(runs, strides).dump())));
   std::string script = "<script>\n(function () {\n'use strict';\n";
   for (const std::string_view part : kScriptParts) script += Viewer(part);
   ReplaceMarkerLine(page, "<!--@FIRETRACK_SCRIPT@-->", script + "})();\n</script>");
   return page;
 }
 
-void WriteReplay(const std::filesystem::path& path, const ReplaySource& source, int stride) {
-  output::WriteFileAtomic(path, ReplayHtml(source, stride));
+std::string ReplayHtml(const ReplaySource& source, int boundary_stride) {
+  return ReplayHtml(std::span<const ReplaySource>(&source, 1), boundary_stride);
+}
+
+void WriteReplay(const std::filesystem::path& path, std::span<const ReplaySource> runs, int boundary_stride) {
+  output::WriteFileAtomic(path, ReplayHtml(runs, boundary_stride));
+}
+
+void WriteReplay(const std::filesystem::path& path, const ReplaySource& source, int boundary_stride) {
+  WriteReplay(path, std::span<const ReplaySource>(&source, 1), boundary_stride);
+}
+
+std::vector<std::string> DistinctRunNames(std::span<const std::filesystem::path> dirs) {
+  std::vector<std::vector<std::string>> parts;
+  std::size_t deepest = 1;
+  for (const std::filesystem::path& d : dirs) {
+    std::vector<std::string> p;
+    for (const std::filesystem::path& c : d.lexically_normal()) {
+      if (!c.empty() && c != "/" && c != ".") p.push_back(c.string());
+    }
+    if (p.empty()) p.push_back(d.string());
+    deepest = std::max(deepest, p.size());
+    parts.push_back(std::move(p));
+  }
+  const auto tail = [](const std::vector<std::string>& p, std::size_t count) {
+    std::string name;
+    for (std::size_t i = p.size() - std::min(count, p.size()); i < p.size(); ++i) name.append(name.empty() ? "" : "/").append(p[i]);
+    return name;
+  };
+  for (std::size_t count = 1;; ++count) {
+    std::vector<std::string> names;
+    for (const std::vector<std::string>& p : parts) names.push_back(tail(p, count));
+    std::vector<std::string> sorted = names;
+    std::sort(sorted.begin(), sorted.end());
+    if (count >= deepest || std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) return names;
+  }
 }
 
 }  // namespace firetrack::replay

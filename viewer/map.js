@@ -1,13 +1,14 @@
-// firetrack replay viewer, part 2 of 4: the burnt-area raster and the map canvas (fire,
-// boundary, coverage circles, tracks, UAVs; zoom and pan). See data.js for how the parts
+// firetrack replay viewer, part 2: the burnt-area raster and the map canvases (fire,
+// boundary with its uncovered points, coverage circles, tracks, UAVs, the picked UAV's
+// velocity and setpoints; zoom and pan shared by every map). See data.js for how the parts
 // are put together.
 
 // ---------------------------------------------------------------- burnt-area raster
 // One nx x ny image (row 0 = north) rebuilt per step from per-cell first-burn steps and
 // colours precomputed in image order: pixel = colour if first_burn <= K else transparent.
 class BurntLayer {
-  constructor(run) {
-    const {nx, ny, fim, firstBurn} = run;
+  constructor(fire) {
+    const {nx, ny, fim, firstBurn} = fire;
     this.canvas = document.createElement('canvas');
     this.canvas.width = Math.max(1, nx);
     this.canvas.height = Math.max(1, ny);
@@ -53,18 +54,36 @@ class BurntLayer {
 }
 
 // ---------------------------------------------------------------- map
+// The view every map shares: zoom (relative to the fit of the AOI) and the world point at
+// the plot's centre [m], so that maps side by side stay aligned.
+class MapViewState {
+  constructor(width, height) { this.width = width; this.height = height; this.reset(); }
+  reset() { this.zoom = 1; this.cx = this.width / 2; this.cy = this.height / 2; }
+}
+
+const kVectorPx = 60;  // a vector of the run's maximum speed is this long [CSS px]
+const kVectors = [     // the picked UAV's vectors: velocity flown, raw and shaped setpoints
+  {key: 'v', colour: 'rgb(0,85,0)', width: 2.6, dash: []},
+  {key: 'sp', colour: 'rgb(232,120,20)', width: 2.2, dash: [5, 3]},
+  {key: 'shaped', colour: 'rgb(150,60,200)', width: 2.2, dash: [2, 2]},
+];
+
 class MapView {
-  constructor(canvas, run, state) {
+  // Draws `run`'s fire and UAVs; in overlay mode (state.overlay) also the UAVs of `others`
+  // (runs of the same fire), each in its run's colour.
+  constructor(canvas, run, others, state, view) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
     this.run = run;
+    this.fire = run.fire;
+    this.others = others;
     this.state = state;
-    this.burnt = new BurntLayer(run);
+    this.view = view;
+    this.burnt = new BurntLayer(run.fire);
     this.dpr = 1;
-    this.zoom = 1;
-    this.cx = run.width / 2;   // world point at the plot centre [m]
-    this.cy = run.height / 2;
     this.pos = new Float32Array(3);
+    this.vec = new Float64Array(3);
+    this.uncovered = {cells: new Set(), total: 0, K: -1};
     this.resize();
   }
   resize() {
@@ -75,48 +94,60 @@ class MapView {
     if (changed) { this.canvas.width = w; this.canvas.height = h; this.dpr = dpr; }
     const m = kMargin;
     this.plot = {x0: m.left * dpr, y0: m.top * dpr, x1: w - m.right * dpr, y1: h - m.bottom * dpr};
-    const pw = Math.max(1, this.plot.x1 - this.plot.x0), ph = Math.max(1, this.plot.y1 - this.plot.y0);
-    this.fitPpm = Math.min(pw / this.run.width, ph / this.run.height);
     this.updateTransform();
     return changed;
   }
   updateTransform() {
-    this.ppm = this.fitPpm * this.zoom;
+    const pw = Math.max(1, this.plot.x1 - this.plot.x0), ph = Math.max(1, this.plot.y1 - this.plot.y0);
+    this.ppm = Math.min(pw / this.view.width, ph / this.view.height) * this.view.zoom;
     const pcx = (this.plot.x0 + this.plot.x1) / 2, pcy = (this.plot.y0 + this.plot.y1) / 2;
-    this.ox = pcx - this.cx * this.ppm;
-    this.oy = pcy + this.cy * this.ppm;
+    this.ox = pcx - this.view.cx * this.ppm;
+    this.oy = pcy + this.view.cy * this.ppm;
   }
   // World [m] -> canvas backing-store pixels (y up in the world is up on screen).
   toCanvas(x, y) { return {x: this.ox + x * this.ppm, y: this.oy - y * this.ppm}; }
   toWorld(px, py) { return {x: (px - this.ox) / this.ppm, y: (this.oy - py) / this.ppm}; }
-  resetView() { this.zoom = 1; this.cx = this.run.width / 2; this.cy = this.run.height / 2; this.updateTransform(); }
   zoomAbout(px, py, factor) {
-    const w = this.toWorld(px, py);
-    this.zoom = Math.min(kZoomMax, Math.max(kZoomMin, this.zoom * factor));
-    this.ppm = this.fitPpm * this.zoom;
+    const w = this.toWorld(px, py), v = this.view;
+    v.zoom = Math.min(kZoomMax, Math.max(kZoomMin, v.zoom * factor));
+    const pw = Math.max(1, this.plot.x1 - this.plot.x0), ph = Math.max(1, this.plot.y1 - this.plot.y0);
+    const ppm = Math.min(pw / v.width, ph / v.height) * v.zoom;
     const pcx = (this.plot.x0 + this.plot.x1) / 2, pcy = (this.plot.y0 + this.plot.y1) / 2;
-    this.cx = w.x - (px - pcx) / this.ppm;
-    this.cy = w.y + (py - pcy) / this.ppm;
-    this.updateTransform();
+    v.cx = w.x - (px - pcx) / ppm;
+    v.cy = w.y + (py - pcy) / ppm;
   }
-  panBy(dx, dy) { this.cx -= dx / this.ppm; this.cy += dy / this.ppm; this.updateTransform(); }
+  panBy(dx, dy) { this.view.cx -= dx / this.ppm; this.view.cy += dy / this.ppm; }
+  drawnRuns() { return this.state.overlay ? [this.run].concat(this.others) : [this.run]; }
 
   // The UAV nearest to canvas point (px, py) within maxPx, or -1.
   uavNear(px, py, maxPx) {
     let best = -1, bestD = maxPx;
-    for (let u = 0; u < this.run.n; ++u) {
-      positionAt(this.run, u, this.state.step, this.pos);
-      const c = this.toCanvas(this.pos[0], this.pos[1]);
-      const d = Math.hypot(c.x - px, c.y - py);
-      if (d <= bestD) { bestD = d; best = u; }
+    for (const run of this.drawnRuns()) {
+      for (let u = 0; u < run.n; ++u) {
+        positionAt(run, u, this.state.shown, this.pos);
+        const c = this.toCanvas(this.pos[0], this.pos[1]);
+        const d = Math.hypot(c.x - px, c.y - py);
+        if (d <= bestD) { bestD = d; best = u; }
+      }
     }
     return best;
   }
 
+  // The boundary cells not covered at step K by this map's run (cached per step).
+  uncoveredAt(K) {
+    if (this.uncovered.K !== K) {
+      const u = uncoveredCells(this.run, K);
+      this.uncovered = {cells: u.cells, total: u.total, K: K};
+    }
+    return this.uncovered;
+  }
+
   draw() {
-    const {ctx, run, state, dpr, plot} = this;
-    const K = state.step, L = state.layers;
+    this.updateTransform();
+    const {ctx, fire, state, dpr, plot} = this;
+    const K = state.shown, L = state.layers;
     const W = this.canvas.width, H = this.canvas.height;
+    const runs = this.drawnRuns(), multi = runs.length > 1;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.fillStyle = kColour.background;
     ctx.fillRect(0, 0, W, H);
@@ -126,36 +157,38 @@ class MapView {
     ctx.clip();
     ctx.fillStyle = kColour.outside;
     ctx.fillRect(plot.x0, plot.y0, plot.x1 - plot.x0, plot.y1 - plot.y0);
-    const a0 = this.toCanvas(0, run.height), a1 = this.toCanvas(run.width, 0);
+    const a0 = this.toCanvas(0, fire.height), a1 = this.toCanvas(fire.width, 0);
     ctx.fillStyle = kColour.background;
     ctx.fillRect(a0.x, a0.y, a1.x - a0.x, a1.y - a0.y);
     const tick = this.tickStep();
     this.drawGrid(tick, a0, a1);
 
-    const pos = this.pos;
     // Coverage discs under the burnt cells (they tint only unburnt ground), as final.png.
     if (L.circles) {
       ctx.fillStyle = kColour.coverageFill;
       ctx.beginPath();
-      for (let u = 0; u < run.n; ++u) this.coveragePath(u, K);
+      for (const run of runs) for (let u = 0; u < run.n; ++u) this.coveragePath(run, u, K);
       ctx.fill();
     }
     if (L.burnt && K > 0) {
       this.burnt.update(K);
       ctx.imageSmoothingEnabled = false;
-      const g0 = this.toCanvas(0, run.ny * run.cell), g1 = this.toCanvas(run.nx * run.cell, 0);
+      const g0 = this.toCanvas(0, fire.ny * fire.cell), g1 = this.toCanvas(fire.nx * fire.cell, 0);
       ctx.drawImage(this.burnt.canvas, g0.x, g0.y, g1.x - g0.x, g1.y - g0.y);
     }
-    if (L.tracks) this.drawTracks(K);
+    if (L.tracks) for (const run of runs) this.drawTracks(run, K, multi ? run.colour : null);
     if (L.circles) {
-      ctx.strokeStyle = kColour.coverageStroke;
       ctx.lineWidth = 1.5 * dpr;
-      ctx.beginPath();
-      for (let u = 0; u < run.n; ++u) this.coveragePath(u, K);
-      ctx.stroke();
+      for (const run of runs) {
+        ctx.strokeStyle = multi ? run.colour : kColour.coverageStroke;
+        ctx.beginPath();
+        for (let u = 0; u < run.n; ++u) this.coveragePath(run, u, K);
+        ctx.stroke();
+      }
     }
-    if (L.boundary) this.drawBoundary(K);
-    if (L.uavs) this.drawUavs(K);
+    if (L.boundary) this.drawBoundary(K, L.uncovered && !multi);
+    if (L.uavs) for (const run of runs) this.drawUavs(run, K, multi ? run.colour : null);
+    if (L.vectors && state.picked >= 0) for (const run of runs) this.drawVectors(run, state.picked, K);
     ctx.restore();
 
     // Frames: the plot's edge light, the AOI's dark; then ticks and labels.
@@ -181,15 +214,15 @@ class MapView {
   }
 
   drawGrid(tick, a0, a1) {
-    const {ctx, run} = this;
+    const {ctx, fire} = this;
     ctx.strokeStyle = kColour.grid;
     ctx.lineWidth = 1 * this.dpr;
     ctx.beginPath();
-    for (let x = tick; x < run.width; x += tick) {
+    for (let x = tick; x < fire.width; x += tick) {
       const px = Math.round(this.ox + x * this.ppm) + 0.5;
       ctx.moveTo(px, a0.y); ctx.lineTo(px, a1.y);
     }
-    for (let y = tick; y < run.height; y += tick) {
+    for (let y = tick; y < fire.height; y += tick) {
       const py = Math.round(this.oy - y * this.ppm) + 0.5;
       ctx.moveTo(a0.x, py); ctx.lineTo(a1.x, py);
     }
@@ -199,7 +232,7 @@ class MapView {
   // Tick numbers [m] along the AOI's left and bottom edges (the plot's, when those are
   // out of view).
   drawAxes(tick, a0, a1) {
-    const {ctx, run, dpr, plot} = this;
+    const {ctx, fire, dpr, plot} = this;
     const left = Math.min(plot.x1, Math.max(plot.x0, a0.x));
     const bottom = Math.max(plot.y0, Math.min(plot.y1, a1.y));
     ctx.fillStyle = kColour.axisText;
@@ -210,13 +243,13 @@ class MapView {
     const w0 = this.toWorld(plot.x0, plot.y1), w1 = this.toWorld(plot.x1, plot.y0);
     ctx.textAlign = 'center'; ctx.textBaseline = 'top';
     ctx.beginPath();
-    for (let x = Math.max(0, Math.ceil(w0.x / tick) * tick); x <= Math.min(run.width, w1.x) + 1e-9; x += tick) {
+    for (let x = Math.max(0, Math.ceil(w0.x / tick) * tick); x <= Math.min(fire.width, w1.x) + 1e-9; x += tick) {
       const px = Math.round(this.ox + x * this.ppm) + 0.5;
       ctx.moveTo(px, bottom); ctx.lineTo(px, bottom + 4 * dpr);
       ctx.fillText(label(x), px, bottom + 6 * dpr);
     }
     ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-    for (let y = Math.max(0, Math.ceil(w0.y / tick) * tick); y <= Math.min(run.height, w1.y) + 1e-9; y += tick) {
+    for (let y = Math.max(0, Math.ceil(w0.y / tick) * tick); y <= Math.min(fire.height, w1.y) + 1e-9; y += tick) {
       const py = Math.round(this.oy - y * this.ppm) + 0.5;
       ctx.moveTo(left, py); ctx.lineTo(left - 4 * dpr, py);
       ctx.fillText(label(y), left - 6 * dpr, py);
@@ -234,9 +267,9 @@ class MapView {
     ctx.restore();
   }
 
-  coveragePath(u, K) {
-    if (isDown(this.run, u, K)) return;
-    const p = positionAt(this.run, u, K, this.pos);
+  coveragePath(run, u, K) {
+    if (isDown(run, u, K)) return;
+    const p = positionAt(run, u, K, this.pos);
     const r = p[2] * this.ppm;  // coverage radius = altitude
     if (!(r > 0) || !Number.isFinite(p[0]) || !Number.isFinite(p[1])) return;
     const c = this.toCanvas(p[0], p[1]);
@@ -244,13 +277,14 @@ class MapView {
     this.ctx.arc(c.x, c.y, r, 0, 2 * Math.PI);
   }
 
-  drawTracks(K) {
-    const {ctx, run} = this;
+  drawTracks(run, K, colour) {
+    const {ctx} = this;
+    K = Math.min(K, run.steps);
     const first = Math.max(0, K - kTrackSteps);
     if (K <= first) return;
     ctx.lineWidth = 1.2 * this.dpr;
     ctx.lineJoin = 'round';
-    const [r, g, b] = kColour.track;
+    const [r, g, b] = colour ? [1, 3, 5].map((i) => parseInt(colour.substr(i, 2), 16)) : kColour.track;
     const p = this.pos;
     // Oldest chunk first; alpha falls linearly with the age of the chunk's newest step.
     for (let c0 = first; c0 < K; c0 += kTrackChunkSteps) {
@@ -269,29 +303,37 @@ class MapView {
     }
   }
 
-  drawBoundary(K) {
-    const {ctx, run, dpr} = this;
-    const f = frameAt(run, K);
+  // The boundary's points; those no UAV covers ringed in black when `markUncovered`.
+  drawBoundary(K, markUncovered) {
+    const {ctx, fire, dpr} = this;
+    const f = frameAt(fire, K);
     if (f < 0) return;
-    const cells = boundaryCells(run, f);
-    const scale = run.cell * this.ppm;
-    const dot = (radius) => {
+    const cells = boundaryCells(fire, f);
+    const scale = fire.cell * this.ppm;
+    const dot = (set, radius, stroke) => {
       ctx.beginPath();
-      for (const c of cells) {
-        const ix = c % run.nx, iy = (c - ix) / run.nx;
+      for (const c of set) {
+        const ix = c % fire.nx, iy = (c - ix) / fire.nx;
         const x = this.ox + (ix + 0.5) * scale, y = this.oy - (iy + 0.5) * scale;
         ctx.moveTo(x + radius, y);
         ctx.arc(x, y, radius, 0, 2 * Math.PI);
       }
-      ctx.fill();
+      if (stroke) ctx.stroke(); else ctx.fill();
     };
     // All halos first, so that a chain of dots reads as one outlined red line.
-    ctx.fillStyle = kColour.halo; dot(3.4 * dpr);
-    ctx.fillStyle = kColour.boundary; dot(2.4 * dpr);
+    ctx.fillStyle = kColour.halo; dot(cells, 3.4 * dpr);
+    ctx.fillStyle = kColour.boundary; dot(cells, 2.4 * dpr);
+    if (markUncovered) {
+      const un = this.uncoveredAt(K).cells;
+      if (un.size) {
+        ctx.strokeStyle = kColour.halo; ctx.lineWidth = 3.5 * dpr; dot(un, 5 * dpr, true);
+        ctx.strokeStyle = kColour.uncovered; ctx.lineWidth = 1.6 * dpr; dot(un, 5 * dpr, true);
+      }
+    }
   }
 
-  drawUavs(K) {
-    const {ctx, run, dpr, state} = this;
+  drawUavs(run, K, colour) {
+    const {ctx, dpr, state} = this;
     const p = this.pos;
     for (let u = 0; u < run.n; ++u) {
       positionAt(run, u, K, p);
@@ -305,19 +347,52 @@ class MapView {
         ctx.moveTo(c.x - h, c.y - h); ctx.lineTo(c.x + h, c.y + h);
         ctx.moveTo(c.x - h, c.y + h); ctx.lineTo(c.x + h, c.y - h);
         ctx.stroke();
-        ctx.strokeStyle = kColour.crashed; ctx.lineWidth = 2 * dpr;
+        ctx.strokeStyle = colour || kColour.crashed; ctx.lineWidth = 2 * dpr;
         ctx.stroke();
         ctx.lineCap = 'butt';
       } else {
         ctx.fillStyle = kColour.halo;
         ctx.beginPath(); ctx.arc(c.x, c.y, 4.5 * dpr, 0, 2 * Math.PI); ctx.fill();
-        ctx.fillStyle = kColour.uav;
+        ctx.fillStyle = colour || kColour.uav;
         ctx.beginPath(); ctx.arc(c.x, c.y, 3.5 * dpr, 0, 2 * Math.PI); ctx.fill();
       }
       if (u === state.picked) {
         ctx.strokeStyle = kColour.halo; ctx.lineWidth = 4 * dpr;
         ctx.beginPath(); ctx.arc(c.x, c.y, 9 * dpr, 0, 2 * Math.PI); ctx.stroke();
-        ctx.strokeStyle = kColour.picked; ctx.lineWidth = 2 * dpr;
+        ctx.strokeStyle = colour || kColour.picked; ctx.lineWidth = 2 * dpr;
+        ctx.stroke();
+      }
+    }
+  }
+
+  // The picked UAV's horizontal velocity, raw setpoint and shaped setpoint as arrows from
+  // its position, kVectorPx long at the run's maximum speed.
+  drawVectors(run, u, K) {
+    if (u >= run.n || K <= 0 || isDown(run, u, K)) return;
+    const {ctx, dpr} = this;
+    const p = positionAt(run, u, K, this.pos);
+    const c = this.toCanvas(p[0], p[1]);
+    const perMps = kVectorPx * dpr / (run.maxSpeed > 0 ? run.maxSpeed : 5);
+    // Without setpoint shaping the shaped setpoint is the raw one: drawn once.
+    const series = {v: velocitySeries(run), sp: run.sp, shaped: run.shaped};
+    for (const vector of kVectors) {
+      if (!series[vector.key]) continue;
+      const v = vectorAt(run, series[vector.key], u, K, this.vec);
+      if (!Number.isFinite(v[0]) || !Number.isFinite(v[1])) continue;
+      const x = c.x + v[0] * perMps, y = c.y - v[1] * perMps;
+      const len = Math.hypot(x - c.x, y - c.y);
+      if (len < 1) continue;
+      const ux = (x - c.x) / len, uy = (y - c.y) / len, head = Math.min(9 * dpr, 0.45 * len);
+      for (const [style, width] of [[kColour.halo, vector.width + 2.5], [vector.colour, vector.width]]) {
+        ctx.strokeStyle = style;
+        ctx.lineWidth = width * dpr;
+        ctx.setLineDash(vector.dash.map((d) => d * dpr));
+        ctx.beginPath(); ctx.moveTo(c.x, c.y); ctx.lineTo(x, y); ctx.stroke();
+        ctx.setLineDash([]);
+        ctx.beginPath();
+        ctx.moveTo(x - head * (ux - 0.5 * uy), y - head * (uy + 0.5 * ux));
+        ctx.lineTo(x, y);
+        ctx.lineTo(x - head * (ux + 0.5 * uy), y - head * (uy - 0.5 * ux));
         ctx.stroke();
       }
     }

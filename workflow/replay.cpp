@@ -22,9 +22,9 @@ namespace {
 // rounding when the scenario is the run's (both are sums of the same doubles in one order).
 constexpr double kCoverageTolerance = 1e-9;
 
-sim::Scenario RunScenario(const ReplayRequest& o, const sim::RunMetrics& m, const std::string& metrics_file) {
+sim::Scenario RunScenario(const std::string& scenario_arg, const sim::RunMetrics& m, const std::string& metrics_file) {
   sim::Scenario scenario;
-  if (o.scenario.empty()) {
+  if (scenario_arg.empty()) {
     try {
       scenario = config::ReadScenario(m.scenario);
     } catch (const core::InputError& e) {
@@ -33,7 +33,7 @@ sim::Scenario RunScenario(const ReplayRequest& o, const sim::RunMetrics& m, cons
                                                               "); pass the run's scenario file with --scenario");
     }
   } else {
-    scenario = config::ReadScenario(o.scenario);
+    scenario = config::ReadScenario(scenario_arg);
   }
   if (scenario.dt_s != m.dt_s) {
     throw core::InputError(metrics_file, 0, "dt_s", "is " + core::FormatNumber(m.dt_s) + " s, the scenario's dt_s " +
@@ -80,40 +80,74 @@ void CheckRecordedFire(const replay::RecordedRun& run, const replay::ReplaySourc
   throw core::InputError(metrics_file, 0, "coverage_final", says);
 }
 
+// The scenario given for run r of n (none, one for all, or one per run).
+std::string ScenarioOf(const ReplayRequest& o, std::size_t r) {
+  if (o.scenarios.empty()) return {};
+  return o.scenarios.size() == 1 ? o.scenarios.front() : o.scenarios.at(r);
+}
+
 }  // namespace
 
 Written Replay(const ReplayRequest& o, const ProgressSink& say) {
-  const std::filesystem::path dir(o.run_dir);
-  const std::string metrics_file = (dir / "metrics.json").string();
   const auto start = Clock::now();
+  if (o.run_dirs.empty()) throw core::InputError("", 0, "RUN_DIR", "is missing; give a run directory");
+  const bool comparison = o.run_dirs.size() > 1;
+  if (o.scenarios.size() > 1 && o.scenarios.size() != o.run_dirs.size()) {
+    throw core::InputError("", 0, "--scenario", "is given " + std::to_string(o.scenarios.size()) + " times for " +
+                                                    std::to_string(o.run_dirs.size()) + " run directories; give it once for all or once per run");
+  }
+  if (comparison && o.out.empty()) {
+    throw core::InputError("", 0, "--out", "is needed for a comparison of " + std::to_string(o.run_dirs.size()) +
+                                               " runs (say where the page goes, e.g. --out compare.html)");
+  }
   if (!o.out.empty() && !std::filesystem::path(o.out).has_filename()) {
     throw core::InputError(core::Printable(o.out), 0, "--out", "ends in '/'; give a file");
   }
-  const std::filesystem::path out = o.out.empty() ? dir / "replay.html" : std::filesystem::path(o.out);
+  const std::filesystem::path out = o.out.empty() ? std::filesystem::path(o.run_dirs.front()) / "replay.html" : std::filesystem::path(o.out);
   output::PathPlan paths;
-  paths.Input(dir / "trajectory.csv", "RUN_DIR's");
-  paths.Input(dir / "metrics.json", "RUN_DIR's");
-  if (!o.scenario.empty()) paths.Input(o.scenario, "--scenario");
+  for (const std::string& dir : o.run_dirs) {
+    paths.Input(std::filesystem::path(dir) / "trajectory.csv", "RUN_DIR's");
+    paths.Input(std::filesystem::path(dir) / "metrics.json", "RUN_DIR's");
+  }
+  for (const std::string& scenario : o.scenarios) paths.Input(scenario, "--scenario");
   paths.OutputFile(out, "--out");
   paths.Check();
-  replay::RecordedRun run = replay::ReadRecordedRun(dir);
-  const sim::RunMetrics& m = run.metrics;
+  // Every run is read and checked before anything is written.
+  std::vector<replay::RecordedRun> recorded;
+  recorded.reserve(o.run_dirs.size());
+  for (const std::string& dir : o.run_dirs) recorded.push_back(replay::ReadRecordedRun(dir));
+  std::vector<std::filesystem::path> dirs(o.run_dirs.begin(), o.run_dirs.end());
+  const std::vector<std::string> names = replay::DistinctRunNames(dirs);
   sim::RunContext context;
-  const std::size_t index = context.AddScenario(RunScenario(o, m, metrics_file));
+  std::vector<std::size_t> index;
+  for (std::size_t r = 0; r < recorded.size(); ++r) {
+    const std::string metrics_file = (dirs[r] / "metrics.json").string();
+    index.push_back(context.AddScenario(RunScenario(ScenarioOf(o, r), recorded[r].metrics, metrics_file)));
+  }
+  std::vector<replay::ReplaySource> sources;
+  for (std::size_t r = 0; r < recorded.size(); ++r) {
+    const replay::RecordedRun& run = recorded[r];
+    replay::ReplaySource source{context.scenario(index[r]), context.history(index[r]), run.metrics, run.trajectory,
+                                run.tilt_recorded, run.idealised_recorded, run.shaped_recorded};
+    source.name = comparison ? names[r] : std::string();
+    source.gains = run.gains_file;
+    CheckRecordedFire(run, source, (dirs[r] / "metrics.json").string());
+    sources.push_back(std::move(source));
+  }
   // Staged in out's directory: a refused or failed replay leaves no file and no directory.
   output::StagedOutput staged(out.has_parent_path() ? out.parent_path().string() : std::string("."), "--out");
-
-  const replay::ReplaySource source{context.scenario(index), context.history(index), m, run.trajectory,
-                                run.tilt_recorded, run.idealised_recorded};
-  CheckRecordedFire(run, source, metrics_file);
-  Line(say) << "firetrack replay: " << m.scenario << ", " << m.uav_count << " UAVs, " << m.steps << " steps, "
-            << sim::DynamicsName(m.dynamics) << ", " << sim::EnergyModelName(m.energy_model) << " energy"
-            << (run.tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)");
-  const int stride = o.stride > 0 ? o.stride : replay::AutomaticReplayStride(source);
-  replay::WriteReplay(staged.dir() / out.filename(), source, stride);
+  for (std::size_t r = 0; r < recorded.size(); ++r) {
+    const sim::RunMetrics& m = recorded[r].metrics;
+    Line(say) << "firetrack replay: " << (comparison ? names[r] + ": " : std::string()) << m.scenario << ", "
+              << m.uav_count << " UAVs, " << m.steps << " steps, " << sim::DynamicsName(m.dynamics) << ", "
+              << sim::EnergyModelName(m.energy_model) << " energy, " << sim::FieldModeName(m.field_mode) << " field"
+              << (recorded[r].tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)");
+  }
+  const replay::PageStrides strides = replay::ReplayPageStrides(sources, o.stride);
+  replay::WriteReplay(staged.dir() / out.filename(), sources, strides.boundary);
   Written written{staged.Commit()};
   Line(say) << "  wrote " << out.string() << " (" << std::filesystem::file_size(out) / 1024 << " KiB, boundary every "
-            << stride << " steps) in " << SecondsSince(start) << " s";
+            << strides.boundary << " steps, UAV series every " << strides.series << ") in " << SecondsSince(start) << " s";
   return written;
 }
 

@@ -99,10 +99,11 @@ struct SensitivityRequest {
 };
 
 struct ReplayRequest {
-  std::string run_dir;   // a directory `firetrack simulate --out` wrote
-  std::string scenario;  // empty: the scenario metrics.json names (an embedded name)
-  int stride = 0;        // boundary points every N steps; 0: the size rule's
-  std::string out;       // empty: RUN_DIR/replay.html
+  std::vector<std::string> run_dirs;   // directories `firetrack simulate --out` wrote; two or more: a comparison
+  std::vector<std::string> scenarios;  // none: each run's metrics.json names it (an embedded name); one: every
+                                       // run's; one per run: in order
+  int stride = 0;                      // boundary points every N steps; 0: the size rule's
+  std::string out;                     // empty: RUN_DIR/replay.html (one run only)
 };
 
 /// wind's ranges: the command line checks them, and Wind again (a library caller's request).

@@ -20,7 +20,9 @@ void WriteSimulationOutputs(const std::filesystem::path& dir, const sim::Scenari
   }
   if (m.energy_model == sim::EnergyModel::kPhysical) plot::RenderEnergyFigure(dir / "energy.png", dir / "energy.svg", m, result.fleet_energy);
   if (replay.write && !result.trajectory.empty()) {
-    replay::WriteReplay(dir / "replay.html", {scenario, history, m, result.trajectory}, replay.stride);
+    replay::ReplaySource source{scenario, history, m, result.trajectory};
+    source.gains = provenance.gains_file;
+    replay::WriteReplay(dir / "replay.html", source, replay.stride);
   }
 }
 

@@ -56,12 +56,13 @@ TEST_F(ReplayCliTest, TheReplayCommandRebuildsSimulatesPageByteForByte) {
 
 TEST_F(ReplayCliTest, ARigidBodyPageCarriesTiltPowerSocAndBothEnergies) {
   const fs::path run = Simulate("rigid", "--steps 20 --uavs 3 --dynamics rigid-body");
-  const nlohmann::json d = PageData(ReadAll(run / "replay.html"));
+  const nlohmann::json d = PageData(ReadAll(run / "replay.html"))["runs"][0];
   EXPECT_EQ(d["dynamics"], "rigid-body");
   EXPECT_EQ(d["energy_model"], "physical");
-  EXPECT_TRUE(d["uav"]["tilt_deg"].is_string());
-  EXPECT_TRUE(d["uav"]["power_w"].is_string());
-  EXPECT_TRUE(d["uav"]["soc"].is_string());
+  EXPECT_TRUE(d["uav"]["tilt_deg"].is_object());
+  EXPECT_TRUE(d["uav"]["power_w"].is_object());
+  EXPECT_TRUE(d["uav"]["soc"].is_object());
+  EXPECT_TRUE(d["uav"]["v"].is_object());  // a rigid body does not fly its setpoint exactly
   EXPECT_TRUE(d["series"]["energy_idealised_j"].is_string());
   EXPECT_FALSE(d["airframe"].get<std::string>().empty());
 }
@@ -72,7 +73,7 @@ TEST_F(ReplayCliTest, NoReplayWritesNoneAndTheReplayCommandAddsItToTheRunDirecto
   const RunOutcome o = Run("replay " + run.string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_TRUE(fs::exists(run / "replay.html"));
-  EXPECT_EQ(PageData(ReadAll(run / "replay.html"))["steps"], 50);
+  EXPECT_EQ(PageData(ReadAll(run / "replay.html"))["runs"][0]["steps"], 50);
 }
 
 // A trajectory.csv of a version before the replay (no tilt_deg, no energy_idealised_j, no
@@ -80,7 +81,7 @@ TEST_F(ReplayCliTest, NoReplayWritesNoneAndTheReplayCommandAddsItToTheRunDirecto
 // second energy.
 TEST_F(ReplayCliTest, AnOlderRunDirectoryWithoutTheNewColumnsStillReplays) {
   const fs::path run = Simulate("rigid", "--steps 20 --uavs 3 --dynamics rigid-body");
-  const nlohmann::json full = PageData(ReadAll(run / "replay.html"));
+  const nlohmann::json full = PageData(ReadAll(run / "replay.html"))["runs"][0];
   std::istringstream in(ReadAll(run / "trajectory.csv"));
   std::string line, older;
   while (std::getline(in, line)) {
@@ -93,7 +94,7 @@ TEST_F(ReplayCliTest, AnOlderRunDirectoryWithoutTheNewColumnsStillReplays) {
   const RunOutcome o = Run("replay " + run.string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("tilt not shown"), std::string::npos) << o.output;
-  const nlohmann::json d = PageData(ReadAll(run / "replay.html"));
+  const nlohmann::json d = PageData(ReadAll(run / "replay.html"))["runs"][0];
   EXPECT_TRUE(d["uav"]["tilt_deg"].is_null());
   EXPECT_TRUE(d["series"]["energy_idealised_j"].is_null());
   EXPECT_EQ(d["series"]["fc"], full["series"]["fc"]);
@@ -192,6 +193,32 @@ TEST_F(ReplayCliTest, ARunDirectoryNamedLikeItsScenarioReplays) {
       << ReadAll(dir_ / "log.txt");
   ASSERT_EQ(std::system((in_dir + " replay train-1" + log).c_str()), 0) << ReadAll(dir_ / "log.txt");
   EXPECT_TRUE(fs::exists(dir_ / "train-1" / "replay.html"));
+}
+
+// replay A B --out FILE: one page of both runs, named by their directories, in their order;
+// without --out, or with a --scenario count that fits neither rule, nothing is written.
+TEST_F(ReplayCliTest, TwoRunDirectoriesMakeOneComparisonPage) {
+  const fs::path a = Simulate("kinematic", "--steps 40 --uavs 3 --no-replay");
+  const fs::path b = Simulate("rigid", "--steps 40 --uavs 3 --dynamics rigid-body --no-replay");
+  const fs::path page = dir_ / "cmp" / "compare.html";
+  const RunOutcome o = Run("replay " + a.string() + " " + b.string() + " --out " + page.string());
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const nlohmann::json d = PageData(ReadAll(page));
+  EXPECT_EQ(d["title"], "kinematic vs rigid");
+  ASSERT_EQ(d["runs"].size(), 2u);
+  EXPECT_EQ(d["fires"].size(), 1u);  // one scenario, one length: one fire
+  EXPECT_EQ(d["runs"][0]["dynamics"], "kinematic");
+  EXPECT_EQ(d["runs"][1]["dynamics"], "rigid-body");
+
+  const RunOutcome no_out = Run("replay " + a.string() + " " + b.string());
+  EXPECT_EQ(no_out.exit_code, 2) << no_out.output;
+  EXPECT_NE(no_out.output.find("key '--out'"), std::string::npos) << no_out.output;
+  EXPECT_FALSE(fs::exists(a / "replay.html"));
+  const RunOutcome scenarios = Run("replay " + a.string() + " " + b.string() + " " + a.string() +
+                                   " --scenario train-1 --scenario train-1 --out " + (dir_ / "x.html").string());
+  EXPECT_EQ(scenarios.exit_code, 2) << scenarios.output;
+  EXPECT_NE(scenarios.output.find("key '--scenario'"), std::string::npos) << scenarios.output;
+  EXPECT_FALSE(fs::exists(dir_ / "x.html"));
 }
 
 }  // namespace

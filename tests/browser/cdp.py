@@ -266,6 +266,28 @@ class Page:
         self.send("Input.dispatchMouseEvent", dict(base, type="mousePressed", buttons=1))
         self.send("Input.dispatchMouseEvent", dict(base, type="mouseReleased", buttons=0))
 
+    def drag(self, x0, y0, x1, y1, moves=8):
+        """A left-button drag from (x0, y0) to (x1, y1) [CSS px] in `moves` moves, as real mouse input."""
+        self.send("Input.dispatchMouseEvent", {"type": "mouseMoved", "x": x0, "y": y0})
+        self.send("Input.dispatchMouseEvent", {"type": "mousePressed", "x": x0, "y": y0, "button": "left",
+                                               "buttons": 1, "clickCount": 1})
+        for i in range(1, moves + 1):
+            x, y = x0 + (x1 - x0) * i / moves, y0 + (y1 - y0) * i / moves
+            self.send("Input.dispatchMouseEvent", {"type": "mouseMoved", "x": x, "y": y, "button": "left", "buttons": 1})
+        self.send("Input.dispatchMouseEvent", {"type": "mouseReleased", "x": x1, "y": y1, "button": "left",
+                                               "buttons": 0, "clickCount": 1})
+
+    def double_click(self, x, y):
+        """Two left clicks at (x, y) that the page sees as a dblclick."""
+        for count in (1, 2):
+            base = {"x": x, "y": y, "button": "left", "clickCount": count}
+            self.send("Input.dispatchMouseEvent", dict(base, type="mousePressed", buttons=1))
+            self.send("Input.dispatchMouseEvent", dict(base, type="mouseReleased", buttons=0))
+
+    def move(self, x, y):
+        """The mouse to (x, y) [CSS px], no button."""
+        self.send("Input.dispatchMouseEvent", {"type": "mouseMoved", "x": x, "y": y})
+
     KEYS = {  # key -> (code, Windows virtual key code, text)
         " ": ("Space", 32, " "), "ArrowLeft": ("ArrowLeft", 37, None),
         "ArrowRight": ("ArrowRight", 39, None), "Home": ("Home", 36, None), "End": ("End", 35, None),

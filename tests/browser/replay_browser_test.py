@@ -16,6 +16,7 @@ import array
 import base64
 import html.parser
 import json
+import math
 import os
 import re
 import signal
@@ -84,11 +85,63 @@ class Replay:
             self.data_spans.append((s, e))
             at = e + len("</script>")
         self.data = json.loads("".join(self.text[a:b] for a, b in self.data_spans))
-        self.scenario = self.data["scenario"]
-        self.steps = int(self.data["steps"])
-        g = self.data["grid"]
+        self.runs = self.data["runs"]
+        self.title = self.data["title"]
+        self.scenario = self.runs[0]["scenario"]
+        self.steps = max(int(r["steps"]) for r in self.runs)
+        self.aoi = (float(self.data["fires"][0]["aoi"]["width_m"]), float(self.data["fires"][0]["aoi"]["height_m"]))
+        g = self.data["fires"][0]["grid"]
         self.nx, self.ny, self.cell_m = int(g["nx"]), int(g["ny"]), float(g["cell_m"])
         self.first_burn = self._typed("I", g["first_burn"])
+
+    def run_values(self, r, key):
+        """Run r's quantised series uav.KEY dequantised (offset + scale x code; None: not finite)."""
+        q = self.runs[r]["uav"][key]
+        codes = self._typed("H", q["u16"])
+        w, off, sc = int(q["width"]), q["offset"], q["scale"]
+        return [None if c == 65535 else off[i % w] + sc[i % w] * c for i, c in enumerate(codes)]
+
+    def fc(self, r):
+        return self._typed("f", self.runs[r]["series"]["fc"])
+
+    def boundary_frame(self, fire, K):
+        """The cell set of fire's boundary frame shown at step K (the last with frame_steps <= K)."""
+        b = self.data["fires"][fire]["boundary"]
+        frames, counts = self._typed("I", b["frame_steps"]), self._typed("I", b["counts"])
+        cells, every = self._typed("I", b["cells"]), int(b["keyframe_every"])
+        f = max(i for i, k in enumerate(frames) if k <= K)
+        at, cur = 0, set()
+        for g in range(f + 1):
+            removed, added = counts[2 * g], counts[2 * g + 1]
+            if g % every == 0:
+                cur = set()
+            cur.difference_update(cells[at:at + removed])
+            cur.update(cells[at + removed:at + removed + added])
+            at += removed + added
+        return cur
+
+    def uncovered(self, r, K, positions=None):
+        """Boundary cells at step K no live UAV of run r covers, computed here from the page's
+        data: a point is covered within the horizontal radius = altitude (sim::MeasureCoverage)."""
+        run = self.runs[r]
+        n = int(run["uav_count"])
+        p = positions if positions is not None else self.run_values(r, "p")
+        live = []
+        for u in range(n):
+            c = run["uav"]["crashed_step"][u]
+            if c >= 0 and K >= c:
+                continue
+            i = ((K - 1) * n + u) * 3
+            live.append((p[i], p[i + 1], p[i + 2] * p[i + 2]))
+        fire = self.data["fires"][run["fire"]]
+        nx, cell = int(fire["grid"]["nx"]), float(fire["grid"]["cell_m"])
+        out = set()
+        cells = self.boundary_frame(run["fire"], K)
+        for c in cells:
+            x, y = (c % nx + 0.5) * cell, (c // nx + 0.5) * cell
+            if not any((x - a) ** 2 + (y - b) ** 2 <= z2 for a, b, z2 in live):
+                out.add(c)
+        return out, len(cells)
 
     @staticmethod
     def _typed(code, text):
@@ -315,12 +368,12 @@ class Run:
         step = hook(self.page, "step()")
         require(step == k, "#t=%d opened at step %s" % (k, step))
         require(hook(self.page, "steps") == self.r.steps, "firetrackReplay.steps != %d" % self.r.steps)
-        want = "firetrack replay - %s - step %d/%d" % (self.r.scenario, k, self.r.steps)
+        want = "firetrack replay - %s - step %d/%d" % (self.r.title, k, self.r.steps)
         title = opened = self.page.evaluate("document.title")
         require(title == want, "document.title is %r, want %r" % (title, want))
         # The title follows the step.
         set_step(self.page, k + 1)
-        want = "firetrack replay - %s - step %d/%d" % (self.r.scenario, k + 1, self.r.steps)
+        want = "firetrack replay - %s - step %d/%d" % (self.r.title, k + 1, self.r.steps)
         title = self.page.evaluate("document.title")
         require(title == want, "after setStep(%d) document.title is %r, want %r" % (k + 1, title, want))
         set_step(self.page, k)
@@ -404,8 +457,8 @@ class Run:
     def check_uav_panel(self, rigid):
         page, r = self.page, self.r
         want = "rigid-body" if rigid else "kinematic"
-        require(r.data.get("dynamics") == want, "the file given as the %s run has dynamics %r"
-                % (want, r.data.get("dynamics")))
+        require(r.runs[0].get("dynamics") == want, "the file given as the %s run has dynamics %r"
+                % (want, r.runs[0].get("dynamics")))
         k = r.steps // 2
         set_step(page, k)
         page.evaluate("(() => { const s = document.getElementById('uav-picker'); s.value = '0'; "
@@ -424,7 +477,7 @@ class Run:
             notes.append("%s: %d px" % (key, c["coloured"]))
         speed = chart(page, "speed")
         require("setpoint" in speed["text"], "the speed chart does not show the setpoint")
-        if r.data.get("series", {}).get("energy_idealised_j") is not None:
+        if r.runs[0].get("series", {}).get("energy_idealised_j") is not None:
             e = chart(page, "energy")
             require("idealised" in e["text"] and "physical" in e["text"],
                     "the energy chart does not name both idealised and physical: %r" % e["text"])
@@ -447,7 +500,7 @@ class Run:
             const alone = pts.every((q, v) => v === u || Math.hypot(q.x - pts[u].x, q.y - pts[u].y) > 30);
             if (alone && document.elementFromPoint(pts[u].x, pts[u].y) === map) return [u, pts[u].x, pts[u].y];
           }
-          return null; })()""" % int(r.data["uav_count"]))
+          return null; })()""" % int(r.runs[0]["uav_count"]))
         if target is None:
             notes.append("map click: no lone UAV on screen to click")
         else:
@@ -506,6 +559,178 @@ class Run:
         require(ms <= FIRST_FRAME_LIMIT_MS, msg + ": over %d ms" % FIRST_FRAME_LIMIT_MS)
         return msg
 
+    # ---- issue 26: charts that zoom, y axes that fit, hover, the map that explains coverage.
+    def chart_box(self, key):
+        r = self.page.evaluate("(() => { const c = document.querySelector('[data-series=%s] canvas'); "
+                               "if (!c) return null; const b = c.getBoundingClientRect(); "
+                               "return [b.left, b.top, b.width, b.height]; })()" % key)
+        require(r is not None and r[2] > 100, "no [data-series=%s] canvas to use" % key)
+        return r
+
+    def check_chart_zoom(self):
+        page, r = self.page, self.r
+        hook(page, "resetView()")
+        set_step(page, r.steps // 2)
+        left, top, width, height = self.chart_box("fc")
+        px0, px1 = left + 40, left + width - 6  # the plot's edges (charts.js kChartPad, CSS px at scale 1)
+        x0, x1 = px0 + 0.3 * (px1 - px0), px0 + 0.6 * (px1 - px0)
+        page.drag(x0, top + height / 2, x1, top + height / 2)
+        page.next_frames(2)
+        k0, k1 = hook(page, "view()")
+        want0, want1 = 0.3 * r.steps, 0.6 * r.steps
+        require(abs(k0 - want0) <= max(2, r.steps / (px1 - px0)) and abs(k1 - want1) <= max(2, r.steps / (px1 - px0)),
+                "brushing 30-60 %% of the FC chart gave steps %s-%s, want about %.0f-%.0f" % (k0, k1, want0, want1))
+        notes = ["brush -> steps %d-%d" % (k0, k1)]
+        for key in ("fc", "energy", "altitude", "speed"):
+            rng = hook(page, "chartRange(%s)" % json.dumps(key))
+            require(rng and rng["k0"] == k0 and rng["k1"] == k1, "%s chart shows %s, not the brushed range" % (key, rng))
+            ticks = rng["ticks"]
+            for axis in ("x", "y"):
+                step = ticks[axis + "Step"]
+                mant = step / 10 ** math.floor(math.log10(step) + 1e-9)
+                require(any(abs(mant - m) < 1e-6 for m in (1, 2, 2.5, 5)), "%s %s tick step %r is not 1, 2, 2.5 or 5 x 10^k" % (key, axis, step))
+                for v in ticks[axis]:
+                    require(abs(v / step - round(v / step)) < 1e-6, "%s %s tick %r is not a multiple of %r" % (key, axis, v, step))
+            dt = float(r.runs[0]["dt_s"])
+            require(all(k0 * dt - 1e-9 <= v <= k1 * dt + 1e-9 for v in ticks["x"]), "time ticks %s outside the range" % ticks["x"])
+            require(len(ticks["x"]) >= 2, "%s chart has %d time ticks" % (key, len(ticks["x"])))
+        notes.append("time ticks %s (step %g)" % (ticks["x"], ticks["xStep"]))
+        page.double_click(px0 + 0.5 * (px1 - px0), top + height / 2)
+        page.move(5, 5)  # off the chart: a hovered chart would move the map
+        page.next_frames(2)
+        back = hook(page, "view()")
+        require(back == [0, r.steps], "a double-click left the view at %s, want [0, %d]" % (back, r.steps))
+        notes.append("double-click -> %s" % back)
+        return ", ".join(notes)
+
+    def check_y_fit(self):
+        page, r = self.page, self.r
+        hook(page, "resetView()")
+        hook(page, "setFullY(false)")
+        set_step(page, r.steps // 2)
+        fc = [v for v in r.fc(0) if v == v]
+        rng = hook(page, "chartRange('fc')")
+        require(rng["yMin"] <= min(fc) + 1e-6 and rng["yMax"] >= max(fc) - 1e-6,
+                "the fitted FC axis %.4f-%.4f does not hold the data %.4f-%.4f" % (rng["yMin"], rng["yMax"], min(fc), max(fc)))
+        require(rng["yMax"] - rng["yMin"] <= 2.5 * max(max(fc) - min(fc), 0.02),
+                "the fitted FC axis %.4f-%.4f is much wider than the data %.4f-%.4f" % (rng["yMin"], rng["yMax"], min(fc), max(fc)))
+        hook(page, "setFullY(true)")
+        page.next_frames(2)
+        full = hook(page, "chartRange('fc')")
+        hook(page, "setFullY(false)")
+        require(full["yMin"] == 0 and full["yMax"] == 1, "full y range of FC is %s-%s, want 0-1" % (full["yMin"], full["yMax"]))
+        return "FC %.3f-%.3f drawn on %.3f-%.3f (full range: 0-1)" % (min(fc), max(fc), rng["yMin"], rng["yMax"])
+
+    def check_hover(self):
+        page, r = self.page, self.r
+        hook(page, "resetView()")
+        k = r.steps // 2
+        set_step(page, k)
+        left, top, width, height = self.chart_box("fc")
+        px0, px1 = left + 40, left + width - 6
+        page.move(px0 + 0.25 * (px1 - px0), top + height / 2)
+        page.next_frames(2)
+        shown = hook(page, "mapStep(0)")
+        want = round(0.25 * r.steps)
+        require(abs(shown - want) <= max(2, r.steps / (px1 - px0)), "hovering a quarter along the FC chart shows step %s on the map, want about %d" % (shown, want))
+        text = hook(page, "chartRange('fc')")["value"]
+        require(text.startswith("@"), "the FC chart's readout %r does not read the hovered time" % text)
+        require(hook(page, "step()") == k, "hovering moved the cursor step itself")
+        page.move(5, 5)
+        page.next_frames(2)
+        require(hook(page, "mapStep(0)") == k, "after the mouse left the chart the map shows step %s, not %d" % (hook(page, "mapStep(0)"), k))
+        return "hover at 25 %% -> map step %d (readout %r); back to %d on leaving" % (shown, text[:40], k)
+
+    def check_uncovered(self):
+        page, r = self.page, self.r
+        fc = r.fc(0)
+        positions = r.run_values(0, "p")
+        low = sorted(range(len(fc)), key=lambda i: fc[i])[:3]
+        notes = []
+        for i in low + [len(fc) - 1]:
+            K = i + 1
+            want, total = r.uncovered(0, K, positions)
+            got = hook(page, "uncovered(0, %d)" % K)
+            require(got["total"] == total, "step %d: the page counts %d boundary points, the data %d" % (K, got["total"], total))
+            require(got["uncovered"] == len(want), "step %d: the page marks %d points uncovered, the data give %d" % (K, got["uncovered"], len(want)))
+            require((len(want) > 0) == (fc[i] < 1.0), "step %d: FC %.6f but %d points uncovered" % (K, fc[i], len(want)))
+            notes.append("K=%d FC %.3f: %d of %d uncovered" % (K, fc[i], len(want), total))
+        # The last step against metrics.json's coverage_points_final (the run's own count).
+        metrics = self.r.path.parent / "metrics.json"
+        if metrics.is_file():
+            m = json.loads(metrics.read_text())
+            want, total = r.uncovered(0, r.steps, positions)
+            frac = 1 - len(want) / total if total else 1.0
+            require(abs(frac - m["coverage_points_final"]) <= 1.0 / max(1, total) + 1e-9,
+                    "last step: %d of %d uncovered, metrics.json's coverage_points_final %r" % (len(want), total, m["coverage_points_final"]))
+            notes.append("last step agrees with coverage_points_final %.4f" % m["coverage_points_final"])
+        # Where FC < 1, the marked points show on the map: a dark ring 5 px around each.
+        K = low[0] + 1
+        if fc[low[0]] < 1.0:
+            hook(page, "resetView()")
+            set_step(page, K)
+            pts = hook(page, "uncovered(0, %d)" % K)["points"][:20]
+            canvas = [hook(page, "worldToCanvas(%r, %r)" % (x, y)) for x, y in pts]
+            ring = read_pixels(page, [[c["x"] + 5, c["y"]] for c in canvas] + [[c["x"] - 5, c["y"]] for c in canvas])
+            dark = sum(1 for px in ring if max(px[:3]) < 110)
+            require(dark >= len(pts) // 2, "step %d: only %d of %d ring pixels around uncovered points are dark: %s" % (K, dark, len(ring), ring[:4]))
+            notes.append("%d of %d ring pixels dark" % (dark, len(ring)))
+        return "; ".join(notes)
+
+    def check_vectors(self):
+        page, r = self.page, self.r
+        hook(page, "resetView()")
+        k = r.steps // 2
+        set_step(page, k)
+        hook(page, "pick(0)")
+        page.next_frames(2)
+        p = hook(page, "uavPosition(0, %d)" % k)
+        notes = []
+        colours = {"v": (0, 85, 0), "sp": (232, 120, 20), "shaped": (150, 60, 200)}
+        for key in ("v", "sp"):
+            v = hook(page, "uavVector(%s, 0, %d)" % (json.dumps(key), k))
+            speed = math.hypot(v[0], v[1])
+            require(speed > 0.5, "UAV 0 flies %.2f m/s at step %d: no vector to see" % (speed, k))
+            c = hook(page, "worldToCanvas(%r, %r)" % (p[0], p[1]))
+            ux, uy = v[0] / speed, -v[1] / speed
+            along = read_pixels(page, [[c["x"] + d * ux, c["y"] + d * uy] for d in (16, 20, 24, 28)])
+            near = lambda px: any(sum(abs(px[i] - col[i]) for i in range(3)) < 90 for col in colours.values())
+            hits = sum(1 for px in along if near(px))
+            require(hits >= 2, "%s: pixels along UAV 0's vector are %s, not a vector colour" % (key, along))
+            notes.append("%s %.2f m/s: %d of 4 pixels" % (key, speed, hits))
+        return ", ".join(notes)
+
+    def check_legend(self):
+        page = self.page
+        notes = []
+        for w, h in ((VIEWPORT[0], VIEWPORT[1]), (800, 600)):
+            page.send("Emulation.setDeviceMetricsOverride", {"width": w, "height": h, "deviceScaleFactor": 1, "mobile": False})
+            page.next_frames(3)
+            hook(page, "resetView()")
+            page.evaluate("document.getElementById('reset-view').click()")
+            page.next_frames(2)
+            box = page.evaluate("""(() => {
+              const h = window.firetrackReplay, l = document.getElementById('legend').getBoundingClientRect();
+              const hint = document.getElementById('map-hint').getBoundingClientRect();
+              const fire = JSON.parse(JSON.stringify(h.worldToClient(0, 0))), far = h.worldToClient(%r, %r);
+              return {legend: [l.left, l.top, l.right, l.bottom], hint: [hint.left, hint.top, hint.right, hint.bottom],
+                      aoi: [fire.x, far.y, far.x, fire.y]}; })()""" % (self.r.aoi[0], self.r.aoi[1]))
+            overlap = lambda a, b: a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+            require(not overlap(box["legend"], box["aoi"]), "%dx%d: the legend %s lies over the AOI %s" % (w, h, box["legend"], box["aoi"]))
+            require(not overlap(box["legend"], box["hint"]), "%dx%d: the legend covers the map hint" % (w, h))
+            notes.append("%dx%d clear" % (w, h))
+        page.send("Emulation.setDeviceMetricsOverride", {"width": VIEWPORT[0], "height": VIEWPORT[1], "deviceScaleFactor": 1, "mobile": False})
+        page.next_frames(3)
+        opened = page.evaluate("document.getElementById('legend').getBoundingClientRect().width")
+        x, y = element_centre(page, "#legend summary")
+        page.click(x, y)
+        page.next_frames(2)
+        closed = page.evaluate("[document.getElementById('legend').open, document.getElementById('legend').getBoundingClientRect().width]")
+        page.click(x, y)
+        require(closed[0] is False and closed[1] < opened / 2, "clicking the legend's summary did not collapse it (%s, width %s of %s)" % (closed[0], closed[1], opened))
+        notes.append("collapses to %.0f px" % closed[1])
+        return ", ".join(notes)
+
     def check_still_clean(self):
         self.browser.drain(0.3)
         problems = self.console_problems()
@@ -522,6 +747,76 @@ class Run:
         out = Path(self.screenshot_dir) / ("%s.png" % self.label)
         page.screenshot(str(out))
         return str(out)
+
+
+# --------------------------------------------------------------------------- comparison
+class CompareRun(Run):
+    """A page of two or more runs (firetrack replay A B --out): one cursor, one map per run."""
+
+    def check_both_in_step(self):
+        page, r = self.page, self.r
+        names = [x["name"] for x in r.runs]
+        require(len(names) >= 2, "the comparison page holds %d run(s)" % len(names))
+        notes = []
+        for k in (r.steps // 3, r.steps - 1, 7):
+            page.evaluate("location.hash = '#t=%d'" % k)
+            page.wait_for("window.firetrackReplay.step() === %d" % k, 5)
+            page.next_frames(2)
+            shown = [hook(page, "mapStep(%d)" % i) for i in range(len(names))]
+            require(all(x == k for x in shown), "#t=%d: the maps show steps %s" % (k, shown))
+            title = page.evaluate("document.title")
+            want = "firetrack replay - %s - step %d/%d" % (" vs ".join(names), k, r.steps)
+            require(title == want, "#t=%d: title %r, want %r" % (k, title, want))
+            notes.append("#t=%d: maps at %s" % (k, shown))
+        listed = page.evaluate("Array.from(document.querySelectorAll('#runs li'), (li) => li.textContent)")
+        for name, text in zip(names, listed):
+            require(text.startswith(name + ":"), "the run list names %r, not %r" % (text[:40], name))
+        # Each map draws its own run's UAVs: UAV u's dot on map i is where run i has it.
+        k = r.steps // 2
+        set_step(page, k)
+        hook(page, "pick(0)")
+        page.next_frames(2)
+        for i in range(len(names)):
+            u = 1 + i
+            p = hook(page, "uavPosition(%d, %d, %d)" % (u, k, i))
+            c = hook(page, "worldToCanvas(%r, %r, %d)" % (p[0], p[1], i))
+            px = page.evaluate("""(() => { const m = window.firetrackReplay.mapCanvas(%d);
+              const c = document.createElement('canvas'); c.width = 1; c.height = 1;
+              const g = c.getContext('2d', {willReadFrequently: true});
+              g.drawImage(m, Math.floor(%r), Math.floor(%r), 1, 1, 0, 0, 1, 1);
+              return Array.from(g.getImageData(0, 0, 1, 1).data); })()""" % (i, c["x"], c["y"]))
+            require(abs(px[0] - 0) < 40 and abs(px[1] - 85) < 40 and abs(px[2] - 0) < 40,
+                    "map %d: UAV %d's dot at its own run's position is %s, not UAV green" % (i, u, px))
+        notes.append("title %r; each map shows its own run's UAVs" % page.evaluate("document.title"))
+        return "; ".join(notes)
+
+    def check_overlay(self):
+        page, r = self.page, self.r
+        if len(r.data["fires"]) > 1:
+            disabled = page.evaluate("document.getElementById('overlay').disabled")
+            require(disabled, "runs of different fires can be overlaid")
+            return "different fires: overlay disabled"
+        k = r.steps // 2
+        set_step(page, k)
+        hook(page, "setOverlay(true)")
+        page.next_frames(2)
+        hidden = page.evaluate("Array.from(document.querySelectorAll('.map-cell'), (c) => c.hidden)")
+        require(hidden[0] is False and all(hidden[1:]), "overlay: map cells hidden %s" % hidden)
+        # Run 1's UAVs on map 0, in run 1's colour.
+        colour = page.evaluate("getComputedStyle(document.querySelector('#runs li[data-run=\\'1\\'] .run-sw')).backgroundColor")
+        want = [int(x) for x in re.findall(r"\d+", colour)[:3]]
+        hits = 0
+        for u in range(int(r.runs[1]["uav_count"])):
+            p = hook(page, "uavPosition(%d, %d, 1)" % (u, k))
+            c = hook(page, "worldToCanvas(%r, %r, 0)" % (p[0], p[1]))
+            px = read_pixels(page, [[c["x"], c["y"]]])[0]
+            hits += sum(abs(px[i] - want[i]) for i in range(3)) < 60
+        hook(page, "setOverlay(false)")
+        page.next_frames(2)
+        require(hits >= int(r.runs[1]["uav_count"]) // 2, "overlay: only %d of run 1's UAV dots on map 0 have its colour %s" % (hits, want))
+        shown = page.evaluate("Array.from(document.querySelectorAll('.map-cell'), (c) => c.hidden)")
+        require(not any(shown), "after the overlay, map cells hidden %s" % shown)
+        return "overlay hides the other maps; %d of run 1's dots in its colour %s on map 0; back to side by side" % (hits, want)
 
 
 # --------------------------------------------------------------------------- runner
@@ -553,7 +848,11 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--kinematic", required=True, help="replay.html of a kinematic run, or its directory")
     ap.add_argument("--rigid", required=True, help="replay.html of a rigid-body run, or its directory")
-    ap.add_argument("--screenshot-dir", help="save kinematic.png and rigid-body.png here")
+    ap.add_argument("--compare", help="a comparison page of two runs (firetrack replay A B --out FILE)")
+    ap.add_argument("--large", help="replay.html of 120 UAVs x 6000 steps: its size and that it opens")
+    ap.add_argument("--first-frame-only", action="store_true",
+                    help="open each page and time its first frame, nothing else (bench/replay_first_frame.sh)")
+    ap.add_argument("--screenshot-dir", help="save kinematic.png, rigid-body.png (and compare.png) here")
     ap.add_argument("--chromium", default=None, help="browser binary (default: $CHROMIUM or /usr/bin/chromium)")
     ap.add_argument("--first-frame-limit-ms", type=float, default=FIRST_FRAME_LIMIT_MS,
                     help="check 7's limit (default 2000, the issue's target; CTest passes a looser guard, "
@@ -567,6 +866,7 @@ def main(argv=None):
     warm_dir = tempfile.mkdtemp(prefix="firetrack-warm-")
     warm = Path(warm_dir) / "warm.html"
     warm.write_text("<!DOCTYPE html><title>warm-up</title><p>warm-up</p>\n")
+    warm_uri = warm.as_uri()
     try:
         for label, replay, rigid in files:
             print("== %s: %s (%s, %d steps, %.1f MiB)" % (label, replay.path, replay.scenario, replay.steps,
@@ -583,13 +883,21 @@ def main(argv=None):
                 continue
             try:
                 opened = run_check(results, label, "1 opens cleanly", run.check_opens_cleanly)
-                if opened or hook_ready(run):
+                if args.first_frame_only:
+                    run_check(results, label, "7 first frame", run.check_first_frame)
+                elif opened or hook_ready(run):
                     run_check(results, label, "2 #t=K and title", run.check_hash_and_title)
                     run_check(results, label, "3 play/pause", run.check_play_pause)
                     run_check(results, label, "4 canvas follows the fire", run.check_canvas_follows_fire)
                     run_check(results, label, "5 UAV panel", lambda: run.check_uav_panel(rigid))
                     run_check(results, label, "6 self-contained", run.check_self_contained)
                     run_check(results, label, "7 first frame", run.check_first_frame)
+                    run_check(results, label, "9 chart brush and ticks", run.check_chart_zoom)
+                    run_check(results, label, "10 y axis fits the data", run.check_y_fit)
+                    run_check(results, label, "11 hover moves the map", run.check_hover)
+                    run_check(results, label, "12 uncovered points", run.check_uncovered)
+                    run_check(results, label, "13 picked UAV's vectors", run.check_vectors)
+                    run_check(results, label, "14 legend off the AOI", run.check_legend)
                     run_check(results, label, "8 plain screenshot",
                               lambda: check_plain_screenshot(args.chromium, replay, replay.steps // 2))
                     if args.screenshot_dir:
@@ -606,6 +914,10 @@ def main(argv=None):
                     if tail:
                         print("   chromium stderr (tail):\n   " + tail.replace("\n", "\n   "), flush=True)
                 browser.close()
+        if args.compare:
+            run_compare(results, args, warm_uri)
+        if args.large:
+            run_large(results, args, warm_uri)
     finally:
         try:
             warm.unlink()
@@ -617,6 +929,51 @@ def main(argv=None):
     for label, name, _, detail in failed:
         print("FAILED %s %s: %s" % (label, name, detail))
     return 1 if failed else 0
+
+
+def run_page(results, label, replay, args, warm_uri, make, checks):
+    print("== %s: %s (%s, %d steps, %.1f MiB)" % (label, replay.path, replay.title, replay.steps, replay.size / 2**20), flush=True)
+    try:
+        browser = cdp.Browser(args.chromium, *VIEWPORT)
+    except Exception as e:
+        results.append((label, "browser start", False, str(e)))
+        print("FAIL %-10s browser start: %s" % (label, e), flush=True)
+        return
+    try:
+        run = make(label, replay, browser, args.screenshot_dir, warm_uri)
+        if run_check(results, label, "1 opens cleanly", run.check_opens_cleanly):
+            for name, fn in ([("7 first frame", run.check_first_frame)] if args.first_frame_only else checks(run)):
+                run_check(results, label, name, fn)
+        else:
+            results.append((label, "the rest", False, "skipped: the page did not open"))
+    finally:
+        browser.close()
+
+
+def run_compare(results, args, warm_uri):
+    replay = Replay(args.compare)
+
+    def checks(run):
+        out = [("C1 both maps in step", run.check_both_in_step), ("C2 overlay", run.check_overlay),
+               ("C3 chart brush", run.check_chart_zoom), ("C4 uncovered points", run.check_uncovered),
+               ("6 self-contained", run.check_self_contained), ("7 first frame", run.check_first_frame)]
+        if args.screenshot_dir:
+            out.append(("screenshot", run.screenshot))
+        return out + [("1b console stays clean", run.check_still_clean)]
+    run_page(results, "compare", replay, args, warm_uri, CompareRun, checks)
+
+
+def run_large(results, args, warm_uri):
+    replay = Replay(args.large)
+    n = int(replay.runs[0]["uav_count"])
+
+    def size():
+        require(replay.size < SIZE_LIMIT_BYTES, "%d bytes (%.2f MiB), limit 25 MiB" % (replay.size, replay.size / 2**20))
+        return "%d UAVs x %d steps: %.2f MiB (UAV series every %d steps)" % (n, replay.steps, replay.size / 2**20,
+                                                                            replay.runs[0]["uav"]["series_stride"])
+    run_page(results, "large", replay, args, warm_uri, Run,
+             lambda run: [("L1 size", size), ("7 first frame", run.check_first_frame),
+                          ("12 uncovered points", run.check_uncovered), ("1b console stays clean", run.check_still_clean)])
 
 
 def hook_ready(run):

@@ -57,10 +57,11 @@ nlohmann::json PageData(const std::string& page) { return firetrack::test::Repla
 
 // The cell sets of every kept boundary frame: keyframes whole, the others as the previous
 // frame less its removed cells plus its added ones.
-std::vector<std::set<std::uint32_t>> BoundaryFrames(const nlohmann::json& d) {
-  const std::vector<std::uint32_t> counts = Decode<std::uint32_t>(d["boundary"]["counts"]);
-  const std::vector<std::uint32_t> cells = Decode<std::uint32_t>(d["boundary"]["cells"]);
-  const std::size_t every = d["boundary"]["keyframe_every"].get<std::size_t>();
+std::vector<std::set<std::uint32_t>> BoundaryFrames(const nlohmann::json& fire) {
+  const nlohmann::json& b = fire["boundary"];
+  const std::vector<std::uint32_t> counts = Decode<std::uint32_t>(b["counts"]);
+  const std::vector<std::uint32_t> cells = Decode<std::uint32_t>(b["cells"]);
+  const std::size_t every = b["keyframe_every"].get<std::size_t>();
   std::vector<std::set<std::uint32_t>> frames;
   std::size_t at = 0;
   for (std::size_t f = 0; 2 * f < counts.size(); ++f) {
@@ -72,6 +73,24 @@ std::vector<std::set<std::uint32_t>> BoundaryFrames(const nlohmann::json& d) {
   }
   EXPECT_EQ(at, cells.size());
   return frames;
+}
+
+// A quantised series: value = offset[c] + scale[c] x code, c = index % width, 65535 not finite.
+std::vector<double> Dequantise(const nlohmann::json& q) {
+  const std::vector<std::uint16_t> codes = Decode<std::uint16_t>(q["u16"]);
+  const std::size_t width = q["width"].get<std::size_t>();
+  std::vector<double> out(codes.size());
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    out[i] = codes[i] == 65535 ? std::nan("") : q["offset"][i % width].get<double>() + q["scale"][i % width].get<double>() * codes[i];
+  }
+  return out;
+}
+
+// The largest quantisation error a series can have: half a code step of its widest component.
+double HalfStep(const nlohmann::json& q) {
+  double s = 0.0;
+  for (const auto& v : q["scale"]) s = std::max(s, v.get<double>());
+  return 0.5 * s * (1.0 + 1e-9) + 1e-12;
 }
 
 class ReplayTest : public ::testing::Test {
@@ -99,7 +118,10 @@ class ReplayTest : public ::testing::Test {
 TEST_F(ReplayTest, CoverageRecomputedFromTheTrajectoryIsTheRunsOwn) {
   Fly(400);
   const nlohmann::json d = PageData(ReplayHtml(Source()));
-  const std::vector<float> fc = Decode<float>(d["series"]["fc"]);
+  ASSERT_EQ(d["format"], 2);
+  ASSERT_EQ(d["runs"].size(), 1u);
+  const nlohmann::json& run = d["runs"][0];
+  const std::vector<float> fc = Decode<float>(run["series"]["fc"]);
   ASSERT_EQ(fc.size(), 400u);
   double sum = 0.0;
   for (const float v : fc) sum += v;
@@ -108,16 +130,19 @@ TEST_F(ReplayTest, CoverageRecomputedFromTheTrajectoryIsTheRunsOwn) {
   EXPECT_EQ(ReplayFinalCoverage(Source()), ReplayCoverage(Source()).back());
   EXPECT_NEAR(sum / 400.0, result_.metrics.coverage_mean, 1e-6);
   EXPECT_EQ(d["title"], "train-1");
-  EXPECT_EQ(d["steps"], 400);
-  EXPECT_EQ(d["uav_count"], 6);
+  EXPECT_EQ(run["steps"], 400);
+  EXPECT_EQ(run["uav_count"], 6);
+  EXPECT_EQ(run["field_mode"], "paper");
 }
 
 TEST_F(ReplayTest, BurntAreaAndBoundaryAreTheFiresOwn) {
   Fly(300);
   const ReplaySource source = Source();
   const nlohmann::json d = PageData(ReplayHtml(source, 7));
+  ASSERT_EQ(d["fires"].size(), 1u);
+  const nlohmann::json& fire = d["fires"][0];
   // A cell shows burnt at step K when first_burn <= K: at K = steps exactly the final map's cells.
-  const std::vector<std::uint32_t> first = Decode<std::uint32_t>(d["grid"]["first_burn"]);
+  const std::vector<std::uint32_t> first = Decode<std::uint32_t>(fire["grid"]["first_burn"]);
   const std::vector<double>& values = source.history.final_map().values();
   ASSERT_EQ(first.size(), values.size());
   std::size_t burnt = 0;
@@ -128,11 +153,11 @@ TEST_F(ReplayTest, BurntAreaAndBoundaryAreTheFiresOwn) {
   EXPECT_GT(burnt, 100u);
   // Frames at K = 1, 8, ..., 295 and the last step 300: 43 + 1; each rebuilt from its
   // keyframe and the changes after it is the cell set of B(K - 1).
-  const std::vector<std::uint32_t> frames = Decode<std::uint32_t>(d["boundary"]["frame_steps"]);
+  const std::vector<std::uint32_t> frames = Decode<std::uint32_t>(fire["boundary"]["frame_steps"]);
   ASSERT_EQ(frames.size(), 44u);
   EXPECT_EQ(frames[1], 8u);
   EXPECT_EQ(frames.back(), 300u);
-  const std::vector<std::set<std::uint32_t>> shown = BoundaryFrames(d);
+  const std::vector<std::set<std::uint32_t>> shown = BoundaryFrames(fire);
   ASSERT_EQ(shown.size(), frames.size());
   const int nx = source.history.final_map().nx();
   for (std::size_t f = 0; f < frames.size(); ++f) {
@@ -146,23 +171,34 @@ TEST_F(ReplayTest, BurntAreaAndBoundaryAreTheFiresOwn) {
   }
 }
 
-TEST_F(ReplayTest, UavSeriesAreTheTrajectorysAtFloatPrecision) {
+TEST_F(ReplayTest, UavSeriesAreTheTrajectorysToHalfAQuantisationStep) {
   Fly(120);
   const nlohmann::json d = PageData(ReplayHtml(Source()));
-  const std::vector<float> p = Decode<float>(d["uav"]["p"]);
-  const std::vector<float> speed = Decode<float>(d["uav"]["speed_mps"]);
-  const std::vector<float> soc = Decode<float>(d["uav"]["soc"]);
+  const nlohmann::json& u = d["runs"][0]["uav"];
+  const std::vector<double> p = Dequantise(u["p"]);
+  const std::vector<double> sp = Dequantise(u["sp"]);
+  const std::vector<double> soc = Dequantise(u["soc"]);
   ASSERT_EQ(p.size(), 3u * 120u * 6u);
+  ASSERT_EQ(u["series_stride"], 1);
+  // 16 bits over the data's own range: on a 2 km AOI half a step is under 1.6 cm.
+  const double dp = HalfStep(u["p"]), dv = HalfStep(u["sp"]), ds = HalfStep(u["soc"]);
+  EXPECT_LT(dp, 2000.0 / 65534.0);
   for (std::size_t r = 0; r < result_.trajectory.size(); ++r) {
     const sim::TrajectorySample& t = result_.trajectory[r];
-    for (int a = 0; a < 3; ++a) EXPECT_NEAR(p[3 * r + a], t.p_WB[a], 1e-7 * std::abs(t.p_WB[a]) + 1e-12);
-    EXPECT_NEAR(speed[r], t.v_WB.norm(), 1e-6 * t.v_WB.norm() + 1e-12);
-    EXPECT_NEAR(soc[r], t.energy_j / result_.metrics.per_uav[t.uav].energy_initial_j, 1e-6);
+    for (int a = 0; a < 3; ++a) {
+      // ... plus the Float32 rounding the values get first (6e-8 relative).
+      EXPECT_NEAR(p[3 * r + a], t.p_WB[a], dp + 6e-8 * std::abs(t.p_WB[a]));
+      EXPECT_NEAR(sp[3 * r + a], t.v_sp_W[a], dv + 6e-8 * std::abs(t.v_sp_W[a]));
+    }
+    EXPECT_NEAR(soc[r], t.energy_j / result_.metrics.per_uav[t.uav].energy_initial_j, ds + 6e-8);
   }
-  EXPECT_TRUE(d["uav"]["tilt_deg"].is_null());  // a kinematic fleet stays level: not kept
-  EXPECT_TRUE(d["series"]["energy_idealised_j"].is_null());  // idealised run: one energy only
+  // A kinematic fleet flies its setpoint exactly (v = v_sp) and stays level: neither the
+  // velocity nor the tilt is kept twice or at all, and an idealised run has one energy.
+  EXPECT_TRUE(u["v"].is_null());
+  EXPECT_TRUE(u["tilt_deg"].is_null());
+  EXPECT_TRUE(d["runs"][0]["series"]["energy_idealised_j"].is_null());
   // Launch positions at the start altitude of the scenario.
-  const std::vector<float> start = Decode<float>(d["uav"]["start"]);
+  const std::vector<float> start = Decode<float>(u["start"]);
   ASSERT_EQ(start.size(), 18u);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(start[3 * i + 2], context_.scenario(job_.scenario).fleet.start_altitude_m, 1e-4);
 }
@@ -217,6 +253,81 @@ TEST_F(ReplayTest, ATrajectoryThatIsNotTheRunsIsRefused) {
   const ReplaySource source{context_.scenario(job_.scenario), context_.history(job_.scenario), cut.metrics, cut.trajectory};
   EXPECT_THROW(ReplayHtml(source), std::invalid_argument);
   EXPECT_THROW(ReplayHtml(Source(), -1), std::invalid_argument);
+  EXPECT_THROW(ReplayHtml(std::span<const ReplaySource>()), std::invalid_argument);
+}
+
+TEST_F(ReplayTest, AComparisonSharesOneFireAndKeepsEachRunsOwnSeries) {
+  Fly(200);
+  const sim::RunResult first = result_;
+  // A second run of the same fire with other gains: the UAVs differ, the fire does not.
+  sim::Job other = job_;
+  other.gains = config::ReadGains("paper-balanced");
+  const sim::RunResult second = sim::RunJob(context_, other);
+  const sim::Scenario& scenario = context_.scenario(job_.scenario);
+  const fire::FireHistory& history = context_.history(job_.scenario);
+  std::vector<ReplaySource> runs{{scenario, history, first.metrics, first.trajectory},
+                                 {scenario, history, second.metrics, second.trajectory}};
+  runs[0].name = "hand";
+  runs[1].name = "paper";
+  runs[1].gains = "paper-balanced";
+  const nlohmann::json d = PageData(ReplayHtml(runs));
+  EXPECT_EQ(d["title"], "hand vs paper");
+  ASSERT_EQ(d["fires"].size(), 1u);
+  ASSERT_EQ(d["runs"].size(), 2u);
+  EXPECT_EQ(d["runs"][1]["fire"], 0);
+  EXPECT_EQ(d["runs"][1]["gains"], "paper-balanced");
+  for (std::size_t r = 0; r < 2; ++r) {
+    const sim::RunResult& result = r == 0 ? first : second;
+    const std::vector<float> fc = Decode<float>(d["runs"][r]["series"]["fc"]);
+    EXPECT_NEAR(fc.back(), result.metrics.coverage_final, 1e-7) << "run " << r;
+    const std::vector<double> p = Dequantise(d["runs"][r]["uav"]["p"]);
+    const double dp = HalfStep(d["runs"][r]["uav"]["p"]);
+    for (std::size_t i = 0; i < result.trajectory.size(); i += 97) {
+      EXPECT_NEAR(p[3 * i], result.trajectory[i].p_WB.x(), dp + 6e-8 * result.trajectory[i].p_WB.x());
+    }
+  }
+  // The shared fire is stored once: the pair costs one fire less than two pages.
+  const std::size_t fire_bytes = ReplayDataBytes(runs[0], 1) + ReplayDataBytes(runs[1], 1) - ReplayDataBytes(runs, {1, 1});
+  EXPECT_EQ(fire_bytes, 2 * ((4 * history.first_burn_step().size() + 2) / 3 * 4) + ReplayBoundaryBytes(runs[0], 1));
+}
+
+TEST_F(ReplayTest, RunsOfDifferentFiresEachKeepTheirOwn) {
+  Fly(100);
+  const sim::RunResult first = result_;
+  const std::size_t a = job_.scenario;
+  Fly(100, "train-1 again");
+  sim::Scenario other = config::ReadScenario("train-2");
+  other.steps = 100;
+  other.fleet.uav_count = 6;
+  sim::Job job = job_;
+  job.scenario = context_.AddScenario(other);
+  const sim::RunResult second = sim::RunJob(context_, job);
+  std::vector<ReplaySource> runs{{context_.scenario(a), context_.history(a), first.metrics, first.trajectory},
+                                 {context_.scenario(job.scenario), context_.history(job.scenario), second.metrics, second.trajectory}};
+  const nlohmann::json d = PageData(ReplayHtml(runs));
+  ASSERT_EQ(d["fires"].size(), 2u);
+  EXPECT_EQ(d["fires"][1]["scenario"], "train-2");
+  EXPECT_EQ(d["runs"][1]["fire"], 1);
+}
+
+TEST_F(ReplayTest, ASeriesStrideKeepsTheDataOfABigFleetUnderTheBudget) {
+  // The rule on its sizes alone: at series stride s the kept rows are ceil(steps / s) x n.
+  Fly(300);
+  const ReplaySource source = Source();
+  const std::span<const ReplaySource> one(&source, 1);
+  EXPECT_EQ(AutomaticStrides(one).series, 1);
+  const std::size_t at1 = ReplayDataBytes(one, {1, 1}), at2 = ReplayDataBytes(one, {1, 2});
+  // sp (3), power and soc as 16-bit codes, base64: 4/3 x 2 bytes x 5 values x 1800 rows, halved.
+  EXPECT_NEAR(static_cast<double>(at1 - at2), 4.0 / 3.0 * 2.0 * 5.0 * 900.0, 16.0);
+}
+
+TEST(DistinctRunNamesTest, TakesAsManyTrailingComponentsAsMakeTheNamesDiffer) {
+  const std::vector<std::filesystem::path> a{"out/a/run", "out/b/run"};
+  EXPECT_EQ(DistinctRunNames(a), (std::vector<std::string>{"a/run", "b/run"}));
+  const std::vector<std::filesystem::path> b{"x/kinematic/", "y/rigid"};
+  EXPECT_EQ(DistinctRunNames(b), (std::vector<std::string>{"kinematic", "rigid"}));
+  const std::vector<std::filesystem::path> c{"/tmp/same", "/tmp/same"};
+  EXPECT_EQ(DistinctRunNames(c), (std::vector<std::string>{"tmp/same", "tmp/same"}));
 }
 
 }  // namespace

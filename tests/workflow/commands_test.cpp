@@ -54,7 +54,7 @@ TEST(WorkflowCommandsTest, ReplayReturnsThePageItWrote) {
   s.out = (dir.path() / "run").string();
   Simulate(s, {});
   ReplayRequest r;
-  r.run_dir = s.out;
+  r.run_dirs = {s.out};
   r.out = (dir.path() / "page.html").string();
   const Written written = Replay(r, {});
   EXPECT_EQ(written.files, std::vector<fs::path>{dir.path() / "page.html"});
