@@ -319,6 +319,12 @@ void FiguresSection(Report& r) {
       const std::string stem = "replay-" + FigureStem(name, s.main.uav_count);
       r.md << "\nWatch the " << s.main.uav_count << "-UAV run: [" << stem << ".html](figures/" << stem
            << ".html) (open it in a browser; docs/replay.md)\n";
+      if (s.rigid_body) {
+        const std::string compare = "compare-" + FigureStem(name, s.main.uav_count);
+        r.md << "\nCompare it with its rigid-body flights, in the paper field and the smooth one, under one time "
+                "cursor (kinematic against rigid body; paper against smooth field): ["
+             << compare << ".html](figures/" << compare << ".html)\n";
+      }
     }
     r.md << "\n";
   }

@@ -71,7 +71,11 @@ void Add(ReproductionPlan& plan, const PlanKey& key, const ReproductionOptions& 
   // runs give only their metrics.
   const bool figure = !rigid && key.target == BoundaryTarget::kNearest && key.gains == PlanGains::kBalanced &&
                       key.replicate == 0;
-  job.record = {.trajectory = figure && s.replays && key.uav_count == s.uav_count,
+  // The main fleet's rigid-body runs (either field mode) record theirs too: the comparison
+  // pages set them beside the kinematic run.
+  const bool compared = rigid && key.target == BoundaryTarget::kNearest && key.gains == PlanGains::kBalanced &&
+                        key.replicate == 0;
+  job.record = {.trajectory = (figure || compared) && s.replays && key.uav_count == s.uav_count,
                 .tracks = figure,
                 .summary_only = !figure && !rigid};
   plan.keys.push_back(key);

@@ -26,8 +26,9 @@ struct ReproductionOptions {
   core::Gains hand_tuned;             // the reference gains
   bool rigid_body = true;             // also fly the balanced gains as rigid bodies on batteries
   std::vector<int> airframes;         // rigid body: per scenario, its airframe's index in the context
-  bool replays = true;                // record the trajectories of the kinematic figure runs of the
-                                      // main fleet, for their replay.html (docs/design.md section 18)
+  bool replays = true;                // record the trajectories of the main fleet's figure runs
+                                      // (kinematic, and rigid body in each field mode), for their
+                                      // replay.html and comparison pages (docs/design.md section 18)
   int replicates = 1;                 // kinematic runs: launch-jitter replicates 0..n-1 of each (>= 1;
                                       // replicate 0 is the unjittered launch, the figures' run)
   int rigid_replicates = 1;           // rigid-body runs: likewise (>= 1)

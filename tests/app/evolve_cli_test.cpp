@@ -194,6 +194,11 @@ TEST_F(EvolveCliTest, ReproduceWritesTheReportWithBothColumns) {
   EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "replay-test-1-6uav.html"));
   EXPECT_FALSE(fs::exists(dir_ / "rep" / "figures" / "replay-test-1-3uav.html"));
   EXPECT_NE(report.find("(figures/replay-test-1-6uav.html)"), std::string::npos);
+  // ... and its comparison page with its rigid-body flights in both field modes, linked too.
+  const std::string compare = Read(dir_ / "rep" / "figures" / "compare-test-1-6uav.html");
+  EXPECT_NE(compare.find("\"title\":\"kinematic vs rigid body, paper field vs rigid body, smooth field\""), std::string::npos);
+  EXPECT_NE(report.find("(figures/compare-test-1-6uav.html)"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "rep" / "figures" / "compare-test-1-3uav.html"));
   EXPECT_NE(output.find("total"), std::string::npos);  // where the time goes
   // The rigid-body comparison: both energy models on the same flights, both fleet sizes.
   EXPECT_NE(report.find("## Rigid-body flight: idealised against physical energy"), std::string::npos);
@@ -217,6 +222,8 @@ TEST_F(EvolveCliTest, ReproduceKinematicOnlySkipsThePhysics) {
   EXPECT_EQ(report.find("Rigid-body flight"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "rep" / "evaluation-rigid-body.csv"));
   EXPECT_TRUE(fs::exists(dir_ / "rep" / "figures" / "replay-train-1-6uav.html"));
+  EXPECT_FALSE(fs::exists(dir_ / "rep" / "figures" / "compare-train-1-6uav.html"));  // no rigid bodies to compare
+  EXPECT_EQ(report.find("compare-"), std::string::npos);
 }
 
 TEST_F(EvolveCliTest, ReproduceNoReplayWritesNoReplayAndNoLink) {
