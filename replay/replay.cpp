@@ -27,7 +27,7 @@ static_assert(std::endian::native == std::endian::little, "the page reads little
 constexpr std::uint32_t kPageNeverBurnt = std::numeric_limits<std::uint32_t>::max();  // grid.first_burn
 constexpr std::size_t kKeyframeEvery = 64;  // boundary frames kept whole; the others as changes
 // The page's script, in the order it is inlined into one function (viewer/README.md).
-constexpr std::array<std::string_view, 4> kScriptParts = {"data.js", "map.js", "charts.js", "page.js"};
+constexpr std::array<std::string_view, 5> kScriptParts = {"data.js", "map.js", "charts.js", "export.js", "page.js"};
 
 // Bytes of the base64 text of `raw` bytes.
 constexpr std::size_t Base64Bytes(std::size_t raw) { return 4 * ((raw + 2) / 3); }

@@ -558,6 +558,20 @@ function start() {
   // Where the first frame's time went [ms since navigation start].
   hooks.timings = {scriptStart: tStart, jsonParsed: tParsed, decoded: tDecoded, mapBuilt: tMap, panelBuilt: tBuilt, mapDrawn: tMapDrawn, firstFrame: hooks.firstFrameMs};
   hooks.ready = true;
+  // The PNG and clip export (viewer/export.js has the contract): every visible map, labelled
+  // with its run in a comparison, and the panel's charts.
+  installExport({
+    mapCanvases: () => maps.filter((m) => !m.cell.hidden).map((m) => (multi ? {canvas: m.canvas, label: m.run.name} : m.canvas)),
+    chartCanvases: () => allCharts().map((c) => ({canvas: c.canvas, label: () => c.opts.title + '   ' + c.value.textContent})),
+    drawStep: (K) => { applyStep(K, true); drawAll(); },
+    step: () => state.step, steps: () => steps,
+    stepsPerFrame: (fps) => state.speed / (fps * dt),
+    caption: (K) => 'firetrack replay - ' + page.title + ' - step ' + K + '/' + steps + ' - t = ' + fmtTime(K * dt) + '\n' +
+      runs.map((run) => (multi ? run.name + ': ' : '') + runFacts(run)).join('\n'),
+    fileStem: () => 'firetrack-' + (multi ? 'compare-' : '') + first.scenario,
+    pausePlayback: () => pause(),
+    hooks: hooks,
+  });
 }
 
 function boot() {

@@ -30,6 +30,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import cdp  # noqa: E402
+import export_checks  # noqa: E402
 
 CHECK_TIMEOUT_S = 60          # per check
 FIRST_FRAME_LIMIT_MS = 2000   # first complete draw, from navigation start (--first-frame-limit-ms)
@@ -900,6 +901,15 @@ def main(argv=None):
                     run_check(results, label, "14 legend off the AOI", run.check_legend)
                     run_check(results, label, "8 plain screenshot",
                               lambda: check_plain_screenshot(args.chromium, replay, replay.steps // 2))
+                    run_check(results, label, "E1 export PNG", lambda: export_checks.check_png(run.page))
+                    run_check(results, label, "E2 export clip", lambda: export_checks.check_clip(run.page, charts=rigid))
+                    run_check(results, label, "E3 after the clip", lambda: export_checks.check_after_clip(run.page))
+                    run_check(results, label, "E4 export buttons",
+                              lambda: export_checks.check_downloads(run.page, replay.scenario))
+                    run_check(results, label, "E5 export, no MediaRecorder",
+                              lambda: export_checks.check_no_recorder(browser, replay.url))
+                    if not rigid:  # independent of the file, so once
+                        run_check(results, label, "E6 export, three maps", lambda: export_checks.check_many_maps(browser))
                     if args.screenshot_dir:
                         run_check(results, label, "screenshot", run.screenshot)
                     run_check(results, label, "1b console stays clean", run.check_still_clean)
@@ -956,6 +966,8 @@ def run_compare(results, args, warm_uri):
     def checks(run):
         out = [("C1 both maps in step", run.check_both_in_step), ("C2 overlay", run.check_overlay),
                ("C3 chart brush", run.check_chart_zoom), ("C4 uncovered points", run.check_uncovered),
+               ("E1 export PNG", lambda: export_checks.check_png(run.page)),
+               ("E2 export clip", lambda: export_checks.check_clip(run.page, charts=True)),
                ("6 self-contained", run.check_self_contained), ("7 first frame", run.check_first_frame)]
         if args.screenshot_dir:
             out.append(("screenshot", run.screenshot))
