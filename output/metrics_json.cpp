@@ -121,6 +121,11 @@ class MetricsReader {
     m.dynamics = *sim::ParseDynamics(dynamics);
     m.energy_model = *sim::ParseEnergyModel(energy);
     if (m.dynamics == sim::Dynamics::kRigidBody) m.airframe = String(j_, "airframe", "airframe");
+    if (j_.contains("field_mode")) {  // runs before the field modes were paper-field runs
+      const std::string field = String(j_, "field_mode", "field_mode");
+      if (!sim::ParseFieldMode(field)) throw core::InputError(file_, 0, "field_mode", "expected paper or smooth, got " + core::Printable(field));
+      m.field_mode = *sim::ParseFieldMode(field);
+    }
     m.coverage_final = Number(j_, "coverage_final", "coverage_final", 0, 1);
     m.coverage_mean = Number(j_, "coverage_mean", "coverage_mean", 0, 1);
     m.energy_remaining = Number(j_, "energy_remaining", "energy_remaining", 0, 1);

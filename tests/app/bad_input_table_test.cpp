@@ -349,6 +349,8 @@ void AddReplayCases(std::vector<BadInput>& c) {
   // Found by fuzz_run: a number JSON can write but a double cannot hold.
   c.push_back({"replay_metrics_number_overflow", {{"metrics.json", metrics_head + "\"steps\": 2e400, " + metrics_tail}}, kReplay,
                {"{d}/metrics.json", "not valid JSON", "number overflow"}, out});
+  c.push_back({"replay_metrics_unknown_field_mode", {{"metrics.json", metrics_head + "\"steps\": 2, \"field_mode\": \"wavy\", " + metrics_tail}},
+               kReplay, {"{d}/metrics.json", "key 'field_mode'", "expected paper or smooth"}, out});
   c.push_back({"replay_no_trajectory", {{"metrics.json", metrics}}, kReplay, {"{d}/trajectory.csv", "cannot open"}, out});
   c.push_back({"replay_trajectory_column_missing", {{"metrics.json", metrics}, {"trajectory.csv", "step,uav,x_m\n"}}, kReplay,
                {"{d}/trajectory.csv:1", "key 'y_m'", "column missing"}, out});

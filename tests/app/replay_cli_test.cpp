@@ -199,7 +199,7 @@ TEST_F(ReplayCliTest, ARunDirectoryNamedLikeItsScenarioReplays) {
 // without --out, or with a --scenario count that fits neither rule, nothing is written.
 TEST_F(ReplayCliTest, TwoRunDirectoriesMakeOneComparisonPage) {
   const fs::path a = Simulate("kinematic", "--steps 40 --uavs 3 --no-replay");
-  const fs::path b = Simulate("rigid", "--steps 40 --uavs 3 --dynamics rigid-body --no-replay");
+  const fs::path b = Simulate("rigid", "--steps 40 --uavs 3 --dynamics rigid-body --field-mode smooth --no-replay");
   const fs::path page = dir_ / "cmp" / "compare.html";
   const RunOutcome o = Run("replay " + a.string() + " " + b.string() + " --out " + page.string());
   ASSERT_EQ(o.exit_code, 0) << o.output;
@@ -209,6 +209,8 @@ TEST_F(ReplayCliTest, TwoRunDirectoriesMakeOneComparisonPage) {
   EXPECT_EQ(d["fires"].size(), 1u);  // one scenario, one length: one fire
   EXPECT_EQ(d["runs"][0]["dynamics"], "kinematic");
   EXPECT_EQ(d["runs"][1]["dynamics"], "rigid-body");
+  EXPECT_EQ(d["runs"][1]["field_mode"], "smooth");  // read back from metrics.json
+  EXPECT_EQ(d["runs"][1]["gains"], "hand-tuned");
 
   const RunOutcome no_out = Run("replay " + a.string() + " " + b.string());
   EXPECT_EQ(no_out.exit_code, 2) << no_out.output;
