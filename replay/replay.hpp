@@ -38,11 +38,12 @@ struct ReplaySource {
   std::string gains{};            // the gains' name or file (empty: not known)
 };
 
-/// The size the UAV series' automatic stride keeps a page's data under [bytes]: above some
-/// 12 MiB the browser's parsing alone takes most of the 2 s first-frame budget on a 2-core
-/// machine (docs/replay.md, "The strides and the size rule"), so a big fleet keeps its
-/// velocity, setpoints, tilt, power and SoC every few steps (positions stay every step).
-inline constexpr std::size_t kReplayFastDataBytes = std::size_t{12} << 20;
+/// The size the UAV series' automatic stride keeps a page's data under [bytes]: a 17 MiB page
+/// shows its first frame in about 1.2 s on the 2-core VM, most of it the browser's parsing
+/// (docs/replay.md, "The strides and the size rule"), so a bigger one would eat the 2 s
+/// budget's margin; a fleet past it keeps its velocity, setpoints, tilt, power and SoC every
+/// few steps (positions stay every step).
+inline constexpr std::size_t kReplayFastDataBytes = std::size_t{17} << 20;
 
 /// The largest series stride the size rule picks: past it the charts would lose what they show.
 inline constexpr int kReplayMaxSeriesStride = 10;

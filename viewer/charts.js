@@ -1,4 +1,4 @@
-// firetrack replay viewer, part 3: the time-series charts of the side panel. Every chart
+// firetrack replay viewer, part 3 of 5: the time-series charts of the side panel. Every chart
 // shows the same time range (the timeline: brush a range on any chart to zoom all of them,
 // double-click to reset), its y axis fitted to the data in view (or the full range, a
 // toggle), a cursor at the current step and, under the mouse, a hover line whose values the

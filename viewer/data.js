@@ -1,8 +1,9 @@
-// firetrack replay viewer (docs/design.md section 18), part 1 of 4: constants, decoding the run
-// (format 1: base64 little-endian typed arrays, docs/replay.md), queries on it, formatting.
-// The four parts (data.js, map.js, charts.js, page.js) hold declarations, and page.js ends
-// by starting the page; replay/replay.cpp inlines them, in that order, into one strict-mode
-// function in one classic script after the data elements, so they share its scope.
+// firetrack replay viewer (docs/design.md section 18), part 1 of 5: constants, decoding the
+// page (format 2: fires and runs, base64 little-endian typed arrays and quantised series,
+// docs/replay.md), queries on a run, formatting. The five parts (data.js, map.js, charts.js,
+// export.js, page.js) hold declarations, and page.js ends by starting the page;
+// replay/replay.cpp inlines them, in that order, into one strict-mode function in one
+// classic script after the data elements, so they share its scope.
 // Nothing is fetched.
 
 // ---------------------------------------------------------------- constants

@@ -1,4 +1,4 @@
-// firetrack replay viewer, part 2: the burnt-area raster and the map canvases (fire,
+// firetrack replay viewer, part 2 of 5: the burnt-area raster and the map canvases (fire,
 // boundary with its uncovered points, coverage circles, tracks, UAVs, the picked UAV's
 // velocity and setpoints; zoom and pan shared by every map). See data.js for how the parts
 // are put together.

@@ -1,4 +1,4 @@
-// firetrack replay viewer, last part: the page: the runs' header, the maps (side by side, or
+// firetrack replay viewer, part 5 of 5: the page: the runs' header, the maps (side by side, or
 // overlaid), controls, keys, the panel's charts, the URL hash, the test hooks
 // (window.firetrackReplay), and the start, which draws the first frame synchronously. See
 // data.js for how the parts are put together.
