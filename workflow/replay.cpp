@@ -86,17 +86,14 @@ std::string ScenarioOf(const ReplayRequest& o, std::size_t r) {
   return o.scenarios.size() == 1 ? o.scenarios.front() : o.scenarios.at(r);
 }
 
-}  // namespace
-
-Written Replay(const ReplayRequest& o, const ProgressSink& say) {
-  const auto start = Clock::now();
+// The request's own faults, before any file is read; and the page's path.
+std::filesystem::path CheckedOut(const ReplayRequest& o) {
   if (o.run_dirs.empty()) throw core::InputError("", 0, "RUN_DIR", "is missing; give a run directory");
-  const bool comparison = o.run_dirs.size() > 1;
   if (o.scenarios.size() > 1 && o.scenarios.size() != o.run_dirs.size()) {
     throw core::InputError("", 0, "--scenario", "is given " + std::to_string(o.scenarios.size()) + " times for " +
                                                     std::to_string(o.run_dirs.size()) + " run directories; give it once for all or once per run");
   }
-  if (comparison && o.out.empty()) {
+  if (o.run_dirs.size() > 1 && o.out.empty()) {
     throw core::InputError("", 0, "--out", "is needed for a comparison of " + std::to_string(o.run_dirs.size()) +
                                                " runs (say where the page goes, e.g. --out compare.html)");
   }
@@ -112,36 +109,51 @@ Written Replay(const ReplayRequest& o, const ProgressSink& say) {
   for (const std::string& scenario : o.scenarios) paths.Input(scenario, "--scenario");
   paths.OutputFile(out, "--out");
   paths.Check();
-  // Every run is read and checked before anything is written.
-  std::vector<replay::RecordedRun> recorded;
-  recorded.reserve(o.run_dirs.size());
-  for (const std::string& dir : o.run_dirs) recorded.push_back(replay::ReadRecordedRun(dir));
-  std::vector<std::filesystem::path> dirs(o.run_dirs.begin(), o.run_dirs.end());
+  return out;
+}
+
+// The runs read back, their scenarios' fires rebuilt in `context`, each checked against its
+// fire (CheckRecordedFire): the page's sources, referring to `recorded` and `context`.
+std::vector<replay::ReplaySource> ReadSources(const ReplayRequest& o, const std::vector<replay::RecordedRun>& recorded,
+                                              sim::RunContext& context) {
+  const std::vector<std::filesystem::path> dirs(o.run_dirs.begin(), o.run_dirs.end());
   const std::vector<std::string> names = replay::DistinctRunNames(dirs);
-  sim::RunContext context;
   std::vector<std::size_t> index;
   for (std::size_t r = 0; r < recorded.size(); ++r) {
-    const std::string metrics_file = (dirs[r] / "metrics.json").string();
-    index.push_back(context.AddScenario(RunScenario(ScenarioOf(o, r), recorded[r].metrics, metrics_file)));
+    index.push_back(context.AddScenario(RunScenario(ScenarioOf(o, r), recorded[r].metrics, (dirs[r] / "metrics.json").string())));
   }
   std::vector<replay::ReplaySource> sources;
   for (std::size_t r = 0; r < recorded.size(); ++r) {
     const replay::RecordedRun& run = recorded[r];
     replay::ReplaySource source{context.scenario(index[r]), context.history(index[r]), run.metrics, run.trajectory,
                                 run.tilt_recorded, run.idealised_recorded, run.shaped_recorded};
-    source.name = comparison ? names[r] : std::string();
+    source.name = recorded.size() > 1 ? names[r] : std::string();
     source.gains = run.gains_file;
     CheckRecordedFire(run, source, (dirs[r] / "metrics.json").string());
     sources.push_back(std::move(source));
   }
+  return sources;
+}
+
+}  // namespace
+
+Written Replay(const ReplayRequest& o, const ProgressSink& say) {
+  const auto start = Clock::now();
+  const std::filesystem::path out = CheckedOut(o);
+  // Every run is read and checked before anything is written.
+  std::vector<replay::RecordedRun> recorded;
+  recorded.reserve(o.run_dirs.size());
+  for (const std::string& dir : o.run_dirs) recorded.push_back(replay::ReadRecordedRun(dir));
+  sim::RunContext context;
+  const std::vector<replay::ReplaySource> sources = ReadSources(o, recorded, context);
   // Staged in out's directory: a refused or failed replay leaves no file and no directory.
   output::StagedOutput staged(out.has_parent_path() ? out.parent_path().string() : std::string("."), "--out");
-  for (std::size_t r = 0; r < recorded.size(); ++r) {
-    const sim::RunMetrics& m = recorded[r].metrics;
-    Line(say) << "firetrack replay: " << (comparison ? names[r] + ": " : std::string()) << m.scenario << ", "
+  for (const replay::ReplaySource& source : sources) {
+    const sim::RunMetrics& m = source.metrics;
+    Line(say) << "firetrack replay: " << (source.name.empty() ? std::string() : source.name + ": ") << m.scenario << ", "
               << m.uav_count << " UAVs, " << m.steps << " steps, " << sim::DynamicsName(m.dynamics) << ", "
               << sim::EnergyModelName(m.energy_model) << " energy, " << sim::FieldModeName(m.field_mode) << " field"
-              << (recorded[r].tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)");
+              << (source.tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)");
   }
   const replay::PageStrides strides = replay::ReplayPageStrides(sources, o.stride);
   replay::WriteReplay(staged.dir() / out.filename(), sources, strides.boundary);
