@@ -42,7 +42,8 @@ const kBrushMinPx = 4;  // a drag shorter than this is a click (set the step)
 // step. The axes and lines are drawn once per range and size into an offscreen canvas; a
 // cursor or hover move copies it and adds them. The element carries data-series=key.
 // opts: key, title, tall, series [{values (steps + 1), colour, label, dash, width}],
-// valueText(K), yFull [lo, hi] (the full range; default [0, nice max]), yLabel(v, step).
+// valueText(K), yFull [lo, hi] (the full range; default [0, nice max]), yLabel(v, step),
+// keys [{label, colour, dash}] (default: the labelled series).
 class Chart {
   constructor(parent, opts, timeline) {
     this.opts = opts;
@@ -60,13 +61,16 @@ class Chart {
     head.appendChild(title);
     head.appendChild(this.value);
     this.el.appendChild(head);
-    if (opts.series.some((s) => s.label)) {
+    // The keys: opts.keys if given (a comparison names its runs' colours and the line styles
+    // once), else one per labelled series.
+    const keyList = opts.keys || opts.series.filter((s) => s.label).map((s) => ({label: s.label, colour: s.colour, dash: s.dash}));
+    if (keyList.length) {
       const keys = document.createElement('div');
       keys.className = 'chart-keys';
-      for (const s of opts.series) {
-        if (!s.label) continue;
+      for (const s of keyList) {
         const key = document.createElement('i');
-        key.className = 'key' + (s.dash ? ' dashed' : '');
+        const dotted = s.dash && s.dash[0] < 2;
+        key.className = 'key' + (s.dash ? (dotted ? ' dotted' : ' dashed') : '');
         key.style[s.dash ? 'borderTopColor' : 'background'] = s.colour;
         const item = document.createElement('span');
         item.className = 'key-item';

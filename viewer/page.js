@@ -205,7 +205,11 @@ function start() {
       if (ideals[r]) series.push({values: ideals[r], colour: multi ? run.colour : '#888888', dash: [4, 3], label: labelOf(run, 'idealised (Table I rule, same flight)')});
     });
     const top = niceCeil(Math.max(...runs.map((run, r) => Math.max(run.energyInitial || 0, seriesMax(energies[r]), ideals[r] ? seriesMax(ideals[r]) : 0))));
+    const runKeys = runs.map((run) => ({label: run.name, colour: run.colour}));
+    const energyKeys = runKeys.concat(ideals.some(Boolean)
+      ? [{label: 'the run\u2019s energy model', colour: '#666'}, {label: 'idealised (Table I rule, same flight)', colour: '#666', dash: [4, 3]}] : []);
     charts.push(new Chart(fleet, {key: 'energy', title: 'fleet energy [MJ]', tall: true, yFull: [0, top],
+      keys: multi ? energyKeys : undefined,
       yLabel: (v, step) => tickLabel(v / 1e6, step / 1e6), series: series,
       valueText: (K) => perRun((run) => {
         const e = energies[run.index][K], i = ideals[run.index];
@@ -249,7 +253,10 @@ function start() {
         series.push({values: raw.get(run), colour: multi ? run.colour : '#e87814', dash: [4, 3], label: labelOf(run, 'raw setpoint')});
         if (shaped.has(run)) series.push({values: shaped.get(run), colour: multi ? run.colour : '#963cc8', dash: [1.5, 2], label: labelOf(run, 'shaped setpoint')});
       }
+      const styles = [{label: 'flown', colour: '#666'}, {label: 'raw setpoint', colour: '#666', dash: [4, 3]}];
+      if (shaped.size) styles.push({label: 'shaped setpoint', colour: '#666', dash: [1.5, 2]});
       chart({key: 'speed', title: 'speed [m/s]', series: series,
+        keys: multi ? have.map((run) => ({label: run.name, colour: run.colour})).concat(styles) : undefined,
         valueText: (K) => have.map((run) => fmtNum(flown.get(run)[K], 2) + ' / ' + fmtNum(raw.get(run)[K], 2) +
           (shaped.has(run) ? ' / ' + fmtNum(shaped.get(run)[K], 2) : '')).join(' | ') + ' m/s'});
     }
