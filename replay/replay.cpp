@@ -536,7 +536,13 @@ PageStrides ReplayPageStrides(std::span<const ReplaySource> runs, int boundary_s
 std::span<const std::string_view> ReplayScriptParts() { return kScriptParts; }
 
 std::string ReplayHtml(std::span<const ReplaySource> runs, int boundary_stride) {
-  const PageStrides strides = ReplayPageStrides(runs, boundary_stride);
+  return ReplayHtml(runs, ReplayPageStrides(runs, boundary_stride));
+}
+
+std::string ReplayHtml(std::span<const ReplaySource> runs, PageStrides strides) {
+  if (runs.empty()) throw std::invalid_argument("replay: a page needs at least one run");
+  if (strides.boundary < 1 || strides.series < 1) throw std::invalid_argument("replay: strides must be >= 1");
+  for (const ReplaySource& s : runs) CheckSource(s);
   std::string page(Viewer("replay.html"));
   ReplaceMarkerLine(page, "<!--@FIRETRACK_STYLE@-->", "<style>\n" + std::string(Viewer("replay.css")) + "</style>");
   ReplaceMarkerLine(page, "<!--@FIRETRACK_DATA@-->", DataElements(ScriptSafe(PageJson(runs, strides).dump())));
@@ -552,6 +558,10 @@ std::string ReplayHtml(const ReplaySource& source, int boundary_stride) {
 
 void WriteReplay(const std::filesystem::path& path, std::span<const ReplaySource> runs, int boundary_stride) {
   output::WriteFileAtomic(path, ReplayHtml(runs, boundary_stride));
+}
+
+void WriteReplay(const std::filesystem::path& path, std::span<const ReplaySource> runs, PageStrides strides) {
+  output::WriteFileAtomic(path, ReplayHtml(runs, strides));
 }
 
 void WriteReplay(const std::filesystem::path& path, const ReplaySource& source, int boundary_stride) {

@@ -85,6 +85,11 @@ std::string ReplayHtml(const ReplaySource& source, int boundary_stride = 0);
 /// The strides ReplayHtml(runs, boundary_stride) uses.
 PageStrides ReplayPageStrides(std::span<const ReplaySource> runs, int boundary_stride = 0);
 
+/// The page at strides already chosen (ReplayPageStrides), so a caller that reports them does
+/// not pick them twice. Throws std::invalid_argument as above, or for a stride < 1.
+std::string ReplayHtml(std::span<const ReplaySource> runs, PageStrides strides);
+void WriteReplay(const std::filesystem::path& path, std::span<const ReplaySource> runs, PageStrides strides);
+
 /// FC of every step recomputed from the trajectory: the coverage of B(k) by the UAVs live at
 /// the end of step k, at their recorded positions (sim::MeasureCoverage).
 std::vector<double> ReplayCoverage(const ReplaySource& source);

@@ -156,7 +156,7 @@ Written Replay(const ReplayRequest& o, const ProgressSink& say) {
               << (source.tilt_recorded ? "" : " (no tilt_deg column: tilt not shown)");
   }
   const replay::PageStrides strides = replay::ReplayPageStrides(sources, o.stride);
-  replay::WriteReplay(staged.dir() / out.filename(), sources, strides.boundary);
+  replay::WriteReplay(staged.dir() / out.filename(), sources, strides);
   Written written{staged.Commit()};
   Line(say) << "  wrote " << out.string() << " (" << std::filesystem::file_size(out) / 1024 << " KiB, boundary every "
             << strides.boundary << " steps, UAV series every " << strides.series << ") in " << SecondsSince(start) << " s";

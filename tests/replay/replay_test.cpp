@@ -310,7 +310,7 @@ TEST_F(ReplayTest, RunsOfDifferentFiresEachKeepTheirOwn) {
   EXPECT_EQ(d["runs"][1]["fire"], 1);
 }
 
-TEST_F(ReplayTest, ASeriesStrideKeepsTheDataOfABigFleetUnderTheBudget) {
+TEST_F(ReplayTest, TheSeriesStrideKeepsEverySthRowOfTheUavSeries) {
   // The rule on its sizes alone: at series stride s the kept rows are ceil(steps / s) x n.
   Fly(300);
   const ReplaySource source = Source();
