@@ -41,6 +41,11 @@ struct ExperimentConfig {
   double dt_s = 1.0;                    // high-level step [s], (0, 60] (paper: 1 s)
   std::vector<std::string> train_scenarios{"train-1", "train-2", "train-3"};  // >= 1 entry
   std::vector<std::string> test_scenarios{"test-1", "test-2", "test-3"};      // may be empty
+  // Fires the gains were not tuned for (e.g. the FARSITE-grade `ridge`): reproduce flies them
+  // with the main fleet after the evolution (nearest points; balanced and hand-tuned gains
+  // kinematic, the balanced as rigid bodies) and reports how the tuned gains transfer;
+  // evaluate --experiment flies them as set "transfer". May be empty (the default).
+  std::vector<std::string> transfer_scenarios;
   int ablation_uav_count = 8;           // fleet size of the reduced-fleet run, [1, 200] (paper: 8)
   // How every fitness run (and evolve's, reproduce's runs of the evolved gains) flies and pays
   // (docs/design.md section 11): the paper's kinematic fleet and Table I constants by default;

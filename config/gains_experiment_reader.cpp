@@ -56,6 +56,8 @@ ExperimentConfig ParseExperiment(const std::string& yaml_text, const std::string
          [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.train_scenarios, 1, "scenario", ReadScenarioFile); }},
         {"test_scenarios",
          [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.test_scenarios, 0, "scenario", ReadScenarioFile); }},
+        {"transfer_scenarios",
+         [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.transfer_scenarios, 0, "scenario", ReadScenarioFile); }},
         {"optimizer.initial_gains",
          [](const Value& v, ExperimentConfig& x) { ReadModelList(v, x.optimizer.initial_gains, 0, "gains file", ReadGainsFile); }},
         {"optimizer.initial_field_scales",

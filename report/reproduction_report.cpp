@@ -1,5 +1,6 @@
 #include "report/reproduction_report.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -302,32 +303,121 @@ void PhysicsSection(Report& r) {
   ChatterSection(r);
 }
 
-void FiguresSection(Report& r) {
+// The mean over the test scenarios of `field` of the main fleet's balanced runs (NaN without test scenarios).
+double TestMean(const sim::ReproductionSummary& s, double sim::RunFigures::*field) {
+  double sum = 0.0;
+  for (std::size_t i = s.train_count; i < s.scenarios.size(); ++i) sum += s.main.nearest[i].*field;
+  const std::size_t n = s.scenarios.size() - s.train_count;
+  return n > 0 ? sum / static_cast<double>(n) : std::nan("");
+}
+
+void TransferRowLine(Report& r, const std::string& scenario, const char* gains, const char* flight,
+                     const sim::RunFigures& kinematic, const sim::RigidBodyRow* rigid) {
+  r.md << "| " << scenario << " | " << gains << " | " << flight << " | ";
+  const std::string& failure = rigid ? rigid->failure : kinematic.failure;
+  if (!failure.empty()) {
+    r.md << "failed: " << failure << " |||||||\n";
+    return;
+  }
+  if (rigid) {
+    r.md << PctSd(rigid->coverage_rigid, rigid->coverage_rigid_sd, rigid->replicates) << " | - | - | "
+         << Pct(rigid->energy_rigid_idealised) << " | "
+         << PctSd(rigid->energy_rigid_physical, rigid->energy_rigid_physical_sd, rigid->replicates) << " | "
+         << Fmt("%.1f", rigid->power_physical_w) << " | " << Fmt("%.1f", rigid->tilt_p90_deg) << " | " << rigid->crashed
+         << " |\n";
+    return;
+  }
+  r.md << PctSd(kinematic.coverage_final, kinematic.coverage_final_sd, kinematic.replicates) << " | "
+       << PctSd(kinematic.coverage_mean, kinematic.coverage_mean_sd, kinematic.replicates) << " | "
+       << PctSd(kinematic.coverage_points_final, kinematic.coverage_points_final_sd, kinematic.replicates) << " | "
+       << PctSd(kinematic.energy_remaining, kinematic.energy_remaining_sd, kinematic.replicates) << " | - | - | - | - |\n";
+}
+
+// The transfer fires: how the tuned gains fare on fires they were not tuned for.
+void TransferSection(Report& r) {
   const sim::ReproductionSummary& s = r.s;
-  r.md << "## Figures\n\n";
-  for (const std::string& name : s.scenarios) {
-    r.md << "### " << name << "\n\n";
-    for (int uavs : {s.main.uav_count, s.ablation.uav_count}) {
-      r.md << "![" << FigureStem(name, uavs) << "](figures/" << FigureStem(name, uavs) << ".png)\n";
-      if (s.ablation.uav_count == s.main.uav_count) break;
+  if (s.transfer.empty()) return;
+  r.md << "## Transfer: the tuned gains on other fires\n\n"
+       << "The gains tuned on the experiment's fires, flown by the " << s.main.uav_count
+       << "-UAV fleet at the nearest-point rule on fires they were not tuned for (the experiment's "
+          "`transfer_scenarios`): the balanced and the hand-tuned gains kinematically, the balanced gains as rigid "
+          "bodies in the paper field and the smooth one. A FARSITE-grade fire (`fire.model: farsite`, "
+          "docs/landscapes.md) spreads by Rothermel's rates over its landscape's fuels and slopes, its perimeter "
+          "grown as Richards' ellipses, so its head runs with the wind and upslope while its back and flanks creep; "
+          "where FC is weighted by fireline intensity it is the share of the boundary's intensity a UAV covers "
+          "(docs/design.md section 22), and \"points covered\" is the unweighted share of boundary points.\n\n"
+       << "| scenario | gains | flight | FC | mean FC | points covered | RE, Table I | RE, physical | power, physical "
+          "[W] | tilt p90 [deg] | crashed |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const double test_fc = TestMean(s, &sim::RunFigures::coverage_final);
+  const double test_mean_fc = TestMean(s, &sim::RunFigures::coverage_mean);
+  for (const sim::TransferRow& t : s.transfer) {
+    const std::string name = t.scenario + (t.farsite ? (t.intensity_weighted ? " (FARSITE-grade, FC by intensity)"
+                                                                             : " (FARSITE-grade, FC by cell)")
+                                                     : "");
+    TransferRowLine(r, name, "balanced", "kinematic", t.balanced, nullptr);
+    TransferRowLine(r, name, "hand-tuned", "kinematic", t.hand_tuned, nullptr);
+    const char* fields[] = {"rigid body, paper field", "rigid body, smooth field"};
+    for (std::size_t k = 0; k < t.rigid.size() && k < std::size(fields); ++k) {
+      TransferRowLine(r, name, "balanced", fields[k], t.balanced, &t.rigid[k]);
     }
-    if (s.rigid_body) {
-      const std::string stem = "energy-" + FigureStem(name, s.main.uav_count);
-      r.md << "![" << stem << "](figures/" << stem << ".png)\n";
-    }
-    if (s.replays) {
-      const std::string stem = "replay-" + FigureStem(name, s.main.uav_count);
-      r.md << "\nWatch the " << s.main.uav_count << "-UAV run: [" << stem << ".html](figures/" << stem
-           << ".html) (open it in a browser; docs/replay.md)\n";
-      if (s.rigid_body) {
-        const std::string compare = "compare-" + FigureStem(name, s.main.uav_count);
-        r.md << "\nCompare it with its rigid-body flights, in the paper field and the smooth one, under one time "
-                "cursor (kinematic against rigid body; paper against smooth field): ["
-             << compare << ".html](figures/" << compare << ".html)\n";
+  }
+  r.md << "\n";
+  if (std::isnan(test_fc)) return;
+  for (const sim::TransferRow& t : s.transfer) {
+    if (!t.balanced.failure.empty()) continue;
+    r.md << "- **" << t.scenario << ".** The balanced gains cover " << Pct(t.balanced.coverage_final)
+         << " at the last step and " << Pct(t.balanced.coverage_mean) << " over the run, against "
+         << Pct(test_fc) << " and " << Pct(test_mean_fc) << " on the test fires (means); the hand-tuned gains "
+         << Pct(t.hand_tuned.coverage_final) << " and " << Pct(t.hand_tuned.coverage_mean) << ".";
+    if (!t.rigid.empty() && t.rigid.front().failure.empty()) {
+      const sim::RigidBodyRow& p = t.rigid.front();
+      r.md << " As rigid bodies in the paper field they cover " << Pct(p.coverage_rigid) << " and keep "
+           << Pct(p.energy_rigid_physical) << " of the batteries' energy (" << Fmt("%.1f", p.power_physical_w)
+           << " W per UAV, tilt p90 " << Fmt("%.1f", p.tilt_p90_deg) << " degrees, " << p.crashed << " crashed)";
+      if (t.rigid.size() > 1 && t.rigid[1].failure.empty()) {
+        const sim::RigidBodyRow& m = t.rigid[1];
+        r.md << "; in the smooth field " << Pct(m.coverage_rigid) << " and " << Pct(m.energy_rigid_physical) << " ("
+             << Fmt("%.1f", m.power_physical_w) << " W, tilt p90 " << Fmt("%.1f", m.tilt_p90_deg) << " degrees, "
+             << m.crashed << " crashed)";
       }
+      r.md << ".";
     }
     r.md << "\n";
   }
+  r.md << "\n";
+}
+
+// One scenario's figures: both fleets', or (transfer fires) the main fleet's only.
+void ScenarioFigures(Report& r, const std::string& name, bool both_fleets) {
+  const sim::ReproductionSummary& s = r.s;
+  r.md << "### " << name << "\n\n";
+  for (int uavs : {s.main.uav_count, s.ablation.uav_count}) {
+    r.md << "![" << FigureStem(name, uavs) << "](figures/" << FigureStem(name, uavs) << ".png)\n";
+    if (s.ablation.uav_count == s.main.uav_count || !both_fleets) break;
+  }
+  if (s.rigid_body) {
+    const std::string stem = "energy-" + FigureStem(name, s.main.uav_count);
+    r.md << "![" << stem << "](figures/" << stem << ".png)\n";
+  }
+  if (s.replays) {
+    const std::string stem = "replay-" + FigureStem(name, s.main.uav_count);
+    r.md << "\nWatch the " << s.main.uav_count << "-UAV run: [" << stem << ".html](figures/" << stem
+         << ".html) (open it in a browser; docs/replay.md)\n";
+    if (s.rigid_body) {
+      const std::string compare = "compare-" + FigureStem(name, s.main.uav_count);
+      r.md << "\nCompare it with its rigid-body flights, in the paper field and the smooth one, under one time "
+              "cursor (kinematic against rigid body; paper against smooth field): ["
+           << compare << ".html](figures/" << compare << ".html)\n";
+    }
+  }
+  r.md << "\n";
+}
+
+void FiguresSection(Report& r) {
+  const sim::ReproductionSummary& s = r.s;
+  r.md << "## Figures\n\n";
+  for (const std::string& name : s.scenarios) ScenarioFigures(r, name, true);
+  for (const sim::TransferRow& t : s.transfer) ScenarioFigures(r, t.scenario, false);
   r.md << "All runs: `evaluation.csv`; the evolution: `evolve/generations.csv`, `evolve/front.csv`, "
           "`evolve/population.csv`"
        << (s.rigid_body ? "; the rigid-body runs: `evaluation-rigid-body.csv`" : "") << ".\n";
@@ -347,6 +437,7 @@ std::string ReproductionMarkdown(const config::ExperimentConfig& experiment, con
   Discussion(r);
   if (summary.rigid_body) PhysicsSection(r);  // ends with the chatter section
   if (!summary.rigid_body) ChatterSection(r);
+  TransferSection(r);
   FiguresSection(r);
   return r.md.str();
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "energy/rotor_power.hpp"
+#include "fire/farsite_params.hpp"
 #include "sim/flight_model.hpp"
 #include "sim/parameter_paths.hpp"
 
@@ -210,15 +211,24 @@ RigidMeans MeansOf(const std::vector<RigidBodyRow>& rows) {
   return m;
 }
 
-// Per replicate, the mean over the scenarios of `field` of the replicate's runs of `key`
-// (completed runs only), then the sample standard deviation of those means.
-double SpreadOfMeans(const RunContext& context, const ReproductionPlan& plan, const std::vector<RunResult>& results,
+// The scenarios of `context` before the transfer fires.
+std::size_t ExperimentCount(const RunContext& context, const ReproductionOptions& s) {
+  if (s.transfer_count >= context.scenario_count()) {
+    throw std::invalid_argument("PlanReproduction: " + std::to_string(s.transfer_count) + " transfer fires of " +
+                                std::to_string(context.scenario_count()) + " scenarios leave no training scenario");
+  }
+  return context.scenario_count() - s.transfer_count;
+}
+
+// Per replicate, the mean over the first `scenarios` scenarios of `field` of the replicate's
+// runs of `key` (completed runs only), then the sample standard deviation of those means.
+double SpreadOfMeans(std::size_t scenarios, const ReproductionPlan& plan, const std::vector<RunResult>& results,
                      PlanKey key, int replicates, double RunMetrics::*field) {
   std::vector<double> means;
   for (int r = 0; r < replicates; ++r) {
     key.replicate = r;
     std::vector<double> v;
-    for (std::size_t i = 0; i < context.scenario_count(); ++i) {
+    for (std::size_t i = 0; i < scenarios; ++i) {
       key.scenario = i;
       const RunResult& run = results[plan.Index(key)];
       if (run.failure.empty()) v.push_back(run.metrics.*field);
@@ -234,7 +244,8 @@ FleetSummary SummariseFleet(const RunContext& context, const ReproductionOptions
   f.uav_count = uavs;
   const double e0 = context.scenario(0).energy.initial_energy_j;
   const int reps = s.replicates;
-  for (std::size_t i = 0; i < context.scenario_count(); ++i) {
+  const std::size_t n = ExperimentCount(context, s);
+  for (std::size_t i = 0; i < n; ++i) {
     f.nearest.push_back(Figures(plan, results, Key(i, uavs, BoundaryTarget::kNearest), reps));
     f.centroid.push_back(Figures(plan, results, Key(i, uavs, BoundaryTarget::kCentroid), reps));
     if (main) {
@@ -259,15 +270,41 @@ FleetSummary SummariseFleet(const RunContext& context, const ReproductionOptions
   f.re_nearest = MeanOf(f.nearest, &RunFigures::energy_remaining);
   f.reversal_nearest = MeanOf(f.nearest, &RunFigures::reversal);
   f.saturation_nearest = MeanOf(f.nearest, &RunFigures::saturation);
-  f.fc_nearest_sd = SpreadOfMeans(context, plan, results, Key(0, uavs, BoundaryTarget::kNearest), reps,
+  f.fc_nearest_sd = SpreadOfMeans(n, plan, results, Key(0, uavs, BoundaryTarget::kNearest), reps,
                                   &RunMetrics::coverage_final);
-  f.fc_centroid_sd = SpreadOfMeans(context, plan, results, Key(0, uavs, BoundaryTarget::kCentroid), reps,
+  f.fc_centroid_sd = SpreadOfMeans(n, plan, results, Key(0, uavs, BoundaryTarget::kCentroid), reps,
                                    &RunMetrics::coverage_final);
   f.rigid_means = MeansOf(f.rigid);
   f.rigid_smooth_means = MeansOf(f.rigid_smooth);
-  f.re_nearest_sd = SpreadOfMeans(context, plan, results, Key(0, uavs, BoundaryTarget::kNearest), reps,
+  f.re_nearest_sd = SpreadOfMeans(n, plan, results, Key(0, uavs, BoundaryTarget::kNearest), reps,
                                   &RunMetrics::energy_remaining);
   return f;
+}
+
+std::vector<TransferRow> TransferRows(const RunContext& context, const ReproductionOptions& s,
+                                     const ReproductionPlan& plan, const std::vector<RunResult>& results,
+                                     std::size_t first) {
+  std::vector<TransferRow> rows;
+  const double e0 = context.scenario(0).energy.initial_energy_j;
+  for (std::size_t i = first; i < context.scenario_count(); ++i) {
+    TransferRow t;
+    const Scenario& scenario = context.scenario(i);
+    t.scenario = scenario.name;
+    t.farsite = scenario.fire.model == fire::FireModel::kFarsite;
+    t.intensity_weighted = t.farsite && scenario.fire.farsite.coverage_weight == fire::CoverageWeight::kIntensity;
+    t.balanced = Figures(plan, results, Key(i, s.uav_count, BoundaryTarget::kNearest), s.replicates);
+    t.hand_tuned = Figures(plan, results, Key(i, s.uav_count, BoundaryTarget::kNearest, PlanGains::kHandTuned),
+                           s.replicates);
+    if (s.rigid_body) {
+      for (FieldMode mode : {FieldMode::kPaper, FieldMode::kSmooth}) {
+        if (mode == FieldMode::kSmooth && !s.smooth_rigid_body) continue;
+        t.rigid.push_back(RigidRows(context.scenario(i), plan, results, RigidKey(i, s.uav_count, mode, 0),
+                                    s.rigid_replicates, t.balanced, e0));
+      }
+    }
+    rows.push_back(std::move(t));
+  }
+  return rows;
 }
 
 RigidBodyFindings Findings(const std::vector<RigidBodyRow>& rows, const Airframe& airframe) {
@@ -304,7 +341,8 @@ std::size_t ReproductionPlan::Index(const PlanKey& key) const {
 
 ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionOptions& s) {
   ReproductionPlan plan;
-  const std::size_t n = context.scenario_count();
+  const std::size_t n = ExperimentCount(context, s);
+  const std::size_t all = context.scenario_count();
   if (s.replicates < 1 || s.rigid_replicates < 1) {
     throw std::invalid_argument("PlanReproduction: replicates must be at least 1, got " +
                                 std::to_string(s.replicates) + " and " + std::to_string(s.rigid_replicates));
@@ -313,6 +351,10 @@ ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionO
     for (int r = 0; r < s.rigid_replicates; ++r) {
       for (std::size_t i = 0; i < n; ++i) {
         for (int uavs : {s.uav_count, s.ablation_uav_count}) Add(plan, RigidKey(i, uavs, FieldMode::kPaper, r), s);
+        if (s.smooth_rigid_body) Add(plan, RigidKey(i, s.uav_count, FieldMode::kSmooth, r), s);
+      }
+      for (std::size_t i = n; i < all; ++i) {
+        Add(plan, RigidKey(i, s.uav_count, FieldMode::kPaper, r), s);
         if (s.smooth_rigid_body) Add(plan, RigidKey(i, s.uav_count, FieldMode::kSmooth, r), s);
       }
     }
@@ -328,6 +370,12 @@ ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionO
       Add(plan, Key(i, s.uav_count, BoundaryTarget::kNearest, PlanGains::kHandTuned, Dynamics::kKinematic,
                     EnergyModel::kIdealised, FieldMode::kPaper, r), s);
     }
+    for (std::size_t i = n; i < all; ++i) {
+      for (PlanGains gains : {PlanGains::kBalanced, PlanGains::kHandTuned}) {
+        Add(plan, Key(i, s.uav_count, BoundaryTarget::kNearest, gains, Dynamics::kKinematic, EnergyModel::kIdealised,
+                      FieldMode::kPaper, r), s);
+      }
+    }
   }
   return plan;
 }
@@ -335,7 +383,9 @@ ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionO
 ReproductionSummary SummariseReproduction(const RunContext& context, const ReproductionOptions& settings,
                                           const ReproductionPlan& plan, const std::vector<RunResult>& results) {
   ReproductionSummary r;
-  for (std::size_t i = 0; i < context.scenario_count(); ++i) r.scenarios.push_back(context.scenario(i).name);
+  const std::size_t n = ExperimentCount(context, settings);
+  for (std::size_t i = 0; i < n; ++i) r.scenarios.push_back(context.scenario(i).name);
+  r.transfer = TransferRows(context, settings, plan, results, n);
   r.train_count = settings.train_count;
   r.main = SummariseFleet(context, settings, plan, results, settings.uav_count, true);
   r.ablation = SummariseFleet(context, settings, plan, results, settings.ablation_uav_count, false);

@@ -33,6 +33,10 @@ struct ReproductionOptions {
                                       // replicate 0 is the unjittered launch, the figures' run)
   int rigid_replicates = 1;           // rigid-body runs: likewise (>= 1)
   bool smooth_rigid_body = false;     // also fly the main fleet's rigid-body runs with field_mode smooth
+  std::size_t transfer_count = 0;     // the context's last transfer_count scenarios are transfer fires
+                                      // (the experiment's transfer_scenarios): flown by the main fleet
+                                      // only, nearest points, balanced and hand-tuned gains kinematic,
+                                      // balanced as rigid bodies (each flown field mode)
 };
 
 /// Which gains a job flies.
@@ -59,10 +63,11 @@ struct ReproductionPlan {
   std::size_t Index(const PlanKey& key) const;
 };
 
-/// Every scenario of `context` with the balanced gains, kinematic, both fleet sizes and both
-/// boundary targets; with the hand-tuned gains, the main fleet, nearest points; and, with
-/// settings.rigid_body, the balanced gains as rigid bodies on physical energy, both fleets
-/// (the main fleet also with field_mode smooth when settings.smooth_rigid_body). Each run
+/// Every scenario of `context` but the transfer fires with the balanced gains, kinematic, both
+/// fleet sizes and both boundary targets; with the hand-tuned gains, the main fleet, nearest
+/// points; and, with settings.rigid_body, the balanced gains as rigid bodies on physical energy,
+/// both fleets (the main fleet also with field_mode smooth when settings.smooth_rigid_body). The
+/// transfer fires (settings.transfer_count) fly the main fleet's runs only. Each run
 /// settings.replicates (kinematic) or settings.rigid_replicates (rigid body) times, replicates
 /// 0, 1, ... of the launch jitter; the field mode of the others is the scenario's.
 ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionOptions& settings);
@@ -98,6 +103,17 @@ struct RigidBodyRow {
   double steady_power_w = 0.0, unsteady_power_w = 0.0;  // NaN without a steady curve [W]
   double coverage_rigid_sd = 0.0, energy_rigid_physical_sd = 0.0;  // over the replicates (0 with one)
   int replicates = 0;                     // completed replicates
+};
+
+/// One transfer fire (ReproductionOptions::transfer_count): how the gains tuned on the
+/// experiment's fires fare on it, the main fleet at the nearest-point rule.
+struct TransferRow {
+  std::string scenario;
+  bool farsite = false;             // fire.model farsite (else the paper's fire)
+  bool intensity_weighted = false;  // farsite: FC weighted by fireline intensity (fire.coverage_weight)
+  RunFigures balanced, hand_tuned;         // kinematic
+  std::vector<RigidBodyRow> rigid;         // balanced, rigid body: the paper field, then the smooth one
+                                           // when flown; empty without rigid-body runs
 };
 
 /// Means over the completed rigid-body rows of one field mode (the report's chatter lines).
@@ -137,7 +153,7 @@ struct RigidBodyFindings {
 };
 
 struct ReproductionSummary {
-  std::vector<std::string> scenarios;  // names, context order
+  std::vector<std::string> scenarios;  // names, context order, the transfer fires left out
   std::size_t train_count = 0;
   FleetSummary main, ablation;
   // The energy rule (the first scenario's): the cheapest step bounds RE.
@@ -153,6 +169,7 @@ struct ReproductionSummary {
   double steady_hover_w = 0.0, steady_climb_w = 0.0, steady_level_w = 0.0;
   double first_minute_s = 60.0;  // the window of power_first_minute_w [s]
   RigidBodyFindings findings;
+  std::vector<TransferRow> transfer;  // the transfer fires, context order
 };
 
 /// The report's numbers from the plan's results (results[i] belongs to plan.batch[i]).

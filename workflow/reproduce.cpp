@@ -24,7 +24,7 @@ namespace {
 /// Every input of the experiment, read and checked before anything is written.
 struct ReproductionInputs {
   config::ExperimentConfig experiment;
-  std::vector<sim::Scenario> scenarios;  // training, then testing
+  std::vector<sim::Scenario> scenarios;  // training, then testing, then the transfer fires
   std::vector<sim::Airframe> airframes;  // rigid body: each scenario's, else empty
   core::Gains hand_tuned;
 };
@@ -33,7 +33,7 @@ ReproductionInputs ReadInputs(const ReproduceRequest& o) {
   ReproductionInputs in;
   in.experiment = config::ReadExperiment(o.experiment);
   const config::ExperimentConfig& e = in.experiment;
-  for (const auto* names : {&e.train_scenarios, &e.test_scenarios}) {
+  for (const auto* names : {&e.train_scenarios, &e.test_scenarios, &e.transfer_scenarios}) {
     for (const std::string& n : *names) in.scenarios.push_back(config::ReadExperimentScenario(n, e));
   }
   if (!o.kinematic_only) {
@@ -45,13 +45,14 @@ ReproductionInputs ReadInputs(const ReproduceRequest& o) {
 
 /// evaluation.csv (kinematic runs) or evaluation-rigid-body.csv (rigid-body runs).
 void WriteRuns(const std::filesystem::path& path, const sim::RunContext& context, const sim::ReproductionPlan& plan,
-               const std::vector<sim::RunResult>& results, std::size_t train_count, bool rigid) {
+               const std::vector<sim::RunResult>& results, const sim::ReproductionOptions& settings, bool rigid) {
+  const std::size_t transfer_from = context.scenario_count() - settings.transfer_count;
   std::vector<output::EvaluationRow> rows;
   for (std::size_t j = 0; j < plan.keys.size(); ++j) {
     const sim::PlanKey& k = plan.keys[j];
     if ((k.dynamics == sim::Dynamics::kRigidBody) != rigid) continue;
     rows.push_back({&results[j], sim::ScenarioChoice(sim::JobScenario(context, plan.batch[j]), "control.boundary_target"),
-                    k.scenario < train_count ? "train" : "test",
+                    k.scenario < settings.train_count ? "train" : k.scenario < transfer_from ? "test" : "transfer",
                     k.gains == sim::PlanGains::kBalanced ? "balanced" : "hand-tuned"});
   }
   if (!rows.empty()) output::WriteEvaluationCsv(path, rows);
@@ -97,6 +98,7 @@ Written Reproduce(const ReproduceRequest& o, const ProgressSink& say) {
   settings.replicates = o.replicates;
   settings.rigid_replicates = o.rigid_body_replicates;
   settings.smooth_rigid_body = true;  // the main fleet's rigid-body runs in both field modes
+  settings.transfer_count = e.transfer_scenarios.size();
   for (sim::Scenario& s : in.scenarios) context.AddScenario(std::move(s));
   for (sim::Airframe& a : in.airframes) settings.airframes.push_back(static_cast<int>(context.AddAirframe(std::move(a))));
   times.all_fires_s = SecondsSince(fire_start);
@@ -114,8 +116,8 @@ Written Reproduce(const ReproduceRequest& o, const ProgressSink& say) {
                sim::DynamicsName(k.dynamics);
       }, 5));
   times.runs_s = SecondsSince(runs_start);
-  WriteRuns(out / "evaluation.csv", context, plan, results, settings.train_count, false);
-  WriteRuns(out / "evaluation-rigid-body.csv", context, plan, results, settings.train_count, true);
+  WriteRuns(out / "evaluation.csv", context, plan, results, settings, false);
+  WriteRuns(out / "evaluation-rigid-body.csv", context, plan, results, settings, true);
 
   // 3. Figures, 4. the report.
   const auto figures_start = Clock::now();

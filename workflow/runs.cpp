@@ -150,7 +150,8 @@ std::vector<EvaluationRun> ReadEvaluation(const EvaluateRequest& o, std::span<co
   std::vector<std::pair<sim::Scenario, std::string>> scenarios;
   if (!o.experiment.empty()) {
     const config::ExperimentConfig e = config::ReadExperiment(o.experiment);
-    for (const auto& [names, set] : {std::pair{&e.train_scenarios, "train"}, std::pair{&e.test_scenarios, "test"}}) {
+    for (const auto& [names, set] : {std::pair{&e.train_scenarios, "train"}, std::pair{&e.test_scenarios, "test"},
+                                     std::pair{&e.transfer_scenarios, "transfer"}}) {
       for (const std::string& n : *names) scenarios.emplace_back(config::ReadExperimentScenario(n, e), set);
     }
   } else {

@@ -8,6 +8,8 @@ steps: 6000                   # high-level steps per run (paper: 6000)
 dt_s: 1.0                     # high-level step [s] (the paper's "time step")
 train_scenarios: [train-1, train-2, train-3]   # fitness = mean (FC, RE) over these
 test_scenarios: [test-1, test-2, test-3]       # evaluated with the evolved gains only
+transfer_scenarios: [ridge]   # not the paper's: the evolved and hand-tuned gains flown on the
+                              # FARSITE-grade ridge fire (docs/landscapes.md), main fleet only
 ablation_uav_count: 8         # the reduced-fleet run (paper: 8 UAVs)
 optimizer:                    # pagmo::nsga2
   population: 20              # Table I: 20

@@ -164,6 +164,7 @@ TEST(ExperimentTest, PaperExperimentCarriesThePapersSettings) {
   EXPECT_EQ(e.optimizer.nsga2.eta_m, 50.0);
   EXPECT_EQ(e.optimizer.nsga2.seed, 9u);
   EXPECT_EQ(e.optimizer.initial_gains, std::vector<std::string>{"hand-tuned"});
+  EXPECT_EQ(e.transfer_scenarios, std::vector<std::string>{"ridge"});  // not the paper's: the FARSITE-grade fire
 }
 
 TEST(ExperimentTest, DefaultsAreThePaperExperiment) {
@@ -655,6 +656,12 @@ TEST(ConfigErrorTest, ExperimentScenarioListsMustResolve) {
   const std::string path = std::string(FIRETRACK_SOURCE_DIR) + "/models/scenarios/test-2.yaml";
   EXPECT_EQ(ParseExperiment("test_scenarios: [" + path + "]\n", "e.yaml").test_scenarios,
             std::vector<std::string>{path});
+  // Transfer fires: none by default, resolved like the others.
+  EXPECT_TRUE(ParseExperiment("name: x\n", "e.yaml").transfer_scenarios.empty());
+  EXPECT_EQ(ParseExperiment("transfer_scenarios: [ridge, test-1]\n", "e.yaml").transfer_scenarios,
+            (std::vector<std::string>{"ridge", "test-1"}));
+  ExpectAt(ExperimentError("transfer_scenarios: [ridge, rigde]\n"), "e.yaml", 1, "transfer_scenarios[1]",
+           "the scenario it names cannot be used: rigde: no such file, and no embedded scenario");
 }
 
 // ---------------------------------------------------------------------------------------

@@ -160,5 +160,63 @@ TEST(ReproductionSummaryTest, ReplicatesGiveMeansAndSpreadsAndTheSmoothFieldFlie
   EXPECT_EQ(r.main.rigid_smooth_means.runs, 2);
 }
 
+TEST(ReproductionPlanTest, ATransferFireFliesTheMainFleetsRunsOfATestFireAndLeavesTheRestAlone) {
+  // Second method: the same three scenarios with the last as a test fire. The transfer fire
+  // flies exactly that test fire's main-fleet runs (balanced and hand-tuned kinematic, the
+  // balanced rigid bodies in both field modes) and no other; the experiment's own numbers are
+  // those of the plan without it, bit for bit.
+  const auto context_of = [](int scenarios) {
+    RunContext c;
+    const char* names[] = {"train-1", "test-1", "test-3"};
+    for (int i = 0; i < scenarios; ++i) c.AddScenario(test::ShortScenario(names[i], 3, 30));
+    return c;
+  };
+  RunContext with = context_of(3), without = context_of(2), as_test = context_of(3);
+  ReproductionOptions s = Settings(3, 2, true);
+  s.smooth_rigid_body = true;
+  for (RunContext* c : {&with, &without, &as_test}) s.airframes.assign(3, static_cast<int>(c->AddAirframe(config::ReadAirframe("paper-quad"))));
+  ReproductionOptions transfer = s;
+  transfer.transfer_count = 1;
+  const ReproductionPlan plan = PlanReproduction(with, transfer);
+  // Per experiment scenario 3 rigid-body runs (two fleets, the main one in both fields) and
+  // 5 kinematic ones; the transfer fire 2 rigid-body and 2 kinematic runs, all of the main fleet.
+  ASSERT_EQ(plan.batch.size(), 2u * (3u + 5u) + 4u);
+  int transfer_jobs = 0;
+  for (std::size_t j = 0; j < plan.keys.size(); ++j) {
+    if (plan.keys[j].scenario != 2) continue;
+    ++transfer_jobs;
+    EXPECT_EQ(plan.keys[j].uav_count, 3);
+    EXPECT_EQ(plan.keys[j].target, control::BoundaryTarget::kNearest);
+  }
+  EXPECT_EQ(transfer_jobs, 4);
+  exec::ThreadExecutor two(2);
+  const ReproductionSummary r = SummariseReproduction(with, transfer, plan, RunBatch(with, plan.batch, two));
+  ReproductionOptions plain = s;
+  plain.airframes.resize(2);
+  const ReproductionPlan plain_plan = PlanReproduction(without, plain);
+  const ReproductionSummary p = SummariseReproduction(without, plain, plain_plan, RunBatch(without, plain_plan.batch, two));
+  const ReproductionPlan test_plan = PlanReproduction(as_test, s);
+  const ReproductionSummary t = SummariseReproduction(as_test, s, test_plan, RunBatch(as_test, test_plan.batch, two));
+  EXPECT_EQ(r.scenarios, p.scenarios);
+  EXPECT_EQ(r.main.fc_nearest, p.main.fc_nearest);
+  EXPECT_EQ(r.main.re_nearest, p.main.re_nearest);
+  EXPECT_EQ(r.ablation.fc_centroid, p.ablation.fc_centroid);
+  EXPECT_EQ(r.main.rigid_means.power_w, p.main.rigid_means.power_w);
+  ASSERT_EQ(r.transfer.size(), 1u);
+  const TransferRow& row = r.transfer.front();
+  EXPECT_EQ(row.scenario, "test-3");
+  EXPECT_FALSE(row.farsite);
+  EXPECT_EQ(row.balanced.coverage_final, t.main.nearest[2].coverage_final);
+  EXPECT_EQ(row.balanced.energy_remaining, t.main.nearest[2].energy_remaining);
+  EXPECT_EQ(row.hand_tuned.coverage_mean, t.main.hand_tuned[2].coverage_mean);
+  ASSERT_EQ(row.rigid.size(), 2u);
+  EXPECT_EQ(row.rigid[0].coverage_rigid, t.main.rigid[2].coverage_rigid);
+  EXPECT_EQ(row.rigid[0].power_physical_w, t.main.rigid[2].power_physical_w);
+  EXPECT_EQ(row.rigid[1].energy_rigid_physical, t.main.rigid_smooth[2].energy_rigid_physical);
+  // Every scenario a transfer fire leaves nothing to train on.
+  transfer.transfer_count = 3;
+  EXPECT_THROW(PlanReproduction(with, transfer), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace firetrack::sim
