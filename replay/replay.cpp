@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/text.hpp"
+#include "fire/farsite_fire.hpp"
 #include "output/atomic_file.hpp"
 #include "replay/viewer_assets.hpp"
 
@@ -192,7 +193,21 @@ std::size_t RunDataBytes(const ReplaySource& s, int stride, int width) {
   return bytes;
 }
 
-std::size_t GridBytes(const ReplaySource& s) { return 2 * Base64Bytes(4 * s.history.first_burn_step().size()); }
+// The FARSITE-grade fire's cells that cannot burn (fire::UnburnableCells), as ascending cell
+// indices; empty for the paper's fire, whose pages stay as they were.
+std::vector<std::uint32_t> UnburnableIndices(const ReplaySource& s) {
+  std::vector<std::uint32_t> out;
+  if (s.scenario.fire.model != fire::FireModel::kFarsite) return out;
+  const std::vector<std::uint8_t> cells = fire::UnburnableCells(s.scenario.fire, s.scenario.aoi);
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    if (cells[c] != 0) out.push_back(static_cast<std::uint32_t>(c));
+  }
+  return out;
+}
+
+std::size_t GridBytes(const ReplaySource& s) {
+  return 2 * Base64Bytes(4 * s.history.first_burn_step().size()) + Base64Bytes(4 * UnburnableIndices(s).size());
+}
 
 // Runs of one fire share its grid and boundary: fire f of the page is the first run with it.
 bool SameFire(const ReplaySource& a, const ReplaySource& b) {
@@ -232,6 +247,14 @@ nlohmann::ordered_json GridJson(const ReplaySource& s) {
   g["cell_m"] = map.cell_m();
   g["first_burn"] = Base64(first_burn);
   g["fim_final"] = Base64(fim);
+  if (s.scenario.fire.model == fire::FireModel::kFarsite) {
+    // Grey under the fire, and the ramp's name (as final.png).
+    const std::vector<std::uint32_t> unburnable = UnburnableIndices(s);
+    if (!unburnable.empty()) g["unburnable"] = Base64(unburnable);
+    g["burnt_label"] = s.scenario.fire.farsite.coverage_weight == fire::CoverageWeight::kIntensity
+                           ? "burnt (log fireline intensity)"
+                           : "burnt";
+  }
   return g;
 }
 

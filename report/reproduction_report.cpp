@@ -303,15 +303,15 @@ void PhysicsSection(Report& r) {
   ChatterSection(r);
 }
 
-// The mean over the test scenarios of `field` of the main fleet's balanced runs (NaN without test scenarios).
-double TestMean(const sim::ReproductionSummary& s, double sim::RunFigures::*field) {
+// The mean over the test scenarios of `field` of `fleet`'s balanced runs (NaN without test scenarios).
+double TestMean(const sim::FleetSummary& fleet, const sim::ReproductionSummary& s, double sim::RunFigures::*field) {
   double sum = 0.0;
-  for (std::size_t i = s.train_count; i < s.scenarios.size(); ++i) sum += s.main.nearest[i].*field;
+  for (std::size_t i = s.train_count; i < s.scenarios.size(); ++i) sum += fleet.nearest[i].*field;
   const std::size_t n = s.scenarios.size() - s.train_count;
   return n > 0 ? sum / static_cast<double>(n) : std::nan("");
 }
 
-void TransferRowLine(Report& r, const std::string& scenario, const char* gains, const char* flight,
+void TransferRowLine(Report& r, const std::string& scenario, const std::string& gains, const char* flight,
                      const sim::RunFigures& kinematic, const sim::RigidBodyRow* rigid) {
   r.md << "| " << scenario << " | " << gains << " | " << flight << " | ";
   const std::string& failure = rigid ? rigid->failure : kinematic.failure;
@@ -338,37 +338,51 @@ void TransferSection(Report& r) {
   const sim::ReproductionSummary& s = r.s;
   if (s.transfer.empty()) return;
   r.md << "## Transfer: the tuned gains on other fires\n\n"
-       << "The gains tuned on the experiment's fires, flown by the " << s.main.uav_count
-       << "-UAV fleet at the nearest-point rule on fires they were not tuned for (the experiment's "
-          "`transfer_scenarios`): the balanced and the hand-tuned gains kinematically, the balanced gains as rigid "
-          "bodies in the paper field and the smooth one. A FARSITE-grade fire (`fire.model: farsite`, "
+       << "The gains tuned on the experiment's fires, flown at the nearest-point rule on fires they were not "
+          "tuned for (the experiment's `transfer_scenarios`): by the " << s.main.uav_count
+       << "-UAV fleet the balanced and the hand-tuned gains kinematically and the balanced gains as rigid bodies in "
+          "the paper field and the smooth one; by the " << s.ablation.uav_count
+       << "-UAV fleet the balanced gains kinematically. A FARSITE-grade fire (`fire.model: farsite`, "
           "docs/landscapes.md) spreads by Rothermel's rates over its landscape's fuels and slopes, its perimeter "
           "grown as Richards' ellipses, so its head runs with the wind and upslope while its back and flanks creep; "
           "where FC is weighted by fireline intensity it is the share of the boundary's intensity a UAV covers "
           "(docs/design.md section 22), and \"points covered\" is the unweighted share of boundary points.\n\n"
        << "| scenario | gains | flight | FC | mean FC | points covered | RE, Table I | RE, physical | power, physical "
           "[W] | tilt p90 [deg] | crashed |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const double test_fc = TestMean(s, &sim::RunFigures::coverage_final);
-  const double test_mean_fc = TestMean(s, &sim::RunFigures::coverage_mean);
+  const double test_fc = TestMean(s.main, s, &sim::RunFigures::coverage_final);
+  const double test_mean_fc = TestMean(s.main, s, &sim::RunFigures::coverage_mean);
   for (const sim::TransferRow& t : s.transfer) {
     const std::string name = t.scenario + (t.farsite ? (t.intensity_weighted ? " (FARSITE-grade, FC by intensity)"
                                                                              : " (FARSITE-grade, FC by cell)")
                                                      : "");
-    TransferRowLine(r, name, "balanced", "kinematic", t.balanced, nullptr);
-    TransferRowLine(r, name, "hand-tuned", "kinematic", t.hand_tuned, nullptr);
+    const std::string uavs = ", " + std::to_string(s.main.uav_count) + " UAVs";
+    TransferRowLine(r, name, "balanced" + uavs, "kinematic", t.balanced, nullptr);
+    TransferRowLine(r, name, "hand-tuned" + uavs, "kinematic", t.hand_tuned, nullptr);
+    if (s.ablation.uav_count != s.main.uav_count) {
+      TransferRowLine(r, name, "balanced, " + std::to_string(s.ablation.uav_count) + " UAVs", "kinematic",
+                      t.balanced_ablation, nullptr);
+    }
     const char* fields[] = {"rigid body, paper field", "rigid body, smooth field"};
     for (std::size_t k = 0; k < t.rigid.size() && k < std::size(fields); ++k) {
-      TransferRowLine(r, name, "balanced", fields[k], t.balanced, &t.rigid[k]);
+      TransferRowLine(r, name, "balanced" + uavs, fields[k], t.balanced, &t.rigid[k]);
     }
   }
   r.md << "\n";
   if (std::isnan(test_fc)) return;
   for (const sim::TransferRow& t : s.transfer) {
     if (!t.balanced.failure.empty()) continue;
-    r.md << "- **" << t.scenario << ".** The balanced gains cover " << Pct(t.balanced.coverage_final)
+    r.md << "- **" << t.scenario << ".** By the last step the fire has burnt " << Fmt("%.0f", t.burnt_area_m2 / 1e4)
+         << " ha and its boundary holds " << t.boundary_points << " points. With " << s.main.uav_count
+         << " UAVs the balanced gains cover " << Pct(t.balanced.coverage_final)
          << " at the last step and " << Pct(t.balanced.coverage_mean) << " over the run, against "
          << Pct(test_fc) << " and " << Pct(test_mean_fc) << " on the test fires (means); the hand-tuned gains "
          << Pct(t.hand_tuned.coverage_final) << " and " << Pct(t.hand_tuned.coverage_mean) << ".";
+    if (s.ablation.uav_count != s.main.uav_count && t.balanced_ablation.failure.empty()) {
+      r.md << " With " << s.ablation.uav_count << " UAVs the balanced gains cover "
+           << Pct(t.balanced_ablation.coverage_final) << " and " << Pct(t.balanced_ablation.coverage_mean)
+           << ", against " << Pct(TestMean(s.ablation, s, &sim::RunFigures::coverage_final)) << " and "
+           << Pct(TestMean(s.ablation, s, &sim::RunFigures::coverage_mean)) << " on the test fires.";
+    }
     if (!t.rigid.empty() && t.rigid.front().failure.empty()) {
       const sim::RigidBodyRow& p = t.rigid.front();
       r.md << " As rigid bodies in the paper field they cover " << Pct(p.coverage_rigid) << " and keep "
@@ -387,13 +401,13 @@ void TransferSection(Report& r) {
   r.md << "\n";
 }
 
-// One scenario's figures: both fleets', or (transfer fires) the main fleet's only.
-void ScenarioFigures(Report& r, const std::string& name, bool both_fleets) {
+// One scenario's figures.
+void ScenarioFigures(Report& r, const std::string& name) {
   const sim::ReproductionSummary& s = r.s;
   r.md << "### " << name << "\n\n";
   for (int uavs : {s.main.uav_count, s.ablation.uav_count}) {
     r.md << "![" << FigureStem(name, uavs) << "](figures/" << FigureStem(name, uavs) << ".png)\n";
-    if (s.ablation.uav_count == s.main.uav_count || !both_fleets) break;
+    if (s.ablation.uav_count == s.main.uav_count) break;
   }
   if (s.rigid_body) {
     const std::string stem = "energy-" + FigureStem(name, s.main.uav_count);
@@ -416,8 +430,8 @@ void ScenarioFigures(Report& r, const std::string& name, bool both_fleets) {
 void FiguresSection(Report& r) {
   const sim::ReproductionSummary& s = r.s;
   r.md << "## Figures\n\n";
-  for (const std::string& name : s.scenarios) ScenarioFigures(r, name, true);
-  for (const sim::TransferRow& t : s.transfer) ScenarioFigures(r, t.scenario, false);
+  for (const std::string& name : s.scenarios) ScenarioFigures(r, name);
+  for (const sim::TransferRow& t : s.transfer) ScenarioFigures(r, t.scenario);
   r.md << "All runs: `evaluation.csv`; the evolution: `evolve/generations.csv`, `evolve/front.csv`, "
           "`evolve/population.csv`"
        << (s.rigid_body ? "; the rigid-body runs: `evaluation-rigid-body.csv`" : "") << ".\n";

@@ -1,6 +1,7 @@
 #include "sim/reproduction.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -293,6 +294,13 @@ std::vector<TransferRow> TransferRows(const RunContext& context, const Reproduct
     t.farsite = scenario.fire.model == fire::FireModel::kFarsite;
     t.intensity_weighted = t.farsite && scenario.fire.farsite.coverage_weight == fire::CoverageWeight::kIntensity;
     t.balanced = Figures(plan, results, Key(i, s.uav_count, BoundaryTarget::kNearest), s.replicates);
+    t.balanced_ablation = Figures(plan, results, Key(i, s.ablation_uav_count, BoundaryTarget::kNearest), s.replicates);
+    const fire::FireHistory& history = context.history(i);
+    t.boundary_points = history.Boundary(scenario.steps - 1).size();
+    const double cell_m = history.final_map().cell_m();
+    for (const std::int32_t k : history.first_burn_step()) {
+      if (k != fire::FireHistory::kNeverBurnt && k < scenario.steps) t.burnt_area_m2 += cell_m * cell_m;
+    }
     t.hand_tuned = Figures(plan, results, Key(i, s.uav_count, BoundaryTarget::kNearest, PlanGains::kHandTuned),
                            s.replicates);
     if (s.rigid_body) {
@@ -371,10 +379,12 @@ ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionO
                     EnergyModel::kIdealised, FieldMode::kPaper, r), s);
     }
     for (std::size_t i = n; i < all; ++i) {
-      for (PlanGains gains : {PlanGains::kBalanced, PlanGains::kHandTuned}) {
-        Add(plan, Key(i, s.uav_count, BoundaryTarget::kNearest, gains, Dynamics::kKinematic, EnergyModel::kIdealised,
-                      FieldMode::kPaper, r), s);
+      for (int uavs : {s.uav_count, s.ablation_uav_count}) {
+        Add(plan, Key(i, uavs, BoundaryTarget::kNearest, PlanGains::kBalanced, Dynamics::kKinematic,
+                      EnergyModel::kIdealised, FieldMode::kPaper, r), s);
       }
+      Add(plan, Key(i, s.uav_count, BoundaryTarget::kNearest, PlanGains::kHandTuned, Dynamics::kKinematic,
+                    EnergyModel::kIdealised, FieldMode::kPaper, r), s);
     }
   }
   return plan;

@@ -67,7 +67,8 @@ struct ReproductionPlan {
 /// fleet sizes and both boundary targets; with the hand-tuned gains, the main fleet, nearest
 /// points; and, with settings.rigid_body, the balanced gains as rigid bodies on physical energy,
 /// both fleets (the main fleet also with field_mode smooth when settings.smooth_rigid_body). The
-/// transfer fires (settings.transfer_count) fly the main fleet's runs only. Each run
+/// transfer fires (settings.transfer_count) fly the main fleet's runs and the reduced fleet's
+/// kinematic balanced one. Each run
 /// settings.replicates (kinematic) or settings.rigid_replicates (rigid body) times, replicates
 /// 0, 1, ... of the launch jitter; the field mode of the others is the scenario's.
 ReproductionPlan PlanReproduction(const RunContext& context, const ReproductionOptions& settings);
@@ -111,7 +112,10 @@ struct TransferRow {
   std::string scenario;
   bool farsite = false;             // fire.model farsite (else the paper's fire)
   bool intensity_weighted = false;  // farsite: FC weighted by fireline intensity (fire.coverage_weight)
-  RunFigures balanced, hand_tuned;         // kinematic
+  RunFigures balanced, hand_tuned;         // kinematic, the main fleet
+  RunFigures balanced_ablation;            // kinematic, the reduced fleet (the main one's when equal)
+  std::size_t boundary_points = 0;         // B at the last step: the boundary cells the fleet must cover
+  double burnt_area_m2 = 0.0;              // the fire influence map's cells burnt by the end
   std::vector<RigidBodyRow> rigid;         // balanced, rigid body: the paper field, then the smooth one
                                            // when flown; empty without rigid-body runs
 };

@@ -1,6 +1,12 @@
 # One GoogleTest executable; sources mirror the tree (tests/fire/boundary_test.cpp, ...).
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(firetrack_tests ${TEST_SOURCES})
+# The tests' own code is thin (assertions, small oracles); what they test is the libraries,
+# built at the tree's optimisation. So the test sources build at -O1, and in the sanitizer
+# tree at -O0, where ASan + UBSan at -O2 made them three times as slow to compile (a test
+# file 26 s against 8 s), the largest part of CI's time. A later -O wins over the
+# configuration's.
+target_compile_options(firetrack_tests PRIVATE $<IF:$<BOOL:${FIRETRACK_SANITIZE}>,-O0,-O1>)
 target_link_libraries(firetrack_tests PRIVATE workflow env replay report plot output config optimizer sensitivity sim exec control dynamics energy landscape fire core
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(firetrack_tests PRIVATE

@@ -33,6 +33,7 @@ const kColour = {
   boundary: 'rgb(230,20,20)',
   picked: '#111111',
   uncovered: '#111111',               // ring around a boundary point no UAV covers
+  unburnable: [190, 196, 204],        // cells that cannot burn (lakes, roads)
 };
 const kSpeeds = [1, 2, 5, 10, 20, 50, 100, 200, 500];  // playback multipliers of real time
 
@@ -142,10 +143,19 @@ function decodeFire(raw, index) {
     nx: nx, ny: ny, cell: Number(need(grid, 'cell_m', path + '.grid')),
     firstBurn: typedArray(need(grid, 'first_burn', path + '.grid'), Uint32Array, nx * ny, path + '.grid.first_burn'),
     fim: typedArray(need(grid, 'fim_final', path + '.grid'), Float32Array, nx * ny, path + '.grid.fim_final'),
+    // FARSITE-grade fires only: the cells that cannot burn (ascending indices) and the ramp's name.
+    unburnable: typedArray(grid.unburnable, Uint32Array, null, path + '.grid.unburnable', true) || new Uint32Array(0),
+    burntLabel: grid.burnt_label === undefined ? null : String(grid.burnt_label),
     frames: frames, counts: counts, cells: cells, offsets: offsets, keyEvery: keyEvery,
     boundaryCache: {f: -1, set: null},
   };
   if (!(fire.width > 0) || !(fire.height > 0)) throw new DataError(path + '.aoi: width_m and height_m must be positive');
+  for (let j = 0; j < fire.unburnable.length; ++j) {
+    const c = fire.unburnable[j];
+    if (c >= nx * ny || (j > 0 && c <= fire.unburnable[j - 1])) {
+      throw new DataError(path + '.grid.unburnable: cell ' + c + ' is outside the grid or out of order');
+    }
+  }
   return fire;
 }
 

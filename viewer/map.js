@@ -5,10 +5,11 @@
 
 // ---------------------------------------------------------------- burnt-area raster
 // One nx x ny image (row 0 = north) rebuilt per step from per-cell first-burn steps and
-// colours precomputed in image order: pixel = colour if first_burn <= K else transparent.
+// colours precomputed in image order: pixel = colour if first_burn <= K, else grey where the
+// cell cannot burn (a FARSITE-grade fire's lakes and roads), else transparent.
 class BurntLayer {
   constructor(fire) {
-    const {nx, ny, fim, firstBurn} = fire;
+    const {nx, ny, fim, firstBurn, unburnable} = fire;
     this.canvas = document.createElement('canvas');
     this.canvas.width = Math.max(1, nx);
     this.canvas.height = Math.max(1, ny);
@@ -17,6 +18,8 @@ class BurntLayer {
     this.pixels = new Uint32Array(this.image.data.buffer);
     this.first = new Uint32Array(nx * ny);
     this.colour = new Uint32Array(nx * ny);
+    this.unburnt = new Uint32Array(nx * ny);  // the pixel before the cell burns
+    this.hasUnburnable = unburnable.length > 0;
     this.shownStep = -1;
     let lo = Infinity, hi = -Infinity;
     for (let i = 0; i < fim.length; ++i) {
@@ -32,7 +35,11 @@ class BurntLayer {
       lut[j] = kLittleEndian ? ((255 << 24) | (c[2] << 16) | (c[1] << 8) | c[0]) >>> 0
                              : ((c[0] << 24) | (c[1] << 16) | (c[2] << 8) | 255) >>> 0;
     }
-    const first = this.first, colour = this.colour;
+    const first = this.first, colour = this.colour, unburnt = this.unburnt;
+    const g = kColour.unburnable;
+    const grey = kLittleEndian ? ((255 << 24) | (g[2] << 16) | (g[1] << 8) | g[0]) >>> 0
+                               : ((g[0] << 24) | (g[1] << 16) | (g[2] << 8) | 255) >>> 0;
+    for (const src of unburnable) unburnt[(ny - 1 - Math.floor(src / nx)) * nx + (src % nx)] = grey;
     const scale = span > 0 ? 255 / span : 0;
     for (let iy = 0; iy < ny; ++iy) {
       const row = (ny - 1 - iy) * nx;
@@ -46,8 +53,8 @@ class BurntLayer {
   }
   update(K) {
     if (K === this.shownStep) return;
-    const {first, colour, pixels} = this;
-    for (let i = 0; i < first.length; ++i) pixels[i] = first[i] <= K ? colour[i] : 0;
+    const {first, colour, unburnt, pixels} = this;
+    for (let i = 0; i < first.length; ++i) pixels[i] = first[i] <= K ? colour[i] : unburnt[i];
     this.ctx.putImageData(this.image, 0, 0);
     this.shownStep = K;
   }
@@ -170,7 +177,7 @@ class MapView {
       for (const run of runs) for (let u = 0; u < run.n; ++u) this.coveragePath(run, u, K);
       ctx.fill();
     }
-    if (L.burnt && K > 0) {
+    if (L.burnt && (K > 0 || this.burnt.hasUnburnable)) {
       this.burnt.update(K);
       ctx.imageSmoothingEnabled = false;
       const g0 = this.toCanvas(0, fire.ny * fire.cell), g1 = this.toCanvas(fire.nx * fire.cell, 0);

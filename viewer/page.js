@@ -124,6 +124,9 @@ function start() {
 
   buildHeader(page, multi);
   if (runs.some((r) => r.crashed.some((c) => c >= 0))) el('legend-crashed').hidden = false;
+  if (runs.some((r) => r.fire.unburnable.length > 0)) el('legend-unburnable').hidden = false;
+  const labels = new Set(runs.map((r) => r.fire.burntLabel).filter((l) => l !== null));
+  if (labels.size === 1) el('legend-burnt-label').textContent = [...labels][0];
   if (!runs.some((r) => r.shaped)) el('legend-shaped').title = 'no setpoint shaping in ' + (multi ? 'these runs' : 'this run') + ': the shaped setpoint is the raw one';
 
   // Maps: one per run, side by side, sharing one view.

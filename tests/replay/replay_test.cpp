@@ -16,6 +16,7 @@
 #include "tests/replay/replay_page.hpp"
 
 #include "config/config_reader.hpp"
+#include "fire/landscape.hpp"
 #include "replay/viewer_assets.hpp"
 #include "sim/batch.hpp"
 #include "sim/run_context.hpp"
@@ -145,6 +146,9 @@ TEST_F(ReplayTest, BurntAreaAndBoundaryAreTheFiresOwn) {
   const std::vector<std::uint32_t> first = Decode<std::uint32_t>(fire["grid"]["first_burn"]);
   const std::vector<double>& values = source.history.final_map().values();
   ASSERT_EQ(first.size(), values.size());
+  // The paper's fire has no cells that cannot burn, nor another ramp: neither key is written.
+  EXPECT_FALSE(fire["grid"].contains("unburnable"));
+  EXPECT_FALSE(fire["grid"].contains("burnt_label"));
   std::size_t burnt = 0;
   for (std::size_t c = 0; c < first.size(); ++c) {
     EXPECT_EQ(first[c] <= 300u, values[c] > 0.0) << "cell " << c;
@@ -169,6 +173,42 @@ TEST_F(ReplayTest, BurntAreaAndBoundaryAreTheFiresOwn) {
     EXPECT_EQ(shown[f], expected) << "frame " << f << ", step " << frames[f];
     EXPECT_GT(expected.size(), 10u);
   }
+}
+
+TEST(FarsiteReplayTest, TheCellsThatCannotBurnAreTheLandscapesNonBurnableFuelsAndThePaperFireHasNone) {
+  // The ridge's road and lake: a 5 m fire cell cannot burn exactly where the landscape cell
+  // under its centre holds one of Scott and Burgan's non-burnable models NB1..NB9 (fuel numbers
+  // 91..99, Scott and Burgan 2005, table 7) or no fuel; the ridge's grass, shrub and timber all
+  // burn at its moistures. The page draws those cells grey and names its ramp by intensity.
+  sim::RunContext context;
+  sim::Scenario ridge = config::ReadScenario("ridge");
+  ridge.steps = 20;
+  ridge.fleet.uav_count = 3;
+  sim::Job job;
+  job.gains = config::ReadGains("hand-tuned");
+  job.record = {.trajectory = true, .tracks = true};
+  job.scenario = context.AddScenario(ridge);
+  const sim::RunResult run = sim::RunJob(context, job);
+  const sim::Scenario& s = context.scenario(job.scenario);
+  const ReplaySource source{s, context.history(job.scenario), run.metrics, run.trajectory};
+  const nlohmann::json fire = PageData(ReplayHtml(source, 1))["fires"][0];
+  const std::vector<std::uint32_t> shown = Decode<std::uint32_t>(fire["grid"]["unburnable"]);
+  const fire::Landscape& land = *s.fire.farsite.inputs.landscape;
+  const fire::FireInfluenceMap& map = source.history.final_map();
+  std::vector<std::uint32_t> expected;
+  for (int iy = 0; iy < map.ny(); ++iy) {
+    for (int ix = 0; ix < map.nx(); ++ix) {
+      const core::Vec2 centre((ix + 0.5) * map.cell_m(), (iy + 0.5) * map.cell_m());
+      const int fuel = land.fuel[land.grid.CellIndexAt(centre)];
+      if (fuel == fire::Landscape::kNoFuel || (fuel >= 91 && fuel <= 99)) {
+        expected.push_back(static_cast<std::uint32_t>(iy * map.nx() + ix));
+      }
+    }
+  }
+  // The lake alone is 320 m x 200 m: 64 x 40 cells of 5 m.
+  EXPECT_GT(expected.size(), 64u * 40u);
+  EXPECT_EQ(shown, expected);
+  EXPECT_EQ(fire["grid"]["burnt_label"], "burnt (log fireline intensity)");
 }
 
 TEST_F(ReplayTest, UavSeriesAreTheTrajectorysToHalfAQuantisationStep) {

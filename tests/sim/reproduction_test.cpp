@@ -179,16 +179,23 @@ TEST(ReproductionPlanTest, ATransferFireFliesTheMainFleetsRunsOfATestFireAndLeav
   transfer.transfer_count = 1;
   const ReproductionPlan plan = PlanReproduction(with, transfer);
   // Per experiment scenario 3 rigid-body runs (two fleets, the main one in both fields) and
-  // 5 kinematic ones; the transfer fire 2 rigid-body and 2 kinematic runs, all of the main fleet.
-  ASSERT_EQ(plan.batch.size(), 2u * (3u + 5u) + 4u);
-  int transfer_jobs = 0;
+  // 5 kinematic ones; the transfer fire 2 rigid-body and 3 kinematic runs: the main fleet's
+  // and the reduced fleet's balanced kinematic one, nearest points only.
+  ASSERT_EQ(plan.batch.size(), 2u * (3u + 5u) + 5u);
+  int transfer_jobs = 0, reduced = 0;
   for (std::size_t j = 0; j < plan.keys.size(); ++j) {
-    if (plan.keys[j].scenario != 2) continue;
+    const PlanKey& k = plan.keys[j];
+    if (k.scenario != 2) continue;
     ++transfer_jobs;
-    EXPECT_EQ(plan.keys[j].uav_count, 3);
-    EXPECT_EQ(plan.keys[j].target, control::BoundaryTarget::kNearest);
+    EXPECT_EQ(k.target, control::BoundaryTarget::kNearest);
+    if (k.uav_count == 2) {
+      ++reduced;
+      EXPECT_EQ(k.dynamics, Dynamics::kKinematic);
+      EXPECT_EQ(k.gains, PlanGains::kBalanced);
+    }
   }
-  EXPECT_EQ(transfer_jobs, 4);
+  EXPECT_EQ(transfer_jobs, 5);
+  EXPECT_EQ(reduced, 1);
   exec::ThreadExecutor two(2);
   const ReproductionSummary r = SummariseReproduction(with, transfer, plan, RunBatch(with, plan.batch, two));
   ReproductionOptions plain = s;
@@ -209,6 +216,14 @@ TEST(ReproductionPlanTest, ATransferFireFliesTheMainFleetsRunsOfATestFireAndLeav
   EXPECT_EQ(row.balanced.coverage_final, t.main.nearest[2].coverage_final);
   EXPECT_EQ(row.balanced.energy_remaining, t.main.nearest[2].energy_remaining);
   EXPECT_EQ(row.hand_tuned.coverage_mean, t.main.hand_tuned[2].coverage_mean);
+  EXPECT_EQ(row.balanced_ablation.coverage_mean, t.ablation.nearest[2].coverage_mean);
+  // The fire's size: its last boundary, and its burnt cells counted from the final map.
+  const fire::FireHistory& h = with.history(2);
+  EXPECT_EQ(row.boundary_points, h.Boundary(29).size());
+  const double cell_area = h.final_map().cell_m() * h.final_map().cell_m();
+  double burnt = 0.0;
+  for (double v : h.final_map().values()) burnt += v > 0.0 ? cell_area : 0.0;
+  EXPECT_EQ(row.burnt_area_m2, burnt);
   ASSERT_EQ(row.rigid.size(), 2u);
   EXPECT_EQ(row.rigid[0].coverage_rigid, t.main.rigid[2].coverage_rigid);
   EXPECT_EQ(row.rigid[0].power_physical_w, t.main.rigid[2].power_physical_w);
