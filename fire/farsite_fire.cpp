@@ -17,14 +17,24 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSpacingPerResolution = 0.25;  // the shortest edge: a quarter of the longest
 
-// The wind periods of the run: fire.wind_* from 0, then the schedule's entries.
+// The wind periods of the run: fire.wind_* from 0, then the schedule's entries; or, with a
+// gridded wind (Landscape::wind), one period of that field, constant in time.
 struct WindPeriods {
   std::vector<double> start_s;
-  std::vector<OpenWind> wind;
+  std::vector<OpenWind> wind;                    // per period: the uniform wind
+  const std::vector<OpenWind>* field = nullptr;  // the gridded wind per landscape cell; nullptr: none
 
   explicit WindPeriods(const FireParams& p) {
     start_s.push_back(0.0);
     wind.push_back({p.wind_speed_mps, p.wind_direction_rad});
+    const Landscape* l = p.farsite.inputs.landscape.get();
+    if (l && !l->wind.empty()) {
+      if (!p.farsite.wind_schedule.empty()) {
+        throw std::invalid_argument("BurnFarsite: a gridded wind (Landscape::wind) and a wind schedule exclude each other");
+      }
+      field = &l->wind;
+      return;
+    }
     for (const WindPeriod& w : p.farsite.wind_schedule) {
       if (w.start_s <= start_s.back()) {  // an entry at 0 replaces fire.wind_*
         wind.back() = {w.speed_mps, w.direction_rad};
@@ -35,6 +45,15 @@ struct WindPeriods {
     }
   }
   double EndOf(std::size_t i) const { return i + 1 < start_s.size() ? start_s[i + 1] : kInf; }
+  // The wind at p_W in period i: the gridded wind of the landscape cell holding it where it
+  // has one, else the period's uniform wind.
+  OpenWind At(std::size_t i, const Landscape& l, const core::Vec2& p_W) const {
+    if (field) {
+      const OpenWind& w = (*field)[l.grid.CellIndexAt(p_W)];
+      if (std::isfinite(w.speed_mps) && std::isfinite(w.direction_rad)) return w;
+    }
+    return wind[i];
+  }
 };
 
 PerimeterSettings SettingsOf(const FarsiteParams& f) {
@@ -98,13 +117,17 @@ class FarsiteRun {
     const std::vector<IgnitionSpec> ignitions = IgnitionsByTime(p_);
     std::size_t next_ignition = 0;
     for (std::size_t period = 0; period < periods_.start_s.size() && periods_.start_s[period] < t_end_s; ++period) {
-      spread_ = std::make_unique<LandscapeSpread>(*p_.farsite.inputs.landscape, *p_.farsite.inputs.fuels, p_.farsite,
-                                                  periods_.wind[period]);
+      const Landscape& landscape = *p_.farsite.inputs.landscape;
+      spread_ = periods_.field ? std::make_unique<LandscapeSpread>(landscape, *p_.farsite.inputs.fuels, p_.farsite,
+                                                                   *periods_.field)
+                               : std::make_unique<LandscapeSpread>(landscape, *p_.farsite.inputs.fuels, p_.farsite,
+                                                                   periods_.wind[period]);
       double t = periods_.start_s[period];
       const double until = std::min(periods_.EndOf(period), t_end_s);
       while (t < until) {
         while (next_ignition < ignitions.size() && ignitions[next_ignition].time_s <= t) {
-          Ignite(fronts_, ignitions[next_ignition++], periods_.wind[period]);
+          const IgnitionSpec& g = ignitions[next_ignition++];
+          Ignite(fronts_, g, periods_.At(period, landscape, {g.x_m, g.y_m}));  // a point starts along its cell's wind
           Rasterise(t);  // the ignition's own cells burn at once
         }
         const double next = next_ignition < ignitions.size() ? ignitions[next_ignition].time_s : kInf;

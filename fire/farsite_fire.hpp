@@ -1,8 +1,9 @@
 #pragma once
 // The FARSITE-grade fire (docs/design.md section 22): Rothermel spread on the landscape
 // (fire/landscape_spread.hpp), Richards' perimeter growth (fire/fire_fronts.hpp) from the
-// scenario's ignitions under its wind (constant or a schedule), rasterised on the fire
-// influence map's grid as each cell's arrival time and coverage weight.
+// scenario's ignitions under its wind (constant, a schedule, or a gridded wind per landscape
+// cell), rasterised on the fire influence map's grid as each cell's arrival time and coverage
+// weight.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,8 +1,8 @@
 #pragma once
 // The ground a FARSITE-grade fire burns over (docs/design.md section 22): north-up grids of
 // square cells over W holding elevation, the slope and upslope direction derived from it,
-// fuel model numbers and an optional canopy cover. Plain data; the rasters are read by
-// landscape/ (GDAL), the spread rates computed in fire/.
+// fuel model numbers, an optional canopy cover and an optional gridded wind. Plain data; the
+// rasters are read by landscape/ (GDAL), the spread rates computed in fire/.
 
 #include <cmath>
 #include <cstddef>
@@ -55,6 +55,12 @@ struct Terrain {
 };
 Terrain TerrainOf(const RasterLayer& elevation);
 
+/// The wind 20 ft (6.1 m) above the vegetation.
+struct OpenWind {
+  double speed_mps = 0.0;      // [m/s], >= 0
+  double direction_rad = 0.0;  // direction it blows towards, CCW from +x [rad]
+};
+
 /// A landscape in W: the layers on one grid (GridGeometry::origin in W).
 struct Landscape {
   GridGeometry grid;
@@ -62,6 +68,11 @@ struct Landscape {
   Terrain terrain;                  // from elevation_m
   std::vector<std::int16_t> fuel;   // fuel model number per cell; kNoFuel where the raster has none
   std::vector<float> canopy_cover;  // fraction [0, 1] per cell; empty: no canopy layer
+  // Per cell, the wind of fire.landscape.wind_speed / wind_direction's cell holding the
+  // cell's centre, constant in time (docs/landscapes.md "Wind rasters"); NaN where those
+  // rasters have no data (config/ allows that only on cells that cannot burn). Empty: the
+  // scenario's fire.wind_* and fire.wind_schedule.
+  std::vector<OpenWind> wind;
   static constexpr std::int16_t kNoFuel = -1;
 };
 

@@ -57,6 +57,21 @@ double NormalSpreadRate_mps(const LocalSpread& e, const core::Vec2& n_W) {
 LandscapeSpread::LandscapeSpread(const Landscape& landscape, const FuelCatalog& fuels, const FarsiteParams& params,
                                  const OpenWind& wind)
     : grid_(landscape.grid), cells_(landscape.grid.cells()) {
+  Build(landscape, fuels, params, &wind, 0);
+}
+
+LandscapeSpread::LandscapeSpread(const Landscape& landscape, const FuelCatalog& fuels, const FarsiteParams& params,
+                                 const std::vector<OpenWind>& wind)
+    : grid_(landscape.grid), cells_(landscape.grid.cells()) {
+  if (wind.size() != cells_.size()) {
+    throw std::invalid_argument("LandscapeSpread: " + std::to_string(wind.size()) + " winds for " +
+                                std::to_string(cells_.size()) + " landscape cells");
+  }
+  Build(landscape, fuels, params, wind.data(), 1);
+}
+
+void LandscapeSpread::Build(const Landscape& landscape, const FuelCatalog& fuels, const FarsiteParams& params,
+                            const OpenWind* winds, std::size_t stride) {
   // One fuel bed per fuel model the landscape holds (moisture is the same everywhere).
   const FuelMoisture moisture = Fractions(params.moisture);
   std::map<int, std::pair<const FuelModel*, SurfaceFuelbed>> beds;
@@ -76,6 +91,10 @@ LandscapeSpread::LandscapeSpread(const Landscape& landscape, const FuelCatalog& 
                            ? params.wind_adjustment_factor
                            : WindAdjustmentFactor(model->depth_m, cover, params.canopy_height_m, params.crown_ratio);
     const double upslope = landscape.terrain.upslope_rad[c];
+    const OpenWind& wind = winds[stride * c];
+    if (!std::isfinite(wind.speed_mps) || !std::isfinite(wind.direction_rad)) {
+      throw std::invalid_argument("LandscapeSpread: no wind for the burning landscape cell " + std::to_string(c));
+    }
     SurfaceWindSlope ws;
     ws.midflame_wind_mps = waf * wind.speed_mps;
     ws.wind_direction_rad = upslope - wind.direction_rad;  // clockwise from upslope

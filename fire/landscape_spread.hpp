@@ -1,7 +1,8 @@
 #pragma once
 // The FARSITE-grade fire's spread conditions over a landscape (docs/design.md section 22): per
 // landscape cell, Rothermel's surface fire (fire/surface_fire.hpp) for the cell's fuel model,
-// slope and upslope direction under one wind, as the local ellipse the perimeter needs.
+// slope and upslope direction under one wind (uniform, or per cell for a gridded wind), as the
+// local ellipse the perimeter needs.
 
 #include <cstddef>
 #include <vector>
@@ -13,12 +14,6 @@
 #include "fire/surface_fire.hpp"
 
 namespace firetrack::fire {
-
-/// The wind 20 ft (6.1 m) above the vegetation.
-struct OpenWind {
-  double speed_mps = 0.0;      // [m/s], >= 0
-  double direction_rad = 0.0;  // direction it blows towards, CCW from +x [rad]
-};
 
 /// The wind adjustment factor (midflame over 20-ft wind) as BehavePlus computes it (Albini and
 /// Baughman 1979; Andrews 2012, RMRS-GTR-266): unsheltered 1.83 / ln((20 + 0.36 H) / (0.13 H))
@@ -38,7 +33,7 @@ struct CellSpread {
 /// the heading and v across it (the head rate along u, the back rate against it).
 double NormalSpreadRate_mps(const LocalSpread& e, const core::Vec2& n_W);
 
-/// The landscape's cells under one wind: SpreadConditions for the perimeter, looked up by the
+/// The landscape's cells under one wind, uniform or per cell: SpreadConditions for the perimeter, looked up by the
 /// cell holding a point (clamped to the landscape).
 class LandscapeSpread final : public SpreadConditions {
  public:
@@ -48,6 +43,12 @@ class LandscapeSpread final : public SpreadConditions {
   /// lacks (config/ has refused those already).
   LandscapeSpread(const Landscape& landscape, const FuelCatalog& fuels, const FarsiteParams& params,
                   const OpenWind& wind);
+  /// The same with a wind per landscape cell (`wind`: landscape.grid.cells(), index
+  /// iy * nx + ix; a gridded wind, Landscape::wind). A cell that burns needs a finite wind;
+  /// throws std::invalid_argument for another size, or for a burning cell's NaN wind. Wind
+  /// equal in every cell gives the uniform constructor's cells bit for bit.
+  LandscapeSpread(const Landscape& landscape, const FuelCatalog& fuels, const FarsiteParams& params,
+                  const std::vector<OpenWind>& wind);
 
   LocalSpread At(const core::Vec2& p_W, double /*t_s*/) const override {
     return cells_[grid_.CellIndexAt(p_W)].ellipse;
@@ -56,6 +57,10 @@ class LandscapeSpread final : public SpreadConditions {
   const std::vector<CellSpread>& cells() const { return cells_; }
 
  private:
+  // Both constructors: the cells under wind[stride x c] (stride 0: one wind for all).
+  void Build(const Landscape& landscape, const FuelCatalog& fuels, const FarsiteParams& params, const OpenWind* wind,
+             std::size_t stride);
+
   GridGeometry grid_;
   std::vector<CellSpread> cells_;  // per landscape cell
 };

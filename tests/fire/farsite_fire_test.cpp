@@ -1,7 +1,9 @@
 // The FARSITE-grade fire end to end (fire/farsite_fire.hpp): on flat uniform ground it burns the
 // point-source ellipse of Rothermel's rates (head R t, back R t / HB, half-width a t, from the
 // behave-tested surface fire, not from the perimeter); the fire turns with the landscape and the
-// wind; the coverage weights are Byram's intensities; the paper model is untouched.
+// wind; the coverage weights are Byram's intensities; the paper model is untouched; a gridded
+// wind equal to the uniform wind burns the same fire bit for bit, and a split one burns each
+// half under its own wind.
 
 #include "fire/farsite_fire.hpp"
 
@@ -185,6 +187,70 @@ TEST(FarsiteFireTest, LaterIgnitionsAndAWindChangeTakeEffectAtTheirTimes) {
     if (std::isfinite(east_only.arrival_s[c])) north_east_only = (iy + 0.5) * kCell_m;
   }
   EXPECT_GT(north, north_east_only + 50.0);
+}
+
+TEST(FarsiteFireTest, AGriddedWindEqualToTheUniformWindBurnsTheSameFireBitForBit) {
+  // Second method: Landscape::wind holding fire.wind_* in every cell against the uniform run,
+  // over slopes, shrub and a road, a point ignition (its 16-gon starts along the cell's wind)
+  // and a line; every arrival time, every coverage weight and the history's digest equal.
+  const auto z = [](double x, double y) { return 0.1 * x + 0.05 * y + 30.0 * std::sin(y / 150.0); };
+  const auto fuel = [](double x, double y) { return (x > 600 && y < 500) ? 142 : (std::abs(y - 700) < 10 ? 91 : 102); };
+  FireParams uniform = Farsite(MakeLandscape(z, fuel), 6.0, 0.3, {420.0, 380.0});
+  uniform.farsite.ignitions = {{420.0, 380.0, 0.0, 0.0, 0.0}, {200.0, 800.0, 150.0, -0.4, 100.0}};
+  FireParams gridded = uniform;
+  {
+    auto l = std::make_shared<Landscape>(*uniform.farsite.inputs.landscape);
+    l->wind.assign(l->grid.cells(), OpenWind{uniform.wind_speed_mps, uniform.wind_direction_rad});
+    gridded.farsite.inputs.landscape = std::move(l);
+  }
+  gridded.wind_speed_mps = 1.0;  // ignored for the fire under a gridded wind
+  gridded.wind_direction_rad = 2.5;
+  const BurnRaster a = BurnFarsite(uniform, kAoi, 900, 1.0);
+  const BurnRaster b = BurnFarsite(gridded, kAoi, 900, 1.0);
+  ASSERT_EQ(a.arrival_s.size(), b.arrival_s.size());
+  int burnt = 0;
+  for (std::size_t c = 0; c < a.arrival_s.size(); ++c) {
+    burnt += std::isfinite(a.arrival_s[c]) ? 1 : 0;
+    EXPECT_EQ(a.arrival_s[c], b.arrival_s[c]) << c;
+    EXPECT_EQ(a.value[c], b.value[c]) << c;
+  }
+  ASSERT_GT(burnt, 1000);
+  EXPECT_EQ(FireDigest(FireHistory(uniform, kAoi, 300, 3.0)), FireDigest(FireHistory(gridded, kAoi, 300, 3.0)));
+}
+
+TEST(FarsiteFireTest, AGriddedWindSplitInTwoDrivesEachHalfsHeadAtItsOwnRate) {
+  // Flat grass; west of x = 500 m a 2 m/s wind towards the east, east of it 8 m/s towards the
+  // east. Two ignitions on the ignition row, one in each half, 400 s: each head runs
+  // R t of its half's wind (FlatFire's behave-tested rate), to a cell diagonal plus the 1 m
+  // ignition circle and 1 % (the tolerances of the point-source test above).
+  FireParams p = Farsite(MakeLandscape([](double, double) { return 0.0; }, [](double, double) { return 102; }), 2.0, 0.0,
+                         {100.0, 500.0});
+  auto l = std::make_shared<Landscape>(*p.farsite.inputs.landscape);
+  l->wind.resize(l->grid.cells());
+  for (int iy = 0; iy < 50; ++iy) {
+    for (int ix = 0; ix < 50; ++ix) l->wind[l->grid.Index(ix, iy)] = {(ix + 0.5) * 20.0 < 500.0 ? 2.0 : 8.0, 0.0};
+  }
+  p.farsite.inputs.landscape = l;
+  p.farsite.ignitions = {{100.0, 500.0, 0.0, 0.0, 0.0}, {560.0, 500.0, 0.0, 0.0, 0.0}};
+  const int steps = 400;
+  const BurnRaster burn = BurnFarsite(p, kAoi, steps, 1.0);
+  FireParams slow = p, fast = p;
+  fast.wind_speed_mps = 8.0;
+  const double head_slow = FlatFire(slow).spread_rate_m_per_min / 60.0 * steps;
+  const double head_fast = FlatFire(fast).spread_rate_m_per_min / 60.0 * steps;
+  // The farthest burnt cell east of each ignition on its row (the western fire stays west of 500 m).
+  const std::size_t row = static_cast<std::size_t>(500.0 / kCell_m) * 200;
+  double reach_west = 0.0, reach_east = 0.0;
+  for (std::size_t ix = 0; ix < 200; ++ix) {
+    if (!std::isfinite(burn.arrival_s[row + ix])) continue;
+    const double x = (static_cast<double>(ix) + 0.5) * kCell_m;
+    if (x < 500.0) reach_west = std::max(reach_west, x - 100.0);
+    else reach_east = std::max(reach_east, x - 560.0);
+  }
+  ASSERT_LT(100.0 + head_slow, 480.0);  // the western head stays in its half
+  EXPECT_NEAR(reach_west, head_slow, kCell_m * std::sqrt(2.0) + 1.0 + 0.01 * head_slow);
+  EXPECT_NEAR(reach_east, head_fast, kCell_m * std::sqrt(2.0) + 1.0 + 0.01 * head_fast);
+  EXPECT_GT(head_fast, 2.0 * head_slow);
 }
 
 TEST(FarsiteFireTest, ThePaperModelIgnoresTheFarsiteKeys) {

@@ -1,6 +1,8 @@
 // The landscape's spread conditions (fire/landscape_spread.hpp): BehavePlus's wind adjustment
 // factors (the published unsheltered table, behave's own sheltered test case), the wind and
-// slope turned between W and Rothermel's upslope frame, and the front's normal rate.
+// slope turned between W and Rothermel's upslope frame, the front's normal rate, and a wind
+// per cell (a gridded wind): the same as the uniform wind where it is uniform, each cell's own
+// wind where it is not.
 
 #include "fire/landscape_spread.hpp"
 
@@ -8,6 +10,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "config/config_reader.hpp"
 
@@ -101,6 +104,68 @@ TEST(LandscapeSpreadTest, NonBurnableAndMissingCellsDoNotSpread) {
   l.fuel[8] = 7;  // FM7 is not in a GR2-only catalogue
   const FuelCatalog gr2({*catalogue.FindNumber(102)});
   EXPECT_THROW(LandscapeSpread(l, gr2, FarsiteParams{}, {5.0, 0.0}), std::invalid_argument);
+}
+
+TEST(LandscapeSpreadTest, AWindPerCellEqualToTheUniformWindGivesItsCellsBitForBit) {
+  // Second method: the per-cell constructor with the uniform wind in every cell, on sloped
+  // ground with several fuels and the per-cell wind adjustment factor; equality of every bit.
+  const FuelCatalog catalogue = config::ReadFuelModels("standard");
+  Landscape l = Plane(102, 0.12, -0.31);
+  l.fuel[1] = 142;
+  l.fuel[5] = 161;
+  l.fuel[7] = 91;
+  const OpenWind wind{6.5, 0.8};
+  const LandscapeSpread uniform(l, catalogue, FarsiteParams{}, wind);
+  const LandscapeSpread per_cell(l, catalogue, FarsiteParams{}, std::vector<OpenWind>(l.grid.cells(), wind));
+  for (std::size_t c = 0; c < l.grid.cells(); ++c) {
+    EXPECT_EQ(per_cell.cells()[c].ellipse.head_rate_mps, uniform.cells()[c].ellipse.head_rate_mps) << c;
+    EXPECT_EQ(per_cell.cells()[c].ellipse.length_to_breadth, uniform.cells()[c].ellipse.length_to_breadth) << c;
+    EXPECT_EQ(per_cell.cells()[c].ellipse.heading_rad, uniform.cells()[c].ellipse.heading_rad) << c;
+    EXPECT_EQ(per_cell.cells()[c].heat_per_unit_area_kj_per_m2, uniform.cells()[c].heat_per_unit_area_kj_per_m2) << c;
+  }
+  EXPECT_GT(uniform.cells()[4].ellipse.head_rate_mps, 0.0);
+}
+
+TEST(LandscapeSpreadTest, EachHalfOfASplitWindBurnsAtTheSurfaceFireOfItsOwnWind) {
+  // The 3 x 3 plane rising 20 % towards the north; the west column under a 2 m/s wind towards
+  // 0.3 rad, the rest under 7 m/s towards 2.0 rad. Oracle: fire::ComputeSurfaceFire for the
+  // cell's own wind (midflame = 0.4 x 20-ft wind, clockwise from the cell's upslope), to 1e-12
+  // relative.
+  const FuelCatalog catalogue = config::ReadFuelModels("standard");
+  const Landscape l = Plane(102, 0.0, 0.2);
+  FarsiteParams p;
+  p.wind_adjustment_factor = 0.4;
+  const OpenWind west{2.0, 0.3}, east{7.0, 2.0};
+  std::vector<OpenWind> wind(l.grid.cells());
+  for (int iy = 0; iy < 3; ++iy) {
+    for (int ix = 0; ix < 3; ++ix) wind[l.grid.Index(ix, iy)] = ix == 0 ? west : east;
+  }
+  const LandscapeSpread s(l, catalogue, p, wind);
+  for (std::size_t c = 0; c < l.grid.cells(); ++c) {
+    const OpenWind& w = wind[c];
+    SurfaceFireInputs in;
+    in.moisture = {0.06, 0.07, 0.08, 0.60, 0.90};
+    in.wind_slope.midflame_wind_mps = 0.4 * w.speed_mps;
+    in.wind_slope.wind_direction_rad = l.terrain.upslope_rad[c] - w.direction_rad;
+    in.wind_slope.slope = l.terrain.slope[c];
+    const SurfaceFire f = ComputeSurfaceFire(*catalogue.FindNumber(102), in);
+    const double head = f.spread_rate_m_per_min / 60.0;
+    EXPECT_NEAR(s.cells()[c].ellipse.head_rate_mps, head, 1e-12 * head) << c;
+    EXPECT_NEAR(s.cells()[c].ellipse.length_to_breadth, f.length_to_breadth, 1e-12 * f.length_to_breadth) << c;
+  }
+  // The halves differ (7 m/s drives a faster head than 2 m/s): the test can fail.
+  EXPECT_GT(s.At({25.0, 15.0}, 0.0).head_rate_mps, 2.0 * s.At({5.0, 15.0}, 0.0).head_rate_mps);
+}
+
+TEST(LandscapeSpreadTest, AWindPerCellNeedsOneWindPerCellAndAFiniteWindWhereItBurns) {
+  const FuelCatalog catalogue = config::ReadFuelModels("standard");
+  Landscape l = Plane(102, 0.0, 0.0);
+  EXPECT_THROW(LandscapeSpread(l, catalogue, FarsiteParams{}, std::vector<OpenWind>(8)), std::invalid_argument);
+  std::vector<OpenWind> wind(9, OpenWind{3.0, 0.0});
+  wind[4] = {std::nan(""), std::nan("")};
+  EXPECT_THROW(LandscapeSpread(l, catalogue, FarsiteParams{}, wind), std::invalid_argument);
+  l.fuel[4] = 91;  // NB1 does not burn: its wind does not matter
+  EXPECT_EQ(LandscapeSpread(l, catalogue, FarsiteParams{}, wind).cells()[4].ellipse.head_rate_mps, 0.0);
 }
 
 TEST(NormalSpreadRateTest, IsTheHeadAlongTheHeadingTheBackAgainstItAndTheFlankRateAcross) {
