@@ -142,6 +142,25 @@ void CheckFuelNumbers(const landscape::RasterSource& fuel, const fire::Landscape
   }
 }
 
+// A gridded wind has data under every cell that burns (fuel and elevation data, a burnable
+// fuel model): no data is only allowed where no fire goes.
+void CheckWindData(const landscape::LandscapeFiles& files, const fire::Landscape& l, const fire::FuelCatalog& catalogue) {
+  for (std::size_t c = 0; c < l.wind.size(); ++c) {
+    const fire::OpenWind& w = l.wind[c];
+    if (std::isfinite(w.speed_mps) && std::isfinite(w.direction_rad)) continue;
+    if (l.fuel[c] == fire::Landscape::kNoFuel || std::isnan(l.elevation_m[c])) continue;
+    const fire::FuelModel* model = catalogue.FindNumber(l.fuel[c]);
+    if (!model || !model->burnable()) continue;
+    const landscape::RasterSource& file = std::isfinite(w.speed_mps) ? *files.wind_direction : *files.wind_speed;
+    const int ix = static_cast<int>(c % static_cast<std::size_t>(l.grid.nx));
+    const int iy = static_cast<int>(c / static_cast<std::size_t>(l.grid.nx));
+    const core::Vec2 centre = l.grid.origin + l.grid.cell_m * core::Vec2(ix + 0.5, iy + 0.5);
+    throw core::InputError(file.label, 0, file.key,
+                           "no data under the landscape cell at " + Point(centre) + " m in W, whose fuel model " +
+                               std::to_string(l.fuel[c]) + " burns: a wind raster needs data under every cell that burns");
+  }
+}
+
 }  // namespace
 
 void LoadFarsiteInputs(const Value& root, const ScenarioPlace& place, sim::Scenario& s) {
@@ -154,11 +173,17 @@ void LoadFarsiteInputs(const Value& root, const ScenarioPlace& place, sim::Scena
   files.elevation = RasterAt(At(root, {"fire", "landscape", "elevation"}), place, f.elevation);
   files.fuel = RasterAt(At(root, {"fire", "landscape", "fuel"}), place, f.fuel);
   if (!f.canopy_cover.empty()) files.canopy_cover = RasterAt(At(root, {"fire", "landscape", "canopy_cover"}), place, f.canopy_cover);
+  // The wind rasters come as a pair, without fire.wind_schedule (fire::FarsiteParamTable's check).
+  if (!f.wind_speed.empty()) files.wind_speed = RasterAt(At(root, {"fire", "landscape", "wind_speed"}), place, f.wind_speed);
+  if (!f.wind_direction.empty()) {
+    files.wind_direction = RasterAt(At(root, {"fire", "landscape", "wind_direction"}), place, f.wind_direction);
+  }
   auto l = std::make_shared<fire::Landscape>(landscape::ReadLandscape(files));
   CheckCoversAoi(files.elevation, *l, s.aoi);
   CheckIgnitions(root, s, *l, files.elevation, files.fuel);
   auto fuels = std::make_shared<fire::FuelCatalog>(ReadCatalogue(At(root, {"fire", "fuels"}), place, f.fuels));
   CheckFuelNumbers(files.fuel, *l, *fuels, f.fuels);
+  CheckWindData(files, *l, *fuels);
   f.inputs.landscape = std::move(l);
   f.inputs.fuels = std::move(fuels);
 }

@@ -23,7 +23,8 @@ struct ScenarioPlace {
 /// when a named file does not exist; naming the raster and its key for what is wrong inside
 /// one (landscape::ReadLandscape), for a fuel number the catalogue lacks and for an AOI the
 /// landscape does not cover; naming the ignition's key when an ignition lies outside the AOI
-/// or on a cell without fuel or elevation data.
+/// or on a cell without fuel or elevation data; naming a wind raster and its key for what
+/// ReadLandscape refuses in it and for no data under a cell that burns.
 void LoadFarsiteInputs(const Value& root, const ScenarioPlace& place, sim::Scenario& s);
 
 }  // namespace firetrack::config::detail

@@ -56,6 +56,25 @@ core::Verdict ResolutionOrder(const FarsiteParams& f) {
                                 core::FormatNumber(f.distance_resolution_m)};
 }
 
+// The wind rasters come as a pair, and a gridded wind is constant in time: no schedule.
+core::Verdict WindRasters(const FarsiteParams& f) {
+  const std::string speed = "fire.landscape.wind_speed", direction = "fire.landscape.wind_direction";
+  if (f.wind_speed.empty() != f.wind_direction.empty()) {
+    const std::string& given = f.wind_speed.empty() ? direction : speed;
+    const std::string& missing = f.wind_speed.empty() ? speed : direction;
+    std::string m = given;
+    m += " needs ";
+    m += missing;
+    m += ": the wind rasters come as a pair (both or neither)";
+    return core::ParamVerdict{{given}, m};
+  }
+  if (f.wind_speed.empty() || f.wind_schedule.empty()) return std::nullopt;
+  return core::ParamVerdict{{speed, direction, "fire.wind_schedule"},
+                            "fire.wind_schedule cannot be combined with the wind rasters fire.landscape.wind_speed "
+                            "and fire.landscape.wind_direction: a gridded wind is constant in time; give one or the "
+                            "other"};
+}
+
 }  // namespace
 
 const core::ParamTable<IgnitionSpec>& IgnitionParamTable() {
@@ -124,6 +143,16 @@ const core::ParamTable<FarsiteParams>& FarsiteParamTable() {
     t.Text("canopy_cover", &F::canopy_cover, "raster of canopy cover [%] on the elevation's grid; none: no canopy")
         .RangeText(kRasterFile)
         .Optional();
+    t.Text("wind_speed", &F::wind_speed,
+           "raster of the 20-ft wind speed [m/s] in [0, 30] (WindNinja's *_vel.asc); with wind_direction it replaces "
+           "fire.wind_* for the fire (docs/landscapes.md)")
+        .RangeText(kRasterFile)
+        .Optional();
+    t.Text("wind_direction", &F::wind_direction,
+           "raster of the direction the 20-ft wind blows *from* [deg], clockwise from north (WindNinja's *_ang.asc), "
+           "on wind_speed's grid")
+        .RangeText(kRasterFile)
+        .Optional();
     t.InSection("fire");
     t.Text("fuels", &F::fuels, "fuel catalogue: a name in models/fuels/ or a YAML file (fire.model farsite)")
         .RangeText("catalogue name or file");
@@ -155,7 +184,7 @@ const core::ParamTable<FarsiteParams>& FarsiteParamTable() {
              [](const F& f) { return ListRanges(f.ignitions, IgnitionParamTable(), "fire.ignitions", kMaxIgnitions); });
     t.DocRows(IgnitionParamTable(), "fire.ignitions[i]");
     t.Custom("wind_schedule", "-", "list of 1 to 10000 maps, start_s ascending",
-             "the wind from given times on (fire.model farsite); before the first, fire.wind_*",
+             "the wind from given times on (fire.model farsite); before the first, fire.wind_*; not with the wind rasters",
              [](const F& f) {
                return f.wind_schedule.empty() ? std::string("none (fire.wind_* all along)")
                                               : std::to_string(f.wind_schedule.size()) + " periods";
@@ -163,6 +192,7 @@ const core::ParamTable<FarsiteParams>& FarsiteParamTable() {
              ScheduleOrder);
     t.DocRows(WindPeriodParamTable(), "fire.wind_schedule[i]");
     t.AddCheck(ResolutionOrder);
+    t.AddCheck(WindRasters);
     return t;
   }();
   return table;

@@ -2,7 +2,8 @@
 // Parameters of the FARSITE-grade fire (docs/design.md section 22): the scenario file's fire
 // keys that apply when `fire.model` is farsite. Keys, units and ranges: FarsiteParamTable()
 // (docs/configuration.md); the wind is the paper model's `fire.wind_speed_mps` and
-// `fire.wind_direction_deg`, taken as the wind 20 ft (6.1 m) above the vegetation.
+// `fire.wind_direction_deg`, taken as the wind 20 ft (6.1 m) above the vegetation, or the
+// gridded wind of `fire.landscape.wind_speed` and `fire.landscape.wind_direction`.
 
 #include <memory>
 #include <string>
@@ -64,6 +65,8 @@ struct FarsiteParams {
   std::string elevation;              // fire.landscape.elevation: raster file [m]; needed
   std::string fuel;                   // fire.landscape.fuel: raster of fuel model numbers; needed
   std::string canopy_cover;           // fire.landscape.canopy_cover: raster [%]; "" none
+  std::string wind_speed;             // fire.landscape.wind_speed: raster of the 20-ft wind [m/s]; "" none
+  std::string wind_direction;         // fire.landscape.wind_direction: raster [deg] CW from north, blowing from; "" none
   std::string fuels = "standard";     // the fuel catalogue (models/fuels/) or a YAML file
   FuelMoisturePct moisture;
   double wind_adjustment_factor = 0.0;  // midflame / 20-ft wind [-], (0, 1]; 0 (not given): per cell
@@ -75,7 +78,7 @@ struct FarsiteParams {
   double max_time_step_s = 60.0;         // longest sub-step [s], [0.1, 3600]
   CoverageWeight coverage_weight = CoverageWeight::kIntensity;
   std::vector<IgnitionSpec> ignitions;   // empty: a point at fire.ignition_center_m at t = 0
-  std::vector<WindPeriod> wind_schedule; // empty: fire.wind_* all along
+  std::vector<WindPeriod> wind_schedule; // empty: fire.wind_* all along (or the wind rasters)
   FarsiteInputs inputs;                  // loaded by config/ (not keys)
 };
 

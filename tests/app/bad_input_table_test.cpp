@@ -548,6 +548,33 @@ void AddFarsiteCases(std::vector<BadInput>& c) {
                {"{d}/s.yaml", "fire.perimeter_resolution_m", "at least twice fire.distance_resolution_m", "got 10 and 10"}});
   c.push_back({"farsite_raster_missing", {{"s.yaml", s}, z}, kSim,
                {"{d}/s.yaml:5", "fire.landscape.fuel", "no such raster file: {d}/f.asc"}});
+  // The wind rasters (docs/landscapes.md "Wind rasters"): w.asc the speed, a.asc the direction.
+  const std::string w = "name: tiny\nsteps: 20\nfire:\n  model: farsite\n"
+                        "  landscape: {elevation: z.asc, fuel: f.asc, wind_speed: w.asc, wind_direction: a.asc}\n";
+  const std::pair<std::string, std::string> f{"f.asc", Grid("102")}, a{"a.asc", Grid("225")};
+  c.push_back({"farsite_wind_speed_without_direction",
+               {{"s.yaml", "name: tiny\nsteps: 20\nfire:\n  model: farsite\n"
+                           "  landscape: {elevation: z.asc, fuel: f.asc, wind_speed: w.asc}\n"},
+                z, f, {"w.asc", Grid("5")}},
+               kSim, {"{d}/s.yaml:5", "fire.landscape.wind_speed", "needs fire.landscape.wind_direction", "both or neither"}});
+  c.push_back({"farsite_wind_direction_file_missing", {{"s.yaml", w}, z, f, {"w.asc", Grid("5")}}, kSim,
+               {"{d}/s.yaml:5", "fire.landscape.wind_direction", "no such raster file: {d}/a.asc"}});
+  c.push_back({"farsite_wind_grid_short_of_the_landscape", {{"s.yaml", w}, z, f, {"w.asc", Grid("5", false, "250")},
+                                                         {"a.asc", Grid("225", false, "250")}},
+               kSim, {"{d}/w.asc", "fire.landscape.wind_speed", "does not cover the landscape"}});
+  c.push_back({"farsite_wind_crs_in_degrees",
+               {{"s.yaml", w}, z, f, {"w.asc", Grid("5")}, a,
+                {"w.prj", "GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\",6378137,298.257223563]],"
+                          "PRIMEM[\"Greenwich\",0],UNIT[\"degree\",0.0174532925199433]]"}},
+               kSim, {"{d}/w.asc", "fire.landscape.wind_speed", "geographic (degrees)"}});
+  c.push_back({"farsite_wind_speed_out_of_range", {{"s.yaml", w}, z, f, {"w.asc", Grid("31")}, a}, kSim,
+               {"{d}/w.asc", "fire.landscape.wind_speed", "wind speed 31 m/s", "outside [0, 30] m/s"}});
+  c.push_back({"farsite_wind_no_data_under_the_landscape", {{"s.yaml", w}, z, f, {"w.asc", Grid("5")}, {"a.asc", Grid("225", true)}},
+               kSim, {"{d}/a.asc", "fire.landscape.wind_direction", "no data under the landscape cell at (1250, 1250) m"}});
+  c.push_back({"farsite_wind_raster_with_a_schedule",
+               {{"s.yaml", w + "  wind_schedule:\n    - {start_s: 60, speed_mps: 3, direction_deg: 0}\n"}, z, f,
+                {"w.asc", Grid("5")}, a},
+               kSim, {"{d}/s.yaml:7", "fire.wind_schedule", "cannot be combined with the wind rasters"}});
 }
 
 std::vector<BadInput> Cases() {
