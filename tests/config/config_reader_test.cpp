@@ -50,9 +50,9 @@ std::string Ten(const std::string& value) {
 // ---------------------------------------------------------------------------------------
 // Embedded models
 
-TEST(EmbeddedModelsTest, ListsTheSevenScenariosSorted) {
-  const std::vector<std::string> expected{"ridge", "test-1",  "test-2",  "test-3",
-                                          "train-1", "train-2", "train-3"};
+TEST(EmbeddedModelsTest, ListsTheEightScenariosSorted) {
+  const std::vector<std::string> expected{"ridge",   "ridge-gridded-wind", "test-1",  "test-2",
+                                          "test-3",  "train-1",            "train-2", "train-3"};
   EXPECT_EQ(EmbeddedNames("models/scenarios"), expected);
   EXPECT_EQ(EmbeddedNames("models/scenarios/"), expected);
   EXPECT_TRUE(EmbeddedNames("models/nothing-here").empty());
@@ -677,8 +677,8 @@ TEST(ResolveTest, DirectoryCannotBeOpened) {
 TEST(ResolveTest, UnknownNameListsTheKnownNames) {
   const core::InputError e = CatchInputError([] { ReadScenario("train-9"); });
   ExpectAt(e, "train-9", 0, "",
-           "no embedded scenario of that name; known names: ridge, test-1, test-2, test-3, train-1, "
-           "train-2, train-3");
+           "no embedded scenario of that name; known names: ridge, ridge-gridded-wind, test-1, test-2, "
+           "test-3, train-1, train-2, train-3");
   ExpectAt(CatchInputError([] { ReadExperiment("nope"); }), "nope", 0, "", "paper");
 }
 

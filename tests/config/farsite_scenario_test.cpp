@@ -73,6 +73,29 @@ TEST_F(FarsiteScenarioTest, TheEmbeddedRidgeReadsItsEmbeddedRasters) {
   EXPECT_EQ(l.fuel[l.grid.CellIndexAt({1350.0, 650.0})], 98);
 }
 
+TEST_F(FarsiteScenarioTest, TheEmbeddedRidgeUnderAGriddedWindReadsItsCoarserEmbeddedWindPair) {
+  const sim::Scenario s = ReadScenario("ridge-gridded-wind");
+  const fire::Landscape& l = *s.fire.farsite.inputs.landscape;
+  ASSERT_EQ(l.wind.size(), l.grid.cells());
+  // 100 m wind cells over 20 m landscape cells: the 5 x 5 block of landscape cells
+  // (70..74, 70..74) on the crest holds wind cell (14, 14)'s wind; column 75 the next one's
+  // (9.60 and 9.18 m/s in the file; GDAL reads an ESRI ASCII grid as Float32: 1e-6 m/s).
+  const fire::OpenWind& w = l.wind[l.grid.Index(70, 70)];
+  for (int iy = 70; iy < 75; ++iy) {
+    for (int ix = 70; ix < 75; ++ix) {
+      EXPECT_EQ(l.wind[l.grid.Index(ix, iy)].speed_mps, w.speed_mps);
+      EXPECT_EQ(l.wind[l.grid.Index(ix, iy)].direction_rad, w.direction_rad);
+    }
+  }
+  EXPECT_NEAR(w.speed_mps, 9.6, 1e-6);
+  EXPECT_NEAR(l.wind[l.grid.Index(75, 70)].speed_mps, 9.18, 1e-6);
+  // scripts/make_ridge_landscape.py: the inflow, 6 m/s from 225 deg (towards 45 deg), in the
+  // south-west corner (its terms there below 0.005 m/s and 0.05 deg, the files' last digits).
+  const fire::OpenWind& inflow = l.wind[l.grid.CellIndexAt({50.0, 50.0})];
+  EXPECT_NEAR(inflow.speed_mps, 6.0, 0.005);
+  EXPECT_NEAR(inflow.direction_rad, std::numbers::pi / 4.0, 0.1 * std::numbers::pi / 180.0);
+}
+
 TEST_F(FarsiteScenarioTest, AMissingRasterNamesTheScenarioLineAndKey) {
   const core::InputError e = CatchInputError(
       [&] { ReadScenario(Write("  landscape:\n    elevation: land/z.asc\n    fuel: land/none.asc\n")); });
