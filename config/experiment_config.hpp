@@ -42,9 +42,10 @@ struct ExperimentConfig {
   std::vector<std::string> train_scenarios{"train-1", "train-2", "train-3"};  // >= 1 entry
   std::vector<std::string> test_scenarios{"test-1", "test-2", "test-3"};      // may be empty
   // Fires the gains were not tuned for (e.g. the FARSITE-grade `ridge`): reproduce flies them
-  // with the main fleet after the evolution (nearest points; balanced and hand-tuned gains
-  // kinematic, the balanced as rigid bodies) and reports how the tuned gains transfer;
-  // evaluate --experiment flies them as set "transfer". May be empty (the default).
+  // after the evolution at the nearest-point rule (the main fleet: balanced and hand-tuned
+  // gains kinematic, the balanced as rigid bodies; the reduced fleet: balanced, kinematic) and
+  // reports how the tuned gains transfer; evaluate --experiment flies them as set "transfer".
+  // May be empty (the default).
   std::vector<std::string> transfer_scenarios;
   int ablation_uav_count = 8;           // fleet size of the reduced-fleet run, [1, 200] (paper: 8)
   // How every fitness run (and evolve's, reproduce's runs of the evolved gains) flies and pays

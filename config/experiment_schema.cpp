@@ -97,8 +97,8 @@ const core::ParamTable<ExperimentConfig>& ExperimentSchema() {
              "flown with the evolved gains only, never trained on",
              [](const E& e) { return core::FormatList(e.test_scenarios); });
     t.Custom("transfer_scenarios", "-", "list of 0 to 1000 scenario names or files",
-             "fires the gains were not tuned for (e.g. the FARSITE-grade `ridge`): reproduce flies them with the "
-             "main fleet only and reports how the tuned gains fare (docs/outputs.md, \"reproduce\")",
+             "fires the gains were not tuned for (e.g. the FARSITE-grade `ridge`): reproduce flies the tuned gains "
+             "on them at the nearest-point rule and reports how they fare (docs/outputs.md, \"reproduce\")",
              [](const E& e) { return core::FormatList(e.transfer_scenarios); });
     t.Integer("ablation_uav_count", &E::ablation_uav_count, Closed(1, 200),
               "fleet size of the reduced-fleet comparison (paper: 8)");

@@ -2,18 +2,41 @@
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(firetrack_tests ${TEST_SOURCES})
 # The tests' own code is thin (assertions, small oracles); what they test is the libraries,
-# built at the tree's optimisation. So the test sources build at -O1, and in the sanitizer
-# tree at -O0, where ASan + UBSan at -O2 made them three times as slow to compile (a test
-# file 26 s against 8 s), the largest part of CI's time. A later -O wins over the
+# built at the tree's optimisation. So the test sources build at -O0: under ASan + UBSan at
+# -O2 they compiled three times as slowly (a test file 26 s against 8 s), the largest part of
+# CI's time, and at -O3 twice as slowly (8 s against 4 s). (-O1 is no middle way: GCC 12's
+# -Warray-bounds then misfires on std::string copies in them.) A later -O wins over the
 # configuration's.
-target_compile_options(firetrack_tests PRIVATE $<IF:$<BOOL:${FIRETRACK_SANITIZE}>,-O0,-O1>)
+target_compile_options(firetrack_tests PRIVATE -O0)
+# The headers nearly every test file parses, precompiled once per tree: about 0.8 s of the
+# 2 to 8 s each test file takes to compile (measured on tests/app/cli_test.cpp,
+# config/config_reader_test.cpp, fire/surface_fire_test.cpp, sim/reproduction_test.cpp). Only
+# third-party and standard headers, so that a change to the project's rebuilds no more.
+target_precompile_headers(firetrack_tests PRIVATE
+  <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
+  <algorithm> <cmath> <filesystem> <fstream> <functional> <map> <memory> <optional> <sstream> <string> <vector>)
 target_link_libraries(firetrack_tests PRIVATE workflow env replay report plot output config optimizer sensitivity sim exec control dynamics energy landscape fire core
                       GTest::gtest GTest::gtest_main)
 target_compile_definitions(firetrack_tests PRIVATE
   FIRETRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FIRETRACK_BINARY="$<TARGET_FILE:firetrack>")
-include(GoogleTest)
-gtest_discover_tests(firetrack_tests DISCOVERY_TIMEOUT 60)
+# CTest runs each test in a process of its own; in the sanitizer tree each test suite instead
+# (cmake/GTestSuites.cmake: a sanitised process costs 0.65 s of CPU to start and end).
+if(FIRETRACK_SANITIZE)
+  set(FIRETRACK_SUITES_FILE ${CMAKE_CURRENT_BINARY_DIR}/firetrack_tests_suites.cmake)
+  add_custom_command(TARGET firetrack_tests POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DTEST_EXECUTABLE=$<TARGET_FILE:firetrack_tests> -DCTEST_FILE=${FIRETRACK_SUITES_FILE}
+            -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/GTestSuites.cmake
+    BYPRODUCTS ${FIRETRACK_SUITES_FILE}
+    VERBATIM)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/firetrack_tests_include.cmake
+       "if(EXISTS \"${FIRETRACK_SUITES_FILE}\")\n  include(\"${FIRETRACK_SUITES_FILE}\")\nelse()\n"
+       "  add_test(firetrack_tests_NOT_BUILT firetrack_tests_NOT_BUILT)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/firetrack_tests_include.cmake)
+else()
+  include(GoogleTest)
+  gtest_discover_tests(firetrack_tests DISCOVERY_TIMEOUT 60)
+endif()
 # The CLI tests run the executable.
 add_dependencies(firetrack_tests firetrack)
 target_link_libraries(firetrack_tests PRIVATE nlohmann_json::nlohmann_json)
