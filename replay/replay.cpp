@@ -525,7 +525,10 @@ PageStrides AutomaticStrides(std::span<const ReplaySource> runs, int boundary_st
     widths.push_back(SeriesWidth(s));
     fixed += RunDataBytes(s, 1, widths.back());
   }
-  for (const std::size_t r : fire_runs) fixed += GridBytes(runs[r]);
+  // The grids once: a FARSITE-grade fire's counts its cells that cannot burn (UnburnableCells).
+  std::size_t grids = 0;
+  for (const std::size_t r : fire_runs) grids += GridBytes(runs[r]);
+  fixed += grids;
   const auto boundary_bytes = [&](int stride) {
     std::size_t b = 0;
     for (const std::size_t r : fire_runs) b += ReplayBoundaryBytes(runs[r], stride);  // encodes: once per stride
@@ -539,8 +542,7 @@ PageStrides AutomaticStrides(std::span<const ReplaySource> runs, int boundary_st
     }
   }
   const auto total = [&](int series) {
-    std::size_t b = boundary;
-    for (const std::size_t r : fire_runs) b += GridBytes(runs[r]);
+    std::size_t b = boundary + grids;
     for (std::size_t r = 0; r < runs.size(); ++r) b += RunDataBytes(runs[r], series, widths[r]);
     return b;
   };
